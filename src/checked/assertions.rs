@@ -1,0 +1,58 @@
+//! The runtime forms of the two `unsafe` assertions (see
+//! [`semantics::assertions`](crate::semantics::assertions)): a body is inertial, two
+//! bodies are rigidly attached. The checked layer's only module that allows `unsafe`;
+//! nothing in it touches memory.
+#![allow(unsafe_code)]
+
+use super::error::SemanticError;
+use super::names::{Names, NamesError};
+use super::rigid::DynRigid;
+use crate::semantics::{Body, BodyId, Relation, Rigid, RigidTags, TagKind};
+
+impl Names {
+    /// Interns a body asserted to be an inertial reference.
+    ///
+    /// # Safety
+    ///
+    /// As [`Inertial`](crate::semantics::Inertial): the caller asserts that the body does
+    /// not accelerate or rotate. Not a memory-safety contract.
+    pub unsafe fn assume_inertial_body(&mut self, name: &str) -> Result<BodyId, NamesError> {
+        self.intern(TagKind::Body, name, true).map(BodyId::from_info)
+    }
+}
+
+impl DynRigid {
+    /// Asserts that body `a` is rigidly attached to body `b`.
+    ///
+    /// # Safety
+    ///
+    /// As [`Rigid::assume`]: the caller asserts that there is no relative motion.
+    /// Not a memory-safety contract.
+    pub const unsafe fn assume(a: BodyId, b: BodyId) -> DynRigid {
+        DynRigid { tags: RigidTags { a, b } }
+    }
+
+    /// G3: the typed proof, if the bodies are `A` and `B`.
+    pub fn try_typed<A: Body, B: Body>(&self) -> Result<Rigid<A, B>, SemanticError> {
+        let expected = RigidTags { a: A::TAG, b: B::TAG };
+        if self.tags == expected {
+            // SAFETY: a DynRigid is itself a proof (from a fixed joint, `same_body`, a
+            // checked chain, or an `unsafe` assertion); only the labels are re-typed,
+            // after checking them.
+            Ok(unsafe { Rigid::assume() })
+        } else {
+            Err(SemanticError::Boundary {
+                rule: crate::semantics::RuleId::G3,
+                expected: Relation::Rigid(expected),
+                found: Relation::Rigid(self.tags),
+            })
+        }
+    }
+}
+
+impl<A: Body, B: Body> Rigid<A, B> {
+    /// Erases the bodies to runtime tags.
+    pub const fn erase(&self) -> DynRigid {
+        DynRigid { tags: RigidTags { a: A::TAG, b: B::TAG } }
+    }
+}

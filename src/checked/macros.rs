@@ -1,0 +1,111 @@
+//! Impls every checked relation shares, written once.
+
+/// Defines a checked relation: tags record plus raw coordinates.
+macro_rules! dyn_relation {
+    ($(#[$m:meta])* $name:ident, $tags:ident, $coords:ident, $variant:ident) => {
+        $(#[$m])*
+        #[derive(Clone, Copy, PartialEq)]
+        pub struct $name<T: $crate::semantics::Real = f64> {
+            tags: $tags,
+            coords: $coords<T>,
+        }
+
+        impl<T: $crate::semantics::Real> $name<T> {
+            /// Asserts that `coords` are the coordinates of the relation with `tags`
+            /// (escape hatch, as the typed `assume_from_raw`).
+            #[inline]
+            pub const fn assume_from_raw(tags: $tags, coords: $coords<T>) -> Self {
+                $name { tags, coords }
+            }
+
+            /// The tags.
+            #[inline]
+            pub const fn tags(&self) -> $tags {
+                self.tags
+            }
+
+            /// The raw coordinates.
+            #[inline]
+            pub const fn as_coords(&self) -> &$coords<T> {
+                &self.coords
+            }
+
+            /// The tags as a [`Relation`](crate::semantics::Relation), for messages.
+            #[inline]
+            pub const fn relation(&self) -> $crate::semantics::Relation {
+                $crate::semantics::Relation::$variant(self.tags)
+            }
+        }
+
+        impl<T: $crate::semantics::Real> $crate::checked::error::Describe for $name<T> {
+            #[inline]
+            fn relation(&self) -> $crate::semantics::Relation {
+                $crate::semantics::Relation::$variant(self.tags)
+            }
+        }
+
+        impl<T: $crate::semantics::Real> core::fmt::Debug for $name<T> {
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                write!(f, "{} {:?}", self.relation(), self.coords)
+            }
+        }
+    };
+}
+
+/// Checked superposition (`try_add`, `try_sub`, with `*_unchecked` twins) comparing the
+/// listed tag fields with the listed checks, and scalar multiplication.
+macro_rules! dyn_superposition {
+    ($name:ident { $($check:ident: $($f:ident).+),* $(,)? } $(, kind $kf:ident)?) => {
+        impl<T: $crate::semantics::Real> $name<T> {
+            /// Superposition with a relation of identical tags (the checked `+`).
+            #[inline]
+            pub fn try_add(&self, rhs: &Self) -> Result<Self, $crate::checked::SemanticError> {
+                self.check_superpose(rhs)?;
+                Ok(self.add_unchecked(rhs))
+            }
+
+            /// Superposition without the checks, for pre-validated hot loops.
+            #[inline]
+            pub fn add_unchecked(&self, rhs: &Self) -> Self {
+                use $crate::semantics::macros::VectorSpace as _;
+                Self::assume_from_raw(self.tags, self.coords.vs_add(&rhs.coords))
+            }
+
+            /// Difference with a relation of identical tags (the checked `-`).
+            #[inline]
+            pub fn try_sub(&self, rhs: &Self) -> Result<Self, $crate::checked::SemanticError> {
+                self.check_superpose(rhs)?;
+                Ok(self.sub_unchecked(rhs))
+            }
+
+            /// Difference without the checks.
+            #[inline]
+            pub fn sub_unchecked(&self, rhs: &Self) -> Self {
+                use $crate::semantics::macros::VectorSpace as _;
+                Self::assume_from_raw(self.tags, self.coords.vs_sub(&rhs.coords))
+            }
+
+            #[inline]
+            fn check_superpose(&self, rhs: &Self) -> Result<(), $crate::checked::SemanticError> {
+                use $crate::checked::error::{ensure, Op};
+                use $crate::semantics::rules::checks;
+                $(ensure(&checks::$check, Op::Superpose, self.tags.$($f).+, rhs.tags.$($f).+, self, rhs)?;)*
+                $($crate::checked::error::ensure_kind(
+                    &checks::A3Kind, Op::Superpose, self.tags.$kf, rhs.tags.$kf, rhs)?;)?
+                Ok(())
+            }
+        }
+
+        impl<T: $crate::semantics::Real> core::ops::Mul<T> for $name<T> {
+            type Output = Self;
+            #[inline]
+            fn mul(self, k: T) -> Self {
+                use $crate::semantics::macros::VectorSpace as _;
+                Self::assume_from_raw(self.tags, self.coords.vs_scale(k))
+            }
+        }
+    };
+}
+
+pub(crate) use dyn_relation;
+pub(crate) use dyn_superposition;

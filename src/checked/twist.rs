@@ -1,0 +1,325 @@
+//! [`DynTwist`], [`DynPointVelocity`], [`DynAngularVelocity`]: the checked twins of the
+//! twist and its projections.
+
+use nalgebra::Vector3;
+
+use super::error::{Op, SemanticError, ensure, ensure_chain, ensure_inertial};
+use super::macros::{dyn_relation, dyn_superposition};
+use super::{DynAcceleration, DynMomentum, DynOrientation, DynPose, DynPosition, DynRigid, DynWrench};
+use crate::semantics::rules::checks;
+use crate::semantics::{
+    AccelKindId, AccelerationTags, AngularTags, MotionCoords, MotionTags, Real, SourceId,
+    WrenchTags,
+};
+
+dyn_relation! {
+    /// `Twist(at|of, wrt, [basis])` with runtime tags; see
+    /// [`Twist`](crate::semantics::Twist) for the semantics of each operation.
+    ///
+    /// ```
+    /// use semdyn::checked::{DynTwist, Names};
+    /// use semdyn::semantics::{MotionCoords, MotionTags, RuleId};
+    /// let mut n = Names::new();
+    /// let (world, tool, link1, base) = (n.basis("world")?, n.body("tool")?, n.body("link1")?, n.body("base")?);
+    /// let (ee, wrist) = (n.point("ee")?, n.point("wrist")?);
+    /// let v_link1_tool = DynTwist::assume_from_raw(
+    ///     MotionTags { at: ee, of: tool, wrt: link1, basis: world }, MotionCoords::zero());
+    /// let v_base_link1 = DynTwist::assume_from_raw(
+    ///     MotionTags { at: wrist, of: link1, wrt: base, basis: world }, MotionCoords::zero());
+    /// let err = v_base_link1.compose(&v_link1_tool).unwrap_err();
+    /// assert_eq!(err.rule(), RuleId::T2);
+    /// assert_eq!(err.to_string(), "T2: cannot compose Twist(wrist|link1, base, [world]) with \
+    ///     Twist(ee|tool, link1, [world]): velocity reference points differ (wrist != ee)");
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    DynTwist, MotionTags, MotionCoords, Twist
+}
+
+dyn_superposition!(DynTwist { T7Point: at, T7Body: of, T7RefBody: wrt, T7Basis: basis });
+
+impl<T: Real> DynTwist<T> {
+    /// T3: assembles a twist from its angular and linear parts.
+    pub fn from_parts(
+        angular: &DynAngularVelocity<T>,
+        linear: &DynPointVelocity<T>,
+    ) -> Result<DynTwist<T>, SemanticError> {
+        let (a, l) = (angular.tags, linear.tags);
+        ensure(&checks::T3Body, Op::FromParts, l.of, a.of, linear, angular)?;
+        ensure(&checks::T3RefBody, Op::FromParts, l.wrt, a.wrt, linear, angular)?;
+        ensure(&checks::T3Basis, Op::FromParts, l.basis, a.basis, linear, angular)?;
+        Ok(DynTwist::assume_from_raw(
+            l,
+            MotionCoords { angular: angular.coords, linear: linear.coords },
+        ))
+    }
+
+    /// The angular velocity part.
+    #[inline]
+    pub fn angular(&self) -> DynAngularVelocity<T> {
+        let t = self.tags;
+        DynAngularVelocity::assume_from_raw(
+            AngularTags { of: t.of, wrt: t.wrt, basis: t.basis },
+            self.coords.angular,
+        )
+    }
+
+    /// The linear part.
+    #[inline]
+    pub fn linear(&self) -> DynPointVelocity<T> {
+        DynPointVelocity::assume_from_raw(self.tags, self.coords.linear)
+    }
+
+    /// T1: the twist of `wrt` relative to `of`.
+    #[inline]
+    pub fn inverse(&self) -> DynTwist<T> {
+        DynTwist::assume_from_raw(
+            MotionTags { of: self.tags.wrt, wrt: self.tags.of, ..self.tags },
+            self.coords.neg(),
+        )
+    }
+
+    /// T2: `V_ED.compose(V_DC) = V_EC`.
+    #[inline]
+    pub fn compose(&self, rhs: &DynTwist<T>) -> Result<DynTwist<T>, SemanticError> {
+        let (l, r) = (self.tags, rhs.tags);
+        ensure(&checks::T2Point, Op::Compose, l.at, r.at, self, rhs)?;
+        ensure_chain(&checks::T2Chain, Op::Compose, l.of, r.wrt, l.wrt == r.of, self, rhs)?;
+        ensure(&checks::T2Basis, Op::Compose, l.basis, r.basis, self, rhs)?;
+        Ok(self.compose_unchecked(rhs))
+    }
+
+    /// [`compose`](Self::compose) without the checks.
+    #[inline]
+    pub fn compose_unchecked(&self, rhs: &DynTwist<T>) -> DynTwist<T> {
+        DynTwist::assume_from_raw(
+            MotionTags { of: rhs.tags.of, ..self.tags },
+            self.coords.add(&rhs.coords),
+        )
+    }
+
+    /// T4: the same motion at another point.
+    #[inline]
+    pub fn change_point(&self, q: &DynPosition<T>) -> Result<DynTwist<T>, SemanticError> {
+        ensure(&checks::T4Point, Op::ChangePoint, self.tags.at, q.tags().wrt, self, q)?;
+        ensure(&checks::T4Basis, Op::ChangePoint, self.tags.basis, q.tags().basis, self, q)?;
+        Ok(self.change_point_unchecked(q))
+    }
+
+    /// [`change_point`](Self::change_point) without the checks.
+    #[inline]
+    pub fn change_point_unchecked(&self, q: &DynPosition<T>) -> DynTwist<T> {
+        DynTwist::assume_from_raw(
+            MotionTags { at: q.tags().of, ..self.tags },
+            self.coords.shift(q.as_coords()),
+        )
+    }
+
+    /// T5: the same twist in the rotation's reference basis.
+    #[inline]
+    pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynTwist<T>, SemanticError> {
+        ensure(&checks::T5Basis, Op::ExpressIn, self.tags.basis, r.tags().of, self, r)?;
+        Ok(self.express_in_unchecked(r))
+    }
+
+    /// [`express_in`](Self::express_in) without the checks.
+    #[inline]
+    pub fn express_in_unchecked(&self, r: &DynOrientation<T>) -> DynTwist<T> {
+        DynTwist::assume_from_raw(
+            MotionTags { basis: r.tags().wrt, ..self.tags },
+            self.coords.rotate(r.as_coords()),
+        )
+    }
+
+    /// T5: the Plücker motion transform.
+    #[inline]
+    pub fn transform_by(&self, x: &DynPose<T>) -> Result<DynTwist<T>, SemanticError> {
+        let src = x.tags().of;
+        ensure(&checks::T5Point, Op::TransformBy, self.tags.at, src.origin(), self, x)?;
+        ensure(&checks::T5Basis, Op::TransformBy, self.tags.basis, src.axes(), self, x)?;
+        Ok(self.transform_by_unchecked(x))
+    }
+
+    /// [`transform_by`](Self::transform_by) without the checks.
+    #[inline]
+    pub fn transform_by_unchecked(&self, x: &DynPose<T>) -> DynTwist<T> {
+        let dst = x.tags().wrt;
+        DynTwist::assume_from_raw(
+            MotionTags { at: dst.origin(), basis: dst.axes(), ..self.tags },
+            self.coords.transform(x.as_coords()),
+        )
+    }
+
+    /// T6: relabels the reference body as a body rigidly attached to it.
+    #[inline]
+    pub fn rebase_rigid(&self, r: &DynRigid) -> Result<DynTwist<T>, SemanticError> {
+        ensure(&checks::T6Wrt, Op::RebaseRigid, self.tags.wrt, r.tags().a, self, r)?;
+        Ok(DynTwist::assume_from_raw(MotionTags { wrt: r.tags().b, ..self.tags }, self.coords))
+    }
+
+    /// T6: relabels the body as a body rigidly attached to it.
+    #[inline]
+    pub fn rebody_rigid(&self, r: &DynRigid) -> Result<DynTwist<T>, SemanticError> {
+        ensure(&checks::T6Of, Op::RebodyRigid, self.tags.of, r.tags().a, self, r)?;
+        Ok(DynTwist::assume_from_raw(MotionTags { of: r.tags().b, ..self.tags }, self.coords))
+    }
+
+    /// T8, A1: the motion cross product `V_ED ×ₘ V_DC`, a contribution to `A(C wrt E)`.
+    #[inline]
+    pub fn cross_motion(&self, rhs: &DynTwist<T>) -> Result<DynAcceleration<T>, SemanticError> {
+        let (l, r) = (self.tags, rhs.tags);
+        ensure(&checks::T8Point, Op::CrossMotion, l.at, r.at, self, rhs)?;
+        ensure(&checks::T8Basis, Op::CrossMotion, l.basis, r.basis, self, rhs)?;
+        ensure_chain(&checks::A1Chain, Op::CrossMotion, l.of, r.wrt, l.wrt == r.of, self, rhs)?;
+        Ok(self.cross_motion_unchecked(rhs))
+    }
+
+    /// [`cross_motion`](Self::cross_motion) without the checks.
+    #[inline]
+    pub fn cross_motion_unchecked(&self, rhs: &DynTwist<T>) -> DynAcceleration<T> {
+        DynAcceleration::assume_from_raw(
+            AccelerationTags {
+                motion: MotionTags { of: rhs.tags.of, ..self.tags },
+                kind: AccelKindId::Spatial,
+            },
+            self.coords.cross_motion(&rhs.coords),
+        )
+    }
+
+    /// T8: the force cross product `v ×* h` with the momentum of the same motion.
+    #[inline]
+    pub fn cross_force(&self, h: &DynMomentum<T>) -> Result<DynWrench<T>, SemanticError> {
+        let (l, r) = (self.tags, h.tags());
+        ensure(&checks::T8Point, Op::CrossForce, l.at, r.at, self, h)?;
+        ensure(&checks::T8Basis, Op::CrossForce, l.basis, r.basis, self, h)?;
+        ensure(&checks::T8Body, Op::CrossForce, l.of, r.of, self, h)?;
+        ensure(&checks::T8RefBody, Op::CrossForce, l.wrt, r.wrt, self, h)?;
+        Ok(self.cross_force_unchecked(h))
+    }
+
+    /// [`cross_force`](Self::cross_force) without the checks.
+    #[inline]
+    pub fn cross_force_unchecked(&self, h: &DynMomentum<T>) -> DynWrench<T> {
+        let t = self.tags;
+        DynWrench::assume_from_raw(
+            WrenchTags { at: t.at, on: t.of, by: SourceId::NET, basis: t.basis },
+            self.coords.cross_force(h.as_coords()),
+        )
+    }
+
+    /// F4: the duality pairing with a wrench on the same body, at the same point.
+    #[inline]
+    pub fn dot(&self, w: &DynWrench<T>) -> Result<T, SemanticError> {
+        self.check_pairing(Op::Dot, w)?;
+        Ok(self.coords.dot(w.as_coords()))
+    }
+
+    /// F4: the power of a wrench; the twist must be relative to an inertial body.
+    #[inline]
+    pub fn power(&self, w: &DynWrench<T>) -> Result<T, SemanticError> {
+        self.check_pairing(Op::Power, w)?;
+        ensure_inertial(&checks::F4Inertial, Op::Power, self.tags.wrt, self, w)?;
+        Ok(self.coords.dot(w.as_coords()))
+    }
+
+    /// [`dot`](Self::dot) without the checks.
+    #[inline]
+    pub fn dot_unchecked(&self, w: &DynWrench<T>) -> T {
+        self.coords.dot(w.as_coords())
+    }
+
+    fn check_pairing(&self, op: Op, w: &DynWrench<T>) -> Result<(), SemanticError> {
+        let (l, r) = (self.tags, w.tags());
+        ensure(&checks::F4Point, op, l.at, r.at, self, w)?;
+        ensure(&checks::F4Basis, op, l.basis, r.basis, self, w)?;
+        ensure(&checks::F4Body, op, l.of, r.on, self, w)
+    }
+}
+
+dyn_relation! {
+    /// `PointVelocity(at|of, wrt, [basis])` with runtime tags; see
+    /// [`PointVelocity`](crate::semantics::PointVelocity).
+    DynPointVelocity, MotionTags, Vector3, PointVelocity
+}
+
+dyn_superposition!(DynPointVelocity { T7Point: at, T7Body: of, T7RefBody: wrt, T7Basis: basis });
+
+impl<T: Real> DynPointVelocity<T> {
+    /// V1: the velocity of the same point, now taken as fixed on `wrt`, relative to `of`.
+    #[inline]
+    pub fn inverse(&self) -> DynPointVelocity<T> {
+        DynPointVelocity::assume_from_raw(
+            MotionTags { of: self.tags.wrt, wrt: self.tags.of, ..self.tags },
+            -self.coords,
+        )
+    }
+
+    /// V2: `v_ED.compose(v_DC) = v_EC`.
+    #[inline]
+    pub fn compose(&self, rhs: &DynPointVelocity<T>) -> Result<DynPointVelocity<T>, SemanticError> {
+        let (l, r) = (self.tags, rhs.tags);
+        ensure(&checks::V2Point, Op::Compose, l.at, r.at, self, rhs)?;
+        ensure_chain(&checks::V2Chain, Op::Compose, l.of, r.wrt, l.wrt == r.of, self, rhs)?;
+        ensure(&checks::V2Basis, Op::Compose, l.basis, r.basis, self, rhs)?;
+        Ok(DynPointVelocity::assume_from_raw(
+            MotionTags { of: r.of, ..l },
+            self.coords + rhs.coords,
+        ))
+    }
+
+    /// T5: the same velocity in the rotation's reference basis.
+    #[inline]
+    pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynPointVelocity<T>, SemanticError> {
+        ensure(&checks::T5Basis, Op::ExpressIn, self.tags.basis, r.tags().of, self, r)?;
+        Ok(DynPointVelocity::assume_from_raw(
+            MotionTags { basis: r.tags().wrt, ..self.tags },
+            r.as_coords() * self.coords,
+        ))
+    }
+}
+
+dyn_relation! {
+    /// `AngularVelocity(of, wrt, [basis])` with runtime tags; see
+    /// [`AngularVelocity`](crate::semantics::AngularVelocity).
+    DynAngularVelocity, AngularTags, Vector3, AngularVelocity
+}
+
+dyn_superposition!(DynAngularVelocity { T7Body: of, T7RefBody: wrt, T7Basis: basis });
+
+impl<T: Real> DynAngularVelocity<T> {
+    /// W1: the angular velocity of `wrt` relative to `of`.
+    #[inline]
+    pub fn inverse(&self) -> DynAngularVelocity<T> {
+        DynAngularVelocity::assume_from_raw(
+            AngularTags { of: self.tags.wrt, wrt: self.tags.of, basis: self.tags.basis },
+            -self.coords,
+        )
+    }
+
+    /// W2: `w_ED.compose(w_DC) = w_EC`.
+    #[inline]
+    pub fn compose(
+        &self,
+        rhs: &DynAngularVelocity<T>,
+    ) -> Result<DynAngularVelocity<T>, SemanticError> {
+        let (l, r) = (self.tags, rhs.tags);
+        ensure_chain(&checks::W2Chain, Op::Compose, l.of, r.wrt, l.wrt == r.of, self, rhs)?;
+        ensure(&checks::W2Basis, Op::Compose, l.basis, r.basis, self, rhs)?;
+        Ok(DynAngularVelocity::assume_from_raw(
+            AngularTags { of: r.of, ..l },
+            self.coords + rhs.coords,
+        ))
+    }
+
+    /// T5: the same angular velocity in the rotation's reference basis.
+    #[inline]
+    pub fn express_in(
+        &self,
+        r: &DynOrientation<T>,
+    ) -> Result<DynAngularVelocity<T>, SemanticError> {
+        ensure(&checks::T5Basis, Op::ExpressIn, self.tags.basis, r.tags().of, self, r)?;
+        Ok(DynAngularVelocity::assume_from_raw(
+            AngularTags { basis: r.tags().wrt, ..self.tags },
+            r.as_coords() * self.coords,
+        ))
+    }
+}

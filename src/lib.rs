@@ -1,0 +1,15 @@
+#![doc = include_str!("../README.md")]
+//!
+//! # Module map
+//!
+//! - [`semantics`]: typed relations (tags in the types), the rule table, the witness
+//!   traits that turn a violated rule into a compile error.
+//! - [`checked`]: the runtime-checked twin for relations whose frames are known only at
+//!   runtime, with the bridges `erase()` / `try_typed()`.
+//! - [`notation`]: the notation guide (`docs/NOTATION.md`), with compiled examples.
+
+pub mod checked;
+pub mod semantics;
+
+#[doc = include_str!("../docs/NOTATION.md")]
+pub mod notation {}

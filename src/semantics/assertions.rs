@@ -1,0 +1,130 @@
+//! The two physical facts the compiler cannot check, asserted with `unsafe`:
+//! a body is an inertial reference ([`Inertial`]), and two bodies are rigidly attached
+//! ([`Rigid`]). This is the crate's only module that allows `unsafe` code; nothing in
+//! it touches memory. `unsafe` marks these as the places where a frame-of-reference
+//! bug would be asserted away, so they are easy to find and review.
+#![allow(unsafe_code)]
+
+use core::fmt;
+use core::marker::PhantomData;
+
+use super::rules::T6Chain;
+use super::tags::{Basis, Body, BodyId, Frame, Marker, Point};
+
+/// A body whose frame is an inertial reference (no acceleration, no rotation).
+///
+/// Newton–Euler (I1) and power (F4) are only valid relative to an inertial body.
+/// [`World`] is inertial; declare others with `tags! { unsafe inertial body X; }`,
+/// which also sets [`Body::INERTIAL`] so the checked twin agrees.
+///
+/// # Safety
+///
+/// Implementing this trait asserts that the body does not accelerate or rotate in
+/// the problem being modelled. It is not a memory-safety contract, but dynamics
+/// computed relative to a non-inertial body are silently wrong.
+pub unsafe trait Inertial: Body {}
+
+/// The world: an inertial body, and the frame (origin, axes) fixed to it.
+///
+/// `World` is at once a [`Point`] (the world origin), a [`Basis`] (the world axes),
+/// a [`Body`] and a [`Frame`], so `Twist<Tcp, Link7, World, World>` reads "the twist
+/// of Link7 relative to the world, at the TCP, in world coordinates".
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct World;
+
+impl Marker for World {
+    const NAME: &'static str = "world";
+}
+impl Point for World {}
+impl Basis for World {}
+impl Body for World {
+    const INERTIAL: bool = true;
+}
+impl Frame for World {
+    type Origin = World;
+    type Axes = World;
+    type Body = World;
+}
+// SAFETY: the world is the inertial reference by definition.
+unsafe impl Inertial for World {}
+
+/// A proof that body `A` is rigidly attached to body `B` (no relative motion).
+///
+/// Relabelling the reference body of a twist or acceleration (`rebase_rigid`, T6) or
+/// lumping an inertia into another body (I2) is only valid between rigidly attached
+/// bodies. A `Rigid` comes from a fixed joint, from [`Rigid::same_body`], or from the
+/// `unsafe` assertion [`Rigid::assume`].
+///
+/// ```
+/// use semdyn::semantics::Rigid;
+/// semdyn::tags! { body Flange; body Tool; body Camera; }
+/// // SAFETY: the tool is bolted to the flange in this set-up.
+/// let tool_on_flange: Rigid<Tool, Flange> = unsafe { Rigid::assume() };
+/// // SAFETY: so is the camera.
+/// let camera_on_flange: Rigid<Camera, Flange> = unsafe { Rigid::assume() };
+/// let tool_on_camera: Rigid<Tool, Camera> = tool_on_flange.then(camera_on_flange.flip());
+/// # let _ = tool_on_camera;
+/// ```
+pub struct Rigid<A: Body, B: Body> {
+    _bodies: PhantomData<fn() -> (A, B)>,
+}
+
+impl<A: Body, B: Body> Rigid<A, B> {
+    /// Asserts that `A` is rigidly attached to `B`.
+    ///
+    /// # Safety
+    ///
+    /// The caller asserts that there is no relative motion between `A` and `B`.
+    /// Not a memory-safety contract, but a wrong assertion makes every relabelled
+    /// twist, acceleration and lumped inertia silently wrong.
+    pub const unsafe fn assume() -> Self {
+        Rigid {
+            _bodies: PhantomData,
+        }
+    }
+
+    /// The same proof read the other way: `B` is rigidly attached to `A`.
+    pub const fn flip(self) -> Rigid<B, A> {
+        Rigid {
+            _bodies: PhantomData,
+        }
+    }
+
+    /// Chains the proofs: `A` fixed to `B` and `B` fixed to `C` give `A` fixed to `C` (T6).
+    pub fn then<B2: Body, C: Body>(self, _next: Rigid<B2, C>) -> Rigid<A, C>
+    where
+        B2: T6Chain<B>,
+    {
+        Rigid {
+            _bodies: PhantomData,
+        }
+    }
+
+    /// The runtime tags of the two bodies.
+    pub const fn bodies(self) -> (BodyId, BodyId) {
+        (A::TAG, B::TAG)
+    }
+}
+
+impl<A: Body> Rigid<A, A> {
+    /// Every body is rigidly attached to itself.
+    pub const fn same_body() -> Self {
+        Rigid {
+            _bodies: PhantomData,
+        }
+    }
+}
+
+impl<A: Body, B: Body> Clone for Rigid<A, B> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<A: Body, B: Body> Copy for Rigid<A, B> {}
+
+impl<A: Body, B: Body> fmt::Debug for Rigid<A, B> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Rigid({}, {})", A::NAME, B::NAME)
+    }
+}

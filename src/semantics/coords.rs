@@ -1,0 +1,459 @@
+//! Raw coordinate storage of the relations, and the arithmetic on it.
+//!
+//! These are plain numbers with named fields (never a bare 6-vector, so no
+//! angular-first/linear-first confusion). The typed relations in this module tree
+//! and the checked twin in [`checked`](crate::checked) both call the kernels below,
+//! so the two give bit-identical coordinates by construction; what they add is the
+//! tags.
+//!
+//! Conventions (one set, stated once):
+//! - A rotation `R` of relation `Orientation<Of, Wrt>` maps coordinates in `Of` to
+//!   coordinates in `Wrt` (its columns are `Of`'s axes in `Wrt`).
+//! - A pose `{rotation R, translation p}` of `Pose<Of, Wrt>` has `p` = the position of
+//!   `Of`'s origin relative to `Wrt`'s origin, in `Wrt`'s axes: `x_wrt = R·x_of + p`.
+//! - A shift `p` is the position of the *new* point relative to the *old* point.
+
+use nalgebra::{Matrix3, RealField, Rotation3, Vector3};
+
+/// The scalar type of every relation: `f64` by default, `f32` works too.
+pub trait Real: RealField + Copy {}
+
+impl<T: RealField + Copy> Real for T {}
+
+/// Coordinates of a motion vector (twist, spatial or classical acceleration).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
+pub struct MotionCoords<T: Real = f64> {
+    /// The angular part ω (or angular acceleration).
+    pub angular: Vector3<T>,
+    /// The linear part: the velocity (or acceleration) of the reference point.
+    pub linear: Vector3<T>,
+}
+
+/// Coordinates of a force vector (wrench, momentum).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
+pub struct ForceCoords<T: Real = f64> {
+    /// The moment about the reference point (angular momentum for a momentum).
+    pub moment: Vector3<T>,
+    /// The force (linear momentum for a momentum).
+    pub force: Vector3<T>,
+}
+
+/// Coordinates of a pose: `x_wrt = rotation · x_of + translation`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
+pub struct PoseCoords<T: Real = f64> {
+    /// The orientation of the frame's axes relative to the reference axes.
+    pub rotation: Rotation3<T>,
+    /// The position of the frame's origin relative to the reference origin, in the
+    /// reference axes.
+    pub translation: Vector3<T>,
+}
+
+/// Coordinates of a spatial inertia about a point, in a basis.
+///
+/// Stored as Featherstone does: mass `m`, first moment `h = m·c` (c = centre of mass
+/// relative to the point) and the rotational inertia *about the point* (not about the
+/// centre of mass). Massless bodies are exact (no division by `m` anywhere).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
+pub struct InertiaCoords<T: Real = f64> {
+    /// The rotational inertia about the reference point.
+    pub rotational: Matrix3<T>,
+    /// The first moment of mass `m·c`.
+    pub first_moment: Vector3<T>,
+    /// The mass.
+    pub mass: T,
+}
+
+/// `[v]×`, the matrix of `x ↦ v × x`.
+#[inline]
+pub(crate) fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
+    v.cross_matrix()
+}
+
+impl<T: Real> MotionCoords<T> {
+    /// Both parts zero.
+    #[inline]
+    pub fn zero() -> Self {
+        MotionCoords {
+            angular: Vector3::zeros(),
+            linear: Vector3::zeros(),
+        }
+    }
+
+    /// Moves the reference point by `p` (new relative to old): `v' = v + ω × p`.
+    #[inline]
+    pub fn shift(&self, p: &Vector3<T>) -> Self {
+        MotionCoords {
+            angular: self.angular,
+            linear: self.linear + self.angular.cross(p),
+        }
+    }
+
+    /// Re-expresses in another basis.
+    #[inline]
+    pub fn rotate(&self, r: &Rotation3<T>) -> Self {
+        MotionCoords {
+            angular: r * self.angular,
+            linear: r * self.linear,
+        }
+    }
+
+    /// The Plücker motion transform by the pose `x` of frame `{a}` in `{b}`: from
+    /// `{a}`'s origin in `[a]` to `{b}`'s origin in `[b]` (`ω' = Rω`, `v' = Rv + p × ω'`).
+    #[inline]
+    pub fn transform(&self, x: &PoseCoords<T>) -> Self {
+        let angular = x.rotation * self.angular;
+        MotionCoords {
+            angular,
+            linear: x.rotation * self.linear + x.translation.cross(&angular),
+        }
+    }
+
+    /// Both parts negated.
+    #[inline]
+    pub fn neg(&self) -> Self {
+        MotionCoords {
+            angular: -self.angular,
+            linear: -self.linear,
+        }
+    }
+
+    /// Part-wise sum.
+    #[inline]
+    pub fn add(&self, o: &Self) -> Self {
+        MotionCoords {
+            angular: self.angular + o.angular,
+            linear: self.linear + o.linear,
+        }
+    }
+
+    /// Part-wise difference.
+    #[inline]
+    pub fn sub(&self, o: &Self) -> Self {
+        MotionCoords {
+            angular: self.angular - o.angular,
+            linear: self.linear - o.linear,
+        }
+    }
+
+    /// Both parts scaled.
+    #[inline]
+    pub fn scale(&self, k: T) -> Self {
+        MotionCoords {
+            angular: self.angular * k,
+            linear: self.linear * k,
+        }
+    }
+
+    /// The motion cross product `self ×ₘ m` (Featherstone's `crm(self)·m`).
+    #[inline]
+    pub fn cross_motion(&self, m: &Self) -> Self {
+        MotionCoords {
+            angular: self.angular.cross(&m.angular),
+            linear: self.angular.cross(&m.linear) + self.linear.cross(&m.angular),
+        }
+    }
+
+    /// The force cross product `self ×* f` (Featherstone's `crf(self)·f = −crm(self)ᵀ·f`).
+    #[inline]
+    pub fn cross_force(&self, f: &ForceCoords<T>) -> ForceCoords<T> {
+        ForceCoords {
+            moment: self.angular.cross(&f.moment) + self.linear.cross(&f.force),
+            force: self.angular.cross(&f.force),
+        }
+    }
+
+    /// The duality pairing `ω·n + v·f`.
+    #[inline]
+    pub fn dot(&self, f: &ForceCoords<T>) -> T {
+        self.angular.dot(&f.moment) + self.linear.dot(&f.force)
+    }
+
+    /// A classical acceleration (point acceleration) from this spatial acceleration and
+    /// the twist `v` of the same motion: `a_point = a_spatial + ω × v`.
+    #[inline]
+    pub fn spatial_to_classical(&self, v: &Self) -> Self {
+        MotionCoords {
+            angular: self.angular,
+            linear: self.linear + v.angular.cross(&v.linear),
+        }
+    }
+
+    /// The inverse of [`spatial_to_classical`](Self::spatial_to_classical).
+    #[inline]
+    pub fn classical_to_spatial(&self, v: &Self) -> Self {
+        MotionCoords {
+            angular: self.angular,
+            linear: self.linear - v.angular.cross(&v.linear),
+        }
+    }
+
+    /// Moves the point of a *classical* acceleration by `p`, given the angular velocity
+    /// `w`: `a' = a + α × p + ω × (ω × p)`.
+    #[inline]
+    pub fn shift_classical(&self, p: &Vector3<T>, w: &Vector3<T>) -> Self {
+        MotionCoords {
+            angular: self.angular,
+            linear: self.linear + self.angular.cross(p) + w.cross(&w.cross(p)),
+        }
+    }
+}
+
+impl<T: Real> ForceCoords<T> {
+    /// Both parts zero.
+    #[inline]
+    pub fn zero() -> Self {
+        ForceCoords {
+            moment: Vector3::zeros(),
+            force: Vector3::zeros(),
+        }
+    }
+
+    /// Moves the reference point by `p` (new relative to old): `n' = n − p × f`.
+    #[inline]
+    pub fn shift(&self, p: &Vector3<T>) -> Self {
+        ForceCoords {
+            moment: self.moment - p.cross(&self.force),
+            force: self.force,
+        }
+    }
+
+    /// Re-expresses in another basis.
+    #[inline]
+    pub fn rotate(&self, r: &Rotation3<T>) -> Self {
+        ForceCoords {
+            moment: r * self.moment,
+            force: r * self.force,
+        }
+    }
+
+    /// The dual (force) transform by the pose `x` of `{a}` in `{b}`: from `{a}`'s
+    /// origin in `[a]` to `{b}`'s origin in `[b]` (`f' = Rf`, `n' = Rn + p × f'`).
+    #[inline]
+    pub fn transform(&self, x: &PoseCoords<T>) -> Self {
+        let force = x.rotation * self.force;
+        ForceCoords {
+            moment: x.rotation * self.moment + x.translation.cross(&force),
+            force,
+        }
+    }
+
+    /// Both parts negated.
+    #[inline]
+    pub fn neg(&self) -> Self {
+        ForceCoords {
+            moment: -self.moment,
+            force: -self.force,
+        }
+    }
+
+    /// Part-wise sum.
+    #[inline]
+    pub fn add(&self, o: &Self) -> Self {
+        ForceCoords {
+            moment: self.moment + o.moment,
+            force: self.force + o.force,
+        }
+    }
+
+    /// Part-wise difference.
+    #[inline]
+    pub fn sub(&self, o: &Self) -> Self {
+        ForceCoords {
+            moment: self.moment - o.moment,
+            force: self.force - o.force,
+        }
+    }
+
+    /// Both parts scaled.
+    #[inline]
+    pub fn scale(&self, k: T) -> Self {
+        ForceCoords {
+            moment: self.moment * k,
+            force: self.force * k,
+        }
+    }
+}
+
+impl<T: Real> PoseCoords<T> {
+    /// The identity pose.
+    #[inline]
+    pub fn identity() -> Self {
+        PoseCoords {
+            rotation: Rotation3::identity(),
+            translation: Vector3::zeros(),
+        }
+    }
+
+    /// `X_ab · X_bc = X_ac`.
+    #[inline]
+    pub fn compose(&self, o: &Self) -> Self {
+        PoseCoords {
+            rotation: self.rotation * o.rotation,
+            translation: self.translation + self.rotation * o.translation,
+        }
+    }
+
+    /// `X_ab⁻¹ = X_ba`.
+    #[inline]
+    pub fn inverse(&self) -> Self {
+        let rotation = self.rotation.inverse();
+        PoseCoords {
+            rotation,
+            translation: -(rotation * self.translation),
+        }
+    }
+
+    /// Maps a point's coordinates from the frame to the reference frame: `R·x + p`.
+    #[inline]
+    pub fn transform_point(&self, x: &Vector3<T>) -> Vector3<T> {
+        self.rotation * x + self.translation
+    }
+}
+
+impl<T: Real> InertiaCoords<T> {
+    /// The inertia of a body with `mass`, centre of mass `com` (relative to the
+    /// reference point) and rotational inertia `about_com` about the centre of mass,
+    /// all in one basis: `I_point = I_com − m·[c]×[c]×` (parallel axis).
+    #[inline]
+    pub fn from_com(mass: T, com: &Vector3<T>, about_com: &Matrix3<T>) -> Self {
+        let c = skew(com);
+        InertiaCoords {
+            rotational: about_com - c * c * mass,
+            first_moment: com * mass,
+            mass,
+        }
+    }
+
+    /// No mass.
+    #[inline]
+    pub fn zero() -> Self {
+        InertiaCoords {
+            rotational: Matrix3::zeros(),
+            first_moment: Vector3::zeros(),
+            mass: T::zero(),
+        }
+    }
+
+    /// The centre of mass relative to the reference point, or `None` when massless.
+    pub fn com(&self) -> Option<Vector3<T>> {
+        (self.mass > T::zero()).then(|| self.first_moment / self.mass)
+    }
+
+    /// `I·v`: the momentum for a twist, the inertial force for an acceleration.
+    /// `n = I_o·ω + h × v`, `f = m·v − h × ω`.
+    #[inline]
+    pub fn apply(&self, v: &MotionCoords<T>) -> ForceCoords<T> {
+        ForceCoords {
+            moment: self.rotational * v.angular + self.first_moment.cross(&v.linear),
+            force: v.linear * self.mass - self.first_moment.cross(&v.angular),
+        }
+    }
+
+    /// Parallel-axis shift of the reference point by `p` (new relative to old):
+    /// `h' = h − m·p`, `I' = I + [h]×[p]× + [p]×[h]× − m·[p]×[p]×`.
+    #[inline]
+    pub fn shift(&self, p: &Vector3<T>) -> Self {
+        let sp = skew(p);
+        let sh = skew(&self.first_moment);
+        InertiaCoords {
+            rotational: self.rotational + sh * sp + sp * sh - sp * sp * self.mass,
+            first_moment: self.first_moment - p * self.mass,
+            mass: self.mass,
+        }
+    }
+
+    /// Re-expresses in another basis: `h' = R·h`, `I' = R·I·Rᵀ`.
+    #[inline]
+    pub fn rotate(&self, r: &Rotation3<T>) -> Self {
+        let m = r.matrix();
+        InertiaCoords {
+            rotational: m * self.rotational * m.transpose(),
+            first_moment: r * self.first_moment,
+            mass: self.mass,
+        }
+    }
+
+    /// Rotates into `[b]` then shifts to `{b}`'s origin, for the pose of `{a}` in `{b}`.
+    #[inline]
+    pub fn transform(&self, x: &PoseCoords<T>) -> Self {
+        // In [b], the new point ({b}'s origin) relative to the old ({a}'s) is −p.
+        self.rotate(&x.rotation).shift(&-x.translation)
+    }
+
+    /// Sum (composite body).
+    #[inline]
+    pub fn add(&self, o: &Self) -> Self {
+        InertiaCoords {
+            rotational: self.rotational + o.rotational,
+            first_moment: self.first_moment + o.first_moment,
+            mass: self.mass + o.mass,
+        }
+    }
+
+    /// Difference.
+    #[inline]
+    pub fn sub(&self, o: &Self) -> Self {
+        InertiaCoords {
+            rotational: self.rotational - o.rotational,
+            first_moment: self.first_moment - o.first_moment,
+            mass: self.mass - o.mass,
+        }
+    }
+
+    /// Scaled.
+    #[inline]
+    pub fn scale(&self, k: T) -> Self {
+        InertiaCoords {
+            rotational: self.rotational * k,
+            first_moment: self.first_moment * k,
+            mass: self.mass * k,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector3;
+
+    fn v(x: f64, y: f64, z: f64) -> Vector3<f64> {
+        Vector3::new(x, y, z)
+    }
+
+    #[test]
+    fn shift_of_a_pure_rotation_gives_the_tangential_velocity() {
+        // Rotation about z at 2 rad/s: the point 1 m along x moves at 2 m/s along y.
+        let m = MotionCoords {
+            angular: v(0.0, 0.0, 2.0),
+            linear: v(0.0, 0.0, 0.0),
+        };
+        assert_eq!(m.shift(&v(1.0, 0.0, 0.0)).linear, v(0.0, 2.0, 0.0));
+    }
+
+    #[test]
+    fn wrench_shift_adds_the_lever_moment() {
+        // 10 N along -z at the old point; the new point is 0.5 m along +x. Seen from the
+        // new point the force acts at r = -0.5 x, so n' = r x f = (-0.5 x) x (-10 z) = -5 y.
+        let f = ForceCoords {
+            moment: v(0.0, 0.0, 0.0),
+            force: v(0.0, 0.0, -10.0),
+        };
+        assert_eq!(f.shift(&v(0.5, 0.0, 0.0)).moment, v(0.0, -5.0, 0.0));
+    }
+
+    #[test]
+    fn from_com_matches_the_parallel_axis_theorem() {
+        // 2 kg point mass at (0, 0, 3): I_zz about the origin is 0, I_xx = I_yy = 18.
+        let i = InertiaCoords::from_com(2.0, &v(0.0, 0.0, 3.0), &Matrix3::zeros());
+        assert_eq!(i.rotational, Matrix3::from_diagonal(&v(18.0, 18.0, 0.0)));
+        assert_eq!(i.first_moment, v(0.0, 0.0, 6.0));
+        // Shifting to the centre of mass gives back the zero inertia about the com.
+        let at_com = i.shift(&v(0.0, 0.0, 3.0));
+        assert!(at_com.rotational.norm() < 1e-12);
+        assert!(at_com.first_moment.norm() < 1e-12);
+    }
+}

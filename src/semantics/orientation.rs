@@ -1,0 +1,111 @@
+//! `Orientation([e], [f])`: the orientation of frame `[e]` relative to frame `[f]`.
+
+use core::ops::Mul;
+
+use nalgebra::{Rotation3, Unit, Vector3};
+
+use super::macros::relation;
+use super::relation::OrientationTags;
+use super::rules::{O2Chain, O4Frame, O4RefFrame};
+use super::tags::Basis;
+use super::Real;
+
+relation! {
+    /// The orientation of frame `Of` relative to frame `Wrt`; coordinates are always in
+    /// `Wrt` (O3), so there is no basis parameter.
+    ///
+    /// | De Laet | Drake | coordinates |
+    /// |---|---|---|
+    /// | `Orientation([Of], [Wrt])` | `R_WrtOf` | `Rotation3`: columns are `Of`'s axes in `Wrt`; maps coordinates in `Of` to coordinates in `Wrt` |
+    ///
+    /// `*` is composition in matrix order (`R_AB * R_BC = R_AC`), the same as
+    /// [`compose`](Self::compose).
+    ///
+    /// ```
+    /// use semdyn::semantics::{Orientation, World};
+    /// use nalgebra::{Vector3, Unit};
+    /// semdyn::tags! { basis Upper; basis Lower; }
+    /// let r_world_upper = Orientation::<Upper, World>::from_axis_angle(&Vector3::z_axis(), 0.5);
+    /// let r_upper_lower = Orientation::<Lower, Upper>::from_axis_angle(&Vector3::z_axis(), 0.25);
+    /// let r_world_lower: Orientation<Lower, World> = r_world_upper * r_upper_lower;
+    /// assert!((r_world_lower.angle() - 0.75).abs() < 1e-15);
+    /// ```
+    Orientation [Of: Basis, Wrt: Basis] Rotation3,
+    Orientation(OrientationTags { of: Of::TAG, wrt: Wrt::TAG })
+}
+
+impl<B: Basis, T: Real> Orientation<B, B, T> {
+    /// The orientation of a frame relative to itself.
+    #[inline]
+    pub fn identity() -> Self {
+        Self::assume_from_raw(Rotation3::identity())
+    }
+}
+
+impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {
+    /// `Of` is `Wrt` rotated by `angle` (right hand) about `axis`, given in `Wrt`.
+    #[inline]
+    pub fn from_axis_angle(axis: &Unit<Vector3<T>>, angle: T) -> Self {
+        Self::assume_from_raw(Rotation3::from_axis_angle(axis, angle))
+    }
+
+    /// O1: the orientation of `Wrt` relative to `Of` (the transpose).
+    #[inline]
+    pub fn inverse(&self) -> Orientation<Wrt, Of, T> {
+        Orientation::assume_from_raw(self.coords.inverse())
+    }
+
+    /// O2: `R_AB.compose(R_BC) = R_AC` (matrix order).
+    #[inline]
+    pub fn compose<C: Basis, B2: Basis>(&self, rhs: &Orientation<C, B2, T>) -> Orientation<C, Wrt, T>
+    where
+        B2: O2Chain<Of>,
+    {
+        Orientation::assume_from_raw(self.coords * rhs.coords)
+    }
+
+    /// O4: replaces the frame `Of` by `New`, given the orientation of `New` relative to `Of`.
+    #[inline]
+    pub fn change_orientation_frame<New: Basis, Old: Basis>(
+        &self,
+        q: &Orientation<New, Old, T>,
+    ) -> Orientation<New, Wrt, T>
+    where
+        Old: O4Frame<Of>,
+    {
+        Orientation::assume_from_raw(self.coords * q.coords)
+    }
+
+    /// O4: replaces the reference frame `Wrt` by `New`, given the orientation of `Wrt`
+    /// relative to `New`.
+    #[inline]
+    pub fn change_ref_orientation_frame<Old: Basis, New: Basis>(
+        &self,
+        q: &Orientation<Old, New, T>,
+    ) -> Orientation<Of, New, T>
+    where
+        Old: O4RefFrame<Wrt>,
+    {
+        Orientation::assume_from_raw(q.coords * self.coords)
+    }
+
+    /// The rotation angle in `[0, π]` (independent of the frames' order).
+    #[inline]
+    pub fn angle(&self) -> T {
+        self.coords.angle()
+    }
+}
+
+impl<A: Basis, B: Basis, B2: Basis, C: Basis, T: Real> Mul<Orientation<C, B2, T>>
+    for Orientation<B, A, T>
+where
+    B2: O2Chain<B>,
+{
+    type Output = Orientation<C, A, T>;
+
+    /// O2: `R_AB * R_BC = R_AC`.
+    #[inline]
+    fn mul(self, rhs: Orientation<C, B2, T>) -> Orientation<C, A, T> {
+        self.compose(&rhs)
+    }
+}

@@ -1,0 +1,546 @@
+//! Tag kinds: points, bases, bodies, frames and wrench sources, as zero-sized markers.
+//!
+//! A *tag* names one of the things a geometric relation is about (De Laet et al. 2013):
+//!
+//! | kind | De Laet | what it is |
+//! |---|---|---|
+//! | [`Point`] | `e` | a geometric point |
+//! | [`Basis`] | `[e]` | an orientation frame; used for coordinates it is the basis `[r]` |
+//! | [`Body`] | `C` | a rigid body |
+//! | [`Frame`] | `{e}` | a point plus a basis on a body: origin `e`, axes `[e]` |
+//! | [`Source`] | — | who exerts a wrench: a [`Body`], or [`Net`] for a resultant |
+//!
+//! Every marker has a `const NAME` and, per kind, a `const ID` (a [`TagId`]) and a
+//! `const TAG` (the runtime handle the checked twin uses). A tag's runtime identity is
+//! its kind plus its name: the typed marker `Link1` named `"link1"` and the name
+//! `"link1"` interned at runtime by [`Names`](crate::checked::Names) are the same tag,
+//! which is what lets a model loaded at runtime cross into the typed world
+//! (`try_typed`). Give markers of different robots different names.
+//!
+//! Declare markers with [`tags!`](crate::tags); do not implement the kind traits by
+//! hand, and never override `ID` or `TAG`.
+
+use core::fmt;
+use core::hash::{Hash, Hasher};
+
+/// The kind of a semantic tag.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum TagKind {
+    /// A geometric point (`e`).
+    Point,
+    /// An orientation frame used as coordinate basis (`[e]`).
+    Basis,
+    /// A rigid body (`C`).
+    Body,
+    /// A frame `{e}`: origin point, axes, body.
+    Frame,
+    /// A wrench source that is not a body ([`Net`]).
+    Source,
+}
+
+impl TagKind {
+    /// The kind's lower-case name, as used in messages.
+    pub const fn name(self) -> &'static str {
+        match self {
+            TagKind::Point => "point",
+            TagKind::Basis => "basis",
+            TagKind::Body => "body",
+            TagKind::Frame => "frame",
+            TagKind::Source => "source",
+        }
+    }
+
+    const fn code(self) -> u8 {
+        match self {
+            TagKind::Point => 1,
+            TagKind::Basis => 2,
+            TagKind::Body => 3,
+            TagKind::Frame => 4,
+            TagKind::Source => 5,
+        }
+    }
+}
+
+/// The 64-bit identity of a tag: the FNV-1a hash of its kind and name.
+///
+/// Computed at compile time for typed markers and at interning time for runtime
+/// names, so both worlds agree without coordination. The
+/// [`Names`](crate::checked::Names) registry rejects the (astronomically unlikely)
+/// case of two different names with one ID.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct TagId(u64);
+
+impl TagId {
+    /// The identity of the tag of `kind` named `name`.
+    pub const fn of(kind: TagKind, name: &str) -> TagId {
+        const OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+        const PRIME: u64 = 0x0000_0100_0000_01b3;
+        let bytes = name.as_bytes();
+        let mut hash = (OFFSET ^ kind.code() as u64).wrapping_mul(PRIME);
+        let mut i = 0;
+        while i < bytes.len() {
+            hash = (hash ^ bytes[i] as u64).wrapping_mul(PRIME);
+            i += 1;
+        }
+        TagId(hash)
+    }
+
+    /// The raw 64-bit value.
+    pub const fn get(self) -> u64 {
+        self.0
+    }
+}
+
+/// Everything known about one tag: identity, kind, name, and for bodies whether the
+/// body is an inertial reference.
+#[derive(Debug, PartialEq, Eq, Hash)]
+pub struct TagInfo {
+    id: TagId,
+    kind: TagKind,
+    name: &'static str,
+    inertial: bool,
+}
+
+impl TagInfo {
+    pub(crate) const fn new(kind: TagKind, name: &'static str, inertial: bool) -> TagInfo {
+        TagInfo {
+            id: TagId::of(kind, name),
+            kind,
+            name,
+            inertial,
+        }
+    }
+}
+
+/// A runtime tag handle: a pointer to interned [`TagInfo`], 8 bytes, `Copy`.
+///
+/// Tags compare and hash by [`TagId`], so the same name interned twice (or once by a
+/// typed marker and once at runtime) is one tag.
+#[derive(Clone, Copy)]
+pub struct Tag(&'static TagInfo);
+
+impl Tag {
+    pub(crate) const fn from_info(info: &'static TagInfo) -> Tag {
+        Tag(info)
+    }
+
+    pub(crate) const fn info(self) -> &'static TagInfo {
+        self.0
+    }
+
+    /// The tag's identity.
+    pub const fn id(self) -> TagId {
+        self.0.id
+    }
+
+    /// The tag's kind.
+    pub const fn kind(self) -> TagKind {
+        self.0.kind
+    }
+
+    /// The tag's name.
+    pub const fn name(self) -> &'static str {
+        self.0.name
+    }
+
+    /// Whether this is a body tag asserted to be an inertial reference.
+    pub const fn is_inertial(self) -> bool {
+        self.0.inertial
+    }
+}
+
+impl PartialEq for Tag {
+    #[inline]
+    fn eq(&self, other: &Tag) -> bool {
+        core::ptr::eq(self.0, other.0) || self.0.id == other.0.id
+    }
+}
+
+impl Eq for Tag {}
+
+impl Hash for Tag {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        self.0.id.hash(state);
+    }
+}
+
+impl fmt::Debug for Tag {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}", self.kind().name(), self.name())
+    }
+}
+
+impl fmt::Display for Tag {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+macro_rules! kind_ids {
+    ($($(#[$m:meta])* $name:ident => $kind:ident;)*) => {$(
+        $(#[$m])*
+        #[derive(Clone, Copy, PartialEq, Eq, Hash)]
+        pub struct $name(Tag);
+
+        impl $name {
+            /// The underlying tag.
+            pub const fn tag(self) -> Tag {
+                self.0
+            }
+
+            /// The tag's name.
+            pub const fn name(self) -> &'static str {
+                self.0.name()
+            }
+
+            /// The tag's identity.
+            pub const fn id(self) -> TagId {
+                self.0.id()
+            }
+
+            pub(crate) const fn from_info(info: &'static TagInfo) -> Self {
+                $name(Tag::from_info(info))
+            }
+        }
+
+        impl fmt::Debug for $name {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                fmt::Debug::fmt(&self.0, f)
+            }
+        }
+
+        impl fmt::Display for $name {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(self.0.name())
+            }
+        }
+
+        impl From<$name> for Tag {
+            fn from(id: $name) -> Tag {
+                id.0
+            }
+        }
+    )*};
+}
+
+kind_ids! {
+    /// The runtime tag of a point.
+    PointId => Point;
+    /// The runtime tag of a basis.
+    BasisId => Basis;
+    /// The runtime tag of a body.
+    BodyId => Body;
+}
+
+impl BodyId {
+    /// Whether the body is asserted to be an inertial reference (see [`Inertial`]).
+    pub const fn is_inertial(self) -> bool {
+        self.0.is_inertial()
+    }
+}
+
+/// The runtime tag of a wrench source: a body, or [`Net`] (the resultant of all).
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct SourceId(Tag);
+
+impl SourceId {
+    /// The source "net": the resultant wrench of every source.
+    pub const NET: SourceId =
+        SourceId(Tag::from_info(&TagInfo::new(TagKind::Source, "net", false)));
+
+    /// The source that is this body.
+    pub const fn body(body: BodyId) -> SourceId {
+        SourceId(body.0)
+    }
+
+    /// The body, unless this is [`SourceId::NET`].
+    pub fn as_body(self) -> Option<BodyId> {
+        (self.0.kind() == TagKind::Body).then_some(BodyId(self.0))
+    }
+
+    /// The underlying tag.
+    pub const fn tag(self) -> Tag {
+        self.0
+    }
+
+    /// The source's name (`"net"` for [`SourceId::NET`]).
+    pub const fn name(self) -> &'static str {
+        self.0.name()
+    }
+}
+
+impl fmt::Debug for SourceId {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(&self.0, f)
+    }
+}
+
+impl fmt::Display for SourceId {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.0.name())
+    }
+}
+
+impl From<SourceId> for Tag {
+    fn from(id: SourceId) -> Tag {
+        id.0
+    }
+}
+
+/// The runtime tag of a frame `{e}`: its name plus its origin, axes and body.
+///
+/// Frames compare by all four parts.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct FrameId {
+    name: Tag,
+    origin: PointId,
+    axes: BasisId,
+    body: BodyId,
+}
+
+impl FrameId {
+    pub(crate) const fn new(name: Tag, origin: PointId, axes: BasisId, body: BodyId) -> Self {
+        FrameId {
+            name,
+            origin,
+            axes,
+            body,
+        }
+    }
+
+    /// The frame's own name tag.
+    pub const fn tag(self) -> Tag {
+        self.name
+    }
+
+    /// The frame's name.
+    pub const fn name(self) -> &'static str {
+        self.name.name()
+    }
+
+    /// The frame's origin point.
+    pub const fn origin(self) -> PointId {
+        self.origin
+    }
+
+    /// The frame's axes.
+    pub const fn axes(self) -> BasisId {
+        self.axes
+    }
+
+    /// The body the frame is fixed to.
+    pub const fn body(self) -> BodyId {
+        self.body
+    }
+}
+
+impl fmt::Debug for FrameId {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "frame:{}(origin {}, axes {}, on {})",
+            self.name(),
+            self.origin,
+            self.axes,
+            self.body
+        )
+    }
+}
+
+impl fmt::Display for FrameId {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl From<FrameId> for Tag {
+    fn from(id: FrameId) -> Tag {
+        id.name
+    }
+}
+
+/// What every marker has: a name. Implemented by [`tags!`](crate::tags).
+pub trait Marker:
+    Copy + Default + fmt::Debug + PartialEq + Eq + Hash + Send + Sync + 'static
+{
+    /// The tag's name, as shown in messages and used as its runtime identity.
+    const NAME: &'static str;
+}
+
+/// A geometric point `e`.
+pub trait Point: Marker {
+    /// The point's identity (never override).
+    const ID: TagId = TagId::of(TagKind::Point, Self::NAME);
+    /// The point's runtime tag (never override).
+    const TAG: PointId = PointId::from_info(&TagInfo::new(TagKind::Point, Self::NAME, false));
+}
+
+/// An orientation frame `[e]`; as a coordinate basis, De Laet's `[r]`.
+pub trait Basis: Marker {
+    /// The basis's identity (never override).
+    const ID: TagId = TagId::of(TagKind::Basis, Self::NAME);
+    /// The basis's runtime tag (never override).
+    const TAG: BasisId = BasisId::from_info(&TagInfo::new(TagKind::Basis, Self::NAME, false));
+}
+
+/// A rigid body `C`.
+pub trait Body: Marker {
+    /// Whether the body is an inertial reference. Set by `tags! { unsafe inertial body … }`
+    /// together with the [`Inertial`] impl; never set it by hand.
+    const INERTIAL: bool = false;
+    /// The body's identity (never override).
+    const ID: TagId = TagId::of(TagKind::Body, Self::NAME);
+    /// The body's runtime tag (never override).
+    const TAG: BodyId =
+        BodyId::from_info(&TagInfo::new(TagKind::Body, Self::NAME, Self::INERTIAL));
+}
+
+/// A frame `{e}`: an origin point, axes, and the body they are fixed to.
+///
+/// A frame declared with `frame X on B` is its own origin point and its own axes,
+/// which reads like De Laet's `{e}` (origin `e`, axes `[e]`).
+pub trait Frame: Marker {
+    /// The frame's origin `e`.
+    type Origin: Point;
+    /// The frame's axes `[e]`.
+    type Axes: Basis;
+    /// The body the frame is fixed to.
+    type Body: Body;
+    /// The frame's identity (never override).
+    const ID: TagId = TagId::of(TagKind::Frame, Self::NAME);
+    /// The frame's runtime tag (never override).
+    const TAG: FrameId = FrameId::new(
+        Tag::from_info(&TagInfo::new(TagKind::Frame, Self::NAME, false)),
+        <Self::Origin as Point>::TAG,
+        <Self::Axes as Basis>::TAG,
+        <Self::Body as Body>::TAG,
+    );
+}
+
+/// Who exerts a wrench: any [`Body`], or [`Net`].
+pub trait Source: Marker {
+    /// The source's runtime tag.
+    const SOURCE: SourceId;
+}
+
+impl<B: Body> Source for B {
+    const SOURCE: SourceId = SourceId::body(B::TAG);
+}
+
+/// The source of a resultant wrench: the sum over every source acting on the body.
+///
+/// A `Wrench<At, On, Net, In>` has no reaction (F5): only a wrench exerted by a named
+/// body has an equal and opposite one.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Net;
+
+impl Marker for Net {
+    const NAME: &'static str = "net";
+}
+
+impl Source for Net {
+    const SOURCE: SourceId = SourceId::NET;
+}
+
+/// Declares semantic tag markers: zero-sized types implementing the kind traits.
+///
+/// ```
+/// semdyn::tags! {
+///     /// The tool centre point.
+///     pub point Tcp = "tcp";
+///     pub basis FlangeAxes;
+///     pub body Link7 = "link7";
+///     /// A frame with its own origin and axes, fixed to `Link7`.
+///     pub frame Flange on Link7;
+///     /// A frame assembled from other tags.
+///     pub frame Tool: origin Tcp, axes FlangeAxes, body Link7;
+///     /// A body with its own frame (origin, axes) of the same name: the usual robot link.
+///     pub link Link6 = "link6";
+/// }
+/// use semdyn::semantics::{Frame, Marker, Point};
+/// assert_eq!(Tcp::NAME, "tcp");
+/// assert_eq!(<Tool as Frame>::TAG.origin(), <Tcp as Point>::TAG);
+/// ```
+///
+/// The forms are `point`, `basis`, `body`, `unsafe inertial body` (asserts that the
+/// body is an inertial reference, see [`Inertial`](crate::semantics::Inertial)),
+/// `frame X on Body`, `frame X: origin P, axes B, body C`, and `link`. A name string
+/// (`= "link7"`) sets the runtime name; the default is the identifier.
+#[macro_export]
+macro_rules! tags {
+    () => {};
+    ($(#[$m:meta])* $v:vis point $name:ident $(= $s:literal)?; $($rest:tt)*) => {
+        $crate::__tag_marker!($(#[$m])* $v $name, "point" $(, $s)?);
+        impl $crate::semantics::Point for $name {}
+        $crate::tags!($($rest)*);
+    };
+    ($(#[$m:meta])* $v:vis basis $name:ident $(= $s:literal)?; $($rest:tt)*) => {
+        $crate::__tag_marker!($(#[$m])* $v $name, "basis" $(, $s)?);
+        impl $crate::semantics::Basis for $name {}
+        $crate::tags!($($rest)*);
+    };
+    ($(#[$m:meta])* $v:vis body $name:ident $(= $s:literal)?; $($rest:tt)*) => {
+        $crate::__tag_marker!($(#[$m])* $v $name, "body" $(, $s)?);
+        impl $crate::semantics::Body for $name {}
+        $crate::tags!($($rest)*);
+    };
+    ($(#[$m:meta])* $v:vis unsafe inertial body $name:ident $(= $s:literal)?; $($rest:tt)*) => {
+        $crate::__tag_marker!($(#[$m])* $v $name, "inertial body" $(, $s)?);
+        impl $crate::semantics::Body for $name {
+            const INERTIAL: bool = true;
+        }
+        // SAFETY: asserted by the `unsafe inertial body` declaration.
+        unsafe impl $crate::semantics::Inertial for $name {}
+        $crate::tags!($($rest)*);
+    };
+    ($(#[$m:meta])* $v:vis frame $name:ident $(= $s:literal)? on $body:ty; $($rest:tt)*) => {
+        $crate::__tag_marker!($(#[$m])* $v $name, "frame" $(, $s)?);
+        impl $crate::semantics::Point for $name {}
+        impl $crate::semantics::Basis for $name {}
+        impl $crate::semantics::Frame for $name {
+            type Origin = $name;
+            type Axes = $name;
+            type Body = $body;
+        }
+        $crate::tags!($($rest)*);
+    };
+    ($(#[$m:meta])* $v:vis frame $name:ident $(= $s:literal)?: origin $o:ty, axes $a:ty, body $b:ty; $($rest:tt)*) => {
+        $crate::__tag_marker!($(#[$m])* $v $name, "frame" $(, $s)?);
+        impl $crate::semantics::Frame for $name {
+            type Origin = $o;
+            type Axes = $a;
+            type Body = $b;
+        }
+        $crate::tags!($($rest)*);
+    };
+    ($(#[$m:meta])* $v:vis link $name:ident $(= $s:literal)?; $($rest:tt)*) => {
+        $crate::__tag_marker!($(#[$m])* $v $name, "link (body with its own frame)" $(, $s)?);
+        impl $crate::semantics::Body for $name {}
+        impl $crate::semantics::Point for $name {}
+        impl $crate::semantics::Basis for $name {}
+        impl $crate::semantics::Frame for $name {
+            type Origin = $name;
+            type Axes = $name;
+            type Body = $name;
+        }
+        $crate::tags!($($rest)*);
+    };
+}
+
+/// Implementation detail of [`tags!`](crate::tags): the marker struct and its name.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __tag_marker {
+    ($(#[$m:meta])* $v:vis $name:ident, $kind:literal) => {
+        $crate::__tag_marker!($(#[$m])* $v $name, $kind, stringify!($name));
+    };
+    ($(#[$m:meta])* $v:vis $name:ident, $kind:literal, $s:expr) => {
+        $(#[$m])*
+        #[doc = concat!("\n\nSemantic tag: ", $kind, " `", $s, "` (declared with `semdyn::tags!`).")]
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+        $v struct $name;
+        impl $crate::semantics::Marker for $name {
+            const NAME: &'static str = $s;
+        }
+    };
+}
