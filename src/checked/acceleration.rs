@@ -23,7 +23,13 @@ dyn_superposition!(DynAcceleration {
 
 impl<T: Real> DynAcceleration<T> {
     fn with_motion(&self, motion: MotionTags, coords: MotionCoords<T>) -> DynAcceleration<T> {
-        DynAcceleration::assume_from_raw(AccelerationTags { motion, kind: self.tags.kind }, coords)
+        DynAcceleration::assume_from_raw(
+            AccelerationTags {
+                motion,
+                kind: self.tags.kind,
+            },
+            coords,
+        )
     }
 
     fn require_kind(&self, op: Op, kind: AccelKindId) -> Result<(), SemanticError> {
@@ -43,9 +49,19 @@ impl<T: Real> DynAcceleration<T> {
     #[inline]
     pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynAcceleration<T>, SemanticError> {
         let m = self.tags.motion;
-        ensure(&checks::T5Basis, Op::ExpressIn, m.basis, r.tags().of, self, r)?;
+        ensure(
+            &checks::T5Basis,
+            Op::ExpressIn,
+            m.basis,
+            r.tags().of,
+            self,
+            r,
+        )?;
         Ok(self.with_motion(
-            MotionTags { basis: r.tags().wrt, ..m },
+            MotionTags {
+                basis: r.tags().wrt,
+                ..m
+            },
             self.coords.rotate(r.as_coords()),
         ))
     }
@@ -55,7 +71,13 @@ impl<T: Real> DynAcceleration<T> {
     pub fn rebase_rigid(&self, r: &DynRigid) -> Result<DynAcceleration<T>, SemanticError> {
         let m = self.tags.motion;
         ensure(&checks::T6Wrt, Op::RebaseRigid, m.wrt, r.tags().a, self, r)?;
-        Ok(self.with_motion(MotionTags { wrt: r.tags().b, ..m }, self.coords))
+        Ok(self.with_motion(
+            MotionTags {
+                wrt: r.tags().b,
+                ..m
+            },
+            self.coords,
+        ))
     }
 
     /// T6: relabels the body as a body rigidly attached to it.
@@ -63,7 +85,13 @@ impl<T: Real> DynAcceleration<T> {
     pub fn rebody_rigid(&self, r: &DynRigid) -> Result<DynAcceleration<T>, SemanticError> {
         let m = self.tags.motion;
         ensure(&checks::T6Of, Op::RebodyRigid, m.of, r.tags().a, self, r)?;
-        Ok(self.with_motion(MotionTags { of: r.tags().b, ..m }, self.coords))
+        Ok(self.with_motion(
+            MotionTags {
+                of: r.tags().b,
+                ..m
+            },
+            self.coords,
+        ))
     }
 
     /// T4 (spatial only, A3): the same spatial acceleration at another point.
@@ -71,9 +99,29 @@ impl<T: Real> DynAcceleration<T> {
     pub fn change_point(&self, q: &DynPosition<T>) -> Result<DynAcceleration<T>, SemanticError> {
         let m = self.tags.motion;
         self.require_kind(Op::ChangePoint, AccelKindId::Spatial)?;
-        ensure(&checks::T4Point, Op::ChangePoint, m.at, q.tags().wrt, self, q)?;
-        ensure(&checks::T4Basis, Op::ChangePoint, m.basis, q.tags().basis, self, q)?;
-        Ok(self.with_motion(MotionTags { at: q.tags().of, ..m }, self.coords.shift(q.as_coords())))
+        ensure(
+            &checks::T4Point,
+            Op::ChangePoint,
+            m.at,
+            q.tags().wrt,
+            self,
+            q,
+        )?;
+        ensure(
+            &checks::T4Basis,
+            Op::ChangePoint,
+            m.basis,
+            q.tags().basis,
+            self,
+            q,
+        )?;
+        Ok(self.with_motion(
+            MotionTags {
+                at: q.tags().of,
+                ..m
+            },
+            self.coords.shift(q.as_coords()),
+        ))
     }
 
     /// T5 (spatial only, A3): the Plücker motion transform.
@@ -81,10 +129,28 @@ impl<T: Real> DynAcceleration<T> {
     pub fn transform_by(&self, x: &DynPose<T>) -> Result<DynAcceleration<T>, SemanticError> {
         let (m, src, dst) = (self.tags.motion, x.tags().of, x.tags().wrt);
         self.require_kind(Op::TransformBy, AccelKindId::Spatial)?;
-        ensure(&checks::T5Point, Op::TransformBy, m.at, src.origin(), self, x)?;
-        ensure(&checks::T5Basis, Op::TransformBy, m.basis, src.axes(), self, x)?;
+        ensure(
+            &checks::T5Point,
+            Op::TransformBy,
+            m.at,
+            src.origin(),
+            self,
+            x,
+        )?;
+        ensure(
+            &checks::T5Basis,
+            Op::TransformBy,
+            m.basis,
+            src.axes(),
+            self,
+            x,
+        )?;
         Ok(self.with_motion(
-            MotionTags { at: dst.origin(), basis: dst.axes(), ..m },
+            MotionTags {
+                at: dst.origin(),
+                basis: dst.axes(),
+                ..m
+            },
             self.coords.transform(x.as_coords()),
         ))
     }
@@ -100,14 +166,38 @@ impl<T: Real> DynAcceleration<T> {
         self.require_kind(Op::ComposeMoving, AccelKindId::Spatial)?;
         a_dc.require_kind(Op::ComposeMoving, AccelKindId::Spatial)?;
         ensure(&checks::A1Point, Op::ComposeMoving, l.at, r.at, self, a_dc)?;
-        ensure_chain(&checks::A1Chain, Op::ComposeMoving, l.of, r.wrt, l.wrt == r.of, self, a_dc)?;
-        ensure(&checks::A1Basis, Op::ComposeMoving, l.basis, r.basis, self, a_dc)?;
+        ensure_chain(
+            &checks::A1Chain,
+            Op::ComposeMoving,
+            l.of,
+            r.wrt,
+            l.wrt == r.of,
+            self,
+            a_dc,
+        )?;
+        ensure(
+            &checks::A1Basis,
+            Op::ComposeMoving,
+            l.basis,
+            r.basis,
+            self,
+            a_dc,
+        )?;
         let motion_twist = |m: MotionTags| Relation::Twist(m);
-        ensure_operand(&runtime_checks::A1Motion, Op::ComposeMoving, motion_twist(l), v_ed.relation())?;
         ensure_operand(
             &runtime_checks::A1Motion,
             Op::ComposeMoving,
-            motion_twist(MotionTags { at: l.at, basis: l.basis, ..r }),
+            motion_twist(l),
+            v_ed.relation(),
+        )?;
+        ensure_operand(
+            &runtime_checks::A1Motion,
+            Op::ComposeMoving,
+            motion_twist(MotionTags {
+                at: l.at,
+                basis: l.basis,
+                ..r
+            }),
             v_dc.relation(),
         )?;
         Ok(self.compose_moving_unchecked(v_ed, a_dc, v_dc))
@@ -124,7 +214,10 @@ impl<T: Real> DynAcceleration<T> {
         let coupling = v_ed.as_coords().cross_motion(v_dc.as_coords());
         DynAcceleration::assume_from_raw(
             AccelerationTags {
-                motion: MotionTags { of: a_dc.tags.motion.of, ..self.tags.motion },
+                motion: MotionTags {
+                    of: a_dc.tags.motion.of,
+                    ..self.tags.motion
+                },
                 kind: AccelKindId::Spatial,
             },
             self.coords.add(&a_dc.coords).add(&coupling),
@@ -136,7 +229,10 @@ impl<T: Real> DynAcceleration<T> {
         self.require_kind(Op::ToClassical, AccelKindId::Spatial)?;
         self.require_own_twist(Op::ToClassical, v)?;
         Ok(DynAcceleration::assume_from_raw(
-            AccelerationTags { kind: AccelKindId::Classical, ..self.tags },
+            AccelerationTags {
+                kind: AccelKindId::Classical,
+                ..self.tags
+            },
             self.coords.spatial_to_classical(v.as_coords()),
         ))
     }
@@ -146,7 +242,10 @@ impl<T: Real> DynAcceleration<T> {
         self.require_kind(Op::ToSpatial, AccelKindId::Classical)?;
         self.require_own_twist(Op::ToSpatial, v)?;
         Ok(DynAcceleration::assume_from_raw(
-            AccelerationTags { kind: AccelKindId::Spatial, ..self.tags },
+            AccelerationTags {
+                kind: AccelKindId::Spatial,
+                ..self.tags
+            },
             self.coords.classical_to_spatial(v.as_coords()),
         ))
     }
@@ -159,16 +258,37 @@ impl<T: Real> DynAcceleration<T> {
     ) -> Result<DynAcceleration<T>, SemanticError> {
         let m = self.tags.motion;
         self.require_kind(Op::ChangePointWith, AccelKindId::Classical)?;
-        ensure(&checks::T4Point, Op::ChangePointWith, m.at, q.tags().wrt, self, q)?;
-        ensure(&checks::T4Basis, Op::ChangePointWith, m.basis, q.tags().basis, self, q)?;
+        ensure(
+            &checks::T4Point,
+            Op::ChangePointWith,
+            m.at,
+            q.tags().wrt,
+            self,
+            q,
+        )?;
+        ensure(
+            &checks::T4Basis,
+            Op::ChangePointWith,
+            m.basis,
+            q.tags().basis,
+            self,
+            q,
+        )?;
         ensure_operand(
             &runtime_checks::A3Motion,
             Op::ChangePointWith,
-            Relation::AngularVelocity(AngularTags { of: m.of, wrt: m.wrt, basis: m.basis }),
+            Relation::AngularVelocity(AngularTags {
+                of: m.of,
+                wrt: m.wrt,
+                basis: m.basis,
+            }),
             w.relation(),
         )?;
         Ok(self.with_motion(
-            MotionTags { at: q.tags().of, ..m },
+            MotionTags {
+                at: q.tags().of,
+                ..m
+            },
             self.coords.shift_classical(q.as_coords(), w.as_coords()),
         ))
     }

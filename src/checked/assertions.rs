@@ -17,7 +17,8 @@ impl Names {
     /// As [`Inertial`](crate::semantics::Inertial): the caller asserts that the body does
     /// not accelerate or rotate. Not a memory-safety contract.
     pub unsafe fn assume_inertial_body(&mut self, name: &str) -> Result<BodyId, NamesError> {
-        self.intern(TagKind::Body, name, true).map(BodyId::from_info)
+        self.intern(TagKind::Body, name, true)
+            .map(BodyId::from_info)
     }
 }
 
@@ -29,12 +30,17 @@ impl DynRigid {
     /// As [`Rigid::assume`]: the caller asserts that there is no relative motion.
     /// Not a memory-safety contract.
     pub const unsafe fn assume(a: BodyId, b: BodyId) -> DynRigid {
-        DynRigid { tags: RigidTags { a, b } }
+        DynRigid {
+            tags: RigidTags { a, b },
+        }
     }
 
     /// G3: the typed proof, if the bodies are `A` and `B`.
     pub fn try_typed<A: Body, B: Body>(&self) -> Result<Rigid<A, B>, SemanticError> {
-        let expected = RigidTags { a: A::TAG, b: B::TAG };
+        let expected = RigidTags {
+            a: A::TAG,
+            b: B::TAG,
+        };
         if self.tags == expected {
             // SAFETY: a DynRigid is itself a proof (from a fixed joint, `same_body`, a
             // checked chain, or an `unsafe` assertion); only the labels are re-typed,
@@ -53,6 +59,11 @@ impl DynRigid {
 impl<A: Body, B: Body> Rigid<A, B> {
     /// Erases the bodies to runtime tags.
     pub const fn erase(&self) -> DynRigid {
-        DynRigid { tags: RigidTags { a: A::TAG, b: B::TAG } }
+        DynRigid {
+            tags: RigidTags {
+                a: A::TAG,
+                b: B::TAG,
+            },
+        }
     }
 }

@@ -10,9 +10,8 @@ use super::{
     DynOrientation, DynPointVelocity, DynPose, DynPosition, DynTwist, DynWrench,
 };
 use crate::semantics::{
-    AccelKind, Acceleration, AngularVelocity, Basis, Body, Force, Frame, Inertia, Moment,
-    Momentum, Orientation, Point, PointVelocity, Pose, Position, Real, RuleId, Source, Twist,
-    Wrench,
+    AccelKind, Acceleration, AngularVelocity, Basis, Body, Force, Frame, Inertia, Moment, Momentum,
+    Orientation, Point, PointVelocity, Pose, Position, Real, RuleId, Source, Twist, Wrench,
 };
 
 macro_rules! bridge {

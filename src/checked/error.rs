@@ -246,7 +246,11 @@ impl fmt::Display for SemanticError {
                 rule,
                 check,
                 wrench,
-            } => write!(f, "{rule}: cannot take the reaction of {wrench}: {}", check.reason),
+            } => write!(
+                f,
+                "{rule}: cannot take the reaction of {wrench}: {}",
+                check.reason
+            ),
             SemanticError::WrongKind {
                 rule,
                 check,

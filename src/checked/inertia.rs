@@ -14,7 +14,11 @@ dyn_relation! {
     DynInertia, InertiaTags, InertiaCoords, Inertia
 }
 
-dyn_superposition!(DynInertia { I2SumBody: of, I2SumPoint: about, I2SumBasis: basis });
+dyn_superposition!(DynInertia {
+    I2SumBody: of,
+    I2SumPoint: about,
+    I2SumBasis: basis
+});
 
 impl<T: Real> DynInertia<T> {
     /// The mass.
@@ -26,26 +30,77 @@ impl<T: Real> DynInertia<T> {
     /// I2: the parallel-axis shift to another point.
     #[inline]
     pub fn change_point(&self, q: &DynPosition<T>) -> Result<DynInertia<T>, SemanticError> {
-        ensure(&checks::I2Point, Op::ChangePoint, self.tags.about, q.tags().wrt, self, q)?;
-        ensure(&checks::I2Basis, Op::ChangePoint, self.tags.basis, q.tags().basis, self, q)?;
-        Ok(DynInertia::assume_from_raw(InertiaTags { about: q.tags().of, ..self.tags }, self.coords.shift(q.as_coords())))
+        ensure(
+            &checks::I2Point,
+            Op::ChangePoint,
+            self.tags.about,
+            q.tags().wrt,
+            self,
+            q,
+        )?;
+        ensure(
+            &checks::I2Basis,
+            Op::ChangePoint,
+            self.tags.basis,
+            q.tags().basis,
+            self,
+            q,
+        )?;
+        Ok(DynInertia::assume_from_raw(
+            InertiaTags {
+                about: q.tags().of,
+                ..self.tags
+            },
+            self.coords.shift(q.as_coords()),
+        ))
     }
 
     /// I2: the same inertia in the rotation's reference basis.
     #[inline]
     pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynInertia<T>, SemanticError> {
-        ensure(&checks::I2Basis, Op::ExpressIn, self.tags.basis, r.tags().of, self, r)?;
-        Ok(DynInertia::assume_from_raw(InertiaTags { basis: r.tags().wrt, ..self.tags }, self.coords.rotate(r.as_coords())))
+        ensure(
+            &checks::I2Basis,
+            Op::ExpressIn,
+            self.tags.basis,
+            r.tags().of,
+            self,
+            r,
+        )?;
+        Ok(DynInertia::assume_from_raw(
+            InertiaTags {
+                basis: r.tags().wrt,
+                ..self.tags
+            },
+            self.coords.rotate(r.as_coords()),
+        ))
     }
 
     /// I2: re-expresses and shifts with a pose.
     #[inline]
     pub fn transform_by(&self, x: &DynPose<T>) -> Result<DynInertia<T>, SemanticError> {
         let (src, dst) = (x.tags().of, x.tags().wrt);
-        ensure(&checks::I2Point, Op::TransformBy, self.tags.about, src.origin(), self, x)?;
-        ensure(&checks::I2Basis, Op::TransformBy, self.tags.basis, src.axes(), self, x)?;
+        ensure(
+            &checks::I2Point,
+            Op::TransformBy,
+            self.tags.about,
+            src.origin(),
+            self,
+            x,
+        )?;
+        ensure(
+            &checks::I2Basis,
+            Op::TransformBy,
+            self.tags.basis,
+            src.axes(),
+            self,
+            x,
+        )?;
         Ok(DynInertia::assume_from_raw(
-            InertiaTags { of: self.tags.of, about: dst.origin(), basis: dst.axes() },
+            InertiaTags {
+                of: self.tags.of,
+                about: dst.origin(),
+                basis: dst.axes(),
+            },
             self.coords.transform(x.as_coords()),
         ))
     }
@@ -53,11 +108,29 @@ impl<T: Real> DynInertia<T> {
     /// I2: counts this inertia as part of the body it is rigidly attached to.
     #[inline]
     pub fn lump_into(&self, r: &DynRigid) -> Result<DynInertia<T>, SemanticError> {
-        ensure(&checks::I2Rigid, Op::LumpInto, self.tags.of, r.tags().a, self, r)?;
-        Ok(DynInertia::assume_from_raw(InertiaTags { of: r.tags().b, ..self.tags }, self.coords))
+        ensure(
+            &checks::I2Rigid,
+            Op::LumpInto,
+            self.tags.of,
+            r.tags().a,
+            self,
+            r,
+        )?;
+        Ok(DynInertia::assume_from_raw(
+            InertiaTags {
+                of: r.tags().b,
+                ..self.tags
+            },
+            self.coords,
+        ))
     }
 
-    fn check_motion(&self, op: Op, v: &MotionTags, rhs: &dyn super::error::Describe) -> Result<(), SemanticError> {
+    fn check_motion(
+        &self,
+        op: Op,
+        v: &MotionTags,
+        rhs: &dyn super::error::Describe,
+    ) -> Result<(), SemanticError> {
         ensure(&checks::I1Point, op, self.tags.about, v.at, self, rhs)?;
         ensure(&checks::I1Body, op, self.tags.of, v.of, self, rhs)?;
         ensure(&checks::I1Basis, op, self.tags.basis, v.basis, self, rhs)
@@ -69,19 +142,41 @@ impl<T: Real> DynInertia<T> {
         self.check_motion(Op::Momentum, &v.tags(), v)?;
         let t = v.tags();
         Ok(DynMomentum::assume_from_raw(
-            MotionTags { at: self.tags.about, of: self.tags.of, wrt: t.wrt, basis: self.tags.basis },
+            MotionTags {
+                at: self.tags.about,
+                of: self.tags.of,
+                wrt: t.wrt,
+                basis: self.tags.basis,
+            },
             self.coords.apply(v.as_coords()),
         ))
     }
 
     /// I1: Newton–Euler, `f = I·a + v ×* (I·v)`, relative to an inertial body.
-    pub fn newton_euler(&self, v: &DynTwist<T>, a: &DynAcceleration<T>) -> Result<DynWrench<T>, SemanticError> {
+    pub fn newton_euler(
+        &self,
+        v: &DynTwist<T>,
+        a: &DynAcceleration<T>,
+    ) -> Result<DynWrench<T>, SemanticError> {
         let (vt, at) = (v.tags(), a.tags());
         self.check_motion(Op::NewtonEuler, &vt, v)?;
         ensure_inertial(&checks::I1Inertial, Op::NewtonEuler, vt.wrt, self, v)?;
         self.check_motion(Op::NewtonEuler, &at.motion, a)?;
-        ensure(&checks::I1RefBody, Op::NewtonEuler, vt.wrt, at.motion.wrt, v, a)?;
-        ensure_kind(&checks::A3Kind, Op::NewtonEuler, AccelKindId::Spatial, at.kind, a)?;
+        ensure(
+            &checks::I1RefBody,
+            Op::NewtonEuler,
+            vt.wrt,
+            at.motion.wrt,
+            v,
+            a,
+        )?;
+        ensure_kind(
+            &checks::A3Kind,
+            Op::NewtonEuler,
+            AccelKindId::Spatial,
+            at.kind,
+            a,
+        )?;
         Ok(self.newton_euler_unchecked(v, a))
     }
 
@@ -91,7 +186,12 @@ impl<T: Real> DynInertia<T> {
         let inertial = self.coords.apply(a.as_coords());
         let gyroscopic = v.as_coords().cross_force(&self.coords.apply(v.as_coords()));
         DynWrench::assume_from_raw(
-            WrenchTags { at: self.tags.about, on: self.tags.of, by: SourceId::NET, basis: self.tags.basis },
+            WrenchTags {
+                at: self.tags.about,
+                on: self.tags.of,
+                by: SourceId::NET,
+                basis: self.tags.basis,
+            },
             inertial.add(&gyroscopic),
         )
     }

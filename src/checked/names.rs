@@ -3,7 +3,7 @@
 use std::collections::HashMap;
 use std::fmt;
 
-use crate::semantics::tags::TagInfo;
+use crate::semantics::tags::{FrameInfo, TagInfo};
 use crate::semantics::{
     Basis, BasisId, Body, BodyId, Frame, FrameId, Marker, Point, PointId, Tag, TagId, TagKind,
     World,
@@ -53,7 +53,11 @@ impl fmt::Display for NamesError {
         match self {
             NamesError::Empty { kind } => write!(f, "a {} name must not be empty", kind.name()),
             NamesError::InvalidName { kind, name } => {
-                write!(f, "{} name {name:?} contains a control character", kind.name())
+                write!(
+                    f,
+                    "{} name {name:?} contains a control character",
+                    kind.name()
+                )
             }
             NamesError::IdCollision {
                 kind,
@@ -174,14 +178,15 @@ impl Names {
         body: BodyId,
     ) -> Result<FrameId, NamesError> {
         let tag = Tag::from_info(self.intern(TagKind::Frame, name, false)?);
-        let frame = FrameId::new(tag, origin, axes, body);
+        let info = FrameInfo::new(tag, origin, axes, body);
         match self.frames.get(name) {
-            Some(existing) if *existing != frame => Err(NamesError::FrameConflict {
+            Some(existing) if !existing.has_info(&info) => Err(NamesError::FrameConflict {
                 name: name.to_owned(),
                 existing: *existing,
             }),
             Some(existing) => Ok(*existing),
             None => {
+                let frame = FrameId::from_info(Box::leak(Box::new(info)));
                 let _ = self.frames.insert(name.to_owned(), frame);
                 Ok(frame)
             }

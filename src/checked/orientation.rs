@@ -18,7 +18,10 @@ impl<T: Real> DynOrientation<T> {
     #[inline]
     pub fn inverse(&self) -> DynOrientation<T> {
         DynOrientation::assume_from_raw(
-            OrientationTags { of: self.tags.wrt, wrt: self.tags.of },
+            OrientationTags {
+                of: self.tags.wrt,
+                wrt: self.tags.of,
+            },
             self.coords.inverse(),
         )
     }
@@ -27,7 +30,15 @@ impl<T: Real> DynOrientation<T> {
     #[inline]
     pub fn compose(&self, rhs: &DynOrientation<T>) -> Result<DynOrientation<T>, SemanticError> {
         let (l, r) = (self.tags, rhs.tags);
-        ensure_chain(&checks::O2Chain, Op::Compose, l.of, r.wrt, l.wrt == r.of, self, rhs)?;
+        ensure_chain(
+            &checks::O2Chain,
+            Op::Compose,
+            l.of,
+            r.wrt,
+            l.wrt == r.of,
+            self,
+            rhs,
+        )?;
         Ok(self.compose_unchecked(rhs))
     }
 
@@ -35,7 +46,10 @@ impl<T: Real> DynOrientation<T> {
     #[inline]
     pub fn compose_unchecked(&self, rhs: &DynOrientation<T>) -> DynOrientation<T> {
         DynOrientation::assume_from_raw(
-            OrientationTags { of: rhs.tags.of, wrt: self.tags.wrt },
+            OrientationTags {
+                of: rhs.tags.of,
+                wrt: self.tags.wrt,
+            },
             self.coords * rhs.coords,
         )
     }
@@ -46,7 +60,14 @@ impl<T: Real> DynOrientation<T> {
         &self,
         q: &DynOrientation<T>,
     ) -> Result<DynOrientation<T>, SemanticError> {
-        ensure(&checks::O4Frame, Op::ChangeOrientationFrame, self.tags.of, q.tags.wrt, self, q)?;
+        ensure(
+            &checks::O4Frame,
+            Op::ChangeOrientationFrame,
+            self.tags.of,
+            q.tags.wrt,
+            self,
+            q,
+        )?;
         Ok(self.change_orientation_frame_unchecked(q))
     }
 
@@ -54,7 +75,10 @@ impl<T: Real> DynOrientation<T> {
     #[inline]
     pub fn change_orientation_frame_unchecked(&self, q: &DynOrientation<T>) -> DynOrientation<T> {
         DynOrientation::assume_from_raw(
-            OrientationTags { of: q.tags.of, wrt: self.tags.wrt },
+            OrientationTags {
+                of: q.tags.of,
+                wrt: self.tags.wrt,
+            },
             self.coords * q.coords,
         )
     }
@@ -83,7 +107,10 @@ impl<T: Real> DynOrientation<T> {
         q: &DynOrientation<T>,
     ) -> DynOrientation<T> {
         DynOrientation::assume_from_raw(
-            OrientationTags { of: self.tags.of, wrt: q.tags.wrt },
+            OrientationTags {
+                of: self.tags.of,
+                wrt: q.tags.wrt,
+            },
             q.coords * self.coords,
         )
     }

@@ -14,7 +14,13 @@ dyn_relation! {
 impl<T: Real> DynPose<T> {
     /// The pose of a frame relative to itself.
     pub fn identity(frame: FrameId) -> DynPose<T> {
-        DynPose::assume_from_raw(PoseTags { of: frame, wrt: frame }, PoseCoords::identity())
+        DynPose::assume_from_raw(
+            PoseTags {
+                of: frame,
+                wrt: frame,
+            },
+            PoseCoords::identity(),
+        )
     }
 
     /// X1: assembles the pose of `of` relative to `wrt` from the orientation of `of`'s
@@ -34,11 +40,46 @@ impl<T: Real> DynPose<T> {
             },
         );
         let (r, p) = (orientation.tags(), position.tags());
-        ensure(&checks::X1Axes, Op::FromParts, of.axes(), r.of, &pose, orientation)?;
-        ensure(&checks::X1RefAxes, Op::FromParts, wrt.axes(), r.wrt, &pose, orientation)?;
-        ensure(&checks::X1Origin, Op::FromParts, of.origin(), p.of, &pose, position)?;
-        ensure(&checks::X1RefOrigin, Op::FromParts, wrt.origin(), p.wrt, &pose, position)?;
-        ensure(&checks::X1Basis, Op::FromParts, wrt.axes(), p.basis, &pose, position)?;
+        ensure(
+            &checks::X1Axes,
+            Op::FromParts,
+            of.axes(),
+            r.of,
+            &pose,
+            orientation,
+        )?;
+        ensure(
+            &checks::X1RefAxes,
+            Op::FromParts,
+            wrt.axes(),
+            r.wrt,
+            &pose,
+            orientation,
+        )?;
+        ensure(
+            &checks::X1Origin,
+            Op::FromParts,
+            of.origin(),
+            p.of,
+            &pose,
+            position,
+        )?;
+        ensure(
+            &checks::X1RefOrigin,
+            Op::FromParts,
+            wrt.origin(),
+            p.wrt,
+            &pose,
+            position,
+        )?;
+        ensure(
+            &checks::X1Basis,
+            Op::FromParts,
+            wrt.axes(),
+            p.basis,
+            &pose,
+            position,
+        )?;
         Ok(pose)
     }
 
@@ -46,7 +87,10 @@ impl<T: Real> DynPose<T> {
     #[inline]
     pub fn orientation(&self) -> DynOrientation<T> {
         DynOrientation::assume_from_raw(
-            OrientationTags { of: self.tags.of.axes(), wrt: self.tags.wrt.axes() },
+            OrientationTags {
+                of: self.tags.of.axes(),
+                wrt: self.tags.wrt.axes(),
+            },
             self.coords.rotation,
         )
     }
@@ -68,7 +112,10 @@ impl<T: Real> DynPose<T> {
     #[inline]
     pub fn inverse(&self) -> DynPose<T> {
         DynPose::assume_from_raw(
-            PoseTags { of: self.tags.wrt, wrt: self.tags.of },
+            PoseTags {
+                of: self.tags.wrt,
+                wrt: self.tags.of,
+            },
             self.coords.inverse(),
         )
     }
@@ -77,7 +124,15 @@ impl<T: Real> DynPose<T> {
     #[inline]
     pub fn compose(&self, rhs: &DynPose<T>) -> Result<DynPose<T>, SemanticError> {
         let (l, r) = (self.tags, rhs.tags);
-        ensure_chain(&checks::X2Chain, Op::Compose, l.of, r.wrt, l.wrt == r.of, self, rhs)?;
+        ensure_chain(
+            &checks::X2Chain,
+            Op::Compose,
+            l.of,
+            r.wrt,
+            l.wrt == r.of,
+            self,
+            rhs,
+        )?;
         Ok(self.compose_unchecked(rhs))
     }
 
@@ -85,7 +140,10 @@ impl<T: Real> DynPose<T> {
     #[inline]
     pub fn compose_unchecked(&self, rhs: &DynPose<T>) -> DynPose<T> {
         DynPose::assume_from_raw(
-            PoseTags { of: rhs.tags.of, wrt: self.tags.wrt },
+            PoseTags {
+                of: rhs.tags.of,
+                wrt: self.tags.wrt,
+            },
             self.coords.compose(&rhs.coords),
         )
     }

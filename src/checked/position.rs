@@ -20,7 +20,11 @@ impl<T: Real> DynPosition<T> {
     pub fn inverse(&self) -> DynPosition<T> {
         let t = self.tags;
         DynPosition::assume_from_raw(
-            PositionTags { of: t.wrt, wrt: t.of, basis: t.basis },
+            PositionTags {
+                of: t.wrt,
+                wrt: t.of,
+                basis: t.basis,
+            },
             -self.coords,
         )
     }
@@ -29,7 +33,15 @@ impl<T: Real> DynPosition<T> {
     #[inline]
     pub fn compose(&self, rhs: &DynPosition<T>) -> Result<DynPosition<T>, SemanticError> {
         let (l, r) = (self.tags, rhs.tags);
-        ensure_chain(&checks::P2Chain, Op::Compose, l.of, r.wrt, l.wrt == r.of, self, rhs)?;
+        ensure_chain(
+            &checks::P2Chain,
+            Op::Compose,
+            l.of,
+            r.wrt,
+            l.wrt == r.of,
+            self,
+            rhs,
+        )?;
         ensure(&checks::P3Basis, Op::Compose, l.basis, r.basis, self, rhs)?;
         Ok(self.compose_unchecked(rhs))
     }
@@ -38,7 +50,11 @@ impl<T: Real> DynPosition<T> {
     #[inline]
     pub fn compose_unchecked(&self, rhs: &DynPosition<T>) -> DynPosition<T> {
         DynPosition::assume_from_raw(
-            PositionTags { of: rhs.tags.of, wrt: self.tags.wrt, basis: self.tags.basis },
+            PositionTags {
+                of: rhs.tags.of,
+                wrt: self.tags.wrt,
+                basis: self.tags.basis,
+            },
             self.coords + rhs.coords,
         )
     }
@@ -46,8 +62,22 @@ impl<T: Real> DynPosition<T> {
     /// P5: moves the target point.
     #[inline]
     pub fn change_point(&self, q: &DynPosition<T>) -> Result<DynPosition<T>, SemanticError> {
-        ensure(&checks::P5Point, Op::ChangePoint, self.tags.of, q.tags.wrt, self, q)?;
-        ensure(&checks::P5Basis, Op::ChangePoint, self.tags.basis, q.tags.basis, self, q)?;
+        ensure(
+            &checks::P5Point,
+            Op::ChangePoint,
+            self.tags.of,
+            q.tags.wrt,
+            self,
+            q,
+        )?;
+        ensure(
+            &checks::P5Basis,
+            Op::ChangePoint,
+            self.tags.basis,
+            q.tags.basis,
+            self,
+            q,
+        )?;
         Ok(self.change_point_unchecked(q))
     }
 
@@ -55,7 +85,10 @@ impl<T: Real> DynPosition<T> {
     #[inline]
     pub fn change_point_unchecked(&self, q: &DynPosition<T>) -> DynPosition<T> {
         DynPosition::assume_from_raw(
-            PositionTags { of: q.tags.of, ..self.tags },
+            PositionTags {
+                of: q.tags.of,
+                ..self.tags
+            },
             self.coords + q.coords,
         )
     }
@@ -63,8 +96,22 @@ impl<T: Real> DynPosition<T> {
     /// P6: moves the reference point.
     #[inline]
     pub fn change_ref_point(&self, q: &DynPosition<T>) -> Result<DynPosition<T>, SemanticError> {
-        ensure(&checks::P6RefPoint, Op::ChangeRefPoint, self.tags.wrt, q.tags.of, self, q)?;
-        ensure(&checks::P6Basis, Op::ChangeRefPoint, self.tags.basis, q.tags.basis, self, q)?;
+        ensure(
+            &checks::P6RefPoint,
+            Op::ChangeRefPoint,
+            self.tags.wrt,
+            q.tags.of,
+            self,
+            q,
+        )?;
+        ensure(
+            &checks::P6Basis,
+            Op::ChangeRefPoint,
+            self.tags.basis,
+            q.tags.basis,
+            self,
+            q,
+        )?;
         Ok(self.change_ref_point_unchecked(q))
     }
 
@@ -72,7 +119,10 @@ impl<T: Real> DynPosition<T> {
     #[inline]
     pub fn change_ref_point_unchecked(&self, q: &DynPosition<T>) -> DynPosition<T> {
         DynPosition::assume_from_raw(
-            PositionTags { wrt: q.tags.wrt, ..self.tags },
+            PositionTags {
+                wrt: q.tags.wrt,
+                ..self.tags
+            },
             q.coords + self.coords,
         )
     }
@@ -80,7 +130,14 @@ impl<T: Real> DynPosition<T> {
     /// P7: the same position in the rotation's reference basis.
     #[inline]
     pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynPosition<T>, SemanticError> {
-        ensure(&checks::P7Basis, Op::ExpressIn, self.tags.basis, r.tags().of, self, r)?;
+        ensure(
+            &checks::P7Basis,
+            Op::ExpressIn,
+            self.tags.basis,
+            r.tags().of,
+            self,
+            r,
+        )?;
         Ok(self.express_in_unchecked(r))
     }
 
@@ -88,7 +145,10 @@ impl<T: Real> DynPosition<T> {
     #[inline]
     pub fn express_in_unchecked(&self, r: &DynOrientation<T>) -> DynPosition<T> {
         DynPosition::assume_from_raw(
-            PositionTags { basis: r.tags().wrt, ..self.tags },
+            PositionTags {
+                basis: r.tags().wrt,
+                ..self.tags
+            },
             r.as_coords() * self.coords,
         )
     }
@@ -97,8 +157,22 @@ impl<T: Real> DynPosition<T> {
     #[inline]
     pub fn transform_by(&self, x: &DynPose<T>) -> Result<DynPosition<T>, SemanticError> {
         let src = x.tags().of;
-        ensure(&checks::P6RefPoint, Op::TransformBy, self.tags.wrt, src.origin(), self, x)?;
-        ensure(&checks::P7Basis, Op::TransformBy, self.tags.basis, src.axes(), self, x)?;
+        ensure(
+            &checks::P6RefPoint,
+            Op::TransformBy,
+            self.tags.wrt,
+            src.origin(),
+            self,
+            x,
+        )?;
+        ensure(
+            &checks::P7Basis,
+            Op::TransformBy,
+            self.tags.basis,
+            src.axes(),
+            self,
+            x,
+        )?;
         Ok(self.transform_by_unchecked(x))
     }
 
@@ -107,7 +181,11 @@ impl<T: Real> DynPosition<T> {
     pub fn transform_by_unchecked(&self, x: &DynPose<T>) -> DynPosition<T> {
         let dst = x.tags().wrt;
         DynPosition::assume_from_raw(
-            PositionTags { of: self.tags.of, wrt: dst.origin(), basis: dst.axes() },
+            PositionTags {
+                of: self.tags.of,
+                wrt: dst.origin(),
+                basis: dst.axes(),
+            },
             x.as_coords().transform_point(&self.coords),
         )
     }

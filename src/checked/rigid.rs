@@ -16,7 +16,9 @@ pub struct DynRigid {
 impl DynRigid {
     /// Every body is rigidly attached to itself.
     pub const fn same_body(body: BodyId) -> DynRigid {
-        DynRigid { tags: RigidTags { a: body, b: body } }
+        DynRigid {
+            tags: RigidTags { a: body, b: body },
+        }
     }
 
     /// The two bodies.
@@ -26,13 +28,30 @@ impl DynRigid {
 
     /// The same proof read the other way.
     pub const fn flip(&self) -> DynRigid {
-        DynRigid { tags: RigidTags { a: self.tags.b, b: self.tags.a } }
+        DynRigid {
+            tags: RigidTags {
+                a: self.tags.b,
+                b: self.tags.a,
+            },
+        }
     }
 
     /// T6: chains `a` fixed to `b` and `b` fixed to `c` into `a` fixed to `c`.
     pub fn then(&self, next: &DynRigid) -> Result<DynRigid, SemanticError> {
-        ensure(&checks::T6Chain, Op::ChainRigid, self.tags.b, next.tags.a, self, next)?;
-        Ok(DynRigid { tags: RigidTags { a: self.tags.a, b: next.tags.b } })
+        ensure(
+            &checks::T6Chain,
+            Op::ChainRigid,
+            self.tags.b,
+            next.tags.a,
+            self,
+            next,
+        )?;
+        Ok(DynRigid {
+            tags: RigidTags {
+                a: self.tags.a,
+                b: next.tags.b,
+            },
+        })
     }
 }
 

@@ -5,7 +5,9 @@ use nalgebra::Vector3;
 
 use super::error::{Op, SemanticError, ensure, ensure_chain, ensure_inertial};
 use super::macros::{dyn_relation, dyn_superposition};
-use super::{DynAcceleration, DynMomentum, DynOrientation, DynPose, DynPosition, DynRigid, DynWrench};
+use super::{
+    DynAcceleration, DynMomentum, DynOrientation, DynPose, DynPosition, DynRigid, DynWrench,
+};
 use crate::semantics::rules::checks;
 use crate::semantics::{
     AccelKindId, AccelerationTags, AngularTags, MotionCoords, MotionTags, Real, SourceId,
@@ -22,9 +24,9 @@ dyn_relation! {
     /// let mut n = Names::new();
     /// let (world, tool, link1, base) = (n.basis("world")?, n.body("tool")?, n.body("link1")?, n.body("base")?);
     /// let (ee, wrist) = (n.point("ee")?, n.point("wrist")?);
-    /// let v_link1_tool = DynTwist::assume_from_raw(
+    /// let v_link1_tool: DynTwist = DynTwist::assume_from_raw(
     ///     MotionTags { at: ee, of: tool, wrt: link1, basis: world }, MotionCoords::zero());
-    /// let v_base_link1 = DynTwist::assume_from_raw(
+    /// let v_base_link1: DynTwist = DynTwist::assume_from_raw(
     ///     MotionTags { at: wrist, of: link1, wrt: base, basis: world }, MotionCoords::zero());
     /// let err = v_base_link1.compose(&v_link1_tool).unwrap_err();
     /// assert_eq!(err.rule(), RuleId::T2);
@@ -35,7 +37,12 @@ dyn_relation! {
     DynTwist, MotionTags, MotionCoords, Twist
 }
 
-dyn_superposition!(DynTwist { T7Point: at, T7Body: of, T7RefBody: wrt, T7Basis: basis });
+dyn_superposition!(DynTwist {
+    T7Point: at,
+    T7Body: of,
+    T7RefBody: wrt,
+    T7Basis: basis
+});
 
 impl<T: Real> DynTwist<T> {
     /// T3: assembles a twist from its angular and linear parts.
@@ -45,11 +52,28 @@ impl<T: Real> DynTwist<T> {
     ) -> Result<DynTwist<T>, SemanticError> {
         let (a, l) = (angular.tags, linear.tags);
         ensure(&checks::T3Body, Op::FromParts, l.of, a.of, linear, angular)?;
-        ensure(&checks::T3RefBody, Op::FromParts, l.wrt, a.wrt, linear, angular)?;
-        ensure(&checks::T3Basis, Op::FromParts, l.basis, a.basis, linear, angular)?;
+        ensure(
+            &checks::T3RefBody,
+            Op::FromParts,
+            l.wrt,
+            a.wrt,
+            linear,
+            angular,
+        )?;
+        ensure(
+            &checks::T3Basis,
+            Op::FromParts,
+            l.basis,
+            a.basis,
+            linear,
+            angular,
+        )?;
         Ok(DynTwist::assume_from_raw(
             l,
-            MotionCoords { angular: angular.coords, linear: linear.coords },
+            MotionCoords {
+                angular: angular.coords,
+                linear: linear.coords,
+            },
         ))
     }
 
@@ -58,7 +82,11 @@ impl<T: Real> DynTwist<T> {
     pub fn angular(&self) -> DynAngularVelocity<T> {
         let t = self.tags;
         DynAngularVelocity::assume_from_raw(
-            AngularTags { of: t.of, wrt: t.wrt, basis: t.basis },
+            AngularTags {
+                of: t.of,
+                wrt: t.wrt,
+                basis: t.basis,
+            },
             self.coords.angular,
         )
     }
@@ -73,7 +101,11 @@ impl<T: Real> DynTwist<T> {
     #[inline]
     pub fn inverse(&self) -> DynTwist<T> {
         DynTwist::assume_from_raw(
-            MotionTags { of: self.tags.wrt, wrt: self.tags.of, ..self.tags },
+            MotionTags {
+                of: self.tags.wrt,
+                wrt: self.tags.of,
+                ..self.tags
+            },
             self.coords.neg(),
         )
     }
@@ -83,7 +115,15 @@ impl<T: Real> DynTwist<T> {
     pub fn compose(&self, rhs: &DynTwist<T>) -> Result<DynTwist<T>, SemanticError> {
         let (l, r) = (self.tags, rhs.tags);
         ensure(&checks::T2Point, Op::Compose, l.at, r.at, self, rhs)?;
-        ensure_chain(&checks::T2Chain, Op::Compose, l.of, r.wrt, l.wrt == r.of, self, rhs)?;
+        ensure_chain(
+            &checks::T2Chain,
+            Op::Compose,
+            l.of,
+            r.wrt,
+            l.wrt == r.of,
+            self,
+            rhs,
+        )?;
         ensure(&checks::T2Basis, Op::Compose, l.basis, r.basis, self, rhs)?;
         Ok(self.compose_unchecked(rhs))
     }
@@ -92,7 +132,10 @@ impl<T: Real> DynTwist<T> {
     #[inline]
     pub fn compose_unchecked(&self, rhs: &DynTwist<T>) -> DynTwist<T> {
         DynTwist::assume_from_raw(
-            MotionTags { of: rhs.tags.of, ..self.tags },
+            MotionTags {
+                of: rhs.tags.of,
+                ..self.tags
+            },
             self.coords.add(&rhs.coords),
         )
     }
@@ -100,8 +143,22 @@ impl<T: Real> DynTwist<T> {
     /// T4: the same motion at another point.
     #[inline]
     pub fn change_point(&self, q: &DynPosition<T>) -> Result<DynTwist<T>, SemanticError> {
-        ensure(&checks::T4Point, Op::ChangePoint, self.tags.at, q.tags().wrt, self, q)?;
-        ensure(&checks::T4Basis, Op::ChangePoint, self.tags.basis, q.tags().basis, self, q)?;
+        ensure(
+            &checks::T4Point,
+            Op::ChangePoint,
+            self.tags.at,
+            q.tags().wrt,
+            self,
+            q,
+        )?;
+        ensure(
+            &checks::T4Basis,
+            Op::ChangePoint,
+            self.tags.basis,
+            q.tags().basis,
+            self,
+            q,
+        )?;
         Ok(self.change_point_unchecked(q))
     }
 
@@ -109,7 +166,10 @@ impl<T: Real> DynTwist<T> {
     #[inline]
     pub fn change_point_unchecked(&self, q: &DynPosition<T>) -> DynTwist<T> {
         DynTwist::assume_from_raw(
-            MotionTags { at: q.tags().of, ..self.tags },
+            MotionTags {
+                at: q.tags().of,
+                ..self.tags
+            },
             self.coords.shift(q.as_coords()),
         )
     }
@@ -117,7 +177,14 @@ impl<T: Real> DynTwist<T> {
     /// T5: the same twist in the rotation's reference basis.
     #[inline]
     pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynTwist<T>, SemanticError> {
-        ensure(&checks::T5Basis, Op::ExpressIn, self.tags.basis, r.tags().of, self, r)?;
+        ensure(
+            &checks::T5Basis,
+            Op::ExpressIn,
+            self.tags.basis,
+            r.tags().of,
+            self,
+            r,
+        )?;
         Ok(self.express_in_unchecked(r))
     }
 
@@ -125,7 +192,10 @@ impl<T: Real> DynTwist<T> {
     #[inline]
     pub fn express_in_unchecked(&self, r: &DynOrientation<T>) -> DynTwist<T> {
         DynTwist::assume_from_raw(
-            MotionTags { basis: r.tags().wrt, ..self.tags },
+            MotionTags {
+                basis: r.tags().wrt,
+                ..self.tags
+            },
             self.coords.rotate(r.as_coords()),
         )
     }
@@ -134,8 +204,22 @@ impl<T: Real> DynTwist<T> {
     #[inline]
     pub fn transform_by(&self, x: &DynPose<T>) -> Result<DynTwist<T>, SemanticError> {
         let src = x.tags().of;
-        ensure(&checks::T5Point, Op::TransformBy, self.tags.at, src.origin(), self, x)?;
-        ensure(&checks::T5Basis, Op::TransformBy, self.tags.basis, src.axes(), self, x)?;
+        ensure(
+            &checks::T5Point,
+            Op::TransformBy,
+            self.tags.at,
+            src.origin(),
+            self,
+            x,
+        )?;
+        ensure(
+            &checks::T5Basis,
+            Op::TransformBy,
+            self.tags.basis,
+            src.axes(),
+            self,
+            x,
+        )?;
         Ok(self.transform_by_unchecked(x))
     }
 
@@ -144,7 +228,11 @@ impl<T: Real> DynTwist<T> {
     pub fn transform_by_unchecked(&self, x: &DynPose<T>) -> DynTwist<T> {
         let dst = x.tags().wrt;
         DynTwist::assume_from_raw(
-            MotionTags { at: dst.origin(), basis: dst.axes(), ..self.tags },
+            MotionTags {
+                at: dst.origin(),
+                basis: dst.axes(),
+                ..self.tags
+            },
             self.coords.transform(x.as_coords()),
         )
     }
@@ -152,15 +240,41 @@ impl<T: Real> DynTwist<T> {
     /// T6: relabels the reference body as a body rigidly attached to it.
     #[inline]
     pub fn rebase_rigid(&self, r: &DynRigid) -> Result<DynTwist<T>, SemanticError> {
-        ensure(&checks::T6Wrt, Op::RebaseRigid, self.tags.wrt, r.tags().a, self, r)?;
-        Ok(DynTwist::assume_from_raw(MotionTags { wrt: r.tags().b, ..self.tags }, self.coords))
+        ensure(
+            &checks::T6Wrt,
+            Op::RebaseRigid,
+            self.tags.wrt,
+            r.tags().a,
+            self,
+            r,
+        )?;
+        Ok(DynTwist::assume_from_raw(
+            MotionTags {
+                wrt: r.tags().b,
+                ..self.tags
+            },
+            self.coords,
+        ))
     }
 
     /// T6: relabels the body as a body rigidly attached to it.
     #[inline]
     pub fn rebody_rigid(&self, r: &DynRigid) -> Result<DynTwist<T>, SemanticError> {
-        ensure(&checks::T6Of, Op::RebodyRigid, self.tags.of, r.tags().a, self, r)?;
-        Ok(DynTwist::assume_from_raw(MotionTags { of: r.tags().b, ..self.tags }, self.coords))
+        ensure(
+            &checks::T6Of,
+            Op::RebodyRigid,
+            self.tags.of,
+            r.tags().a,
+            self,
+            r,
+        )?;
+        Ok(DynTwist::assume_from_raw(
+            MotionTags {
+                of: r.tags().b,
+                ..self.tags
+            },
+            self.coords,
+        ))
     }
 
     /// T8, A1: the motion cross product `V_ED ×ₘ V_DC`, a contribution to `A(C wrt E)`.
@@ -168,8 +282,23 @@ impl<T: Real> DynTwist<T> {
     pub fn cross_motion(&self, rhs: &DynTwist<T>) -> Result<DynAcceleration<T>, SemanticError> {
         let (l, r) = (self.tags, rhs.tags);
         ensure(&checks::T8Point, Op::CrossMotion, l.at, r.at, self, rhs)?;
-        ensure(&checks::T8Basis, Op::CrossMotion, l.basis, r.basis, self, rhs)?;
-        ensure_chain(&checks::A1Chain, Op::CrossMotion, l.of, r.wrt, l.wrt == r.of, self, rhs)?;
+        ensure(
+            &checks::T8Basis,
+            Op::CrossMotion,
+            l.basis,
+            r.basis,
+            self,
+            rhs,
+        )?;
+        ensure_chain(
+            &checks::A1Chain,
+            Op::CrossMotion,
+            l.of,
+            r.wrt,
+            l.wrt == r.of,
+            self,
+            rhs,
+        )?;
         Ok(self.cross_motion_unchecked(rhs))
     }
 
@@ -178,7 +307,10 @@ impl<T: Real> DynTwist<T> {
     pub fn cross_motion_unchecked(&self, rhs: &DynTwist<T>) -> DynAcceleration<T> {
         DynAcceleration::assume_from_raw(
             AccelerationTags {
-                motion: MotionTags { of: rhs.tags.of, ..self.tags },
+                motion: MotionTags {
+                    of: rhs.tags.of,
+                    ..self.tags
+                },
                 kind: AccelKindId::Spatial,
             },
             self.coords.cross_motion(&rhs.coords),
@@ -201,7 +333,12 @@ impl<T: Real> DynTwist<T> {
     pub fn cross_force_unchecked(&self, h: &DynMomentum<T>) -> DynWrench<T> {
         let t = self.tags;
         DynWrench::assume_from_raw(
-            WrenchTags { at: t.at, on: t.of, by: SourceId::NET, basis: t.basis },
+            WrenchTags {
+                at: t.at,
+                on: t.of,
+                by: SourceId::NET,
+                basis: t.basis,
+            },
             self.coords.cross_force(h.as_coords()),
         )
     }
@@ -241,14 +378,23 @@ dyn_relation! {
     DynPointVelocity, MotionTags, Vector3, PointVelocity
 }
 
-dyn_superposition!(DynPointVelocity { T7Point: at, T7Body: of, T7RefBody: wrt, T7Basis: basis });
+dyn_superposition!(DynPointVelocity {
+    T7Point: at,
+    T7Body: of,
+    T7RefBody: wrt,
+    T7Basis: basis
+});
 
 impl<T: Real> DynPointVelocity<T> {
     /// V1: the velocity of the same point, now taken as fixed on `wrt`, relative to `of`.
     #[inline]
     pub fn inverse(&self) -> DynPointVelocity<T> {
         DynPointVelocity::assume_from_raw(
-            MotionTags { of: self.tags.wrt, wrt: self.tags.of, ..self.tags },
+            MotionTags {
+                of: self.tags.wrt,
+                wrt: self.tags.of,
+                ..self.tags
+            },
             -self.coords,
         )
     }
@@ -258,7 +404,15 @@ impl<T: Real> DynPointVelocity<T> {
     pub fn compose(&self, rhs: &DynPointVelocity<T>) -> Result<DynPointVelocity<T>, SemanticError> {
         let (l, r) = (self.tags, rhs.tags);
         ensure(&checks::V2Point, Op::Compose, l.at, r.at, self, rhs)?;
-        ensure_chain(&checks::V2Chain, Op::Compose, l.of, r.wrt, l.wrt == r.of, self, rhs)?;
+        ensure_chain(
+            &checks::V2Chain,
+            Op::Compose,
+            l.of,
+            r.wrt,
+            l.wrt == r.of,
+            self,
+            rhs,
+        )?;
         ensure(&checks::V2Basis, Op::Compose, l.basis, r.basis, self, rhs)?;
         Ok(DynPointVelocity::assume_from_raw(
             MotionTags { of: r.of, ..l },
@@ -269,9 +423,19 @@ impl<T: Real> DynPointVelocity<T> {
     /// T5: the same velocity in the rotation's reference basis.
     #[inline]
     pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynPointVelocity<T>, SemanticError> {
-        ensure(&checks::T5Basis, Op::ExpressIn, self.tags.basis, r.tags().of, self, r)?;
+        ensure(
+            &checks::T5Basis,
+            Op::ExpressIn,
+            self.tags.basis,
+            r.tags().of,
+            self,
+            r,
+        )?;
         Ok(DynPointVelocity::assume_from_raw(
-            MotionTags { basis: r.tags().wrt, ..self.tags },
+            MotionTags {
+                basis: r.tags().wrt,
+                ..self.tags
+            },
             r.as_coords() * self.coords,
         ))
     }
@@ -283,14 +447,22 @@ dyn_relation! {
     DynAngularVelocity, AngularTags, Vector3, AngularVelocity
 }
 
-dyn_superposition!(DynAngularVelocity { T7Body: of, T7RefBody: wrt, T7Basis: basis });
+dyn_superposition!(DynAngularVelocity {
+    T7Body: of,
+    T7RefBody: wrt,
+    T7Basis: basis
+});
 
 impl<T: Real> DynAngularVelocity<T> {
     /// W1: the angular velocity of `wrt` relative to `of`.
     #[inline]
     pub fn inverse(&self) -> DynAngularVelocity<T> {
         DynAngularVelocity::assume_from_raw(
-            AngularTags { of: self.tags.wrt, wrt: self.tags.of, basis: self.tags.basis },
+            AngularTags {
+                of: self.tags.wrt,
+                wrt: self.tags.of,
+                basis: self.tags.basis,
+            },
             -self.coords,
         )
     }
@@ -302,7 +474,15 @@ impl<T: Real> DynAngularVelocity<T> {
         rhs: &DynAngularVelocity<T>,
     ) -> Result<DynAngularVelocity<T>, SemanticError> {
         let (l, r) = (self.tags, rhs.tags);
-        ensure_chain(&checks::W2Chain, Op::Compose, l.of, r.wrt, l.wrt == r.of, self, rhs)?;
+        ensure_chain(
+            &checks::W2Chain,
+            Op::Compose,
+            l.of,
+            r.wrt,
+            l.wrt == r.of,
+            self,
+            rhs,
+        )?;
         ensure(&checks::W2Basis, Op::Compose, l.basis, r.basis, self, rhs)?;
         Ok(DynAngularVelocity::assume_from_raw(
             AngularTags { of: r.of, ..l },
@@ -316,9 +496,19 @@ impl<T: Real> DynAngularVelocity<T> {
         &self,
         r: &DynOrientation<T>,
     ) -> Result<DynAngularVelocity<T>, SemanticError> {
-        ensure(&checks::T5Basis, Op::ExpressIn, self.tags.basis, r.tags().of, self, r)?;
+        ensure(
+            &checks::T5Basis,
+            Op::ExpressIn,
+            self.tags.basis,
+            r.tags().of,
+            self,
+            r,
+        )?;
         Ok(DynAngularVelocity::assume_from_raw(
-            AngularTags { basis: r.tags().wrt, ..self.tags },
+            AngularTags {
+                basis: r.tags().wrt,
+                ..self.tags
+            },
             r.as_coords() * self.coords,
         ))
     }

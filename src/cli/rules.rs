@@ -19,8 +19,16 @@ pub fn run(id: Option<&str>, format: Format, out: &mut dyn Write) -> Result<(), 
 fn table(format: Format, out: &mut dyn Write) -> Result<(), CliError> {
     match format {
         Format::Text => {
-            let width = RULES.iter().map(|r| r.title.chars().count()).max().unwrap_or(0);
-            writeln!(out, "{:<3}  {:<15}  {:<width$}  checks", "ID", "enforcement", "rule")?;
+            let width = RULES
+                .iter()
+                .map(|r| r.title.chars().count())
+                .max()
+                .unwrap_or(0);
+            writeln!(
+                out,
+                "{:<3}  {:<15}  {:<width$}  checks",
+                "ID", "enforcement", "rule"
+            )?;
             for rule in RULES {
                 writeln!(
                     out,
@@ -36,7 +44,11 @@ fn table(format: Format, out: &mut dyn Write) -> Result<(), CliError> {
             writeln!(out, "| ID | Rule | Statement | Enforcement | Checks |")?;
             writeln!(out, "|---|---|---|---|---|")?;
             for rule in RULES {
-                let checks: Vec<_> = rule.checks.iter().map(|c| format!("`{}`", c.witness)).collect();
+                let checks: Vec<_> = rule
+                    .checks
+                    .iter()
+                    .map(|c| format!("`{}`", c.witness))
+                    .collect();
                 writeln!(
                     out,
                     "| {} | {} | {} | {} | {} |",
@@ -72,13 +84,25 @@ fn one(rule: &Rule, format: Format, out: &mut dyn Write) -> Result<(), CliError>
     writeln!(out)?;
     writeln!(out, "{}", rule.statement)?;
     writeln!(out)?;
-    writeln!(out, "Enforcement: {}. Source: {}.", rule.enforcement.label(), rule.source)?;
+    writeln!(
+        out,
+        "Enforcement: {}. Source: {}.",
+        rule.enforcement.label(),
+        rule.source
+    )?;
     if !rule.checks.is_empty() {
         writeln!(out)?;
-        writeln!(out, "Checks (compile-time witness trait, runtime check of the same name):")?;
+        writeln!(
+            out,
+            "Checks (compile-time witness trait, runtime check of the same name):"
+        )?;
         for check in rule.checks {
             writeln!(out, "{bullet} {}: {}.", check.witness, check.compares)?;
-            writeln!(out, "{bullet}   when violated: {}; fix: {}.", check.reason, check.fix)?;
+            writeln!(
+                out,
+                "{bullet}   when violated: {}; fix: {}.",
+                check.reason, check.fix
+            )?;
         }
     }
     Ok(())

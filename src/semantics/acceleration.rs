@@ -1,5 +1,6 @@
 //! `Acceleration(e|C, D, [r])`, spatial or classical (A3).
 
+use super::Real;
 use super::assertions::Rigid;
 use super::coords::MotionCoords;
 use super::macros::{relation, superposition};
@@ -8,12 +9,11 @@ use super::pose::Pose;
 use super::position::Position;
 use super::relation::{AccelKindId, AccelerationTags, MotionTags};
 use super::rules::{
-    A1Basis, A1Chain, A1Point, A3Kind, T4Basis, T4Point, T5Basis, T5Point, T6Of, T6Wrt,
-    T7Basis, T7Body, T7Point, T7RefBody,
+    A1Basis, A1Chain, A1Point, A3Kind, T4Basis, T4Point, T5Basis, T5Point, T6Of, T6Wrt, T7Basis,
+    T7Body, T7Point, T7RefBody,
 };
 use super::tags::{Basis, Body, Frame, Marker, Point};
 use super::twist::{AngularVelocity, Twist};
-use super::Real;
 
 mod sealed {
     pub trait Sealed {}
@@ -185,9 +185,7 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
         In2: A1Basis<In>,
     {
         let coupling = v_ed.cross_motion(v_dc);
-        Acceleration::assume_from_raw(
-            self.coords.add(&a_dc.coords).add(coupling.as_coords()),
-        )
+        Acceleration::assume_from_raw(self.coords.add(&a_dc.coords).add(coupling.as_coords()))
     }
 
     /// A3: the classical acceleration of the same motion, given its twist

@@ -1,6 +1,7 @@
 //! `Inertia(C, e, [r])`: the spatial inertia of a body about a point; and the spatial
 //! momentum it gives a twist.
 
+use super::Real;
 use super::acceleration::{AccelKind, Acceleration, Spatial};
 use super::assertions::Rigid;
 use super::coords::{ForceCoords, InertiaCoords};
@@ -10,13 +11,12 @@ use super::pose::Pose;
 use super::position::Position;
 use super::relation::{InertiaTags, MotionTags};
 use super::rules::{
-    A3Kind, I1Basis, I1Body, I1Inertial, I1Point, I1RefBody, I2Basis, I2Point, I2Rigid,
-    I2SumBasis, I2SumBody, I2SumPoint,
+    A3Kind, I1Basis, I1Body, I1Inertial, I1Point, I1RefBody, I2Basis, I2Point, I2Rigid, I2SumBasis,
+    I2SumBody, I2SumPoint,
 };
 use super::tags::{Basis, Body, Frame, Net, Point};
 use super::twist::Twist;
 use super::wrench::Wrench;
-use super::Real;
 
 relation! {
     /// The spatial inertia of body `Of` about point `About`, in `In`.
@@ -95,7 +95,10 @@ impl<Of: Body, About: Point, In: Basis, T: Real> Inertia<Of, About, In, T> {
     /// I2: counts this inertia as part of body `Parent`, to which `Of` is rigidly
     /// attached (fixed-joint lumping), so that it can be added to `Parent`'s inertia.
     #[inline]
-    pub fn lump_into<B0: Body, Parent: Body>(&self, _r: &Rigid<B0, Parent>) -> Inertia<Parent, About, In, T>
+    pub fn lump_into<B0: Body, Parent: Body>(
+        &self,
+        _r: &Rigid<B0, Parent>,
+    ) -> Inertia<Parent, About, In, T>
     where
         B0: I2Rigid<Of>,
     {

@@ -48,8 +48,8 @@ pub use relation::{
 };
 pub use rules::{Check, Enforcement, RULES, Rule, RuleId};
 pub use tags::{
-    Basis, BasisId, Body, BodyId, Frame, FrameId, Marker, Net, Point, PointId, Source, SourceId,
-    Tag, TagId, TagInfo, TagKind,
+    Basis, BasisId, Body, BodyId, Frame, FrameId, FrameInfo, Marker, Net, Point, PointId, Source,
+    SourceId, Tag, TagId, TagInfo, TagKind,
 };
 pub use twist::{AngularVelocity, PointVelocity, Twist};
 pub use wrench::{Force, Moment, NetWrench, Wrench};

@@ -4,11 +4,11 @@ use core::ops::Mul;
 
 use nalgebra::{Rotation3, Unit, Vector3};
 
+use super::Real;
 use super::macros::relation;
 use super::relation::OrientationTags;
 use super::rules::{O2Chain, O4Frame, O4RefFrame};
 use super::tags::Basis;
-use super::Real;
 
 relation! {
     /// The orientation of frame `Of` relative to frame `Wrt`; coordinates are always in
@@ -57,7 +57,10 @@ impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {
 
     /// O2: `R_AB.compose(R_BC) = R_AC` (matrix order).
     #[inline]
-    pub fn compose<C: Basis, B2: Basis>(&self, rhs: &Orientation<C, B2, T>) -> Orientation<C, Wrt, T>
+    pub fn compose<C: Basis, B2: Basis>(
+        &self,
+        rhs: &Orientation<C, B2, T>,
+    ) -> Orientation<C, Wrt, T>
     where
         B2: O2Chain<Of>,
     {

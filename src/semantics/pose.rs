@@ -2,6 +2,7 @@
 
 use core::ops::Mul;
 
+use super::Real;
 use super::coords::PoseCoords;
 use super::macros::relation;
 use super::orientation::Orientation;
@@ -9,7 +10,6 @@ use super::position::Position;
 use super::relation::PoseTags;
 use super::rules::{X1Axes, X1Basis, X1Origin, X1RefAxes, X1RefOrigin, X2Chain};
 use super::tags::{Basis, Frame, Point};
-use super::Real;
 
 relation! {
     /// The pose of frame `Of` relative to frame `Wrt`, with coordinates in `Wrt`'s axes.

@@ -2,13 +2,13 @@
 
 use nalgebra::Vector3;
 
+use super::Real;
 use super::macros::relation;
 use super::orientation::Orientation;
 use super::pose::Pose;
 use super::relation::PositionTags;
 use super::rules::{P2Chain, P3Basis, P5Basis, P5Point, P6Basis, P6RefPoint, P7Basis};
 use super::tags::{Basis, Frame, Point};
-use super::Real;
 
 relation! {
     /// The position of point `Of` relative to point `Wrt`, with coordinates in `In`.

@@ -190,14 +190,16 @@ impl fmt::Display for Relation {
                 "Acceleration({}|{}, {}, [{}], {})",
                 t.motion.at, t.motion.of, t.motion.wrt, t.motion.basis, t.kind
             ),
-            Relation::Wrench(t) => write!(f, "Wrench({}|{} by {}, [{}])", t.at, t.on, t.by, t.basis),
-            Relation::Moment(t) => write!(f, "Moment({}|{} by {}, [{}])", t.at, t.on, t.by, t.basis),
+            Relation::Wrench(t) => {
+                write!(f, "Wrench({}|{} by {}, [{}])", t.at, t.on, t.by, t.basis)
+            }
+            Relation::Moment(t) => {
+                write!(f, "Moment({}|{} by {}, [{}])", t.at, t.on, t.by, t.basis)
+            }
             Relation::Force(t) => write!(f, "Force({} by {}, [{}])", t.on, t.by, t.basis),
-            Relation::Momentum(t) => write!(
-                f,
-                "Momentum({}|{}, {}, [{}])",
-                t.at, t.of, t.wrt, t.basis
-            ),
+            Relation::Momentum(t) => {
+                write!(f, "Momentum({}|{}, {}, [{}])", t.at, t.of, t.wrt, t.basis)
+            }
             Relation::Inertia(t) => write!(f, "Inertia({}, {}, [{}])", t.of, t.about, t.basis),
             Relation::Rigid(t) => write!(f, "Rigid({}, {})", t.a, t.b),
         }

@@ -287,50 +287,79 @@ impl From<SourceId> for Tag {
     }
 }
 
-/// The runtime tag of a frame `{e}`: its name plus its origin, axes and body.
-///
-/// Frames compare by all four parts.
-#[derive(Clone, Copy, PartialEq, Eq, Hash)]
-pub struct FrameId {
+/// What is known about one frame: its name tag, origin, axes and body.
+#[derive(Debug, PartialEq, Eq, Hash)]
+pub struct FrameInfo {
     name: Tag,
     origin: PointId,
     axes: BasisId,
     body: BodyId,
 }
 
-impl FrameId {
+impl FrameInfo {
     pub(crate) const fn new(name: Tag, origin: PointId, axes: BasisId, body: BodyId) -> Self {
-        FrameId {
+        FrameInfo {
             name,
             origin,
             axes,
             body,
         }
     }
+}
+
+/// The runtime tag of a frame `{e}`: its name plus its origin, axes and body.
+///
+/// A pointer to interned [`FrameInfo`], 8 bytes. Frames compare by all four parts.
+#[derive(Clone, Copy)]
+pub struct FrameId(&'static FrameInfo);
+
+impl PartialEq for FrameId {
+    #[inline]
+    fn eq(&self, other: &FrameId) -> bool {
+        core::ptr::eq(self.0, other.0) || self.0 == other.0
+    }
+}
+
+impl Eq for FrameId {}
+
+impl Hash for FrameId {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        self.0.name.hash(state);
+    }
+}
+
+impl FrameId {
+    pub(crate) const fn from_info(info: &'static FrameInfo) -> Self {
+        FrameId(info)
+    }
+
+    pub(crate) fn has_info(self, info: &FrameInfo) -> bool {
+        self.0 == info
+    }
 
     /// The frame's own name tag.
     pub const fn tag(self) -> Tag {
-        self.name
+        self.0.name
     }
 
     /// The frame's name.
     pub const fn name(self) -> &'static str {
-        self.name.name()
+        self.0.name.name()
     }
 
     /// The frame's origin point.
     pub const fn origin(self) -> PointId {
-        self.origin
+        self.0.origin
     }
 
     /// The frame's axes.
     pub const fn axes(self) -> BasisId {
-        self.axes
+        self.0.axes
     }
 
     /// The body the frame is fixed to.
     pub const fn body(self) -> BodyId {
-        self.body
+        self.0.body
     }
 }
 
@@ -340,9 +369,9 @@ impl fmt::Debug for FrameId {
             f,
             "frame:{}(origin {}, axes {}, on {})",
             self.name(),
-            self.origin,
-            self.axes,
-            self.body
+            self.origin(),
+            self.axes(),
+            self.body()
         )
     }
 }
@@ -355,7 +384,7 @@ impl fmt::Display for FrameId {
 
 impl From<FrameId> for Tag {
     fn from(id: FrameId) -> Tag {
-        id.name
+        id.0.name
     }
 }
 
@@ -391,8 +420,7 @@ pub trait Body: Marker {
     /// The body's identity (never override).
     const ID: TagId = TagId::of(TagKind::Body, Self::NAME);
     /// The body's runtime tag (never override).
-    const TAG: BodyId =
-        BodyId::from_info(&TagInfo::new(TagKind::Body, Self::NAME, Self::INERTIAL));
+    const TAG: BodyId = BodyId::from_info(&TagInfo::new(TagKind::Body, Self::NAME, Self::INERTIAL));
 }
 
 /// A frame `{e}`: an origin point, axes, and the body they are fixed to.
@@ -409,12 +437,12 @@ pub trait Frame: Marker {
     /// The frame's identity (never override).
     const ID: TagId = TagId::of(TagKind::Frame, Self::NAME);
     /// The frame's runtime tag (never override).
-    const TAG: FrameId = FrameId::new(
+    const TAG: FrameId = FrameId::from_info(&FrameInfo::new(
         Tag::from_info(&TagInfo::new(TagKind::Frame, Self::NAME, false)),
         <Self::Origin as Point>::TAG,
         <Self::Axes as Basis>::TAG,
         <Self::Body as Body>::TAG,
-    );
+    ));
 }
 
 /// Who exerts a wrench: any [`Body`], or [`Net`].

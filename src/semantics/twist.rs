@@ -3,6 +3,7 @@
 
 use nalgebra::Vector3;
 
+use super::Real;
 use super::acceleration::{Acceleration, Spatial};
 use super::assertions::Rigid;
 use super::coords::MotionCoords;
@@ -19,7 +20,6 @@ use super::rules::{
 };
 use super::tags::{Basis, Body, Frame, Net, Point, Source};
 use super::wrench::Wrench;
-use super::Real;
 
 relation! {
     /// The twist of body `Of` relative to body `Wrt`, at reference point `At`, with
@@ -156,7 +156,10 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Twist<At, Of, Wrt, In, 
 
     /// T6: relabels the reference body `Wrt` as `New`, rigidly attached to it.
     #[inline]
-    pub fn rebase_rigid<W0: Body, New: Body>(&self, _r: &Rigid<W0, New>) -> Twist<At, Of, New, In, T>
+    pub fn rebase_rigid<W0: Body, New: Body>(
+        &self,
+        _r: &Rigid<W0, New>,
+    ) -> Twist<At, Of, New, In, T>
     where
         W0: T6Wrt<Wrt>,
     {
@@ -165,7 +168,10 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Twist<At, Of, Wrt, In, 
 
     /// T6: relabels the body `Of` as `New`, rigidly attached to it.
     #[inline]
-    pub fn rebody_rigid<B0: Body, New: Body>(&self, _r: &Rigid<B0, New>) -> Twist<At, New, Wrt, In, T>
+    pub fn rebody_rigid<B0: Body, New: Body>(
+        &self,
+        _r: &Rigid<B0, New>,
+    ) -> Twist<At, New, Wrt, In, T>
     where
         B0: T6Of<Of>,
     {

@@ -2,15 +2,17 @@
 
 use nalgebra::Vector3;
 
+use super::Real;
 use super::coords::ForceCoords;
 use super::macros::{relation, superposition};
 use super::orientation::Orientation;
 use super::pose::Pose;
 use super::position::Position;
 use super::relation::{ForceTags, WrenchTags};
-use super::rules::{F1Basis, F1Body, F1Point, F1Source, F2Basis, F2Point, F3Basis, F3Point, F5Body};
+use super::rules::{
+    F1Basis, F1Body, F1Point, F1Source, F2Basis, F2Point, F3Basis, F3Point, F5Body,
+};
 use super::tags::{Basis, Body, Frame, Net, Point, Source};
-use super::Real;
 
 relation! {
     /// The wrench exerted by `By` on body `On`, with moments about point `At`, in `In`.
