@@ -45,10 +45,10 @@ dyn_superposition!(DynTwist {
 });
 
 impl<T: Real> DynTwist<T> {
-    /// T3: assembles a twist from its angular and linear parts.
+    /// T3: assembles a twist from its linear (point velocity) and angular parts.
     pub fn from_parts(
-        angular: &DynAngularVelocity<T>,
         linear: &DynPointVelocity<T>,
+        angular: &DynAngularVelocity<T>,
     ) -> Result<DynTwist<T>, SemanticError> {
         let (a, l) = (angular.tags, linear.tags);
         ensure(&checks::T3Body, Op::FromParts, l.of, a.of, linear, angular)?;

@@ -63,12 +63,13 @@ impl<At: Point, B: Body, In: Basis, T: Real> Twist<At, B, B, In, T> {
 }
 
 impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Twist<At, Of, Wrt, In, T> {
-    /// T3: assembles a twist from the angular velocity and the point velocity of one
-    /// body relative to one reference, in one basis.
+    /// T3: assembles a twist from the point velocity and the angular velocity of one
+    /// body relative to one reference, in one basis. The point velocity (which carries
+    /// every tag) comes first, as in KDL's `Twist(vel, rot)`.
     #[inline]
     pub fn from_parts<Of2: Body, Wrt2: Body, In2: Basis>(
-        angular: &AngularVelocity<Of2, Wrt2, In2, T>,
         linear: &PointVelocity<At, Of, Wrt, In, T>,
+        angular: &AngularVelocity<Of2, Wrt2, In2, T>,
     ) -> Self
     where
         Of2: T3Body<Of>,
