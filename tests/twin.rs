@@ -21,14 +21,20 @@ fn fails<T: core::fmt::Debug>(result: Result<T, SemanticError>) -> (RuleId, &'st
 fn p2_no_chain() {
     let p_world_elbow = pos::<Elbow, World, World>().erase();
     let p_wrist_ee = pos::<Ee, Wrist, World>().erase();
-    assert_eq!(fails(p_world_elbow.compose(&p_wrist_ee)), (RuleId::P2, "P2Chain"));
+    assert_eq!(
+        fails(p_world_elbow.compose(&p_wrist_ee)),
+        (RuleId::P2, "P2Chain")
+    );
 }
 
 #[test]
 fn p3_mixed_bases() {
     let p_world_elbow = pos::<Elbow, World, World>().erase();
     let p_elbow_wrist = pos::<Wrist, Elbow, ToolAxes>().erase();
-    assert_eq!(fails(p_world_elbow.compose(&p_elbow_wrist)), (RuleId::P3, "P3Basis"));
+    assert_eq!(
+        fails(p_world_elbow.compose(&p_elbow_wrist)),
+        (RuleId::P3, "P3Basis")
+    );
 }
 
 #[test]
@@ -36,14 +42,20 @@ fn p4_reversed_order() {
     let p_elbow_wrist = pos::<Wrist, Elbow, World>().erase();
     let p_world_elbow = pos::<Elbow, World, World>().erase();
     // The checked twin sees that the other order would chain, and says so.
-    assert_eq!(fails(p_elbow_wrist.compose(&p_world_elbow)), (RuleId::P4, "P4Order"));
+    assert_eq!(
+        fails(p_elbow_wrist.compose(&p_world_elbow)),
+        (RuleId::P4, "P4Order")
+    );
     assert!(p_world_elbow.compose(&p_elbow_wrist).is_ok());
 }
 
 #[test]
 fn p5_change_point() {
     let p = pos::<Elbow, World, World>().erase();
-    assert_eq!(fails(p.change_point(&pos::<Ee, Wrist, World>().erase())), (RuleId::P5, "P5Point"));
+    assert_eq!(
+        fails(p.change_point(&pos::<Ee, Wrist, World>().erase())),
+        (RuleId::P5, "P5Point")
+    );
     assert_eq!(
         fails(p.change_point(&pos::<Wrist, Elbow, ToolAxes>().erase())),
         (RuleId::P5, "P5Basis")
@@ -61,7 +73,10 @@ fn p6_change_ref_point() {
         fails(p.change_ref_point(&pos::<Elbow, World, ToolAxes>().erase())),
         (RuleId::P6, "P6Basis")
     );
-    assert_eq!(fails(p.transform_by(&pose::<L1, L2>().erase())), (RuleId::P6, "P6RefPoint"));
+    assert_eq!(
+        fails(p.transform_by(&pose::<L1, L2>().erase())),
+        (RuleId::P6, "P6RefPoint")
+    );
 }
 
 #[test]
@@ -76,7 +91,10 @@ fn p7_express_in_transpose() {
 fn o2_no_chain() {
     let r_world_base = orient::<BaseAxes, World>().erase();
     let r_l1_tool = orient::<ToolAxes, L1>().erase();
-    assert_eq!(fails(r_world_base.compose(&r_l1_tool)), (RuleId::O2, "O2Chain"));
+    assert_eq!(
+        fails(r_world_base.compose(&r_l1_tool)),
+        (RuleId::O2, "O2Chain")
+    );
 }
 
 #[test]
@@ -107,7 +125,10 @@ fn x1_inconsistent_parts() {
         (good_r, pos::<L2, L1, BaseAxes>().erase(), "X1Basis"),
     ];
     for (r, p, check) in cases {
-        assert_eq!(fails(DynPose::from_parts(l2, l1, &r, &p)), (RuleId::X1, check));
+        assert_eq!(
+            fails(DynPose::from_parts(l2, l1, &r, &p)),
+            (RuleId::X1, check)
+        );
     }
 }
 
@@ -122,9 +143,15 @@ fn x2_no_chain() {
 fn v2_point_velocity() {
     let v = point_velocity::<Ee, Link1, Base, World>().erase();
     let cases = [
-        (point_velocity::<Wrist, Tool, Link1, World>().erase(), "V2Point"),
+        (
+            point_velocity::<Wrist, Tool, Link1, World>().erase(),
+            "V2Point",
+        ),
         (point_velocity::<Ee, Tool, Cart, World>().erase(), "V2Chain"),
-        (point_velocity::<Ee, Tool, Link1, ToolAxes>().erase(), "V2Basis"),
+        (
+            point_velocity::<Ee, Tool, Link1, ToolAxes>().erase(),
+            "V2Basis",
+        ),
     ];
     for (rhs, check) in cases {
         assert_eq!(fails(v.compose(&rhs)), (RuleId::V2, check));
@@ -136,10 +163,16 @@ fn w2_angular_velocity() {
     let w_base_link1 = angular_velocity::<Link1, Base, World>().erase();
     let w_link1_tool = angular_velocity::<Tool, Link1, World>().erase();
     // Reversed order: the twin names P4, the order rule every chain check enforces.
-    assert_eq!(fails(w_link1_tool.compose(&w_base_link1)), (RuleId::P4, "P4Order"));
+    assert_eq!(
+        fails(w_link1_tool.compose(&w_base_link1)),
+        (RuleId::P4, "P4Order")
+    );
     // Not chaining at all is W2's own check.
     let w_cart_tool = angular_velocity::<Tool, Cart, World>().erase();
-    assert_eq!(fails(w_base_link1.compose(&w_cart_tool)), (RuleId::W2, "W2Chain"));
+    assert_eq!(
+        fails(w_base_link1.compose(&w_cart_tool)),
+        (RuleId::W2, "W2Chain")
+    );
     assert_eq!(
         fails(w_base_link1.compose(&angular_velocity::<Tool, Link1, ToolAxes>().erase())),
         (RuleId::W2, "W2Basis")
@@ -163,14 +196,20 @@ fn t2_point_mismatch() {
 fn t2_no_chain() {
     let v_base_link1 = twist::<Ee, Link1, Base, World>().erase();
     let v_cart_tool = twist::<Ee, Tool, Cart, World>().erase();
-    assert_eq!(fails(v_base_link1.compose(&v_cart_tool)), (RuleId::T2, "T2Chain"));
+    assert_eq!(
+        fails(v_base_link1.compose(&v_cart_tool)),
+        (RuleId::T2, "T2Chain")
+    );
 }
 
 #[test]
 fn t2_mixed_bases() {
     let v_base_link1 = twist::<Ee, Link1, Base, World>().erase();
     let v_link1_tool = twist::<Ee, Tool, Link1, ToolAxes>().erase();
-    assert_eq!(fails(v_base_link1.compose(&v_link1_tool)), (RuleId::T2, "T2Basis"));
+    assert_eq!(
+        fails(v_base_link1.compose(&v_link1_tool)),
+        (RuleId::T2, "T2Basis")
+    );
 }
 
 #[test]
@@ -179,8 +218,14 @@ fn t3_inconsistent_parts() {
     let v = point_velocity::<Ee, Link1, Base, World>().erase();
     let cases = [
         (angular_velocity::<Tool, Base, World>().erase(), "T3Body"),
-        (angular_velocity::<Link1, Cart, World>().erase(), "T3RefBody"),
-        (angular_velocity::<Link1, Base, ToolAxes>().erase(), "T3Basis"),
+        (
+            angular_velocity::<Link1, Cart, World>().erase(),
+            "T3RefBody",
+        ),
+        (
+            angular_velocity::<Link1, Base, ToolAxes>().erase(),
+            "T3Basis",
+        ),
     ];
     for (w, check) in cases {
         assert_eq!(fails(DynTwist::from_parts(&v, &w)), (RuleId::T3, check));
@@ -190,7 +235,10 @@ fn t3_inconsistent_parts() {
 #[test]
 fn t4_change_point() {
     let v = twist::<Wrist, Link1, Base, World>().erase();
-    assert_eq!(fails(v.change_point(&pos::<Wrist, Ee, World>().erase())), (RuleId::T4, "T4Point"));
+    assert_eq!(
+        fails(v.change_point(&pos::<Wrist, Ee, World>().erase())),
+        (RuleId::T4, "T4Point")
+    );
     assert_eq!(
         fails(v.change_point(&pos::<Ee, Wrist, ToolAxes>().erase())),
         (RuleId::T4, "T4Basis")
@@ -255,15 +303,25 @@ fn t8_cross_products() {
         let i = inertia::<Tool, Ee, World>().erase();
         if at_wrist {
             let i = i.change_point(&pos::<Wrist, Ee, World>().erase()).unwrap();
-            i.momentum(&twist::<Wrist, Tool, Cart, World>().erase()).unwrap()
+            i.momentum(&twist::<Wrist, Tool, Cart, World>().erase())
+                .unwrap()
         } else {
-            i.momentum(&twist::<Ee, Tool, Cart, World>().erase()).unwrap()
+            i.momentum(&twist::<Ee, Tool, Cart, World>().erase())
+                .unwrap()
         }
     };
-    assert_eq!(fails(v.cross_force(&momentum(true))), (RuleId::T8, "T8Point"));
-    assert_eq!(fails(v.cross_force(&momentum(false))), (RuleId::T8, "T8Body"));
+    assert_eq!(
+        fails(v.cross_force(&momentum(true))),
+        (RuleId::T8, "T8Point")
+    );
+    assert_eq!(
+        fails(v.cross_force(&momentum(false))),
+        (RuleId::T8, "T8Body")
+    );
     let own = inertia::<Link1, Ee, World>().erase();
-    let h_cart = own.momentum(&twist::<Ee, Link1, Cart, World>().erase()).unwrap();
+    let h_cart = own
+        .momentum(&twist::<Ee, Link1, Cart, World>().erase())
+        .unwrap();
     assert_eq!(fails(v.cross_force(&h_cart)), (RuleId::T8, "T8RefBody"));
 }
 
@@ -273,9 +331,15 @@ fn a1_compose_moving() {
     let v_base_link1 = twist::<Ee, Link1, Base, World>().erase();
     let v_link1_tool = twist::<Ee, Tool, Link1, World>().erase();
     let cases = [
-        (accel::<Wrist, Tool, Link1, World, Spatial>().erase(), "A1Point"),
+        (
+            accel::<Wrist, Tool, Link1, World, Spatial>().erase(),
+            "A1Point",
+        ),
         (accel::<Ee, Tool, Cart, World, Spatial>().erase(), "A1Chain"),
-        (accel::<Ee, Tool, Link1, ToolAxes, Spatial>().erase(), "A1Basis"),
+        (
+            accel::<Ee, Tool, Link1, ToolAxes, Spatial>().erase(),
+            "A1Basis",
+        ),
     ];
     for (a, check) in cases {
         assert_eq!(
@@ -305,11 +369,17 @@ fn a3_classical_compose() {
         fails(a_classical.compose_moving(&v_base_link1, &a_link1_tool, &v_link1_tool)),
         (RuleId::A3, "A3Kind")
     );
-    assert_eq!(fails(a_classical.change_point(&pos::<Wrist, Ee, World>().erase())), (RuleId::A3, "A3Kind"));
+    assert_eq!(
+        fails(a_classical.change_point(&pos::<Wrist, Ee, World>().erase())),
+        (RuleId::A3, "A3Kind")
+    );
     let spatial = accel::<Ee, Link1, Base, World, Spatial>().erase();
     assert_eq!(fails(spatial.try_add(&a_classical)), (RuleId::A3, "A3Kind"));
     // Conversions need the twist of the same motion.
-    assert_eq!(fails(spatial.to_classical(&v_link1_tool)), (RuleId::A3, "A3Motion"));
+    assert_eq!(
+        fails(spatial.to_classical(&v_link1_tool)),
+        (RuleId::A3, "A3Motion")
+    );
     assert!(spatial.to_classical(&v_base_link1).is_ok());
 }
 
@@ -330,7 +400,10 @@ fn f1_superpose_wrenches() {
 #[test]
 fn f2_change_point() {
     let w = wrench::<Ee, Tool, Net, World>().erase();
-    assert_eq!(fails(w.change_point(&pos::<Elbow, Wrist, World>().erase())), (RuleId::F2, "F2Point"));
+    assert_eq!(
+        fails(w.change_point(&pos::<Elbow, Wrist, World>().erase())),
+        (RuleId::F2, "F2Point")
+    );
     assert_eq!(
         fails(w.change_point(&pos::<Wrist, Ee, ToolAxes>().erase())),
         (RuleId::F2, "F2Basis")
@@ -345,11 +418,19 @@ fn f3_transform() {
         (RuleId::F3, "F3Point")
     );
     assert_eq!(
-        fails(wrench::<L2, Tool, Net, World>().erase().transform_by(&x_l1_l2)),
+        fails(
+            wrench::<L2, Tool, Net, World>()
+                .erase()
+                .transform_by(&x_l1_l2)
+        ),
         (RuleId::F3, "F3Basis")
     );
     assert_eq!(
-        fails(wrench::<Ee, Tool, Net, ToolAxes>().erase().express_in(&orient::<World, ToolAxes>().erase())),
+        fails(
+            wrench::<Ee, Tool, Net, ToolAxes>()
+                .erase()
+                .express_in(&orient::<World, ToolAxes>().erase())
+        ),
         (RuleId::F3, "F3Basis")
     );
 }
@@ -376,7 +457,12 @@ fn f4_power() {
 fn f5_reaction_of_net() {
     let w = wrench::<Ee, Tool, Net, World>().erase();
     assert_eq!(fails(w.reaction()), (RuleId::F5, "F5Body"));
-    assert!(wrench::<Ee, Tool, Link1, World>().erase().reaction().is_ok());
+    assert!(
+        wrench::<Ee, Tool, Link1, World>()
+            .erase()
+            .reaction()
+            .is_ok()
+    );
 }
 
 #[test]
@@ -393,20 +479,35 @@ fn i1_newton_euler() {
     }
     let v_link1 = twist::<Ee, Tool, Link1, World>().erase();
     let a_link1 = accel::<Ee, Tool, Link1, World, Spatial>().erase();
-    assert_eq!(fails(i.newton_euler(&v_link1, &a_link1)), (RuleId::I1, "I1Inertial"));
+    assert_eq!(
+        fails(i.newton_euler(&v_link1, &a_link1)),
+        (RuleId::I1, "I1Inertial")
+    );
     let v = twist::<Ee, Tool, World, World>().erase();
     let a_cart = accel::<Ee, Tool, Cart, World, Spatial>().erase();
-    assert_eq!(fails(i.newton_euler(&v, &a_cart)), (RuleId::I1, "I1RefBody"));
+    assert_eq!(
+        fails(i.newton_euler(&v, &a_cart)),
+        (RuleId::I1, "I1RefBody")
+    );
     let classical = accel::<Ee, Tool, World, World, Classical>().erase();
-    assert_eq!(fails(i.newton_euler(&v, &classical)), (RuleId::A3, "A3Kind"));
+    assert_eq!(
+        fails(i.newton_euler(&v, &classical)),
+        (RuleId::A3, "A3Kind")
+    );
     assert!(i.newton_euler(&v, &a).is_ok());
 }
 
 #[test]
 fn i2_inertia() {
     let i = inertia::<Tool, Ee, World>().erase();
-    assert_eq!(fails(i.change_point(&pos::<Elbow, Wrist, World>().erase())), (RuleId::I2, "I2Point"));
-    assert_eq!(fails(i.change_point(&pos::<Wrist, Ee, ToolAxes>().erase())), (RuleId::I2, "I2Basis"));
+    assert_eq!(
+        fails(i.change_point(&pos::<Elbow, Wrist, World>().erase())),
+        (RuleId::I2, "I2Point")
+    );
+    assert_eq!(
+        fails(i.change_point(&pos::<Wrist, Ee, ToolAxes>().erase())),
+        (RuleId::I2, "I2Basis")
+    );
     let cases = [
         (inertia::<Link1, Ee, World>().erase(), "I2SumBody"),
         (inertia::<Tool, Wrist, World>().erase(), "I2SumPoint"),
@@ -415,7 +516,10 @@ fn i2_inertia() {
     for (rhs, check) in cases {
         assert_eq!(fails(i.try_add(&rhs)), (RuleId::I2, check));
     }
-    assert_eq!(fails(i.lump_into(&rigid::<Link1, Base>().erase())), (RuleId::I2, "I2Rigid"));
+    assert_eq!(
+        fails(i.lump_into(&rigid::<Link1, Base>().erase())),
+        (RuleId::I2, "I2Rigid")
+    );
 }
 
 /// G3 has no compile-fail case (it is the boundary itself): a checked value enters the
@@ -434,4 +538,39 @@ fn g3_boundary() {
     let r = rigid::<Tool, Link1>().erase();
     assert!(r.try_typed::<Tool, Link1>().is_ok());
     assert_eq!(r.try_typed::<Link1, Tool>().unwrap_err().rule(), RuleId::G3);
+}
+
+#[test]
+fn t2_seed_missing_change_point() {
+    let v_prev = twist::<Joint1, Body1, World, Root1>().erase();
+    let a_prev = accel::<Joint1, Body1, World, Root1, Spatial>().erase();
+    let r_prev = orient::<Root1, Root2>().erase();
+    let v_joint = twist::<Joint2, Body2, Body1, Root2>().erase();
+    let a_joint = accel::<Joint2, Body2, Body1, Root2, Spatial>().erase();
+    let v_cc = v_prev.express_in(&r_prev).unwrap();
+    assert_eq!(fails(v_cc.compose(&v_joint)), (RuleId::T2, "T2Point"));
+    let a_cc = a_prev.express_in(&r_prev).unwrap();
+    let v_ed = twist::<Joint1, Body1, World, Root2>().erase();
+    let v_dc = twist::<Joint1, Body2, Body1, Root2>().erase();
+    assert_eq!(
+        fails(a_cc.compose_moving(&v_ed, &a_joint, &v_dc)),
+        (RuleId::A1, "A1Point")
+    );
+}
+
+#[test]
+fn t2_seed_missing_change_coordinates() {
+    let v_prev = twist::<Joint1, Body1, World, Root1>().erase();
+    let a_prev = accel::<Joint1, Body1, World, Root1, Spatial>().erase();
+    let p_joint = pos::<Joint2, Joint1, Root1>().erase();
+    let v_joint = twist::<Joint2, Body2, Body1, Root2>().erase();
+    let a_joint = accel::<Joint2, Body2, Body1, Root2, Spatial>().erase();
+    let v_cp = v_prev.change_point(&p_joint).unwrap();
+    assert_eq!(fails(v_cp.compose(&v_joint)), (RuleId::T2, "T2Basis"));
+    let a_cp = a_prev.change_point(&p_joint).unwrap();
+    let v_dc = twist::<Joint2, Body2, Body1, Root1>().erase();
+    assert_eq!(
+        fails(a_cp.compose_moving(&v_cp, &a_joint, &v_dc)),
+        (RuleId::A1, "A1Basis")
+    );
 }

@@ -50,7 +50,10 @@ fn every_compile_time_rule_has_a_case_named_after_it() {
     }
     for stem in &stems {
         let id = stem.split('_').next().unwrap_or_default();
-        assert!(RuleId::parse(id).is_some(), "{stem}.rs is not named after a rule");
+        assert!(
+            RuleId::parse(id).is_some(),
+            "{stem}.rs is not named after a rule"
+        );
     }
 }
 
@@ -65,7 +68,7 @@ fn every_witness_is_exercised_and_every_snapshot_names_its_rule() {
         assert!(
             stderr
                 .lines()
-                .any(|l| l.starts_with("error[E0277]: ") && l.contains(&format!("{id}"))),
+                .any(|l| l.starts_with("error[E0277]: ") && l.contains(id)),
             "{stem}.stderr has no error message naming {id}"
         );
         for rule in RULES {
@@ -84,7 +87,10 @@ fn every_witness_is_exercised_and_every_snapshot_names_its_rule() {
         .map(|c| c.witness)
         .filter(|w| !seen.contains(w))
         .collect();
-    assert!(missing.is_empty(), "witnesses with no compile-fail case: {missing:?}");
+    assert!(
+        missing.is_empty(),
+        "witnesses with no compile-fail case: {missing:?}"
+    );
 }
 
 #[test]
@@ -92,6 +98,9 @@ fn every_compile_fail_case_has_a_runtime_twin() {
     let twins = fs::read_to_string("tests/twin.rs").expect("tests/twin.rs exists");
     for stem in case_stems() {
         let name = format!("fn {}()", stem.to_lowercase());
-        assert!(twins.contains(&name), "tests/twin.rs has no `{name}` for tests/ui/{stem}.rs");
+        assert!(
+            twins.contains(&name),
+            "tests/twin.rs has no `{name}` for tests/ui/{stem}.rs"
+        );
     }
 }

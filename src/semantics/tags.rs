@@ -233,7 +233,7 @@ kind_ids! {
 }
 
 impl BodyId {
-    /// Whether the body is asserted to be an inertial reference (see [`Inertial`]).
+    /// Whether the body is asserted to be an inertial reference (see [`Inertial`](crate::semantics::Inertial)).
     pub const fn is_inertial(self) -> bool {
         self.0.is_inertial()
     }
@@ -415,7 +415,7 @@ pub trait Basis: Marker {
 /// A rigid body `C`.
 pub trait Body: Marker {
     /// Whether the body is an inertial reference. Set by `tags! { unsafe inertial body … }`
-    /// together with the [`Inertial`] impl; never set it by hand.
+    /// together with the [`Inertial`](crate::semantics::Inertial) impl; never set it by hand.
     const INERTIAL: bool = false;
     /// The body's identity (never override).
     const ID: TagId = TagId::of(TagKind::Body, Self::NAME);

@@ -21,6 +21,13 @@ semdyn::tags! {
     pub link L2 = "l2";
     pub link L3 = "l3";
     pub frame ToolFrame = "tool_frame": origin Ee, axes ToolAxes, body Tool;
+    // The seed thesis's names (section 3.3.2): joint points, segment bodies, root bases.
+    pub point Joint1 = "joint_1";
+    pub point Joint2 = "joint_2";
+    pub body Body1 = "body_1";
+    pub body Body2 = "body_2";
+    pub basis Root1 = "root_1";
+    pub basis Root2 = "root_2";
 }
 
 /// A position with fixed nonzero coordinates.
