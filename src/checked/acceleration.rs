@@ -183,17 +183,16 @@ impl<T: Real> DynAcceleration<T> {
             self,
             a_dc,
         )?;
-        let motion_twist = |m: MotionTags| Relation::Twist(m);
         ensure_operand(
             &runtime_checks::A1Motion,
             Op::ComposeMoving,
-            motion_twist(l),
+            Relation::Twist(l),
             v_ed.relation(),
         )?;
         ensure_operand(
             &runtime_checks::A1Motion,
             Op::ComposeMoving,
-            motion_twist(MotionTags {
+            Relation::Twist(MotionTags {
                 at: l.at,
                 basis: l.basis,
                 ..r

@@ -342,23 +342,12 @@ where
     A: Describe + ?Sized,
     B: Describe + ?Sized,
 {
-    if expected == found {
-        Ok(())
+    let check = if reversed && expected != found {
+        &runtime_checks::P4Order
     } else {
-        let check = if reversed {
-            &runtime_checks::P4Order
-        } else {
-            check
-        };
-        Err(mismatch(
-            check,
-            op,
-            expected.into(),
-            found.into(),
-            lhs.relation(),
-            rhs.relation(),
-        ))
-    }
+        check
+    };
+    ensure(check, op, expected, found, lhs, rhs)
 }
 
 /// Requires `body` to be inertial.

@@ -1,8 +1,8 @@
 //! [`DynInertia`], [`DynMomentum`]: the checked twins of inertia and momentum.
 
 use super::error::{Op, SemanticError, ensure, ensure_inertial, ensure_kind};
-use super::macros::{dyn_relation, dyn_superposition};
-use super::{DynAcceleration, DynOrientation, DynPose, DynPosition, DynRigid, DynTwist, DynWrench};
+use super::macros::{dyn_point_and_basis_changes, dyn_relation, dyn_superposition};
+use super::{DynAcceleration, DynRigid, DynTwist, DynWrench};
 use crate::semantics::rules::checks;
 use crate::semantics::{
     AccelKindId, ForceCoords, InertiaCoords, InertiaTags, MotionTags, Real, SourceId, WrenchTags,
@@ -13,6 +13,13 @@ dyn_relation! {
     /// [`Inertia`](crate::semantics::Inertia).
     DynInertia, InertiaTags, InertiaCoords, Inertia
 }
+
+dyn_point_and_basis_changes!(
+    DynInertia, InertiaTags { point: about, basis: basis },
+    change_point: "I2: the parallel-axis shift to another point." [I2Point, I2Basis],
+    express_in: "I2: the same inertia in the rotation's reference basis (`R·I·Rᵀ`)." [I2Basis],
+    transform_by: "I2: re-expresses and shifts with a pose." [I2Point, I2Basis],
+);
 
 dyn_superposition!(DynInertia {
     I2SumBody: of,
@@ -25,84 +32,6 @@ impl<T: Real> DynInertia<T> {
     #[inline]
     pub fn mass(&self) -> T {
         self.coords.mass
-    }
-
-    /// I2: the parallel-axis shift to another point.
-    #[inline]
-    pub fn change_point(&self, q: &DynPosition<T>) -> Result<DynInertia<T>, SemanticError> {
-        ensure(
-            &checks::I2Point,
-            Op::ChangePoint,
-            self.tags.about,
-            q.tags().wrt,
-            self,
-            q,
-        )?;
-        ensure(
-            &checks::I2Basis,
-            Op::ChangePoint,
-            self.tags.basis,
-            q.tags().basis,
-            self,
-            q,
-        )?;
-        Ok(DynInertia::assume_from_raw(
-            InertiaTags {
-                about: q.tags().of,
-                ..self.tags
-            },
-            self.coords.shift(q.as_coords()),
-        ))
-    }
-
-    /// I2: the same inertia in the rotation's reference basis.
-    #[inline]
-    pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynInertia<T>, SemanticError> {
-        ensure(
-            &checks::I2Basis,
-            Op::ExpressIn,
-            self.tags.basis,
-            r.tags().of,
-            self,
-            r,
-        )?;
-        Ok(DynInertia::assume_from_raw(
-            InertiaTags {
-                basis: r.tags().wrt,
-                ..self.tags
-            },
-            self.coords.rotate(r.as_coords()),
-        ))
-    }
-
-    /// I2: re-expresses and shifts with a pose.
-    #[inline]
-    pub fn transform_by(&self, x: &DynPose<T>) -> Result<DynInertia<T>, SemanticError> {
-        let (src, dst) = (x.tags().of, x.tags().wrt);
-        ensure(
-            &checks::I2Point,
-            Op::TransformBy,
-            self.tags.about,
-            src.origin(),
-            self,
-            x,
-        )?;
-        ensure(
-            &checks::I2Basis,
-            Op::TransformBy,
-            self.tags.basis,
-            src.axes(),
-            self,
-            x,
-        )?;
-        Ok(DynInertia::assume_from_raw(
-            InertiaTags {
-                of: self.tags.of,
-                about: dst.origin(),
-                basis: dst.axes(),
-            },
-            self.coords.transform(x.as_coords()),
-        ))
     }
 
     /// I2: counts this inertia as part of the body it is rigidly attached to.

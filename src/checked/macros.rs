@@ -107,5 +107,132 @@ macro_rules! dyn_superposition {
     };
 }
 
+/// `change_point`, `express_in` and `transform_by` (each with its `*_unchecked` twin) for
+/// a checked relation whose tags have one reference point and one basis, with the rule
+/// checks of its family (T4/T5 motion, F2/F3 force, I2 inertia).
+macro_rules! dyn_point_and_basis_changes {
+    (
+        $name:ident, $tags:ident { point: $pf:ident, basis: $bf:ident },
+        change_point: $cp_doc:literal [$cp_point:ident, $cp_basis:ident],
+        express_in: $ex_doc:literal [$ex_basis:ident],
+        transform_by: $tr_doc:literal [$tr_point:ident, $tr_basis:ident] $(,)?
+    ) => {
+        impl<T: $crate::semantics::Real> $name<T> {
+            #[doc = $cp_doc]
+            #[inline]
+            pub fn change_point(
+                &self,
+                q: &$crate::checked::DynPosition<T>,
+            ) -> Result<Self, $crate::checked::SemanticError> {
+                use $crate::checked::error::{Op, ensure};
+                use $crate::semantics::rules::checks;
+                ensure(
+                    &checks::$cp_point,
+                    Op::ChangePoint,
+                    self.tags.$pf,
+                    q.tags().wrt,
+                    self,
+                    q,
+                )?;
+                ensure(
+                    &checks::$cp_basis,
+                    Op::ChangePoint,
+                    self.tags.$bf,
+                    q.tags().basis,
+                    self,
+                    q,
+                )?;
+                Ok(self.change_point_unchecked(q))
+            }
+
+            /// [`change_point`](Self::change_point) without the checks.
+            #[inline]
+            pub fn change_point_unchecked(&self, q: &$crate::checked::DynPosition<T>) -> Self {
+                Self::assume_from_raw(
+                    $tags {
+                        $pf: q.tags().of,
+                        ..self.tags
+                    },
+                    self.coords.shift(q.as_coords()),
+                )
+            }
+
+            #[doc = $ex_doc]
+            #[inline]
+            pub fn express_in(
+                &self,
+                r: &$crate::checked::DynOrientation<T>,
+            ) -> Result<Self, $crate::checked::SemanticError> {
+                use $crate::checked::error::{Op, ensure};
+                use $crate::semantics::rules::checks;
+                ensure(
+                    &checks::$ex_basis,
+                    Op::ExpressIn,
+                    self.tags.$bf,
+                    r.tags().of,
+                    self,
+                    r,
+                )?;
+                Ok(self.express_in_unchecked(r))
+            }
+
+            /// [`express_in`](Self::express_in) without the checks.
+            #[inline]
+            pub fn express_in_unchecked(&self, r: &$crate::checked::DynOrientation<T>) -> Self {
+                Self::assume_from_raw(
+                    $tags {
+                        $bf: r.tags().wrt,
+                        ..self.tags
+                    },
+                    self.coords.rotate(r.as_coords()),
+                )
+            }
+
+            #[doc = $tr_doc]
+            #[inline]
+            pub fn transform_by(
+                &self,
+                x: &$crate::checked::DynPose<T>,
+            ) -> Result<Self, $crate::checked::SemanticError> {
+                use $crate::checked::error::{Op, ensure};
+                use $crate::semantics::rules::checks;
+                let src = x.tags().of;
+                ensure(
+                    &checks::$tr_point,
+                    Op::TransformBy,
+                    self.tags.$pf,
+                    src.origin(),
+                    self,
+                    x,
+                )?;
+                ensure(
+                    &checks::$tr_basis,
+                    Op::TransformBy,
+                    self.tags.$bf,
+                    src.axes(),
+                    self,
+                    x,
+                )?;
+                Ok(self.transform_by_unchecked(x))
+            }
+
+            /// [`transform_by`](Self::transform_by) without the checks.
+            #[inline]
+            pub fn transform_by_unchecked(&self, x: &$crate::checked::DynPose<T>) -> Self {
+                let dst = x.tags().wrt;
+                Self::assume_from_raw(
+                    $tags {
+                        $pf: dst.origin(),
+                        $bf: dst.axes(),
+                        ..self.tags
+                    },
+                    self.coords.transform(x.as_coords()),
+                )
+            }
+        }
+    };
+}
+
+pub(crate) use dyn_point_and_basis_changes;
 pub(crate) use dyn_relation;
 pub(crate) use dyn_superposition;

@@ -4,10 +4,8 @@
 use nalgebra::Vector3;
 
 use super::error::{Op, SemanticError, ensure, ensure_chain, ensure_inertial};
-use super::macros::{dyn_relation, dyn_superposition};
-use super::{
-    DynAcceleration, DynMomentum, DynOrientation, DynPose, DynPosition, DynRigid, DynWrench,
-};
+use super::macros::{dyn_point_and_basis_changes, dyn_relation, dyn_superposition};
+use super::{DynAcceleration, DynMomentum, DynOrientation, DynRigid, DynWrench};
 use crate::semantics::rules::checks;
 use crate::semantics::{
     AccelKindId, AccelerationTags, AngularTags, MotionCoords, MotionTags, Real, SourceId,
@@ -36,6 +34,13 @@ dyn_relation! {
     /// ```
     DynTwist, MotionTags, MotionCoords, Twist
 }
+
+dyn_point_and_basis_changes!(
+    DynTwist, MotionTags { point: at, basis: basis },
+    change_point: "T4: the same motion at another point." [T4Point, T4Basis],
+    express_in: "T5: the same twist in the rotation's reference basis." [T5Basis],
+    transform_by: "T5: the Plücker motion transform." [T5Point, T5Basis],
+);
 
 dyn_superposition!(DynTwist {
     T7Point: at,
@@ -137,103 +142,6 @@ impl<T: Real> DynTwist<T> {
                 ..self.tags
             },
             self.coords.add(&rhs.coords),
-        )
-    }
-
-    /// T4: the same motion at another point.
-    #[inline]
-    pub fn change_point(&self, q: &DynPosition<T>) -> Result<DynTwist<T>, SemanticError> {
-        ensure(
-            &checks::T4Point,
-            Op::ChangePoint,
-            self.tags.at,
-            q.tags().wrt,
-            self,
-            q,
-        )?;
-        ensure(
-            &checks::T4Basis,
-            Op::ChangePoint,
-            self.tags.basis,
-            q.tags().basis,
-            self,
-            q,
-        )?;
-        Ok(self.change_point_unchecked(q))
-    }
-
-    /// [`change_point`](Self::change_point) without the checks.
-    #[inline]
-    pub fn change_point_unchecked(&self, q: &DynPosition<T>) -> DynTwist<T> {
-        DynTwist::assume_from_raw(
-            MotionTags {
-                at: q.tags().of,
-                ..self.tags
-            },
-            self.coords.shift(q.as_coords()),
-        )
-    }
-
-    /// T5: the same twist in the rotation's reference basis.
-    #[inline]
-    pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynTwist<T>, SemanticError> {
-        ensure(
-            &checks::T5Basis,
-            Op::ExpressIn,
-            self.tags.basis,
-            r.tags().of,
-            self,
-            r,
-        )?;
-        Ok(self.express_in_unchecked(r))
-    }
-
-    /// [`express_in`](Self::express_in) without the checks.
-    #[inline]
-    pub fn express_in_unchecked(&self, r: &DynOrientation<T>) -> DynTwist<T> {
-        DynTwist::assume_from_raw(
-            MotionTags {
-                basis: r.tags().wrt,
-                ..self.tags
-            },
-            self.coords.rotate(r.as_coords()),
-        )
-    }
-
-    /// T5: the Plücker motion transform.
-    #[inline]
-    pub fn transform_by(&self, x: &DynPose<T>) -> Result<DynTwist<T>, SemanticError> {
-        let src = x.tags().of;
-        ensure(
-            &checks::T5Point,
-            Op::TransformBy,
-            self.tags.at,
-            src.origin(),
-            self,
-            x,
-        )?;
-        ensure(
-            &checks::T5Basis,
-            Op::TransformBy,
-            self.tags.basis,
-            src.axes(),
-            self,
-            x,
-        )?;
-        Ok(self.transform_by_unchecked(x))
-    }
-
-    /// [`transform_by`](Self::transform_by) without the checks.
-    #[inline]
-    pub fn transform_by_unchecked(&self, x: &DynPose<T>) -> DynTwist<T> {
-        let dst = x.tags().wrt;
-        DynTwist::assume_from_raw(
-            MotionTags {
-                at: dst.origin(),
-                basis: dst.axes(),
-                ..self.tags
-            },
-            self.coords.transform(x.as_coords()),
         )
     }
 

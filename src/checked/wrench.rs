@@ -2,9 +2,9 @@
 
 use nalgebra::Vector3;
 
+use super::DynOrientation;
 use super::error::{Op, SemanticError, ensure};
-use super::macros::{dyn_relation, dyn_superposition};
-use super::{DynOrientation, DynPose, DynPosition};
+use super::macros::{dyn_point_and_basis_changes, dyn_relation, dyn_superposition};
 use crate::semantics::rules::checks;
 use crate::semantics::{ForceCoords, ForceTags, Real, SourceId, WrenchTags};
 
@@ -13,6 +13,13 @@ dyn_relation! {
     /// [`Wrench`](crate::semantics::Wrench).
     DynWrench, WrenchTags, ForceCoords, Wrench
 }
+
+dyn_point_and_basis_changes!(
+    DynWrench, WrenchTags { point: at, basis: basis },
+    change_point: "F2: the same wrench about another point." [F2Point, F2Basis],
+    express_in: "F3: the same wrench in the rotation's reference basis." [F3Basis],
+    transform_by: "F3: the dual (force) Plücker transform." [F3Point, F3Basis],
+);
 
 dyn_superposition!(DynWrench {
     F1Point: at,
@@ -64,103 +71,6 @@ impl<T: Real> DynWrench<T> {
                 basis: t.basis,
             },
             self.coords.force,
-        )
-    }
-
-    /// F2: the same wrench about another point.
-    #[inline]
-    pub fn change_point(&self, q: &DynPosition<T>) -> Result<DynWrench<T>, SemanticError> {
-        ensure(
-            &checks::F2Point,
-            Op::ChangePoint,
-            self.tags.at,
-            q.tags().wrt,
-            self,
-            q,
-        )?;
-        ensure(
-            &checks::F2Basis,
-            Op::ChangePoint,
-            self.tags.basis,
-            q.tags().basis,
-            self,
-            q,
-        )?;
-        Ok(self.change_point_unchecked(q))
-    }
-
-    /// [`change_point`](Self::change_point) without the checks.
-    #[inline]
-    pub fn change_point_unchecked(&self, q: &DynPosition<T>) -> DynWrench<T> {
-        DynWrench::assume_from_raw(
-            WrenchTags {
-                at: q.tags().of,
-                ..self.tags
-            },
-            self.coords.shift(q.as_coords()),
-        )
-    }
-
-    /// F3: the same wrench in the rotation's reference basis.
-    #[inline]
-    pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynWrench<T>, SemanticError> {
-        ensure(
-            &checks::F3Basis,
-            Op::ExpressIn,
-            self.tags.basis,
-            r.tags().of,
-            self,
-            r,
-        )?;
-        Ok(self.express_in_unchecked(r))
-    }
-
-    /// [`express_in`](Self::express_in) without the checks.
-    #[inline]
-    pub fn express_in_unchecked(&self, r: &DynOrientation<T>) -> DynWrench<T> {
-        DynWrench::assume_from_raw(
-            WrenchTags {
-                basis: r.tags().wrt,
-                ..self.tags
-            },
-            self.coords.rotate(r.as_coords()),
-        )
-    }
-
-    /// F3: the dual (force) Plücker transform.
-    #[inline]
-    pub fn transform_by(&self, x: &DynPose<T>) -> Result<DynWrench<T>, SemanticError> {
-        let src = x.tags().of;
-        ensure(
-            &checks::F3Point,
-            Op::TransformBy,
-            self.tags.at,
-            src.origin(),
-            self,
-            x,
-        )?;
-        ensure(
-            &checks::F3Basis,
-            Op::TransformBy,
-            self.tags.basis,
-            src.axes(),
-            self,
-            x,
-        )?;
-        Ok(self.transform_by_unchecked(x))
-    }
-
-    /// [`transform_by`](Self::transform_by) without the checks.
-    #[inline]
-    pub fn transform_by_unchecked(&self, x: &DynPose<T>) -> DynWrench<T> {
-        let dst = x.tags().wrt;
-        DynWrench::assume_from_raw(
-            WrenchTags {
-                at: dst.origin(),
-                basis: dst.axes(),
-                ..self.tags
-            },
-            self.coords.transform(x.as_coords()),
         )
     }
 

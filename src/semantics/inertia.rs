@@ -165,6 +165,10 @@ relation! {
     /// The spatial momentum `I·v` of body `Of` moving relative to `Wrt`, about `At`, in
     /// `In`: a force-like vector (angular momentum about `At`, linear momentum).
     ///
+    /// | De Laet | Drake | coordinates |
+    /// |---|---|---|
+    /// | `Inertia(Of, At, [In])·Twist(At\|Of, Wrt, [In])` | `L_WrtOf_In` (about `At`) | [`ForceCoords`]: `moment` = angular momentum, `force` = linear momentum |
+    ///
     /// Produced by [`Inertia::momentum`], consumed by [`Twist::cross_force`].
     Momentum [At: Point, Of: Body, Wrt: Body, In: Basis] ForceCoords,
     Momentum(MotionTags { at: At::TAG, of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })

@@ -147,6 +147,10 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
 
 relation! {
     /// The moment part of a wrench: the moment about `At` of what `By` exerts on `On`.
+    ///
+    /// | De Laet / kindyngen | Drake | coordinates |
+    /// |---|---|---|
+    /// | `Torque(At\|On by By, [In])` | `τ_OnAt_In` | `Vector3` |
     Moment [At: Point, On: Body, By: Source, In: Basis] Vector3,
     Moment(WrenchTags { at: At::TAG, on: On::TAG, by: By::SOURCE, basis: In::TAG })
 }
@@ -169,6 +173,10 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Moment<At, On, By, In,
 
 relation! {
     /// The force part of a wrench: the force `By` exerts on `On` (no reference point).
+    ///
+    /// | De Laet / kindyngen | Drake | coordinates |
+    /// |---|---|---|
+    /// | `Force(On by By, [In])` | `f_On_In` | `Vector3` |
     Force [On: Body, By: Source, In: Basis] Vector3,
     Force(ForceTags { on: On::TAG, by: By::SOURCE, basis: In::TAG })
 }
