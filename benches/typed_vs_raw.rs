@@ -60,6 +60,7 @@ macro_rules! typed_steps {
     }};
 }
 
+#[inline(never)]
 fn typed(c: &Chain) -> (Pose<L7, L0>, Twist<L7, L7, L0, L7>) {
     let x01 = Pose::<L1, L0>::assume_from_raw(c.x[0]);
     let v1 = Twist::<L1, L1, L0, L1>::assume_from_raw(c.vj[0]);
@@ -67,6 +68,7 @@ fn typed(c: &Chain) -> (Pose<L7, L0>, Twist<L7, L7, L0, L7>) {
 }
 
 /// The same arithmetic, written by hand on nalgebra matrices and vectors.
+#[inline(never)]
 fn raw(c: &Chain) -> ((Matrix3<f64>, Vector3<f64>), (Vector3<f64>, Vector3<f64>)) {
     let mut r = *c.x[0].rotation.matrix();
     let mut p = c.x[0].translation;

@@ -14,6 +14,17 @@ dyn_relation! {
 }
 
 impl<T: Real> DynOrientation<T> {
+    /// The orientation of a frame relative to itself.
+    pub fn identity(basis: crate::semantics::BasisId) -> DynOrientation<T> {
+        DynOrientation::assume_from_raw(
+            OrientationTags {
+                of: basis,
+                wrt: basis,
+            },
+            Rotation3::identity(),
+        )
+    }
+
     /// O1: the orientation of `wrt` relative to `of`.
     #[inline]
     pub fn inverse(&self) -> DynOrientation<T> {
