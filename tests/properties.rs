@@ -27,7 +27,7 @@ use semdyn::checked::{
 use semdyn::semantics::{
     Acceleration, Basis, Body, Classical, ForceCoords, Inertia, InertiaCoords, MotionCoords,
     MotionTags, Net, NetWrench, Orientation, Point, Pose, PoseCoords, Position, Rigid, RuleId,
-    Twist, World, Wrench,
+    Term, Twist, World, Wrench,
 };
 
 semdyn::tags! {
@@ -305,6 +305,8 @@ prop_compose! {
 enum Obs {
     Twist(DynTwist),
     Accel(DynAcceleration),
+    AccelTerm(Term<DynAcceleration>),
+    WrenchTerm(Term<DynWrench>),
     Wrench(DynWrench),
     Inertia(DynInertia),
     Momentum(DynMomentum),
@@ -319,6 +321,8 @@ impl PartialEq for Obs {
         match (self, other) {
             (Obs::Twist(a), Obs::Twist(b)) => a == b,
             (Obs::Accel(a), Obs::Accel(b)) => a == b,
+            (Obs::AccelTerm(a), Obs::AccelTerm(b)) => a == b,
+            (Obs::WrenchTerm(a), Obs::WrenchTerm(b)) => a == b,
             (Obs::Wrench(a), Obs::Wrench(b)) => a == b,
             (Obs::Inertia(a), Obs::Inertia(b)) => a == b,
             (Obs::Momentum(a), Obs::Momentum(b)) => a == b,
@@ -345,6 +349,8 @@ macro_rules! obs_from {
 obs_from! {
     DynTwist => Twist;
     DynAcceleration => Accel;
+    Term<DynAcceleration> => AccelTerm;
+    Term<DynWrench> => WrenchTerm;
     DynWrench => Wrench;
     DynInertia => Inertia;
     DynMomentum => Momentum;
@@ -545,8 +551,11 @@ fn step_checked(n: usize, s: &DynState, e: &DynEnv, log: &mut Vec<Obs>) -> DynSt
             let a_wh = ok(a0.compose_moving(&s.v, &e.a_ah, &e.v_ah));
             log.push(a_wh.into());
             let v_wh = ok(s.v.compose(&e.v_ah));
-            let a_wa =
-                ok(ok(a_wh.try_sub(&coupling)).compose_moving(&v_wh, &e.a_ha, &e.v_ah.inverse()));
+            let a_wa = ok(ok(a_wh.try_sub_term(&coupling)).compose_moving(
+                &v_wh,
+                &e.a_ha,
+                &e.v_ah.inverse(),
+            ));
             log.push(a_wa.into());
             let a_out = ok(ok(a_wa.change_point(&e.q)).express_in(&e.r_ab));
             log.push(a_out.into());
@@ -565,7 +574,7 @@ fn step_checked(n: usize, s: &DynState, e: &DynEnv, log: &mut Vec<Obs>) -> DynSt
             log.push(ok(s.v.power(&f)).into());
             log.push(ok(s.v.dot(&s.w)).into());
             DynState {
-                w: ok(ok((s.w * e.k).try_add(&f)).try_sub(&g)) * 0.5,
+                w: ok(ok((s.w * e.k).try_add(&f)).try_sub_term(&g)) * 0.5,
                 ..*s
             }
         }
@@ -940,7 +949,8 @@ proptest! {
         let (nv, ni) = (norm_m(v.as_coords()), norm_i(i.as_coords()));
         let scale = nv * ni * (norm_m(a.as_coords()) + nv * nv);
         close("v·f", &[power], &[rate], scale)?;
-        let gyro = v.dot(&v.cross_force(&i.momentum(&v)));
+        // The term alone, superposed on a zero wrench of the same tags.
+        let gyro = v.dot(&(Wrench::zero() + v.cross_force(&i.momentum(&v))));
         close("v·(v ×* Iv)", &[gyro], &[0.0], nv * nv * nv * ni)?;
         prop_assert_eq!(v.power(&f).to_bits(), power.to_bits());
     }
@@ -1025,10 +1035,16 @@ proptest! {
         let points = ["pa", "pb", "world"];
         let bodies = ["arm", "hand", "world"];
         let bases = ["ba", "bb", "world"];
+        // The world is the inertial body: named through world_body(), never body().
+        let mut body = |i: usize| match bodies[i] {
+            "world" => names.world_body(),
+            name => names.body(name).expect("valid name"),
+        };
+        let (of_tag, wrt_tag) = (body(of), body(wrt));
         let tags = MotionTags {
             at: names.point(points[at]).expect("valid name"),
-            of: names.body(bodies[of]).expect("valid name"),
-            wrt: names.body(bodies[wrt]).expect("valid name"),
+            of: of_tag,
+            wrt: wrt_tag,
             basis: names.basis(bases[basis]).expect("valid name"),
         };
         let d = DynTwist::assume_from_raw(tags, coords);

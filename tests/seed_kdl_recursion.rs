@@ -44,9 +44,10 @@ fn acceleration_step<Jp: Point, Ji: Point, Bp: Body, Bi: Body, Bw: Body, Rp: Bas
     let a_i = a_cc.compose_moving(v_cc, a_joint, v_joint); // (3.31)
 
     // (3.23), (3.24): a_i = a_cc (compose) a_J (superpose) bias, bias = v_i × S·q̇.
-    // v_i × vJ = v_cc × vJ because vJ × vJ = 0; cross_motion types it as a
-    // contribution to A(Body_i wrt Body_w) at joint_i in [root_i] (T8, A1) ...
-    let bias: Acceleration<Ji, Bi, Bw, Ri> = v_cc.cross_motion(v_joint);
+    // v_i × vJ = v_cc × vJ because vJ × vJ = 0; cross_motion types it as a term of
+    // A(Body_i wrt Body_w) at joint_i in [root_i] (T8, A1): a contribution, not the
+    // acceleration itself ...
+    let bias: Term<Acceleration<Ji, Bi, Bw, Ri>> = v_cc.cross_motion(v_joint);
     // ... so it superposes on a_i (identical tags, T7), and what remains is the plain
     // sum of a_cc and a_J: the composition is a sum only once the bias is accounted for.
     // (Equal up to rounding: (a + b + c) - c is not bit-equal to a + b.)

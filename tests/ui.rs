@@ -1,6 +1,6 @@
 //! Compile-time enforcement: every rule that can be violated in code is a compile error
 //! whose message names the rule (trybuild, pinned `.stderr` in `tests/ui/`), and the
-//! correct forms compile (`tests/ui/pass/`).
+//! correct forms compile (`tests/ui/pass/`); the sealing holds (`tests/soundness/`).
 //!
 //! The snapshots are exact compiler output of the pinned toolchain
 //! (`rust-toolchain.toml`). After an intended change of a message, regenerate them with
@@ -17,6 +17,8 @@ fn compile_fail_and_pass_cases() {
     let cases = trybuild::TestCases::new();
     cases.compile_fail("tests/ui/*.rs");
     cases.pass("tests/ui/pass/*.rs");
+    // Soundness: the doors that would let a wrong relation compile are shut.
+    cases.compile_fail("tests/soundness/*.rs");
 }
 
 /// The stems of the compile-fail cases, e.g. `T2_point_mismatch`.

@@ -115,19 +115,25 @@ impl<T: Real> DynAcceleration<T> {
             self,
             q,
         )?;
-        Ok(self.with_motion(
+        Ok(self.change_point_unchecked(q))
+    }
+
+    /// [`change_point`](Self::change_point) without the checks (spatial only).
+    #[inline]
+    pub fn change_point_unchecked(&self, q: &DynPosition<T>) -> DynAcceleration<T> {
+        self.with_motion(
             MotionTags {
                 at: q.tags().of,
-                ..m
+                ..self.tags.motion
             },
             self.coords.shift(q.as_coords()),
-        ))
+        )
     }
 
     /// T5 (spatial only, A3): the Plücker motion transform.
     #[inline]
     pub fn transform_by(&self, x: &DynPose<T>) -> Result<DynAcceleration<T>, SemanticError> {
-        let (m, src, dst) = (self.tags.motion, x.tags().of, x.tags().wrt);
+        let (m, src) = (self.tags.motion, x.tags().of);
         self.require_kind(Op::TransformBy, AccelKindId::Spatial)?;
         ensure(
             &checks::T5Point,
@@ -145,14 +151,21 @@ impl<T: Real> DynAcceleration<T> {
             self,
             x,
         )?;
-        Ok(self.with_motion(
+        Ok(self.transform_by_unchecked(x))
+    }
+
+    /// [`transform_by`](Self::transform_by) without the checks (spatial only).
+    #[inline]
+    pub fn transform_by_unchecked(&self, x: &DynPose<T>) -> DynAcceleration<T> {
+        let dst = x.tags().wrt;
+        self.with_motion(
             MotionTags {
                 at: dst.origin(),
                 basis: dst.axes(),
-                ..m
+                ..self.tags.motion
             },
             self.coords.transform(x.as_coords()),
-        ))
+        )
     }
 
     /// A1: `a_EC = a_ED + a_DC + v_ED ×ₘ v_DC`.

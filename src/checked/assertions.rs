@@ -4,6 +4,8 @@
 //! nothing in it touches memory.
 #![allow(unsafe_code)]
 
+use core::any::TypeId;
+
 use super::error::SemanticError;
 use super::names::{Names, NamesError};
 use super::rigid::DynRigid;
@@ -36,15 +38,20 @@ impl DynRigid {
     }
 
     /// G3: the typed proof, if the bodies are `A` and `B`.
+    ///
+    /// A proof of one body to itself (`a == b`) only types as `Rigid<A, A>`: two marker
+    /// types that share a runtime name are not thereby rigidly attached.
     pub fn try_typed<A: Body, B: Body>(&self) -> Result<Rigid<A, B>, SemanticError> {
         let expected = RigidTags {
             a: A::TAG,
             b: B::TAG,
         };
-        if self.tags == expected {
+        let aliased = self.tags.a == self.tags.b && TypeId::of::<A>() != TypeId::of::<B>();
+        if self.tags == expected && !aliased {
             // SAFETY: a DynRigid is itself a proof (from a fixed joint, `same_body`, a
-            // checked chain, or an `unsafe` assertion); only the labels are re-typed,
-            // after checking them.
+            // checked chain, or an `unsafe` assertion) about the bodies its tags name;
+            // only the labels are re-typed, after checking them, and a proof of one body
+            // to itself never relabels one marker type as another.
             Ok(unsafe { Rigid::assume() })
         } else {
             Err(SemanticError::Boundary {

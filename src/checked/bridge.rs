@@ -11,7 +11,7 @@ use super::{
 };
 use crate::semantics::{
     AccelKind, Acceleration, AngularVelocity, Basis, Body, Force, Frame, Inertia, Moment, Momentum,
-    Orientation, Point, PointVelocity, Pose, Position, Real, RuleId, Source, Twist, Wrench,
+    Orientation, Point, PointVelocity, Pose, Position, Real, RuleId, Source, Term, Twist, Wrench,
 };
 
 macro_rules! bridge {
@@ -40,6 +40,32 @@ macro_rules! bridge {
             }
         }
     )*};
+}
+
+/// Terms cross the boundary like the relations they are terms of.
+macro_rules! term_bridge {
+    ($($typed:ident [$($g:ident: $gb:ident),*] => $dynamic:ident;)*) => {$(
+        impl<$($g: $gb,)* T: Real> Term<$typed<$($g,)* T>> {
+            /// Erases the tags of the term to runtime values.
+            #[inline]
+            pub fn erase(&self) -> Term<$dynamic<T>> {
+                Term::new(self.relation.erase())
+            }
+        }
+
+        impl<T: Real> Term<$dynamic<T>> {
+            /// G3: the typed term, if its tags are exactly the requested ones.
+            #[inline]
+            pub fn try_typed<$($g: $gb),*>(&self) -> Result<Term<$typed<$($g,)* T>>, SemanticError> {
+                self.relation.try_typed::<$($g),*>().map(Term::new)
+            }
+        }
+    )*};
+}
+
+term_bridge! {
+    Acceleration [At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind] => DynAcceleration;
+    Wrench [At: Point, On: Body, By: Source, In: Basis] => DynWrench;
 }
 
 bridge! {

@@ -3,10 +3,11 @@
 //!
 //! Every typed relation `X` has a twin `DynX` that carries its tags as runtime values
 //! (interned in a [`Names`] registry or taken from typed markers) next to the same
-//! coordinate storage. Every typed operation has a twin of the same name returning
-//! `Result<_, SemanticError>`; the checks are integer compares and are always on,
-//! including in release builds. Operations used in hot loops also have a
-//! `*_unchecked` form for values validated once beforehand.
+//! coordinate storage. Every typed operation has a twin of the same name; those that
+//! can violate a rule return `Result<_, SemanticError>`. The checks are integer
+//! compares and are always on, including in release builds. The operations of
+//! kinematic and dynamic recursions also have a `*_unchecked` form for values
+//! validated once beforehand.
 //!
 //! Both layers call the same arithmetic kernels ([`semantics::coords`](crate::semantics::coords)),
 //! so a typed and a checked computation give bit-identical coordinates.
@@ -40,6 +41,7 @@ mod orientation;
 mod pose;
 mod position;
 mod rigid;
+mod term;
 mod twist;
 mod wrench;
 

@@ -38,6 +38,8 @@ pub enum NamesError {
     InertialConflict {
         /// The body's name.
         name: String,
+        /// Whether the existing declaration is the inertial one.
+        existing_inertial: bool,
     },
     /// A frame name already declared with another origin, axes or body.
     FrameConflict {
@@ -68,9 +70,20 @@ impl fmt::Display for NamesError {
                 "{} names {name:?} and {existing:?} have the same 64-bit tag ID; rename one",
                 kind.name()
             ),
-            NamesError::InertialConflict { name } => write!(
+            NamesError::InertialConflict {
+                name,
+                existing_inertial: true,
+            } => write!(
                 f,
-                "body {name:?} is declared both inertial and non-inertial"
+                "body {name:?} is an inertial body; a moving body cannot share its name \
+                 (use world_body() for the world)"
+            ),
+            NamesError::InertialConflict {
+                name,
+                existing_inertial: false,
+            } => write!(
+                f,
+                "body {name:?} is already a moving body; it cannot also be asserted inertial"
             ),
             NamesError::FrameConflict { name, existing } => write!(
                 f,
@@ -159,12 +172,11 @@ impl Names {
             .map(BasisId::from_info)
     }
 
-    /// Interns a body name. A body already declared inertial (such as `"world"`) stays
-    /// inertial.
+    /// Interns the name of a moving body. The name of an inertial body (such as
+    /// `"world"`) is refused: a runtime name never becomes inertial by accident; use
+    /// [`world_body`](Self::world_body) or the `unsafe`
+    /// [`assume_inertial_body`](Self::assume_inertial_body).
     pub fn body(&mut self, name: &str) -> Result<BodyId, NamesError> {
-        if let Some(existing) = self.lookup(TagKind::Body, name) {
-            return Ok(BodyId::from_info(tag_info(existing)));
-        }
         self.intern(TagKind::Body, name, false)
             .map(BodyId::from_info)
     }
@@ -215,7 +227,7 @@ impl Names {
             .map(|t| BasisId::from_info(tag_info(t)))
     }
 
-    /// The body named `name`, if interned.
+    /// The body named `name` (moving or inertial), if interned.
     pub fn lookup_body(&self, name: &str) -> Option<BodyId> {
         self.lookup(TagKind::Body, name)
             .map(|t| BodyId::from_info(tag_info(t)))
@@ -269,6 +281,7 @@ impl Names {
             if tag.is_inertial() != inertial {
                 return Err(NamesError::InertialConflict {
                     name: name.to_owned(),
+                    existing_inertial: tag.is_inertial(),
                 });
             }
             return Ok(info);

@@ -6,6 +6,7 @@ use nalgebra::Vector3;
 use super::error::{Op, SemanticError, ensure, ensure_chain, ensure_inertial};
 use super::macros::{dyn_point_and_basis_changes, dyn_relation, dyn_superposition};
 use super::{DynAcceleration, DynMomentum, DynOrientation, DynRigid, DynWrench};
+use crate::semantics::Term;
 use crate::semantics::rules::checks;
 use crate::semantics::{
     AccelKindId, AccelerationTags, AngularTags, MotionCoords, MotionTags, Real, SourceId,
@@ -185,9 +186,12 @@ impl<T: Real> DynTwist<T> {
         ))
     }
 
-    /// T8, A1: the motion cross product `V_ED ×ₘ V_DC`, a contribution to `A(C wrt E)`.
+    /// T8, A1: the motion cross product `V_ED ×ₘ V_DC`, a term of `A(C wrt E)`.
     #[inline]
-    pub fn cross_motion(&self, rhs: &DynTwist<T>) -> Result<DynAcceleration<T>, SemanticError> {
+    pub fn cross_motion(
+        &self,
+        rhs: &DynTwist<T>,
+    ) -> Result<Term<DynAcceleration<T>>, SemanticError> {
         let (l, r) = (self.tags, rhs.tags);
         ensure(&checks::T8Point, Op::CrossMotion, l.at, r.at, self, rhs)?;
         ensure(
@@ -198,22 +202,15 @@ impl<T: Real> DynTwist<T> {
             self,
             rhs,
         )?;
-        ensure_chain(
-            &checks::A1Chain,
-            Op::CrossMotion,
-            l.of,
-            r.wrt,
-            l.wrt == r.of,
-            self,
-            rhs,
-        )?;
+        // Not a composition: a failed chain is A1's, never the order rule P4.
+        ensure(&checks::A1Chain, Op::CrossMotion, l.of, r.wrt, self, rhs)?;
         Ok(self.cross_motion_unchecked(rhs))
     }
 
     /// [`cross_motion`](Self::cross_motion) without the checks.
     #[inline]
-    pub fn cross_motion_unchecked(&self, rhs: &DynTwist<T>) -> DynAcceleration<T> {
-        DynAcceleration::assume_from_raw(
+    pub fn cross_motion_unchecked(&self, rhs: &DynTwist<T>) -> Term<DynAcceleration<T>> {
+        Term::new(DynAcceleration::assume_from_raw(
             AccelerationTags {
                 motion: MotionTags {
                     of: rhs.tags.of,
@@ -222,12 +219,13 @@ impl<T: Real> DynTwist<T> {
                 kind: AccelKindId::Spatial,
             },
             self.coords.cross_motion(&rhs.coords),
-        )
+        ))
     }
 
-    /// T8: the force cross product `v ×* h` with the momentum of the same motion.
+    /// T8: the force cross product `v ×* h` with the momentum of the same motion, a
+    /// term of the net wrench.
     #[inline]
-    pub fn cross_force(&self, h: &DynMomentum<T>) -> Result<DynWrench<T>, SemanticError> {
+    pub fn cross_force(&self, h: &DynMomentum<T>) -> Result<Term<DynWrench<T>>, SemanticError> {
         let (l, r) = (self.tags, h.tags());
         ensure(&checks::T8Point, Op::CrossForce, l.at, r.at, self, h)?;
         ensure(&checks::T8Basis, Op::CrossForce, l.basis, r.basis, self, h)?;
@@ -238,9 +236,9 @@ impl<T: Real> DynTwist<T> {
 
     /// [`cross_force`](Self::cross_force) without the checks.
     #[inline]
-    pub fn cross_force_unchecked(&self, h: &DynMomentum<T>) -> DynWrench<T> {
+    pub fn cross_force_unchecked(&self, h: &DynMomentum<T>) -> Term<DynWrench<T>> {
         let t = self.tags;
-        DynWrench::assume_from_raw(
+        Term::new(DynWrench::assume_from_raw(
             WrenchTags {
                 at: t.at,
                 on: t.of,
@@ -248,7 +246,7 @@ impl<T: Real> DynTwist<T> {
                 basis: t.basis,
             },
             self.coords.cross_force(h.as_coords()),
-        )
+        ))
     }
 
     /// F4: the duality pairing with a wrench on the same body, at the same point.

@@ -9,13 +9,41 @@ use core::fmt;
 use core::marker::PhantomData;
 
 use super::rules::T6Chain;
-use super::tags::{Basis, Body, BodyId, Frame, Marker, Point};
+use super::tags::{Body, BodyId, Marker, decl};
+
+/// Whether a body is asserted to be an inertial reference: the value of
+/// `BodyDecl::INERTIAL` (the body's declaration). Only `unsafe` code can make the assertion.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct InertialFlag(bool);
+
+impl InertialFlag {
+    /// The body moves (the default of every body).
+    pub const MOVING: InertialFlag = InertialFlag(false);
+
+    /// Asserts that the body is an inertial reference.
+    ///
+    /// # Safety
+    ///
+    /// As [`Inertial`]: the caller asserts that the body
+    /// neither accelerates nor rotates. Not a memory-safety contract. Pair it with
+    /// `unsafe impl Inertial` (the `unsafe inertial body` form of [`tags!`](crate::tags)
+    /// writes both), so that the typed and the checked worlds agree.
+    pub const unsafe fn asserted() -> InertialFlag {
+        InertialFlag(true)
+    }
+
+    /// Whether the assertion was made.
+    pub const fn is_inertial(self) -> bool {
+        self.0
+    }
+}
 
 /// A body whose frame is an inertial reference (no acceleration, no rotation).
 ///
 /// Newton–Euler (I1) and power (F4) are only valid relative to an inertial body.
 /// [`World`] is inertial; declare others with `tags! { unsafe inertial body X; }`,
-/// which also sets [`Body::INERTIAL`] so the checked twin agrees.
+/// which also makes the `unsafe` [`InertialFlag`] assertion of the body's declaration,
+/// so that the checked twin agrees.
 ///
 /// # Safety
 ///
@@ -26,8 +54,8 @@ pub unsafe trait Inertial: Body {}
 
 /// The world: an inertial body, and the frame (origin, axes) fixed to it.
 ///
-/// `World` is at once a [`Point`] (the world origin), a [`Basis`] (the world axes),
-/// a [`Body`] and a [`Frame`], so `Twist<Tcp, Link7, World, World>` reads "the twist
+/// `World` is at once a [`Point`](super::Point) (the world origin), a
+/// [`Basis`](super::Basis) (the world axes), a [`Body`] and a [`Frame`](super::Frame), so `Twist<Tcp, Link7, World, World>` reads "the twist
 /// of Link7 relative to the world, at the TCP, in world coordinates".
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct World;
@@ -35,12 +63,13 @@ pub struct World;
 impl Marker for World {
     const NAME: &'static str = "world";
 }
-impl Point for World {}
-impl Basis for World {}
-impl Body for World {
-    const INERTIAL: bool = true;
+impl decl::PointDecl for World {}
+impl decl::BasisDecl for World {}
+impl decl::BodyDecl for World {
+    // SAFETY: the world is the inertial reference by definition.
+    const INERTIAL: InertialFlag = unsafe { InertialFlag::asserted() };
 }
-impl Frame for World {
+impl decl::FrameDecl for World {
     type Origin = World;
     type Axes = World;
     type Body = World;

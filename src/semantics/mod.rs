@@ -32,6 +32,7 @@ pub mod position;
 pub mod relation;
 pub mod rules;
 pub mod tags;
+pub mod term;
 pub mod twist;
 pub mod wrench;
 
@@ -48,9 +49,10 @@ pub use relation::{
 };
 pub use rules::{Check, Enforcement, RULES, Rule, RuleId};
 pub use tags::{
-    Basis, BasisId, Body, BodyId, Frame, FrameId, FrameInfo, Marker, Net, Point, PointId, Source,
-    SourceId, Tag, TagId, TagInfo, TagKind,
+    Basis, BasisId, Body, BodyId, Frame, FrameId, FrameInfo, InertialFlag, Marker, Net, Point,
+    PointId, Source, SourceId, Tag, TagId, TagInfo, TagKind,
 };
+pub use term::Term;
 pub use twist::{AngularVelocity, PointVelocity, Twist};
 pub use wrench::{Force, Moment, NetWrench, Wrench};
 

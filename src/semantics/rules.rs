@@ -657,7 +657,7 @@ rule_table! {
     }
     T8 {
         title: "Cross products",
-        statement: "The motion cross product (twist × twist) and the force cross product (twist ×* momentum) need both operands at the same reference point and in the same basis; the force cross product of Newton–Euler uses the twist and momentum of one body relative to one reference.",
+        statement: "The motion cross product (twist × twist) and the force cross product (twist ×* momentum) need both operands at the same reference point and in the same basis. cross_motion takes the chain form V_ED × V_DC (Featherstone's v_i × v_J is the same number, as v_J × v_J = 0) and gives a Term of A(C wrt E); cross_force pairs the twist and momentum of one body relative to one reference and gives a Term of its net wrench.",
         source: "KDL, RBD.jl",
         enforcement: Checked,
         checks: [
@@ -700,7 +700,7 @@ rule_table! {
     }
     A1 {
         title: "Acceleration composition is not a plain sum",
-        statement: "A(C wrt E) = A(D wrt E) + A(C wrt D) + V(D wrt E) × V(C wrt D) (spatial form; the v × vJ term of the RNEA). compose_moving takes both twists; the operands share point and basis and chain D.",
+        statement: "A(C wrt E) = A(D wrt E) + A(C wrt D) + V(D wrt E) × V(C wrt D) (spatial form; the v × vJ term of the RNEA). compose_moving takes both twists; the operands share point and basis and chain D. The coupling term alone is a Term, never an acceleration.",
         source: "Drake, spatial_v2, KDL",
         enforcement: Checked,
         checks: [

@@ -17,11 +17,14 @@
 //! which is what lets a model loaded at runtime cross into the typed world
 //! (`try_typed`). Give markers of different robots different names.
 //!
-//! Declare markers with [`tags!`](crate::tags); do not implement the kind traits by
-//! hand, and never override `ID` or `TAG`.
+//! Declare markers with [`tags!`](crate::tags). The kind traits are sealed and
+//! implemented by semdyn for every declaration, so `ID` and `TAG` always derive from the
+//! name; a body is inertial only by an `unsafe` assertion.
 
 use core::fmt;
 use core::hash::{Hash, Hasher};
+
+pub use super::assertions::InertialFlag;
 
 /// The kind of a semantic tag.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -114,8 +117,9 @@ impl TagInfo {
 
 /// A runtime tag handle: a pointer to interned [`TagInfo`], 8 bytes, `Copy`.
 ///
-/// Tags compare and hash by [`TagId`], so the same name interned twice (or once by a
-/// typed marker and once at runtime) is one tag.
+/// Tags compare by [`TagId`] (and, for bodies, the inertial assertion) and hash by
+/// [`TagId`], so the same name interned twice (or once by a typed marker and once at
+/// runtime) is one tag.
 #[derive(Clone, Copy)]
 pub struct Tag(&'static TagInfo);
 
@@ -150,9 +154,12 @@ impl Tag {
 }
 
 impl PartialEq for Tag {
+    /// Same kind and name (the ID), and for bodies the same inertial assertion: a
+    /// moving body named like an inertial one is another tag.
     #[inline]
     fn eq(&self, other: &Tag) -> bool {
-        core::ptr::eq(self.0, other.0) || self.0.id == other.0.id
+        core::ptr::eq(self.0, other.0)
+            || (self.0.id == other.0.id && self.0.inertial == other.0.inertial)
     }
 }
 
@@ -396,52 +403,129 @@ pub trait Marker:
     const NAME: &'static str;
 }
 
-/// A geometric point `e`.
-pub trait Point: Marker {
-    /// The point's identity (never override).
-    const ID: TagId = TagId::of(TagKind::Point, Self::NAME);
-    /// The point's runtime tag (never override).
-    const TAG: PointId = PointId::from_info(&TagInfo::new(TagKind::Point, Self::NAME, false));
+/// The declarations behind the kind traits, implemented by [`tags!`](crate::tags).
+///
+/// A marker declares what it is here; the kind traits ([`Point`], [`Basis`], [`Body`],
+/// [`Frame`]) are implemented for every declaration by semdyn itself, with their `ID`
+/// and `TAG` derived from the name. They cannot be implemented, or their constants
+/// overridden, in any other way, so a marker's runtime tag always is its kind, name
+/// and (for bodies) `unsafe`-asserted inertial flag.
+#[doc(hidden)]
+pub mod decl {
+    use super::{Basis, Body, InertialFlag, Marker, Point};
+
+    /// Declares a point.
+    pub trait PointDecl: Marker {}
+
+    /// Declares a basis.
+    pub trait BasisDecl: Marker {}
+
+    /// Declares a body.
+    pub trait BodyDecl: Marker {
+        /// Whether the body is an inertial reference (only `unsafe` can say yes).
+        const INERTIAL: InertialFlag;
+    }
+
+    /// Declares a frame: its origin, axes and body.
+    pub trait FrameDecl: Marker {
+        /// The frame's origin.
+        type Origin: Point;
+        /// The frame's axes.
+        type Axes: Basis;
+        /// The body the frame is fixed to.
+        type Body: Body;
+    }
 }
 
-/// An orientation frame `[e]`; as a coordinate basis, De Laet's `[r]`.
-pub trait Basis: Marker {
-    /// The basis's identity (never override).
-    const ID: TagId = TagId::of(TagKind::Basis, Self::NAME);
-    /// The basis's runtime tag (never override).
-    const TAG: BasisId = BasisId::from_info(&TagInfo::new(TagKind::Basis, Self::NAME, false));
+mod seal {
+    use super::decl::{BasisDecl, BodyDecl, FrameDecl, PointDecl};
+
+    pub trait PointSeal {}
+    impl<T: PointDecl> PointSeal for T {}
+    pub trait BasisSeal {}
+    impl<T: BasisDecl> BasisSeal for T {}
+    pub trait BodySeal {}
+    impl<T: BodyDecl> BodySeal for T {}
+    pub trait FrameSeal {}
+    impl<T: FrameDecl> FrameSeal for T {}
 }
 
-/// A rigid body `C`.
-pub trait Body: Marker {
-    /// Whether the body is an inertial reference. Set by `tags! { unsafe inertial body … }`
-    /// together with the [`Inertial`](crate::semantics::Inertial) impl; never set it by hand.
-    const INERTIAL: bool = false;
-    /// The body's identity (never override).
-    const ID: TagId = TagId::of(TagKind::Body, Self::NAME);
-    /// The body's runtime tag (never override).
-    const TAG: BodyId = BodyId::from_info(&TagInfo::new(TagKind::Body, Self::NAME, Self::INERTIAL));
+/// A geometric point `e`. Declared with [`tags!`](crate::tags); sealed.
+pub trait Point: Marker + seal::PointSeal {
+    /// The point's identity.
+    const ID: TagId;
+    /// The point's runtime tag.
+    const TAG: PointId;
 }
 
-/// A frame `{e}`: an origin point, axes, and the body they are fixed to.
+impl<T: decl::PointDecl> Point for T {
+    const ID: TagId = TagId::of(TagKind::Point, T::NAME);
+    const TAG: PointId = PointId::from_info(&TagInfo::new(TagKind::Point, T::NAME, false));
+}
+
+/// An orientation frame `[e]`; as a coordinate basis, De Laet's `[r]`. Declared with
+/// [`tags!`](crate::tags); sealed.
+pub trait Basis: Marker + seal::BasisSeal {
+    /// The basis's identity.
+    const ID: TagId;
+    /// The basis's runtime tag.
+    const TAG: BasisId;
+}
+
+impl<T: decl::BasisDecl> Basis for T {
+    const ID: TagId = TagId::of(TagKind::Basis, T::NAME);
+    const TAG: BasisId = BasisId::from_info(&TagInfo::new(TagKind::Basis, T::NAME, false));
+}
+
+/// A rigid body `C`. Declared with [`tags!`](crate::tags); sealed.
+pub trait Body: Marker + seal::BodySeal {
+    /// Whether the body is asserted to be an inertial reference (see
+    /// [`Inertial`](crate::semantics::Inertial)); part of its runtime tag.
+    const INERTIAL: bool;
+    /// The body's identity.
+    const ID: TagId;
+    /// The body's runtime tag.
+    const TAG: BodyId;
+}
+
+impl<T: decl::BodyDecl> Body for T {
+    const INERTIAL: bool = T::INERTIAL.is_inertial();
+    const ID: TagId = TagId::of(TagKind::Body, T::NAME);
+    const TAG: BodyId = BodyId::from_info(&TagInfo::new(
+        TagKind::Body,
+        T::NAME,
+        <T as decl::BodyDecl>::INERTIAL.is_inertial(),
+    ));
+}
+
+/// A frame `{e}`: an origin point, axes, and the body they are fixed to. Declared with
+/// [`tags!`](crate::tags); sealed.
 ///
 /// A frame declared with `frame X on B` is its own origin point and its own axes,
 /// which reads like De Laet's `{e}` (origin `e`, axes `[e]`).
-pub trait Frame: Marker {
+pub trait Frame: Marker + seal::FrameSeal {
     /// The frame's origin `e`.
     type Origin: Point;
     /// The frame's axes `[e]`.
     type Axes: Basis;
     /// The body the frame is fixed to.
     type Body: Body;
-    /// The frame's identity (never override).
-    const ID: TagId = TagId::of(TagKind::Frame, Self::NAME);
-    /// The frame's runtime tag (never override).
+    /// The frame's identity.
+    const ID: TagId;
+    /// The frame's runtime tag.
+    const TAG: FrameId;
+}
+
+impl<T: decl::FrameDecl> Frame for T {
+    type Origin = <T as decl::FrameDecl>::Origin;
+    type Axes = <T as decl::FrameDecl>::Axes;
+    type Body = <T as decl::FrameDecl>::Body;
+    const ID: TagId = TagId::of(TagKind::Frame, T::NAME);
     const TAG: FrameId = FrameId::from_info(&FrameInfo::new(
-        Tag::from_info(&TagInfo::new(TagKind::Frame, Self::NAME, false)),
-        <Self::Origin as Point>::TAG,
-        <Self::Axes as Basis>::TAG,
-        <Self::Body as Body>::TAG,
+        Tag::from_info(&TagInfo::new(TagKind::Frame, T::NAME, false)),
+        <<T as decl::FrameDecl>::Origin as Point>::TAG,
+        <<T as decl::FrameDecl>::Axes as Basis>::TAG,
+        <<T as decl::FrameDecl>::Body as Body>::TAG,
     ));
 }
 
@@ -499,23 +583,28 @@ macro_rules! tags {
     () => {};
     ($(#[$m:meta])* $v:vis point $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "point" $(, $s)?);
-        impl $crate::semantics::Point for $name {}
+        impl $crate::semantics::tags::decl::PointDecl for $name {}
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis basis $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "basis" $(, $s)?);
-        impl $crate::semantics::Basis for $name {}
+        impl $crate::semantics::tags::decl::BasisDecl for $name {}
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis body $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "body" $(, $s)?);
-        impl $crate::semantics::Body for $name {}
+        impl $crate::semantics::tags::decl::BodyDecl for $name {
+            const INERTIAL: $crate::semantics::tags::InertialFlag =
+                $crate::semantics::tags::InertialFlag::MOVING;
+        }
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis unsafe inertial body $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "inertial body" $(, $s)?);
-        impl $crate::semantics::Body for $name {
-            const INERTIAL: bool = true;
+        impl $crate::semantics::tags::decl::BodyDecl for $name {
+            // SAFETY: asserted by the `unsafe inertial body` declaration.
+            const INERTIAL: $crate::semantics::tags::InertialFlag =
+                unsafe { $crate::semantics::tags::InertialFlag::asserted() };
         }
         // SAFETY: asserted by the `unsafe inertial body` declaration.
         unsafe impl $crate::semantics::Inertial for $name {}
@@ -523,9 +612,9 @@ macro_rules! tags {
     };
     ($(#[$m:meta])* $v:vis frame $name:ident $(= $s:literal)? on $body:ty; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "frame" $(, $s)?);
-        impl $crate::semantics::Point for $name {}
-        impl $crate::semantics::Basis for $name {}
-        impl $crate::semantics::Frame for $name {
+        impl $crate::semantics::tags::decl::PointDecl for $name {}
+        impl $crate::semantics::tags::decl::BasisDecl for $name {}
+        impl $crate::semantics::tags::decl::FrameDecl for $name {
             type Origin = $name;
             type Axes = $name;
             type Body = $body;
@@ -534,7 +623,7 @@ macro_rules! tags {
     };
     ($(#[$m:meta])* $v:vis frame $name:ident $(= $s:literal)?: origin $o:ty, axes $a:ty, body $b:ty; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "frame" $(, $s)?);
-        impl $crate::semantics::Frame for $name {
+        impl $crate::semantics::tags::decl::FrameDecl for $name {
             type Origin = $o;
             type Axes = $a;
             type Body = $b;
@@ -543,10 +632,13 @@ macro_rules! tags {
     };
     ($(#[$m:meta])* $v:vis link $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "link (body with its own frame)" $(, $s)?);
-        impl $crate::semantics::Body for $name {}
-        impl $crate::semantics::Point for $name {}
-        impl $crate::semantics::Basis for $name {}
-        impl $crate::semantics::Frame for $name {
+        impl $crate::semantics::tags::decl::BodyDecl for $name {
+            const INERTIAL: $crate::semantics::tags::InertialFlag =
+                $crate::semantics::tags::InertialFlag::MOVING;
+        }
+        impl $crate::semantics::tags::decl::PointDecl for $name {}
+        impl $crate::semantics::tags::decl::BasisDecl for $name {}
+        impl $crate::semantics::tags::decl::FrameDecl for $name {
             type Origin = $name;
             type Axes = $name;
             type Body = $name;

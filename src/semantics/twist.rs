@@ -19,6 +19,7 @@ use super::rules::{
     T7RefBody, T8Basis, T8Body, T8Point, T8RefBody, V2Basis, V2Chain, V2Point, W2Basis, W2Chain,
 };
 use super::tags::{Basis, Body, Frame, Net, Point, Source};
+use super::term::Term;
 use super::wrench::Wrench;
 
 relation! {
@@ -180,35 +181,42 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Twist<At, Of, Wrt, In, 
     }
 
     /// T8, A1: the motion cross product `V_ED ×ₘ V_DC`, the coupling term of
-    /// acceleration composition (the `v × vJ` of the RNEA): a contribution to
-    /// `A(C wrt E)`.
+    /// acceleration composition: a [`Term`] of `A(C wrt E)`, not the acceleration.
+    ///
+    /// Chain form only. Featherstone's `v_i × v_J` (with `v_i = V_EC`, `v_J = V_DC`) is
+    /// the same number: `v_i × v_J = v_p × v_J` because `v_J × v_J = 0`.
     #[inline]
     pub fn cross_motion<P2: Point, C: Body, D2: Body, In2: Basis>(
         &self,
         rhs: &Twist<P2, C, D2, In2, T>,
-    ) -> Acceleration<At, C, Wrt, In, Spatial, T>
+    ) -> Term<Acceleration<At, C, Wrt, In, Spatial, T>>
     where
         P2: T8Point<At>,
         In2: T8Basis<In>,
         D2: A1Chain<Of>,
     {
-        Acceleration::assume_from_raw(self.coords.cross_motion(&rhs.coords))
+        Term::new(Acceleration::assume_from_raw(
+            self.coords.cross_motion(&rhs.coords),
+        ))
     }
 
     /// T8: the force cross product `v ×* h` of this twist with the momentum of the same
-    /// motion: the gyroscopic term of Newton–Euler, a wrench on `Of` at `At`.
+    /// motion: the gyroscopic term of Newton–Euler, a [`Term`] of the net wrench on `Of`
+    /// at `At`.
     #[inline]
     pub fn cross_force<P2: Point, B2: Body, W2: Body, In2: Basis>(
         &self,
         h: &Momentum<P2, B2, W2, In2, T>,
-    ) -> Wrench<At, Of, Net, In, T>
+    ) -> Term<Wrench<At, Of, Net, In, T>>
     where
         P2: T8Point<At>,
         In2: T8Basis<In>,
         B2: T8Body<Of>,
         W2: T8RefBody<Wrt>,
     {
-        Wrench::assume_from_raw(self.coords.cross_force(h.as_coords()))
+        Term::new(Wrench::assume_from_raw(
+            self.coords.cross_force(h.as_coords()),
+        ))
     }
 
     /// F4: the duality pairing `twist · wrench` with a wrench on the same body, at the

@@ -18,7 +18,8 @@ fn main() {
     let _ = rigid::<Tool, Link1>().then(rigid::<Link1, Base>());
     let sum: Twist<Ee, Tool, Base, World> = v_base_tool + v_base_tool * 2.0 - 0.5 * v_base_tool;
     let _: Twist<Ee, Tool, Base, World> = [sum, sum].into_iter().sum();
-    let _: Acceleration<Ee, Tool, Base, World> = v_base_link1.cross_motion(&v_link1_tool);
+    let coupling: Term<Acceleration<Ee, Tool, Base, World>> = v_base_link1.cross_motion(&v_link1_tool);
+    let _ = coupling + coupling;
     let h = inertia::<Tool, Ee, World>().momentum(&twist::<Ee, Tool, World, World>());
     let _ = twist::<Ee, Tool, World, World>().cross_force(&h);
     // V1, V2, W1, W2.
@@ -40,5 +41,5 @@ fn main() {
         classical.change_point_with(&pos::<Wrist, Ee, World>(), &v_base_tool.angular());
     let _: Acceleration<Ee, Tool, Base, World> = classical.to_spatial(&v_base_tool);
     let _ = a_base_tool.change_point(&pos::<Wrist, Ee, World>());
-    let _ = a_base_tool + a_base_tool;
+    let _ = a_base_tool + a_base_tool - coupling;
 }
