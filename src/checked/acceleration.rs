@@ -182,9 +182,8 @@ impl<T: Real> DynAcceleration<T> {
         ensure_chain(
             &checks::A1Chain,
             Op::ComposeMoving,
-            l.of,
-            r.wrt,
-            l.wrt == r.of,
+            (l.of, l.wrt),
+            (r.of, r.wrt),
             self,
             a_dc,
         )?;

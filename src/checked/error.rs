@@ -325,15 +325,15 @@ where
     }
 }
 
-/// Requires a composition's chain `expected == found`; when it fails but the reversed
-/// order would have chained (`reversed`), reports P4 (the order) instead of `check`.
+/// Requires a composition in matrix order to chain: the right operand is relative to
+/// the left operand's "of" (`lhs.0 == rhs.1`, for operands given as `(of, wrt)`). When
+/// it fails but the reversed order would have chained, reports P4 (the order) instead.
 #[inline(always)]
 pub(crate) fn ensure_chain<K, A, B>(
     check: &'static Check,
     op: Op,
-    expected: K,
-    found: K,
-    reversed: bool,
+    (lhs_of, lhs_wrt): (K, K),
+    (rhs_of, rhs_wrt): (K, K),
     lhs: &A,
     rhs: &B,
 ) -> Result<(), SemanticError>
@@ -342,12 +342,13 @@ where
     A: Describe + ?Sized,
     B: Describe + ?Sized,
 {
-    let check = if reversed && expected != found {
+    let reversed = lhs_wrt == rhs_of;
+    let check = if reversed && lhs_of != rhs_wrt {
         &runtime_checks::P4Order
     } else {
         check
     };
-    ensure(check, op, expected, found, lhs, rhs)
+    ensure(check, op, lhs_of, rhs_wrt, lhs, rhs)
 }
 
 /// Requires `body` to be inertial.

@@ -233,6 +233,40 @@ macro_rules! dyn_point_and_basis_changes {
     };
 }
 
+/// `express_in` for a checked relation stored as one 3-vector (a projection of a twist
+/// or a wrench), with the change-of-basis check of its family.
+macro_rules! dyn_vector_express_in {
+    ($name:ident, $tags:ident, $check:ident, $doc:literal) => {
+        impl<T: $crate::semantics::Real> $name<T> {
+            #[doc = $doc]
+            #[inline]
+            pub fn express_in(
+                &self,
+                r: &$crate::checked::DynOrientation<T>,
+            ) -> Result<Self, $crate::checked::SemanticError> {
+                use $crate::checked::error::{Op, ensure};
+                use $crate::semantics::rules::checks;
+                ensure(
+                    &checks::$check,
+                    Op::ExpressIn,
+                    self.tags.basis,
+                    r.tags().of,
+                    self,
+                    r,
+                )?;
+                Ok(Self::assume_from_raw(
+                    $tags {
+                        basis: r.tags().wrt,
+                        ..self.tags
+                    },
+                    r.as_coords() * self.coords,
+                ))
+            }
+        }
+    };
+}
+
 pub(crate) use dyn_point_and_basis_changes;
 pub(crate) use dyn_relation;
 pub(crate) use dyn_superposition;
+pub(crate) use dyn_vector_express_in;

@@ -44,9 +44,8 @@ impl<T: Real> DynOrientation<T> {
         ensure_chain(
             &checks::O2Chain,
             Op::Compose,
-            l.of,
-            r.wrt,
-            l.wrt == r.of,
+            (l.of, l.wrt),
+            (r.of, r.wrt),
             self,
             rhs,
         )?;

@@ -127,9 +127,8 @@ impl<T: Real> DynPose<T> {
         ensure_chain(
             &checks::X2Chain,
             Op::Compose,
-            l.of,
-            r.wrt,
-            l.wrt == r.of,
+            (l.of, l.wrt),
+            (r.of, r.wrt),
             self,
             rhs,
         )?;

@@ -36,9 +36,8 @@ impl<T: Real> DynPosition<T> {
         ensure_chain(
             &checks::P2Chain,
             Op::Compose,
-            l.of,
-            r.wrt,
-            l.wrt == r.of,
+            (l.of, l.wrt),
+            (r.of, r.wrt),
             self,
             rhs,
         )?;

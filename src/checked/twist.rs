@@ -4,8 +4,10 @@
 use nalgebra::Vector3;
 
 use super::error::{Op, SemanticError, ensure, ensure_chain, ensure_inertial};
-use super::macros::{dyn_point_and_basis_changes, dyn_relation, dyn_superposition};
-use super::{DynAcceleration, DynMomentum, DynOrientation, DynRigid, DynWrench};
+use super::macros::{
+    dyn_point_and_basis_changes, dyn_relation, dyn_superposition, dyn_vector_express_in,
+};
+use super::{DynAcceleration, DynMomentum, DynRigid, DynWrench};
 use crate::semantics::Term;
 use crate::semantics::rules::checks;
 use crate::semantics::{
@@ -124,9 +126,8 @@ impl<T: Real> DynTwist<T> {
         ensure_chain(
             &checks::T2Chain,
             Op::Compose,
-            l.of,
-            r.wrt,
-            l.wrt == r.of,
+            (l.of, l.wrt),
+            (r.of, r.wrt),
             self,
             rhs,
         )?;
@@ -284,6 +285,13 @@ dyn_relation! {
     DynPointVelocity, MotionTags, Vector3, PointVelocity
 }
 
+dyn_vector_express_in!(
+    DynPointVelocity,
+    MotionTags,
+    T5Basis,
+    "T5: the same velocity in the rotation's reference basis."
+);
+
 dyn_superposition!(DynPointVelocity {
     T7Point: at,
     T7Body: of,
@@ -313,9 +321,8 @@ impl<T: Real> DynPointVelocity<T> {
         ensure_chain(
             &checks::V2Chain,
             Op::Compose,
-            l.of,
-            r.wrt,
-            l.wrt == r.of,
+            (l.of, l.wrt),
+            (r.of, r.wrt),
             self,
             rhs,
         )?;
@@ -325,26 +332,6 @@ impl<T: Real> DynPointVelocity<T> {
             self.coords + rhs.coords,
         ))
     }
-
-    /// T5: the same velocity in the rotation's reference basis.
-    #[inline]
-    pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynPointVelocity<T>, SemanticError> {
-        ensure(
-            &checks::T5Basis,
-            Op::ExpressIn,
-            self.tags.basis,
-            r.tags().of,
-            self,
-            r,
-        )?;
-        Ok(DynPointVelocity::assume_from_raw(
-            MotionTags {
-                basis: r.tags().wrt,
-                ..self.tags
-            },
-            r.as_coords() * self.coords,
-        ))
-    }
 }
 
 dyn_relation! {
@@ -352,6 +339,13 @@ dyn_relation! {
     /// [`AngularVelocity`](crate::semantics::AngularVelocity).
     DynAngularVelocity, AngularTags, Vector3, AngularVelocity
 }
+
+dyn_vector_express_in!(
+    DynAngularVelocity,
+    AngularTags,
+    T5Basis,
+    "T5: the same angular velocity in the rotation's reference basis."
+);
 
 dyn_superposition!(DynAngularVelocity {
     T7Body: of,
@@ -383,9 +377,8 @@ impl<T: Real> DynAngularVelocity<T> {
         ensure_chain(
             &checks::W2Chain,
             Op::Compose,
-            l.of,
-            r.wrt,
-            l.wrt == r.of,
+            (l.of, l.wrt),
+            (r.of, r.wrt),
             self,
             rhs,
         )?;
@@ -393,29 +386,6 @@ impl<T: Real> DynAngularVelocity<T> {
         Ok(DynAngularVelocity::assume_from_raw(
             AngularTags { of: r.of, ..l },
             self.coords + rhs.coords,
-        ))
-    }
-
-    /// T5: the same angular velocity in the rotation's reference basis.
-    #[inline]
-    pub fn express_in(
-        &self,
-        r: &DynOrientation<T>,
-    ) -> Result<DynAngularVelocity<T>, SemanticError> {
-        ensure(
-            &checks::T5Basis,
-            Op::ExpressIn,
-            self.tags.basis,
-            r.tags().of,
-            self,
-            r,
-        )?;
-        Ok(DynAngularVelocity::assume_from_raw(
-            AngularTags {
-                basis: r.tags().wrt,
-                ..self.tags
-            },
-            r.as_coords() * self.coords,
         ))
     }
 }

@@ -2,9 +2,10 @@
 
 use nalgebra::Vector3;
 
-use super::DynOrientation;
 use super::error::{Op, SemanticError, ensure};
-use super::macros::{dyn_point_and_basis_changes, dyn_relation, dyn_superposition};
+use super::macros::{
+    dyn_point_and_basis_changes, dyn_relation, dyn_superposition, dyn_vector_express_in,
+};
 use crate::semantics::rules::checks;
 use crate::semantics::{ForceCoords, ForceTags, Real, SourceId, WrenchTags};
 
@@ -114,6 +115,13 @@ dyn_relation! {
     DynMoment, WrenchTags, Vector3, Moment
 }
 
+dyn_vector_express_in!(
+    DynMoment,
+    WrenchTags,
+    F3Basis,
+    "F3: the same moment in the rotation's reference basis."
+);
+
 dyn_superposition!(DynMoment {
     F1Point: at,
     F1Body: on,
@@ -121,32 +129,19 @@ dyn_superposition!(DynMoment {
     F1Basis: basis
 });
 
-impl<T: Real> DynMoment<T> {
-    /// F3: the same moment in the rotation's reference basis.
-    #[inline]
-    pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynMoment<T>, SemanticError> {
-        ensure(
-            &checks::F3Basis,
-            Op::ExpressIn,
-            self.tags.basis,
-            r.tags().of,
-            self,
-            r,
-        )?;
-        Ok(DynMoment::assume_from_raw(
-            WrenchTags {
-                basis: r.tags().wrt,
-                ..self.tags
-            },
-            r.as_coords() * self.coords,
-        ))
-    }
-}
+impl<T: Real> DynMoment<T> {}
 
 dyn_relation! {
     /// `Force(on by by, [basis])` with runtime tags; see [`Force`](crate::semantics::Force).
     DynForce, ForceTags, Vector3, Force
 }
+
+dyn_vector_express_in!(
+    DynForce,
+    ForceTags,
+    F3Basis,
+    "F3: the same force in the rotation's reference basis."
+);
 
 dyn_superposition!(DynForce {
     F1Body: on,
@@ -154,24 +149,4 @@ dyn_superposition!(DynForce {
     F1Basis: basis
 });
 
-impl<T: Real> DynForce<T> {
-    /// F3: the same force in the rotation's reference basis.
-    #[inline]
-    pub fn express_in(&self, r: &DynOrientation<T>) -> Result<DynForce<T>, SemanticError> {
-        ensure(
-            &checks::F3Basis,
-            Op::ExpressIn,
-            self.tags.basis,
-            r.tags().of,
-            self,
-            r,
-        )?;
-        Ok(DynForce::assume_from_raw(
-            ForceTags {
-                basis: r.tags().wrt,
-                ..self.tags
-            },
-            r.as_coords() * self.coords,
-        ))
-    }
-}
+impl<T: Real> DynForce<T> {}
