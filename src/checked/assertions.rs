@@ -62,15 +62,3 @@ impl DynRigid {
         }
     }
 }
-
-impl<A: Body, B: Body> Rigid<A, B> {
-    /// Erases the bodies to runtime tags.
-    pub const fn erase(&self) -> DynRigid {
-        DynRigid {
-            tags: RigidTags {
-                a: A::TAG,
-                b: B::TAG,
-            },
-        }
-    }
-}

@@ -7,11 +7,12 @@
 use super::error::SemanticError;
 use super::{
     DynAcceleration, DynAngularVelocity, DynForce, DynInertia, DynMoment, DynMomentum,
-    DynOrientation, DynPointVelocity, DynPose, DynPosition, DynTwist, DynWrench,
+    DynOrientation, DynPointVelocity, DynPose, DynPosition, DynRigid, DynTwist, DynWrench,
 };
 use crate::semantics::{
     AccelKind, Acceleration, AngularVelocity, Basis, Body, Force, Frame, Inertia, Moment, Momentum,
-    Orientation, Point, PointVelocity, Pose, Position, Real, RuleId, Source, Term, Twist, Wrench,
+    Orientation, Point, PointVelocity, Pose, Position, Real, Rigid, RigidTags, RuleId, Source,
+    Term, Twist, Wrench,
 };
 
 macro_rules! bridge {
@@ -81,4 +82,17 @@ bridge! {
     Force [On: Body, By: Source, In: Basis] => DynForce;
     Inertia [Of: Body, About: Point, In: Basis] => DynInertia;
     Momentum [At: Point, Of: Body, Wrt: Body, In: Basis] => DynMomentum;
+}
+
+impl<A: Body, B: Body> Rigid<A, B> {
+    /// Erases the bodies to runtime tags (the typed proof becomes a checked one; the
+    /// way back is `DynRigid::try_typed`).
+    pub const fn erase(&self) -> DynRigid {
+        DynRigid {
+            tags: RigidTags {
+                a: A::TAG,
+                b: B::TAG,
+            },
+        }
+    }
 }

@@ -40,7 +40,7 @@ macro_rules! dyn_relation {
         impl<T: $crate::semantics::Real> $crate::checked::error::Describe for $name<T> {
             #[inline]
             fn relation(&self) -> $crate::semantics::Relation {
-                $crate::semantics::Relation::$variant(self.tags)
+                $name::relation(self)
             }
         }
 

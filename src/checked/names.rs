@@ -111,7 +111,9 @@ impl std::error::Error for NamesError {}
 /// ```
 /// use semdyn::checked::Names;
 /// let mut names = Names::new();
+/// assert!(names.is_empty());
 /// let ee = names.point("ee")?;
+/// assert!(!names.is_empty());
 /// assert_eq!(names.point("ee")?, ee);
 /// assert_eq!(names.lookup_point("ee"), Some(ee));
 /// assert!(names.world_body().is_inertial());
@@ -127,12 +129,8 @@ impl Names {
     /// A registry holding only [`World`].
     pub fn new() -> Names {
         let mut names = Names::default();
-        for tag in [
-            <World as Point>::TAG.tag(),
-            <World as Basis>::TAG.tag(),
-            <World as Body>::TAG.tag(),
-        ] {
-            let _ = names.tags.insert(tag.id(), tag_info(tag));
+        for tag in world_tags() {
+            let _ = names.tags.insert(tag.id(), tag.info());
         }
         let _ = names
             .frames
@@ -218,19 +216,19 @@ impl Names {
     /// The point named `name`, if interned.
     pub fn lookup_point(&self, name: &str) -> Option<PointId> {
         self.lookup(TagKind::Point, name)
-            .map(|t| PointId::from_info(tag_info(t)))
+            .map(|t| PointId::from_info(t.info()))
     }
 
     /// The basis named `name`, if interned.
     pub fn lookup_basis(&self, name: &str) -> Option<BasisId> {
         self.lookup(TagKind::Basis, name)
-            .map(|t| BasisId::from_info(tag_info(t)))
+            .map(|t| BasisId::from_info(t.info()))
     }
 
     /// The body named `name` (moving or inertial), if interned.
     pub fn lookup_body(&self, name: &str) -> Option<BodyId> {
         self.lookup(TagKind::Body, name)
-            .map(|t| BodyId::from_info(tag_info(t)))
+            .map(|t| BodyId::from_info(t.info()))
     }
 
     /// The frame named `name`, if interned.
@@ -245,7 +243,7 @@ impl Names {
 
     /// Whether nothing but the pre-registered world is interned.
     pub fn is_empty(&self) -> bool {
-        self.len() == Names::new().len()
+        self.tags.len() == world_tags().len() && self.frames.len() == 1
     }
 
     fn lookup(&self, kind: TagKind, name: &str) -> Option<Tag> {
@@ -293,6 +291,11 @@ impl Names {
     }
 }
 
-fn tag_info(tag: Tag) -> &'static TagInfo {
-    tag.info()
+/// The tags every registry starts with: the world as point, basis and body.
+fn world_tags() -> [Tag; 3] {
+    [
+        <World as Point>::TAG.tag(),
+        <World as Basis>::TAG.tag(),
+        <World as Body>::TAG.tag(),
+    ]
 }
