@@ -10,6 +10,8 @@
 //! - [`notation`]: the notation guide (`docs/NOTATION.md`), with compiled examples.
 
 pub mod checked;
+pub mod formats;
+pub mod model;
 pub mod semantics;
 
 #[doc = include_str!("../docs/NOTATION.md")]

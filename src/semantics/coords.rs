@@ -343,6 +343,18 @@ impl<T: Real> InertiaCoords<T> {
         (self.mass > T::zero()).then(|| self.first_moment / self.mass)
     }
 
+    /// The rotational inertia about the centre of mass (the inverse of
+    /// [`from_com`](Self::from_com)): `I_com = I_point + m·[c]×[c]×`. Zero when massless.
+    pub fn about_com(&self) -> Matrix3<T> {
+        match self.com() {
+            Some(c) => {
+                let s = skew(&c);
+                self.rotational + s * s * self.mass
+            }
+            None => self.rotational,
+        }
+    }
+
     /// `I·v`: the momentum for a twist, the inertial force for an acceleration.
     /// `n = I_o·ω + h × v`, `f = m·v − h × ω`.
     #[inline]

@@ -1,0 +1,370 @@
+//! What the adapters share: the error type, format detection, and the TOML pieces
+//! (origins, inertias, limits) every TOML-based format spells the same way.
+
+use std::path::Path;
+
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::model::{Limits, Model, ModelError, rotation};
+
+/// Why a model file could not be read or written.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum FormatError {
+    /// The file could not be read.
+    #[error("cannot read `{path}`: {source}")]
+    Io {
+        /// The path.
+        path: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The XML is not well formed.
+    #[error("not well-formed XML: {0}")]
+    Xml(String),
+    /// The TOML does not parse or does not match the format's schema.
+    #[error("{format}: {message}")]
+    Toml {
+        /// The format.
+        format: &'static str,
+        /// The parser's message (with line and column).
+        message: String,
+    },
+    /// An element is missing or has the wrong structure.
+    #[error("{element}: {message}")]
+    Structure {
+        /// The element, naming the link, joint or row.
+        element: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// An attribute value that is not what the format allows: never read as zero.
+    #[error("{element}: attribute `{attribute}` = \"{value}\" {expected}")]
+    Attribute {
+        /// The element, naming the link or joint.
+        element: String,
+        /// The attribute.
+        attribute: String,
+        /// The raw value.
+        value: String,
+        /// What was expected.
+        expected: String,
+    },
+    /// The model is not a valid tree.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The model cannot be written in the target format.
+    #[error("cannot write `{model}` as {format}: {reason}")]
+    Unrepresentable {
+        /// The model.
+        model: String,
+        /// The target format.
+        format: &'static str,
+        /// Why.
+        reason: String,
+    },
+    /// The format could not be told from the file.
+    #[error("cannot tell the format of `{0}`; name it with --format")]
+    UnknownFormat(String),
+}
+
+/// The model file formats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Format {
+    /// URDF (XML).
+    Urdf,
+    /// KDL chain (TOML).
+    Kdl,
+    /// Featherstone model (TOML).
+    Featherstone,
+    /// youBot-store parameter table (TOML).
+    YoubotStore,
+    /// DH table (TOML).
+    Dh,
+}
+
+impl Format {
+    /// All formats.
+    pub const ALL: [Format; 5] = [
+        Format::Urdf,
+        Format::Kdl,
+        Format::Featherstone,
+        Format::YoubotStore,
+        Format::Dh,
+    ];
+
+    /// The name used on the command line and in TOML `format = "..."` keys.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Format::Urdf => "urdf",
+            Format::Kdl => "kdl",
+            Format::Featherstone => "featherstone",
+            Format::YoubotStore => "youbot-store",
+            Format::Dh => "dh",
+        }
+    }
+
+    /// The format named `name`.
+    pub fn from_name(name: &str) -> Option<Format> {
+        Format::ALL.into_iter().find(|f| f.name() == name)
+    }
+
+    /// Tells the format from the contents: XML is URDF; a TOML file names its
+    /// format in a top-level `format = "..."` key.
+    pub fn detect(text: &str) -> Option<Format> {
+        let t = text.trim_start_matches('\u{feff}').trim_start();
+        if t.starts_with('<') {
+            return Some(Format::Urdf);
+        }
+        let value: toml::Table = toml::from_str(text).ok()?;
+        value.get("format")?.as_str().and_then(Format::from_name)
+    }
+}
+
+/// Reads the model in `path`, in `format` or the detected one.
+pub fn read(path: &Path, format: Option<Format>) -> Result<Model, FormatError> {
+    let text = std::fs::read_to_string(path).map_err(|source| FormatError::Io {
+        path: path.display().to_string(),
+        source,
+    })?;
+    let format = match format.or_else(|| Format::detect(&text)) {
+        Some(f) => f,
+        None => return Err(FormatError::UnknownFormat(path.display().to_string())),
+    };
+    read_str(&text, format)
+}
+
+/// Reads a model from text in `format`.
+pub fn read_str(text: &str, format: Format) -> Result<Model, FormatError> {
+    match format {
+        Format::Urdf => super::urdf::read(text),
+        Format::Kdl => super::kdl::read(text),
+        Format::Featherstone => super::featherstone::read(text),
+        Format::YoubotStore => super::youbot_store::read(text),
+        Format::Dh => super::dh::read(text),
+    }
+}
+
+/// Writes `model` in `format`.
+pub fn write(model: &Model, format: Format) -> Result<String, FormatError> {
+    match format {
+        Format::Urdf => Ok(super::urdf::write(model)),
+        Format::Kdl => super::kdl::write(model),
+        Format::Featherstone => super::featherstone::write(model),
+        Format::YoubotStore => super::youbot_store::write(model),
+        Format::Dh => super::dh::write(model),
+    }
+}
+
+/// Parses a TOML document into `T`, naming the format in the error.
+pub(crate) fn parse_toml<T: for<'de> Deserialize<'de>>(
+    text: &str,
+    format: &'static str,
+) -> Result<T, FormatError> {
+    toml::from_str(text).map_err(|e| FormatError::Toml {
+        format,
+        message: e.to_string(),
+    })
+}
+
+/// Serialises `T` as TOML.
+pub(crate) fn to_toml<T: Serialize>(value: &T) -> String {
+    // Our schema types have no maps with non-string keys, so this cannot fail.
+    toml::to_string(value).unwrap_or_else(|e| format!("# serialisation failed: {e}\n"))
+}
+
+/// A rigid transform as the TOML formats write it: a translation (m) and either a
+/// URDF roll-pitch-yaw (rad, `R = Rz·Ry·Rx`) or a row-major rotation matrix.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OriginSpec {
+    /// Translation (m).
+    #[serde(default)]
+    pub xyz: [f64; 3],
+    /// Roll, pitch, yaw (rad), fixed axes X-Y-Z.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rpy: Option<[f64; 3]>,
+    /// Rotation matrix, rows.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotation: Option<[[f64; 3]; 3]>,
+}
+
+impl OriginSpec {
+    /// The translation and rotation; `element` names the owner in errors.
+    pub fn parts(&self, element: &str) -> Result<(Vector3<f64>, Rotation3<f64>), FormatError> {
+        let r = match (self.rpy, self.rotation) {
+            (Some(_), Some(_)) => {
+                return Err(FormatError::Structure {
+                    element: element.to_string(),
+                    message: "give either `rpy` or `rotation`, not both".to_string(),
+                });
+            }
+            (Some(rpy), None) => rotation::from_rpy(rpy),
+            (None, Some(rows)) => rotation_from_rows(element, rows)?,
+            (None, None) => Rotation3::identity(),
+        };
+        Ok((Vector3::from(self.xyz), r))
+    }
+
+    /// The spec of a transform, written as xyz + rpy.
+    pub fn from_parts(t: &Vector3<f64>, r: &Rotation3<f64>) -> OriginSpec {
+        let rpy = rotation::to_rpy(r);
+        OriginSpec {
+            xyz: [t.x, t.y, t.z],
+            rpy: (rpy != [0.0; 3]).then_some(rpy),
+            rotation: None,
+        }
+    }
+}
+
+/// A rotation matrix from rows, refused unless orthonormal with determinant +1.
+pub fn rotation_from_rows(
+    element: &str,
+    rows: [[f64; 3]; 3],
+) -> Result<Rotation3<f64>, FormatError> {
+    let m = Matrix3::from_fn(|i, j| rows[i][j]);
+    let err = (m * m.transpose() - Matrix3::identity()).norm();
+    if !m.iter().all(|v| v.is_finite()) || err > 1e-9 || m.determinant() < 0.0 {
+        return Err(FormatError::Structure {
+            element: element.to_string(),
+            message: format!(
+                "`rotation` is not a rotation matrix (‖R·Rᵀ − I‖ = {err:.3e}, det = {:.6})",
+                m.determinant()
+            ),
+        });
+    }
+    Ok(Rotation3::from_matrix_unchecked(m))
+}
+
+/// Mass properties as the TOML formats write them: mass (kg), centre of mass (m) and
+/// the rotational inertia about the centre of mass (kg·m²) as
+/// `[ixx, ixy, ixz, iyy, iyz, izz]`, all in the axes the format says.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InertiaSpec {
+    /// Mass (kg).
+    pub mass: f64,
+    /// Centre of mass (m).
+    #[serde(default)]
+    pub com: [f64; 3],
+    /// `[ixx, ixy, ixz, iyy, iyz, izz]` about the centre of mass (kg·m²).
+    #[serde(default)]
+    pub inertia: [f64; 6],
+}
+
+impl InertiaSpec {
+    /// The tensor as a symmetric matrix.
+    pub fn tensor(&self) -> Matrix3<f64> {
+        let [xx, xy, xz, yy, yz, zz] = self.inertia;
+        Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+    }
+
+    /// The spec of a mass, CoM and tensor about the CoM.
+    pub fn from_parts(mass: f64, com: &Vector3<f64>, about_com: &Matrix3<f64>) -> InertiaSpec {
+        let i = about_com;
+        InertiaSpec {
+            mass,
+            com: [com.x, com.y, com.z],
+            inertia: [
+                i[(0, 0)],
+                i[(0, 1)],
+                i[(0, 2)],
+                i[(1, 1)],
+                i[(1, 2)],
+                i[(2, 2)],
+            ],
+        }
+    }
+}
+
+/// Joint limits as the TOML formats write them.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LimitSpec {
+    /// Lower position limit (rad or m).
+    pub lower: f64,
+    /// Upper position limit (rad or m).
+    pub upper: f64,
+    /// Effort limit (N·m or N).
+    pub effort: f64,
+    /// Velocity limit (rad/s or m/s).
+    pub velocity: f64,
+}
+
+impl From<LimitSpec> for Limits {
+    fn from(l: LimitSpec) -> Limits {
+        Limits {
+            lower: l.lower,
+            upper: l.upper,
+            effort: l.effort,
+            velocity: l.velocity,
+        }
+    }
+}
+
+impl From<Limits> for LimitSpec {
+    fn from(l: Limits) -> LimitSpec {
+        LimitSpec {
+            lower: l.lower,
+            upper: l.upper,
+            effort: l.effort,
+            velocity: l.velocity,
+        }
+    }
+}
+
+use crate::model::roles::{InertialFrame, LinkInertia};
+use crate::semantics::{Inertia, InertiaCoords, Pose, PoseCoords};
+
+/// The canonical link inertia of a body with `mass`, centre of mass `com` (link
+/// frame), and rotational inertia `about_com` about the CoM in the authored axes,
+/// which sit at `axes` relative to the link axes: rotate into the link axes, then the
+/// parallel-axis shift to the link origin, as one typed `transform_by`.
+pub fn link_inertia(
+    mass: f64,
+    com: &Vector3<f64>,
+    axes: &Rotation3<f64>,
+    about_com: &Matrix3<f64>,
+) -> LinkInertia {
+    let at_com: Inertia<
+        crate::model::roles::ThisLink,
+        crate::model::roles::Com,
+        crate::model::roles::AuthoredAxes,
+    > = Inertia::assume_from_raw(InertiaCoords::from_com(mass, &Vector3::zeros(), about_com));
+    let inertial_frame: Pose<InertialFrame, crate::model::roles::ThisLink> =
+        Pose::assume_from_raw(PoseCoords {
+            rotation: *axes,
+            translation: *com,
+        });
+    at_com.transform_by(&inertial_frame)
+}
+
+/// Mass, centre of mass (link frame) and rotational inertia about the CoM in link
+/// axes of a canonical link inertia; the CoM is the origin when massless.
+pub fn mass_com_tensor(i: &LinkInertia) -> (f64, Vector3<f64>, Matrix3<f64>) {
+    let c = i.as_coords();
+    (
+        c.mass,
+        c.com().unwrap_or_else(Vector3::zeros),
+        c.about_com(),
+    )
+}
+
+/// The canonical inertia of an [`InertiaSpec`] whose CoM and tensor are in the link
+/// frame's axes.
+pub fn spec_inertia(spec: &InertiaSpec) -> LinkInertia {
+    link_inertia(
+        spec.mass,
+        &Vector3::from(spec.com),
+        &Rotation3::identity(),
+        &spec.tensor(),
+    )
+}
+
+/// The [`InertiaSpec`] of a canonical link inertia (CoM and tensor in link axes).
+pub fn inertia_spec(i: &LinkInertia) -> InertiaSpec {
+    let (m, c, t) = mass_com_tensor(i);
+    InertiaSpec::from_parts(m, &c, &t)
+}

@@ -1,0 +1,125 @@
+//! Errors building a canonical model: every message names the link, joint or frame.
+
+use thiserror::Error;
+
+/// Why a model could not be built. Each variant names the offending element.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum ModelError {
+    /// The model has no links.
+    #[error("the model has no links")]
+    Empty,
+    /// Two links share a name.
+    #[error("link `{0}` is defined twice")]
+    DuplicateLink(String),
+    /// Two joints share a name.
+    #[error("joint `{0}` is defined twice")]
+    DuplicateJoint(String),
+    /// Two attached frames share a name, or a frame shares a link's name.
+    #[error("frame `{0}` is defined twice (or shares a link's name)")]
+    DuplicateFrame(String),
+    /// A joint names a link that does not exist.
+    #[error("joint `{joint}`: {role} link `{link}` does not exist")]
+    MissingLink {
+        /// The joint.
+        joint: String,
+        /// `parent` or `child`.
+        role: &'static str,
+        /// The missing link's name.
+        link: String,
+    },
+    /// A frame is attached to a link that does not exist.
+    #[error("frame `{frame}`: link `{link}` does not exist")]
+    MissingFrameLink {
+        /// The frame.
+        frame: String,
+        /// The missing link's name.
+        link: String,
+    },
+    /// No link is without a parent: the joints form a loop through every link.
+    #[error("no root link: every link is the child of some joint")]
+    NoRoot,
+    /// More than one link has no parent.
+    #[error("more than one root link: {}", .0.join(", "))]
+    MultipleRoots(Vec<String>),
+    /// A link is the child of more than one joint.
+    #[error("link `{link}` has more than one parent joint: {}", .joints.join(", "))]
+    TwoParents {
+        /// The link.
+        link: String,
+        /// The joints that claim it as child.
+        joints: Vec<String>,
+    },
+    /// A joint connects a link to itself.
+    #[error("joint `{joint}` connects link `{link}` to itself")]
+    SelfLoop {
+        /// The joint.
+        joint: String,
+        /// The link.
+        link: String,
+    },
+    /// Links that cannot be reached from the root (they sit on a cycle).
+    #[error("links not reachable from the root `{root}` (a kinematic loop): {}", .links.join(", "))]
+    Cycle {
+        /// The root link.
+        root: String,
+        /// The unreachable links.
+        links: Vec<String>,
+    },
+    /// A joint type semdyn does not model (floating, planar, spherical, ...). Never
+    /// turned silently into a fixed joint.
+    #[error(
+        "joint `{joint}`: type `{kind}` is not supported (semdyn models revolute, continuous, prismatic and fixed joints; it does not turn `{kind}` into fixed)"
+    )]
+    UnsupportedJoint {
+        /// The joint.
+        joint: String,
+        /// The type as the source spells it.
+        kind: String,
+    },
+    /// A movable joint whose axis is zero (or not finite).
+    #[error("joint `{joint}`: the axis ({x}, {y}, {z}) has no direction")]
+    ZeroAxis {
+        /// The joint.
+        joint: String,
+        /// Axis x.
+        x: f64,
+        /// Axis y.
+        y: f64,
+        /// Axis z.
+        z: f64,
+    },
+    /// A number that is NaN or infinite.
+    #[error("{element}: `{field}` is {value}, not a finite number")]
+    NonFinite {
+        /// The element, as `link `x`` or `joint `y``.
+        element: String,
+        /// The field.
+        field: String,
+        /// The value.
+        value: f64,
+    },
+    /// A mimic joint names a joint that does not exist.
+    #[error("joint `{joint}` mimics joint `{target}`, which does not exist")]
+    MissingMimicTarget {
+        /// The mimicking joint.
+        joint: String,
+        /// The named target.
+        target: String,
+    },
+}
+
+impl ModelError {
+    /// A [`ModelError::NonFinite`] for `element`'s `field` when `value` is not finite.
+    pub(crate) fn check_finite(element: &str, field: &str, value: f64) -> Result<(), ModelError> {
+        if value.is_finite() {
+            Ok(())
+        } else {
+            Err(ModelError::NonFinite {
+                element: element.to_string(),
+                field: field.to_string(),
+                value,
+            })
+        }
+    }
+}

@@ -1,0 +1,180 @@
+//! The dynamics view: fixed joints merged into their parent bodies, with a map from
+//! every canonical body back to the user's links and frames.
+//!
+//! A fixed child's inertia is first re-expressed in the parent's axes, then shifted
+//! to the parent's origin (rotate, then parallel axis: the order MuJoCo got wrong in
+//! FIELD-REPORTS C1), then added. Both steps are the typed operations of
+//! [`Inertia`](crate::semantics::Inertia): the merge of one fixed joint is
+//! [`lump`], generic over the two role markers; the loop relabels the stored role
+//! values at one place, [`relabel`].
+
+use nalgebra::{Unit, Vector3};
+
+use super::joint::{JointId, JointKind, LinkId};
+use super::roles::{JointOrigin, LinkInertia, MergedLink, SourceLink, ThisLink};
+use super::tree::Model;
+use crate::semantics::{Basis, Body, Frame, Inertia, Point, Pose, PoseCoords, Rigid};
+
+/// Index of a body in a [`DynamicsView`] (0 is the fixed root body).
+pub type BodyId = usize;
+
+/// A rigid body of the dynamics view: one movable joint's child link plus every link
+/// fixed to it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MergedBody {
+    /// The name of the link whose frame is the body frame.
+    pub name: String,
+    /// That link.
+    pub link: LinkId,
+    /// The parent body (`None` for the root).
+    pub parent: Option<BodyId>,
+    /// The movable joint whose child this body is (`None` for the root).
+    pub joint: Option<JointId>,
+    /// The joint type (fixed for the root).
+    pub kind: JointKind,
+    /// The unit joint axis in the body frame.
+    pub axis: Unit<Vector3<f64>>,
+    /// The body frame in the parent body's frame at `q = 0`.
+    pub x_tree: JointOrigin,
+    /// The body's inertia about its origin in its axes, merged links included.
+    pub inertia: LinkInertia,
+    /// The source links this body is made of (itself first).
+    pub links: Vec<LinkId>,
+}
+
+/// Where a source link ended up: in which body, at which pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Placement {
+    /// The body.
+    pub body: BodyId,
+    /// The link's frame in the body frame.
+    pub pose: Pose<SourceLink, ThisLink>,
+}
+
+/// A model with fixed joints merged: bodies `1..` each have one degree of freedom,
+/// in the order of `q` ([`Model::movable_joints`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DynamicsView {
+    bodies: Vec<MergedBody>,
+    placements: Vec<Placement>,
+    /// Gravity in the root body's axes.
+    pub gravity: Vector3<f64>,
+}
+
+impl DynamicsView {
+    /// Merges every fixed joint of `model` into its parent body.
+    pub fn new(model: &Model) -> DynamicsView {
+        let identity: Pose<SourceLink, ThisLink> = Pose::assume_from_raw(PoseCoords::identity());
+        let root = model.root();
+        let mut bodies = vec![MergedBody {
+            name: root.name.clone(),
+            link: 0,
+            parent: None,
+            joint: None,
+            kind: JointKind::Fixed,
+            axis: Vector3::x_axis(),
+            x_tree: JointOrigin::identity_relabelled(),
+            inertia: root.inertial.effective(),
+            links: vec![0],
+        }];
+        let mut placements = vec![
+            Placement {
+                body: 0,
+                pose: identity,
+            };
+            model.links().len()
+        ];
+        for joint in model.joints() {
+            let parent = placements[joint.parent];
+            // The child frame in the parent *body* frame.
+            let origin: Pose<MergedLink, SourceLink> = relabel(&joint.origin);
+            let in_body: Pose<MergedLink, ThisLink> = parent.pose.compose(&origin);
+            let child = model.link(joint.child);
+            if joint.kind.is_movable() {
+                let id = bodies.len();
+                bodies.push(MergedBody {
+                    name: child.name.clone(),
+                    link: joint.child,
+                    parent: Some(parent.body),
+                    joint: Some(joint.child - 1),
+                    kind: joint.kind,
+                    axis: joint.axis,
+                    x_tree: relabel(&in_body),
+                    inertia: child.inertial.effective(),
+                    links: vec![joint.child],
+                });
+                placements[joint.child] = Placement {
+                    body: id,
+                    pose: identity,
+                };
+            } else {
+                let body = &mut bodies[parent.body];
+                let child_inertia: Inertia<MergedLink, MergedLink, MergedLink> =
+                    relabel_inertia(&child.inertial.effective());
+                // SAFETY: a fixed joint is the definition of rigid attachment.
+                let rigid = fixed_joint_rigidity();
+                body.inertia = lump(&body.inertia, &child_inertia, &in_body, rigid);
+                body.links.push(joint.child);
+                placements[joint.child] = Placement {
+                    body: parent.body,
+                    pose: relabel(&in_body),
+                };
+            }
+        }
+        DynamicsView {
+            bodies,
+            placements,
+            gravity: model.gravity,
+        }
+    }
+
+    /// All bodies, root first.
+    pub fn bodies(&self) -> &[MergedBody] {
+        &self.bodies
+    }
+
+    /// Number of degrees of freedom.
+    pub fn dof(&self) -> usize {
+        self.bodies.len() - 1
+    }
+
+    /// Where source link `link` ended up.
+    pub fn placement(&self, link: LinkId) -> Placement {
+        self.placements[link]
+    }
+}
+
+/// One fixed-joint merge, typed: the child's inertia (about its origin, in its axes)
+/// is re-expressed in the parent's axes and shifted to the parent's origin by the
+/// child's pose, counted as part of the parent by the rigidity proof, and added.
+pub fn lump<P: LinkRole, C: LinkRole>(
+    parent: &Inertia<P, P, P>,
+    child: &Inertia<C, C, C>,
+    child_in_parent: &Pose<C, P>,
+    rigid: Rigid<C, P>,
+) -> Inertia<P, P, P> {
+    let moved: Inertia<C, P, P> = child.transform_by(child_in_parent);
+    *parent + moved.lump_into(&rigid)
+}
+
+/// A marker playing a whole link: body, point, basis and a frame made of itself.
+pub trait LinkRole: Body + Point + Basis + Frame<Origin = Self, Axes = Self> {}
+impl<L: Body + Point + Basis + Frame<Origin = L, Axes = L>> LinkRole for L {}
+
+#[allow(unsafe_code)]
+fn fixed_joint_rigidity() -> Rigid<MergedLink, ThisLink> {
+    // SAFETY: called only for a fixed joint, whose child has no motion relative to
+    // its parent: that is what a fixed joint is.
+    unsafe { Rigid::assume() }
+}
+
+/// The one place stored role values change role: a pose stored as
+/// `Pose<ThisLink, ParentLink>` read as the pose of the next link in the walk, and so
+/// on. Every use is a relabel between the roles of one joint.
+pub(crate) fn relabel<A: Frame, B: Frame, C: Frame, D: Frame>(x: &Pose<A, B>) -> Pose<C, D> {
+    Pose::assume_from_raw(*x.as_coords())
+}
+
+fn relabel_inertia<A: Body, B: Point, C: Basis>(i: &LinkInertia) -> Inertia<A, B, C> {
+    Inertia::assume_from_raw(*i.as_coords())
+}

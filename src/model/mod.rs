@@ -1,0 +1,43 @@
+//! The canonical robot model: one convention, every source converted into it.
+//!
+//! # The one internal convention
+//!
+//! - Every link frame is its parent joint's frame (URDF style): at `q = 0` the child
+//!   frame sits at the joint origin in the parent frame, and the joint moves it about
+//!   or along a unit axis given in the child frame, through the child origin.
+//! - Inertia is spatial inertia about the link-frame origin in link-frame axes (mass,
+//!   first moment `m·c`, rotational inertia about the origin), with *absent* kept
+//!   apart from an authored zero.
+//! - Links are topologically ordered: `links[0]` is the root, parents come before
+//!   children, joint `j` is the parent joint of link `j + 1`. Trees, not only chains.
+//! - Gravity is a vector in the root link's axes.
+//!
+//! Every other convention (KDL's tip frames, Featherstone's `Xtree`, the youBot
+//! store's principal frames, DH tables) enters and leaves through
+//! [`formats`](crate::formats). Stored relations are typed by role
+//! ([`roles`]), so an adapter that forgets a rotation does not compile.
+//!
+//! [`DynamicsView`] merges fixed joints into their parent bodies for dynamics, and
+//! remembers where every source link went. [`lint`] checks a model against the
+//! failure modes users hit (FIELD-REPORTS.md §5).
+
+pub mod compare;
+pub mod error;
+pub mod joint;
+pub mod link;
+// LINT-PENDING pub mod lint;
+pub mod merge;
+pub mod roles;
+pub mod rotation;
+pub mod statics;
+pub mod tree;
+
+pub use compare::{Difference, compare};
+pub use error::ModelError;
+pub use joint::{Joint, JointDynamics, JointId, JointKind, JointSource, Limits, LinkId, Mimic};
+pub use link::{Aabb, Inertial, Link, LinkSource};
+pub use merge::{BodyId, DynamicsView, MergedBody, Placement};
+pub use tree::{
+    JointMut, JointSpec, Model, ModelBuilder, NamedFrame, STANDARD_GRAVITY, SourceFormat,
+    SourceNote,
+};

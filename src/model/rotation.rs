@@ -1,0 +1,151 @@
+//! Rotation conventions that the sources use, each spelled out as a product.
+
+use nalgebra::{Rotation3, Vector3};
+
+use crate::semantics::{Frame, Pose, PoseCoords};
+
+/// Rotation about x by `a` (rad).
+pub fn rot_x(a: f64) -> Rotation3<f64> {
+    Rotation3::from_axis_angle(&Vector3::x_axis(), a)
+}
+
+/// Rotation about y by `a` (rad).
+pub fn rot_y(a: f64) -> Rotation3<f64> {
+    Rotation3::from_axis_angle(&Vector3::y_axis(), a)
+}
+
+/// Rotation about z by `a` (rad).
+pub fn rot_z(a: f64) -> Rotation3<f64> {
+    Rotation3::from_axis_angle(&Vector3::z_axis(), a)
+}
+
+/// URDF roll-pitch-yaw: fixed axes X, Y, Z, `R = Rz(yaw)·Ry(pitch)·Rx(roll)`.
+pub fn from_rpy(rpy: [f64; 3]) -> Rotation3<f64> {
+    rot_z(rpy[2]) * rot_y(rpy[1]) * rot_x(rpy[0])
+}
+
+/// The URDF roll-pitch-yaw of `r` (pitch in [−π/2, π/2]; at the singularity roll
+/// takes the whole rotation about the common axis).
+pub fn to_rpy(r: &Rotation3<f64>) -> [f64; 3] {
+    let m = r.matrix();
+    let sp = (-m[(2, 0)]).clamp(-1.0, 1.0);
+    let pitch = sp.asin();
+    if sp.abs() < 1.0 - 1e-12 {
+        [
+            m[(2, 1)].atan2(m[(2, 2)]),
+            pitch,
+            m[(1, 0)].atan2(m[(0, 0)]),
+        ]
+    } else {
+        // cos(pitch) = 0: only roll ∓ yaw is defined; put it all in roll.
+        let roll = if sp > 0.0 {
+            m[(0, 1)].atan2(m[(1, 1)])
+        } else {
+            (-m[(0, 1)]).atan2(m[(1, 1)])
+        };
+        [roll, pitch, 0.0]
+    }
+}
+
+/// The youBot-store angle triple "(Z, Y, X)" composed as `R = Rx(X)·Ry(Y)·Rz(Z)`
+/// (youbot/FACTS.md §1.2: the reading under which the candle pose is straight up).
+pub fn from_store_zyx(z: f64, y: f64, x: f64) -> Rotation3<f64> {
+    rot_x(x) * rot_y(y) * rot_z(z)
+}
+
+/// A pose from a translation and a rotation in `Wrt`'s axes.
+pub fn pose<Of: Frame, Wrt: Frame>(
+    translation: Vector3<f64>,
+    rotation: Rotation3<f64>,
+) -> Pose<Of, Wrt> {
+    Pose::assume_from_raw(PoseCoords {
+        rotation,
+        translation,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rpy_is_fixed_axis_xyz() {
+        // rpy = (1, 2, 3): the matrix must equal Rz(3)·Ry(2)·Rx(1), entry by entry
+        // from the closed form (FIELD-REPORTS F1 test vector).
+        let (r, p, y) = (1.0f64, 2.0f64, 3.0f64);
+        let m = from_rpy([r, p, y]);
+        let (sr, cr, sp, cp, sy, cy) = (r.sin(), r.cos(), p.sin(), p.cos(), y.sin(), y.cos());
+        let expected = nalgebra::Matrix3::new(
+            cy * cp,
+            cy * sp * sr - sy * cr,
+            cy * sp * cr + sy * sr,
+            sy * cp,
+            sy * sp * sr + cy * cr,
+            sy * sp * cr - cy * sr,
+            -sp,
+            cp * sr,
+            cp * cr,
+        );
+        assert!((m.matrix() - expected).norm() < 1e-15);
+    }
+
+    #[test]
+    fn rpy_round_trips_including_gimbal_lock() {
+        for rpy in [
+            [0.1, 0.2, 0.3],
+            [3.0, -1.2, 2.5],
+            [0.0, -std::f64::consts::FRAC_PI_2, 0.0],
+            [0.4, std::f64::consts::FRAC_PI_2, -0.3],
+            [std::f64::consts::PI, 0.0, 0.0],
+        ] {
+            let r = from_rpy(rpy);
+            let back = from_rpy(to_rpy(&r));
+            assert!((r.matrix() - back.matrix()).norm() < 1e-12, "{rpy:?}");
+        }
+    }
+
+    #[test]
+    fn store_angles_put_the_candle_straight_up() {
+        // FACTS §1.2: J1 → J2 is (Z, Y, X) = (−90, 0, 90) deg; with Rx·Ry·Rz the J2
+        // axis (local z) of the J2 frame points along −y of the J1 frame... compose the
+        // whole chain: every joint frame origin at the candle must sit at x = 0.057.
+        let d = f64::to_radians;
+        let chain = [
+            (
+                Vector3::new(0.024, 0.0, 0.115),
+                from_store_zyx(0.0, 0.0, d(180.0)),
+            ),
+            (
+                Vector3::new(0.033, 0.0, 0.0),
+                from_store_zyx(d(-90.0), 0.0, d(90.0)),
+            ),
+            (
+                Vector3::new(0.155, 0.0, 0.0),
+                from_store_zyx(d(-90.0), 0.0, 0.0),
+            ),
+            (Vector3::new(0.0, 0.135, 0.0), from_store_zyx(0.0, 0.0, 0.0)),
+            (
+                Vector3::new(0.0, 0.1136, 0.0),
+                from_store_zyx(0.0, 0.0, d(-90.0)),
+            ),
+            (
+                Vector3::new(0.0, 0.0, 0.05716),
+                from_store_zyx(d(180.0), 0.0, 0.0),
+            ),
+        ];
+        let mut x = PoseCoords::<f64>::identity();
+        let mut z = Vec::new();
+        for (t, r) in chain {
+            x = x.compose(&PoseCoords {
+                rotation: r,
+                translation: t,
+            });
+            z.push(x.translation);
+        }
+        let heights = [0.115, 0.115, 0.270, 0.405, 0.5186, 0.57576];
+        for (k, p) in z.iter().enumerate().skip(1) {
+            assert!((p.x - 0.057).abs() < 1e-12, "frame {k}: {p:?}");
+            assert!((p.z - heights[k]).abs() < 1e-12, "frame {k}: {p:?}");
+        }
+    }
+}

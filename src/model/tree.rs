@@ -1,0 +1,609 @@
+//! The canonical kinematic tree and the builder every format adapter goes through.
+
+use std::collections::{BTreeMap, HashMap};
+
+use nalgebra::{Unit, Vector3};
+
+use super::error::ModelError;
+use super::joint::{Joint, JointDynamics, JointId, JointKind, JointSource, Limits, LinkId, Mimic};
+use super::link::{Inertial, Link, LinkSource};
+use super::roles::{FramePlacement, JointOrigin};
+
+/// Standard gravity (m/s²), as URDF consumers assume it along −z of the root.
+pub const STANDARD_GRAVITY: f64 = 9.81;
+
+/// A named frame attached to a link (a tool point, a sensor, a KDL tip).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NamedFrame {
+    /// The frame's name.
+    pub name: String,
+    /// The link it is fixed to.
+    pub link: LinkId,
+    /// Its pose in the link frame.
+    pub pose: FramePlacement,
+}
+
+/// Where a model came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SourceFormat {
+    /// A URDF file.
+    Urdf,
+    /// A KDL chain description.
+    Kdl,
+    /// A Featherstone model (parent array, `Xtree`).
+    Featherstone,
+    /// A youBot-store parameter table.
+    YoubotStore,
+    /// A DH table (standard or modified).
+    Dh,
+    /// Built in code.
+    Code,
+}
+
+impl SourceFormat {
+    /// The name used on the command line.
+    pub const fn name(self) -> &'static str {
+        match self {
+            SourceFormat::Urdf => "urdf",
+            SourceFormat::Kdl => "kdl",
+            SourceFormat::Featherstone => "featherstone",
+            SourceFormat::YoubotStore => "youbot-store",
+            SourceFormat::Dh => "dh",
+            SourceFormat::Code => "code",
+        }
+    }
+}
+
+/// Something a format adapter noticed that the canonical model cannot hold (element
+/// order, a second parser's different reading, an ignored attribute); the lint turns
+/// each into a finding.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SourceNote {
+    /// The lint check it belongs to (for example `"parse.element-order"`).
+    pub check: &'static str,
+    /// The link, joint or element concerned.
+    pub subject: String,
+    /// What was noticed.
+    pub message: String,
+}
+
+/// The canonical robot model: a topologically ordered tree of links and joints.
+///
+/// The one internal convention (DESIGN.md): every link frame is its parent joint's
+/// frame; the joint axis is a unit vector in that frame; inertia is stored as spatial
+/// inertia about the link origin in link axes; links are topologically ordered
+/// (`links[0]` is the root, a parent always comes before its children) and joint `j`
+/// is the parent joint of link `j + 1`, so trees work, not only chains.
+///
+/// ```
+/// use semdyn::model::{JointKind, ModelBuilder, JointSpec};
+/// use semdyn::model::roles::JointOrigin;
+/// use semdyn::semantics::PoseCoords;
+/// use nalgebra::Vector3;
+/// let mut b = ModelBuilder::new("pendulum");
+/// b.link("base").link("arm");
+/// b.joint(JointSpec::new("shoulder", JointKind::Continuous, "base", "arm")
+///     .axis(Vector3::y()));
+/// let model = b.build()?;
+/// assert_eq!(model.dof(), 1);
+/// assert_eq!(model.link(1).name, "arm");
+/// # Ok::<(), semdyn::model::ModelError>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    /// The model's name.
+    pub name: String,
+    links: Vec<Link>,
+    joints: Vec<Joint>,
+    frames: Vec<NamedFrame>,
+    /// Gravity in the root link's axes (m/s²); (0, 0, −9.81) unless the source says.
+    pub gravity: Vector3<f64>,
+    /// The format the model was read from.
+    pub format: SourceFormat,
+    /// What the adapter noticed that the model cannot hold.
+    pub notes: Vec<SourceNote>,
+}
+
+impl Model {
+    /// All links, root first, parents before children.
+    pub fn links(&self) -> &[Link] {
+        &self.links
+    }
+
+    /// All joints; joint `j` is the parent joint of link `j + 1`.
+    pub fn joints(&self) -> &[Joint] {
+        &self.joints
+    }
+
+    /// All named frames.
+    pub fn frames(&self) -> &[NamedFrame] {
+        &self.frames
+    }
+
+    /// Link `i`.
+    pub fn link(&self, i: LinkId) -> &Link {
+        &self.links[i]
+    }
+
+    /// Joint `j`.
+    pub fn joint(&self, j: JointId) -> &Joint {
+        &self.joints[j]
+    }
+
+    /// The root link.
+    pub fn root(&self) -> &Link {
+        &self.links[0]
+    }
+
+    /// The link named `name`.
+    pub fn link_id(&self, name: &str) -> Option<LinkId> {
+        self.links.iter().position(|l| l.name == name)
+    }
+
+    /// The joint named `name`.
+    pub fn joint_id(&self, name: &str) -> Option<JointId> {
+        self.joints.iter().position(|j| j.name == name)
+    }
+
+    /// The parent link of link `i` (`None` for the root).
+    pub fn parent(&self, i: LinkId) -> Option<LinkId> {
+        self.links[i].parent_joint.map(|j| self.joints[j].parent)
+    }
+
+    /// The children of link `i`.
+    pub fn children(&self, i: LinkId) -> impl Iterator<Item = LinkId> + '_ {
+        self.joints
+            .iter()
+            .filter(move |j| j.parent == i)
+            .map(|j| j.child)
+    }
+
+    /// Number of movable joints (degrees of freedom).
+    pub fn dof(&self) -> usize {
+        self.joints.iter().filter(|j| j.kind.is_movable()).count()
+    }
+
+    /// The movable joints in tree order: the order of `q`.
+    pub fn movable_joints(&self) -> impl Iterator<Item = &Joint> + '_ {
+        self.joints.iter().filter(|j| j.kind.is_movable())
+    }
+
+    /// Whether every link has at most one child (a serial chain).
+    pub fn is_chain(&self) -> bool {
+        (0..self.links.len()).all(|i| self.children(i).count() <= 1)
+    }
+
+    /// Total mass of every link (absent inertials count as zero).
+    pub fn total_mass(&self) -> f64 {
+        self.links.iter().map(|l| l.inertial.mass()).sum()
+    }
+
+    /// Mutable access to a link's inertial (for equivalence tests and payloads);
+    /// the topology stays fixed.
+    pub fn inertial_mut(&mut self, i: LinkId) -> &mut Inertial {
+        &mut self.links[i].inertial
+    }
+
+    /// Mutable access to a joint's origin, axis and limits; the topology stays fixed.
+    pub fn joint_mut(&mut self, j: JointId) -> JointMut<'_> {
+        let joint = &mut self.joints[j];
+        JointMut {
+            origin: &mut joint.origin,
+            axis: &mut joint.axis,
+            limits: &mut joint.limits,
+        }
+    }
+}
+
+/// The editable geometry of a joint ([`Model::joint_mut`]).
+#[derive(Debug)]
+pub struct JointMut<'a> {
+    /// The child frame at `q = 0` in the parent frame.
+    pub origin: &'a mut JointOrigin,
+    /// The unit axis in the child frame.
+    pub axis: &'a mut Unit<Vector3<f64>>,
+    /// The limits.
+    pub limits: &'a mut Option<Limits>,
+}
+
+/// A joint as an adapter describes it, with links named, before the tree is checked.
+#[derive(Clone, Debug)]
+pub struct JointSpec {
+    name: String,
+    kind: JointKind,
+    parent: String,
+    child: String,
+    origin: JointOrigin,
+    axis: Vector3<f64>,
+    limits: Option<Limits>,
+    mimic: Option<Mimic>,
+    dynamics: Option<JointDynamics>,
+    source: JointSource,
+}
+
+impl JointSpec {
+    /// A joint of `kind` from `parent` to `child`, identity origin, axis x.
+    pub fn new(name: &str, kind: JointKind, parent: &str, child: &str) -> JointSpec {
+        JointSpec {
+            name: name.to_string(),
+            kind,
+            parent: parent.to_string(),
+            child: child.to_string(),
+            origin: JointOrigin::identity_relabelled(),
+            axis: Vector3::x(),
+            limits: None,
+            mimic: None,
+            dynamics: None,
+            source: JointSource::default(),
+        }
+    }
+
+    /// The child frame relative to the parent frame at `q = 0`.
+    pub fn origin(mut self, origin: JointOrigin) -> Self {
+        self.origin = origin;
+        self
+    }
+
+    /// The axis in the child frame (normalised by the builder; a zero axis on a
+    /// movable joint is an error).
+    pub fn axis(mut self, axis: Vector3<f64>) -> Self {
+        self.axis = axis;
+        self
+    }
+
+    /// Limits.
+    pub fn limits(mut self, limits: Limits) -> Self {
+        self.limits = Some(limits);
+        self
+    }
+
+    /// Mimic relation.
+    pub fn mimic(mut self, mimic: Mimic) -> Self {
+        self.mimic = Some(mimic);
+        self
+    }
+
+    /// Damping and friction.
+    pub fn dynamics(mut self, dynamics: JointDynamics) -> Self {
+        self.dynamics = Some(dynamics);
+        self
+    }
+
+    /// What the source said, for the lint.
+    pub fn source(mut self, source: JointSource) -> Self {
+        self.source = source;
+        self
+    }
+}
+
+impl JointOrigin {
+    /// The identity origin (the child frame coincides with the parent frame at zero).
+    pub fn identity_relabelled() -> JointOrigin {
+        JointOrigin::assume_from_raw(crate::semantics::PoseCoords::identity())
+    }
+}
+
+#[derive(Clone, Debug)]
+struct LinkSpec {
+    name: String,
+    inertial: Inertial,
+    source: LinkSource,
+}
+
+#[derive(Clone, Debug)]
+struct FrameSpec {
+    name: String,
+    link: String,
+    pose: FramePlacement,
+}
+
+/// Collects links, joints and frames in any order and checks the tree once: unique
+/// names, existing parents, one root, no cycles, no link with two parents, supported
+/// joint types, finite numbers, non-zero axes. Every adapter builds through it, so
+/// every format gets the same checks and the same messages.
+#[derive(Clone, Debug)]
+pub struct ModelBuilder {
+    name: String,
+    links: Vec<LinkSpec>,
+    joints: Vec<JointSpec>,
+    frames: Vec<FrameSpec>,
+    gravity: Vector3<f64>,
+    format: SourceFormat,
+    notes: Vec<SourceNote>,
+}
+
+impl ModelBuilder {
+    /// An empty model named `name`.
+    pub fn new(name: &str) -> ModelBuilder {
+        ModelBuilder {
+            name: name.to_string(),
+            links: Vec::new(),
+            joints: Vec::new(),
+            frames: Vec::new(),
+            gravity: Vector3::new(0.0, 0.0, -STANDARD_GRAVITY),
+            format: SourceFormat::Code,
+            notes: Vec::new(),
+        }
+    }
+
+    /// Records the source format.
+    pub fn format(&mut self, format: SourceFormat) -> &mut Self {
+        self.format = format;
+        self
+    }
+
+    /// Sets gravity, in the root link's axes.
+    pub fn gravity(&mut self, g: Vector3<f64>) -> &mut Self {
+        self.gravity = g;
+        self
+    }
+
+    /// Adds a massless link without inertial.
+    pub fn link(&mut self, name: &str) -> &mut Self {
+        self.link_with(name, Inertial::Absent, LinkSource::default())
+    }
+
+    /// Adds a link with its inertial and source record.
+    pub fn link_with(&mut self, name: &str, inertial: Inertial, source: LinkSource) -> &mut Self {
+        self.links.push(LinkSpec {
+            name: name.to_string(),
+            inertial,
+            source,
+        });
+        self
+    }
+
+    /// Adds a joint.
+    pub fn joint(&mut self, joint: JointSpec) -> &mut Self {
+        self.joints.push(joint);
+        self
+    }
+
+    /// Attaches a named frame to link `link`.
+    pub fn frame(&mut self, name: &str, link: &str, pose: FramePlacement) -> &mut Self {
+        self.frames.push(FrameSpec {
+            name: name.to_string(),
+            link: link.to_string(),
+            pose,
+        });
+        self
+    }
+
+    /// Records an adapter note for the lint.
+    pub fn note(&mut self, check: &'static str, subject: &str, message: String) -> &mut Self {
+        self.notes.push(SourceNote {
+            check,
+            subject: subject.to_string(),
+            message,
+        });
+        self
+    }
+
+    /// Checks the tree and orders it topologically (children in the order their
+    /// joints were given).
+    pub fn build(self) -> Result<Model, ModelError> {
+        if self.links.is_empty() {
+            return Err(ModelError::Empty);
+        }
+        let mut index: HashMap<&str, usize> = HashMap::new();
+        for (i, l) in self.links.iter().enumerate() {
+            if index.insert(l.name.as_str(), i).is_some() {
+                return Err(ModelError::DuplicateLink(l.name.clone()));
+            }
+            check_inertial_finite(&l.name, &l.inertial)?;
+        }
+        let mut joint_names: HashMap<&str, usize> = HashMap::new();
+        let mut parent_of: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
+        for (k, j) in self.joints.iter().enumerate() {
+            if joint_names.insert(j.name.as_str(), k).is_some() {
+                return Err(ModelError::DuplicateJoint(j.name.clone()));
+            }
+            let lookup = |role: &'static str, link: &str| {
+                index
+                    .get(link)
+                    .copied()
+                    .ok_or_else(|| ModelError::MissingLink {
+                        joint: j.name.clone(),
+                        role,
+                        link: link.to_string(),
+                    })
+            };
+            let p = lookup("parent", &j.parent)?;
+            let c = lookup("child", &j.child)?;
+            if p == c {
+                return Err(ModelError::SelfLoop {
+                    joint: j.name.clone(),
+                    link: j.child.clone(),
+                });
+            }
+            parent_of.entry(c).or_default().push(k);
+            check_joint_finite(j)?;
+        }
+        for (&c, js) in &parent_of {
+            if js.len() > 1 {
+                return Err(ModelError::TwoParents {
+                    link: self.links[c].name.clone(),
+                    joints: js.iter().map(|&k| self.joints[k].name.clone()).collect(),
+                });
+            }
+        }
+        for j in &self.joints {
+            if let Some(m) = &j.mimic
+                && !joint_names.contains_key(m.joint.as_str())
+            {
+                return Err(ModelError::MissingMimicTarget {
+                    joint: j.name.clone(),
+                    target: m.joint.clone(),
+                });
+            }
+        }
+        let roots: Vec<usize> = (0..self.links.len())
+            .filter(|i| !parent_of.contains_key(i))
+            .collect();
+        let root = match roots.as_slice() {
+            [] => return Err(ModelError::NoRoot),
+            [r] => *r,
+            many => {
+                return Err(ModelError::MultipleRoots(
+                    many.iter().map(|&i| self.links[i].name.clone()).collect(),
+                ));
+            }
+        };
+        // Breadth-first from the root; children keep the order of their joints.
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); self.links.len()];
+        let mut joint_parent = vec![0usize; self.joints.len()];
+        for (k, j) in self.joints.iter().enumerate() {
+            let p = index[j.parent.as_str()];
+            joint_parent[k] = p;
+            children[p].push(k);
+        }
+        let mut order = vec![root];
+        let mut new_index = vec![usize::MAX; self.links.len()];
+        new_index[root] = 0;
+        let mut joint_order = Vec::new();
+        let mut head = 0;
+        while head < order.len() {
+            let l = order[head];
+            head += 1;
+            for &k in &children[l] {
+                let c = index[self.joints[k].child.as_str()];
+                new_index[c] = order.len();
+                order.push(c);
+                joint_order.push(k);
+            }
+        }
+        if order.len() != self.links.len() {
+            let mut links: Vec<String> = (0..self.links.len())
+                .filter(|&i| new_index[i] == usize::MAX)
+                .map(|i| self.links[i].name.clone())
+                .collect();
+            links.sort();
+            return Err(ModelError::Cycle {
+                root: self.links[root].name.clone(),
+                links,
+            });
+        }
+        let mut joints = Vec::with_capacity(joint_order.len());
+        for (j_new, &k) in joint_order.iter().enumerate() {
+            let spec = &self.joints[k];
+            let axis = if spec.kind.is_movable() {
+                Unit::try_new(spec.axis, 1e-12).ok_or_else(|| ModelError::ZeroAxis {
+                    joint: spec.name.clone(),
+                    x: spec.axis.x,
+                    y: spec.axis.y,
+                    z: spec.axis.z,
+                })?
+            } else {
+                Unit::try_new(spec.axis, 1e-12).unwrap_or_else(Vector3::x_axis)
+            };
+            let mut source = spec.source.clone();
+            if source.authored_axis.is_none() {
+                source.authored_axis = Some(spec.axis);
+            }
+            joints.push(Joint {
+                name: spec.name.clone(),
+                kind: spec.kind,
+                parent: new_index[joint_parent[k]],
+                child: j_new + 1,
+                origin: spec.origin,
+                axis,
+                limits: spec.limits,
+                mimic: spec.mimic.clone(),
+                dynamics: spec.dynamics,
+                source,
+            });
+        }
+        let links: Vec<Link> = order
+            .iter()
+            .enumerate()
+            .map(|(i, &old)| Link {
+                name: self.links[old].name.clone(),
+                inertial: self.links[old].inertial.clone(),
+                parent_joint: (i > 0).then(|| i - 1),
+                source: self.links[old].source.clone(),
+            })
+            .collect();
+        let mut frames = Vec::with_capacity(self.frames.len());
+        let mut frame_names: HashMap<&str, ()> = HashMap::new();
+        for f in &self.frames {
+            if index.contains_key(f.name.as_str()) || frame_names.insert(&f.name, ()).is_some() {
+                return Err(ModelError::DuplicateFrame(f.name.clone()));
+            }
+            let link = index
+                .get(f.link.as_str())
+                .ok_or_else(|| ModelError::MissingFrameLink {
+                    frame: f.name.clone(),
+                    link: f.link.clone(),
+                })?;
+            let pc = f.pose.as_coords();
+            let element = format!("frame `{}`", f.name);
+            for (i, v) in pc.translation.iter().enumerate() {
+                ModelError::check_finite(&element, ["x", "y", "z"][i], *v)?;
+            }
+            for v in pc.rotation.matrix().iter() {
+                ModelError::check_finite(&element, "rotation", *v)?;
+            }
+            frames.push(NamedFrame {
+                name: f.name.clone(),
+                link: new_index[*link],
+                pose: f.pose,
+            });
+        }
+        for (i, v) in self.gravity.iter().enumerate() {
+            ModelError::check_finite("model", ["gravity x", "gravity y", "gravity z"][i], *v)?;
+        }
+        Ok(Model {
+            name: self.name,
+            links,
+            joints,
+            frames,
+            gravity: self.gravity,
+            format: self.format,
+            notes: self.notes,
+        })
+    }
+}
+
+fn check_inertial_finite(link: &str, inertial: &Inertial) -> Result<(), ModelError> {
+    if let Inertial::Authored(i) = inertial {
+        let c = i.as_coords();
+        let element = format!("link `{link}`");
+        ModelError::check_finite(&element, "mass", c.mass)?;
+        for (k, v) in c.first_moment.iter().enumerate() {
+            ModelError::check_finite(&element, ["com x", "com y", "com z"][k], *v)?;
+        }
+        for v in c.rotational.iter() {
+            ModelError::check_finite(&element, "inertia", *v)?;
+        }
+    }
+    Ok(())
+}
+
+fn check_joint_finite(j: &JointSpec) -> Result<(), ModelError> {
+    let element = format!("joint `{}`", j.name);
+    let o = j.origin.as_coords();
+    for (k, v) in o.translation.iter().enumerate() {
+        ModelError::check_finite(&element, ["origin x", "origin y", "origin z"][k], *v)?;
+    }
+    for v in o.rotation.matrix().iter() {
+        ModelError::check_finite(&element, "origin rotation", *v)?;
+    }
+    for (k, v) in j.axis.iter().enumerate() {
+        ModelError::check_finite(&element, ["axis x", "axis y", "axis z"][k], *v)?;
+    }
+    if let Some(l) = &j.limits {
+        for (field, v) in [
+            ("limit lower", l.lower),
+            ("limit upper", l.upper),
+            ("limit effort", l.effort),
+            ("limit velocity", l.velocity),
+        ] {
+            ModelError::check_finite(&element, field, v)?;
+        }
+    }
+    if let Some(m) = &j.mimic {
+        ModelError::check_finite(&element, "mimic multiplier", m.multiplier)?;
+        ModelError::check_finite(&element, "mimic offset", m.offset)?;
+    }
+    Ok(())
+}
