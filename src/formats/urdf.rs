@@ -1,16 +1,559 @@
-//! Placeholder while the adapter is written (replaced in this session).
+//! URDF: the joint frame is the child link frame, `rpy` is fixed-axis X-Y-Z
+//! (`R = Rz(yaw)·Ry(pitch)·Rx(roll)`), and a link's `<inertial>` gives the mass, the
+//! CoM as the origin of an inertial frame with its own `rpy`, and the rotational
+//! inertia about the CoM in that frame's axes.
+//!
+//! The file is read twice, by two independent readers:
+//!
+//! 1. semdyn's own strict pass over the XML (roxmltree), which builds the model. It
+//!    keeps what URDF loaders lose: an *absent* `<inertial>` versus an authored zero,
+//!    element order, duplicate elements, and every number that does not parse. A
+//!    value like `ixx="abc"` is an error naming the link and the attribute, never a
+//!    silent zero (urdfdom-based loaders set it to zero: ORACLES.md quirk P7).
+//! 2. `urdf-rs`, as the second reader: where its reading of a pose, an axis or an
+//!    inertial differs from ours, the model carries a note the lint reports
+//!    (FIELD-REPORTS B5, check 7 of §5).
+//!
+//! ```
+//! let model = semdyn::formats::urdf::read(r#"
+//!   <robot name="pendulum">
+//!     <link name="base"/>
+//!     <link name="arm">
+//!       <inertial>
+//!         <origin xyz="0.5 0 0"/>
+//!         <mass value="2"/>
+//!         <inertia ixx="0" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/>
+//!       </inertial>
+//!     </link>
+//!     <joint name="shoulder" type="continuous">
+//!       <parent link="base"/><child link="arm"/><axis xyz="0 1 0"/>
+//!     </joint>
+//!   </robot>"#)?;
+//! assert_eq!(model.dof(), 1);
+//! // The CoM 0.5 m along x: first moment m·c = 1 kg·m.
+//! assert_eq!(model.link(1).inertial.effective().as_coords().first_moment.x, 1.0);
+//! # Ok::<(), semdyn::formats::FormatError>(())
+//! ```
 
-use super::FormatError;
-use crate::model::Model;
+use std::fmt::Write as _;
 
-/// Reads a model.
-pub fn read(_text: &str) -> Result<Model, FormatError> {
-    Err(FormatError::UnknownFormat(
-        "urdf adapter not written yet".to_string(),
-    ))
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use roxmltree::{Document, Node};
+
+use super::common::{FormatError, link_inertia, mass_com_tensor};
+use crate::model::roles::JointOrigin;
+use crate::model::{
+    Aabb, Inertial, JointDynamics, JointKind, JointSource, JointSpec, Limits, LinkSource, Mimic,
+    Model, ModelBuilder, SourceFormat, rotation,
+};
+
+/// Reads a URDF document.
+pub fn read(text: &str) -> Result<Model, FormatError> {
+    let doc = Document::parse(text).map_err(|e| FormatError::Xml(e.to_string()))?;
+    let robot = doc.root_element();
+    if robot.tag_name().name() != "robot" {
+        return Err(FormatError::Structure {
+            element: format!("<{}>", robot.tag_name().name()),
+            message: "the root element of a URDF must be <robot>".to_string(),
+        });
+    }
+    let name = robot.attribute("name").unwrap_or("robot");
+    let mut b = ModelBuilder::new(name);
+    b.format(SourceFormat::Urdf);
+    let mut ours = Reading::default();
+    for node in robot.children().filter(Node::is_element) {
+        match node.tag_name().name() {
+            "link" => read_link(node, &mut b, &mut ours)?,
+            "joint" => read_joint(node, &mut b, &mut ours)?,
+            _ => {}
+        }
+    }
+    second_reader(text, &ours, &mut b);
+    Ok(b.build()?)
 }
 
-/// Writes a model.
+/// What our pass read, for the comparison with urdf-rs.
+#[derive(Default)]
+struct Reading {
+    joints: Vec<(String, [f64; 3], [f64; 3], [f64; 3])>,
+    inertials: Vec<(String, f64, [f64; 3], [f64; 3], [f64; 6])>,
+}
+
+fn element_name(kind: &str, node: Node<'_, '_>) -> String {
+    match node.attribute("name") {
+        Some(n) => format!("{kind} `{n}`"),
+        None => format!("{kind} (unnamed, line {})", line(node)),
+    }
+}
+
+fn line(node: Node<'_, '_>) -> u32 {
+    node.document().text_pos_at(node.range().start).row
+}
+
+fn required_name(kind: &str, node: Node<'_, '_>) -> Result<String, FormatError> {
+    node.attribute("name")
+        .map(str::to_string)
+        .ok_or_else(|| FormatError::Structure {
+            element: element_name(kind, node),
+            message: format!("<{kind}> has no `name` attribute"),
+        })
+}
+
+/// The single child element `tag`, an error when there are several.
+fn only_child<'a, 'i>(
+    node: Node<'a, 'i>,
+    tag: &str,
+    element: &str,
+) -> Result<Option<Node<'a, 'i>>, FormatError> {
+    let mut it = node
+        .children()
+        .filter(|c| c.is_element() && c.tag_name().name() == tag);
+    let first = it.next();
+    if let Some(second) = it.next() {
+        return Err(FormatError::Structure {
+            element: element.to_string(),
+            message: format!(
+                "more than one <{tag}> (line {} and line {}): ambiguous",
+                first.map_or(0, line),
+                line(second)
+            ),
+        });
+    }
+    Ok(first)
+}
+
+fn number(
+    node: Node<'_, '_>,
+    attribute: &str,
+    element: &str,
+) -> Result<Option<f64>, FormatError> {
+    let Some(raw) = node.attribute(attribute) else {
+        return Ok(None);
+    };
+    raw.trim()
+        .parse::<f64>()
+        .map(Some)
+        .map_err(|_| FormatError::Attribute {
+            element: element.to_string(),
+            attribute: attribute.to_string(),
+            value: raw.to_string(),
+            expected: "is not a number".to_string(),
+        })
+}
+
+fn required_number(
+    node: Node<'_, '_>,
+    attribute: &str,
+    element: &str,
+) -> Result<f64, FormatError> {
+    number(node, attribute, element)?.ok_or_else(|| FormatError::Structure {
+        element: element.to_string(),
+        message: format!(
+            "<{}> has no `{attribute}` attribute",
+            node.tag_name().name()
+        ),
+    })
+}
+
+fn triple(
+    node: Node<'_, '_>,
+    attribute: &str,
+    element: &str,
+) -> Result<Option<[f64; 3]>, FormatError> {
+    let Some(raw) = node.attribute(attribute) else {
+        return Ok(None);
+    };
+    let bad = |expected: &str| FormatError::Attribute {
+        element: element.to_string(),
+        attribute: attribute.to_string(),
+        value: raw.to_string(),
+        expected: expected.to_string(),
+    };
+    let parts: Vec<&str> = raw.split_whitespace().collect();
+    if parts.len() != 3 {
+        return Err(bad(&format!(
+            "has {} values, expected three numbers",
+            parts.len()
+        )));
+    }
+    let mut v = [0.0; 3];
+    for (slot, p) in v.iter_mut().zip(&parts) {
+        *slot = p
+            .parse::<f64>()
+            .map_err(|_| bad(&format!("is not three numbers (`{p}`)")))?;
+    }
+    Ok(Some(v))
+}
+
+/// `<origin xyz rpy>`, identity when absent.
+fn origin(
+    parent: Node<'_, '_>,
+    element: &str,
+) -> Result<([f64; 3], [f64; 3], bool), FormatError> {
+    match only_child(parent, "origin", element)? {
+        None => Ok(([0.0; 3], [0.0; 3], false)),
+        Some(o) => {
+            let where_ = format!("{element} <origin>");
+            Ok((
+                triple(o, "xyz", &where_)?.unwrap_or([0.0; 3]),
+                triple(o, "rpy", &where_)?.unwrap_or([0.0; 3]),
+                true,
+            ))
+        }
+    }
+}
+
+fn read_link(node: Node<'_, '_>, b: &mut ModelBuilder, ours: &mut Reading) -> Result<(), FormatError> {
+    let name = required_name("link", node)?;
+    let element = format!("link `{name}`");
+    let mut source = LinkSource::default();
+    let inertial = match only_child(node, "inertial", &element)? {
+        None => Inertial::Absent,
+        Some(i) => {
+            let (xyz, rpy, _) = origin(i, &format!("{element} <inertial>"))?;
+            let mass_el = only_child(i, "mass", &element)?.ok_or_else(|| FormatError::Structure {
+                element: element.clone(),
+                message: "<inertial> has no <mass>".to_string(),
+            })?;
+            let mass = required_number(mass_el, "value", &format!("{element} <mass>"))?;
+            let inertia_el =
+                only_child(i, "inertia", &element)?.ok_or_else(|| FormatError::Structure {
+                    element: element.clone(),
+                    message: "<inertial> has no <inertia>".to_string(),
+                })?;
+            let where_ = format!("{element} <inertia>");
+            let mut t = [0.0; 6];
+            for (slot, attr) in t.iter_mut().zip(["ixx", "ixy", "ixz", "iyy", "iyz", "izz"]) {
+                *slot = required_number(inertia_el, attr, &where_)?;
+            }
+            ours.inertials.push((name.clone(), mass, xyz, rpy, t));
+            let [xx, xy, xz, yy, yz, zz] = t;
+            let tensor = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
+            let axes = rotation::from_rpy(rpy);
+            if rpy != [0.0; 3] {
+                source.inertial_axes = Some(axes);
+            }
+            source.authored_tensor = Some(tensor);
+            Inertial::Authored(link_inertia(mass, &Vector3::from(xyz), &axes, &tensor))
+        }
+    };
+    let mut aabb: Option<Aabb> = None;
+    for shape in node
+        .children()
+        .filter(|c| c.is_element() && matches!(c.tag_name().name(), "visual" | "collision"))
+    {
+        source.has_geometry = true;
+        let where_ = format!("{element} <{}>", shape.tag_name().name());
+        check_element_order(shape, &where_, &name, b);
+        let (xyz, rpy, _) = origin(shape, &where_)?;
+        if let Some(g) = only_child(shape, "geometry", &where_)? {
+            if let Some(bx) = geometry_box(g, &where_)? {
+                let placed = transform_box(&bx, &Vector3::from(xyz), &rotation::from_rpy(rpy));
+                aabb = Some(aabb.map_or(placed, |a| a.union(&placed)));
+            }
+        }
+    }
+    source.geometry = aabb;
+    b.link_with(&name, inertial, source);
+    Ok(())
+}
+
+/// urdf-rs ignores an `<origin>` written after `<geometry>` (openrr/urdf-rs#94).
+fn check_element_order(shape: Node<'_, '_>, element: &str, link: &str, b: &mut ModelBuilder) {
+    let tags: Vec<&str> = shape
+        .children()
+        .filter(Node::is_element)
+        .map(|c| c.tag_name().name())
+        .collect();
+    let g = tags.iter().position(|t| *t == "geometry");
+    let o = tags.iter().position(|t| *t == "origin");
+    if let (Some(g), Some(o)) = (g, o)
+        && o > g
+    {
+        b.note(
+            "parse.element-order",
+            link,
+            format!(
+                "{element}: <origin> comes after <geometry>; urdf-rs ignores such an origin (openrr/urdf-rs#94)"
+            ),
+        );
+    }
+}
+
+/// The local bounding box of a primitive; `None` for meshes (not read).
+fn geometry_box(g: Node<'_, '_>, element: &str) -> Result<Option<Aabb>, FormatError> {
+    let Some(shape) = g.children().find(Node::is_element) else {
+        return Ok(None);
+    };
+    let where_ = format!("{element} <{}>", shape.tag_name().name());
+    let half = match shape.tag_name().name() {
+        "box" => triple(shape, "size", &where_)?.map(|s| Vector3::from(s) / 2.0),
+        "cylinder" | "capsule" => {
+            let r = required_number(shape, "radius", &where_)?;
+            let l = required_number(shape, "length", &where_)?;
+            let cap = if shape.tag_name().name() == "capsule" { r } else { 0.0 };
+            Some(Vector3::new(r, r, l / 2.0 + cap))
+        }
+        "sphere" => {
+            let r = required_number(shape, "radius", &where_)?;
+            Some(Vector3::new(r, r, r))
+        }
+        _ => None,
+    };
+    Ok(half.map(|h| Aabb {
+        min: -h.abs(),
+        max: h.abs(),
+    }))
+}
+
+fn transform_box(b: &Aabb, t: &Vector3<f64>, r: &Rotation3<f64>) -> Aabb {
+    let mut out: Option<Aabb> = None;
+    for k in 0..8 {
+        let corner = Vector3::new(
+            if k & 1 == 0 { b.min.x } else { b.max.x },
+            if k & 2 == 0 { b.min.y } else { b.max.y },
+            if k & 4 == 0 { b.min.z } else { b.max.z },
+        );
+        let p = Aabb::point(r * corner + t);
+        out = Some(out.map_or(p, |o| o.union(&p)));
+    }
+    out.unwrap_or(*b)
+}
+
+fn link_attribute(node: Node<'_, '_>, tag: &str, element: &str) -> Result<String, FormatError> {
+    only_child(node, tag, element)?
+        .and_then(|n| n.attribute("link"))
+        .map(str::to_string)
+        .ok_or_else(|| FormatError::Structure {
+            element: element.to_string(),
+            message: format!("no <{tag} link=\"...\"/>"),
+        })
+}
+
+fn read_joint(node: Node<'_, '_>, b: &mut ModelBuilder, ours: &mut Reading) -> Result<(), FormatError> {
+    let name = required_name("joint", node)?;
+    let element = format!("joint `{name}`");
+    let kind_name = node.attribute("type").ok_or_else(|| FormatError::Structure {
+        element: element.clone(),
+        message: "<joint> has no `type` attribute".to_string(),
+    })?;
+    let kind = JointKind::parse(&name, kind_name)?;
+    let parent = link_attribute(node, "parent", &element)?;
+    let child = link_attribute(node, "child", &element)?;
+    let (xyz, rpy, _) = origin(node, &element)?;
+    let axis = match only_child(node, "axis", &element)? {
+        Some(a) => triple(a, "xyz", &format!("{element} <axis>"))?.unwrap_or([1.0, 0.0, 0.0]),
+        None => [1.0, 0.0, 0.0],
+    };
+    ours.joints.push((name.clone(), xyz, rpy, axis));
+    let origin: JointOrigin = rotation::pose(Vector3::from(xyz), rotation::from_rpy(rpy));
+    let mut spec = JointSpec::new(&name, kind, &parent, &child)
+        .origin(origin)
+        .axis(Vector3::from(axis))
+        .source(JointSource {
+            authored_axis: Some(Vector3::from(axis)),
+            origin_rpy: Some(rpy),
+        });
+    if let Some(l) = only_child(node, "limit", &element)? {
+        let where_ = format!("{element} <limit>");
+        spec = spec.limits(Limits {
+            lower: number(l, "lower", &where_)?.unwrap_or(0.0),
+            upper: number(l, "upper", &where_)?.unwrap_or(0.0),
+            effort: required_number(l, "effort", &where_)?,
+            velocity: required_number(l, "velocity", &where_)?,
+        });
+    }
+    if let Some(m) = only_child(node, "mimic", &element)? {
+        let where_ = format!("{element} <mimic>");
+        let target = m.attribute("joint").ok_or_else(|| FormatError::Structure {
+            element: where_.clone(),
+            message: "<mimic> has no `joint` attribute".to_string(),
+        })?;
+        spec = spec.mimic(Mimic {
+            joint: target.to_string(),
+            multiplier: number(m, "multiplier", &where_)?.unwrap_or(1.0),
+            offset: number(m, "offset", &where_)?.unwrap_or(0.0),
+        });
+    }
+    if let Some(d) = only_child(node, "dynamics", &element)? {
+        let where_ = format!("{element} <dynamics>");
+        spec = spec.dynamics(JointDynamics {
+            damping: number(d, "damping", &where_)?.unwrap_or(0.0),
+            friction: number(d, "friction", &where_)?.unwrap_or(0.0),
+        });
+    }
+    b.joint(spec);
+    Ok(())
+}
+
+/// Reads the file again with urdf-rs and notes every pose, axis or inertial it
+/// reads differently (or that it cannot read the file at all).
+fn second_reader(text: &str, ours: &Reading, b: &mut ModelBuilder) {
+    let robot = match urdf_rs::read_from_string(text) {
+        Ok(r) => r,
+        Err(e) => {
+            b.note(
+                "parse.second-reader",
+                "robot",
+                format!("urdf-rs cannot read this file ({e}); only semdyn's reading was checked"),
+            );
+            return;
+        }
+    };
+    let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x == y);
+    for (name, xyz, rpy, axis) in &ours.joints {
+        if let Some(j) = robot.joints.iter().find(|j| &j.name == name) {
+            let theirs = (j.origin.xyz.0, j.origin.rpy.0, j.axis.xyz.0);
+            if !same(xyz, &theirs.0) || !same(rpy, &theirs.1) || !same(axis, &theirs.2) {
+                b.note(
+                    "parse.second-reader",
+                    name,
+                    format!(
+                        "joint `{name}`: urdf-rs reads origin xyz {:?} rpy {:?} axis {:?}, semdyn reads {xyz:?} {rpy:?} {axis:?}",
+                        theirs.0, theirs.1, theirs.2
+                    ),
+                );
+            }
+        }
+    }
+    for (name, mass, xyz, rpy, t) in &ours.inertials {
+        if let Some(l) = robot.links.iter().find(|l| &l.name == name) {
+            let i = &l.inertial;
+            let theirs = [
+                i.inertia.ixx,
+                i.inertia.ixy,
+                i.inertia.ixz,
+                i.inertia.iyy,
+                i.inertia.iyz,
+                i.inertia.izz,
+            ];
+            if i.mass.value != *mass
+                || !same(xyz, &i.origin.xyz.0)
+                || !same(rpy, &i.origin.rpy.0)
+                || !same(t, &theirs)
+            {
+                b.note(
+                    "parse.second-reader",
+                    name,
+                    format!(
+                        "link `{name}`: urdf-rs reads inertial mass {} origin {:?} rpy {:?} inertia {theirs:?}, semdyn reads {mass} {xyz:?} {rpy:?} {t:?}",
+                        i.mass.value, i.origin.xyz.0, i.origin.rpy.0
+                    ),
+                );
+            }
+        }
+    }
+}
+
+/// Writes `model` as URDF: inertials with the CoM as origin and rpy 0 (the tensor
+/// about the CoM in link axes), joint origins as xyz + rpy. Named frames become
+/// massless links on fixed joints (URDF has no other way to hold them).
 pub fn write(model: &Model) -> String {
-    format!("<robot name=\"{}\"/>", model.name)
+    let mut s = String::new();
+    let _ = writeln!(s, "<?xml version=\"1.0\"?>");
+    let _ = writeln!(s, "<robot name=\"{}\">", escape(&model.name));
+    if model.gravity != Vector3::new(0.0, 0.0, -crate::model::STANDARD_GRAVITY) {
+        let g = model.gravity;
+        let _ = writeln!(
+            s,
+            "  <!-- semdyn: this model's gravity is ({} {} {}) m/s² in the root frame; URDF cannot hold it -->",
+            g.x, g.y, g.z
+        );
+    }
+    for link in model.links() {
+        write_link(&mut s, &link.name, &link.inertial);
+    }
+    for f in model.frames() {
+        write_link(&mut s, &f.name, &Inertial::Absent);
+    }
+    for j in model.joints() {
+        let o = j.origin.as_coords();
+        let _ = writeln!(
+            s,
+            "  <joint name=\"{}\" type=\"{}\">",
+            escape(&j.name),
+            j.kind.name()
+        );
+        let _ = writeln!(s, "    <parent link=\"{}\"/>", escape(&model.link(j.parent).name));
+        let _ = writeln!(s, "    <child link=\"{}\"/>", escape(&model.link(j.child).name));
+        write_origin(&mut s, "    ", &o.translation, &o.rotation);
+        if j.kind.is_movable() {
+            let a = j.axis;
+            let _ = writeln!(s, "    <axis xyz=\"{} {} {}\"/>", a.x, a.y, a.z);
+        }
+        if let Some(l) = j.limits {
+            let _ = writeln!(
+                s,
+                "    <limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"{}\"/>",
+                l.lower, l.upper, l.effort, l.velocity
+            );
+        }
+        if let Some(d) = j.dynamics {
+            let _ = writeln!(
+                s,
+                "    <dynamics damping=\"{}\" friction=\"{}\"/>",
+                d.damping, d.friction
+            );
+        }
+        if let Some(m) = &j.mimic {
+            let _ = writeln!(
+                s,
+                "    <mimic joint=\"{}\" multiplier=\"{}\" offset=\"{}\"/>",
+                escape(&m.joint),
+                m.multiplier,
+                m.offset
+            );
+        }
+        let _ = writeln!(s, "  </joint>");
+    }
+    for f in model.frames() {
+        let o = f.pose.as_coords();
+        let _ = writeln!(s, "  <joint name=\"{}_joint\" type=\"fixed\">", escape(&f.name));
+        let _ = writeln!(s, "    <parent link=\"{}\"/>", escape(&model.link(f.link).name));
+        let _ = writeln!(s, "    <child link=\"{}\"/>", escape(&f.name));
+        write_origin(&mut s, "    ", &o.translation, &o.rotation);
+        let _ = writeln!(s, "  </joint>");
+    }
+    let _ = writeln!(s, "</robot>");
+    s
+}
+
+fn write_link(s: &mut String, name: &str, inertial: &Inertial) {
+    let Inertial::Authored(i) = inertial else {
+        let _ = writeln!(s, "  <link name=\"{}\"/>", escape(name));
+        return;
+    };
+    let (m, c, t) = mass_com_tensor(i);
+    let _ = writeln!(s, "  <link name=\"{}\">", escape(name));
+    let _ = writeln!(s, "    <inertial>");
+    write_origin(s, "      ", &c, &Rotation3::identity());
+    let _ = writeln!(s, "      <mass value=\"{m}\"/>");
+    let _ = writeln!(
+        s,
+        "      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>",
+        t[(0, 0)],
+        t[(0, 1)],
+        t[(0, 2)],
+        t[(1, 1)],
+        t[(1, 2)],
+        t[(2, 2)]
+    );
+    let _ = writeln!(s, "    </inertial>");
+    let _ = writeln!(s, "  </link>");
+}
+
+fn write_origin(s: &mut String, indent: &str, t: &Vector3<f64>, r: &Rotation3<f64>) {
+    let [roll, pitch, yaw] = rotation::to_rpy(r);
+    let _ = writeln!(
+        s,
+        "{indent}<origin xyz=\"{} {} {}\" rpy=\"{roll} {pitch} {yaw}\"/>",
+        t.x, t.y, t.z
+    );
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }

@@ -25,7 +25,7 @@ pub mod compare;
 pub mod error;
 pub mod joint;
 pub mod link;
-// LINT-PENDING pub mod lint;
+pub mod lint;
 pub mod merge;
 pub mod roles;
 pub mod rotation;

@@ -123,8 +123,8 @@ mod tests {
             &Vector3::new(c, 0.0, 0.0),
             &Matrix3::zeros(),
         ));
-        b.link("base")
-            .link_with("arm", Inertial::Authored(inertia), LinkSource::default());
+        b.link("base");
+        b.link_with("arm", Inertial::Authored(inertia), LinkSource::default());
         b.joint(JointSpec::new("j", JointKind::Revolute, "base", "arm").axis(Vector3::y()));
         DynamicsView::new(&b.build().unwrap())
     }

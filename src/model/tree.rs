@@ -81,7 +81,8 @@ pub struct SourceNote {
 /// use semdyn::semantics::PoseCoords;
 /// use nalgebra::Vector3;
 /// let mut b = ModelBuilder::new("pendulum");
-/// b.link("base").link("arm");
+/// b.link("base");
+/// b.link("arm");
 /// b.joint(JointSpec::new("shoulder", JointKind::Continuous, "base", "arm")
 ///     .axis(Vector3::y()));
 /// let model = b.build()?;
@@ -327,56 +328,50 @@ impl ModelBuilder {
     }
 
     /// Records the source format.
-    pub fn format(&mut self, format: SourceFormat) -> &mut Self {
+    pub fn format(&mut self, format: SourceFormat) {
         self.format = format;
-        self
     }
 
     /// Sets gravity, in the root link's axes.
-    pub fn gravity(&mut self, g: Vector3<f64>) -> &mut Self {
+    pub fn gravity(&mut self, g: Vector3<f64>) {
         self.gravity = g;
-        self
     }
 
     /// Adds a massless link without inertial.
-    pub fn link(&mut self, name: &str) -> &mut Self {
+    pub fn link(&mut self, name: &str) {
         self.link_with(name, Inertial::Absent, LinkSource::default())
     }
 
     /// Adds a link with its inertial and source record.
-    pub fn link_with(&mut self, name: &str, inertial: Inertial, source: LinkSource) -> &mut Self {
+    pub fn link_with(&mut self, name: &str, inertial: Inertial, source: LinkSource) {
         self.links.push(LinkSpec {
             name: name.to_string(),
             inertial,
             source,
         });
-        self
     }
 
     /// Adds a joint.
-    pub fn joint(&mut self, joint: JointSpec) -> &mut Self {
+    pub fn joint(&mut self, joint: JointSpec) {
         self.joints.push(joint);
-        self
     }
 
     /// Attaches a named frame to link `link`.
-    pub fn frame(&mut self, name: &str, link: &str, pose: FramePlacement) -> &mut Self {
+    pub fn frame(&mut self, name: &str, link: &str, pose: FramePlacement) {
         self.frames.push(FrameSpec {
             name: name.to_string(),
             link: link.to_string(),
             pose,
         });
-        self
     }
 
     /// Records an adapter note for the lint.
-    pub fn note(&mut self, check: &'static str, subject: &str, message: String) -> &mut Self {
+    pub fn note(&mut self, check: &'static str, subject: &str, message: String) {
         self.notes.push(SourceNote {
             check,
             subject: subject.to_string(),
             message,
         });
-        self
     }
 
     /// Checks the tree and orders it topologically (children in the order their

@@ -1,0 +1,203 @@
+//! What each consumer of a URDF actually uses for every link's mass, CoM and
+//! inertia: the table users' numbers diverge on (FIELD-REPORTS D1, B1, C1).
+//!
+//! | consumer | absent `<inertial>` | root link inertia | fixed joints |
+//! |---|---|---|---|
+//! | semdyn | massless | kept (static) | merged, with the map back |
+//! | KDL (kdl_parser) | zero | **dropped** (B1) | kept as segments |
+//! | Pinocchio | zero (since PR#60) | kept (static) | fused into the parent joint's body (C3) |
+//! | MuJoCo URDF import | inferred from geometry (`inertiafromgeom`) | static, fused into the world | fused (`fusestatic`, true for URDF) |
+//! | PyBullet | 1 kg, identity tensor | kept | kept |
+//! | urdf-rs | zero (indistinguishable from an authored zero) | kept | kept (a parser) |
+
+use nalgebra::{Matrix3, Vector3};
+use serde::Serialize;
+
+use super::{Finding, Severity, check};
+use crate::model::{Inertial, Model};
+
+/// A consumer of robot models.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+pub enum Consumer {
+    /// semdyn itself.
+    Semdyn,
+    /// Orocos KDL through kdl_parser.
+    Kdl,
+    /// Pinocchio's URDF parser.
+    Pinocchio,
+    /// MuJoCo's URDF import (default compiler settings).
+    Mujoco,
+    /// PyBullet's `loadURDF`.
+    PyBullet,
+    /// The urdf-rs crate.
+    UrdfRs,
+}
+
+impl Consumer {
+    /// All consumers, in table order.
+    pub const ALL: [Consumer; 6] = [
+        Consumer::Semdyn,
+        Consumer::Kdl,
+        Consumer::Pinocchio,
+        Consumer::Mujoco,
+        Consumer::PyBullet,
+        Consumer::UrdfRs,
+    ];
+
+    /// Display name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Consumer::Semdyn => "semdyn",
+            Consumer::Kdl => "KDL",
+            Consumer::Pinocchio => "Pinocchio",
+            Consumer::Mujoco => "MuJoCo",
+            Consumer::PyBullet => "PyBullet",
+            Consumer::UrdfRs => "urdf-rs",
+        }
+    }
+}
+
+/// One consumer's reading of one link.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ConsumerReading {
+    /// The mass it uses (kg); `None` when it computes one we cannot predict here
+    /// (MuJoCo's mass from mesh geometry).
+    pub mass: Option<f64>,
+    /// The CoM in the link frame (m).
+    pub com: [f64; 3],
+    /// The rotational inertia about the CoM in link axes, `[ixx, iyy, izz, ixy, ixz, iyz]`.
+    pub inertia: [f64; 6],
+    /// How it got there: "as authored", "absent → 0", "dropped (root)", "fused into `x`", ...
+    pub how: String,
+}
+
+/// The per-link, per-consumer table.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ConsumerTable {
+    /// The consumers, in column order.
+    pub consumers: Vec<Consumer>,
+    /// Link names, in model order.
+    pub links: Vec<String>,
+    /// `readings[link][consumer]`.
+    pub readings: Vec<Vec<ConsumerReading>>,
+    /// Total mass per consumer (`None` when some mass is not predictable).
+    pub total_mass: Vec<Option<f64>>,
+}
+
+fn reading(mass: Option<f64>, com: &Vector3<f64>, t: &Matrix3<f64>, how: String) -> ConsumerReading {
+    ConsumerReading {
+        mass,
+        com: [com.x, com.y, com.z],
+        inertia: [t[(0, 0)], t[(1, 1)], t[(2, 2)], t[(0, 1)], t[(0, 2)], t[(1, 2)]],
+        how,
+    }
+}
+
+impl ConsumerTable {
+    /// Predicts every consumer's reading of `model`.
+    pub fn new(model: &Model) -> ConsumerTable {
+        let zero = Matrix3::zeros();
+        let origin = Vector3::zeros();
+        let mut readings = Vec::with_capacity(model.links().len());
+        for (i, link) in model.links().iter().enumerate() {
+            let is_root = i == 0;
+            let fixed_parent = link
+                .parent_joint
+                .filter(|&j| !model.joint(j).kind.is_movable())
+                .map(|j| model.link(model.joint(j).parent).name.clone());
+            let (authored, m, c, t) = match &link.inertial {
+                Inertial::Authored(inertia) => {
+                    let co = inertia.as_coords();
+                    (true, co.mass, co.com().unwrap_or(origin), co.about_com())
+                }
+                Inertial::Absent => (false, 0.0, origin, zero),
+            };
+            let as_is = || if authored { "as authored".to_string() } else { "absent → 0".to_string() };
+            let row = Consumer::ALL
+                .iter()
+                .map(|consumer| match consumer {
+                    Consumer::Semdyn => {
+                        let how = match &fixed_parent {
+                            Some(p) if authored => format!("as authored, merged into `{p}`'s body"),
+                            _ => as_is(),
+                        };
+                        reading(Some(m), &c, &t, how)
+                    }
+                    Consumer::Kdl if is_root && authored => {
+                        reading(Some(0.0), &origin, &zero, "dropped (root link)".to_string())
+                    }
+                    Consumer::Kdl | Consumer::UrdfRs => reading(Some(m), &c, &t, as_is()),
+                    Consumer::Pinocchio => {
+                        let how = match &fixed_parent {
+                            Some(p) => format!("{}, fused into `{p}`'s joint body", as_is()),
+                            None => as_is(),
+                        };
+                        reading(Some(m), &c, &t, how)
+                    }
+                    Consumer::Mujoco => {
+                        if !authored && link.source.has_geometry {
+                            reading(None, &origin, &zero, "inferred from geometry × density (inertiafromgeom)".to_string())
+                        } else if is_root {
+                            reading(Some(m), &c, &t, format!("{}, static: fused into the world", as_is()))
+                        } else if let Some(p) = &fixed_parent {
+                            reading(Some(m), &c, &t, format!("{}, fused into `{p}` (fusestatic)", as_is()))
+                        } else {
+                            reading(Some(m), &c, &t, as_is())
+                        }
+                    }
+                    Consumer::PyBullet => {
+                        if authored {
+                            reading(Some(m), &c, &t, "as authored".to_string())
+                        } else {
+                            reading(Some(1.0), &origin, &Matrix3::identity(), "absent → 1 kg, identity".to_string())
+                        }
+                    }
+                })
+                .collect();
+            readings.push(row);
+        }
+        let total_mass = (0..Consumer::ALL.len())
+            .map(|k| readings.iter().map(|row: &Vec<ConsumerReading>| row[k].mass).sum::<Option<f64>>())
+            .collect();
+        ConsumerTable {
+            consumers: Consumer::ALL.to_vec(),
+            links: model.links().iter().map(|l| l.name.clone()).collect(),
+            readings,
+            total_mass,
+        }
+    }
+
+    /// The reading of `consumer` for link `link`.
+    pub fn get(&self, link: &str, consumer: Consumer) -> Option<&ConsumerReading> {
+        let i = self.links.iter().position(|l| l == link)?;
+        let k = self.consumers.iter().position(|c| *c == consumer)?;
+        Some(&self.readings[i][k])
+    }
+
+    /// L35: one finding when the consumers' total masses differ.
+    pub(super) fn findings(&self) -> Vec<Finding> {
+        let ours = self.total_mass[0];
+        let differ = self.total_mass.iter().any(|t| match (t, ours) {
+            (Some(a), Some(b)) => (a - b).abs() > 1e-12 * b.abs().max(1.0),
+            _ => true,
+        });
+        if !differ {
+            return Vec::new();
+        }
+        let totals: Vec<String> = self
+            .consumers
+            .iter()
+            .zip(&self.total_mass)
+            .map(|(c, t)| match t {
+                Some(t) => format!("{} {:.4} kg", c.name(), t),
+                None => format!("{} (from geometry)", c.name()),
+            })
+            .collect();
+        vec![Finding {
+            check: check::CONSUMERS,
+            severity: Severity::Info,
+            subject: "model".to_string(),
+            message: format!("total mass differs by consumer: {}", totals.join(", ")),
+        }]
+    }
+}
