@@ -1,9 +1,12 @@
 //! The subcommands. This is the only layer that prints.
 
+mod convert;
+mod lint;
 mod rules;
 
 use std::fmt;
 use std::io::{self, Write};
+use std::path::PathBuf;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
@@ -27,6 +30,70 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
+    /// Lint a robot model: topology, kinematics, inertial validity and plausibility,
+    /// convention hazards, and what each consumer (KDL, Pinocchio, MuJoCo, PyBullet,
+    /// urdf-rs) will use per link. Exit 0 clean, 1 warnings with --deny-warnings,
+    /// 2 errors or unreadable input.
+    Lint {
+        /// The model file (URDF, or TOML with a `format` key).
+        model: PathBuf,
+        /// Read the file in this format instead of detecting it.
+        #[arg(long, value_enum)]
+        format: Option<ModelFormat>,
+        /// Print JSON instead of tables.
+        #[arg(long)]
+        json: bool,
+        /// Exit 1 when there are warnings.
+        #[arg(long)]
+        deny_warnings: bool,
+        /// A model of the same robot to compare CoMs and masses with, both at q = 0
+        /// (links paired by name). A youBot arm is compared with the shipped store
+        /// model automatically.
+        #[arg(long)]
+        reference: Option<PathBuf>,
+    },
+    /// Convert a model between formats (through the canonical model).
+    Convert {
+        /// The model file.
+        model: PathBuf,
+        /// The target format.
+        #[arg(long, value_enum)]
+        to: ModelFormat,
+        /// Read the file in this format instead of detecting it.
+        #[arg(long, value_enum)]
+        format: Option<ModelFormat>,
+        /// Write here instead of standard output.
+        #[arg(long, short)]
+        output: Option<PathBuf>,
+    },
+}
+
+/// Robot model file formats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ModelFormat {
+    /// URDF.
+    Urdf,
+    /// KDL chain (TOML).
+    Kdl,
+    /// Featherstone model (TOML).
+    Featherstone,
+    /// youBot-store parameter table (TOML).
+    YoubotStore,
+    /// DH table (TOML).
+    Dh,
+}
+
+impl From<ModelFormat> for semdyn::formats::Format {
+    fn from(f: ModelFormat) -> Self {
+        use semdyn::formats::Format as F;
+        match f {
+            ModelFormat::Urdf => F::Urdf,
+            ModelFormat::Kdl => F::Kdl,
+            ModelFormat::Featherstone => F::Featherstone,
+            ModelFormat::YoubotStore => F::YoubotStore,
+            ModelFormat::Dh => F::Dh,
+        }
+    }
 }
 
 /// Output format of the tables.
@@ -45,6 +112,25 @@ pub enum CliError {
     UnknownRule(String),
     /// Writing the output failed.
     Io(io::Error),
+    /// A model file could not be read.
+    Model {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        error: semdyn::formats::FormatError,
+    },
+    /// A model could not be written in the requested format.
+    Convert(semdyn::formats::FormatError),
+}
+
+impl CliError {
+    /// The process exit code: 2 for unreadable input, 1 otherwise.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Model { .. } => 2,
+            _ => 1,
+        }
+    }
 }
 
 impl fmt::Display for CliError {
@@ -55,6 +141,8 @@ impl fmt::Display for CliError {
                 "no rule {id:?}; `semdyn rules` lists them (IDs such as P2, T2, I1)"
             ),
             CliError::Io(err) => write!(f, "cannot write the output: {err}"),
+            CliError::Model { path, error } => write!(f, "{}: {error}", path.display()),
+            CliError::Convert(error) => write!(f, "{error}"),
         }
     }
 }
@@ -65,9 +153,43 @@ impl From<io::Error> for CliError {
     }
 }
 
-/// Runs one command, writing its output to `out`.
-pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
+/// Runs one command, writing its output to `out`; returns the exit code.
+pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
     match cli.command {
-        Command::Rules { id, format } => rules::run(id.as_deref(), format, out),
+        Command::Rules { id, format } => rules::run(id.as_deref(), format, out).map(|()| 0),
+        Command::Lint {
+            model,
+            format,
+            json,
+            deny_warnings,
+            reference,
+        } => lint::run(
+            &lint::Options {
+                path: model,
+                format: format.map(Into::into),
+                json,
+                deny_warnings,
+                reference,
+            },
+            out,
+        ),
+        Command::Convert {
+            model,
+            to,
+            format,
+            output,
+        } => convert::run(&model, format.map(Into::into), to.into(), output.as_deref(), out)
+            .map(|()| 0),
     }
+}
+
+/// Reads a model file, naming the file in the error.
+fn load(
+    path: &std::path::Path,
+    format: Option<semdyn::formats::Format>,
+) -> Result<semdyn::model::Model, CliError> {
+    semdyn::formats::read(path, format).map_err(|error| CliError::Model {
+        path: path.to_path_buf(),
+        error,
+    })
 }

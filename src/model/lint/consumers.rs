@@ -5,8 +5,8 @@
 //! |---|---|---|---|
 //! | semdyn | massless | kept (static) | merged, with the map back |
 //! | KDL (kdl_parser) | zero | **dropped** (B1) | kept as segments |
-//! | Pinocchio | zero (since PR#60) | kept (static) | fused into the parent joint's body (C3) |
-//! | MuJoCo URDF import | inferred from geometry (`inertiafromgeom`) | static, fused into the world | fused (`fusestatic`, true for URDF) |
+//! | Pinocchio | zero (since PR#60) | on the universe body, no effect (P6) | fused into the parent joint's body (C3) |
+//! | MuJoCo URDF import | inferred from geometry (`inertiafromgeom`) | static, fused into the world, no effect | fused (`fusestatic`, true for URDF) |
 //! | PyBullet | 1 kg, identity tensor | kept | kept |
 //! | urdf-rs | zero (indistinguishable from an authored zero) | kept | kept (a parser) |
 
@@ -127,6 +127,12 @@ impl ConsumerTable {
                         reading(Some(0.0), &origin, &zero, "dropped (root link)".to_string())
                     }
                     Consumer::Kdl | Consumer::UrdfRs => reading(Some(m), &c, &t, as_is()),
+                    Consumer::Pinocchio if is_root && authored => reading(
+                        Some(0.0),
+                        &origin,
+                        &zero,
+                        "on the universe body: no effect (P6)".to_string(),
+                    ),
                     Consumer::Pinocchio => {
                         let how = match &fixed_parent {
                             Some(p) => format!("{}, fused into `{p}`'s joint body", as_is()),
@@ -137,8 +143,8 @@ impl ConsumerTable {
                     Consumer::Mujoco => {
                         if !authored && link.source.has_geometry {
                             reading(None, &origin, &zero, "inferred from geometry × density (inertiafromgeom)".to_string())
-                        } else if is_root {
-                            reading(Some(m), &c, &t, format!("{}, static: fused into the world", as_is()))
+                        } else if is_root && authored {
+                            reading(Some(0.0), &origin, &zero, "static: fused into the world, no effect".to_string())
                         } else if let Some(p) = &fixed_parent {
                             reading(Some(m), &c, &t, format!("{}, fused into `{p}` (fusestatic)", as_is()))
                         } else {
