@@ -557,3 +557,97 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
         .replace('"', "&quot;")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn robot(body: &str) -> String {
+        format!("<robot name=\"r\"><link name=\"base\"/>{body}</robot>")
+    }
+
+    #[test]
+    fn absent_and_authored_zero_inertials_stay_apart() {
+        let m = read(&robot(
+            r#"<link name="a"/><link name="b"><inertial><mass value="0"/>
+               <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+               <joint name="ja" type="fixed"><parent link="base"/><child link="a"/></joint>
+               <joint name="jb" type="fixed"><parent link="base"/><child link="b"/></joint>"#,
+        ))
+        .unwrap();
+        assert_eq!(m.link(1).inertial, Inertial::Absent);
+        assert!(m.link(2).inertial.is_authored());
+        assert_eq!(m.link(2).inertial.mass(), 0.0);
+    }
+
+    #[test]
+    fn a_non_numeric_inertia_names_the_link_and_attribute() {
+        let e = read(&robot(
+            r#"<link name="arm"><inertial><mass value="1"/>
+               <inertia ixx="abc" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+               <joint name="j" type="fixed"><parent link="base"/><child link="arm"/></joint>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert_eq!(
+            e,
+            "link `arm` <inertia>: attribute `ixx` = \"abc\" is not a number"
+        );
+    }
+
+    #[test]
+    fn inertial_rpy_rotates_the_tensor_not_the_com() {
+        // A2: the CoM is the inertial origin's xyz; rpy rotates only the tensor.
+        let m = read(&robot(
+            r#"<link name="a"><inertial><origin xyz="1 2 3" rpy="3.141592653589793 0 0"/>
+               <mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="2" iyz="0" izz="3"/>
+               </inertial></link>
+               <joint name="j" type="fixed"><parent link="base"/><child link="a"/></joint>"#,
+        ))
+        .unwrap();
+        let (_, com, about_com) = mass_com_tensor(&m.link(1).inertial.effective());
+        assert!((com - Vector3::new(1.0, 2.0, 3.0)).norm() < 1e-12);
+        assert!((about_com - Matrix3::from_diagonal(&Vector3::new(1.0, 2.0, 3.0))).norm() < 1e-12);
+        assert!(m.link(1).source.inertial_axes.is_some());
+    }
+
+    #[test]
+    fn floating_joints_are_refused_not_fixed() {
+        let e = read(&robot(
+            r#"<link name="a"/><joint name="free" type="floating">
+               <parent link="base"/><child link="a"/></joint>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(e.starts_with("joint `free`: type `floating` is not supported"), "{e}");
+    }
+
+    #[test]
+    fn writing_and_reading_back_gives_the_same_model() {
+        let text = robot(
+            r#"<link name="a"><inertial><origin xyz="0.1 0.2 0.3" rpy="0.3 -0.5 1.1"/>
+               <mass value="1.5"/><inertia ixx="0.01" ixy="0.001" ixz="-0.002" iyy="0.02" iyz="0.0005" izz="0.025"/>
+               </inertial></link>
+               <joint name="j" type="revolute"><origin xyz="0 0 0.1" rpy="0.1 1.5707963267948966 0.2"/>
+               <parent link="base"/><child link="a"/><axis xyz="0 0 -1"/>
+               <limit lower="-1" upper="2" effort="3" velocity="4"/><dynamics damping="0.1"/></joint>"#,
+        );
+        let a = read(&text).unwrap();
+        let b = read(&write(&a)).unwrap();
+        let d = crate::model::compare(&a, &b, Default::default());
+        assert!(d.is_empty(), "{d:?}");
+    }
+
+    #[test]
+    fn an_origin_after_the_geometry_is_noted() {
+        let m = read(&robot(
+            r#"<link name="a"><visual><geometry><box size="1 1 1"/></geometry>
+               <origin xyz="1 0 0"/></visual></link>
+               <joint name="j" type="fixed"><parent link="base"/><child link="a"/></joint>"#,
+        ))
+        .unwrap();
+        assert_eq!(m.notes[0].check, "parse.element-order");
+        let g = m.link(1).source.geometry.unwrap();
+        assert_eq!((g.min.x, g.max.x), (0.5, 1.5));
+    }
+}

@@ -12,7 +12,8 @@ use nalgebra::{Unit, Vector3};
 
 use super::joint::{JointId, JointKind, LinkId};
 use super::roles::{JointOrigin, LinkInertia, MergedLink, SourceLink, ThisLink};
-use super::tree::Model;
+use super::roles::AttachedFrame;
+use super::tree::{Model, NamedFrame};
 use crate::semantics::{Basis, Body, Frame, Inertia, Point, Pose, PoseCoords, Rigid};
 
 /// Index of a body in a [`DynamicsView`] (0 is the fixed root body).
@@ -142,6 +143,14 @@ impl DynamicsView {
     pub fn placement(&self, link: LinkId) -> Placement {
         self.placements[link]
     }
+
+    /// Where the named frame `frame` of `model` ended up: its body and its pose in
+    /// the body frame.
+    pub fn frame_placement(&self, frame: &NamedFrame) -> (BodyId, Pose<AttachedFrame, ThisLink>) {
+        let link = self.placements[frame.link];
+        let in_link: Pose<AttachedFrame, SourceLink> = relabel(&frame.pose);
+        (link.body, link.pose.compose(&in_link))
+    }
 }
 
 /// One fixed-joint merge, typed: the child's inertia (about its origin, in its axes)
@@ -177,4 +186,43 @@ pub(crate) fn relabel<A: Frame, B: Frame, C: Frame, D: Frame>(x: &Pose<A, B>) ->
 
 fn relabel_inertia<A: Body, B: Point, C: Basis>(i: &LinkInertia) -> Inertia<A, B, C> {
     Inertia::assume_from_raw(*i.as_coords())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Inertial, JointSpec, LinkSource, ModelBuilder, rotation};
+    use crate::semantics::InertiaCoords;
+    use nalgebra::Matrix3;
+
+    #[test]
+    fn a_fixed_child_is_rotated_then_shifted_into_its_parent() {
+        let r = rotation::from_rpy([std::f64::consts::PI, -std::f64::consts::FRAC_PI_2, 0.0]);
+        let p = Vector3::new(0.1, -0.2, 0.3);
+        let (m, c) = (0.7, Vector3::new(0.01, 0.02, 0.047));
+        let ic = Matrix3::new(1e-3, 1e-4, 0.0, 1e-4, 2e-3, 0.0, 0.0, 0.0, 2.5e-3);
+        let child = LinkInertia::assume_from_raw(InertiaCoords::from_com(m, &c, &ic));
+        let mut b = ModelBuilder::new("merge");
+        b.link("base");
+        b.link("arm");
+        b.link_with("tool", Inertial::Authored(child), LinkSource::default());
+        b.joint(JointSpec::new("j", JointKind::Revolute, "base", "arm").axis(Vector3::z()));
+        b.joint(
+            JointSpec::new("fix", JointKind::Fixed, "arm", "tool").origin(rotation::pose(p, r)),
+        );
+        let view = DynamicsView::new(&b.build().unwrap());
+        assert_eq!(view.dof(), 1);
+        assert_eq!(view.bodies()[1].links, vec![1, 2]);
+        // By hand: the CoM in the arm frame, the tensor rotated, then the parallel axis.
+        let c_arm = p + r * c;
+        let i_arm = r.matrix() * ic * r.matrix().transpose()
+            + (Matrix3::identity() * c_arm.norm_squared() - c_arm * c_arm.transpose()) * m;
+        let got = view.bodies()[1].inertia.as_coords();
+        assert!((got.mass - m).abs() < 1e-15);
+        assert!((got.first_moment - c_arm * m).norm() < 1e-15);
+        assert!((got.rotational - i_arm).norm() < 1e-15, "{}", got.rotational - i_arm);
+        let tool = view.placement(2);
+        assert_eq!(tool.body, 1);
+        assert!((tool.pose.as_coords().translation - p).norm() < 1e-15);
+    }
 }

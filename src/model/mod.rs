@@ -32,7 +32,7 @@ pub mod rotation;
 pub mod statics;
 pub mod tree;
 
-pub use compare::{Difference, compare};
+pub use compare::{CompareOptions, Difference, compare};
 pub use error::ModelError;
 pub use joint::{Joint, JointDynamics, JointId, JointKind, JointSource, Limits, LinkId, Mimic};
 pub use link::{Aabb, Inertial, Link, LinkSource};
