@@ -5,10 +5,10 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use semdyn::formats::{Format, FormatError};
+use semdyn::model::Model;
 use semdyn::model::lint::{
     Finding, LintOptions, Reference, Report, Severity, check, finding_for_error, lint,
 };
-use semdyn::model::Model;
 
 use super::{CliError, load};
 
@@ -27,7 +27,12 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
     };
     let reference = match &opt.reference {
         Some(path) => Some(by_name_reference(&model, load(path, None)?, path)),
-        None => None,
+        None => semdyn::youbot::reference::store_reference(&model)
+            .transpose()
+            .map_err(|error| CliError::Model {
+                path: "models/youbot/store.toml (built in)".into(),
+                error,
+            })?,
     };
     let report = lint(&model, &LintOptions { reference });
     if opt.json {
@@ -77,7 +82,11 @@ fn unreadable(opt: &Options, error: &FormatError, out: &mut dyn Write) -> Result
             "verdict": "unreadable",
             "findings": [finding],
         });
-        writeln!(out, "{}", serde_json::to_string_pretty(&value).unwrap_or_default())?;
+        writeln!(
+            out,
+            "{}",
+            serde_json::to_string_pretty(&value).unwrap_or_default()
+        )?;
     } else {
         writeln!(out, "semdyn lint: {} is unreadable", opt.path.display())?;
         writeln!(out, "{finding}")?;
@@ -109,7 +118,11 @@ fn json(model: &Model, report: &Report, out: &mut dyn Write) -> Result<(), CliEr
         "findings": report.findings,
         "consumers": report.consumers,
     });
-    writeln!(out, "{}", serde_json::to_string_pretty(&value).unwrap_or_default())?;
+    writeln!(
+        out,
+        "{}",
+        serde_json::to_string_pretty(&value).unwrap_or_default()
+    )?;
     Ok(())
 }
 
@@ -134,7 +147,11 @@ fn text(model: &Model, report: &Report, out: &mut dyn Write) -> Result<(), CliEr
             .max()
             .unwrap_or(0)
             .clamp(7, 28);
-        writeln!(out, "{:<4} {:<8} {:<subject_width$} finding", "ID", "severity", "subject")?;
+        writeln!(
+            out,
+            "{:<4} {:<8} {:<subject_width$} finding",
+            "ID", "severity", "subject"
+        )?;
         for f in &report.findings {
             writeln!(
                 out,
@@ -150,7 +167,11 @@ fn text(model: &Model, report: &Report, out: &mut dyn Write) -> Result<(), CliEr
         let mut seen = BTreeSet::new();
         for f in &report.findings {
             if seen.insert(f.check.id) {
-                writeln!(out, "  {:<4} {}: {}", f.check.id, f.check.title, f.check.why)?;
+                writeln!(
+                    out,
+                    "  {:<4} {}: {}",
+                    f.check.id, f.check.title, f.check.why
+                )?;
             }
         }
     }
@@ -171,8 +192,17 @@ fn text(model: &Model, report: &Report, out: &mut dyn Write) -> Result<(), CliEr
 /// Mass per link per consumer, with every reading that is not "as authored" listed.
 fn consumers(report: &Report, out: &mut dyn Write) -> Result<(), CliError> {
     let t = &report.consumers;
-    writeln!(out, "mass each consumer uses (kg; * = not as authored, see below):")?;
-    let link_width = t.links.iter().map(|l| l.chars().count()).max().unwrap_or(4).max(5);
+    writeln!(
+        out,
+        "mass each consumer uses (kg; * = not as authored, see below):"
+    )?;
+    let link_width = t
+        .links
+        .iter()
+        .map(|l| l.chars().count())
+        .max()
+        .unwrap_or(4)
+        .max(5);
     write!(out, "{:<link_width$}", "link")?;
     for c in &t.consumers {
         write!(out, " {:>11}", c.name())?;

@@ -178,8 +178,14 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
             to,
             format,
             output,
-        } => convert::run(&model, format.map(Into::into), to.into(), output.as_deref(), out)
-            .map(|()| 0),
+        } => convert::run(
+            &model,
+            format.map(Into::into),
+            to.into(),
+            output.as_deref(),
+            out,
+        )
+        .map(|()| 0),
     }
 }
 

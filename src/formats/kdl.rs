@@ -411,6 +411,9 @@ inertia = { mass = 1.0, com = [0.5, 0.0, 0.0] }
     fn scale_other_than_unit_is_refused() {
         let text = PROBE.replace("type = \"RotY\"", "type = \"RotY\", scale = 2.0");
         let e = read(&text).unwrap_err().to_string();
-        assert!(e.contains("segment `link`") && e.contains("joint.scale"), "{e}");
+        assert!(
+            e.contains("segment `link`") && e.contains("joint.scale"),
+            "{e}"
+        );
     }
 }

@@ -122,11 +122,7 @@ fn only_child<'a, 'i>(
     Ok(first)
 }
 
-fn number(
-    node: Node<'_, '_>,
-    attribute: &str,
-    element: &str,
-) -> Result<Option<f64>, FormatError> {
+fn number(node: Node<'_, '_>, attribute: &str, element: &str) -> Result<Option<f64>, FormatError> {
     let Some(raw) = node.attribute(attribute) else {
         return Ok(None);
     };
@@ -141,11 +137,7 @@ fn number(
         })
 }
 
-fn required_number(
-    node: Node<'_, '_>,
-    attribute: &str,
-    element: &str,
-) -> Result<f64, FormatError> {
+fn required_number(node: Node<'_, '_>, attribute: &str, element: &str) -> Result<f64, FormatError> {
     number(node, attribute, element)?.ok_or_else(|| FormatError::Structure {
         element: element.to_string(),
         message: format!(
@@ -186,10 +178,7 @@ fn triple(
 }
 
 /// `<origin xyz rpy>`, identity when absent.
-fn origin(
-    parent: Node<'_, '_>,
-    element: &str,
-) -> Result<([f64; 3], [f64; 3], bool), FormatError> {
+fn origin(parent: Node<'_, '_>, element: &str) -> Result<([f64; 3], [f64; 3], bool), FormatError> {
     match only_child(parent, "origin", element)? {
         None => Ok(([0.0; 3], [0.0; 3], false)),
         Some(o) => {
@@ -203,7 +192,11 @@ fn origin(
     }
 }
 
-fn read_link(node: Node<'_, '_>, b: &mut ModelBuilder, ours: &mut Reading) -> Result<(), FormatError> {
+fn read_link(
+    node: Node<'_, '_>,
+    b: &mut ModelBuilder,
+    ours: &mut Reading,
+) -> Result<(), FormatError> {
     let name = required_name("link", node)?;
     let element = format!("link `{name}`");
     let mut source = LinkSource::default();
@@ -211,10 +204,11 @@ fn read_link(node: Node<'_, '_>, b: &mut ModelBuilder, ours: &mut Reading) -> Re
         None => Inertial::Absent,
         Some(i) => {
             let (xyz, rpy, _) = origin(i, &format!("{element} <inertial>"))?;
-            let mass_el = only_child(i, "mass", &element)?.ok_or_else(|| FormatError::Structure {
-                element: element.clone(),
-                message: "<inertial> has no <mass>".to_string(),
-            })?;
+            let mass_el =
+                only_child(i, "mass", &element)?.ok_or_else(|| FormatError::Structure {
+                    element: element.clone(),
+                    message: "<inertial> has no <mass>".to_string(),
+                })?;
             let mass = required_number(mass_el, "value", &format!("{element} <mass>"))?;
             let inertia_el =
                 only_child(i, "inertia", &element)?.ok_or_else(|| FormatError::Structure {
@@ -246,11 +240,11 @@ fn read_link(node: Node<'_, '_>, b: &mut ModelBuilder, ours: &mut Reading) -> Re
         let where_ = format!("{element} <{}>", shape.tag_name().name());
         check_element_order(shape, &where_, &name, b);
         let (xyz, rpy, _) = origin(shape, &where_)?;
-        if let Some(g) = only_child(shape, "geometry", &where_)? {
-            if let Some(bx) = geometry_box(g, &where_)? {
-                let placed = transform_box(&bx, &Vector3::from(xyz), &rotation::from_rpy(rpy));
-                aabb = Some(aabb.map_or(placed, |a| a.union(&placed)));
-            }
+        if let Some(g) = only_child(shape, "geometry", &where_)?
+            && let Some(bx) = geometry_box(g, &where_)?
+        {
+            let placed = transform_box(&bx, &Vector3::from(xyz), &rotation::from_rpy(rpy));
+            aabb = Some(aabb.map_or(placed, |a| a.union(&placed)));
         }
     }
     source.geometry = aabb;
@@ -291,7 +285,11 @@ fn geometry_box(g: Node<'_, '_>, element: &str) -> Result<Option<Aabb>, FormatEr
         "cylinder" | "capsule" => {
             let r = required_number(shape, "radius", &where_)?;
             let l = required_number(shape, "length", &where_)?;
-            let cap = if shape.tag_name().name() == "capsule" { r } else { 0.0 };
+            let cap = if shape.tag_name().name() == "capsule" {
+                r
+            } else {
+                0.0
+            };
             Some(Vector3::new(r, r, l / 2.0 + cap))
         }
         "sphere" => {
@@ -330,13 +328,19 @@ fn link_attribute(node: Node<'_, '_>, tag: &str, element: &str) -> Result<String
         })
 }
 
-fn read_joint(node: Node<'_, '_>, b: &mut ModelBuilder, ours: &mut Reading) -> Result<(), FormatError> {
+fn read_joint(
+    node: Node<'_, '_>,
+    b: &mut ModelBuilder,
+    ours: &mut Reading,
+) -> Result<(), FormatError> {
     let name = required_name("joint", node)?;
     let element = format!("joint `{name}`");
-    let kind_name = node.attribute("type").ok_or_else(|| FormatError::Structure {
-        element: element.clone(),
-        message: "<joint> has no `type` attribute".to_string(),
-    })?;
+    let kind_name = node
+        .attribute("type")
+        .ok_or_else(|| FormatError::Structure {
+            element: element.clone(),
+            message: "<joint> has no `type` attribute".to_string(),
+        })?;
     let kind = JointKind::parse(&name, kind_name)?;
     let parent = link_attribute(node, "parent", &element)?;
     let child = link_attribute(node, "child", &element)?;
@@ -457,7 +461,9 @@ pub fn write(model: &Model) -> String {
         let _ = writeln!(
             s,
             "  <!-- semdyn: this model's gravity is ({} {} {}) m/s² in the root frame; URDF cannot hold it -->",
-            g.x, g.y, g.z
+            num(g.x),
+            num(g.y),
+            num(g.z)
         );
     }
     for link in model.links() {
@@ -474,25 +480,43 @@ pub fn write(model: &Model) -> String {
             escape(&j.name),
             j.kind.name()
         );
-        let _ = writeln!(s, "    <parent link=\"{}\"/>", escape(&model.link(j.parent).name));
-        let _ = writeln!(s, "    <child link=\"{}\"/>", escape(&model.link(j.child).name));
+        let _ = writeln!(
+            s,
+            "    <parent link=\"{}\"/>",
+            escape(&model.link(j.parent).name)
+        );
+        let _ = writeln!(
+            s,
+            "    <child link=\"{}\"/>",
+            escape(&model.link(j.child).name)
+        );
         write_origin(&mut s, "    ", &o.translation, &o.rotation);
         if j.kind.is_movable() {
             let a = j.axis;
-            let _ = writeln!(s, "    <axis xyz=\"{} {} {}\"/>", a.x, a.y, a.z);
+            let _ = writeln!(
+                s,
+                "    <axis xyz=\"{} {} {}\"/>",
+                num(a.x),
+                num(a.y),
+                num(a.z)
+            );
         }
         if let Some(l) = j.limits {
             let _ = writeln!(
                 s,
                 "    <limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"{}\"/>",
-                l.lower, l.upper, l.effort, l.velocity
+                num(l.lower),
+                num(l.upper),
+                num(l.effort),
+                num(l.velocity)
             );
         }
         if let Some(d) = j.dynamics {
             let _ = writeln!(
                 s,
                 "    <dynamics damping=\"{}\" friction=\"{}\"/>",
-                d.damping, d.friction
+                num(d.damping),
+                num(d.friction)
             );
         }
         if let Some(m) = &j.mimic {
@@ -500,16 +524,24 @@ pub fn write(model: &Model) -> String {
                 s,
                 "    <mimic joint=\"{}\" multiplier=\"{}\" offset=\"{}\"/>",
                 escape(&m.joint),
-                m.multiplier,
-                m.offset
+                num(m.multiplier),
+                num(m.offset)
             );
         }
         let _ = writeln!(s, "  </joint>");
     }
     for f in model.frames() {
         let o = f.pose.as_coords();
-        let _ = writeln!(s, "  <joint name=\"{}_joint\" type=\"fixed\">", escape(&f.name));
-        let _ = writeln!(s, "    <parent link=\"{}\"/>", escape(&model.link(f.link).name));
+        let _ = writeln!(
+            s,
+            "  <joint name=\"{}_joint\" type=\"fixed\">",
+            escape(&f.name)
+        );
+        let _ = writeln!(
+            s,
+            "    <parent link=\"{}\"/>",
+            escape(&model.link(f.link).name)
+        );
         let _ = writeln!(s, "    <child link=\"{}\"/>", escape(&f.name));
         write_origin(&mut s, "    ", &o.translation, &o.rotation);
         let _ = writeln!(s, "  </joint>");
@@ -527,16 +559,16 @@ fn write_link(s: &mut String, name: &str, inertial: &Inertial) {
     let _ = writeln!(s, "  <link name=\"{}\">", escape(name));
     let _ = writeln!(s, "    <inertial>");
     write_origin(s, "      ", &c, &Rotation3::identity());
-    let _ = writeln!(s, "      <mass value=\"{m}\"/>");
+    let _ = writeln!(s, "      <mass value=\"{}\"/>", num(m));
     let _ = writeln!(
         s,
         "      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>",
-        t[(0, 0)],
-        t[(0, 1)],
-        t[(0, 2)],
-        t[(1, 1)],
-        t[(1, 2)],
-        t[(2, 2)]
+        num(t[(0, 0)]),
+        num(t[(0, 1)]),
+        num(t[(0, 2)]),
+        num(t[(1, 1)]),
+        num(t[(1, 2)]),
+        num(t[(2, 2)])
     );
     let _ = writeln!(s, "    </inertial>");
     let _ = writeln!(s, "  </link>");
@@ -546,9 +578,25 @@ fn write_origin(s: &mut String, indent: &str, t: &Vector3<f64>, r: &Rotation3<f6
     let [roll, pitch, yaw] = rotation::to_rpy(r);
     let _ = writeln!(
         s,
-        "{indent}<origin xyz=\"{} {} {}\" rpy=\"{roll} {pitch} {yaw}\"/>",
-        t.x, t.y, t.z
+        "{indent}<origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/>",
+        num(t.x),
+        num(t.y),
+        num(t.z),
+        num(roll),
+        num(pitch),
+        num(yaw)
     );
+}
+
+/// The shortest text that reads back as exactly `x` (exponent form for tiny and
+/// huge values, so round-off like 3e-19 does not print as a long row of zeros).
+fn num(x: f64) -> String {
+    let x = x + 0.0;
+    if x != 0.0 && (x.abs() < 1e-4 || x.abs() >= 1e15) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
 }
 
 fn escape(s: &str) -> String {
@@ -619,7 +667,10 @@ mod tests {
         ))
         .unwrap_err()
         .to_string();
-        assert!(e.starts_with("joint `free`: type `floating` is not supported"), "{e}");
+        assert!(
+            e.starts_with("joint `free`: type `floating` is not supported"),
+            "{e}"
+        );
     }
 
     #[test]

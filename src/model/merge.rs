@@ -4,15 +4,14 @@
 //! A fixed child's inertia is first re-expressed in the parent's axes, then shifted
 //! to the parent's origin (rotate, then parallel axis: the order MuJoCo got wrong in
 //! FIELD-REPORTS C1), then added. Both steps are the typed operations of
-//! [`Inertia`](crate::semantics::Inertia): the merge of one fixed joint is
-//! [`lump`], generic over the two role markers; the loop relabels the stored role
-//! values at one place, [`relabel`].
+//! [`Inertia`]: the merge of one fixed joint is [`lump`], generic over the two role
+//! markers; the loop relabels the stored role values at one place (`relabel`).
 
 use nalgebra::{Unit, Vector3};
 
 use super::joint::{JointId, JointKind, LinkId};
-use super::roles::{JointOrigin, LinkInertia, MergedLink, SourceLink, ThisLink};
 use super::roles::AttachedFrame;
+use super::roles::{JointOrigin, LinkInertia, MergedLink, SourceLink, ThisLink};
 use super::tree::{Model, NamedFrame};
 use crate::semantics::{Basis, Body, Frame, Inertia, Point, Pose, PoseCoords, Rigid};
 
@@ -220,7 +219,11 @@ mod tests {
         let got = view.bodies()[1].inertia.as_coords();
         assert!((got.mass - m).abs() < 1e-15);
         assert!((got.first_moment - c_arm * m).norm() < 1e-15);
-        assert!((got.rotational - i_arm).norm() < 1e-15, "{}", got.rotational - i_arm);
+        assert!(
+            (got.rotational - i_arm).norm() < 1e-15,
+            "{}",
+            got.rotational - i_arm
+        );
         let tool = view.placement(2);
         assert_eq!(tool.body, 1);
         assert!((tool.pose.as_coords().translation - p).norm() < 1e-15);

@@ -29,12 +29,13 @@ pub fn from_rpy(rpy: [f64; 3]) -> Rotation3<f64> {
 pub fn to_rpy(r: &Rotation3<f64>) -> [f64; 3] {
     let m = r.matrix();
     let sp = (-m[(2, 0)]).clamp(-1.0, 1.0);
-    let pitch = sp.asin();
+    // `+ 0.0` turns −0 into 0, so an identity writes as `0 0 0`.
+    let pitch = sp.asin() + 0.0;
     if sp.abs() < 1.0 - 1e-12 {
         [
-            m[(2, 1)].atan2(m[(2, 2)]),
+            m[(2, 1)].atan2(m[(2, 2)]) + 0.0,
             pitch,
-            m[(1, 0)].atan2(m[(0, 0)]),
+            m[(1, 0)].atan2(m[(0, 0)]) + 0.0,
         ]
     } else {
         // cos(pitch) = 0: only roll ∓ yaw is defined; put it all in roll.

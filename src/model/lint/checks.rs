@@ -52,7 +52,12 @@ pub(super) fn run(model: &Model, options: &LintOptions) -> Vec<Finding> {
 
 fn notes(model: &Model, out: &mut Out) {
     for n in &model.notes {
-        out.push(check::TWO_READERS, Severity::Warning, &n.subject, n.message.clone());
+        out.push(
+            check::TWO_READERS,
+            Severity::Warning,
+            &n.subject,
+            n.message.clone(),
+        );
     }
 }
 
@@ -81,7 +86,10 @@ fn mimic(model: &Model, out: &mut Out) {
         let problem = if target.name == j.name {
             Some("mimics itself".to_string())
         } else if target.mimic.is_some() {
-            Some(format!("mimics `{}`, itself a mimic joint (chained mimics)", target.name))
+            Some(format!(
+                "mimics `{}`, itself a mimic joint (chained mimics)",
+                target.name
+            ))
         } else if !target.kind.is_movable() {
             Some(format!("mimics `{}`, a fixed joint", target.name))
         } else {
@@ -185,14 +193,20 @@ fn limits(j: &crate::model::Joint, out: &mut Out) {
             check::LIMITS,
             Severity::Error,
             name,
-            format!("joint `{name}`: lower limit {} > upper limit {}", l.lower, l.upper),
+            format!(
+                "joint `{name}`: lower limit {} > upper limit {}",
+                l.lower, l.upper
+            ),
         );
     } else if has_range && l.lower == l.upper {
         out.push(
             check::LIMITS,
             Severity::Warning,
             name,
-            format!("joint `{name}`: lower = upper = {}: the joint cannot move", l.lower),
+            format!(
+                "joint `{name}`: lower = upper = {}: the joint cannot move",
+                l.lower
+            ),
         );
     }
     if l.effort <= 0.0 || l.velocity <= 0.0 {
@@ -212,10 +226,16 @@ fn limits(j: &crate::model::Joint, out: &mut Out) {
                 check::SCALE,
                 Severity::Warning,
                 name,
-                format!("joint `{name}`: velocity limit {} rad/s; degrees per second?", l.velocity),
+                format!(
+                    "joint `{name}`: velocity limit {} rad/s; degrees per second?",
+                    l.velocity
+                ),
             );
         }
-        if has_range && (l.lower.abs() > 2.0 * std::f64::consts::PI + 0.01 || l.upper.abs() > 2.0 * std::f64::consts::PI + 0.01) {
+        if has_range
+            && (l.lower.abs() > 2.0 * std::f64::consts::PI + 0.01
+                || l.upper.abs() > 2.0 * std::f64::consts::PI + 0.01)
+        {
             out.push(
                 check::SCALE,
                 Severity::Warning,
@@ -253,7 +273,12 @@ fn inertials(model: &Model, out: &mut Out) {
         let about_com = c.about_com();
         let lambda = principal(&about_com);
         if m < 0.0 {
-            out.push(check::MASS, Severity::Error, name, format!("link `{name}`: mass {m} kg is negative"));
+            out.push(
+                check::MASS,
+                Severity::Error,
+                name,
+                format!("link `{name}`: mass {m} kg is negative"),
+            );
             continue;
         }
         if m == 0.0 {
@@ -356,7 +381,7 @@ fn inertials(model: &Model, out: &mut Out) {
             about_com[(2, 2)].to_bits(),
         ];
         tensors.entry(key).or_default().push(name.clone());
-        about_origin(name, m, &c, &lambda, out);
+        about_origin(name, m, c, &lambda, out);
     }
     let mut repeated: Vec<Vec<String>> = tensors.into_values().filter(|v| v.len() >= 3).collect();
     repeated.sort();
@@ -367,7 +392,11 @@ fn inertials(model: &Model, out: &mut Out) {
             &links[0],
             format!(
                 "links {} share one inertia tensor exactly: placeholders or copy-paste",
-                links.iter().map(|l| format!("`{l}`")).collect::<Vec<_>>().join(", ")
+                links
+                    .iter()
+                    .map(|l| format!("`{l}`"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             ),
         );
     }
@@ -419,7 +448,9 @@ fn subtrees(model: &Model, out: &mut Out) {
     for i in 1..n {
         let b = &view.bodies()[i];
         let axis = poses[i].rotation * b.axis.into_inner();
-        let joint = b.joint.map_or(b.name.clone(), |j| model.joint(j).name.clone());
+        let joint = b
+            .joint
+            .map_or(b.name.clone(), |j| model.joint(j).name.clone());
         let moved = if b.kind.is_rotational() {
             let about = sub[i].shift(&poses[i].translation);
             axis.dot(&(about.rotational * axis))
@@ -433,7 +464,11 @@ fn subtrees(model: &Model, out: &mut Out) {
                 &joint,
                 format!(
                     "joint `{joint}` moves {} (at q = 0): the mass matrix is singular",
-                    if b.kind.is_rotational() { "no inertia about its axis" } else { "no mass" }
+                    if b.kind.is_rotational() {
+                        "no inertia about its axis"
+                    } else {
+                        "no mass"
+                    }
                 ),
             );
         }
@@ -443,7 +478,9 @@ fn subtrees(model: &Model, out: &mut Out) {
 /// L22–L24: the inertia against the link's size, the CoM against its extent.
 fn extents(model: &Model, out: &mut Out) {
     for (i, link) in model.links().iter().enumerate() {
-        let Inertial::Authored(inertia) = &link.inertial else { continue };
+        let Inertial::Authored(inertia) = &link.inertial else {
+            continue;
+        };
         let c = inertia.as_coords();
         if c.mass <= 0.0 {
             continue;
@@ -484,11 +521,22 @@ fn extents(model: &Model, out: &mut Out) {
 
 fn distance_to_segment(p: &Vector3<f64>, end: &Vector3<f64>) -> f64 {
     let l2 = end.norm_squared();
-    let t = if l2 > 0.0 { (p.dot(end) / l2).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if l2 > 0.0 {
+        (p.dot(end) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     (p - end * t).norm()
 }
 
-fn geometry(name: &str, m: f64, com: &Vector3<f64>, lambda: &Vector3<f64>, g: &Aabb, out: &mut Out) {
+fn geometry(
+    name: &str,
+    m: f64,
+    com: &Vector3<f64>,
+    lambda: &Vector3<f64>,
+    g: &Aabb,
+    out: &mut Out,
+) {
     let size = g.size();
     let half_diagonal = size.norm() / 2.0;
     if half_diagonal <= 0.0 {
@@ -536,7 +584,12 @@ fn geometry(name: &str, m: f64, com: &Vector3<f64>, lambda: &Vector3<f64>, g: &A
 /// L27: links whose names differ only by left/right should have the same mass
 /// and principal moments.
 fn twins(model: &Model, out: &mut Out) {
-    let swaps = [("left", "right"), ("_l", "_r"), ("l_", "r_"), ("Left", "Right")];
+    let swaps = [
+        ("left", "right"),
+        ("_l", "_r"),
+        ("l_", "r_"),
+        ("Left", "Right"),
+    ];
     for link in model.links() {
         for (l, r) in swaps {
             if !link.name.contains(l) {
@@ -548,9 +601,14 @@ fn twins(model: &Model, out: &mut Out) {
             };
             let (a, b) = (link.inertial.effective(), t.inertial.effective());
             let (ma, mb) = (a.mass(), b.mass());
-            let (pa, pb) = (principal(&a.as_coords().about_com()), principal(&b.as_coords().about_com()));
+            let (pa, pb) = (
+                principal(&a.as_coords().about_com()),
+                principal(&b.as_coords().about_com()),
+            );
             let rel = |x: f64, y: f64| (x - y).abs() / x.abs().max(y.abs()).max(f64::MIN_POSITIVE);
-            if rel(ma, mb) > 0.05 || (0..3).any(|k| rel(pa[k], pb[k]) > 0.05 && pa[k].max(pb[k]) > 1e-12) {
+            if rel(ma, mb) > 0.05
+                || (0..3).any(|k| rel(pa[k], pb[k]) > 0.05 && pa[k].max(pb[k]) > 1e-12)
+            {
                 out.push(
                     check::TWINS,
                     Severity::Warning,
@@ -615,7 +673,10 @@ fn hazards(model: &Model, out: &mut Out) {
             continue;
         }
         let angle = j.origin.as_coords().rotation.angle();
-        let (mp, mc) = (model.link(j.parent).inertial.mass(), model.link(j.child).inertial.mass());
+        let (mp, mc) = (
+            model.link(j.parent).inertial.mass(),
+            model.link(j.child).inertial.mass(),
+        );
         if angle > 1e-9 && mp > 0.0 && mc > 0.0 {
             out.push(
                 check::FIXED_ROTATION,
@@ -637,7 +698,10 @@ fn hazards(model: &Model, out: &mut Out) {
             check::GRAVITY,
             Severity::Info,
             &model.name,
-            format!("gravity ({} {} {}) m/s² is not along −z of the root", g.x, g.y, g.z),
+            format!(
+                "gravity ({} {} {}) m/s² is not along −z of the root",
+                g.x, g.y, g.z
+            ),
         );
     }
 }
@@ -670,8 +734,9 @@ fn reference(model: &Model, r: &Reference, out: &mut Out) {
                 Severity::Warning,
                 ours,
                 format!(
-                    "link `{ours}`: CoM ({:.4}, {:.4}, {:.4}) m and mass {m1} kg in the common pose, {} gives ({:.4}, {:.4}, {:.4}) m and {m2} kg for `{theirs}`: {:.1} mm apart",
-                    c1.x, c1.y, c1.z, r.description, c2.x, c2.y, c2.z, d * 1000.0
+                    "link `{ours}`: CoM ({:.4}, {:.4}, {:.4}) m and mass {m1} kg in the common pose, {} gives ({:.4}, {:.4}, {:.4}) m and {m2} kg for `{theirs}`: {:.1} mm apart (Δx {:.1}, Δy {:.1}, Δz {:.1} mm in the root frame)",
+                    c1.x, c1.y, c1.z, r.description, c2.x, c2.y, c2.z, d * 1000.0,
+                    (c1.x - c2.x) * 1000.0, (c1.y - c2.y) * 1000.0, (c1.z - c2.z) * 1000.0
                 ),
             );
         }

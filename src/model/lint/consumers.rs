@@ -84,11 +84,23 @@ pub struct ConsumerTable {
     pub total_mass: Vec<Option<f64>>,
 }
 
-fn reading(mass: Option<f64>, com: &Vector3<f64>, t: &Matrix3<f64>, how: String) -> ConsumerReading {
+fn reading(
+    mass: Option<f64>,
+    com: &Vector3<f64>,
+    t: &Matrix3<f64>,
+    how: String,
+) -> ConsumerReading {
     ConsumerReading {
         mass,
         com: [com.x, com.y, com.z],
-        inertia: [t[(0, 0)], t[(1, 1)], t[(2, 2)], t[(0, 1)], t[(0, 2)], t[(1, 2)]],
+        inertia: [
+            t[(0, 0)],
+            t[(1, 1)],
+            t[(2, 2)],
+            t[(0, 1)],
+            t[(0, 2)],
+            t[(1, 2)],
+        ],
         how,
     }
 }
@@ -112,7 +124,13 @@ impl ConsumerTable {
                 }
                 Inertial::Absent => (false, 0.0, origin, zero),
             };
-            let as_is = || if authored { "as authored".to_string() } else { "absent → 0".to_string() };
+            let as_is = || {
+                if authored {
+                    "as authored".to_string()
+                } else {
+                    "absent → 0".to_string()
+                }
+            };
             let row = Consumer::ALL
                 .iter()
                 .map(|consumer| match consumer {
@@ -142,11 +160,26 @@ impl ConsumerTable {
                     }
                     Consumer::Mujoco => {
                         if !authored && link.source.has_geometry {
-                            reading(None, &origin, &zero, "inferred from geometry × density (inertiafromgeom)".to_string())
+                            reading(
+                                None,
+                                &origin,
+                                &zero,
+                                "inferred from geometry × density (inertiafromgeom)".to_string(),
+                            )
                         } else if is_root && authored {
-                            reading(Some(0.0), &origin, &zero, "static: fused into the world, no effect".to_string())
+                            reading(
+                                Some(0.0),
+                                &origin,
+                                &zero,
+                                "static: fused into the world, no effect".to_string(),
+                            )
                         } else if let Some(p) = &fixed_parent {
-                            reading(Some(m), &c, &t, format!("{}, fused into `{p}` (fusestatic)", as_is()))
+                            reading(
+                                Some(m),
+                                &c,
+                                &t,
+                                format!("{}, fused into `{p}` (fusestatic)", as_is()),
+                            )
                         } else {
                             reading(Some(m), &c, &t, as_is())
                         }
@@ -155,7 +188,12 @@ impl ConsumerTable {
                         if authored {
                             reading(Some(m), &c, &t, "as authored".to_string())
                         } else {
-                            reading(Some(1.0), &origin, &Matrix3::identity(), "absent → 1 kg, identity".to_string())
+                            reading(
+                                Some(1.0),
+                                &origin,
+                                &Matrix3::identity(),
+                                "absent → 1 kg, identity".to_string(),
+                            )
                         }
                     }
                 })
@@ -163,7 +201,12 @@ impl ConsumerTable {
             readings.push(row);
         }
         let total_mass = (0..Consumer::ALL.len())
-            .map(|k| readings.iter().map(|row: &Vec<ConsumerReading>| row[k].mass).sum::<Option<f64>>())
+            .map(|k| {
+                readings
+                    .iter()
+                    .map(|row: &Vec<ConsumerReading>| row[k].mass)
+                    .sum::<Option<f64>>()
+            })
             .collect();
         ConsumerTable {
             consumers: Consumer::ALL.to_vec(),

@@ -265,9 +265,9 @@ pub fn finding_for_error(error: &ModelError) -> Finding {
         _ => check::PARSE,
     };
     let subject = match error {
-        ModelError::DuplicateLink(n) | ModelError::DuplicateJoint(n) | ModelError::DuplicateFrame(n) => {
-            n.clone()
-        }
+        ModelError::DuplicateLink(n)
+        | ModelError::DuplicateJoint(n)
+        | ModelError::DuplicateFrame(n) => n.clone(),
         ModelError::MissingLink { joint, .. }
         | ModelError::SelfLoop { joint, .. }
         | ModelError::UnsupportedJoint { joint, .. }
