@@ -550,7 +550,7 @@ fn bad_files_are_errors_naming_the_row_and_field() {
     let msg =
         read_err(&STORE.replace("com_mm = [0.0, 1.2, -16.48]", "com_mm = [0.0, nan, -16.48]"));
     assert!(
-        msg.contains("body `arm_link_5`") && msg.contains("`com_mm`"),
+        msg.contains("body `arm_link_5`") && msg.contains("`com_mm[1]` is NaN"),
         "{msg}"
     );
     // A body for a link that does not exist; a typo in a key.

@@ -7,7 +7,7 @@ use nalgebra::{Matrix3, Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::model::{Limits, Model, ModelError, rotation};
+use crate::model::{JointDynamics, Limits, Model, ModelError, rotation};
 
 /// Why a model file could not be read or written.
 #[derive(Debug, Error)]
@@ -367,4 +367,112 @@ pub fn spec_inertia(spec: &InertiaSpec) -> LinkInertia {
 pub fn inertia_spec(i: &LinkInertia) -> InertiaSpec {
     let (m, c, t) = mass_com_tensor(i);
     InertiaSpec::from_parts(m, &c, &t)
+}
+
+/// `value`, or a [`ModelError::NonFinite`] naming `element` and `field`.
+pub(crate) fn finite(element: &str, field: &str, value: f64) -> Result<f64, FormatError> {
+    ModelError::check_finite(element, field, value)?;
+    Ok(value)
+}
+
+/// Checks every number of an inertia spec given under `key`, naming the field.
+pub(crate) fn check_inertia(
+    element: &str,
+    key: &str,
+    spec: &InertiaSpec,
+) -> Result<(), FormatError> {
+    let _ = finite(element, &format!("{key}.mass"), spec.mass)?;
+    for (k, v) in spec.com.iter().enumerate() {
+        let _ = finite(element, &format!("{key}.com[{k}]"), *v)?;
+    }
+    let names = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
+    for (n, v) in names.iter().zip(spec.inertia.iter()) {
+        let _ = finite(element, &format!("{key}.inertia {n}"), *v)?;
+    }
+    Ok(())
+}
+
+/// Checks every number of a limit spec, naming the field (shared with the
+/// Featherstone adapter).
+pub(crate) fn check_limits(element: &str, l: &LimitSpec) -> Result<(), FormatError> {
+    for (field, v) in [
+        ("limits.lower", l.lower),
+        ("limits.upper", l.upper),
+        ("limits.effort", l.effort),
+        ("limits.velocity", l.velocity),
+    ] {
+        let _ = finite(element, field, v)?;
+    }
+    Ok(())
+}
+
+/// The joint dynamics of optional `damping` and `friction` keys (a missing one of the
+/// two is zero, as in URDF's `<dynamics>`); `None` when neither is given.
+pub(crate) fn joint_dynamics(
+    element: &str,
+    damping: Option<f64>,
+    friction: Option<f64>,
+) -> Result<Option<JointDynamics>, FormatError> {
+    if damping.is_none() && friction.is_none() {
+        return Ok(None);
+    }
+    Ok(Some(JointDynamics {
+        damping: finite(element, "damping", damping.unwrap_or(0.0))?,
+        friction: finite(element, "friction", friction.unwrap_or(0.0))?,
+    }))
+}
+
+/// Every value of `values` finite, or a [`ModelError::NonFinite`] naming `element`
+/// and `field` (with the index when there are several).
+pub(crate) fn finite_all(element: &str, field: &str, values: &[f64]) -> Result<(), FormatError> {
+    for (k, v) in values.iter().enumerate() {
+        if values.len() == 1 {
+            let _ = finite(element, field, *v)?;
+        } else {
+            let _ = finite(element, &format!("{field}[{k}]"), *v)?;
+        }
+    }
+    Ok(())
+}
+
+/// A finite 3-vector, or an error naming `element`, `field` and the index.
+pub(crate) fn finite3(
+    element: &str,
+    field: &str,
+    v: &[f64; 3],
+) -> Result<Vector3<f64>, FormatError> {
+    finite_all(element, field, v)?;
+    Ok(Vector3::from(*v))
+}
+
+/// The error for a required key that is absent.
+pub(crate) fn missing(element: &str, key: &str, what: &str) -> FormatError {
+    FormatError::Structure {
+        element: element.to_string(),
+        message: format!("the key `{key}` is missing ({what})"),
+    }
+}
+
+/// Checks a TOML file's `format = "..."` key against `expected`; a missing key is an
+/// error only when `required`.
+pub(crate) fn check_format(
+    declared: Option<&str>,
+    expected: &'static str,
+    required: bool,
+) -> Result<(), FormatError> {
+    match declared {
+        Some(f) if f == expected => Ok(()),
+        Some(other) => Err(FormatError::Attribute {
+            element: "file".to_string(),
+            attribute: "format".to_string(),
+            value: other.to_string(),
+            expected: format!("is not \"{expected}\""),
+        }),
+        None if required => Err(missing(
+            "file",
+            "format",
+            &format!("`format = \"{expected}\"`"),
+        )),
+        None => Ok(()),
+    }
 }

@@ -137,8 +137,8 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::common::{
-    FormatError, InertiaSpec, LimitSpec, OriginSpec, inertia_spec, link_inertia, parse_toml,
-    spec_inertia, to_toml,
+    FormatError, InertiaSpec, LimitSpec, OriginSpec, check_format, check_inertia, check_limits,
+    finite, inertia_spec, joint_dynamics, link_inertia, missing, parse_toml, spec_inertia, to_toml,
 };
 use crate::model::roles::{AttachedFrame, Com, FramePlacement, JointOrigin, ParentLink, ThisLink};
 use crate::model::rotation::{pose, rot_x, rot_z};
@@ -291,69 +291,6 @@ fn z_part<Of: Frame, Wrt: Frame>(theta: f64, d: f64) -> Pose<Of, Wrt> {
     pose(Vector3::new(0.0, 0.0, d), rot_z(theta))
 }
 
-fn missing(element: &str, key: &str, what: &str) -> FormatError {
-    FormatError::Structure {
-        element: element.to_string(),
-        message: format!("the key `{key}` is missing ({what})"),
-    }
-}
-
-/// `value`, or a [`ModelError::NonFinite`] naming `element` and `field` (shared with
-/// the Featherstone adapter).
-pub(crate) fn finite(element: &str, field: &str, value: f64) -> Result<f64, FormatError> {
-    ModelError::check_finite(element, field, value)?;
-    Ok(value)
-}
-
-/// Checks every number of an inertia spec given under `key`, naming the field (shared
-/// with the Featherstone adapter).
-pub(crate) fn check_inertia(
-    element: &str,
-    key: &str,
-    spec: &InertiaSpec,
-) -> Result<(), FormatError> {
-    let _ = finite(element, &format!("{key}.mass"), spec.mass)?;
-    for (k, v) in spec.com.iter().enumerate() {
-        let _ = finite(element, &format!("{key}.com[{k}]"), *v)?;
-    }
-    let names = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
-    for (n, v) in names.iter().zip(spec.inertia.iter()) {
-        let _ = finite(element, &format!("{key}.inertia {n}"), *v)?;
-    }
-    Ok(())
-}
-
-/// Checks every number of a limit spec, naming the field (shared with the
-/// Featherstone adapter).
-pub(crate) fn check_limits(element: &str, l: &LimitSpec) -> Result<(), FormatError> {
-    for (field, v) in [
-        ("limits.lower", l.lower),
-        ("limits.upper", l.upper),
-        ("limits.effort", l.effort),
-        ("limits.velocity", l.velocity),
-    ] {
-        let _ = finite(element, field, v)?;
-    }
-    Ok(())
-}
-
-/// The joint dynamics of optional `damping` and `friction` keys (a missing one of the
-/// two is zero, as in URDF's `<dynamics>`); `None` when neither is given (shared with
-/// the Featherstone adapter).
-pub(crate) fn joint_dynamics(
-    element: &str,
-    damping: Option<f64>,
-    friction: Option<f64>,
-) -> Result<Option<JointDynamics>, FormatError> {
-    if damping.is_none() && friction.is_none() {
-        return Ok(None);
-    }
-    Ok(Some(JointDynamics {
-        damping: finite(element, "damping", damping.unwrap_or(0.0))?,
-        friction: finite(element, "friction", friction.unwrap_or(0.0))?,
-    }))
-}
-
 fn parse_kind(element: &str, kind: Option<&str>) -> Result<JointKind, FormatError> {
     let expected = "is not a DH joint type: use \"revolute\", \"continuous\" (revolute without \
                     position limits), \"prismatic\" or \"fixed\"";
@@ -457,18 +394,7 @@ fn link_source(spec: Option<&InertiaSpec>, own_dh: &Pose<OwnDh, ThisLink>) -> Li
 /// convention's frames become canonical link frames.
 pub fn read(text: &str) -> Result<Model, FormatError> {
     let file: DhFile = parse_toml(text, FORMAT)?;
-    match file.format.as_deref() {
-        Some(FORMAT) => {}
-        Some(other) => {
-            return Err(FormatError::Attribute {
-                element: TABLE.to_string(),
-                attribute: "format".to_string(),
-                value: other.to_string(),
-                expected: "is not \"dh\"".to_string(),
-            });
-        }
-        None => return Err(missing(TABLE, "format", "`format = \"dh\"`")),
-    }
+    check_format(file.format.as_deref(), FORMAT, true)?;
     let name = file
         .name
         .as_deref()

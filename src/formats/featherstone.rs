@@ -107,7 +107,9 @@ use super::common::{
     FormatError, InertiaSpec, LimitSpec, inertia_spec, parse_toml, rotation_from_rows,
     spec_inertia, to_toml,
 };
-use super::dh::{check_inertia, check_limits, finite, joint_dynamics};
+use super::common::{
+    check_format, check_inertia, check_limits, finite, finite3, joint_dynamics, missing,
+};
 use crate::model::roles::{AttachedFrame, FramePlacement, JointOrigin, LinkInertia, ThisLink};
 use crate::model::rotation::{from_rpy, pose};
 use crate::model::{
@@ -209,25 +211,11 @@ fn plucker_of<Of: Frame, Wrt: Frame>(x: &Pose<Of, Wrt>) -> (Rotation3<f64>, Vect
     (*e.as_coords(), *x.position().as_coords())
 }
 
-fn missing(element: &str, key: &str, what: &str) -> FormatError {
-    FormatError::Structure {
-        element: element.to_string(),
-        message: format!("the key `{key}` is missing ({what})"),
-    }
-}
-
 fn structure(element: &str, message: String) -> FormatError {
     FormatError::Structure {
         element: element.to_string(),
         message,
     }
-}
-
-fn finite3(element: &str, field: &str, v: &[f64; 3]) -> Result<Vector3<f64>, FormatError> {
-    for (k, x) in v.iter().enumerate() {
-        let _ = finite(element, &format!("{field}[{k}]"), *x)?;
-    }
-    Ok(Vector3::from(*v))
 }
 
 impl XSpec {
@@ -458,18 +446,7 @@ fn joint_type(
 /// (`E` maps parent to body coordinates).
 pub fn read(text: &str) -> Result<Model, FormatError> {
     let file: FsFile = parse_toml(text, FORMAT)?;
-    match file.format.as_deref() {
-        Some(FORMAT) => {}
-        Some(other) => {
-            return Err(FormatError::Attribute {
-                element: FILE.to_string(),
-                attribute: "format".to_string(),
-                value: other.to_string(),
-                expected: "is not \"featherstone\"".to_string(),
-            });
-        }
-        None => return Err(missing(FILE, "format", "`format = \"featherstone\"`")),
-    }
+    check_format(file.format.as_deref(), FORMAT, true)?;
     let name = file
         .name
         .as_deref()

@@ -46,8 +46,8 @@ use nalgebra::{Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::common::{
-    FormatError, InertiaSpec, LimitSpec, OriginSpec, inertia_spec, parse_toml, spec_inertia,
-    to_toml,
+    FormatError, InertiaSpec, LimitSpec, OriginSpec, check_format, inertia_spec, parse_toml,
+    spec_inertia, to_toml,
 };
 use crate::model::roles::{JointOrigin, LinkInertia, ThisLink};
 use crate::model::{
@@ -112,6 +112,15 @@ struct JointSpecToml {
     continuous: bool,
 }
 
+/// The canonical kind of a KDL rotational (`rot`) or translational joint.
+fn kind_of(rot: bool, continuous: bool) -> JointKind {
+    match (rot, continuous) {
+        (false, _) => JointKind::Prismatic,
+        (true, true) => JointKind::Continuous,
+        (true, false) => JointKind::Revolute,
+    }
+}
+
 /// How a KDL joint type moves: kind, origin and axis in the segment root frame.
 fn joint_motion(
     element: &str,
@@ -127,13 +136,7 @@ fn joint_motion(
                 ),
             });
         }
-        let kind = if !rot {
-            JointKind::Prismatic
-        } else if j.continuous {
-            JointKind::Continuous
-        } else {
-            JointKind::Revolute
-        };
+        let kind = kind_of(rot, j.continuous);
         Ok((kind, Vector3::zeros(), a))
     };
     let free_axis = |rot: bool| {
@@ -141,13 +144,7 @@ fn joint_motion(
             element: element.to_string(),
             message: format!("joint type `{}` needs `axis`", j.kind),
         })?;
-        let kind = if !rot {
-            JointKind::Prismatic
-        } else if j.continuous {
-            JointKind::Continuous
-        } else {
-            JointKind::Revolute
-        };
+        let kind = kind_of(rot, j.continuous);
         Ok((
             kind,
             Vector3::from(j.origin.unwrap_or([0.0; 3])),
@@ -176,12 +173,7 @@ fn joint_motion(
 /// Reads a KDL chain description.
 pub fn read(text: &str) -> Result<Model, FormatError> {
     let file: ChainFile = parse_toml(text, "kdl")?;
-    if file.format != "kdl" {
-        return Err(FormatError::Structure {
-            element: "format".to_string(),
-            message: format!("`format = \"{}\"`, expected \"kdl\"", file.format),
-        });
-    }
+    check_format(Some(&file.format), "kdl", true)?;
     let mut b = ModelBuilder::new(&file.name);
     b.format(SourceFormat::Kdl);
     if let Some(g) = file.gravity {

@@ -87,7 +87,9 @@ use nalgebra::{Matrix3, Rotation3, SymmetricEigen, Vector3};
 use serde::{Deserialize, Serialize, Serializer};
 
 use super::FormatError;
-use super::common::{link_inertia, mass_com_tensor, parse_toml, to_toml};
+use super::common::{
+    check_format, finite_all, finite3, link_inertia, mass_com_tensor, missing, parse_toml, to_toml,
+};
 use crate::model::roles::LinkInertia;
 use crate::model::rotation::{from_store_zyx, pose};
 use crate::model::{
@@ -193,13 +195,6 @@ fn sign_as_integer<S: Serializer>(v: &Option<f64>, s: S) -> Result<S::Ok, S::Err
 // ---------------------------------------------------------------------------------
 // Reading
 
-fn missing(element: &str, field: &str, what: &str) -> FormatError {
-    FormatError::Structure {
-        element: element.to_string(),
-        message: format!("missing `{field}` ({what})"),
-    }
-}
-
 fn require<T: Copy>(
     v: Option<T>,
     element: &str,
@@ -209,28 +204,11 @@ fn require<T: Copy>(
     v.ok_or_else(|| missing(element, field, what))
 }
 
-fn finite(element: &str, field: &str, values: &[f64]) -> Result<(), FormatError> {
-    match values.iter().find(|v| !v.is_finite()) {
-        None => Ok(()),
-        Some(v) => Err(FormatError::Attribute {
-            element: element.to_string(),
-            attribute: field.to_string(),
-            value: v.to_string(),
-            expected: "is not a finite number".to_string(),
-        }),
-    }
-}
-
 /// A finite triple of (Z, Y, X) degrees as the rotation `Rx(X)·Ry(Y)·Rz(Z)`.
 fn angles(element: &str, field: &str, zyx_deg: [f64; 3]) -> Result<Rotation3<f64>, FormatError> {
-    finite(element, field, &zyx_deg)?;
+    finite_all(element, field, &zyx_deg)?;
     let [z, y, x] = zyx_deg.map(f64::to_radians);
     Ok(from_store_zyx(z, y, x))
-}
-
-fn finite_vec(element: &str, field: &str, v: [f64; 3]) -> Result<Vector3<f64>, FormatError> {
-    finite(element, field, &v)?;
-    Ok(Vector3::from(v))
 }
 
 /// Reads a youBot-store table (see the [module docs](self) for the file).
@@ -242,16 +220,7 @@ fn finite_vec(element: &str, field: &str, v: [f64; 3]) -> Result<Vector3<f64>, F
 /// [`FormatError::Model`].
 pub fn read(text: &str) -> Result<Model, FormatError> {
     let file: StoreFile = parse_toml(text, FORMAT)?;
-    if let Some(f) = &file.format
-        && f != FORMAT
-    {
-        return Err(FormatError::Attribute {
-            element: "file".to_string(),
-            attribute: "format".to_string(),
-            value: f.clone(),
-            expected: format!("is not `{FORMAT}`"),
-        });
-    }
+    check_format(file.format.as_deref(), FORMAT, false)?;
     let name = file
         .name
         .as_deref()
@@ -264,7 +233,7 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
     let mut b = ModelBuilder::new(name);
     b.format(SourceFormat::YoubotStore);
     if let Some(g) = file.gravity_m_s2 {
-        b.gravity(finite_vec("file", "gravity_m_s2", g)?);
+        b.gravity(finite3("file", "gravity_m_s2", &g)?);
     }
 
     // Bodies by link name.
@@ -350,7 +319,7 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
             .ok_or_else(|| missing(&element, "link", "the link it is fixed to"))?;
         let t = require(row.translation_m, &element, "translation_m", "m")?;
         let r = require(row.angles_zyx_deg, &element, "angles_zyx_deg", "deg")?;
-        let t = finite_vec(&element, "translation_m", t)?;
+        let t = finite3(&element, "translation_m", &t)?;
         let r = angles(&element, "angles_zyx_deg", r)?;
         b.frame(frame, link, pose(t, r));
     }
@@ -385,7 +354,7 @@ fn segment(
     let t = require(row.translation_m, element, "translation_m", "m")?;
     let r = require(row.angles_zyx_deg, element, "angles_zyx_deg", "deg")?;
     let origin = pose(
-        finite_vec(element, "translation_m", t)?,
+        finite3(element, "translation_m", &t)?,
         angles(element, "angles_zyx_deg", r)?,
     );
     let sign = match (row.axis_sign, kind.is_movable()) {
@@ -418,9 +387,9 @@ fn segment(
             let l = require(l, element, "limits_deg", what)?;
             let e = require(e, element, "effort_nm", what)?;
             let v = require(v, element, "velocity_rad_s", what)?;
-            finite(element, "limits_deg", &l)?;
-            finite(element, "effort_nm", &[e])?;
-            finite(element, "velocity_rad_s", &[v])?;
+            finite_all(element, "limits_deg", &l)?;
+            finite_all(element, "effort_nm", &[e])?;
+            finite_all(element, "velocity_rad_s", &[v])?;
             spec = spec.limits(Limits {
                 lower: l[0].to_radians(),
                 upper: l[1].to_radians(),
@@ -435,8 +404,8 @@ fn segment(
             let what = "`damping_nm_s_per_rad` and `friction_nm` go together";
             let d = require(d, element, "damping_nm_s_per_rad", what)?;
             let f = require(f, element, "friction_nm", what)?;
-            finite(element, "damping_nm_s_per_rad", &[d])?;
-            finite(element, "friction_nm", &[f])?;
+            finite_all(element, "damping_nm_s_per_rad", &[d])?;
+            finite_all(element, "friction_nm", &[f])?;
             spec = spec.dynamics(JointDynamics {
                 damping: d,
                 friction: f,
@@ -461,10 +430,10 @@ fn body(element: &str, row: &BodyRow) -> Result<(Inertial, LinkSource), FormatEr
         "principal_kgm2",
         "kg·m², the central principal moments",
     )?;
-    finite(element, "mass_kg", &[m])?;
-    let com = finite_vec(element, "com_mm", c)? / 1000.0;
+    finite_all(element, "mass_kg", &[m])?;
+    let com = finite3(element, "com_mm", &c)? / 1000.0;
     let axes = angles(element, "angles_zyx_deg", a)?;
-    let diag = Matrix3::from_diagonal(&finite_vec(element, "principal_kgm2", p)?);
+    let diag = Matrix3::from_diagonal(&finite3(element, "principal_kgm2", &p)?);
     let inertia = link_inertia(m, &com, &axes, &diag);
     let source = LinkSource {
         inertial_axes: (a != [0.0; 3]).then_some(axes),
