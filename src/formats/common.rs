@@ -476,3 +476,19 @@ pub(crate) fn check_format(
         None => Ok(()),
     }
 }
+
+/// The inertial of an optional TOML inertia spec (CoM and tensor in link axes),
+/// every number checked; absent when the key is absent.
+pub(crate) fn optional_inertial(
+    element: &str,
+    key: &str,
+    spec: Option<&InertiaSpec>,
+) -> Result<crate::model::Inertial, FormatError> {
+    match spec {
+        Some(spec) => {
+            check_inertia(element, key, spec)?;
+            Ok(crate::model::Inertial::Authored(spec_inertia(spec)))
+        }
+        None => Ok(crate::model::Inertial::Absent),
+    }
+}

@@ -138,7 +138,8 @@ use serde::{Deserialize, Serialize};
 
 use super::common::{
     FormatError, InertiaSpec, LimitSpec, OriginSpec, check_format, check_inertia, check_limits,
-    finite, inertia_spec, joint_dynamics, link_inertia, missing, parse_toml, spec_inertia, to_toml,
+    finite, finite3, inertia_spec, joint_dynamics, link_inertia, missing, optional_inertial,
+    parse_toml, to_toml,
 };
 use crate::model::roles::{AttachedFrame, Com, FramePlacement, JointOrigin, ParentLink, ThisLink};
 use crate::model::rotation::{pose, rot_x, rot_z};
@@ -409,22 +410,13 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
 
     let mut b = ModelBuilder::new(name);
     b.format(SourceFormat::Dh);
-    if let Some(g) = file.gravity {
-        for (k, v) in g.iter().enumerate() {
-            let _ = finite(TABLE, &format!("gravity[{k}]"), *v)?;
-        }
-        b.gravity(Vector3::from(g));
+    if let Some(g) = &file.gravity {
+        b.gravity(finite3(TABLE, "gravity", g)?);
     }
     let base = file.base.clone().unwrap_or_else(|| "base".to_string());
     // DH frame 0 is the base link's frame in both conventions.
     let identity: Pose<OwnDh, ThisLink> = Pose::assume_from_raw(PoseCoords::identity());
-    let base_inertial = match &file.base_inertia {
-        Some(spec) => {
-            check_inertia(TABLE, "base_inertia", spec)?;
-            Inertial::Authored(spec_inertia(spec))
-        }
-        None => Inertial::Absent,
-    };
+    let base_inertial = optional_inertial(TABLE, "base_inertia", file.base_inertia.as_ref())?;
     b.link_with(
         &base,
         base_inertial,

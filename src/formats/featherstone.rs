@@ -104,11 +104,9 @@ use nalgebra::{Matrix3, Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::common::{
-    FormatError, InertiaSpec, LimitSpec, inertia_spec, parse_toml, rotation_from_rows,
-    spec_inertia, to_toml,
-};
-use super::common::{
-    check_format, check_inertia, check_limits, finite, finite3, joint_dynamics, missing,
+    FormatError, InertiaSpec, LimitSpec, check_format, check_inertia, check_limits, finite,
+    finite3, inertia_spec, joint_dynamics, missing, optional_inertial, parse_toml,
+    rotation_from_rows, spec_inertia, to_toml,
 };
 use crate::model::roles::{AttachedFrame, FramePlacement, JointOrigin, LinkInertia, ThisLink};
 use crate::model::rotation::{from_rpy, pose};
@@ -457,13 +455,7 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
         b.gravity(finite3(FILE, "gravity", g)?);
     }
     let base = file.base.clone().unwrap_or_else(|| "base".to_string());
-    let base_inertial = match &file.base_inertia {
-        Some(spec) => {
-            check_inertia(FILE, "base_inertia", spec)?;
-            Inertial::Authored(spec_inertia(spec))
-        }
-        None => Inertial::Absent,
-    };
+    let base_inertial = optional_inertial(FILE, "base_inertia", file.base_inertia.as_ref())?;
     b.link_with(
         &base,
         base_inertial,

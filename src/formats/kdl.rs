@@ -46,8 +46,8 @@ use nalgebra::{Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::common::{
-    FormatError, InertiaSpec, LimitSpec, OriginSpec, check_format, inertia_spec, parse_toml,
-    spec_inertia, to_toml,
+    FormatError, InertiaSpec, LimitSpec, OriginSpec, check_format, inertia_spec, optional_inertial,
+    parse_toml, to_toml,
 };
 use crate::model::roles::{JointOrigin, LinkInertia, ThisLink};
 use crate::model::{
@@ -179,10 +179,7 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
     if let Some(g) = file.gravity {
         b.gravity(Vector3::from(g));
     }
-    let base_inertial = match &file.base_inertia {
-        Some(spec) => Inertial::Authored(spec_inertia(spec)),
-        None => Inertial::Absent,
-    };
+    let base_inertial = optional_inertial("file", "base_inertia", file.base_inertia.as_ref())?;
     b.link_with(&file.base, base_inertial, LinkSource::default());
     // The previous segment's tip in the previous link's frame.
     let mut prev_tip = PoseCoords::<f64>::identity();
