@@ -570,7 +570,7 @@ fn the_youbot_dh_of_facts_stands_up_as_a_candle() {
 
 #[test]
 fn the_shipped_planar_model_loads() {
-    let text = include_str!("../models/synthetic/planar2.dh.toml");
+    let text = include_str!("../models/synthetic/planar_vertical.dh.toml");
     let m = semdyn::formats::read_str(text, Format::detect(text).unwrap()).unwrap();
     assert_eq!(m.dof(), 2);
     let t = tip(&m, "link2_dh", &[0.3, 0.4]);

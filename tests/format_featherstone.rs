@@ -440,8 +440,8 @@ fn other_bad_values_are_errors_naming_the_body_and_field() {
 
 #[test]
 fn the_shipped_planar_model_is_the_dh_tables_robot() {
-    let fs = include_str!("../models/synthetic/planar2.featherstone.toml");
-    let dh_text = include_str!("../models/synthetic/planar2.dh.toml");
+    let fs = include_str!("../models/synthetic/planar_vertical.featherstone.toml");
+    let dh_text = include_str!("../models/synthetic/planar_vertical.dh.toml");
     let a = read_str(fs, Format::detect(fs).unwrap()).unwrap();
     let b = dh::read(dh_text).unwrap();
     assert_same(&a, &b);

@@ -14,6 +14,11 @@
 //!    inertial differs from ours, the model carries a note the lint reports
 //!    (FIELD-REPORTS B5, check 7 of §5).
 //!
+//! URDF has no gravity and no named frames: [`write()`] writes a gravity other than
+//! (0, 0, −9.81) as the comment `<!-- semdyn:gravity x y z -->` (which [`read`] reads
+//! back and other consumers ignore), and named frames as massless links on fixed
+//! joints.
+//!
 //! ```
 //! let model = semdyn::formats::urdf::read(r#"
 //!   <robot name="pendulum">
@@ -61,7 +66,14 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
     let mut b = ModelBuilder::new(name);
     b.format(SourceFormat::Urdf);
     let mut ours = Reading::default();
-    for node in robot.children().filter(Node::is_element) {
+    for node in robot.children() {
+        if let Some(text) = node.text().filter(|_| node.is_comment()) {
+            read_gravity_comment(text, &mut b)?;
+            continue;
+        }
+        if !node.is_element() {
+            continue;
+        }
         match node.tag_name().name() {
             "link" => read_link(node, &mut b, &mut ours)?,
             "joint" => read_joint(node, &mut b, &mut ours)?,
@@ -70,6 +82,35 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
     }
     second_reader(text, &ours, &mut b);
     Ok(b.build()?)
+}
+
+/// URDF has no gravity; semdyn writes a non-standard one as a comment that other
+/// consumers ignore, `<!-- semdyn:gravity x y z -->` (m/s², root frame), and reads it
+/// back.
+const GRAVITY_COMMENT: &str = " semdyn:gravity";
+
+fn read_gravity_comment(text: &str, b: &mut ModelBuilder) -> Result<(), FormatError> {
+    let Some(rest) = text.strip_prefix(GRAVITY_COMMENT) else {
+        return Ok(());
+    };
+    let bad = || FormatError::Attribute {
+        element: "<!-- semdyn:gravity -->".to_string(),
+        attribute: "gravity".to_string(),
+        value: rest.trim().to_string(),
+        expected: "is not three numbers".to_string(),
+    };
+    let v: Vec<f64> = rest
+        .split_whitespace()
+        .map(str::parse)
+        .collect::<Result<_, _>>()
+        .map_err(|_| bad())?;
+    match v.as_slice() {
+        [x, y, z] => {
+            b.gravity(Vector3::new(*x, *y, *z));
+            Ok(())
+        }
+        _ => Err(bad()),
+    }
 }
 
 /// What our pass read, for the comparison with urdf-rs.
@@ -460,7 +501,7 @@ pub fn write(model: &Model) -> String {
         let g = model.gravity;
         let _ = writeln!(
             s,
-            "  <!-- semdyn: this model's gravity is ({} {} {}) m/s² in the root frame; URDF cannot hold it -->",
+            "  <!--{GRAVITY_COMMENT} {} {} {} -->",
             num(g.x),
             num(g.y),
             num(g.z)

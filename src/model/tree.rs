@@ -179,6 +179,46 @@ impl Model {
         self.links.iter().map(|l| l.inertial.mass()).sum()
     }
 
+    /// The same model with every named frame turned into a massless link on a fixed
+    /// joint named `<frame>_joint`: how formats without named frames (URDF) hold
+    /// them.
+    pub fn with_frames_as_links(&self) -> Result<Model, ModelError> {
+        let mut b = ModelBuilder::new(&self.name);
+        b.format(self.format);
+        b.gravity(self.gravity);
+        for l in &self.links {
+            b.link_with(&l.name, l.inertial.clone(), l.source.clone());
+        }
+        for j in &self.joints {
+            b.joints.push(JointSpec {
+                name: j.name.clone(),
+                kind: j.kind,
+                parent: self.links[j.parent].name.clone(),
+                child: self.links[j.child].name.clone(),
+                origin: j.origin,
+                axis: j.axis.into_inner(),
+                limits: j.limits,
+                mimic: j.mimic.clone(),
+                dynamics: j.dynamics,
+                source: j.source.clone(),
+            });
+        }
+        for f in &self.frames {
+            b.link(&f.name);
+            b.joint(
+                JointSpec::new(
+                    &format!("{}_joint", f.name),
+                    JointKind::Fixed,
+                    &self.links[f.link].name,
+                    &f.name,
+                )
+                .origin(crate::model::merge::relabel(&f.pose)),
+            );
+        }
+        b.notes = self.notes.clone();
+        b.build()
+    }
+
     /// Mutable access to a link's inertial (for equivalence tests and payloads);
     /// the topology stays fixed.
     pub fn inertial_mut(&mut self, i: LinkId) -> &mut Inertial {
