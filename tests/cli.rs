@@ -51,3 +51,108 @@ fn an_unknown_rule_is_an_error_naming_it() {
         "semdyn: no rule \"Z9\"; `semdyn rules` lists them (IDs such as P2, T2, I1)"
     );
 }
+
+fn semdyn_code(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_semdyn"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the semdyn binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).expect("utf-8 stdout"),
+        String::from_utf8(out.stderr).expect("utf-8 stderr"),
+    )
+}
+
+#[test]
+fn lint_of_the_store_model_is_clean() {
+    let (code, stdout, stderr) = semdyn_code(&["lint", "models/youbot/store.urdf"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stdout.contains("verdict: clean (0 errors, 0 warnings"), "{stdout}");
+    insta::assert_snapshot!("lint_store", stdout);
+    let (code, _, _) = semdyn_code(&["lint", "--deny-warnings", "models/youbot/store.urdf"]);
+    assert_eq!(code, 0);
+}
+
+#[test]
+fn lint_of_youbot_description_flags_its_documented_defects() {
+    let (code, stdout, stderr) = semdyn_code(&["lint", "models/youbot/description.urdf"]);
+    // Warnings only: exit 0, or 1 with --deny-warnings.
+    assert_eq!(code, 0, "{stderr}");
+    // FACTS §2.3: CoMs in the wrong frames (links 2, 3, 4), the link-1 CoM z typed
+    // 2.13 mm instead of 31.05 mm, the root-link inertia KDL drops.
+    for (check, link) in [
+        ("L24", "arm_link_2"),
+        ("L24", "arm_link_3"),
+        ("L41", "arm_link_1"),
+        ("L41", "arm_link_2"),
+        ("L41", "arm_link_3"),
+        ("L41", "arm_link_4"),
+        ("L29", "arm_link_0"),
+    ] {
+        assert!(
+            stdout
+                .lines()
+                .any(|l| l.starts_with(check) && l.contains(&format!("`{link}`"))),
+            "{check} {link} missing:\n{stdout}"
+        );
+    }
+    // The link-1 finding is the mistyped z: 14.2 mm of the 15.3 mm are along z.
+    assert!(stdout.contains("Δz 14.2 mm"), "{stdout}");
+    insta::assert_snapshot!("lint_description", stdout);
+    let (code, _, _) = semdyn_code(&["lint", "--deny-warnings", "models/youbot/description.urdf"]);
+    assert_eq!(code, 1);
+}
+
+#[test]
+fn lint_json_and_unreadable_input() {
+    let (code, stdout, _) = semdyn_code(&["lint", "--json", "models/youbot/description.urdf"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&stdout).expect("JSON");
+    assert_eq!(v["verdict"], "warnings");
+    assert_eq!(v["dof"], 7);
+    assert!(v["findings"].as_array().is_some_and(|f| !f.is_empty()));
+    let kdl_root = &v["consumers"]["readings"][0][1];
+    assert_eq!(kdl_root["how"], "dropped (root link)");
+    assert_eq!(kdl_root["mass"], 0.0);
+    let dir = std::env::temp_dir().join(format!("semdyn-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let bad = dir.join("bad.urdf");
+    std::fs::write(
+        &bad,
+        r#"<robot name="r"><link name="a"/><link name="a"/></robot>"#,
+    )
+    .expect("write");
+    let bad = bad.to_str().expect("utf-8 path");
+    let (code, stdout, _) = semdyn_code(&["lint", bad]);
+    assert_eq!(code, 2);
+    assert!(stdout.contains("error L4 [a] link `a` is defined twice"), "{stdout}");
+    let (code, stdout, _) = semdyn_code(&["lint", "--json", bad]);
+    assert_eq!(code, 2);
+    let v: serde_json::Value = serde_json::from_str(&stdout).expect("JSON");
+    assert_eq!(v["verdict"], "unreadable");
+    let (code, _, stderr) = semdyn_code(&["convert", bad, "--to", "kdl"]);
+    assert_eq!(code, 2);
+    assert!(stderr.contains("link `a` is defined twice"), "{stderr}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn convert_round_trips_through_the_command_line() {
+    let (code, kdl, stderr) =
+        semdyn_code(&["convert", "models/youbot/store.urdf", "--to", "kdl"]);
+    assert_eq!(code, 0, "{stderr}");
+    let back = semdyn::formats::read_str(&kdl, semdyn::formats::Format::Kdl).expect("KDL");
+    let original = semdyn::formats::read(
+        std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/models/youbot/store.urdf")),
+        None,
+    )
+    .expect("URDF");
+    let d = semdyn::model::compare(&original, &back, Default::default());
+    assert!(d.is_empty(), "{d:?}");
+    let (code, _, stderr) =
+        semdyn_code(&["convert", "models/synthetic/tree.urdf", "--to", "kdl"]);
+    assert_eq!(code, 1);
+    assert!(stderr.contains("`torso`"), "{stderr}");
+}
