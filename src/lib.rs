@@ -7,7 +7,12 @@
 //!   traits that turn a violated rule into a compile error.
 //! - [`checked`]: the runtime-checked twin for relations whose frames are known only at
 //!   runtime, with the bridges `erase()` / `try_typed()`.
-//! - [`youbot`]: the KUKA youBot arm: joint-angle conventions as types, candle offsets, limits.
+//! - [`model`]: the canonical robot model (one convention), fixed-joint merging with a
+//!   map back to the source links, the model lint and its per-consumer table.
+//! - [`formats`]: URDF, KDL chain, Featherstone, youBot-store table and DH adapters,
+//!   each into the canonical model and back.
+//! - [`youbot`]: the KUKA youBot arm: joint-angle conventions as types, candle offsets,
+//!   limits, the store model as the lint's reference.
 //! - [`notation`]: the notation guide (`docs/NOTATION.md`), with compiled examples.
 
 pub mod checked;
