@@ -51,8 +51,9 @@ fn must_hold(model: &Model, file: &str, target: Format) -> bool {
         Format::Urdf | Format::Featherstone => true,
         // A KDL chain holds every serial chain without named frames.
         Format::Kdl => model.is_chain() && model.frames().is_empty(),
-        // The store table: the youBot store models, revolute about ±z.
-        Format::YoubotStore => file.contains("youbot/store"),
+        // The store table: the youBot store models in store frames (the KDL rendering
+        // has KDL joint frames, whose axes are not ±z).
+        Format::YoubotStore => file.contains("youbot/store") && !file.ends_with(".kdl.toml"),
         // DH holds the DH-authored models.
         Format::Dh => file.ends_with(".dh.toml"),
     }

@@ -131,7 +131,21 @@ pub fn read(path: &Path, format: Option<Format>) -> Result<Model, FormatError> {
     })?;
     let format = match format.or_else(|| Format::detect(&text)) {
         Some(f) => f,
-        None => return Err(FormatError::UnknownFormat(path.display().to_string())),
+        None => {
+            // Not XML: if it is not even TOML, the parser's message (with the line)
+            // says more than "unknown format".
+            let t = text.trim_start_matches('\u{feff}').trim_start();
+            if !t.is_empty()
+                && !t.starts_with('<')
+                && let Err(e) = toml::from_str::<toml::Table>(&text)
+            {
+                return Err(FormatError::Toml {
+                    format: "toml",
+                    message: format!("{e}(not XML, and not valid TOML)"),
+                });
+            }
+            return Err(FormatError::UnknownFormat(path.display().to_string()));
+        }
     };
     read_str(&text, format)
 }
@@ -194,6 +208,10 @@ pub struct OriginSpec {
 impl OriginSpec {
     /// The translation and rotation; `element` names the owner in errors.
     pub fn parts(&self, element: &str) -> Result<(Vector3<f64>, Rotation3<f64>), FormatError> {
+        let t = finite3(element, "xyz", &self.xyz)?;
+        if let Some(rpy) = &self.rpy {
+            let _ = finite3(element, "rpy", rpy)?;
+        }
         let r = match (self.rpy, self.rotation) {
             (Some(_), Some(_)) => {
                 return Err(FormatError::Structure {
@@ -205,7 +223,7 @@ impl OriginSpec {
             (None, Some(rows)) => rotation_from_rows(element, rows)?,
             (None, None) => Rotation3::identity(),
         };
-        Ok((Vector3::from(self.xyz), r))
+        Ok((t, r))
     }
 
     /// The spec of a transform, written as xyz + rpy.

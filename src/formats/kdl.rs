@@ -46,8 +46,8 @@ use nalgebra::{Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::common::{
-    FormatError, InertiaSpec, LimitSpec, OriginSpec, check_format, inertia_spec, optional_inertial,
-    parse_toml, to_toml,
+    FormatError, InertiaSpec, LimitSpec, OriginSpec, check_format, check_inertia, finite3,
+    inertia_spec, optional_inertial, parse_toml, to_toml,
 };
 use crate::model::roles::{JointOrigin, LinkInertia, ThisLink};
 use crate::model::{
@@ -188,6 +188,8 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
     for (k, seg) in file.segment.iter().enumerate() {
         let element = format!("segment `{}`", seg.name);
         let (kind, o, a) = joint_motion(&element, &seg.joint)?;
+        let o = finite3(&element, "joint.origin", &[o.x, o.y, o.z])?;
+        let a = finite3(&element, "joint.axis", &[a.x, a.y, a.z])?;
         let scale = seg.joint.scale.unwrap_or(1.0);
         if scale != 1.0 && scale != -1.0 {
             return Err(FormatError::Attribute {
@@ -231,7 +233,10 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
         let origin: JointOrigin = Pose::assume_from_raw(prev_tip.compose(&x0));
         let tip: Pose<KdlTip, ThisLink> = rotation::pose(tip_in_link, Rotation3::identity());
         let inertial = match &seg.inertia {
-            Some(spec) => Inertial::Authored(tip_inertia_in_link(spec, &tip)),
+            Some(spec) => {
+                check_inertia(&element, "inertia", spec)?;
+                Inertial::Authored(tip_inertia_in_link(spec, &tip))
+            }
             None => Inertial::Absent,
         };
         b.link_with(&seg.name, inertial, LinkSource::default());

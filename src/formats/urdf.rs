@@ -80,7 +80,12 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
             _ => {}
         }
     }
-    second_reader(text, &ours, &mut b);
+    let depth = doc
+        .descendants()
+        .map(|n| n.ancestors().count())
+        .max()
+        .unwrap_or(0);
+    second_reader(text, depth, &ours, &mut b);
     Ok(b.build()?)
 }
 
@@ -113,6 +118,9 @@ fn read_gravity_comment(text: &str, b: &mut ModelBuilder) -> Result<(), FormatEr
     }
 }
 
+/// Deepest nesting the second reader is run on.
+const MAX_SECOND_READER_DEPTH: usize = 64;
+
 /// What our pass read, for the comparison with urdf-rs.
 #[derive(Default)]
 struct Reading {
@@ -132,12 +140,17 @@ fn line(node: Node<'_, '_>) -> u32 {
 }
 
 fn required_name(kind: &str, node: Node<'_, '_>) -> Result<String, FormatError> {
-    node.attribute("name")
-        .map(str::to_string)
-        .ok_or_else(|| FormatError::Structure {
+    match node.attribute("name") {
+        Some(n) if !n.trim().is_empty() => Ok(n.to_string()),
+        Some(_) => Err(FormatError::Structure {
+            element: format!("{kind} (line {})", line(node)),
+            message: format!("<{kind}> has an empty `name`"),
+        }),
+        None => Err(FormatError::Structure {
             element: element_name(kind, node),
             message: format!("<{kind}> has no `name` attribute"),
-        })
+        }),
+    }
 }
 
 /// The single child element `tag`, an error when there are several.
@@ -167,15 +180,17 @@ fn number(node: Node<'_, '_>, attribute: &str, element: &str) -> Result<Option<f
     let Some(raw) = node.attribute(attribute) else {
         return Ok(None);
     };
-    raw.trim()
-        .parse::<f64>()
-        .map(Some)
-        .map_err(|_| FormatError::Attribute {
-            element: element.to_string(),
-            attribute: attribute.to_string(),
-            value: raw.to_string(),
-            expected: "is not a number".to_string(),
-        })
+    let bad = |expected: &str| FormatError::Attribute {
+        element: element.to_string(),
+        attribute: attribute.to_string(),
+        value: raw.to_string(),
+        expected: expected.to_string(),
+    };
+    match raw.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(Some(v)),
+        Ok(_) => Err(bad("is not a finite number")),
+        Err(_) => Err(bad("is not a number")),
+    }
 }
 
 fn required_number(node: Node<'_, '_>, attribute: &str, element: &str) -> Result<f64, FormatError> {
@@ -211,9 +226,11 @@ fn triple(
     }
     let mut v = [0.0; 3];
     for (slot, p) in v.iter_mut().zip(&parts) {
-        *slot = p
-            .parse::<f64>()
-            .map_err(|_| bad(&format!("is not three numbers (`{p}`)")))?;
+        *slot = match p.parse::<f64>() {
+            Ok(x) if x.is_finite() => x,
+            Ok(_) => return Err(bad(&format!("is not three finite numbers (`{p}`)"))),
+            Err(_) => return Err(bad(&format!("is not three numbers (`{p}`)"))),
+        };
     }
     Ok(Some(v))
 }
@@ -433,7 +450,19 @@ fn read_joint(
 
 /// Reads the file again with urdf-rs and notes every pose, axis or inertial it
 /// reads differently (or that it cannot read the file at all).
-fn second_reader(text: &str, ours: &Reading, b: &mut ModelBuilder) {
+fn second_reader(text: &str, depth: usize, ours: &Reading, b: &mut ModelBuilder) {
+    // urdf-rs's recursive descent overflows the stack on deeply nested XML; a URDF
+    // needs about six levels.
+    if depth > MAX_SECOND_READER_DEPTH {
+        b.note(
+            "parse.second-reader",
+            "robot",
+            format!(
+                "the XML nests {depth} elements deep; urdf-rs was not run (it recurses per level), only semdyn's reading was checked"
+            ),
+        );
+        return;
+    }
     let robot = match urdf_rs::read_from_string(text) {
         Ok(r) => r,
         Err(e) => {

@@ -37,8 +37,20 @@ pub enum ModelError {
         link: String,
     },
     /// No link is without a parent: the joints form a loop through every link.
-    #[error("no root link: every link is the child of some joint")]
-    NoRoot,
+    #[error("no root link: every link is the child of some joint (the joints {} close a loop)", .joints.join(", "))]
+    NoRoot {
+        /// The joints, every one of which has a child that is some other joint's
+        /// parent (at most ten are listed).
+        joints: Vec<String>,
+    },
+    /// A link, joint or frame with an empty name.
+    #[error("a {kind} has an empty name{}", .near.as_ref().map(|n| format!(" (next to {n})")).unwrap_or_default())]
+    EmptyName {
+        /// `link`, `joint` or `frame`.
+        kind: &'static str,
+        /// A neighbouring element, to find it by.
+        near: Option<String>,
+    },
     /// More than one link has no parent.
     #[error("more than one root link: {}", .0.join(", "))]
     MultipleRoots(Vec<String>),

@@ -420,6 +420,7 @@ impl ModelBuilder {
         if self.links.is_empty() {
             return Err(ModelError::Empty);
         }
+        check_names(&self)?;
         let mut index: HashMap<&str, usize> = HashMap::new();
         for (i, l) in self.links.iter().enumerate() {
             if index.insert(l.name.as_str(), i).is_some() {
@@ -476,7 +477,16 @@ impl ModelBuilder {
             .filter(|i| !parent_of.contains_key(i))
             .collect();
         let root = match roots.as_slice() {
-            [] => return Err(ModelError::NoRoot),
+            [] => {
+                return Err(ModelError::NoRoot {
+                    joints: self
+                        .joints
+                        .iter()
+                        .take(10)
+                        .map(|j| j.name.clone())
+                        .collect(),
+                });
+            }
             [r] => *r,
             many => {
                 return Err(ModelError::MultipleRoots(
@@ -599,6 +609,32 @@ impl ModelBuilder {
     }
 }
 
+/// No element may have an empty name: every message names its element.
+fn check_names(b: &ModelBuilder) -> Result<(), ModelError> {
+    let empty = |s: &str| s.trim().is_empty();
+    if let Some(k) = b.links.iter().position(|l| empty(&l.name)) {
+        let near = k
+            .checked_sub(1)
+            .map(|p| format!("link `{}`", b.links[p].name));
+        return Err(ModelError::EmptyName { kind: "link", near });
+    }
+    if let Some(j) = b.joints.iter().find(|j| empty(&j.name)) {
+        let near = Some(format!("the joint from `{}` to `{}`", j.parent, j.child));
+        return Err(ModelError::EmptyName {
+            kind: "joint",
+            near,
+        });
+    }
+    if let Some(f) = b.frames.iter().find(|f| empty(&f.name)) {
+        let near = Some(format!("link `{}`", f.link));
+        return Err(ModelError::EmptyName {
+            kind: "frame",
+            near,
+        });
+    }
+    Ok(())
+}
+
 fn check_inertial_finite(link: &str, inertial: &Inertial) -> Result<(), ModelError> {
     if let Inertial::Authored(i) = inertial {
         let c = i.as_coords();
@@ -635,6 +671,10 @@ fn check_joint_finite(j: &JointSpec) -> Result<(), ModelError> {
         ] {
             ModelError::check_finite(&element, field, v)?;
         }
+    }
+    if let Some(d) = &j.dynamics {
+        ModelError::check_finite(&element, "dynamics damping", d.damping)?;
+        ModelError::check_finite(&element, "dynamics friction", d.friction)?;
     }
     if let Some(m) = &j.mimic {
         ModelError::check_finite(&element, "mimic multiplier", m.multiplier)?;

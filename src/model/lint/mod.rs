@@ -252,7 +252,10 @@ fn natural(id: &str) -> u32 {
 pub fn finding_for_error(error: &ModelError) -> Finding {
     let check = match error {
         ModelError::MissingLink { .. } | ModelError::MissingFrameLink { .. } => check::LINKS_EXIST,
-        ModelError::NoRoot | ModelError::MultipleRoots(_) | ModelError::Empty => check::ONE_ROOT,
+        ModelError::NoRoot { .. } | ModelError::MultipleRoots(_) | ModelError::Empty => {
+            check::ONE_ROOT
+        }
+        ModelError::EmptyName { .. } => check::NAMES,
         ModelError::TwoParents { .. } | ModelError::SelfLoop { .. } | ModelError::Cycle { .. } => {
             check::TREE
         }

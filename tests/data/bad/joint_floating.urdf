@@ -1,0 +1,14 @@
+<!-- Joint `shoulder` of type "floating" (unsupported). Must: ModelError::UnsupportedJoint naming `shoulder` and `floating`; never turned into fixed. -->
+<robot name="bad">
+  <link name="base"/>
+  <link name="arm">
+    <inertial>
+      <mass value="1"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
+    </inertial>
+  </link>
+  <joint name="shoulder" type="floating">
+    <parent link="base"/><child link="arm"/>
+    
+  </joint>
+</robot>

@@ -1,0 +1,13 @@
+<!-- Joint `shoulder` has no <parent>. Must: FormatError::Structure naming `shoulder` and <parent>. -->
+<robot name="bad">
+  <link name="base"/>
+  <link name="arm">
+    <inertial>
+      <mass value="1"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
+    </inertial>
+  </link>
+  <joint name="shoulder" type="fixed">
+    <child link="arm"/>
+  </joint>
+</robot>

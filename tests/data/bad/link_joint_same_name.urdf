@@ -1,0 +1,14 @@
+<!-- Joint `arm` has the name of link `arm`. Must: load; lint warning L4 naming `arm`. -->
+<robot name="bad">
+  <link name="base"/>
+  <link name="arm">
+    <inertial>
+      <mass value="1"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
+    </inertial>
+  </link>
+  <joint name="arm" type="continuous">
+    <parent link="base"/><child link="arm"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+</robot>

@@ -1,0 +1,14 @@
+<!-- Joint `shoulder` names parent link `torso`, which does not exist. Must: ModelError::MissingLink (parent, torso, shoulder). -->
+<robot name="bad">
+  <link name="base"/>
+  <link name="arm">
+    <inertial>
+      <mass value="1"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
+    </inertial>
+  </link>
+  <joint name="shoulder" type="continuous">
+    <parent link="torso"/><child link="arm"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+</robot>

@@ -1,0 +1,18 @@
+<!-- Joint `spin` has parent and child `arm`. Must: ModelError::SelfLoop naming joint `spin` and link `arm`. -->
+<robot name="bad">
+  <link name="base"/>
+  <link name="arm">
+    <inertial>
+      <mass value="1"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
+    </inertial>
+  </link>
+  <joint name="shoulder" type="continuous">
+    <parent link="base"/><child link="arm"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+  <joint name="spin" type="continuous">
+    <parent link="arm"/><child link="arm"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+</robot>

@@ -1,0 +1,16 @@
+<!-- Joint `shoulder` has two <origin> elements. Must: FormatError::Structure naming `shoulder`, <origin> and both lines (ambiguous). -->
+<robot name="bad">
+  <link name="base"/>
+  <link name="arm">
+    <inertial>
+      <mass value="1"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
+    </inertial>
+  </link>
+  <joint name="shoulder" type="continuous">
+    <parent link="base"/><child link="arm"/>
+    <origin xyz="0 0 1"/>
+    <origin xyz="0 0 2"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+</robot>
