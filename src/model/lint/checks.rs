@@ -327,7 +327,12 @@ fn inertials(model: &Model, out: &mut Out) {
                 format!("link `{name}`: mass {m} kg; grams?"),
             );
         }
-        let scale = lambda[2].abs().max(f64::MIN_POSITIVE);
+        // The tensor about the CoM comes from the stored one about the link origin by
+        // a cancelling subtraction: its round-off scales with the stored magnitude.
+        let scale = lambda[2]
+            .abs()
+            .max(c.rotational.norm())
+            .max(f64::MIN_POSITIVE);
         let tol = 1e-9 * scale;
         if lambda[0] < -tol {
             out.push(
@@ -381,7 +386,7 @@ fn inertials(model: &Model, out: &mut Out) {
             about_com[(2, 2)].to_bits(),
         ];
         tensors.entry(key).or_default().push(name.clone());
-        about_origin(name, m, c, &lambda, out);
+        about_origin(name, m, c, tol, out);
     }
     let mut repeated: Vec<Vec<String>> = tensors.into_values().filter(|v| v.len() >= 3).collect();
     repeated.sort();
@@ -404,7 +409,7 @@ fn inertials(model: &Model, out: &mut Out) {
 
 /// A4: when the authored tensor minus the parallel-axis term is still a physical
 /// tensor, it may have been given about the link origin rather than the CoM.
-fn about_origin(name: &str, m: f64, c: &InertiaCoords<f64>, lambda: &Vector3<f64>, out: &mut Out) {
+fn about_origin(name: &str, m: f64, c: &InertiaCoords<f64>, tol: f64, out: &mut Out) {
     let Some(com) = c.com() else { return };
     let d2 = com.norm_squared();
     let shift = (Matrix3::identity() * d2 - com * com.transpose()) * m;
@@ -412,7 +417,6 @@ fn about_origin(name: &str, m: f64, c: &InertiaCoords<f64>, lambda: &Vector3<f64
         return;
     }
     let reduced = principal(&(c.about_com() - shift));
-    let tol = 1e-9 * lambda[2].abs();
     if reduced[0] > tol && reduced[0] + reduced[1] >= reduced[2] - tol {
         out.push(
             check::ABOUT_ORIGIN,
