@@ -69,7 +69,10 @@ fn semdyn_code(args: &[&str]) -> (i32, String, String) {
 fn lint_of_the_store_model_is_clean() {
     let (code, stdout, stderr) = semdyn_code(&["lint", "models/youbot/store.urdf"]);
     assert_eq!(code, 0, "{stderr}");
-    assert!(stdout.contains("verdict: clean (0 errors, 0 warnings"), "{stdout}");
+    assert!(
+        stdout.contains("verdict: clean (0 errors, 0 warnings"),
+        "{stdout}"
+    );
     insta::assert_snapshot!("lint_store", stdout);
     let (code, _, _) = semdyn_code(&["lint", "--deny-warnings", "models/youbot/store.urdf"]);
     assert_eq!(code, 0);
@@ -127,7 +130,10 @@ fn lint_json_and_unreadable_input() {
     let bad = bad.to_str().expect("utf-8 path");
     let (code, stdout, _) = semdyn_code(&["lint", bad]);
     assert_eq!(code, 2);
-    assert!(stdout.contains("error L4 [a] link `a` is defined twice"), "{stdout}");
+    assert!(
+        stdout.contains("error L4 [a] link `a` is defined twice"),
+        "{stdout}"
+    );
     let (code, stdout, _) = semdyn_code(&["lint", "--json", bad]);
     assert_eq!(code, 2);
     let v: serde_json::Value = serde_json::from_str(&stdout).expect("JSON");
@@ -140,19 +146,20 @@ fn lint_json_and_unreadable_input() {
 
 #[test]
 fn convert_round_trips_through_the_command_line() {
-    let (code, kdl, stderr) =
-        semdyn_code(&["convert", "models/youbot/store.urdf", "--to", "kdl"]);
+    let (code, kdl, stderr) = semdyn_code(&["convert", "models/youbot/store.urdf", "--to", "kdl"]);
     assert_eq!(code, 0, "{stderr}");
     let back = semdyn::formats::read_str(&kdl, semdyn::formats::Format::Kdl).expect("KDL");
     let original = semdyn::formats::read(
-        std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/models/youbot/store.urdf")),
+        std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/models/youbot/store.urdf"
+        )),
         None,
     )
     .expect("URDF");
     let d = semdyn::model::compare(&original, &back, Default::default());
     assert!(d.is_empty(), "{d:?}");
-    let (code, _, stderr) =
-        semdyn_code(&["convert", "models/synthetic/tree.urdf", "--to", "kdl"]);
+    let (code, _, stderr) = semdyn_code(&["convert", "models/synthetic/tree.urdf", "--to", "kdl"]);
     assert_eq!(code, 1);
     assert!(stderr.contains("`torso`"), "{stderr}");
 }
