@@ -19,6 +19,9 @@ fn compile_fail_and_pass_cases() {
     cases.pass("tests/ui/pass/*.rs");
     // Soundness: the doors that would let a wrong relation compile are shut.
     cases.compile_fail("tests/soundness/*.rs");
+    // Model and format conversions written with the role markers: a conversion whose
+    // frames do not chain does not compile.
+    cases.compile_fail("tests/formats_ui/*.rs");
 }
 
 /// The stems of the compile-fail cases, e.g. `T2_point_mismatch`.
