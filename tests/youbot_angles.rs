@@ -391,3 +391,98 @@ proptest! {
         prop_assert_eq!(limits.convert::<Store>(&c).contains(&raw.to_store(&c)), inside);
     }
 }
+
+// ---------------------------------------------------------------------------------
+// The conventions against the shipped models
+// ---------------------------------------------------------------------------------
+
+mod with_models {
+    use std::path::Path;
+
+    use semdyn::formats::read;
+    use semdyn::model::statics::body_poses;
+    use semdyn::model::{DynamicsView, Model};
+    use semdyn::semantics::PoseCoords;
+    use semdyn::youbot::{CandleOffsets, RawAngles};
+
+    fn model(file: &str) -> Model {
+        read(&Path::new(env!("CARGO_MANIFEST_DIR")).join(file), None).expect(file)
+    }
+
+    /// The frame of every link (by name) in the base frame at `q` (arm joints; any
+    /// further joints at 0).
+    fn link_frames(m: &Model, q5: [f64; 5]) -> Vec<(String, PoseCoords<f64>)> {
+        let view = DynamicsView::new(m);
+        let mut q = vec![0.0; view.dof()];
+        q[..5].copy_from_slice(&q5);
+        let poses = body_poses(&view, &q).expect("state");
+        m.links()
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                let p = view.placement(i);
+                (l.name.clone(), poses[p.body].compose(p.pose.as_coords()))
+            })
+            .collect()
+    }
+
+    fn origin(frames: &[(String, PoseCoords<f64>)], link: &str) -> nalgebra::Vector3<f64> {
+        frames
+            .iter()
+            .find(|(n, _)| n == link)
+            .map(|(_, x)| x.translation)
+            .expect(link)
+    }
+
+    #[test]
+    fn the_raw_candle_is_the_store_models_straight_up_pose() {
+        let store = model("models/youbot/store.urdf");
+        for offsets in [
+            CandleOffsets::default(),
+            CandleOffsets::rpg(),
+            CandleOffsets::luh(),
+        ] {
+            let q = RawAngles::candle(&offsets).to_store(&offsets);
+            assert_eq!(q.into_array(), [0.0; 5]);
+            let frames = link_frames(&store, q.into_array());
+            for link in ["arm_link_2", "arm_link_3", "arm_link_4", "arm_link_5"] {
+                let p = origin(&frames, link);
+                assert!(
+                    (p.x - 0.057).abs() < 1e-12 && p.y.abs() < 1e-12,
+                    "{link}: {p:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn raw_folded_puts_both_models_in_the_same_folded_pose() {
+        // youbot_description's q is raw; the store model's q is store angles. The
+        // folded pose (raw 0, at the stops) through the typed conversion must put the
+        // joint frames J2..J4 of both models at the same places (they share the J1-J4
+        // geometry; FACTS §1.3: J5 differs by the 2 mm offset and its height).
+        let description = model("models/youbot/description.urdf");
+        let store = model("models/youbot/store.urdf");
+        // The description's candle is at its URDF-implied offsets (170° on J1).
+        let offsets = CandleOffsets::urdf_implied();
+        let folded = RawAngles::folded();
+        let q_store = folded.to_store(&offsets).into_array();
+        let a = link_frames(&description, folded.into_array());
+        let b = link_frames(&store, q_store);
+        for link in ["arm_link_2", "arm_link_3", "arm_link_4"] {
+            let (pa, pb) = (origin(&a, link), origin(&b, link));
+            assert!((pa - pb).norm() < 1e-9, "{link}: {pa:?} vs {pb:?}");
+        }
+        // Folded is not the candle: J4 is far from straight above J2.
+        let j4 = origin(&b, "arm_link_4");
+        assert!((j4.x - 0.057).abs() > 0.05, "{j4:?}");
+        // And the same holds at any raw pose, e.g. halfway between folded and candle.
+        let half = RawAngles::try_new(offsets.as_array().map(|c| c / 2.0)).expect("finite");
+        let a = link_frames(&description, half.into_array());
+        let b = link_frames(&store, half.to_store(&offsets).into_array());
+        for link in ["arm_link_2", "arm_link_3", "arm_link_4"] {
+            let (pa, pb) = (origin(&a, link), origin(&b, link));
+            assert!((pa - pb).norm() < 1e-9, "{link}: {pa:?} vs {pb:?}");
+        }
+    }
+}
