@@ -508,7 +508,9 @@ fn extents(model: &Model, out: &mut Out) {
             .iter()
             .map(|e| distance_to_segment(&com, e))
             .fold(f64::INFINITY, f64::min);
-        if distance > 0.5 * length {
+        // Half the link length, and at least 4 cm: wrist links carry their CoM a few
+        // centimetres behind the joint without being wrong.
+        if distance > (0.5 * length).max(0.04) {
             out.push(
                 check::COM_INSIDE,
                 Severity::Warning,
