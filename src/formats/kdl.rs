@@ -42,14 +42,15 @@
 //! inertia = { mass = 1.0, com = [0.5, 0.0, 0.0] }
 //! ```
 
-use nalgebra::{Rotation3, Vector3};
+use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::common::{
-    FormatError, InertiaSpec, LimitSpec, OriginSpec, check_format, check_inertia, finite3,
-    inertia_spec, optional_inertial, parse_toml, to_toml,
+    FormatError, InertiaSpec, LimitSpec, OriginSpec, check_format, check_inertia, check_limits,
+    finite3, inertia_spec, joint_dynamics, optional_inertial, parse_toml, to_toml,
 };
-use crate::model::roles::{JointOrigin, LinkInertia, ThisLink};
+use crate::model::merge::relabel;
+use crate::model::roles::{JointOrigin, LinkInertia, ParentLink, ThisLink};
 use crate::model::{
     Inertial, JointKind, JointSource, JointSpec, LinkSource, Model, ModelBuilder, SourceFormat,
     rotation,
@@ -59,6 +60,8 @@ use crate::semantics::{Inertia, InertiaCoords, Pose, PoseCoords};
 crate::tags! {
     /// A KDL segment's tip frame, fixed to the segment's link.
     frame KdlTip on ThisLink;
+    /// A KDL segment's root frame: the previous segment's tip, fixed to the parent.
+    frame KdlRoot on ParentLink;
 }
 
 /// The TOML document.
@@ -110,6 +113,12 @@ struct JointSpecToml {
     /// does not tell them apart.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     continuous: bool,
+    /// Viscous damping (KDL `Joint::damping`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    damping: Option<f64>,
+    /// Coulomb friction (a semdyn key: KDL's `Joint` has none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    friction: Option<f64>,
 }
 
 /// The canonical kind of a KDL rotational (`rot`) or translational joint.
@@ -152,7 +161,18 @@ fn joint_motion(
         ))
     };
     match j.kind.as_str() {
-        "None" | "Fixed" => Ok((JointKind::Fixed, Vector3::zeros(), Vector3::x())),
+        "None" | "Fixed" => {
+            if j.origin.is_some() || j.axis.is_some() || j.continuous || j.scale.is_some() {
+                return Err(FormatError::Structure {
+                    element: element.to_string(),
+                    message: format!(
+                        "joint type `{}` does not move: `origin`, `axis`, `scale` and `continuous` do not apply",
+                        j.kind
+                    ),
+                });
+            }
+            Ok((JointKind::Fixed, Vector3::zeros(), Vector3::x()))
+        }
         "RotX" => fixed_axis(Vector3::x(), true),
         "RotY" => fixed_axis(Vector3::y(), true),
         "RotZ" => fixed_axis(Vector3::z(), true),
@@ -181,8 +201,10 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
     }
     let base_inertial = optional_inertial("file", "base_inertia", file.base_inertia.as_ref())?;
     b.link_with(&file.base, base_inertial, LinkSource::default());
-    // The previous segment's tip in the previous link's frame.
-    let mut prev_tip = PoseCoords::<f64>::identity();
+    // This segment's root (the previous segment's tip) in the parent link's frame;
+    // the first segment's root is the chain base, the root link's frame.
+    let mut root_in_parent: Pose<KdlRoot, ParentLink> =
+        Pose::assume_from_raw(PoseCoords::identity());
     let mut prev_link = file.base.clone();
     let last = file.segment.len().saturating_sub(1);
     for (k, seg) in file.segment.iter().enumerate() {
@@ -212,26 +234,16 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
             );
         }
         let (p, m) = seg.f_tip.parts(&format!("{element} f_tip"))?;
-        // The canonical link frame in the segment root frame, and the tip in it.
-        let (x0, tip_in_link) = match kind {
-            JointKind::Revolute | JointKind::Continuous => (
-                PoseCoords {
-                    rotation: m,
-                    translation: o,
-                },
-                m.inverse() * (p - o),
-            ),
-            _ => (
-                PoseCoords {
-                    rotation: m,
-                    translation: p,
-                },
-                Vector3::zeros(),
-            ),
-        };
+        let f_tip: Pose<KdlTip, KdlRoot> = rotation::pose(p, m);
+        // The canonical link frame, chosen (so defined, not derived): the tip's axes at
+        // the joint origin for a rotation (the axis must pass through the link
+        // origin), at the tip for a translation or a fixed joint.
+        let at = if kind.is_rotational() { o } else { p };
+        let link_in_root: Pose<ThisLink, KdlRoot> = rotation::pose(at, m);
+        // Everything else follows, typed: the tip in the link, the link in the parent.
+        let tip: Pose<KdlTip, ThisLink> = link_in_root.inverse().compose(&f_tip);
+        let origin: JointOrigin = root_in_parent.compose(&link_in_root);
         let axis = m.inverse() * (a * scale);
-        let origin: JointOrigin = Pose::assume_from_raw(prev_tip.compose(&x0));
-        let tip: Pose<KdlTip, ThisLink> = rotation::pose(tip_in_link, Rotation3::identity());
         let inertial = match &seg.inertia {
             Some(spec) => {
                 check_inertia(&element, "inertia", spec)?;
@@ -253,20 +265,24 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
                 origin_rpy: seg.f_tip.rpy,
             });
         if let Some(l) = seg.limits {
+            check_limits(&element, &l)?;
             spec = spec.limits(l.into());
         }
+        if let Some(d) = joint_dynamics(&element, seg.joint.damping, seg.joint.friction)? {
+            spec = spec.dynamics(d);
+        }
         b.joint(spec);
-        prev_tip = PoseCoords {
-            rotation: Rotation3::identity(),
-            translation: tip_in_link,
-        };
+        // The one relabel: this segment's tip is the next segment's root, and this
+        // link the next one's parent.
+        root_in_parent = relabel(&tip);
         prev_link = seg.name.clone();
-        if k == last && tip_in_link != Vector3::zeros() {
+        let offset = tip.as_coords();
+        if k == last && (offset.translation.norm() > 1e-12 || offset.rotation.angle() > 1e-12) {
             let name = format!("{}_tip", seg.name);
             b.link(&name);
             b.joint(
                 JointSpec::new(&format!("{name}_joint"), JointKind::Fixed, &seg.name, &name)
-                    .origin(Pose::assume_from_raw(prev_tip)),
+                    .origin(relabel(&tip)),
             );
         }
     }
@@ -304,6 +320,12 @@ pub fn write(model: &Model) -> Result<String, FormatError> {
             f.name
         )));
     }
+    if let Some(j) = model.joints().iter().find(|j| j.mimic.is_some()) {
+        return Err(unrepresentable(format!(
+            "joint `{}` is a mimic joint; a KDL chain has no mimic",
+            j.name
+        )));
+    }
     let mut segments = Vec::new();
     for j in model.joints() {
         let o = j.origin.as_coords();
@@ -326,6 +348,8 @@ pub fn write(model: &Model) -> Result<String, FormatError> {
                 scale: None,
                 offset: None,
                 continuous: j.kind == JointKind::Continuous,
+                damping: j.dynamics.map(|d| d.damping),
+                friction: j.dynamics.map(|d| d.friction),
             },
             f_tip: OriginSpec::from_parts(&o.translation, &o.rotation),
             inertia: match &child.inertial {
@@ -383,7 +407,7 @@ inertia = { mass = 1.0, com = [0.5, 0.0, 0.0] }
         *root_reading.inertial_mut(1) = Inertial::Authored(super::super::common::link_inertia(
             1.0,
             &Vector3::new(0.5, 0.0, 0.0),
-            &Rotation3::identity(),
+            &nalgebra::Rotation3::identity(),
             &nalgebra::Matrix3::zeros(),
         ));
         let tau = gravity_torques(&DynamicsView::new(&root_reading), &[0.0]).unwrap();

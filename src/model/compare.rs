@@ -40,9 +40,9 @@ fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol)
 }
 
-/// Every difference between `a` and `b`: topology, joint types, origins, axes, limits,
-/// inertias (mass, first moment, rotational inertia about the link origin), named
-/// frames and gravity. Empty when they are the same model.
+/// Every difference between `a` and `b`: topology (the parent array), joint types,
+/// origins, axes, limits, mimics, damping and friction, inertias (mass, first moment,
+/// rotational inertia about the link origin), named frames and gravity. Empty when they are the same model.
 pub fn compare(a: &Model, b: &Model, opt: CompareOptions) -> Vec<Difference> {
     let mut d = Vec::new();
     let mut push = |subject: &str, what: String| {
@@ -105,11 +105,6 @@ pub fn compare(a: &Model, b: &Model, opt: CompareOptions) -> Vec<Difference> {
                     cb.rotational.as_slice()
                 ),
             );
-        }
-        if a.parent(a.link_id(&la.name).unwrap_or(0)).is_some()
-            != b.parent(b.link_id(&lb.name).unwrap_or(0)).is_some()
-        {
-            push(&s, "root in one model only".to_string());
         }
     }
     for (ja, jb) in a.joints().iter().zip(b.joints()) {
@@ -174,6 +169,20 @@ pub fn compare(a: &Model, b: &Model, opt: CompareOptions) -> Vec<Difference> {
         if ja.mimic != jb.mimic {
             push(&s, format!("mimic {:?} vs {:?}", ja.mimic, jb.mimic));
         }
+        let dynamics_match = match (ja.dynamics, jb.dynamics) {
+            (Some(x), Some(y)) => close(
+                &[x.damping, x.friction],
+                &[y.damping, y.friction],
+                opt.tolerance,
+            ),
+            (x, y) => x == y,
+        };
+        if !dynamics_match {
+            push(
+                &s,
+                format!("dynamics {:?} vs {:?}", ja.dynamics, jb.dynamics),
+            );
+        }
     }
     if a.frames().len() != b.frames().len() {
         push(
@@ -184,7 +193,8 @@ pub fn compare(a: &Model, b: &Model, opt: CompareOptions) -> Vec<Difference> {
         for (fa, fb) in a.frames().iter().zip(b.frames()) {
             let s = format!("frame `{}`", fa.name);
             let (pa, pb) = (fa.pose.as_coords(), fb.pose.as_coords());
-            if fa.link != fb.link
+            if (opt.names && fa.name != fb.name)
+                || fa.link != fb.link
                 || !close(
                     pa.translation.as_slice(),
                     pb.translation.as_slice(),

@@ -25,26 +25,23 @@ pub fn from_rpy(rpy: [f64; 3]) -> Rotation3<f64> {
 }
 
 /// The URDF roll-pitch-yaw of `r` (pitch in [−π/2, π/2]; at the singularity roll
-/// takes the whole rotation about the common axis).
+/// takes the whole rotation about the common axis). Pitch comes from `atan2`, not
+/// `asin`, so angles near ±π/2 keep full precision.
 pub fn to_rpy(r: &Rotation3<f64>) -> [f64; 3] {
     let m = r.matrix();
-    let sp = (-m[(2, 0)]).clamp(-1.0, 1.0);
+    let cp = m[(0, 0)].hypot(m[(1, 0)]);
     // `+ 0.0` turns −0 into 0, so an identity writes as `0 0 0`.
-    let pitch = sp.asin() + 0.0;
-    if sp.abs() < 1.0 - 1e-12 {
+    let pitch = (-m[(2, 0)]).atan2(cp) + 0.0;
+    if cp > 1e-14 {
         [
             m[(2, 1)].atan2(m[(2, 2)]) + 0.0,
             pitch,
             m[(1, 0)].atan2(m[(0, 0)]) + 0.0,
         ]
     } else {
-        // cos(pitch) = 0: only roll ∓ yaw is defined; put it all in roll.
-        let roll = if sp > 0.0 {
-            m[(0, 1)].atan2(m[(1, 1)])
-        } else {
-            (-m[(0, 1)]).atan2(m[(1, 1)])
-        };
-        [roll, pitch, 0.0]
+        // cos(pitch) = 0: only roll ∓ yaw is defined; put it all in roll
+        // (R = Ry(±π/2)·Rx(roll) has m12 = −sin roll, m11 = cos roll).
+        [(-m[(1, 2)]).atan2(m[(1, 1)]) + 0.0, pitch, 0.0]
     }
 }
 
@@ -98,6 +95,10 @@ mod tests {
             [0.0, -std::f64::consts::FRAC_PI_2, 0.0],
             [0.4, std::f64::consts::FRAC_PI_2, -0.3],
             [std::f64::consts::PI, 0.0, 0.0],
+            // Near, not at, the singularity: asin would lose half the digits here.
+            [0.3, 1.5707953, 0.2],
+            [0.3, std::f64::consts::FRAC_PI_2 - 1e-9, 0.2],
+            [-1.0, -std::f64::consts::FRAC_PI_2 + 1e-7, 2.0],
         ] {
             let r = from_rpy(rpy);
             let back = from_rpy(to_rpy(&r));
