@@ -157,7 +157,7 @@ const fn loads(model: fn(&Model) -> Result<(), String>, worst: Option<Severity>)
     Expect::Loads { model, worst }
 }
 
-use Severity::{Error, Info, Warning};
+use Severity::{Error, Warning};
 
 fn non_finite(e: &ModelError, element: &str, field: &str) -> bool {
     matches!(e, ModelError::NonFinite { element: el, field: f, .. } if el == element && f == field)
@@ -239,8 +239,8 @@ fn cases() -> Vec<Case> {
         ),
         // Decided: a BOM and whitespace before the root are harmless; before an XML
         // declaration they break XML 1.0 (the declaration must come first).
-        row("bom_whitespace.urdf", loads(base_and_arm, Some(Info))),
-        row("bom_xml_decl.urdf", loads(base_and_arm, Some(Info))),
+        row("bom_whitespace.urdf", loads(base_and_arm, None)),
+        row("bom_xml_decl.urdf", loads(base_and_arm, None)),
         row(
             "bom_whitespace_xml_decl.urdf",
             xml(&["unexpected XML declaration at 2:1"]),
@@ -485,7 +485,7 @@ fn cases() -> Vec<Case> {
             ]),
         ),
         // U+00A0 is Unicode whitespace: both readers split on it and agree (no L7 note).
-        row("nbsp_separator.urdf", loads(nbsp_origin, Some(Info))),
+        row("nbsp_separator.urdf", loads(nbsp_origin, None)),
         // ---- inertial structure ----
         row(
             "two_inertials.urdf",
@@ -1248,7 +1248,7 @@ fn entity_tricks_fail_fast() {
 // ---------------------------------------------------------------------------------
 
 /// A serial chain of `n` movable links below `seg0`, every tensor distinct (so the
-/// lint has nothing to say but L35), with CoMs on the segment to the next joint.
+/// lint has nothing to say), with CoMs on the segment to the next joint.
 fn chain_urdf(n: usize) -> String {
     let mut s = String::with_capacity(400 * n);
     s.push_str("<robot name=\"chain\">\n<link name=\"seg0\"/>\n");
@@ -1275,7 +1275,7 @@ fn a_chain_2000_deep_loads_lints_and_computes_gravity_without_stack_overflow() {
     assert_eq!(m.link(2000).name, "seg2000");
     assert!(m.is_chain());
     let report = lint_model("chain_2000", &m).expect("no panic");
-    assert_eq!(report.worst(), Some(Info), "{:?}", report.findings);
+    assert_eq!(report.worst(), None, "{:?}", report.findings);
     // Joint 1 holds 2000 kg whose CoM lies straight up the chain at q = 0: no
     // gravity torque about y; tilting the first joint by π/2 makes it the total
     // first moment Σ m·h.
@@ -1402,7 +1402,7 @@ fn a_chain_of_20000_links_loads_and_lints_in_bounded_memory() {
         .expect("a 20000-link chain is a valid model");
     assert_eq!((m.links().len(), m.dof()), (20_001, 20_000));
     let report = lint_model("chain_20000", &m).expect("no panic");
-    assert_eq!(report.worst(), Some(Info), "{:?}", report.findings.first());
+    assert_eq!(report.worst(), None, "{:?}", report.findings.first());
     child_done();
 }
 
@@ -1433,7 +1433,7 @@ fn fifty_megabytes_of_comments_and_whitespace_load_in_bounded_memory() {
         .expect("comments and whitespace are valid XML");
     base_and_arm(&m).expect("the two links and the joint survive the padding");
     let report = lint_model("padded", &m).expect("no panic");
-    assert_eq!(report.worst(), Some(Info), "{:?}", report.findings);
+    assert_eq!(report.worst(), None, "{:?}", report.findings);
     child_done();
 }
 

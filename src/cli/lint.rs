@@ -194,7 +194,7 @@ fn consumers(report: &Report, out: &mut dyn Write) -> Result<(), CliError> {
     let t = &report.consumers;
     writeln!(
         out,
-        "mass each consumer uses (kg; * = not as authored, see below):"
+        "mass each consumer uses (kg; * = not as authored, see below; moving = not fixed to the root):"
     )?;
     let link_width = t
         .links
@@ -224,11 +224,13 @@ fn consumers(report: &Report, out: &mut dyn Write) -> Result<(), CliError> {
         }
         writeln!(out)?;
     }
-    write!(out, "{:<link_width$}", "total")?;
-    for m in &t.total_mass {
-        write!(out, " {:>11}", cell(*m, false))?;
+    for (label, masses) in [("total", &t.total_mass), ("moving", &t.moving_mass)] {
+        write!(out, "{label:<link_width$}")?;
+        for m in masses {
+            write!(out, " {:>11}", cell(*m, false))?;
+        }
+        writeln!(out)?;
     }
-    writeln!(out)?;
     for n in notes {
         writeln!(out, "  * {n}")?;
     }

@@ -80,12 +80,11 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
             _ => {}
         }
     }
-    let depth = doc
+    // Linear: each node looks at most MAX ancestors up.
+    let deep = doc
         .descendants()
-        .map(|n| n.ancestors().count())
-        .max()
-        .unwrap_or(0);
-    second_reader(text, depth, &ours, &mut b);
+        .any(|n| n.ancestors().nth(MAX_SECOND_READER_DEPTH).is_some());
+    second_reader(text, deep, &ours, &mut b);
     Ok(b.build()?)
 }
 
@@ -450,15 +449,15 @@ fn read_joint(
 
 /// Reads the file again with urdf-rs and notes every pose, axis or inertial it
 /// reads differently (or that it cannot read the file at all).
-fn second_reader(text: &str, depth: usize, ours: &Reading, b: &mut ModelBuilder) {
+fn second_reader(text: &str, deep: bool, ours: &Reading, b: &mut ModelBuilder) {
     // urdf-rs's recursive descent overflows the stack on deeply nested XML; a URDF
     // needs about six levels.
-    if depth > MAX_SECOND_READER_DEPTH {
+    if deep {
         b.note(
             "parse.second-reader",
             "robot",
             format!(
-                "the XML nests {depth} elements deep; urdf-rs was not run (it recurses per level), only semdyn's reading was checked"
+                "the XML nests more than {MAX_SECOND_READER_DEPTH} elements deep; urdf-rs was not run (it recurses per level), only semdyn's reading was checked"
             ),
         );
         return;

@@ -97,6 +97,9 @@ pub struct Model {
     links: Vec<Link>,
     joints: Vec<Joint>,
     frames: Vec<NamedFrame>,
+    children: Vec<Vec<LinkId>>,
+    link_index: BTreeMap<String, LinkId>,
+    joint_index: BTreeMap<String, JointId>,
     /// Gravity in the root link's axes (m/s²); (0, 0, −9.81) unless the source says.
     pub gravity: Vector3<f64>,
     /// The format the model was read from.
@@ -138,12 +141,12 @@ impl Model {
 
     /// The link named `name`.
     pub fn link_id(&self, name: &str) -> Option<LinkId> {
-        self.links.iter().position(|l| l.name == name)
+        self.link_index.get(name).copied()
     }
 
     /// The joint named `name`.
     pub fn joint_id(&self, name: &str) -> Option<JointId> {
-        self.joints.iter().position(|j| j.name == name)
+        self.joint_index.get(name).copied()
     }
 
     /// The parent link of link `i` (`None` for the root).
@@ -153,10 +156,7 @@ impl Model {
 
     /// The children of link `i`.
     pub fn children(&self, i: LinkId) -> impl Iterator<Item = LinkId> + '_ {
-        self.joints
-            .iter()
-            .filter(move |j| j.parent == i)
-            .map(|j| j.child)
+        self.children[i].iter().copied()
     }
 
     /// Number of movable joints (degrees of freedom).
@@ -597,11 +597,28 @@ impl ModelBuilder {
         for (i, v) in self.gravity.iter().enumerate() {
             ModelError::check_finite("model", ["gravity x", "gravity y", "gravity z"][i], *v)?;
         }
+        let mut children = vec![Vec::new(); links.len()];
+        for j in &joints {
+            children[j.parent].push(j.child);
+        }
+        let link_index = links
+            .iter()
+            .enumerate()
+            .map(|(i, l)| (l.name.clone(), i))
+            .collect();
+        let joint_index = joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| (j.name.clone(), i))
+            .collect();
         Ok(Model {
             name: self.name,
             links,
             joints,
             frames,
+            children,
+            link_index,
+            joint_index,
             gravity: self.gravity,
             format: self.format,
             notes: self.notes,

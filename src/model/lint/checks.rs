@@ -52,12 +52,13 @@ pub(super) fn run(model: &Model, options: &LintOptions) -> Vec<Finding> {
 
 fn notes(model: &Model, out: &mut Out) {
     for n in &model.notes {
-        out.push(
-            check::TWO_READERS,
-            Severity::Warning,
-            &n.subject,
-            n.message.clone(),
-        );
+        // Parser notes concern the two readers and element order; an ignored KDL
+        // joint offset is a parsing ambiguity resolved the way KDL itself does.
+        let (check, severity) = match n.check {
+            "kdl.offset" => (check::PARSE, Severity::Info),
+            _ => (check::TWO_READERS, Severity::Warning),
+        };
+        out.push(check, severity, &n.subject, n.message.clone());
     }
 }
 
@@ -220,6 +221,19 @@ fn limits(j: &crate::model::Joint, out: &mut Out) {
             ),
         );
     }
+    if j.kind == JointKind::Prismatic
+        && (l.lower.abs() > 10.0 || l.upper.abs() > 10.0 || l.velocity > 10.0)
+    {
+        out.push(
+            check::SCALE,
+            Severity::Warning,
+            name,
+            format!(
+                "prismatic joint `{name}`: limits [{}, {}] m, velocity {} m/s; millimetres?",
+                l.lower, l.upper, l.velocity
+            ),
+        );
+    }
     if j.kind.is_rotational() {
         if l.velocity > 50.0 {
             out.push(
@@ -327,6 +341,19 @@ fn inertials(model: &Model, out: &mut Out) {
                 format!("link `{name}`: mass {m} kg; grams?"),
             );
         }
+        if let Some(com) = c.com()
+            && com.norm() > 2.0
+        {
+            out.push(
+                check::SCALE,
+                Severity::Warning,
+                name,
+                format!(
+                    "link `{name}`: CoM {:.3} m from the link origin; millimetres?",
+                    com.norm()
+                ),
+            );
+        }
         // The tensor about the CoM comes from the stored one about the link origin by
         // a cancelling subtraction: its round-off scales with the stored magnitude.
         let scale = lambda[2]
@@ -377,13 +404,16 @@ fn inertials(model: &Model, out: &mut Out) {
                 format!("link `{name}`: the inertia about the CoM is the identity (1 kg·m²), a placeholder (a 0.1 m cube would weigh ~600 kg)"),
             );
         }
+        // Copy-paste shows in the numbers as written, not in the tensor recomputed
+        // about the CoM (whose round-off depends on the CoM).
+        let t = link.source.authored_tensor.unwrap_or(about_com);
         let key = [
-            about_com[(0, 0)].to_bits(),
-            about_com[(0, 1)].to_bits(),
-            about_com[(0, 2)].to_bits(),
-            about_com[(1, 1)].to_bits(),
-            about_com[(1, 2)].to_bits(),
-            about_com[(2, 2)].to_bits(),
+            t[(0, 0)].to_bits(),
+            t[(0, 1)].to_bits(),
+            t[(0, 2)].to_bits(),
+            t[(1, 1)].to_bits(),
+            t[(1, 2)].to_bits(),
+            t[(2, 2)].to_bits(),
         ];
         tensors.entry(key).or_default().push(name.clone());
         about_origin(name, m, c, tol, out);
@@ -674,22 +704,29 @@ fn hazards(model: &Model, out: &mut Out) {
             );
         }
     }
+    let view = DynamicsView::new(model);
     for j in model.joints() {
         if j.kind.is_movable() {
             continue;
         }
         let angle = j.origin.as_coords().rotation.angle();
-        let (mp, mc) = (
-            model.link(j.parent).inertial.mass(),
-            model.link(j.child).inertial.mass(),
-        );
-        if angle > 1e-9 && mp > 0.0 && mc > 0.0 {
+        // What is fused across this joint: the child and everything fixed below it;
+        // what it is fused into: the parent's merged body.
+        let fused = fixed_subtree_mass(model, j.child);
+        let body = view.placement(j.parent).body;
+        let into: f64 = view.bodies()[body]
+            .links
+            .iter()
+            .filter(|&&l| !is_fixed_descendant(model, l, j.child))
+            .map(|&l| model.link(l).inertial.mass())
+            .sum();
+        if angle > 1e-9 && fused > 0.0 && into > 0.0 {
             out.push(
                 check::FIXED_ROTATION,
                 Severity::Info,
                 &j.name,
                 format!(
-                    "fixed joint `{}` rotates by {angle:.4} rad between massive links `{}` ({mp} kg) and `{}` ({mc} kg): fusing must rotate the child inertia before the parallel-axis shift (MuJoCo fusestatic got it wrong)",
+                    "fixed joint `{}` rotates by {angle:.4} rad between massive parts: `{}`'s body ({into} kg) and `{}` with what is fixed to it ({fused} kg): fusing must rotate the child inertia before the parallel-axis shift (MuJoCo fusestatic got it wrong)",
                     j.name,
                     model.link(j.parent).name,
                     model.link(j.child).name
@@ -699,7 +736,14 @@ fn hazards(model: &Model, out: &mut Out) {
     }
     let g = model.gravity;
     let down = Vector3::new(0.0, 0.0, -1.0);
-    if g.norm() > 0.0 && (g.normalize() - down).norm() > 1e-9 {
+    if g.norm() == 0.0 {
+        out.push(
+            check::GRAVITY,
+            Severity::Info,
+            &model.name,
+            "gravity is zero: every gravity torque will be zero".to_string(),
+        );
+    } else if (g.normalize() - down).norm() > 1e-9 {
         out.push(
             check::GRAVITY,
             Severity::Info,
@@ -712,28 +756,85 @@ fn hazards(model: &Model, out: &mut Out) {
     }
 }
 
+/// The mass of `link` and of every link fixed below it.
+fn fixed_subtree_mass(model: &Model, link: usize) -> f64 {
+    let mut total = 0.0;
+    let mut stack = vec![link];
+    while let Some(l) = stack.pop() {
+        total += model.link(l).inertial.mass();
+        stack.extend(
+            model
+                .children(l)
+                .filter(|&c| !model.joint(c - 1).kind.is_movable()),
+        );
+    }
+    total
+}
+
+/// Whether `link` is `top` or fixed below it.
+fn is_fixed_descendant(model: &Model, link: usize, top: usize) -> bool {
+    let mut l = link;
+    loop {
+        if l == top {
+            return true;
+        }
+        match model.link(l).parent_joint {
+            Some(j) if !model.joint(j).kind.is_movable() => l = model.joint(j).parent,
+            _ => return false,
+        }
+    }
+}
+
 /// L41: CoMs compared with a reference model of the same robot in a common pose.
 fn reference(model: &Model, r: &Reference, out: &mut Out) {
-    let com_in_root = |m: &Model, q: &[f64], link: &str| -> Option<(f64, Vector3<f64>)> {
+    // Mass and (when massive) CoM of `link` in the root frame at `q`.
+    type Reading = Result<(f64, Option<Vector3<f64>>), String>;
+    let com_in_root = |m: &Model, q: &[f64], link: &str| -> Reading {
         let view = DynamicsView::new(m);
-        let poses = body_poses(&view, q).ok()?;
-        let id = m.link_id(link)?;
+        let poses =
+            body_poses(&view, q).map_err(|e| format!("`{}` at the common pose: {e}", m.name))?;
+        let id = m
+            .link_id(link)
+            .ok_or_else(|| format!("`{}` has no link `{link}`", m.name))?;
         let placement = view.placement(id);
         let inertia = m.link(id).inertial.effective();
         let c = inertia.as_coords();
-        let com = c.com()?;
         let x = poses[placement.body].compose(placement.pose.as_coords());
-        Some((c.mass, x.transform_point(&com)))
+        Ok((c.mass, c.com().map(|com| x.transform_point(&com))))
     };
     for (ours, theirs) in &r.links {
-        let (Some((m1, c1)), Some((m2, c2))) = (
+        let (a, b) = match (
             com_in_root(model, &r.q_model, ours),
             com_in_root(&r.model, &r.q_reference, theirs),
-        ) else {
+        ) {
+            (Ok(a), Ok(b)) => (a, b),
+            (Err(e), _) | (_, Err(e)) => {
+                out.push(
+                    check::REFERENCE,
+                    Severity::Warning,
+                    ours,
+                    format!("cannot compare `{ours}` with {}: {e}", r.description),
+                );
+                continue;
+            }
+        };
+        let ((m1, c1), (m2, c2)) = (a, b);
+        let mass_rel = (m1 - m2).abs() / m1.abs().max(m2.abs()).max(f64::MIN_POSITIVE);
+        let (Some(c1), Some(c2)) = (c1, c2) else {
+            if mass_rel > 0.1 {
+                out.push(
+                    check::REFERENCE,
+                    Severity::Warning,
+                    ours,
+                    format!(
+                        "link `{ours}`: mass {m1} kg, {} gives {m2} kg for `{theirs}`",
+                        r.description
+                    ),
+                );
+            }
             continue;
         };
         let d = (c1 - c2).norm();
-        let mass_rel = (m1 - m2).abs() / m2.max(f64::MIN_POSITIVE);
         if d > r.tolerance || mass_rel > 0.1 {
             out.push(
                 check::REFERENCE,

@@ -14,7 +14,7 @@ use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
 
 use super::{Finding, Severity, check};
-use crate::model::{Inertial, Model};
+use crate::model::{DynamicsView, Inertial, Model};
 
 /// A consumer of robot models.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
@@ -65,7 +65,8 @@ pub struct ConsumerReading {
     pub mass: Option<f64>,
     /// The CoM in the link frame (m).
     pub com: [f64; 3],
-    /// The rotational inertia about the CoM in link axes, `[ixx, iyy, izz, ixy, ixz, iyz]`.
+    /// The rotational inertia about the CoM in link axes, `[ixx, ixy, ixz, iyy, iyz, izz]`
+    /// (the order of the TOML formats' `inertia`).
     pub inertia: [f64; 6],
     /// How it got there: "as authored", "absent → 0", "dropped (root)", "fused into `x`", ...
     pub how: String,
@@ -82,6 +83,12 @@ pub struct ConsumerTable {
     pub readings: Vec<Vec<ConsumerReading>>,
     /// Total mass per consumer (`None` when some mass is not predictable).
     pub total_mass: Vec<Option<f64>>,
+    /// Mass that moves (links not rigidly attached to the fixed root) per consumer:
+    /// the part that shows in joint torques.
+    pub moving_mass: Vec<Option<f64>>,
+    /// Moving bodies MuJoCo's compiler refuses (no inertial, no geometry, nothing
+    /// fused in: "mass and inertia of moving bodies must be larger than mjMINVAL").
+    pub mujoco_refuses: Vec<String>,
 }
 
 fn reading(
@@ -95,11 +102,11 @@ fn reading(
         com: [com.x, com.y, com.z],
         inertia: [
             t[(0, 0)],
-            t[(1, 1)],
-            t[(2, 2)],
             t[(0, 1)],
             t[(0, 2)],
+            t[(1, 1)],
             t[(1, 2)],
+            t[(2, 2)],
         ],
         how,
     }
@@ -110,9 +117,15 @@ impl ConsumerTable {
     pub fn new(model: &Model) -> ConsumerTable {
         let zero = Matrix3::zeros();
         let origin = Vector3::zeros();
+        let view = DynamicsView::new(model);
         let mut readings = Vec::with_capacity(model.links().len());
+        let mut moving = Vec::with_capacity(model.links().len());
         for (i, link) in model.links().iter().enumerate() {
             let is_root = i == 0;
+            // Rigidly attached to the fixed root (the root included): no effect on any
+            // joint torque; Pinocchio puts it on the universe, MuJoCo into the world.
+            let is_static = view.placement(i).body == 0;
+            moving.push(!is_static);
             let fixed_parent = link
                 .parent_joint
                 .filter(|&j| !model.joint(j).kind.is_movable())
@@ -145,7 +158,7 @@ impl ConsumerTable {
                         reading(Some(0.0), &origin, &zero, "dropped (root link)".to_string())
                     }
                     Consumer::Kdl | Consumer::UrdfRs => reading(Some(m), &c, &t, as_is()),
-                    Consumer::Pinocchio if is_root && authored => reading(
+                    Consumer::Pinocchio if is_static && authored => reading(
                         Some(0.0),
                         &origin,
                         &zero,
@@ -166,7 +179,7 @@ impl ConsumerTable {
                                 &zero,
                                 "inferred from geometry × density (inertiafromgeom)".to_string(),
                             )
-                        } else if is_root && authored {
+                        } else if is_static && authored {
                             reading(
                                 Some(0.0),
                                 &origin,
@@ -200,19 +213,37 @@ impl ConsumerTable {
                 .collect();
             readings.push(row);
         }
-        let total_mass = (0..Consumer::ALL.len())
-            .map(|k| {
-                readings
-                    .iter()
-                    .map(|row: &Vec<ConsumerReading>| row[k].mass)
-                    .sum::<Option<f64>>()
+        let sum = |only_moving: bool| -> Vec<Option<f64>> {
+            (0..Consumer::ALL.len())
+                .map(|k| {
+                    readings
+                        .iter()
+                        .zip(&moving)
+                        .filter(|(_, m)| **m || !only_moving)
+                        .map(|(row, _): (&Vec<ConsumerReading>, _)| row[k].mass)
+                        .sum::<Option<f64>>()
+                })
+                .collect()
+        };
+        let total_mass = sum(false);
+        let moving_mass = sum(true);
+        let mujoco_refuses = view
+            .bodies()
+            .iter()
+            .skip(1)
+            .filter(|b| {
+                b.inertia.mass() <= 0.0
+                    && b.links.iter().all(|&l| !model.link(l).source.has_geometry)
             })
+            .map(|b| b.name.clone())
             .collect();
         ConsumerTable {
             consumers: Consumer::ALL.to_vec(),
             links: model.links().iter().map(|l| l.name.clone()).collect(),
             readings,
             total_mass,
+            moving_mass,
+            mujoco_refuses,
         }
     }
 
@@ -223,30 +254,42 @@ impl ConsumerTable {
         Some(&self.readings[i][k])
     }
 
-    /// L35: one finding when the consumers' total masses differ.
+    /// L35: a finding when the consumers' moving masses differ (what changes joint
+    /// torques), and one for every moving body MuJoCo refuses.
     pub(super) fn findings(&self) -> Vec<Finding> {
-        let ours = self.total_mass[0];
-        let differ = self.total_mass.iter().any(|t| match (t, ours) {
+        let mut out = Vec::new();
+        for body in &self.mujoco_refuses {
+            out.push(Finding {
+                check: check::CONSUMERS,
+                severity: Severity::Warning,
+                subject: body.clone(),
+                message: format!(
+                    "moving body `{body}` has no inertial and no geometry: MuJoCo's URDF import refuses the model (mass below mjMINVAL, ORACLES M5); KDL and Pinocchio take it as massless"
+                ),
+            });
+        }
+        let ours = self.moving_mass[0];
+        let differ = self.moving_mass.iter().any(|t| match (t, ours) {
             (Some(a), Some(b)) => (a - b).abs() > 1e-12 * b.abs().max(1.0),
             _ => true,
         });
-        if !differ {
-            return Vec::new();
+        if differ {
+            let totals: Vec<String> = self
+                .consumers
+                .iter()
+                .zip(&self.moving_mass)
+                .map(|(c, t)| match t {
+                    Some(t) => format!("{} {:.4} kg", c.name(), t),
+                    None => format!("{} (from geometry)", c.name()),
+                })
+                .collect();
+            out.push(Finding {
+                check: check::CONSUMERS,
+                severity: Severity::Info,
+                subject: "model".to_string(),
+                message: format!("the moving mass differs by consumer: {}", totals.join(", ")),
+            });
         }
-        let totals: Vec<String> = self
-            .consumers
-            .iter()
-            .zip(&self.total_mass)
-            .map(|(c, t)| match t {
-                Some(t) => format!("{} {:.4} kg", c.name(), t),
-                None => format!("{} (from geometry)", c.name()),
-            })
-            .collect();
-        vec![Finding {
-            check: check::CONSUMERS,
-            severity: Severity::Info,
-            subject: "model".to_string(),
-            message: format!("total mass differs by consumer: {}", totals.join(", ")),
-        }]
+        out
     }
 }
