@@ -21,6 +21,9 @@ use semdyn::model::statics::{body_poses, gravity_torques};
 use semdyn::model::{DynamicsView, JointKind, Model};
 use semdyn::semantics::PoseCoords;
 
+#[path = "support/youbot_gravity.rs"]
+mod facts;
+
 const ARM3_DH: &str = include_str!("../models/synthetic/equivalent/arm3.dh.toml");
 const ARM3_URDF: &str = include_str!("../models/synthetic/equivalent/arm3.urdf");
 const ARM3_KDL: &str = include_str!("../models/synthetic/equivalent/arm3.kdl.toml");
@@ -435,32 +438,6 @@ const COMMON: [&str; 6] = [
     "arm_link_5",
 ];
 
-/// FACTS §2.5 poses, store q (J5 in the raw direction).
-fn facts_poses() -> [(&'static str, [f64; 5]); 6] {
-    let d = f64::to_radians;
-    [
-        ("candle", [0.0; 5]),
-        ("J2 +30°", [0.0, d(30.0), 0.0, 0.0, 0.0]),
-        ("J2 +30°, J3 +30°", [0.0, d(30.0), d(30.0), 0.0, 0.0]),
-        (
-            "(0, −45°, 60°, 45°, 30°)",
-            [0.0, d(-45.0), d(60.0), d(45.0), d(30.0)],
-        ),
-        ("(0.3, 0.6, −0.9, 0.5, 1.0)", [0.3, 0.6, -0.9, 0.5, 1.0]),
-        ("arm horizontal", [0.0, d(90.0), 0.0, 0.0, 0.0]),
-    ]
-}
-
-/// FACTS §2.5 "store, no gripper", N·m in the raw/driver positive direction.
-const FACTS_STORE: [[f64; 5]; 6] = [
-    [0.0, -0.1918, 0.0022, 0.0011, 0.0],
-    [0.0, -4.5478, -1.9119, -0.5282, 0.0040],
-    [0.0, -5.9496, -3.3137, -0.9160, 0.0070],
-    [0.0, 1.7234, -1.6297, -0.9140, 0.0061],
-    [0.0, -2.3302, 0.6169, -0.2025, 0.0009],
-    [0.0, -8.763, -3.828, -1.058, 0.008],
-];
-
 /// Why the frames differ: src/formats/kdl.rs puts a segment's canonical link frame at
 /// its *joint* origin with its *tip's* axes. The thesis puts `RotZ` at the segment
 /// root (the J_k frame) and `f_tip` at the next joint frame J_{k+1}, so link k's
@@ -542,7 +519,7 @@ fn the_kdl_chain_is_dynamically_the_store_model() {
 
     // Every link's CoM (and central tensor) in the base frame, at the FACTS poses
     // and at five pseudo-random poses within the limits.
-    let mut qs: Vec<Vec<f64>> = facts_poses().iter().map(|(_, q)| q.to_vec()).collect();
+    let mut qs: Vec<Vec<f64>> = facts::poses().iter().map(|(_, q)| q.to_vec()).collect();
     qs.extend(Lcg(2024).poses(&s, 5));
     let (mut worst_com, mut worst_inertia) = (0.0f64, 0.0f64);
     for q in &qs {
@@ -564,7 +541,7 @@ fn the_kdl_chain_is_dynamically_the_store_model() {
     // the printed last digit (4 decimals; the horizontal row 3).
     let (vs, vk) = (DynamicsView::new(&s), DynamicsView::new(&k));
     let (mut worst_store, mut worst_facts) = (0.0f64, [0.0f64; 2]);
-    for (row, ((pose, q), want)) in facts_poses().iter().zip(&FACTS_STORE).enumerate() {
+    for (row, ((pose, q), want)) in facts::poses().iter().zip(&facts::STORE).enumerate() {
         let ts = gravity_torques(&vs, q).expect("q");
         let tk = gravity_torques(&vk, q).expect("q");
         let e = (&ts - &tk).amax();
@@ -628,7 +605,7 @@ fn the_thesis_literal_chain_has_the_same_gravity_torques_but_other_kinematics() 
     // x = −0.024 instead of +0.024, same axes) and link 0 is fixed to the base, so
     // g(q) is the same; the tensors do not enter g(q).
     let (vl, vo) = (DynamicsView::new(&literal), DynamicsView::new(&ours));
-    for (pose, q) in facts_poses() {
+    for (pose, q) in facts::poses() {
         let tl = gravity_torques(&vl, &q).expect("q");
         let to = gravity_torques(&vo, &q).expect("q");
         assert!((&tl - &to).amax() < TOL, "{pose}: {tl} vs {to}");
@@ -652,7 +629,7 @@ fn the_kdl_chain_needs_the_j5_scale() {
     // Without `scale = -1.0` J5 turns the other way and its holding torque flips:
     // FACTS' +0.0040 N·m at J2 +30° is only reproduced with the thesis's −1.
     let flipped = kdl::read(&STORE_KDL.replace(", scale = -1.0", "")).expect("loads");
-    let q = facts_poses()[1].1;
+    let q = facts::poses()[1].1;
     let tau = gravity_torques(&DynamicsView::new(&flipped), &q).expect("q");
     assert!((tau[4] + 0.0040).abs() < 5e-5, "{}", tau[4]);
     let tau = gravity_torques(&DynamicsView::new(&store_kdl()), &q).expect("q");

@@ -14,6 +14,9 @@ use semdyn::model::{
 };
 use semdyn::semantics::{InertiaCoords, PoseCoords};
 
+#[path = "support/youbot_gravity.rs"]
+mod facts;
+
 const STORE: &str = include_str!("../models/youbot/store.toml");
 const STORE_GRIPPER: &str = include_str!("../models/youbot/store_gripper.toml");
 
@@ -140,27 +143,11 @@ fn the_candle_is_straight_up() {
     }
 }
 
-/// FACTS §2.5 poses, store q.
-fn poses() -> [(&'static str, [f64; 5]); 6] {
-    let d = f64::to_radians;
-    [
-        ("candle", [0.0; 5]),
-        ("J2 +30°", [0.0, d(30.0), 0.0, 0.0, 0.0]),
-        ("J2 +30°, J3 +30°", [0.0, d(30.0), d(30.0), 0.0, 0.0]),
-        (
-            "(0, −45°, 60°, 45°, 30°)",
-            [0.0, d(-45.0), d(60.0), d(45.0), d(30.0)],
-        ),
-        ("(0.3, 0.6, −0.9, 0.5, 1.0)", [0.3, 0.6, -0.9, 0.5, 1.0]),
-        ("arm horizontal", [0.0, d(90.0), 0.0, 0.0, 0.0]),
-    ]
-}
-
 /// Max deviation from `expected` over all poses; each pose checked at `tol(row)`.
 fn check_gravity(m: &Model, expected: &[[f64; 5]; 6], tol: impl Fn(usize) -> f64) -> f64 {
     let view = DynamicsView::new(m);
     let mut worst: f64 = 0.0;
-    for (row, ((name, q), want)) in poses().iter().zip(expected).enumerate() {
+    for (row, ((name, q), want)) in facts::poses().iter().zip(expected).enumerate() {
         let tau = gravity_torques(&view, q).expect("valid q");
         for k in 0..5 {
             let err = (tau[k] - want[k]).abs();
@@ -181,14 +168,7 @@ fn check_gravity(m: &Model, expected: &[[f64; 5]; 6], tol: impl Fn(usize) -> f64
 #[test]
 fn gravity_torques_match_the_store_column() {
     // FACTS §2.5 "store, no gripper", N·m in the raw/driver positive direction.
-    let expected = [
-        [0.0, -0.1918, 0.0022, 0.0011, 0.0],
-        [0.0, -4.5478, -1.9119, -0.5282, 0.0040],
-        [0.0, -5.9496, -3.3137, -0.9160, 0.0070],
-        [0.0, 1.7234, -1.6297, -0.9140, 0.0061],
-        [0.0, -2.3302, 0.6169, -0.2025, 0.0009],
-        [0.0, -8.763, -3.828, -1.058, 0.008],
-    ];
+    let expected = facts::STORE;
     // Printed to 4 decimals (the horizontal row to 3): FACTS says the column matches
     // an independent computation to every printed digit, so half a unit of the last
     // digit is the real bound; the brief's ±5e-4 (±5e-3) follows from it.
@@ -201,14 +181,7 @@ fn gravity_torques_match_the_store_column() {
 #[test]
 fn gravity_torques_match_the_store_gripper_column() {
     // FACTS §2.5 "store + gripper 0.219 kg" (fingers at (0, ±9 mm, 0)), ±0.005 N·m.
-    let expected = [
-        [0.0, -0.1918, 0.0022, 0.0011, 0.0],
-        [0.0, -5.0709, -2.2685, -0.7398, 0.0040],
-        [0.0, -6.7338, -3.9314, -1.2826, 0.0070],
-        [0.0, 1.5172, -2.0713, -1.2805, 0.0061],
-        [0.0, -2.5166, 0.6185, -0.2866, 0.0009],
-        [0.0, -9.810, -4.541, -1.482, 0.008],
-    ];
+    let expected = facts::STORE_GRIPPER;
     let worst = check_gravity(&store_gripper(), &expected, |row| {
         if row == 5 { 5e-4 + 1e-12 } else { 5e-5 + 1e-12 }
     });
@@ -221,7 +194,7 @@ fn the_j5_sign_is_the_raw_direction() {
     // at J2 +30° is only reproduced by the store's −1 scale.
     let text = STORE.replace("axis_sign = -1", "axis_sign = 1");
     let flipped = youbot_store::read(&text).expect("loads");
-    let q = poses()[1].1;
+    let q = facts::poses()[1].1;
     let tau = gravity_torques(&DynamicsView::new(&flipped), &q).expect("q");
     assert!((tau[4] + 0.0040).abs() < 5e-5, "{}", tau[4]);
     let tau = gravity_torques(&DynamicsView::new(&store()), &q).expect("q");

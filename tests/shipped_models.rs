@@ -13,6 +13,9 @@ use semdyn::model::compare::{CompareOptions, compare};
 use semdyn::model::statics::{body_poses, gravity_torques};
 use semdyn::model::{DynamicsView, Inertial, JointKind, Model};
 
+#[path = "support/youbot_gravity.rs"]
+mod facts;
+
 const G: f64 = 9.81;
 
 /// The synthetic URDFs this test knows about; a file added to or removed from
@@ -220,35 +223,20 @@ fn the_trees_are_the_ones_expected() {
 
 // --- youbot_description as shipped ---------------------------------------------------
 
-/// FACTS §2.5: poses in store q (candle = 0) and the "youbot_description URDF as
-/// shipped" column, N·m in the raw/driver positive direction.
+/// FACTS §2.5: the first five poses (store q) with the "youbot_description URDF as
+/// shipped" column.
 fn facts_2_5_rows() -> Vec<([f64; 5], [f64; 5])> {
-    let d = f64::to_radians;
-    vec![
-        ([0.0; 5], [0.0, -1.1813, 0.0031, 0.0040, 0.0]),
-        (
-            [0.0, d(30.0), 0.0, 0.0, 0.0],
-            [0.0, -3.4569, -0.8804, -0.0361, -0.0014],
-        ),
-        (
-            [0.0, d(30.0), d(30.0), 0.0, 0.0],
-            [0.0, -4.1045, -1.5279, -0.0666, -0.0025],
-        ),
-        (
-            [0.0, d(-45.0), d(60.0), d(45.0), d(30.0)],
-            [0.0, 0.8510, -0.5048, -0.0673, -0.0021],
-        ),
-        (
-            [0.3, 0.6, -0.9, 0.5, 1.0],
-            [0.0, -2.2454, 0.4835, -0.0142, -0.0003],
-        ),
-    ]
+    facts::poses()
+        .iter()
+        .zip(facts::DESCRIPTION)
+        .map(|((_, q), tau)| (*q, tau))
+        .collect()
 }
 
 /// The URDF-implied candle (FACTS §0): the raw angles at which every joint rpy
 /// offset cancels and the arm stands straight up.
 fn urdf_candle() -> [f64; 5] {
-    [170.0, 65.0, -146.0, 102.5, 167.5].map(f64::to_radians)
+    *semdyn::youbot::CandleOffsets::urdf_implied().as_array()
 }
 
 /// The description's text with the gripper (palm and both fingers, their joints)

@@ -387,6 +387,14 @@ pub fn inertia_spec(i: &LinkInertia) -> InertiaSpec {
     InertiaSpec::from_parts(m, &c, &t)
 }
 
+/// The [`InertiaSpec`] of an inertial, `None` when absent (the TOML key is left out).
+pub fn authored_spec(inertial: &crate::model::Inertial) -> Option<InertiaSpec> {
+    match inertial {
+        crate::model::Inertial::Authored(i) => Some(inertia_spec(i)),
+        crate::model::Inertial::Absent => None,
+    }
+}
+
 /// `value`, or a [`ModelError::NonFinite`] naming `element` and `field`.
 pub(crate) fn finite(element: &str, field: &str, value: f64) -> Result<f64, FormatError> {
     ModelError::check_finite(element, field, value)?;

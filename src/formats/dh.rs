@@ -137,8 +137,8 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::common::{
-    FormatError, InertiaSpec, LimitSpec, OriginSpec, check_format, check_inertia, check_limits,
-    finite, finite3, inertia_spec, joint_dynamics, link_inertia, missing, optional_inertial,
+    FormatError, InertiaSpec, LimitSpec, OriginSpec, authored_spec, check_format, check_inertia,
+    check_limits, finite, finite3, joint_dynamics, link_inertia, missing, optional_inertial,
     parse_toml, to_toml,
 };
 use crate::model::roles::{AttachedFrame, Com, FramePlacement, JointOrigin, ParentLink, ThisLink};
@@ -608,10 +608,7 @@ pub fn write(model: &Model) -> Result<String, FormatError> {
             damping: joint.dynamics.map(|dy| dy.damping),
             friction: joint.dynamics.map(|dy| dy.friction),
             limits: joint.limits.map(LimitSpec::from),
-            inertia: match &child.inertial {
-                Inertial::Authored(i) => Some(inertia_spec(i)),
-                Inertial::Absent => None,
-            },
+            inertia: authored_spec(&child.inertial),
         });
     }
     let frames = model
@@ -633,10 +630,7 @@ pub fn write(model: &Model) -> Result<String, FormatError> {
         convention: Some("modified".to_string()),
         base: Some(model.root().name.clone()),
         gravity: Some([g.x, g.y, g.z]),
-        base_inertia: match &model.root().inertial {
-            Inertial::Authored(i) => Some(inertia_spec(i)),
-            Inertial::Absent => None,
-        },
+        base_inertia: authored_spec(&model.root().inertial),
         joint: rows,
         frame: frames,
     };

@@ -104,9 +104,9 @@ use nalgebra::{Matrix3, Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::common::{
-    FormatError, InertiaSpec, LimitSpec, check_format, check_inertia, check_limits, finite,
-    finite3, inertia_spec, joint_dynamics, missing, optional_inertial, parse_toml,
-    rotation_from_rows, spec_inertia, to_toml,
+    FormatError, InertiaSpec, LimitSpec, authored_spec, check_format, check_inertia, check_limits,
+    finite, finite3, joint_dynamics, missing, optional_inertial, parse_toml, rotation_from_rows,
+    spec_inertia, to_toml,
 };
 use crate::model::roles::{AttachedFrame, FramePlacement, JointOrigin, LinkInertia, ThisLink};
 use crate::model::rotation::{from_rpy, pose};
@@ -620,10 +620,7 @@ pub fn write(model: &Model) -> Result<String, FormatError> {
             friction: joint.dynamics.map(|dy| dy.friction),
             xtree: Some(XSpec::of(&joint.origin)),
             limits: joint.limits.map(LimitSpec::from),
-            inertia: match &child.inertial {
-                Inertial::Authored(i) => Some(inertia_spec(i)),
-                Inertial::Absent => None,
-            },
+            inertia: authored_spec(&child.inertial),
             spatial: None,
         });
     }
@@ -642,10 +639,7 @@ pub fn write(model: &Model) -> Result<String, FormatError> {
         name: Some(model.name.clone()),
         base: Some(model.root().name.clone()),
         gravity: Some([g.x, g.y, g.z]),
-        base_inertia: match &model.root().inertial {
-            Inertial::Authored(i) => Some(inertia_spec(i)),
-            Inertial::Absent => None,
-        },
+        base_inertia: authored_spec(&model.root().inertial),
         body: bodies,
         frame: frames,
     };

@@ -46,8 +46,8 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::common::{
-    FormatError, InertiaSpec, LimitSpec, OriginSpec, check_format, check_inertia, check_limits,
-    finite3, inertia_spec, joint_dynamics, optional_inertial, parse_toml, to_toml,
+    FormatError, InertiaSpec, LimitSpec, OriginSpec, authored_spec, check_format, check_inertia,
+    check_limits, finite3, joint_dynamics, optional_inertial, parse_toml, to_toml,
 };
 use crate::model::merge::relabel;
 use crate::model::roles::{JointOrigin, LinkInertia, ParentLink, ThisLink};
@@ -352,10 +352,7 @@ pub fn write(model: &Model) -> Result<String, FormatError> {
                 friction: j.dynamics.map(|d| d.friction),
             },
             f_tip: OriginSpec::from_parts(&o.translation, &o.rotation),
-            inertia: match &child.inertial {
-                Inertial::Authored(i) => Some(inertia_spec(i)),
-                Inertial::Absent => None,
-            },
+            inertia: authored_spec(&child.inertial),
             limits: j.limits.map(Into::into),
         });
     }
@@ -363,10 +360,7 @@ pub fn write(model: &Model) -> Result<String, FormatError> {
         format: "kdl".to_string(),
         name: model.name.clone(),
         base: model.root().name.clone(),
-        base_inertia: match &model.root().inertial {
-            Inertial::Authored(i) => Some(inertia_spec(i)),
-            Inertial::Absent => None,
-        },
+        base_inertia: authored_spec(&model.root().inertial),
         gravity: (model.gravity != Vector3::new(0.0, 0.0, -crate::model::STANDARD_GRAVITY))
             .then(|| [model.gravity.x, model.gravity.y, model.gravity.z]),
         segment: segments,

@@ -521,6 +521,10 @@ fn second_reader(text: &str, deep: bool, ours: &Reading, b: &mut ModelBuilder) {
 /// Writes `model` as URDF: inertials with the CoM as origin and rpy 0 (the tensor
 /// about the CoM in link axes), joint origins as xyz + rpy. Named frames become
 /// massless links on fixed joints (URDF has no other way to hold them).
+///
+/// The canonical model holds kinematics and dynamics only: `<visual>`,
+/// `<collision>`, `<transmission>`, `<safety_controller>`, `<calibration>` and
+/// `<gazebo>` elements of a source file are not carried over.
 pub fn write(model: &Model) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "<?xml version=\"1.0\"?>");
