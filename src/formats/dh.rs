@@ -541,15 +541,6 @@ fn fit(origin: &PoseCoords<f64>) -> Result<(f64, f64, f64, f64), String> {
     Ok((a + 0.0, alpha + 0.0, theta + 0.0, d + 0.0))
 }
 
-fn kind_name(kind: JointKind) -> &'static str {
-    match kind {
-        JointKind::Revolute => "revolute",
-        JointKind::Continuous => "continuous",
-        JointKind::Prismatic => "prismatic",
-        JointKind::Fixed => "fixed",
-    }
-}
-
 /// Writes a serial chain as a **modified** (Craig) DH table of its canonical frames,
 /// with named frames as `[[frame]]` rows; [`FormatError::Unrepresentable`] names the
 /// first link or joint that a DH table cannot hold (a branch, an axis that is not
@@ -600,7 +591,7 @@ pub fn write(model: &Model) -> Result<String, FormatError> {
         rows.push(DhRow {
             name: Some(joint.name.clone()),
             link: Some(child.name.clone()),
-            kind: Some(kind_name(joint.kind).to_string()),
+            kind: Some(joint.kind.name().to_string()),
             a: Some(a),
             alpha: Some(alpha),
             d: Some(d),

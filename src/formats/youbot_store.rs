@@ -91,7 +91,7 @@ use super::common::{
     check_format, finite_all, finite3, link_inertia, mass_com_tensor, missing, parse_toml, to_toml,
 };
 use crate::model::roles::LinkInertia;
-use crate::model::rotation::{from_store_zyx, pose};
+use crate::model::rotation::{from_store_zyx, pose, to_store_zyx};
 use crate::model::{
     Inertial, JointDynamics, JointKind, JointSpec, Limits, LinkSource, Model, ModelBuilder,
     SourceFormat,
@@ -445,25 +445,6 @@ fn body(element: &str, row: &BodyRow) -> Result<(Inertial, LinkSource), FormatEr
 
 // ---------------------------------------------------------------------------------
 // Writing
-
-/// The (Z, Y, X) angles (rad) with `r = Rx(X)·Ry(Y)·Rz(Z)`: Y in [−π/2, π/2], X and Z
-/// in (−π, π]. At `Y = ±π/2` only X ± Z is defined; X is then 0 and Z takes it all.
-fn to_store_zyx(r: &Rotation3<f64>) -> [f64; 3] {
-    // R = Rx·Ry·Rz has first row (cy·cz, −cy·sz, sy), last column (sy, −sx·cy, cx·cy).
-    let m = r.matrix();
-    let cy = m[(1, 2)].hypot(m[(2, 2)]);
-    let y = m[(0, 2)].atan2(cy);
-    let x = if cy > f64::EPSILON {
-        (-m[(1, 2)]).atan2(m[(2, 2)])
-    } else {
-        0.0
-    };
-    // Rx(X)ᵀ·R = Ry·Rz, whose second row is (sz, cz, 0): Z from the entries that stay
-    // well conditioned at any Y.
-    let (sx, cx) = x.sin_cos();
-    let z = (cx * m[(1, 0)] + sx * m[(2, 0)]).atan2(cx * m[(1, 1)] + sx * m[(2, 1)]);
-    [z, y, x]
-}
 
 /// The shortest decimal within `ulps` units in the last place of `scale` from `v`
 /// (so a converted `15.160000000000002` mm is written `15.16`), and 0 for anything

@@ -51,6 +51,25 @@ pub fn from_store_zyx(z: f64, y: f64, x: f64) -> Rotation3<f64> {
     rot_x(x) * rot_y(y) * rot_z(z)
 }
 
+/// The (Z, Y, X) angles (rad) with `r = Rx(X)·Ry(Y)·Rz(Z)`: Y in [−π/2, π/2], X and Z
+/// in (−π, π]. At `Y = ±π/2` only X ± Z is defined; X is then 0 and Z takes it all.
+pub fn to_store_zyx(r: &Rotation3<f64>) -> [f64; 3] {
+    // R = Rx·Ry·Rz has first row (cy·cz, −cy·sz, sy), last column (sy, −sx·cy, cx·cy).
+    let m = r.matrix();
+    let cy = m[(1, 2)].hypot(m[(2, 2)]);
+    let y = m[(0, 2)].atan2(cy);
+    let x = if cy > f64::EPSILON {
+        (-m[(1, 2)]).atan2(m[(2, 2)])
+    } else {
+        0.0
+    };
+    // Rx(X)ᵀ·R = Ry·Rz, whose second row is (sz, cz, 0): Z from the entries that stay
+    // well conditioned at any Y.
+    let (sx, cx) = x.sin_cos();
+    let z = (cx * m[(1, 0)] + sx * m[(2, 0)]).atan2(cx * m[(1, 1)] + sx * m[(2, 1)]);
+    [z, y, x]
+}
+
 /// A pose from a translation and a rotation in `Wrt`'s axes.
 pub fn pose<Of: Frame, Wrt: Frame>(
     translation: Vector3<f64>,
@@ -103,6 +122,23 @@ mod tests {
             let r = from_rpy(rpy);
             let back = from_rpy(to_rpy(&r));
             assert!((r.matrix() - back.matrix()).norm() < 1e-12, "{rpy:?}");
+        }
+    }
+
+    #[test]
+    fn store_angles_round_trip_including_gimbal_lock() {
+        let d = f64::to_radians;
+        for [z, y, x] in [
+            [d(180.0), d(20.0), 0.0],
+            [d(-90.0), 0.0, d(-90.0)],
+            [0.0, d(180.0), d(40.0)],
+            [0.3, d(90.0), -0.2],
+            [1.1, d(-90.0) + 1e-9, 0.4],
+        ] {
+            let r = from_store_zyx(z, y, x);
+            let [z2, y2, x2] = to_store_zyx(&r);
+            let back = from_store_zyx(z2, y2, x2);
+            assert!((r.matrix() - back.matrix()).norm() < 1e-12, "{z} {y} {x}");
         }
     }
 
