@@ -11,11 +11,17 @@
 //!   map back to the source links, the model lint and its per-consumer table.
 //! - [`formats`]: URDF, KDL chain, Featherstone, youBot-store table and DH adapters,
 //!   each into the canonical model and back.
+//! - [`dynamics`]: the typed engine (RNEA, gravity, Coriolis, CRBA, ABA) and the
+//!   [`DynamicsEngine`](dynamics::DynamicsEngine) interface all engines share.
+//! - [`conventions`]: independent KDL-style and Featherstone-style engines, for the
+//!   cross-check.
 //! - [`youbot`]: the KUKA youBot arm: joint-angle conventions as types, candle offsets,
 //!   limits, the store model as the lint's reference.
 //! - [`notation`]: the notation guide (`docs/NOTATION.md`), with compiled examples.
 
 pub mod checked;
+pub mod conventions;
+pub mod dynamics;
 pub mod formats;
 pub mod model;
 pub mod semantics;

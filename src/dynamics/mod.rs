@@ -1,0 +1,5 @@
+//! Rigid-body dynamics on the canonical model, written with the typed relations.
+
+pub mod engine;
+
+pub use engine::{DynamicsEngine, StateError, check_state};
