@@ -3,3 +3,6 @@
 pub mod engine;
 
 pub use engine::{DynamicsEngine, StateError, check_state};
+pub mod rnea;
+
+pub use rnea::{TypedEngine, gravity_as_base_acceleration};

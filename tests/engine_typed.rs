@@ -1,0 +1,131 @@
+//! The typed engine against the independent static computation, the FACTS §2.5
+//! vectors, and the identities of rigid-body dynamics.
+
+use std::path::Path;
+
+use semdyn::dynamics::{DynamicsEngine, StateError, TypedEngine};
+use semdyn::formats::read;
+use semdyn::model::DynamicsView;
+use semdyn::model::statics::gravity_torques;
+
+#[path = "support/youbot_gravity.rs"]
+mod facts;
+
+fn engine(file: &str) -> (semdyn::model::Model, TypedEngine) {
+    let m = read(&Path::new(env!("CARGO_MANIFEST_DIR")).join(file), None).expect(file);
+    let e = TypedEngine::new(&m);
+    (m, e)
+}
+
+/// A small deterministic generator (no dependency): uniform in [−1, 1).
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+    fn vec(&mut self, n: usize, scale: f64) -> Vec<f64> {
+        (0..n).map(|_| self.next() * scale).collect()
+    }
+}
+
+#[test]
+fn store_gravity_matches_the_statics_and_facts() {
+    for (file, column) in [
+        ("models/youbot/store.urdf", facts::STORE),
+        ("models/youbot/store_gripper.urdf", facts::STORE_GRIPPER),
+    ] {
+        let (m, e) = engine(file);
+        let view = DynamicsView::new(&m);
+        for ((name, q), want) in facts::poses().iter().zip(column) {
+            let g = e.gravity(q).expect("state");
+            let s = gravity_torques(&view, q).expect("state");
+            assert!((&g - &s).amax() < 1e-12, "{file} {name}: {g} vs {s}");
+            let tol = if *name == "arm horizontal" {
+                5e-4
+            } else {
+                5e-5
+            };
+            for k in 0..5 {
+                assert!(
+                    (g[k] - want[k]).abs() <= tol + 1e-12,
+                    "{file} {name} τ{}: {}",
+                    k + 1,
+                    g[k]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn identities_hold_on_random_states_for_every_shipped_urdf() {
+    let mut rng = Lcg(7);
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for file in [
+        "models/youbot/store.urdf",
+        "models/youbot/store_gripper.urdf",
+        "models/youbot/description.urdf",
+        "models/synthetic/youbot5.urdf",
+        "models/synthetic/tree.urdf",
+        "models/synthetic/prismatic.urdf",
+        "models/synthetic/planar2.urdf",
+        "models/synthetic/equivalent/arm3.urdf",
+        "models/synthetic/fixed_rotated.urdf",
+    ] {
+        let m = read(&dir.join(file), None).expect(file);
+        let e = TypedEngine::new(&m);
+        let n = e.dof();
+        let view = DynamicsView::new(&m);
+        for _ in 0..20 {
+            let (q, qd, qdd) = (rng.vec(n, 1.5), rng.vec(n, 2.0), rng.vec(n, 3.0));
+            let mm = e.mass_matrix(&q).expect("state");
+            assert!((&mm - mm.transpose()).amax() < 1e-12, "{file}");
+            assert!(
+                mm.clone().cholesky().is_some(),
+                "{file}: M not positive definite"
+            );
+            let tau = e.inverse_dynamics(&q, &qd, &qdd).expect("state");
+            let parts = &mm * nalgebra::DVector::from_column_slice(&qdd)
+                + e.coriolis(&q, &qd).expect("state")
+                + e.gravity(&q).expect("state");
+            let scale = 1.0 + tau.amax();
+            assert!(
+                (&tau - &parts).amax() < 1e-12 * scale,
+                "{file}: τ ≠ M·q̈ + C·q̇ + g"
+            );
+            let back = e.forward_dynamics(&q, &qd, tau.as_slice()).expect("state");
+            let err = (back - nalgebra::DVector::from_column_slice(&qdd)).amax();
+            assert!(
+                err < 1e-9 * (1.0 + qdd.iter().fold(0.0f64, |a, b| a.max(b.abs()))),
+                "{file}: FD(ID) {err:e}"
+            );
+            let g = e.gravity(&q).expect("state");
+            let s = gravity_torques(&view, &q).expect("state");
+            assert!(
+                (&g - &s).amax() < 1e-12 * (1.0 + g.amax()),
+                "{file}: g vs statics"
+            );
+        }
+    }
+}
+
+#[test]
+fn bad_states_are_errors() {
+    let (_, e) = engine("models/youbot/store.urdf");
+    assert_eq!(
+        e.gravity(&[0.0; 4]).unwrap_err(),
+        StateError::Length {
+            expected: 5,
+            got: 4
+        }
+    );
+    assert!(matches!(
+        e.inverse_dynamics(&[0.0; 5], &[0.0, f64::NAN, 0.0, 0.0, 0.0], &[0.0; 5])
+            .unwrap_err(),
+        StateError::NonFinite { index: 1, .. }
+    ));
+}
