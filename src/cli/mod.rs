@@ -1,5 +1,6 @@
 //! The subcommands. This is the only layer that prints.
 
+mod check;
 mod convert;
 mod lint;
 mod rules;
@@ -51,6 +52,24 @@ pub enum Command {
         /// model automatically.
         #[arg(long)]
         reference: Option<PathBuf>,
+    },
+    /// Verify a model: parse, lint, then every engine on seeded random states (τ, g,
+    /// M, FD) and the identities. Exit 0 verified, 1 not verified, 2 unreadable.
+    Check {
+        /// The model file.
+        model: PathBuf,
+        /// Read the file in this format instead of detecting it.
+        #[arg(long, value_enum)]
+        format: Option<ModelFormat>,
+        /// Print JSON instead of the table.
+        #[arg(long)]
+        json: bool,
+        /// How many random states.
+        #[arg(long, default_value_t = 2000)]
+        states: usize,
+        /// The seed of the state generator.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
     },
     /// Convert a model between formats (through the canonical model).
     Convert {
@@ -170,6 +189,22 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
                 json,
                 deny_warnings,
                 reference,
+            },
+            out,
+        ),
+        Command::Check {
+            model,
+            format,
+            json,
+            states,
+            seed,
+        } => check::run(
+            &check::Options {
+                path: model,
+                format: format.map(Into::into),
+                json,
+                states,
+                seed,
             },
             out,
         ),

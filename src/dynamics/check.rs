@@ -1,0 +1,297 @@
+//! The verifier's cross-check: several engines on the same seeded random states,
+//! their disagreement per quantity and per joint, and the identities every correct
+//! engine satisfies.
+
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+
+use super::engine::DynamicsEngine;
+use crate::model::statics::gravity_torques;
+use crate::model::{DynamicsView, Model};
+
+/// The agreement every engine pair must reach for "verified": relative to the
+/// larger magnitude, with the same number as an absolute floor near zero.
+pub const TOLERANCE: f64 = 1e-12;
+
+/// How the random states are drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct StateBounds {
+    /// `|q̇| ≤` this (rad/s or m/s) where a joint has no velocity limit.
+    pub velocity: f64,
+    /// `|q̈| ≤` this (rad/s² or m/s²).
+    pub acceleration: f64,
+    /// The range of `q` where a joint has no position limits (±, rad or m).
+    pub position: f64,
+}
+
+impl Default for StateBounds {
+    fn default() -> Self {
+        StateBounds {
+            velocity: 3.0,
+            acceleration: 10.0,
+            position: std::f64::consts::PI,
+        }
+    }
+}
+
+/// One random state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct State {
+    /// Joint positions, within the limits.
+    pub q: Vec<f64>,
+    /// Joint velocities.
+    pub qd: Vec<f64>,
+    /// Joint accelerations.
+    pub qdd: Vec<f64>,
+}
+
+/// A deterministic generator (SplitMix64), so a seed names a state set on every
+/// machine.
+#[derive(Clone, Debug)]
+pub struct Sampler(u64);
+
+impl Sampler {
+    /// A sampler from `seed`.
+    pub fn new(seed: u64) -> Sampler {
+        Sampler(seed)
+    }
+
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in `[lo, hi)`.
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        lo + (hi - lo) * u
+    }
+
+    /// A state of `model` within its limits and `bounds`.
+    pub fn state(&mut self, model: &Model, bounds: &StateBounds) -> State {
+        let mut s = State {
+            q: Vec::new(),
+            qd: Vec::new(),
+            qdd: Vec::new(),
+        };
+        for j in model.movable_joints() {
+            let (lo, hi, vmax) = match j.limits {
+                Some(l) if j.kind != crate::model::JointKind::Continuous && l.lower < l.upper => {
+                    (l.lower, l.upper, l.velocity.min(bounds.velocity))
+                }
+                Some(l) => (
+                    -bounds.position,
+                    bounds.position,
+                    l.velocity.min(bounds.velocity),
+                ),
+                None => (-bounds.position, bounds.position, bounds.velocity),
+            };
+            let vmax = if vmax > 0.0 { vmax } else { bounds.velocity };
+            s.q.push(self.uniform(lo, hi));
+            s.qd.push(self.uniform(-vmax, vmax));
+            s.qdd
+                .push(self.uniform(-bounds.acceleration, bounds.acceleration));
+        }
+        s
+    }
+}
+
+/// The largest disagreement seen for one quantity between one engine and the
+/// reference engine.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Disagreement {
+    /// The quantity (`tau`, `g`, `M`, `FD`, or an identity).
+    pub quantity: &'static str,
+    /// The engine compared with the reference.
+    pub engine: &'static str,
+    /// Largest absolute difference.
+    pub max_abs: f64,
+    /// Largest difference relative to the larger magnitude (floored at 1).
+    pub max_rel: f64,
+    /// The joint (index in `q`) where the largest relative difference occurred.
+    pub joint: usize,
+    /// Per joint: the largest relative difference.
+    pub per_joint: Vec<f64>,
+}
+
+impl Disagreement {
+    fn new(quantity: &'static str, engine: &'static str, dof: usize) -> Disagreement {
+        Disagreement {
+            quantity,
+            engine,
+            max_abs: 0.0,
+            max_rel: 0.0,
+            joint: 0,
+            per_joint: vec![0.0; dof],
+        }
+    }
+
+    fn record(&mut self, joint: usize, a: f64, b: f64) {
+        let abs = (a - b).abs();
+        let rel = if a.is_finite() && b.is_finite() {
+            abs / a.abs().max(b.abs()).max(1.0)
+        } else {
+            f64::INFINITY
+        };
+        self.max_abs = self
+            .max_abs
+            .max(if abs.is_nan() { f64::INFINITY } else { abs });
+        if rel > self.max_rel || rel.is_nan() {
+            self.max_rel = if rel.is_nan() { f64::INFINITY } else { rel };
+            self.joint = joint;
+        }
+        if joint < self.per_joint.len() {
+            self.per_joint[joint] = self.per_joint[joint].max(rel);
+        }
+    }
+
+    fn vector(&mut self, a: &DVector<f64>, b: &DVector<f64>) {
+        for k in 0..a.len().min(b.len()) {
+            self.record(k, a[k], b[k]);
+        }
+    }
+
+    fn matrix(&mut self, a: &DMatrix<f64>, b: &DMatrix<f64>) {
+        for i in 0..a.nrows() {
+            for j in 0..a.ncols() {
+                self.record(i, a[(i, j)], b[(i, j)]);
+            }
+        }
+    }
+
+    /// Whether this disagreement is within [`TOLERANCE`].
+    pub fn agrees(&self) -> bool {
+        self.max_rel <= TOLERANCE
+    }
+}
+
+/// The result of a cross-check.
+#[derive(Clone, Debug, Serialize)]
+pub struct CrossCheck {
+    /// The engines run (the first is the reference).
+    pub engines: Vec<&'static str>,
+    /// How many states.
+    pub states: usize,
+    /// The seed.
+    pub seed: u64,
+    /// Every quantity × engine, and the identities (engine = the one checked).
+    pub rows: Vec<Disagreement>,
+}
+
+impl CrossCheck {
+    /// Whether at least two engines ran and every row agrees to [`TOLERANCE`]: one
+    /// engine alone is not a cross-check.
+    pub fn verified(&self) -> bool {
+        self.engines.len() >= 2
+            && !self.rows.is_empty()
+            && self.rows.iter().all(Disagreement::agrees)
+    }
+
+    /// The worst row.
+    pub fn worst(&self) -> Option<&Disagreement> {
+        self.rows
+            .iter()
+            .max_by(|a, b| a.max_rel.total_cmp(&b.max_rel))
+    }
+}
+
+/// Runs `engines` (the first is the reference) on `states` seeded random states of
+/// `model`: τ, g, M and FD compared engine by engine; and for every engine the
+/// identities M = Mᵀ positive definite, FD(q, q̇, τ(q̈)) = q̈, τ = M·q̈ + C·q̇ + g,
+/// and g equal to the independent subtree-CoM statics. `progress(k)` is called after
+/// state `k`.
+pub fn cross_check(
+    model: &Model,
+    engines: &[&dyn DynamicsEngine],
+    states: usize,
+    seed: u64,
+    bounds: &StateBounds,
+    mut progress: impl FnMut(usize),
+) -> CrossCheck {
+    let view = DynamicsView::new(model);
+    let dof = view.dof();
+    let names: Vec<&'static str> = engines.iter().map(|e| e.name()).collect();
+    let mut rows: Vec<Disagreement> = Vec::new();
+    let row = |rows: &mut Vec<Disagreement>, q: &'static str, e: &'static str| -> usize {
+        match rows.iter().position(|r| r.quantity == q && r.engine == e) {
+            Some(i) => i,
+            None => {
+                rows.push(Disagreement::new(q, e, dof));
+                rows.len() - 1
+            }
+        }
+    };
+    let mut sampler = Sampler::new(seed);
+    for k in 0..states {
+        let s = sampler.state(model, bounds);
+        let mut reference: Option<(DVector<f64>, DVector<f64>, DMatrix<f64>, DVector<f64>)> = None;
+        for e in engines {
+            let name = e.name();
+            let tau = e.inverse_dynamics(&s.q, &s.qd, &s.qdd);
+            let g = e.gravity(&s.q);
+            let c = e.coriolis(&s.q, &s.qd);
+            let m = e.mass_matrix(&s.q);
+            let (Ok(tau), Ok(g), Ok(c), Ok(m)) = (tau, g, c, m) else {
+                let i = row(&mut rows, "evaluation", name);
+                rows[i].record(0, 0.0, f64::INFINITY);
+                continue;
+            };
+            let fd = e.forward_dynamics(&s.q, &s.qd, tau.as_slice());
+            let qdd = DVector::from_column_slice(&s.qdd);
+            // Identities.
+            let i = row(&mut rows, "M symmetric", name);
+            rows[i].matrix(&m, &m.transpose());
+            let i = row(&mut rows, "M positive definite", name);
+            rows[i].record(
+                0,
+                0.0,
+                if m.clone().cholesky().is_some() {
+                    0.0
+                } else {
+                    f64::INFINITY
+                },
+            );
+            let i = row(&mut rows, "tau = M qdd + C qd + g", name);
+            rows[i].vector(&tau, &(&m * &qdd + &c + &g));
+            let i = row(&mut rows, "FD(tau(qdd)) = qdd", name);
+            match &fd {
+                Ok(fd) => rows[i].vector(fd, &qdd),
+                Err(_) => rows[i].record(0, 0.0, f64::INFINITY),
+            }
+            if let Ok(statics) = gravity_torques(&view, &s.q) {
+                let i = row(&mut rows, "g = statics", name);
+                rows[i].vector(&g, &statics);
+            }
+            // Engine against the reference.
+            match &reference {
+                None => {
+                    let fd = fd.unwrap_or_else(|_| DVector::from_element(dof, f64::NAN));
+                    reference = Some((tau, g, m, fd));
+                }
+                Some((rt, rg, rm, rfd)) => {
+                    let i = row(&mut rows, "tau", name);
+                    rows[i].vector(&tau, rt);
+                    let i = row(&mut rows, "g", name);
+                    rows[i].vector(&g, rg);
+                    let i = row(&mut rows, "M", name);
+                    rows[i].matrix(&m, rm);
+                    let i = row(&mut rows, "FD", name);
+                    match &fd {
+                        Ok(fd) => rows[i].vector(fd, rfd),
+                        Err(_) => rows[i].record(0, 0.0, f64::INFINITY),
+                    }
+                }
+            }
+        }
+        progress(k);
+    }
+    CrossCheck {
+        engines: names,
+        states,
+        seed,
+        rows,
+    }
+}
