@@ -4,6 +4,7 @@
 use std::io::Write;
 use std::path::PathBuf;
 
+use semdyn::conventions::featherstone::FeatherstoneEngine;
 use semdyn::dynamics::check::{CrossCheck, StateBounds, TOLERANCE, cross_check};
 use semdyn::dynamics::{DynamicsEngine, TypedEngine};
 use semdyn::formats::Format;
@@ -23,8 +24,12 @@ pub struct Options {
 /// The engines for `model`: the typed one first (the reference), then every
 /// convention engine that can hold the model.
 fn engines(model: &Model) -> (Vec<Box<dyn DynamicsEngine>>, Vec<String>) {
-    let engines: Vec<Box<dyn DynamicsEngine>> = vec![Box::new(TypedEngine::new(model))];
-    let skipped = Vec::new();
+    let mut engines: Vec<Box<dyn DynamicsEngine>> = vec![Box::new(TypedEngine::new(model))];
+    let mut skipped = Vec::new();
+    match FeatherstoneEngine::new(model) {
+        Ok(e) => engines.push(Box::new(e)),
+        Err(e) => skipped.push(format!("featherstone: {e}")),
+    }
     (engines, skipped)
 }
 

@@ -14,7 +14,7 @@
 //! The per-joint steps ([`forward_step`], [`backward_step`]) are generic over the
 //! (parent, child) role markers and fully type-checked; the loop over a tree known
 //! only at runtime relabels a body's stored values from the child role to the parent
-//! role at one place ([`as_parent`]). Gravity enters through the one named
+//! role at one place (`as_parent`). Gravity enters through the one named
 //! constructor [`gravity_as_base_acceleration`].
 
 use nalgebra::{DMatrix, DVector, Rotation3, Vector3};
