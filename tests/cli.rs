@@ -163,3 +163,32 @@ fn convert_round_trips_through_the_command_line() {
     assert_eq!(code, 1);
     assert!(stderr.contains("`torso`"), "{stderr}");
 }
+
+#[test]
+fn check_verifies_the_store_model() {
+    let (code, stdout, stderr) =
+        semdyn_code(&["check", "--states", "200", "models/youbot/store.urdf"]);
+    assert_eq!(code, 0, "{stdout}\n{stderr}");
+    assert!(stdout.contains("engines: typed, featherstone"), "{stdout}");
+    assert!(stdout.contains("verdict: verified"), "{stdout}");
+    assert!(stderr.contains("200/200 states"), "{stderr}");
+    let (code, stdout, _) = semdyn_code(&[
+        "check",
+        "--json",
+        "--states",
+        "50",
+        "--seed",
+        "9",
+        "models/synthetic/tree.urdf",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&stdout).expect("JSON");
+    assert_eq!(v["verdict"], "verified");
+    assert_eq!(v["check"]["states"], 50);
+    assert_eq!(v["check"]["seed"], 9);
+    let rows = v["check"]["rows"].as_array().expect("rows");
+    assert!(rows.iter().any(|r| r["quantity"] == "FD" && r["engine"] == "featherstone"));
+    let (code, stdout, _) = semdyn_code(&["check", "models/nonexistent.urdf"]);
+    assert_eq!(code, 2);
+    assert!(stdout.contains("unreadable"), "{stdout}");
+}
