@@ -169,7 +169,7 @@ fn check_verifies_the_store_model() {
     let (code, stdout, stderr) =
         semdyn_code(&["check", "--states", "200", "models/youbot/store.urdf"]);
     assert_eq!(code, 0, "{stdout}\n{stderr}");
-    assert!(stdout.contains("engines: typed, featherstone"), "{stdout}");
+    assert!(stdout.contains("engines: typed, kdl, featherstone"), "{stdout}");
     assert!(stdout.contains("verdict: verified"), "{stdout}");
     assert!(stderr.contains("200/200 states"), "{stderr}");
     let (code, stdout, _) = semdyn_code(&[
@@ -187,8 +187,47 @@ fn check_verifies_the_store_model() {
     assert_eq!(v["check"]["states"], 50);
     assert_eq!(v["check"]["seed"], 9);
     let rows = v["check"]["rows"].as_array().expect("rows");
-    assert!(rows.iter().any(|r| r["quantity"] == "FD" && r["engine"] == "featherstone"));
+    assert!(
+        rows.iter()
+            .any(|r| r["quantity"] == "FD" && r["engine"] == "featherstone")
+    );
     let (code, stdout, _) = semdyn_code(&["check", "models/nonexistent.urdf"]);
     assert_eq!(code, 2);
     assert!(stdout.contains("unreadable"), "{stdout}");
+}
+
+#[test]
+fn check_catches_a_dropped_change_point_and_names_where() {
+    // The KDL-style engine with its change of reference point left out of the
+    // forward sweep (a test-only fault): not verified, naming quantity, engine, joint.
+    let (code, stdout, _) = semdyn_code(&[
+        "check",
+        "--inject-fault",
+        "drop-change-point",
+        "--states",
+        "100",
+        "models/youbot/store.urdf",
+    ]);
+    assert_eq!(code, 1, "{stdout}");
+    let verdict = stdout
+        .lines()
+        .find(|l| l.starts_with("verdict:"))
+        .expect("a verdict");
+    assert!(
+        verdict.starts_with("verdict: not verified (")
+            && verdict.contains(" of kdl disagrees by ")
+            && verdict.contains("at joint "),
+        "{verdict}"
+    );
+    // τ disagrees, g and M do not (the fault is in the velocity recursion only).
+    let row = |q: &str| {
+        stdout
+            .lines()
+            .find(|l| l.starts_with(q) && l.contains(" kdl "))
+            .unwrap_or_else(|| panic!("no {q} row"))
+            .to_string()
+    };
+    assert!(row("tau  ").ends_with("NO"), "{}", row("tau  "));
+    assert!(row("g  ").ends_with("yes"), "{}", row("g  "));
+    assert!(row("M  ").ends_with("yes"), "{}", row("M  "));
 }

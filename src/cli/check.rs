@@ -5,6 +5,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use semdyn::conventions::featherstone::FeatherstoneEngine;
+use semdyn::conventions::kdl::{KdlEngine, Mutation};
 use semdyn::dynamics::check::{CrossCheck, StateBounds, TOLERANCE, cross_check};
 use semdyn::dynamics::{DynamicsEngine, TypedEngine};
 use semdyn::formats::Format;
@@ -19,13 +20,21 @@ pub struct Options {
     pub json: bool,
     pub states: usize,
     pub seed: u64,
+    pub inject_fault: Option<String>,
 }
 
 /// The engines for `model`: the typed one first (the reference), then every
 /// convention engine that can hold the model.
-fn engines(model: &Model) -> (Vec<Box<dyn DynamicsEngine>>, Vec<String>) {
+fn engines(model: &Model, fault: Option<Mutation>) -> (Vec<Box<dyn DynamicsEngine>>, Vec<String>) {
     let mut engines: Vec<Box<dyn DynamicsEngine>> = vec![Box::new(TypedEngine::new(model))];
     let mut skipped = Vec::new();
+    match KdlEngine::new(model) {
+        Ok(e) => engines.push(Box::new(match fault {
+            Some(m) => e.with_mutation(m),
+            None => e,
+        })),
+        Err(e) => skipped.push(format!("kdl: {e}")),
+    }
     match FeatherstoneEngine::new(model) {
         Ok(e) => engines.push(Box::new(e)),
         Err(e) => skipped.push(format!("featherstone: {e}")),
@@ -58,9 +67,19 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             return Ok(2);
         }
     };
+    let fault = match opt.inject_fault.as_deref() {
+        None => None,
+        Some("drop-change-point") => Some(Mutation::DropChangePoint),
+        Some(other) => {
+            return Err(CliError::Convert(semdyn::formats::FormatError::Structure {
+                element: "--inject-fault".to_string(),
+                message: format!("unknown fault `{other}` (known: drop-change-point)"),
+            }));
+        }
+    };
     let report = lint(&model, &LintOptions::default());
     let lint_errors = report.count(Severity::Error);
-    let (engines, skipped) = engines(&model);
+    let (engines, skipped) = engines(&model, fault);
     let refs: Vec<&dyn DynamicsEngine> = engines.iter().map(|e| e.as_ref()).collect();
     let mut stderr = std::io::stderr();
     let step = (opt.states / 50).max(1);

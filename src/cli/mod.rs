@@ -70,6 +70,10 @@ pub enum Command {
         /// The seed of the state generator.
         #[arg(long, default_value_t = 1)]
         seed: u64,
+        /// Test-only: run the KDL-style engine with a known defect, to show that the
+        /// check catches it (`drop-change-point`).
+        #[arg(long, hide = true)]
+        inject_fault: Option<String>,
     },
     /// Convert a model between formats (through the canonical model).
     Convert {
@@ -198,6 +202,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
             json,
             states,
             seed,
+            inject_fault,
         } => check::run(
             &check::Options {
                 path: model,
@@ -205,6 +210,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
                 json,
                 states,
                 seed,
+                inject_fault,
             },
             out,
         ),

@@ -6,3 +6,4 @@ pub use engine::{DynamicsEngine, StateError, check_state};
 pub mod rnea;
 
 pub use rnea::{TypedEngine, gravity_as_base_acceleration};
+pub mod check;
