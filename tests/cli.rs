@@ -169,7 +169,10 @@ fn check_verifies_the_store_model() {
     let (code, stdout, stderr) =
         semdyn_code(&["check", "--states", "200", "models/youbot/store.urdf"]);
     assert_eq!(code, 0, "{stdout}\n{stderr}");
-    assert!(stdout.contains("engines: typed, kdl, featherstone"), "{stdout}");
+    assert!(
+        stdout.contains("engines: typed, kdl, featherstone"),
+        "{stdout}"
+    );
     assert!(stdout.contains("verdict: verified"), "{stdout}");
     assert!(stderr.contains("200/200 states"), "{stderr}");
     let (code, stdout, _) = semdyn_code(&[
@@ -230,4 +233,62 @@ fn check_catches_a_dropped_change_point_and_names_where() {
     assert!(row("tau  ").ends_with("NO"), "{}", row("tau  "));
     assert!(row("g  ").ends_with("yes"), "{}", row("g  "));
     assert!(row("M  ").ends_with("yes"), "{}", row("M  "));
+}
+
+#[test]
+fn eval_gives_the_same_numbers_from_csv_and_json_and_every_engine() {
+    let dir = std::env::temp_dir().join(format!("semdyn-eval-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let csv = dir.join("states.csv");
+    std::fs::write(
+        &csv,
+        "# store angles, rad and rad/s\nq.arm_joint_1,q.arm_joint_2,q.arm_joint_3,q.arm_joint_4,q.arm_joint_5,qd.arm_joint_2\n\
+         0,0.5235987755982988,0,0,0,0\n0.3,0.6,-0.9,0.5,1.0,0.7\n",
+    )
+    .expect("write");
+    let json = dir.join("states.json");
+    std::fs::write(
+        &json,
+        r#"{"joints": ["arm_joint_1","arm_joint_2","arm_joint_3","arm_joint_4","arm_joint_5"],
+            "states": [{"q": [0, 0.5235987755982988, 0, 0, 0]},
+                       {"q": [0.3, 0.6, -0.9, 0.5, 1.0], "qd": [0, 0.7, 0, 0, 0]}]}"#,
+    )
+    .expect("write");
+    let results = |states: &std::path::Path, engine: &str| -> Vec<Vec<f64>> {
+        let (code, out, err) = semdyn_code(&[
+            "eval",
+            "models/youbot/store.urdf",
+            "--states",
+            states.to_str().expect("utf-8"),
+            "--engine",
+            engine,
+            "--json",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+        serde_json::from_value(v["results"].clone()).expect("results")
+    };
+    let typed = results(&csv, "typed");
+    // FACTS §2.5 row "J2 +30°" (state 1 is static): τ2 = −4.5478 N·m.
+    assert!((typed[0][1] + 4.5478).abs() < 5e-5, "{typed:?}");
+    for (states, engine) in [(&json, "typed"), (&csv, "kdl"), (&json, "featherstone")] {
+        let other = results(states, engine);
+        for (a, b) in typed.iter().flatten().zip(other.iter().flatten()) {
+            assert!(
+                (a - b).abs() <= 1e-12 * (1.0 + a.abs()),
+                "{engine}: {a} vs {b}"
+            );
+        }
+    }
+    let bad = dir.join("bad.csv");
+    std::fs::write(&bad, "q.arm_joint_1\n0\n").expect("write");
+    let (code, _, err) = semdyn_code(&[
+        "eval",
+        "models/youbot/store.urdf",
+        "--states",
+        bad.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("no column `q.arm_joint_2`"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
 }

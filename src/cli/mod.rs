@@ -2,6 +2,7 @@
 
 mod check;
 mod convert;
+mod eval;
 mod lint;
 mod rules;
 
@@ -74,6 +75,28 @@ pub enum Command {
         /// check catches it (`drop-change-point`).
         #[arg(long, hide = true)]
         inject_fault: Option<String>,
+    },
+    /// Evaluate τ, g, C·q̇, M or FD for states given in a CSV or JSON file (see
+    /// `semdyn eval --help` and the docs of the format: columns `q.<joint>`,
+    /// `qd.<joint>`, `qdd.<joint>`, `tau.<joint>` in SI units).
+    Eval {
+        /// The model file.
+        model: PathBuf,
+        /// The states file (CSV with a header, or JSON).
+        #[arg(long)]
+        states: PathBuf,
+        /// The engine.
+        #[arg(long, value_enum, default_value_t = eval::EngineChoice::Typed)]
+        engine: eval::EngineChoice,
+        /// The quantity.
+        #[arg(long, value_enum, default_value_t = eval::Quantity::Tau)]
+        quantity: eval::Quantity,
+        /// Read the model in this format instead of detecting it.
+        #[arg(long, value_enum)]
+        format: Option<ModelFormat>,
+        /// Print JSON instead of CSV.
+        #[arg(long)]
+        json: bool,
     },
     /// Convert a model between formats (through the canonical model).
     Convert {
@@ -211,6 +234,24 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
                 states,
                 seed,
                 inject_fault,
+            },
+            out,
+        ),
+        Command::Eval {
+            model,
+            states,
+            engine,
+            quantity,
+            format,
+            json,
+        } => eval::run(
+            &eval::Options {
+                path: model,
+                format: format.map(Into::into),
+                states,
+                engine,
+                quantity,
+                json,
             },
             out,
         ),

@@ -1,0 +1,279 @@
+//! `semdyn eval`: τ, g, C·q̇, M or FD for states given in a file, with any engine,
+//! so that scripts can compare semdyn with anything else without writing Rust.
+//!
+//! States file, CSV: a header naming every column `q.<joint>`, `qd.<joint>`,
+//! `qdd.<joint>` or `tau.<joint>` (joint names as in the model; SI units: rad, rad/s,
+//! rad/s², N·m, or m, m/s, m/s², N for prismatic joints); lines starting with `#`
+//! are comments; one state per row. JSON: `{"states": [{"q": [..], "qd": [..],
+//! "qdd": [..], "tau": [..]}, ..]}` with vectors in the model's joint order (the
+//! `joints` key, if present, must list that order). Missing velocity, acceleration
+//! or torque columns are zero.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use semdyn::conventions::featherstone::FeatherstoneEngine;
+use semdyn::conventions::kdl::KdlEngine;
+use semdyn::dynamics::{DynamicsEngine, TypedEngine};
+use semdyn::formats::{Format, FormatError};
+use semdyn::model::Model;
+
+use super::{CliError, load};
+
+/// Which engine evaluates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum EngineChoice {
+    /// The typed engine.
+    Typed,
+    /// The KDL-style engine (serial chains).
+    Kdl,
+    /// The Featherstone-style engine.
+    Featherstone,
+}
+
+/// What to evaluate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Quantity {
+    /// Inverse dynamics τ(q, q̇, q̈).
+    Tau,
+    /// Gravity g(q).
+    G,
+    /// Coriolis and centrifugal C(q, q̇)·q̇.
+    C,
+    /// The mass matrix M(q), row-major.
+    M,
+    /// Forward dynamics q̈(q, q̇, τ).
+    Fd,
+}
+
+pub struct Options {
+    pub path: PathBuf,
+    pub format: Option<Format>,
+    pub states: PathBuf,
+    pub engine: EngineChoice,
+    pub quantity: Quantity,
+    pub json: bool,
+}
+
+#[derive(Default, Clone)]
+struct State {
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    qdd: Vec<f64>,
+    tau: Vec<f64>,
+}
+
+fn bad(path: &Path, message: String) -> CliError {
+    CliError::Model {
+        path: path.to_path_buf(),
+        error: FormatError::Structure {
+            element: "states".to_string(),
+            message,
+        },
+    }
+}
+
+fn joint_names(model: &Model) -> Vec<String> {
+    model.movable_joints().map(|j| j.name.clone()).collect()
+}
+
+fn read_csv(path: &Path, text: &str, joints: &[String]) -> Result<Vec<State>, CliError> {
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let Some((_, header)) = lines.next() else {
+        return Err(bad(path, "the file has no header".to_string()));
+    };
+    let n = joints.len();
+    // For each column: which vector and which joint.
+    let mut columns = Vec::new();
+    for name in header.split(',').map(str::trim) {
+        let (kind, joint) = name
+            .split_once('.')
+            .ok_or_else(|| bad(path, format!("column `{name}` is not `q.<joint>`, `qd.<joint>`, `qdd.<joint>` or `tau.<joint>`")))?;
+        let k = match kind {
+            "q" => 0,
+            "qd" => 1,
+            "qdd" => 2,
+            "tau" => 3,
+            _ => {
+                return Err(bad(
+                    path,
+                    format!("column `{name}`: unknown quantity `{kind}`"),
+                ));
+            }
+        };
+        let j = joints.iter().position(|x| x == joint).ok_or_else(|| {
+            bad(
+                path,
+                format!("column `{name}`: the model has no movable joint `{joint}`"),
+            )
+        })?;
+        columns.push((k, j));
+    }
+    for (j, name) in joints.iter().enumerate() {
+        if !columns.contains(&(0, j)) {
+            return Err(bad(path, format!("no column `q.{name}`")));
+        }
+    }
+    let mut states = Vec::new();
+    for (line, row) in lines {
+        let values: Vec<&str> = row.split(',').map(str::trim).collect();
+        if values.len() != columns.len() {
+            return Err(bad(
+                path,
+                format!(
+                    "line {}: {} values, the header has {}",
+                    line + 1,
+                    values.len(),
+                    columns.len()
+                ),
+            ));
+        }
+        let mut s = State {
+            q: vec![0.0; n],
+            qd: vec![0.0; n],
+            qdd: vec![0.0; n],
+            tau: vec![0.0; n],
+        };
+        for ((k, j), v) in columns.iter().zip(values) {
+            let x: f64 = v
+                .parse()
+                .map_err(|_| bad(path, format!("line {}: `{v}` is not a number", line + 1)))?;
+            [&mut s.q, &mut s.qd, &mut s.qdd, &mut s.tau][*k][*j] = x;
+        }
+        states.push(s);
+    }
+    Ok(states)
+}
+
+fn read_json(path: &Path, text: &str, joints: &[String]) -> Result<Vec<State>, CliError> {
+    let v: serde_json::Value =
+        serde_json::from_str(text).map_err(|e| bad(path, format!("not valid JSON: {e}")))?;
+    if let Some(given) = v.get("joints") {
+        let given: Vec<String> = serde_json::from_value(given.clone())
+            .map_err(|e| bad(path, format!("`joints`: {e}")))?;
+        if given != joints {
+            return Err(bad(
+                path,
+                format!("`joints` is {given:?}; the model's order is {joints:?}"),
+            ));
+        }
+    }
+    let rows = v
+        .get("states")
+        .and_then(|s| s.as_array())
+        .ok_or_else(|| bad(path, "no `states` array".to_string()))?;
+    let n = joints.len();
+    let mut states = Vec::new();
+    for (i, r) in rows.iter().enumerate() {
+        let get = |key: &str, required: bool| -> Result<Vec<f64>, CliError> {
+            match r.get(key) {
+                None if !required => Ok(vec![0.0; n]),
+                None => Err(bad(path, format!("state {i}: no `{key}`"))),
+                Some(x) => {
+                    let v: Vec<f64> = serde_json::from_value(x.clone())
+                        .map_err(|e| bad(path, format!("state {i}: `{key}`: {e}")))?;
+                    if v.len() == n {
+                        Ok(v)
+                    } else {
+                        Err(bad(
+                            path,
+                            format!(
+                                "state {i}: `{key}` has {} values, the model has {n} joints",
+                                v.len()
+                            ),
+                        ))
+                    }
+                }
+            }
+        };
+        states.push(State {
+            q: get("q", true)?,
+            qd: get("qd", false)?,
+            qdd: get("qdd", false)?,
+            tau: get("tau", false)?,
+        });
+    }
+    Ok(states)
+}
+
+pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
+    let model = load(&opt.path, opt.format)?;
+    let engine: Box<dyn DynamicsEngine> = match opt.engine {
+        EngineChoice::Typed => Box::new(TypedEngine::new(&model)),
+        EngineChoice::Kdl => Box::new(KdlEngine::new(&model).map_err(CliError::Convert)?),
+        EngineChoice::Featherstone => {
+            Box::new(FeatherstoneEngine::new(&model).map_err(CliError::Convert)?)
+        }
+    };
+    let text = std::fs::read_to_string(&opt.states).map_err(|source| CliError::Model {
+        path: opt.states.clone(),
+        error: FormatError::Io {
+            path: opt.states.display().to_string(),
+            source,
+        },
+    })?;
+    let joints = joint_names(&model);
+    let states = if text.trim_start().starts_with('{') {
+        read_json(&opt.states, &text, &joints)?
+    } else {
+        read_csv(&opt.states, &text, &joints)?
+    };
+    let mut results: Vec<Vec<f64>> = Vec::with_capacity(states.len());
+    for (i, s) in states.iter().enumerate() {
+        let r = match opt.quantity {
+            Quantity::Tau => engine
+                .inverse_dynamics(&s.q, &s.qd, &s.qdd)
+                .map(|v| v.as_slice().to_vec()),
+            Quantity::G => engine.gravity(&s.q).map(|v| v.as_slice().to_vec()),
+            Quantity::C => engine.coriolis(&s.q, &s.qd).map(|v| v.as_slice().to_vec()),
+            Quantity::M => engine
+                .mass_matrix(&s.q)
+                .map(|m| m.transpose().as_slice().to_vec()),
+            Quantity::Fd => engine
+                .forward_dynamics(&s.q, &s.qd, &s.tau)
+                .map(|v| v.as_slice().to_vec()),
+        }
+        .map_err(|e| bad(&opt.states, format!("state {i}: {e}")))?;
+        results.push(r);
+    }
+    let name = format!("{:?}", opt.quantity).to_lowercase();
+    if opt.json {
+        let v = serde_json::json!({
+            "model": model.name,
+            "engine": engine.name(),
+            "quantity": name,
+            "joints": joints,
+            "layout": if opt.quantity == Quantity::M { "row-major dof×dof" } else { "one value per joint" },
+            "results": results,
+        });
+        writeln!(
+            out,
+            "{}",
+            serde_json::to_string_pretty(&v).unwrap_or_default()
+        )?;
+    } else {
+        let header: Vec<String> = if opt.quantity == Quantity::M {
+            joints
+                .iter()
+                .flat_map(|a| joints.iter().map(move |b| format!("M.{a}.{b}")))
+                .collect()
+        } else {
+            joints.iter().map(|j| format!("{name}.{j}")).collect()
+        };
+        writeln!(
+            out,
+            "# semdyn eval: {} engine on `{}`, SI units",
+            engine.name(),
+            model.name
+        )?;
+        writeln!(out, "{}", header.join(","))?;
+        for r in &results {
+            let cells: Vec<String> = r.iter().map(|x| format!("{x:e}")).collect();
+            writeln!(out, "{}", cells.join(","))?;
+        }
+    }
+    Ok(0)
+}
