@@ -1,9 +1,12 @@
 //! Rigid-body dynamics on the canonical model, written with the typed relations.
 
+pub mod aba;
+pub mod check;
+pub mod crba;
 pub mod engine;
-
-pub use engine::{DynamicsEngine, StateError, check_state};
+pub(crate) mod joints;
+pub mod regressor;
 pub mod rnea;
 
+pub use engine::{DynamicsEngine, StateError, check_state};
 pub use rnea::{TypedEngine, gravity_as_base_acceleration};
-pub mod check;

@@ -17,28 +17,14 @@
 //! role at one place (`as_parent`). Gravity enters through the one named
 //! constructor [`gravity_as_base_acceleration`].
 
-use nalgebra::{DMatrix, DVector, Rotation3, Vector3};
+use nalgebra::{DMatrix, DVector, Vector3};
 
 use super::engine::{DynamicsEngine, StateError, check_state};
+use super::joints::{JointTwist, LinkAcceleration, LinkTwist, at_rest, joints, relabel};
 use crate::model::merge::LinkRole;
 use crate::model::roles::{ParentLink, ThisLink};
-use crate::model::{DynamicsView, JointKind, Model};
-use crate::semantics::{
-    Acceleration, Frame, Inertia, MotionCoords, Net, Pose, PoseCoords, Twist, World, Wrench,
-};
-
-crate::tags! {
-    /// A child of [`ThisLink`] in the backward pass (the source of the reaction it
-    /// exerts on its parent).
-    link ChildLink = "child link";
-    /// The child link's frame at `q = 0`, fixed to the parent: the joint's zero.
-    frame JointZero on ParentLink;
-}
-
-/// The twist of link `L` relative to the world, at its origin, in its axes.
-type LinkTwist<L> = Twist<L, L, World, L>;
-/// The spatial acceleration of link `L` relative to the world, at its origin, in its axes.
-type LinkAcceleration<L> = Acceleration<L, L, World, L>;
+use crate::model::{DynamicsView, Model};
+use crate::semantics::{Acceleration, Inertia, MotionCoords, Net, Pose, Twist, World, Wrench};
 
 /// The base acceleration that puts gravity into the recursion: the fixed base
 /// accelerates at `−g` relative to a frame falling freely with gravity, so every
@@ -51,20 +37,6 @@ pub fn gravity_as_base_acceleration<L: LinkRole>(g: &Vector3<f64>) -> LinkAccele
     })
 }
 
-/// The joint's motion subspace: the twist of the child relative to the parent for a
-/// unit joint rate, at the child origin in child axes (the axis is fixed there).
-fn unit_joint_twist<P: LinkRole, C: LinkRole>(
-    kind: JointKind,
-    axis: &Vector3<f64>,
-) -> Twist<C, C, P, C> {
-    let (angular, linear) = if kind.is_rotational() {
-        (*axis, Vector3::zeros())
-    } else {
-        (Vector3::zeros(), *axis)
-    };
-    Twist::assume_from_raw(MotionCoords { angular, linear })
-}
-
 /// The joint acceleration `S·q̈`: `S` is constant in the child frame, so the joint
 /// adds no `Ṡ·q̇` term.
 fn joint_acceleration<P: LinkRole, C: LinkRole>(
@@ -72,34 +44,6 @@ fn joint_acceleration<P: LinkRole, C: LinkRole>(
     qdd: f64,
 ) -> Acceleration<C, C, P, C> {
     Acceleration::assume_from_raw(s.as_coords().scale(qdd))
-}
-
-/// The pose of the child frame in the parent at joint value `q`:
-/// `Xtree · Xj(q)`, a rotation about or a translation along the axis.
-fn child_in_parent<P: LinkRole, C: LinkRole>(
-    x_tree: &Pose<JointZero, P>,
-    kind: JointKind,
-    axis: &nalgebra::Unit<Vector3<f64>>,
-    q: f64,
-) -> Pose<C, P> {
-    let motion: Pose<C, JointZero> = Pose::assume_from_raw(if kind.is_rotational() {
-        PoseCoords {
-            rotation: Rotation3::from_axis_angle(axis, q),
-            translation: Vector3::zeros(),
-        }
-    } else {
-        PoseCoords {
-            rotation: Rotation3::identity(),
-            translation: axis.into_inner() * q,
-        }
-    });
-    relabel_pose(&x_tree.compose(&motion))
-}
-
-/// A stored pose read in other roles: the model's joint origin (the child frame at
-/// `q = 0`) as the joint's zero, and the composed pose as the child's.
-fn relabel_pose<A: Frame, B: Frame, C: Frame, D: Frame>(x: &Pose<A, B>) -> Pose<C, D> {
-    Pose::assume_from_raw(*x.as_coords())
 }
 
 /// One forward step: the child's twist and acceleration from its parent's, through
@@ -144,37 +88,46 @@ fn exerted_by<P: LinkRole, C: LinkRole>(balance: &Wrench<C, C, Net, C>) -> Wrenc
     Wrench::assume_from_raw(*balance.as_coords())
 }
 
-/// The one relabel of the loop: a body's values, stored in the child role while it
-/// was computed, read in the parent role by its children (and a child's reaction
-/// read by its parent as coming from "a child").
-fn as_parent<T: Relabel>(x: &T) -> T::AsParent {
-    x.relabel()
+/// The forward recursion's results, per body (index = body, the fixed root first):
+/// twist and spatial acceleration relative to the world, the body's pose in its
+/// parent, and its joint's motion subspace.
+pub(crate) struct ForwardPass {
+    pub(crate) v: Vec<LinkTwist<ThisLink>>,
+    pub(crate) a: Vec<LinkAcceleration<ThisLink>>,
+    pub(crate) x_cp: Vec<Pose<ThisLink, ParentLink>>,
+    pub(crate) s: Vec<JointTwist>,
 }
 
-trait Relabel {
-    type AsParent;
-    fn relabel(&self) -> Self::AsParent;
-}
-
-impl Relabel for LinkTwist<ThisLink> {
-    type AsParent = LinkTwist<ParentLink>;
-    fn relabel(&self) -> LinkTwist<ParentLink> {
-        Twist::assume_from_raw(*self.as_coords())
+/// The forward recursion from the fixed root (at rest, accelerating at −g) out to
+/// every body, one [`forward_step`] per joint.
+pub(crate) fn forward_pass(
+    view: &DynamicsView,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    g: &Vector3<f64>,
+) -> ForwardPass {
+    let (x_cp, s) = joints(view, q);
+    let n = x_cp.len();
+    let (v0, _) = at_rest::<ThisLink>();
+    let mut v: Vec<LinkTwist<ThisLink>> = Vec::with_capacity(n);
+    let mut a: Vec<LinkAcceleration<ThisLink>> = Vec::with_capacity(n);
+    v.push(v0);
+    a.push(gravity_as_base_acceleration(g));
+    for (i, b) in view.bodies().iter().enumerate().skip(1) {
+        let p = b.parent.unwrap_or(0);
+        let (vi, ai) = forward_step(
+            &x_cp[i].inverse(),
+            &relabel(&v[p]),
+            &relabel(&a[p]),
+            &s[i],
+            qd[i - 1],
+            qdd[i - 1],
+        );
+        v.push(vi);
+        a.push(ai);
     }
-}
-
-impl Relabel for LinkAcceleration<ThisLink> {
-    type AsParent = LinkAcceleration<ParentLink>;
-    fn relabel(&self) -> LinkAcceleration<ParentLink> {
-        Acceleration::assume_from_raw(*self.as_coords())
-    }
-}
-
-impl Relabel for Wrench<ParentLink, ParentLink, ThisLink, ParentLink> {
-    type AsParent = Wrench<ThisLink, ThisLink, ChildLink, ThisLink>;
-    fn relabel(&self) -> Wrench<ThisLink, ThisLink, ChildLink, ThisLink> {
-        Wrench::assume_from_raw(*self.as_coords())
-    }
+    ForwardPass { v, a, x_cp, s }
 }
 
 /// The typed engine for one model: fixed joints merged ([`DynamicsView`]), one body
@@ -182,8 +135,6 @@ impl Relabel for Wrench<ParentLink, ParentLink, ThisLink, ParentLink> {
 #[derive(Clone, Debug)]
 pub struct TypedEngine {
     view: DynamicsView,
-    /// Per body (index = body): `Xtree` as the pose of the joint's zero in the parent.
-    x_tree: Vec<Pose<JointZero, ParentLink>>,
 }
 
 impl TypedEngine {
@@ -203,13 +154,9 @@ impl TypedEngine {
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn new(model: &Model) -> TypedEngine {
-        let view = DynamicsView::new(model);
-        let x_tree = view
-            .bodies()
-            .iter()
-            .map(|b| relabel_pose(&b.x_tree))
-            .collect();
-        TypedEngine { view, x_tree }
+        TypedEngine {
+            view: DynamicsView::new(model),
+        }
     }
 
     /// The dynamics view the engine runs on.
@@ -221,36 +168,7 @@ impl TypedEngine {
     fn rnea(&self, q: &[f64], qd: &[f64], qdd: &[f64], g: &Vector3<f64>) -> DVector<f64> {
         let bodies = self.view.bodies();
         let n = bodies.len();
-        let mut v: Vec<LinkTwist<ThisLink>> = Vec::with_capacity(n);
-        let mut a: Vec<LinkAcceleration<ThisLink>> = Vec::with_capacity(n);
-        let mut x_cp: Vec<Pose<ThisLink, ParentLink>> = Vec::with_capacity(n);
-        let mut s: Vec<Twist<ThisLink, ThisLink, ParentLink, ThisLink>> = Vec::with_capacity(n);
-        // The fixed root: at rest, accelerating at −g (gravity).
-        // (The root is fixed to the world: its twist relative to the world is zero; it
-        // has no joint, so its motion subspace is empty.)
-        v.push(Twist::assume_from_raw(MotionCoords::zero()));
-        a.push(gravity_as_base_acceleration(g));
-        x_cp.push(Pose::assume_from_raw(PoseCoords::identity()));
-        s.push(Twist::assume_from_raw(MotionCoords::zero()));
-        for (i, b) in bodies.iter().enumerate().skip(1) {
-            let p = b.parent.unwrap_or(0);
-            let k = i - 1;
-            let xc: Pose<ThisLink, ParentLink> =
-                child_in_parent(&self.x_tree[i], b.kind, &b.axis, q[k]);
-            let si = unit_joint_twist::<ParentLink, ThisLink>(b.kind, &b.axis);
-            let (vi, ai) = forward_step(
-                &xc.inverse(),
-                &as_parent(&v[p]),
-                &as_parent(&a[p]),
-                &si,
-                qd[k],
-                qdd[k],
-            );
-            v.push(vi);
-            a.push(ai);
-            x_cp.push(xc);
-            s.push(si);
-        }
+        let ForwardPass { v, a, x_cp, s } = forward_pass(&self.view, q, qd, qdd, g);
         let net: Vec<Wrench<ThisLink, ThisLink, Net, ThisLink>> = bodies
             .iter()
             .zip(v.iter().zip(&a))
@@ -266,7 +184,7 @@ impl TypedEngine {
             tau[i - 1] = t;
             let p = bodies[i].parent.unwrap_or(0);
             // The parent sums its children's reactions as contributions (F1).
-            let r = as_parent(&on_parent).into_net();
+            let r = relabel(&on_parent).into_net();
             children[p] += r;
         }
         tau
@@ -304,25 +222,15 @@ impl DynamicsEngine for TypedEngine {
         Ok(self.rnea(q, qd, &zero, &Vector3::zeros()))
     }
 
-    /// Column `j` is the RNEA torque of a unit `q̈_j` with gravity and velocities off
-    /// (`n` passes; the composite-rigid-body algorithm is the fast path still to come).
+    /// The composite-rigid-body algorithm ([`crba`](super::crba)).
     fn mass_matrix(&self, q: &[f64]) -> Result<DMatrix<f64>, StateError> {
         check_state(self.dof(), &[q])?;
-        let n = self.dof();
-        let zero = vec![0.0; n];
-        let mut m = DMatrix::zeros(n, n);
-        let mut e = vec![0.0; n];
-        for j in 0..n {
-            e[j] = 1.0;
-            m.set_column(j, &self.rnea(q, &zero, &e, &Vector3::zeros()));
-            e[j] = 0.0;
-        }
-        // Symmetric by construction up to round-off; make it exactly so.
-        Ok((&m + m.transpose()) * 0.5)
+        Ok(super::crba::mass_matrix(&self.view, q))
     }
 
-    /// Solves `M·q̈ = τ − C·q̇ − g` by Cholesky; a mass matrix that is not positive
-    /// definite (a massless moving subtree) gives `StateError::NonFinite` at index 0.
+    /// The articulated-body algorithm ([`aba`](super::aba)); a moving subtree without
+    /// mass gives `StateError::NonFinite` naming the first joint whose `q̈` is not a
+    /// number.
     fn forward_dynamics(
         &self,
         q: &[f64],
@@ -330,15 +238,13 @@ impl DynamicsEngine for TypedEngine {
         tau: &[f64],
     ) -> Result<DVector<f64>, StateError> {
         check_state(self.dof(), &[q, qd, tau])?;
-        let zero = vec![0.0; self.dof()];
-        let bias = self.rnea(q, qd, &zero, &self.view.gravity);
-        let rhs = DVector::from_column_slice(tau) - bias;
-        let m = self.mass_matrix(q)?;
-        m.cholesky()
-            .map(|c| c.solve(&rhs))
-            .ok_or(StateError::NonFinite {
-                index: 0,
-                value: f64::NAN,
-            })
+        let qdd = super::aba::forward_dynamics(&self.view, q, qd, tau);
+        match qdd.iter().position(|x| !x.is_finite()) {
+            None => Ok(qdd),
+            Some(index) => Err(StateError::NonFinite {
+                index,
+                value: qdd[index],
+            }),
+        }
     }
 }

@@ -1,0 +1,108 @@
+//! The composite-rigid-body algorithm (Featherstone, *Rigid Body Dynamics
+//! Algorithms*, Table 6.2) on the [`DynamicsView`], every line a semantic operation.
+//!
+//! | line | typed operation | rules |
+//! |---|---|---|
+//! | `Xup_i = (Xtree · Xj(q))⁻¹` | `Pose` compose and inverse | X2 |
+//! | `I^c_λ += Xupᵀ·I^c_i·Xup` | `Inertia::transform_by`, `lump_into` with the frozen-subtree [`Rigid`] proof, `+` ([`lump`]) | I2 |
+//! | `F = I^c_i·S_i` | `Inertia::newton_euler` of the composite for a unit `q̈_i` from rest | I1 |
+//! | `H_ii = S_iᵀ·F` | `Twist::dot` ([`backward_step`] of the RNEA) | F4 |
+//! | `F ← Xupᵀ·F`, `H_ji = S_jᵀ·F` | `Wrench::reaction`, `transform_by`, `dot` ([`backward_step`] with the bodies above at rest) | F5, F3, F4 |
+//!
+//! Column `i` of `M(q)` is the joint force for `q̈ = e_i` from rest, gravity off. In
+//! that motion every joint inside the subtree rooted at body `i` has zero rate and
+//! zero acceleration, so the subtree moves as one rigid body with body `i`: its
+//! inertia is the composite `I^c_i`, and each child is lumped into its parent exactly
+//! like a fixed joint of the merge ([`lump`]). That premise is the one physical
+//! assertion of the algorithm, made once in `frozen_subtree_rigidity`. Outside the
+//! subtree every body is at rest and unaccelerated, so the wrench a joint `j` above `i`
+//! transmits is the one of joint `i` carried up the path: the RNEA's
+//! [`backward_step`] on bodies whose own Newton-Euler resultant is zero.
+//!
+//! The joint-kinematics helpers and the role relabels below are shared with
+//! [`aba`](super::aba) (crate-internal).
+
+use nalgebra::DMatrix;
+
+use super::joints::{at_rest, joints, relabel};
+use super::rnea::{backward_step, forward_step};
+use crate::model::DynamicsView;
+use crate::model::merge::lump;
+use crate::model::roles::{ParentLink, ThisLink};
+use crate::semantics::{Inertia, Net, Rigid, Wrench};
+
+#[allow(unsafe_code)]
+fn frozen_subtree_rigidity() -> Rigid<ThisLink, ParentLink> {
+    // SAFETY: the CRBA premise. The composite of a parent is used only for its own
+    // column of M(q) (q̈ = e_parent from rest, gravity off): in that motion every joint
+    // of the parent's subtree, this child's included, has zero rate and zero
+    // acceleration, so at the given q the child (with its subtree) moves as one rigid
+    // body with the parent.
+    unsafe { Rigid::assume() }
+}
+
+/// The joint-space mass matrix `M(q)` by the composite-rigid-body algorithm.
+///
+/// `q` is in the order of the view's bodies `1..` ([`DynamicsView::dof`] entries).
+/// The result is symmetric by construction (each off-diagonal entry is computed once).
+///
+/// # Panics
+///
+/// If `q` does not have [`DynamicsView::dof`] entries.
+///
+/// ```
+/// use semdyn::dynamics::crba::mass_matrix;
+/// use semdyn::model::DynamicsView;
+/// let model = semdyn::formats::urdf::read(r#"<robot name="p">
+///   <link name="base"/>
+///   <link name="arm"><inertial><origin xyz="0.5 0 0"/><mass value="2"/>
+///     <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+///   <joint name="j" type="continuous"><parent link="base"/><child link="arm"/>
+///     <axis xyz="0 1 0"/></joint></robot>"#)?;
+/// // A point mass of 2 kg at 0.5 m: m·l² = 0.5 kg·m².
+/// let m = mass_matrix(&DynamicsView::new(&model), &[0.3]);
+/// assert!((m[(0, 0)] - 0.5).abs() < 1e-15);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn mass_matrix(view: &DynamicsView, q: &[f64]) -> DMatrix<f64> {
+    let bodies = view.bodies();
+    let n = bodies.len();
+    let parent = |i: usize| bodies[i].parent.unwrap_or(0);
+    let (x_cp, s) = joints(view, q);
+    // Composites, leaves to root (bodies are stored parents first).
+    let mut composite: Vec<Inertia<ThisLink, ThisLink, ThisLink>> =
+        bodies.iter().map(|b| b.inertia).collect();
+    for i in (1..n).rev() {
+        let p = parent(i);
+        if p == 0 {
+            continue; // the fixed root has no column
+        }
+        let grown = lump(
+            &relabel(&composite[p]),
+            &composite[i],
+            &x_cp[i],
+            frozen_subtree_rigidity(),
+        );
+        composite[p] = relabel(&grown);
+    }
+    let mut m = DMatrix::zeros(n - 1, n - 1);
+    for i in 1..n {
+        let (v_p, a_p) = at_rest::<ParentLink>();
+        let (v, a) = forward_step(&x_cp[i].inverse(), &v_p, &a_p, &s[i], 0.0, 1.0);
+        let f: Wrench<ThisLink, ThisLink, Net, ThisLink> = composite[i].newton_euler(&v, &a);
+        let (h_ii, mut up) = backward_step(&f, &Wrench::zero(), &s[i], &x_cp[i]);
+        m[(i - 1, i - 1)] = h_ii;
+        let mut j = parent(i);
+        while j != 0 {
+            // Body j is at rest and unaccelerated: its resultant is zero, and the only
+            // wrench on it besides its joint's is the reaction carried up from i.
+            let (h_ji, next) =
+                backward_step(&Wrench::zero(), &relabel(&up).into_net(), &s[j], &x_cp[j]);
+            m[(i - 1, j - 1)] = h_ji;
+            m[(j - 1, i - 1)] = h_ji;
+            up = next;
+            j = parent(j);
+        }
+    }
+    m
+}

@@ -1,0 +1,163 @@
+//! What the typed algorithms share: the role markers of one joint, the joint's pose
+//! and motion subspace at `q`, and the one place stored values change role.
+//!
+//! Every algorithm walks the tree with values stored per body in the
+//! [`ThisLink`] role; a child reads its parent's values in the [`ParentLink`] role,
+//! and a parent reads its children's reactions as from [`ChildLink`]. The relabel is
+//! [`relabel`], implemented for exactly the values that cross a joint.
+
+use nalgebra::{Rotation3, Unit, Vector3};
+
+use crate::model::merge::LinkRole;
+use crate::model::roles::{ParentLink, ThisLink};
+use crate::model::{DynamicsView, JointKind};
+use crate::semantics::{
+    Acceleration, Frame, Inertia, MotionCoords, Pose, PoseCoords, Twist, World, Wrench,
+};
+
+crate::tags! {
+    /// A child of [`ThisLink`] in a backward pass (the source of the reaction it
+    /// exerts on its parent).
+    pub(crate) link ChildLink = "child link";
+    /// The child link's frame at `q = 0`, fixed to the parent: the joint's zero.
+    pub(crate) frame JointZero on ParentLink;
+}
+
+/// The twist of link `L` relative to the world, at its origin, in its axes.
+pub(crate) type LinkTwist<L> = Twist<L, L, World, L>;
+/// The spatial acceleration of link `L` relative to the world, at its origin, in its axes.
+pub(crate) type LinkAcceleration<L> = Acceleration<L, L, World, L>;
+/// A joint's motion subspace: the twist of [`ThisLink`] relative to [`ParentLink`]
+/// for a unit rate, at this link's origin in its axes.
+pub(crate) type JointTwist = Twist<ThisLink, ThisLink, ParentLink, ThisLink>;
+
+/// The joint's motion subspace `S`: the twist of the child relative to the parent
+/// for a unit joint rate, at the child origin in child axes (the axis is fixed there).
+pub(crate) fn unit_joint_twist<P: LinkRole, C: LinkRole>(
+    kind: JointKind,
+    axis: &Vector3<f64>,
+) -> Twist<C, C, P, C> {
+    let (angular, linear) = if kind.is_rotational() {
+        (*axis, Vector3::zeros())
+    } else {
+        (Vector3::zeros(), *axis)
+    };
+    Twist::assume_from_raw(MotionCoords { angular, linear })
+}
+
+/// The pose of the child frame in the parent at joint value `q`: `Xtree · Xj(q)`, a
+/// rotation about or a translation along the axis.
+pub(crate) fn child_in_parent<P: LinkRole, C: LinkRole>(
+    x_tree: &Pose<JointZero, P>,
+    kind: JointKind,
+    axis: &Unit<Vector3<f64>>,
+    q: f64,
+) -> Pose<C, P> {
+    let motion: Pose<C, JointZero> = Pose::assume_from_raw(if kind.is_rotational() {
+        PoseCoords {
+            rotation: Rotation3::from_axis_angle(axis, q),
+            translation: Vector3::zeros(),
+        }
+    } else {
+        PoseCoords {
+            rotation: Rotation3::identity(),
+            translation: axis.into_inner() * q,
+        }
+    });
+    relabel_pose(&x_tree.compose(&motion))
+}
+
+/// A stored pose read in other roles: the model's joint origin (the child frame at
+/// `q = 0`) as the joint's zero, and the composed pose as the child's.
+fn relabel_pose<A: Frame, B: Frame, C: Frame, D: Frame>(x: &Pose<A, B>) -> Pose<C, D> {
+    Pose::assume_from_raw(*x.as_coords())
+}
+
+/// Every body's joint at `q`, root included (identity pose, empty subspace): the pose
+/// of the body in its parent and the motion subspace.
+pub(crate) fn joints(
+    view: &DynamicsView,
+    q: &[f64],
+) -> (Vec<Pose<ThisLink, ParentLink>>, Vec<JointTwist>) {
+    let bodies = view.bodies();
+    assert_eq!(
+        q.len(),
+        view.dof(),
+        "q has {} entries, the model {} degrees of freedom",
+        q.len(),
+        view.dof()
+    );
+    let mut x_cp = Vec::with_capacity(bodies.len());
+    let mut s = Vec::with_capacity(bodies.len());
+    x_cp.push(Pose::assume_from_raw(PoseCoords::identity()));
+    s.push(Twist::assume_from_raw(MotionCoords::zero()));
+    for (b, qk) in bodies.iter().skip(1).zip(q) {
+        let zero: Pose<JointZero, ParentLink> = relabel_pose(&b.x_tree);
+        x_cp.push(child_in_parent(&zero, b.kind, &b.axis, *qk));
+        s.push(unit_joint_twist::<ParentLink, ThisLink>(b.kind, &b.axis));
+    }
+    (x_cp, s)
+}
+
+/// A link at rest relative to the world and not accelerating: the fixed root with
+/// gravity off, and every body outside the moving subtree of a mass-matrix column.
+pub(crate) fn at_rest<L: LinkRole>() -> (LinkTwist<L>, LinkAcceleration<L>) {
+    (
+        Twist::assume_from_raw(MotionCoords::zero()),
+        Acceleration::assume_from_raw(MotionCoords::zero()),
+    )
+}
+
+/// The one relabel of the loops: a body's values, stored in one role while it was
+/// computed, read in the other role by the body it is passed to.
+pub(crate) fn relabel<T: Relabel>(x: &T) -> T::Relabelled {
+    x.relabel()
+}
+
+/// A stored value that changes role between the two ends of a joint (see [`relabel`]).
+pub(crate) trait Relabel {
+    /// The same value in the other role.
+    type Relabelled;
+    /// The same coordinates, in the other role.
+    fn relabel(&self) -> Self::Relabelled;
+}
+
+/// A link's twist, read by its children as their parent's.
+impl Relabel for LinkTwist<ThisLink> {
+    type Relabelled = LinkTwist<ParentLink>;
+    fn relabel(&self) -> LinkTwist<ParentLink> {
+        Twist::assume_from_raw(*self.as_coords())
+    }
+}
+
+/// A link's acceleration, read by its children as their parent's.
+impl Relabel for LinkAcceleration<ThisLink> {
+    type Relabelled = LinkAcceleration<ParentLink>;
+    fn relabel(&self) -> LinkAcceleration<ParentLink> {
+        Acceleration::assume_from_raw(*self.as_coords())
+    }
+}
+
+/// A child's reaction on its parent, read by the parent as coming from "a child".
+impl Relabel for Wrench<ParentLink, ParentLink, ThisLink, ParentLink> {
+    type Relabelled = Wrench<ThisLink, ThisLink, ChildLink, ThisLink>;
+    fn relabel(&self) -> Wrench<ThisLink, ThisLink, ChildLink, ThisLink> {
+        Wrench::assume_from_raw(*self.as_coords())
+    }
+}
+
+/// A composite stored at a body, read as the parent's by the child lumped into it.
+impl Relabel for Inertia<ThisLink, ThisLink, ThisLink> {
+    type Relabelled = Inertia<ParentLink, ParentLink, ParentLink>;
+    fn relabel(&self) -> Inertia<ParentLink, ParentLink, ParentLink> {
+        Inertia::assume_from_raw(*self.as_coords())
+    }
+}
+
+/// The grown composite of the parent, stored back at the parent body.
+impl Relabel for Inertia<ParentLink, ParentLink, ParentLink> {
+    type Relabelled = Inertia<ThisLink, ThisLink, ThisLink>;
+    fn relabel(&self) -> Inertia<ThisLink, ThisLink, ThisLink> {
+        Inertia::assume_from_raw(*self.as_coords())
+    }
+}
