@@ -199,9 +199,10 @@ impl CrossCheck {
 }
 
 /// Runs `engines` (the first is the reference) on `states` seeded random states of
-/// `model`: τ, g, M and FD compared engine by engine; and for every engine the
+/// `model`: τ, g, M and FD compared engine by engine; for every engine the
 /// identities M = Mᵀ positive definite, FD(q, q̇, τ(q̈)) = q̈, τ = M·q̈ + C·q̇ + g,
-/// and g equal to the independent subtree-CoM statics. `progress(k)` is called after
+/// and g equal to the independent subtree-CoM statics; and τ = Y·π with the
+/// inertial-parameter regressor against the reference engine. `progress(k)` is called after
 /// state `k`.
 pub fn cross_check(
     model: &Model,
@@ -224,6 +225,7 @@ pub fn cross_check(
             }
         }
     };
+    let pi = super::regressor::parameters(&view);
     let mut sampler = Sampler::new(seed);
     for k in 0..states {
         let s = sampler.state(model, bounds);
@@ -268,6 +270,12 @@ pub fn cross_check(
             // Engine against the reference.
             match &reference {
                 None => {
+                    // The regressor identity τ = Y·π against the reference engine.
+                    let i = row(&mut rows, "tau = Y pi", "regressor");
+                    match super::regressor::regressor(&view, &s.q, &s.qd, &s.qdd) {
+                        Ok(y) => rows[i].vector(&(y * &pi), &tau),
+                        Err(_) => rows[i].record(0, 0.0, f64::INFINITY),
+                    }
                     let fd = fd.unwrap_or_else(|_| DVector::from_element(dof, f64::NAN));
                     reference = Some((tau, g, m, fd));
                 }
