@@ -539,11 +539,13 @@ fn extents(model: &Model, out: &mut Out) {
             .map(|e| distance_to_segment(&com, e))
             .fold(f64::INFINITY, f64::min);
         // Half the link length, and at least 4 cm: wrist links carry their CoM a few
-        // centimetres behind the joint without being wrong.
+        // centimetres behind the joint without being wrong. Info only: a link's body
+        // can reach beyond the segment between its joints (Panda link 3); the
+        // geometry box and the reference model are the stronger evidence.
         if distance > (0.5 * length).max(0.04) {
             out.push(
                 check::COM_INSIDE,
-                Severity::Warning,
+                Severity::Info,
                 name,
                 format!(
                     "link `{name}`: CoM ({:.4}, {:.4}, {:.4}) m is {:.4} m from the line to its child joint{} ({:.4} m long): in the wrong frame?",
