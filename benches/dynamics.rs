@@ -1,0 +1,51 @@
+//! Criterion benchmarks of the engines: RNEA, g, CRBA and ABA on the youBot store
+//! model (5 DoF) and the stripped Panda (7 DoF), for the typed engine and the two
+//! convention engines. Run: `cargo bench --bench dynamics`.
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use semdyn::conventions::featherstone::FeatherstoneEngine;
+use semdyn::conventions::kdl::KdlEngine;
+use semdyn::dynamics::check::{Sampler, StateBounds};
+use semdyn::dynamics::{DynamicsEngine, TypedEngine};
+
+fn bench(c: &mut Criterion) {
+    for (label, file) in [
+        ("youbot5", "models/youbot/store.urdf"),
+        ("panda7", "models/panda7.urdf"),
+    ] {
+        let model = semdyn::formats::read(&Path::new(env!("CARGO_MANIFEST_DIR")).join(file), None)
+            .expect("model");
+        let engines: Vec<Box<dyn DynamicsEngine>> = vec![
+            Box::new(TypedEngine::new(&model)),
+            Box::new(KdlEngine::new(&model).expect("chain")),
+            Box::new(FeatherstoneEngine::new(&model).expect("tree")),
+        ];
+        let s = Sampler::new(3).state(&model, &StateBounds::default());
+        let tau: Vec<f64> = engines[0]
+            .inverse_dynamics(&s.q, &s.qd, &s.qdd)
+            .expect("state")
+            .as_slice()
+            .to_vec();
+        for e in &engines {
+            let name = e.name();
+            c.bench_function(&format!("{label}/rnea/{name}"), |b| {
+                b.iter(|| e.inverse_dynamics(black_box(&s.q), black_box(&s.qd), black_box(&s.qdd)))
+            });
+            c.bench_function(&format!("{label}/gravity/{name}"), |b| {
+                b.iter(|| e.gravity(black_box(&s.q)))
+            });
+            c.bench_function(&format!("{label}/mass_matrix/{name}"), |b| {
+                b.iter(|| e.mass_matrix(black_box(&s.q)))
+            });
+            c.bench_function(&format!("{label}/forward_dynamics/{name}"), |b| {
+                b.iter(|| e.forward_dynamics(black_box(&s.q), black_box(&s.qd), black_box(&tau)))
+            });
+        }
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
