@@ -31,16 +31,16 @@ fn bench(c: &mut Criterion) {
             .to_vec();
         for e in &engines {
             let name = e.name();
-            c.bench_function(&format!("{label}/rnea/{name}"), |b| {
+            let _ = c.bench_function(&format!("{label}/rnea/{name}"), |b| {
                 b.iter(|| e.inverse_dynamics(black_box(&s.q), black_box(&s.qd), black_box(&s.qdd)))
             });
-            c.bench_function(&format!("{label}/gravity/{name}"), |b| {
+            let _ = c.bench_function(&format!("{label}/gravity/{name}"), |b| {
                 b.iter(|| e.gravity(black_box(&s.q)))
             });
-            c.bench_function(&format!("{label}/mass_matrix/{name}"), |b| {
+            let _ = c.bench_function(&format!("{label}/mass_matrix/{name}"), |b| {
                 b.iter(|| e.mass_matrix(black_box(&s.q)))
             });
-            c.bench_function(&format!("{label}/forward_dynamics/{name}"), |b| {
+            let _ = c.bench_function(&format!("{label}/forward_dynamics/{name}"), |b| {
                 b.iter(|| e.forward_dynamics(black_box(&s.q), black_box(&s.qd), black_box(&tau)))
             });
         }
