@@ -10,18 +10,11 @@ use semdyn::dynamics::{DynamicsEngine, TypedEngine};
 use semdyn::formats::read;
 use semdyn::model::{DynamicsView, Inertial, Model};
 
-/// A small deterministic generator (no dependency): uniform in [−1, 1).
-struct Lcg(u64);
+/// Uniform values in [−scale, scale) from the check's seeded generator.
+struct Lcg(semdyn::dynamics::check::Sampler);
 impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
     fn vec(&mut self, n: usize, scale: f64) -> Vec<f64> {
-        (0..n).map(|_| self.next() * scale).collect()
+        (0..n).map(|_| self.0.uniform(-scale, scale)).collect()
     }
 }
 
@@ -80,7 +73,9 @@ fn y_times_pi_is_inverse_dynamics_on_every_model() {
         let n = view.dof();
         let pi = parameters(&view);
         assert_eq!(pi.len(), PARAMETERS_PER_BODY * n);
-        let mut rng = Lcg(0x5eed_0000 + n as u64);
+        let mut rng = Lcg(semdyn::dynamics::check::Sampler::new(
+            0x5eed_0000 + n as u64,
+        ));
         for trial in 0..30 {
             let (q, qd, qdd) = state(&mut rng, n);
             let y = regressor(&view, &q, &qd, &qdd).expect("state");
@@ -107,7 +102,7 @@ fn at_rest_y_times_pi_is_gravity() {
         let n = view.dof();
         let pi = parameters(&view);
         let zero = vec![0.0; n];
-        let mut rng = Lcg(0x9a_0000 + n as u64);
+        let mut rng = Lcg(semdyn::dynamics::check::Sampler::new(0x9a_0000 + n as u64));
         for trial in 0..30 {
             let q = rng.vec(n, std::f64::consts::PI);
             let got = regressor(&view, &q, &zero, &zero).expect("state") * &pi;
@@ -141,7 +136,7 @@ fn pendulum_columns_match_the_closed_form() {
     let g0 = -view.gravity.z;
     assert!((view.gravity - Vector3::new(0.0, 0.0, -g0)).norm() == 0.0 && g0 > 9.0);
     let engine = TypedEngine::new(&model);
-    let mut rng = Lcg(7);
+    let mut rng = Lcg(semdyn::dynamics::check::Sampler::new(7));
     for _ in 0..30 {
         let (q, qd, qdd) = state(&mut rng, 1);
         let y = regressor(&view, &q, &qd, &qdd).expect("state");
@@ -172,7 +167,7 @@ fn the_mass_column_is_the_exact_sensitivity_to_a_body_mass() {
         let view = DynamicsView::new(&model);
         let engine = TypedEngine::new(&model);
         let n = view.dof();
-        let mut rng = Lcg(0xd3_0000 + n as u64);
+        let mut rng = Lcg(semdyn::dynamics::check::Sampler::new(0xd3_0000 + n as u64));
         for body in 1..=n {
             let mut heavier = model.clone();
             let link = view.bodies()[body].link;

@@ -17,18 +17,11 @@ fn engine(file: &str) -> (semdyn::model::Model, TypedEngine) {
     (m, e)
 }
 
-/// A small deterministic generator (no dependency): uniform in [−1, 1).
-struct Lcg(u64);
+/// Uniform values in [−scale, scale) from the check's seeded generator.
+struct Lcg(semdyn::dynamics::check::Sampler);
 impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
     fn vec(&mut self, n: usize, scale: f64) -> Vec<f64> {
-        (0..n).map(|_| self.next() * scale).collect()
+        (0..n).map(|_| self.0.uniform(-scale, scale)).collect()
     }
 }
 
@@ -63,7 +56,7 @@ fn store_gravity_matches_the_statics_and_facts() {
 
 #[test]
 fn identities_hold_on_random_states_for_every_shipped_urdf() {
-    let mut rng = Lcg(7);
+    let mut rng = Lcg(semdyn::dynamics::check::Sampler::new(7));
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
     for file in [
         "models/youbot/store.urdf",
