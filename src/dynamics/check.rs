@@ -303,3 +303,12 @@ pub fn cross_check(
         rows,
     }
 }
+
+/// The state checks of every engine, for benchmarks that time an untyped twin with
+/// the same work (panics instead of returning the error).
+#[doc(hidden)]
+pub fn check_state_for_bench(dof: usize, vectors: &[&[f64]]) {
+    if let Err(e) = super::engine::check_state(dof, vectors) {
+        panic!("{e}");
+    }
+}
