@@ -5,6 +5,7 @@ pub mod check;
 pub mod crba;
 pub mod engine;
 pub(crate) mod joints;
+pub mod kinematics;
 pub mod regressor;
 pub mod rnea;
 

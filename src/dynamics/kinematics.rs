@@ -1,0 +1,294 @@
+//! Typed forward kinematics and geometric Jacobians on the [`DynamicsView`].
+//!
+//! # Frames
+//!
+//! - The root body is fixed, and its frame is taken as [`World`]: every pose here is
+//!   relative to the root frame, every "world" axis is a root-frame axis. Gravity
+//!   ([`DynamicsView::gravity`]) is given in the same axes.
+//! - Body `i` (index into [`DynamicsView::bodies`], `0` the root) carries its frame
+//!   in the [`ThisLink`] role; [`body_poses`] gives `Pose<ThisLink, World>` for each.
+//! - A source link folded into a body by a fixed joint is a [`SourceLink`] placed in
+//!   the body ([`DynamicsView::placement`]); a named frame is an [`AttachedFrame`]
+//!   ([`DynamicsView::frame_placement`]).
+//!
+//! # Jacobians
+//!
+//! Both Jacobians are `6 × dof` matrices, column `j` for `q[j]` (body `j + 1`),
+//! **angular rows first** (rows 0–2: ω, rows 3–5: the velocity of the body point at
+//! the body origin), the Featherstone / [`MotionCoords`] layout. Pinocchio and KDL
+//! put the linear part first: swap the two row blocks to compare. Columns of joints
+//! not on the path from the root to the body are zero.
+//!
+//! | here | twist | Pinocchio | KDL |
+//! |---|---|---|---|
+//! | [`body_jacobian`] | `Twist(body origin \| body, World, [body])` | `LOCAL` | `ChainJntToJacSolver` followed by `changeBase(R_tipᵀ)` |
+//! | [`world_jacobian`] | `Twist(body origin \| body, World, [World])` | `LOCAL_WORLD_ALIGNED` | `ChainJntToJacSolver` (reference point at the tip, base axes) |
+//!
+//! Pinocchio's `WORLD` (reference point at the world origin) is not provided.
+//!
+//! Each column is typed: the joint's motion subspace `S_k`, the twist of body `k`
+//! relative to its parent at body `k`'s origin in its axes
+//! (`Twist<ThisLink, ThisLink, ParentLink, ThisLink>`), moved to the target body's
+//! origin and axes by the pose of body `k` in the target ([`Twist::transform_by`],
+//! rule T5, giving a [`BodyColumn`]); the world Jacobian then re-expresses it in the
+//! world axes ([`Twist::express_in`], T5, giving a [`WorldColumn`]). `J·q̇` is the sum of the joint twists along
+//! the chain (T2), the twist of the target body relative to the world.
+
+use nalgebra::DMatrix;
+
+use super::engine::{StateError, check_state};
+use super::joints::{JointTwist, Relabel, joints, relabel};
+use crate::model::roles::{AttachedFrame, ParentLink, SourceLink, ThisLink};
+use crate::model::{BodyId, DynamicsView, Model};
+use crate::semantics::{MotionCoords, Pose, PoseCoords, Twist, World};
+
+crate::tags! {
+    /// The body a Jacobian is taken for: its origin is the reference point, its axes
+    /// the basis of [`body_jacobian`].
+    pub link Target = "Jacobian target body";
+}
+
+/// The pose of link `L` relative to the world (the fixed root frame).
+pub type WorldPose<L> = Pose<L, World>;
+
+/// One typed Jacobian column in the target body's axes: the twist of a body on the
+/// path relative to its parent, for a unit rate of its joint, at the target origin.
+pub type BodyColumn = Twist<Target, ThisLink, ParentLink, Target>;
+
+/// One typed Jacobian column in the world axes, at the target origin.
+pub type WorldColumn = Twist<Target, ThisLink, ParentLink, World>;
+
+/// Why a kinematic query was refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum KinematicsError {
+    /// The joint state is not valid for the model.
+    #[error(transparent)]
+    State(#[from] StateError),
+    /// No link has this name.
+    #[error("no link named `{0}` in the model")]
+    UnknownLink(String),
+    /// No named frame has this name.
+    #[error("no frame named `{0}` in the model")]
+    UnknownFrame(String),
+}
+
+/// A body's world pose, read by its children as their parent's.
+impl Relabel for WorldPose<ThisLink> {
+    type Relabelled = WorldPose<ParentLink>;
+    fn relabel(&self) -> WorldPose<ParentLink> {
+        Pose::assume_from_raw(*self.as_coords())
+    }
+}
+
+/// The target body's stored world pose, read as the [`Target`]'s.
+fn as_target(x: &WorldPose<ThisLink>) -> WorldPose<Target> {
+    Pose::assume_from_raw(*x.as_coords())
+}
+
+/// The pose of every body frame relative to the world at `q` (index = body, the root
+/// first, its pose the identity since its frame is taken as [`World`]): each body's
+/// pose is its parent's composed with the joint's, `X_W,i = X_W,p · X_p,i(q)` (X2, matrix
+/// order).
+///
+/// ```
+/// use semdyn::dynamics::kinematics::body_poses;
+/// use semdyn::model::DynamicsView;
+/// let model = semdyn::formats::urdf::read(r#"<robot name="p">
+///   <link name="base"/><link name="arm"/>
+///   <joint name="j" type="prismatic"><parent link="base"/><child link="arm"/>
+///     <origin xyz="0 0 1"/><axis xyz="1 0 0"/></joint></robot>"#)?;
+/// let view = DynamicsView::new(&model);
+/// let poses = body_poses(&view, &[0.25])?;
+/// assert_eq!(poses[1].as_coords().translation, nalgebra::Vector3::new(0.25, 0.0, 1.0));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn body_poses(view: &DynamicsView, q: &[f64]) -> Result<Vec<WorldPose<ThisLink>>, StateError> {
+    check_state(view.dof(), &[q])?;
+    let (x_pc, _) = joints(view, q);
+    let mut poses: Vec<WorldPose<ThisLink>> = Vec::with_capacity(x_pc.len());
+    // The root frame is the world frame.
+    poses.push(Pose::assume_from_raw(PoseCoords::identity()));
+    for (i, b) in view.bodies().iter().enumerate().skip(1) {
+        let parent: WorldPose<ParentLink> = relabel(&poses[b.parent.unwrap_or(0)]);
+        poses.push(parent.compose(&x_pc[i]));
+    }
+    Ok(poses)
+}
+
+/// The pose of the source link named `link` relative to the world at `q`: its body's
+/// world pose composed with its placement in the body (a link merged by a fixed
+/// joint sits at a fixed pose in its body).
+pub fn link_pose(
+    model: &Model,
+    view: &DynamicsView,
+    q: &[f64],
+    link: &str,
+) -> Result<WorldPose<SourceLink>, KinematicsError> {
+    let id = model
+        .link_id(link)
+        .ok_or_else(|| KinematicsError::UnknownLink(link.to_owned()))?;
+    let poses = body_poses(view, q)?;
+    let placement = view.placement(id);
+    Ok(poses[placement.body].compose(&placement.pose))
+}
+
+/// The pose of the named frame `frame` (a tool point, a sensor, a KDL tip) relative
+/// to the world at `q`.
+pub fn frame_pose(
+    model: &Model,
+    view: &DynamicsView,
+    q: &[f64],
+    frame: &str,
+) -> Result<WorldPose<AttachedFrame>, KinematicsError> {
+    let named = model
+        .frames()
+        .iter()
+        .find(|f| f.name == frame)
+        .ok_or_else(|| KinematicsError::UnknownFrame(frame.to_owned()))?;
+    let poses = body_poses(view, q)?;
+    let (body, in_body) = view.frame_placement(named);
+    Ok(poses[body].compose(&in_body))
+}
+
+/// The typed columns of the body Jacobian of `body`, with the target's world pose:
+/// `(q index, S_k moved to the target origin in target axes)` for every joint on the
+/// path from the root, the body's own first.
+fn body_columns(
+    view: &DynamicsView,
+    q: &[f64],
+    body: BodyId,
+) -> Result<(WorldPose<Target>, Vec<(usize, BodyColumn)>), StateError> {
+    let n = view.bodies().len();
+    assert!(
+        body < n,
+        "body {body} out of range: the view has {n} bodies"
+    );
+    let poses = body_poses(view, q)?;
+    let (_, s): (_, Vec<JointTwist>) = joints(view, q);
+    let target = as_target(&poses[body]);
+    let world_in_target: Pose<World, Target> = target.inverse();
+    let mut columns = Vec::new();
+    let mut k = body;
+    while let Some(parent) = view.bodies()[k].parent {
+        let k_in_target: Pose<ThisLink, Target> = world_in_target.compose(&poses[k]);
+        columns.push((k - 1, s[k].transform_by(&k_in_target)));
+        k = parent;
+    }
+    Ok((target, columns))
+}
+
+fn write_column(jac: &mut DMatrix<f64>, j: usize, c: &MotionCoords<f64>) {
+    for r in 0..3 {
+        jac[(r, j)] = c.angular[r];
+        jac[(r + 3, j)] = c.linear[r];
+    }
+}
+
+/// The body Jacobian of `body` (Pinocchio `LOCAL`): `6 × dof`, angular rows first,
+/// `J·q̇` = the twist of the body relative to the world at the body origin in body
+/// axes, `Twist(body | body, World, [body])`. Column `j` is joint `j`'s motion
+/// subspace moved to the body frame (T5), zero for joints not on the path.
+///
+/// # Panics
+///
+/// If `body` is not a body of `view` (`body ≥ view.bodies().len()`).
+///
+/// ```
+/// use semdyn::dynamics::kinematics::body_jacobian;
+/// use semdyn::model::DynamicsView;
+/// let model = semdyn::formats::urdf::read(r#"<robot name="p">
+///   <link name="base"/><link name="arm"/>
+///   <joint name="j" type="continuous"><parent link="base"/><child link="arm"/>
+///     <axis xyz="0 0 1"/></joint></robot>"#)?;
+/// let j = body_jacobian(&DynamicsView::new(&model), &[0.3], 1)?;
+/// assert_eq!(j.column(0).as_slice(), &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn body_jacobian(
+    view: &DynamicsView,
+    q: &[f64],
+    body: BodyId,
+) -> Result<DMatrix<f64>, StateError> {
+    let (_, columns) = body_columns(view, q, body)?;
+    let mut jac = DMatrix::zeros(6, view.dof());
+    for (j, c) in &columns {
+        write_column(&mut jac, *j, c.as_coords());
+    }
+    Ok(jac)
+}
+
+/// The world-aligned Jacobian of `body` (Pinocchio `LOCAL_WORLD_ALIGNED`; KDL's
+/// `ChainJntToJacSolver` for a chain whose tip is this body's frame): `6 × dof`,
+/// angular rows first, `J·q̇` = the twist of the body relative to the world at the
+/// body origin in world axes, `Twist(body | body, World, [World])`.
+///
+/// # Panics
+///
+/// If `body` is not a body of `view`.
+pub fn world_jacobian(
+    view: &DynamicsView,
+    q: &[f64],
+    body: BodyId,
+) -> Result<DMatrix<f64>, StateError> {
+    let (target, columns) = body_columns(view, q, body)?;
+    let r = target.orientation();
+    let mut jac = DMatrix::zeros(6, view.dof());
+    for (j, c) in &columns {
+        let in_world: WorldColumn = c.express_in(&r);
+        write_column(&mut jac, *j, in_world.as_coords());
+    }
+    Ok(jac)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::rnea::forward_pass;
+    use nalgebra::{DVector, Vector3};
+
+    #[test]
+    fn jacobian_times_rates_is_the_forward_pass_twist() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+        };
+        let mut checked = 0;
+        for name in [
+            "panda7.urdf",
+            "synthetic/tree.urdf",
+            "synthetic/prismatic.urdf",
+            "synthetic/negative_tilted_axes.urdf",
+            "youbot/store_gripper.urdf",
+        ] {
+            let model = crate::formats::read(&dir.join(name), None).unwrap();
+            let view = DynamicsView::new(&model);
+            let dof = view.dof();
+            for _ in 0..5 {
+                let q: Vec<f64> = (0..dof).map(|_| next()).collect();
+                let qd: Vec<f64> = (0..dof).map(|_| next()).collect();
+                let zero = vec![0.0; dof];
+                let pass = forward_pass(&view, &q, &qd, &zero, &Vector3::zeros());
+                let poses = body_poses(&view, &q).unwrap();
+                for (b, v) in pass.v.iter().enumerate() {
+                    let jv = body_jacobian(&view, &q, b).unwrap() * DVector::from_row_slice(&qd);
+                    let c = v.as_coords();
+                    let err = (jv.fixed_rows::<3>(0) - c.angular).norm()
+                        + (jv.fixed_rows::<3>(3) - c.linear).norm();
+                    assert!(err < 1e-12, "{name} body {b}: {err}");
+                    let wv = world_jacobian(&view, &q, b).unwrap() * DVector::from_row_slice(&qd);
+                    let r = poses[b].as_coords().rotation;
+                    let err = (wv.fixed_rows::<3>(0) - r * c.angular).norm()
+                        + (wv.fixed_rows::<3>(3) - r * c.linear).norm();
+                    assert!(err < 1e-12, "{name} body {b} (world): {err}");
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 50);
+    }
+}
