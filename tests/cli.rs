@@ -280,6 +280,43 @@ fn eval_gives_the_same_numbers_from_csv_and_json_and_every_engine() {
             );
         }
     }
+    // The world-aligned Jacobian of planar2's link2 at its origin: the shoulder column
+    // moves the elbow at l1·q̇1 perpendicular to link 1, the elbow column not at all.
+    let planar = dir.join("planar.csv");
+    std::fs::write(&planar, "q.shoulder,q.elbow\n0.3,0.5\n").expect("write");
+    let (code, out, err) = semdyn_code(&[
+        "eval",
+        "models/synthetic/planar2.urdf",
+        "--states",
+        planar.to_str().expect("utf-8"),
+        "--quantity",
+        "j-world",
+        "--link",
+        "link2",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    let j: Vec<Vec<f64>> = serde_json::from_value(v["results"].clone()).expect("results");
+    // Rows ωx ωy ωz vx vy vz, columns shoulder, elbow (row-major).
+    let (l1, q1) = (0.5_f64, 0.3_f64);
+    let expected = [
+        0.0,
+        0.0,
+        1.0,
+        1.0,
+        0.0,
+        0.0,
+        -l1 * q1.sin(),
+        0.0,
+        0.0,
+        0.0,
+        -l1 * q1.cos(),
+        0.0,
+    ];
+    for (a, b) in j[0].iter().zip(expected) {
+        assert!((a - b).abs() < 1e-12, "{:?}", j[0]);
+    }
     let bad = dir.join("bad.csv");
     std::fs::write(&bad, "q.arm_joint_1\n0\n").expect("write");
     let (code, _, err) = semdyn_code(&[

@@ -44,6 +44,11 @@ pub enum Quantity {
     M,
     /// Forward dynamics q̈(q, q̇, τ).
     Fd,
+    /// The Jacobian of `--link`'s body, at the body origin in world axes (Pinocchio
+    /// LOCAL_WORLD_ALIGNED), 6×dof row-major, angular rows first (typed engine).
+    JWorld,
+    /// The same at the body origin in body axes (Pinocchio LOCAL).
+    JBody,
 }
 
 pub struct Options {
@@ -53,6 +58,7 @@ pub struct Options {
     pub engine: EngineChoice,
     pub quantity: Quantity,
     pub json: bool,
+    pub link: Option<String>,
 }
 
 #[derive(Default, Clone)]
@@ -221,6 +227,22 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
     } else {
         read_csv(&opt.states, &text, &joints)?
     };
+    let view = semdyn::model::DynamicsView::new(&model);
+    let jacobian_body = match opt.quantity {
+        Quantity::JWorld | Quantity::JBody => {
+            let name = opt.link.as_deref().ok_or_else(|| {
+                bad(
+                    &opt.states,
+                    "a Jacobian needs --link <link name>".to_string(),
+                )
+            })?;
+            let id = model
+                .link_id(name)
+                .ok_or_else(|| bad(&opt.states, format!("the model has no link `{name}`")))?;
+            Some(view.placement(id).body)
+        }
+        _ => None,
+    };
     let mut results: Vec<Vec<f64>> = Vec::with_capacity(states.len());
     for (i, s) in states.iter().enumerate() {
         let r = match opt.quantity {
@@ -235,6 +257,16 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             Quantity::Fd => engine
                 .forward_dynamics(&s.q, &s.qd, &s.tau)
                 .map(|v| v.as_slice().to_vec()),
+            Quantity::JWorld => semdyn::dynamics::kinematics::world_jacobian(
+                &view,
+                &s.q,
+                jacobian_body.unwrap_or(0),
+            )
+            .map(|j| j.transpose().as_slice().to_vec()),
+            Quantity::JBody => {
+                semdyn::dynamics::kinematics::body_jacobian(&view, &s.q, jacobian_body.unwrap_or(0))
+                    .map(|j| j.transpose().as_slice().to_vec())
+            }
         }
         .map_err(|e| bad(&opt.states, format!("state {i}: {e}")))?;
         results.push(r);
@@ -246,7 +278,11 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             "engine": engine.name(),
             "quantity": name,
             "joints": joints,
-            "layout": if opt.quantity == Quantity::M { "row-major dof×dof" } else { "one value per joint" },
+            "layout": match opt.quantity {
+                Quantity::M => "row-major dof×dof",
+                Quantity::JWorld | Quantity::JBody => "row-major 6×dof, rows ωx ωy ωz vx vy vz",
+                _ => "one value per joint",
+            },
             "results": results,
         });
         writeln!(
@@ -255,13 +291,16 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             serde_json::to_string_pretty(&v).unwrap_or_default()
         )?;
     } else {
-        let header: Vec<String> = if opt.quantity == Quantity::M {
-            joints
+        let header: Vec<String> = match opt.quantity {
+            Quantity::M => joints
                 .iter()
                 .flat_map(|a| joints.iter().map(move |b| format!("M.{a}.{b}")))
-                .collect()
-        } else {
-            joints.iter().map(|j| format!("{name}.{j}")).collect()
+                .collect(),
+            Quantity::JWorld | Quantity::JBody => ["wx", "wy", "wz", "vx", "vy", "vz"]
+                .iter()
+                .flat_map(|r| joints.iter().map(move |b| format!("J.{r}.{b}")))
+                .collect(),
+            _ => joints.iter().map(|j| format!("{name}.{j}")).collect(),
         };
         writeln!(
             out,

@@ -97,6 +97,9 @@ pub enum Command {
         /// Print JSON instead of CSV.
         #[arg(long)]
         json: bool,
+        /// The link whose Jacobian `--quantity j-world|j-body` evaluates.
+        #[arg(long)]
+        link: Option<String>,
     },
     /// Convert a model between formats (through the canonical model).
     Convert {
@@ -244,6 +247,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
             quantity,
             format,
             json,
+            link,
         } => eval::run(
             &eval::Options {
                 path: model,
@@ -252,6 +256,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
                 engine,
                 quantity,
                 json,
+                link,
             },
             out,
         ),
