@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use semdyn::conventions::featherstone::FeatherstoneEngine;
 use semdyn::conventions::kdl::{KdlEngine, Mutation};
-use semdyn::dynamics::check::{CrossCheck, StateBounds, TOLERANCE, cross_check};
+use semdyn::dynamics::check::{CrossCheck, StateBounds, TOLERANCE, cross_check, tag_check};
 use semdyn::dynamics::{DynamicsEngine, TypedEngine};
 use semdyn::formats::Format;
 use semdyn::model::Model;
@@ -79,6 +79,7 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
     };
     let report = lint(&model, &LintOptions::default());
     let lint_errors = report.count(Severity::Error);
+    let tags = tag_check(&model);
     let (engines, skipped) = engines(&model, fault);
     let refs: Vec<&dyn DynamicsEngine> = engines.iter().map(|e| e.as_ref()).collect();
     let mut stderr = std::io::stderr();
@@ -98,12 +99,13 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             }
         },
     );
-    let verified = lint_errors == 0 && result.verified();
+    let verified = lint_errors == 0 && tags.is_ok() && result.verified();
     if opt.json {
         let v = serde_json::json!({
             "model": model.name,
             "verdict": if verified { "verified" } else { "not verified" },
             "lint_errors": lint_errors,
+            "semantic_tags": match &tags { Ok(n) => serde_json::json!({"ok": true, "frames": n}), Err(e) => serde_json::json!({"ok": false, "error": e}) },
             "lint_warnings": report.count(Severity::Warning),
             "tolerance": TOLERANCE,
             "engines_skipped": skipped,
@@ -115,28 +117,40 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             serde_json::to_string_pretty(&v).unwrap_or_default()
         )?;
     } else {
-        table(
-            &model,
+        let summary = Summary {
             lint_errors,
-            report.count(Severity::Warning),
-            &result,
-            &skipped,
+            lint_warnings: report.count(Severity::Warning),
+            tags: &tags,
+            skipped: &skipped,
             verified,
-            out,
-        )?;
+        };
+        table(&model, &summary, &result, out)?;
     }
     Ok(if verified { 0 } else { 1 })
 }
 
-fn table(
-    model: &Model,
+/// Everything of the verdict besides the cross-check itself.
+struct Summary<'a> {
     lint_errors: usize,
     lint_warnings: usize,
-    r: &CrossCheck,
-    skipped: &[String],
+    tags: &'a Result<usize, String>,
+    skipped: &'a [String],
     verified: bool,
+}
+
+fn table(
+    model: &Model,
+    summary: &Summary<'_>,
+    r: &CrossCheck,
     out: &mut dyn Write,
 ) -> Result<(), CliError> {
+    let Summary {
+        lint_errors,
+        lint_warnings,
+        tags,
+        skipped,
+        verified,
+    } = *summary;
     writeln!(
         out,
         "semdyn check: {} ({} DOF), {} states, seed {}, engines: {}",
@@ -150,6 +164,13 @@ fn table(
         writeln!(out, "  (skipped: {s})")?;
     }
     writeln!(out, "lint: {lint_errors} errors, {lint_warnings} warnings")?;
+    match tags {
+        Ok(n) => writeln!(
+            out,
+            "semantic tags: {n} link frames chain from the root (checked twin)"
+        )?,
+        Err(e) => writeln!(out, "semantic tags: FAILED: {e}")?,
+    }
     writeln!(out)?;
     writeln!(
         out,
@@ -180,6 +201,8 @@ fn table(
             "verdict: not verified (only the {} engine ran: nothing to cross-check)",
             r.engines.join(", ")
         )?;
+    } else if let Err(e) = tags {
+        writeln!(out, "verdict: not verified (semantic tags: {e})")?;
     } else if lint_errors > 0 {
         writeln!(
             out,

@@ -312,3 +312,81 @@ pub fn check_state_for_bench(dof: usize, vectors: &[&[f64]]) {
         panic!("{e}");
     }
 }
+
+/// The runtime semantic check of a loaded model, with the checked twin: every link
+/// becomes a named frame, every joint origin a `DynPose` of the child's frame
+/// relative to the parent's, and the poses are composed from the root down with the
+/// checked `compose` (X2: the frames must chain). A root named `world` is the world
+/// frame. Returns the number of link frames placed, or the first error, naming it.
+pub fn tag_check(model: &Model) -> Result<usize, String> {
+    use crate::checked::{DynPose, Names};
+    let mut names = Names::new();
+    let mut frames = Vec::with_capacity(model.links().len());
+    for (i, link) in model.links().iter().enumerate() {
+        let frame = if i == 0 && link.name == "world" {
+            names.world_frame()
+        } else {
+            names
+                .link(&link.name)
+                .map_err(|e| format!("link `{}`: {e}", link.name))?
+                .1
+        };
+        frames.push(frame);
+    }
+    let mut in_root: Vec<DynPose<f64>> = vec![DynPose::identity(frames[0])];
+    for j in model.joints() {
+        let origin = DynPose::assume_from_raw(
+            crate::semantics::PoseTags {
+                of: frames[j.child],
+                wrt: frames[j.parent],
+            },
+            *j.origin.as_coords(),
+        );
+        let placed = in_root[j.parent]
+            .compose(&origin)
+            .map_err(|e| format!("joint `{}`: {e}", j.name))?;
+        in_root.push(placed);
+    }
+    Ok(in_root.len())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model(root: &str, child: &str) -> Model {
+        crate::formats::urdf::read(&format!(
+            r#"<robot name="r"><link name="{root}"/><link name="{child}"/>
+               <joint name="j" type="continuous"><parent link="{root}"/><child link="{child}"/></joint></robot>"#
+        ))
+        .expect("model")
+    }
+
+    #[test]
+    fn the_tag_check_places_every_link_and_knows_the_world() {
+        assert_eq!(tag_check(&model("base", "arm")), Ok(2));
+        // A root named `world` is the world frame ...
+        assert_eq!(tag_check(&model("world", "arm")), Ok(2));
+        // ... but a moving link cannot be the (inertial) world.
+        let e = tag_check(&model("base", "world")).unwrap_err();
+        assert!(e.starts_with("link `world`"), "{e}");
+    }
+
+    #[test]
+    fn the_sampler_respects_limits_and_is_reproducible() {
+        let m = crate::formats::read(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/youbot/store.urdf"),
+            None,
+        )
+        .expect("store");
+        let (mut a, mut b) = (Sampler::new(5), Sampler::new(5));
+        for _ in 0..200 {
+            let s = a.state(&m, &StateBounds::default());
+            assert_eq!(s, b.state(&m, &StateBounds::default()));
+            for (q, j) in s.q.iter().zip(m.movable_joints()) {
+                let l = j.limits.expect("store joints have limits");
+                assert!(*q >= l.lower && *q <= l.upper, "{}: {q}", j.name);
+            }
+        }
+    }
+}
