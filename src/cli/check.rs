@@ -77,7 +77,9 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             }));
         }
     };
-    let report = lint(&model, &LintOptions::default());
+    // The lint as `semdyn lint` runs it (a youBot arm against the store model).
+    let reference = semdyn::youbot::reference::store_reference(&model).and_then(Result::ok);
+    let report = lint(&model, &LintOptions { reference });
     let lint_errors = report.count(Severity::Error);
     let tags = tag_check(&model);
     let (engines, skipped) = engines(&model, fault);
