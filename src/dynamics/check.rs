@@ -109,7 +109,9 @@ pub struct Disagreement {
     pub engine: &'static str,
     /// Largest absolute difference.
     pub max_abs: f64,
-    /// Largest difference relative to the larger magnitude (floored at 1).
+    /// Largest difference relative to the larger magnitude (floored at 1); for forward
+    /// dynamics also divided by the condition number of `M` at that state, the
+    /// accuracy any algorithm can reach.
     pub max_rel: f64,
     /// The joint (index in `q`) where the largest relative difference occurred.
     pub joint: usize,
@@ -130,9 +132,16 @@ impl Disagreement {
     }
 
     fn record(&mut self, joint: usize, a: f64, b: f64) {
+        self.record_scaled(joint, a, b, 1.0);
+    }
+
+    /// Records a difference whose attainable accuracy is `scale` times worse than the
+    /// inputs' (forward dynamics: the condition number of `M`), so the relative
+    /// difference is divided by it.
+    fn record_scaled(&mut self, joint: usize, a: f64, b: f64, scale: f64) {
         let abs = (a - b).abs();
         let rel = if a.is_finite() && b.is_finite() {
-            abs / a.abs().max(b.abs()).max(1.0)
+            abs / a.abs().max(b.abs()).max(1.0) / scale.max(1.0)
         } else {
             f64::INFINITY
         };
@@ -149,8 +158,12 @@ impl Disagreement {
     }
 
     fn vector(&mut self, a: &DVector<f64>, b: &DVector<f64>) {
+        self.vector_scaled(a, b, 1.0);
+    }
+
+    fn vector_scaled(&mut self, a: &DVector<f64>, b: &DVector<f64>, scale: f64) {
         for k in 0..a.len().min(b.len()) {
-            self.record(k, a[k], b[k]);
+            self.record_scaled(k, a[k], b[k], scale);
         }
     }
 
@@ -243,6 +256,8 @@ pub fn cross_check(
             };
             let fd = e.forward_dynamics(&s.q, &s.qd, tau.as_slice());
             let qdd = DVector::from_column_slice(&s.qdd);
+            // Forward dynamics can only be as accurate as M is well conditioned.
+            let kappa = condition_number(&m);
             // Identities.
             let i = row(&mut rows, "M symmetric", name);
             rows[i].matrix(&m, &m.transpose());
@@ -260,7 +275,7 @@ pub fn cross_check(
             rows[i].vector(&tau, &(&m * &qdd + &c + &g));
             let i = row(&mut rows, "FD(tau(qdd)) = qdd", name);
             match &fd {
-                Ok(fd) => rows[i].vector(fd, &qdd),
+                Ok(fd) => rows[i].vector_scaled(fd, &qdd, kappa),
                 Err(_) => rows[i].record(0, 0.0, f64::INFINITY),
             }
             if let Ok(statics) = gravity_torques(&view, &s.q) {
@@ -288,7 +303,7 @@ pub fn cross_check(
                     rows[i].matrix(&m, rm);
                     let i = row(&mut rows, "FD", name);
                     match &fd {
-                        Ok(fd) => rows[i].vector(fd, rfd),
+                        Ok(fd) => rows[i].vector_scaled(fd, rfd, kappa),
                         Err(_) => rows[i].record(0, 0.0, f64::INFINITY),
                     }
                 }
@@ -311,6 +326,16 @@ pub fn check_state_for_bench(dof: usize, vectors: &[&[f64]]) {
     if let Err(e) = super::engine::check_state(dof, vectors) {
         panic!("{e}");
     }
+}
+
+/// The 2-norm condition number of a symmetric positive definite matrix (infinite when
+/// it is not positive definite).
+fn condition_number(m: &DMatrix<f64>) -> f64 {
+    let e = m.clone().symmetric_eigen().eigenvalues;
+    let (lo, hi) = e.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), x| {
+        (lo.min(*x), hi.max(x.abs()))
+    });
+    if lo > 0.0 { hi / lo } else { f64::INFINITY }
 }
 
 /// The runtime semantic check of a loaded model, with the checked twin: every link
