@@ -52,11 +52,7 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
                     "verdict": "unreadable",
                     "error": error.to_string(),
                 });
-                writeln!(
-                    out,
-                    "{}",
-                    serde_json::to_string_pretty(&v).unwrap_or_default()
-                )?;
+                super::print_json(out, &v)?;
             } else {
                 writeln!(
                     out,
@@ -113,11 +109,7 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             "engines_skipped": skipped,
             "check": result,
         });
-        writeln!(
-            out,
-            "{}",
-            serde_json::to_string_pretty(&v).unwrap_or_default()
-        )?;
+        super::print_json(out, &v)?;
     } else {
         let summary = Summary {
             lint_errors,

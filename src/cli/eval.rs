@@ -285,11 +285,7 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             },
             "results": results,
         });
-        writeln!(
-            out,
-            "{}",
-            serde_json::to_string_pretty(&v).unwrap_or_default()
-        )?;
+        super::print_json(out, &v)?;
     } else {
         let header: Vec<String> = match opt.quantity {
             Quantity::M => joints

@@ -82,11 +82,7 @@ fn unreadable(opt: &Options, error: &FormatError, out: &mut dyn Write) -> Result
             "verdict": "unreadable",
             "findings": [finding],
         });
-        writeln!(
-            out,
-            "{}",
-            serde_json::to_string_pretty(&value).unwrap_or_default()
-        )?;
+        super::print_json(out, &value)?;
     } else {
         writeln!(out, "semdyn lint: {} is unreadable", opt.path.display())?;
         writeln!(out, "{finding}")?;
@@ -118,11 +114,7 @@ fn json(model: &Model, report: &Report, out: &mut dyn Write) -> Result<(), CliEr
         "findings": report.findings,
         "consumers": report.consumers,
     });
-    writeln!(
-        out,
-        "{}",
-        serde_json::to_string_pretty(&value).unwrap_or_default()
-    )?;
+    super::print_json(out, &value)?;
     Ok(())
 }
 

@@ -276,6 +276,17 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
     }
 }
 
+/// Prints a JSON value, pretty, on its own lines.
+fn print_json(out: &mut dyn Write, value: &serde_json::Value) -> Result<(), CliError> {
+    // A `Value` always serialises.
+    writeln!(
+        out,
+        "{}",
+        serde_json::to_string_pretty(value).unwrap_or_default()
+    )?;
+    Ok(())
+}
+
 /// Reads a model file, naming the file in the error.
 fn load(
     path: &std::path::Path,
