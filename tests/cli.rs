@@ -329,3 +329,80 @@ fn eval_gives_the_same_numbers_from_csv_and_json_and_every_engine() {
     assert!(err.contains("no column `q.arm_joint_2`"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn eval_applies_external_wrenches_from_csv_and_json() {
+    let dir = std::env::temp_dir().join(format!("semdyn-eval-w-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let write = |name: &str, text: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).expect("write");
+        p
+    };
+    let free = write("free.csv", "q.shoulder,q.elbow,qd.elbow\n0.3,0.5,1.2\n");
+    let csv = write(
+        "pushed.csv",
+        "q.shoulder,q.elbow,qd.elbow,w.link2.my\n0.3,0.5,1.2,2.0\n",
+    );
+    let json = write(
+        "pushed.json",
+        r#"{"states": [{"q": [0.3, 0.5], "qd": [0, 1.2],
+            "external": [{"link": "link2", "moment": [0, 2.0, 0]}]}]}"#,
+    );
+    let tau = |states: &std::path::Path, engine: &str| -> Vec<f64> {
+        let (code, out, err) = semdyn_code(&[
+            "eval",
+            "models/synthetic/planar2.urdf",
+            "--states",
+            states.to_str().expect("utf-8"),
+            "--engine",
+            engine,
+            "--json",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+        let r: Vec<Vec<f64>> = serde_json::from_value(v["results"].clone()).expect("results");
+        r[0].clone()
+    };
+    // A moment of 2 N·m about y on link 2 of the planar arm (both axes along y) is
+    // taken by both joints: each gives 2 N·m less.
+    let base = tau(&free, "typed");
+    for (states, engine) in [(&csv, "typed"), (&json, "kdl"), (&csv, "featherstone")] {
+        let pushed = tau(states, engine);
+        for (p, b) in pushed.iter().zip(&base) {
+            assert!(
+                (p - (b - 2.0)).abs() < 1e-12,
+                "{engine}: {pushed:?} vs {base:?}"
+            );
+        }
+    }
+    let unknown = write("unknown.csv", "q.shoulder,q.elbow,w.hand.fx\n0,0,1\n");
+    let (code, _, err) = semdyn_code(&[
+        "eval",
+        "models/synthetic/planar2.urdf",
+        "--states",
+        unknown.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("`hand`: no link of that name"), "{err}");
+    let (code, _, err) = semdyn_code(&[
+        "eval",
+        "models/synthetic/planar2.urdf",
+        "--states",
+        csv.to_str().expect("utf-8"),
+        "--quantity",
+        "g",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--quantity tau only"), "{err}");
+    let bad = write("bad.csv", "q.shoulder,q.elbow,w.link2.tx\n0,0,1\n");
+    let (code, _, err) = semdyn_code(&[
+        "eval",
+        "models/synthetic/planar2.urdf",
+        "--states",
+        bad.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("`w.link2.tx`"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -72,6 +72,27 @@ fn all_engines_agree_on_every_model() {
             .collect();
         assert!(bad.is_empty(), "{}: {}", path.display(), bad.join("; "));
         assert!(r.verified());
+        // Every engine ran with external wrenches, against the Jacobian identity and
+        // against the reference.
+        for e in &engines {
+            let has = |q: &str| {
+                r.rows
+                    .iter()
+                    .any(|row| row.quantity == q && row.engine == e.name())
+            };
+            assert!(
+                has("tau(w) = tau - J^T w"),
+                "{}: {}",
+                path.display(),
+                e.name()
+            );
+            assert!(
+                e.name() == engines[0].name() || has("tau with wrenches"),
+                "{}: {}",
+                path.display(),
+                e.name()
+            );
+        }
     }
     assert!(kdl_ran >= 15, "KDL ran on {kdl_ran} models");
 }

@@ -8,13 +8,19 @@
 //! "qdd": [..], "tau": [..]}, ..]}` with vectors in the model's joint order (the
 //! `joints` key, if present, must list that order). Missing velocity, acceleration
 //! or torque columns are zero.
+//!
+//! External wrenches (for `--quantity tau`): CSV columns `w.<link>.<c>` with `c` one
+//! of `fx fy fz mx my mz`, JSON `"external": [{"link": .., "force": [..], "moment":
+//! [..]}]` per state; the wrench the environment exerts on the link, force (N) and
+//! moment about the link origin (N·m) in the link's axes (KDL's `f_ext`, Pinocchio's
+//! `fext`; see `semdyn::dynamics::ExternalWrench`).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use semdyn::conventions::featherstone::FeatherstoneEngine;
 use semdyn::conventions::kdl::KdlEngine;
-use semdyn::dynamics::{DynamicsEngine, TypedEngine};
+use semdyn::dynamics::{DynamicsEngine, ExternalWrench, TypedEngine, WrenchError, kinematics};
 use semdyn::formats::{Format, FormatError};
 use semdyn::model::Model;
 
@@ -67,7 +73,18 @@ struct State {
     qd: Vec<f64>,
     qdd: Vec<f64>,
     tau: Vec<f64>,
+    external: Vec<ExternalWrench>,
 }
+
+/// A CSV column: a joint vector's entry (vector, joint) or an external wrench's
+/// component (wrench, component: `fx fy fz mx my mz` = 0..6).
+#[derive(Clone, Copy, PartialEq)]
+enum Column {
+    Joint(usize, usize),
+    Wrench(usize, usize),
+}
+
+const WRENCH_COMPONENTS: [&str; 6] = ["fx", "fy", "fz", "mx", "my", "mz"];
 
 fn bad(path: &Path, message: String) -> CliError {
     CliError::Model {
@@ -92,12 +109,37 @@ fn read_csv(path: &Path, text: &str, joints: &[String]) -> Result<Vec<State>, Cl
         return Err(bad(path, "the file has no header".to_string()));
     };
     let n = joints.len();
-    // For each column: which vector and which joint.
+    // For each column: which vector and which joint, or which wrench component.
     let mut columns = Vec::new();
+    let mut wrench_links: Vec<String> = Vec::new();
     for name in header.split(',').map(str::trim) {
         let (kind, joint) = name
             .split_once('.')
-            .ok_or_else(|| bad(path, format!("column `{name}` is not `q.<joint>`, `qd.<joint>`, `qdd.<joint>` or `tau.<joint>`")))?;
+            .ok_or_else(|| bad(path, format!("column `{name}` is not `q.<joint>`, `qd.<joint>`, `qdd.<joint>`, `tau.<joint>` or `w.<link>.<fx|fy|fz|mx|my|mz>`")))?;
+        if kind == "w" {
+            let component = joint.rsplit_once('.').and_then(|(link, c)| {
+                let k = WRENCH_COMPONENTS.iter().position(|x| *x == c)?;
+                Some((link, k))
+            });
+            let Some((link, k)) = component else {
+                return Err(bad(
+                    path,
+                    format!("column `{name}` is not `w.<link>.<fx|fy|fz|mx|my|mz>`"),
+                ));
+            };
+            let w = match wrench_links.iter().position(|l| l == link) {
+                Some(w) => w,
+                None => {
+                    wrench_links.push(link.to_owned());
+                    wrench_links.len() - 1
+                }
+            };
+            if columns.contains(&Column::Wrench(w, k)) {
+                return Err(bad(path, format!("column `{name}` appears twice")));
+            }
+            columns.push(Column::Wrench(w, k));
+            continue;
+        }
         let k = match kind {
             "q" => 0,
             "qd" => 1,
@@ -116,10 +158,10 @@ fn read_csv(path: &Path, text: &str, joints: &[String]) -> Result<Vec<State>, Cl
                 format!("column `{name}`: the model has no movable joint `{joint}`"),
             )
         })?;
-        columns.push((k, j));
+        columns.push(Column::Joint(k, j));
     }
     for (j, name) in joints.iter().enumerate() {
-        if !columns.contains(&(0, j)) {
+        if !columns.contains(&Column::Joint(0, j)) {
             return Err(bad(path, format!("no column `q.{name}`")));
         }
     }
@@ -142,16 +184,35 @@ fn read_csv(path: &Path, text: &str, joints: &[String]) -> Result<Vec<State>, Cl
             qd: vec![0.0; n],
             qdd: vec![0.0; n],
             tau: vec![0.0; n],
+            external: wrench_links
+                .iter()
+                .map(|l| ExternalWrench::new(l.as_str(), [0.0; 3], [0.0; 3]))
+                .collect(),
         };
-        for ((k, j), v) in columns.iter().zip(values) {
+        for (c, v) in columns.iter().zip(values) {
             let x: f64 = v
                 .parse()
                 .map_err(|_| bad(path, format!("line {}: `{v}` is not a number", line + 1)))?;
-            [&mut s.q, &mut s.qd, &mut s.qdd, &mut s.tau][*k][*j] = x;
+            match *c {
+                Column::Joint(k, j) => [&mut s.q, &mut s.qd, &mut s.qdd, &mut s.tau][k][j] = x,
+                Column::Wrench(w, k) if k < 3 => s.external[w].force[k] = x,
+                Column::Wrench(w, k) => s.external[w].moment[k - 3] = x,
+            }
         }
         states.push(s);
     }
     Ok(states)
+}
+
+/// One external wrench in a JSON states file.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct WrenchJson {
+    link: String,
+    #[serde(default)]
+    force: [f64; 3],
+    #[serde(default)]
+    moment: [f64; 3],
 }
 
 fn read_json(path: &Path, text: &str, joints: &[String]) -> Result<Vec<State>, CliError> {
@@ -195,11 +256,23 @@ fn read_json(path: &Path, text: &str, joints: &[String]) -> Result<Vec<State>, C
                 }
             }
         };
+        let external = match r.get("external") {
+            None => Vec::new(),
+            Some(x) => {
+                let given: Vec<WrenchJson> = serde_json::from_value(x.clone())
+                    .map_err(|e| bad(path, format!("state {i}: `external`: {e}")))?;
+                given
+                    .into_iter()
+                    .map(|w| ExternalWrench::new(w.link, w.force, w.moment))
+                    .collect()
+            }
+        };
         states.push(State {
             q: get("q", true)?,
             qd: get("qd", false)?,
             qdd: get("qdd", false)?,
             tau: get("tau", false)?,
+            external,
         });
     }
     Ok(states)
@@ -245,30 +318,44 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
     };
     let mut results: Vec<Vec<f64>> = Vec::with_capacity(states.len());
     for (i, s) in states.iter().enumerate() {
-        let r = match opt.quantity {
-            Quantity::Tau => engine
-                .inverse_dynamics(&s.q, &s.qd, &s.qdd)
-                .map(|v| v.as_slice().to_vec()),
-            Quantity::G => engine.gravity(&s.q).map(|v| v.as_slice().to_vec()),
-            Quantity::C => engine.coriolis(&s.q, &s.qd).map(|v| v.as_slice().to_vec()),
-            Quantity::M => engine
-                .mass_matrix(&s.q)
-                .map(|m| m.transpose().as_slice().to_vec()),
-            Quantity::Fd => engine
-                .forward_dynamics(&s.q, &s.qd, &s.tau)
-                .map(|v| v.as_slice().to_vec()),
-            Quantity::JWorld => semdyn::dynamics::kinematics::world_jacobian(
-                &view,
-                &s.q,
-                jacobian_body.unwrap_or(0),
-            )
-            .map(|j| j.transpose().as_slice().to_vec()),
-            Quantity::JBody => {
-                semdyn::dynamics::kinematics::body_jacobian(&view, &s.q, jacobian_body.unwrap_or(0))
-                    .map(|j| j.transpose().as_slice().to_vec())
-            }
+        if !s.external.is_empty() && opt.quantity != Quantity::Tau {
+            return Err(bad(
+                &opt.states,
+                format!(
+                    "state {i}: external wrenches are evaluated with --quantity tau only, not {:?}",
+                    opt.quantity
+                ),
+            ));
         }
-        .map_err(|e| bad(&opt.states, format!("state {i}: {e}")))?;
+        // `?` turns a state error into the wrench error that also names links.
+        let evaluate = || -> Result<Vec<f64>, WrenchError> {
+            Ok(match opt.quantity {
+                Quantity::Tau => engine
+                    .inverse_dynamics_with_wrenches(&s.q, &s.qd, &s.qdd, &s.external)?
+                    .as_slice()
+                    .to_vec(),
+                Quantity::G => engine.gravity(&s.q)?.as_slice().to_vec(),
+                Quantity::C => engine.coriolis(&s.q, &s.qd)?.as_slice().to_vec(),
+                Quantity::M => engine.mass_matrix(&s.q)?.transpose().as_slice().to_vec(),
+                Quantity::Fd => engine
+                    .forward_dynamics(&s.q, &s.qd, &s.tau)?
+                    .as_slice()
+                    .to_vec(),
+                Quantity::JWorld => {
+                    kinematics::world_jacobian(&view, &s.q, jacobian_body.unwrap_or(0))?
+                        .transpose()
+                        .as_slice()
+                        .to_vec()
+                }
+                Quantity::JBody => {
+                    kinematics::body_jacobian(&view, &s.q, jacobian_body.unwrap_or(0))?
+                        .transpose()
+                        .as_slice()
+                        .to_vec()
+                }
+            })
+        };
+        let r = evaluate().map_err(|e| bad(&opt.states, format!("state {i}: {e}")))?;
         results.push(r);
     }
     let name = format!("{:?}", opt.quantity).to_lowercase();

@@ -92,7 +92,9 @@ use std::ops::{Add, AddAssign, Mul, Neg, Sub};
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
 use serde::Deserialize;
 
-use crate::dynamics::engine::{DynamicsEngine, StateError, check_state};
+use crate::dynamics::engine::{
+    DynamicsEngine, ExternalWrench, StateError, WrenchError, check_state, check_wrenches,
+};
 use crate::formats::FormatError;
 use crate::model::{Model, STANDARD_GRAVITY};
 
@@ -302,6 +304,13 @@ impl Xform {
     fn force_back(&self, f: &Fv) -> Fv {
         let lin = self.e.transpose() * f.lin();
         Fv::new(self.e.transpose() * f.ang() + self.r.cross(&lin), lin)
+    }
+
+    /// `X*·f = X⁻ᵀ·f = [E·(n − r×f); E·f]`: a force in A coordinates in B
+    /// coordinates.
+    fn force(&self, f: &Fv) -> Fv {
+        let n = f.ang() - self.r.cross(&f.lin());
+        Fv::new(self.e * n, self.e * f.lin())
     }
 
     /// `self · a` where `a` goes from A to B and `self` from B to C: A to C.
@@ -646,7 +655,14 @@ pub struct FeatherstoneEngine {
     a_grav: Mv,
     /// Joint names in the order of `q`.
     q_names: Vec<String>,
+    /// Every file body and the base by name: the movable body it belongs to (`None`
+    /// = the base) and the transform from that body's coordinates to its own.
+    links: Vec<(String, Option<usize>, Xform)>,
 }
+
+/// An external force on a file body, in that body's coordinates, with the body's
+/// owner and the transform from the owner's coordinates to the body's.
+type BodyForce = (usize, Xform, Fv);
 
 impl FeatherstoneEngine {
     /// The engine of a canonical model, fed through the Featherstone format: the
@@ -704,6 +720,7 @@ impl FeatherstoneEngine {
         // belongs to (`None` = the base) and the transform from that body's
         // coordinates to k's.
         let mut owner: Vec<Option<usize>> = vec![None];
+        let mut names: Vec<String> = vec![file.base.clone().unwrap_or_else(|| "base".to_owned())];
         let mut x_in_owner: Vec<Xform> = vec![Xform::identity()];
         let mut bodies: Vec<Body> = Vec::new();
         for (k, b) in file.body.iter().enumerate() {
@@ -735,6 +752,7 @@ impl FeatherstoneEngine {
                 .xform(&element)?;
             let inertia = body_inertia(&element, b)?;
             let joint = joint_type(&element, b)?;
+            names.push(name.to_owned());
             // From the owning movable body of the parent to this body's predecessor.
             let x = x_tree.after(&x_in_owner[parent]);
             let up = owner[parent];
@@ -803,10 +821,16 @@ impl FeatherstoneEngine {
                 order.iter().map(|s| s.to_string()).collect()
             }
         };
+        let links = names
+            .into_iter()
+            .zip(owner.into_iter().zip(x_in_owner))
+            .map(|(n, (o, x))| (n, o, x))
+            .collect();
         Ok(FeatherstoneEngine {
             bodies,
             a_grav: Mv::new(Vector3::zeros(), Vector3::from(g)),
             q_names,
+            links,
         })
     }
 
@@ -824,8 +848,35 @@ impl FeatherstoneEngine {
             .collect()
     }
 
-    /// RNEA (Table 5.1), internal order; gravity as `a_0 = −a_g` when `gravity`.
-    fn rnea(&self, q: &[f64], qd: &[f64], qdd: &[f64], gravity: bool) -> Vec<f64> {
+    /// The external wrenches as forces on file bodies, in the body's own coordinates
+    /// (a wrench on a base-owned body acts on no joint and is dropped).
+    fn body_forces(&self, external: &[ExternalWrench]) -> Result<Vec<BodyForce>, WrenchError> {
+        check_wrenches(external)?;
+        let mut out = Vec::with_capacity(external.len());
+        for w in external {
+            let (_, owner, x) = self
+                .links
+                .iter()
+                .find(|(n, _, _)| *n == w.link)
+                .ok_or_else(|| WrenchError::UnknownLink(w.link.clone()))?;
+            if let Some(o) = owner {
+                out.push((*o, *x, Fv::new(w.moment, w.force)));
+            }
+        }
+        Ok(out)
+    }
+
+    /// RNEA (Table 5.1), internal order; gravity as `a_0 = −a_g` when `gravity`;
+    /// external forces as in spatial_v2's `ID(model, q, qd, qdd, f_ext)`: each moved
+    /// to base coordinates, then subtracted from its body's force through `ⁱX₀*`.
+    fn rnea(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        gravity: bool,
+        f_ext: &[BodyForce],
+    ) -> Vec<f64> {
         let n = self.bodies.len();
         let xup = self.xup(q);
         let a0 = if gravity { -self.a_grav } else { Mv::zero() };
@@ -842,6 +893,18 @@ impl FeatherstoneEngine {
             v[i] = xup[i].motion(&vp) + vj;
             a[i] = xup[i].motion(&ap) + s * qdd[i] + v[i].cross_m(&vj);
             f[i] = apply(&b.inertia, &a[i]) + v[i].cross_f(&apply(&b.inertia, &v[i]));
+        }
+        if !f_ext.is_empty() {
+            // `Xa[i] = ⁱX₀`, base coordinates to body i's.
+            let mut xa: Vec<Xform> = Vec::with_capacity(n);
+            for (i, b) in self.bodies.iter().enumerate() {
+                let up = b.parent.map_or(Xform::identity(), |p| xa[p]);
+                xa.push(xup[i].after(&up));
+            }
+            for (o, x, f_body) in f_ext {
+                let in_base = x.after(&xa[*o]).force_back(f_body);
+                f[*o] = f[*o] - xa[*o].force(&in_base);
+            }
         }
         let mut tau = vec![0.0; n];
         for i in (0..n).rev() {
@@ -960,6 +1023,26 @@ impl DynamicsEngine for FeatherstoneEngine {
             &self.internal(qd),
             &self.internal(qdd),
             true,
+            &[],
+        );
+        Ok(self.external(&tau))
+    }
+
+    fn inverse_dynamics_with_wrenches(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        external: &[ExternalWrench],
+    ) -> Result<DVector<f64>, WrenchError> {
+        check_state(self.dof(), &[q, qd, qdd])?;
+        let f_ext = self.body_forces(external)?;
+        let tau = self.rnea(
+            &self.internal(q),
+            &self.internal(qd),
+            &self.internal(qdd),
+            true,
+            &f_ext,
         );
         Ok(self.external(&tau))
     }
@@ -967,13 +1050,13 @@ impl DynamicsEngine for FeatherstoneEngine {
     fn gravity(&self, q: &[f64]) -> Result<DVector<f64>, StateError> {
         check_state(self.dof(), &[q])?;
         let zero = vec![0.0; self.dof()];
-        Ok(self.external(&self.rnea(&self.internal(q), &zero, &zero, true)))
+        Ok(self.external(&self.rnea(&self.internal(q), &zero, &zero, true, &[])))
     }
 
     fn coriolis(&self, q: &[f64], qd: &[f64]) -> Result<DVector<f64>, StateError> {
         check_state(self.dof(), &[q, qd])?;
         let zero = vec![0.0; self.dof()];
-        Ok(self.external(&self.rnea(&self.internal(q), &self.internal(qd), &zero, false)))
+        Ok(self.external(&self.rnea(&self.internal(q), &self.internal(qd), &zero, false, &[])))
     }
 
     fn mass_matrix(&self, q: &[f64]) -> Result<DMatrix<f64>, StateError> {

@@ -46,8 +46,8 @@
 //!
 //! - Inverse dynamics (`ChainIdSolver_RNE`): a forward sweep in each segment's tip
 //!   frame, `X = pose(q)`, `v = X⁻¹·v_parent + S·q̇`,
-//!   `a = X⁻¹·a_parent + S·q̈ + v × (S·q̇)`, `f = I·a + v ×* (I·v)` (minus external
-//!   wrenches, none here); a backward sweep `τ = Sᵀ·f` (the pairing of a twist with a
+//!   `a = X⁻¹·a_parent + S·q̈ + v × (S·q̇)`, `f = I·a + v ×* (I·v) − f_ext` (`f_ext` per
+//!   segment, in its tip frame); a backward sweep `τ = Sᵀ·f` (the pairing of a twist with a
 //!   wrench), `f_parent += X·f`.
 //! - Gravity `g(q)` is the RNE at `q̇ = q̈ = 0`; the Coriolis term `C(q, q̇)·q̇` the RNE at
 //!   `q̈ = 0` with gravity off (`ChainDynParam::JntToCoriolis`, ORACLES K4).
@@ -98,12 +98,14 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use std::ops::{Add, AddAssign};
+use std::ops::{Add, AddAssign, Sub};
 
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use serde::Deserialize;
 
-use crate::dynamics::engine::{DynamicsEngine, StateError, check_state};
+use crate::dynamics::engine::{
+    DynamicsEngine, ExternalWrench, StateError, WrenchError, check_state, check_wrenches,
+};
 use crate::formats::FormatError;
 use crate::model::Model;
 
@@ -299,6 +301,25 @@ impl AddAssign for Wrench {
     }
 }
 
+impl Sub for Wrench {
+    type Output = Wrench;
+    fn sub(self, o: Wrench) -> Wrench {
+        Wrench {
+            force: self.force - o.force,
+            torque: self.torque - o.torque,
+        }
+    }
+}
+
+impl Wrench {
+    fn zero() -> Wrench {
+        Wrench {
+            force: Vector3::zeros(),
+            torque: Vector3::zeros(),
+        }
+    }
+}
+
 /// A KDL `RigidBodyInertia`: mass, first moment `h = m·c` and the rotational inertia
 /// about the **reference point** (not the CoM), all in the reference frame's axes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -410,7 +431,11 @@ impl Joint {
 /// A KDL `Segment`.
 #[derive(Clone, Debug)]
 struct Segment {
+    /// The joint's name.
     name: String,
+    /// The segment's own name (kdl_parser: the URDF child link's), whose tip frame
+    /// external wrenches are given in.
+    link: String,
     joint: Joint,
     /// `joint.pose(0)⁻¹·f_tip`, as KDL stores it.
     f_tip: Frame,
@@ -730,6 +755,7 @@ pub enum KdlError {
 #[derive(Clone, Debug)]
 pub struct KdlEngine {
     chain: String,
+    base: String,
     segments: Vec<Segment>,
     gravity: Vector3<f64>,
     dof: usize,
@@ -841,6 +867,7 @@ impl KdlEngine {
                 .unwrap_or_else(|| format!("{}_joint", seg.name));
             segments.push(Segment {
                 name,
+                link: seg.name.clone(),
                 // KDL's Segment constructor: f_tip relative to the joint at q = 0.
                 f_tip: joint.pose(0.0).inverse().compose(&f_tip),
                 joint,
@@ -850,6 +877,7 @@ impl KdlEngine {
         }
         Ok(KdlEngine {
             chain: file.name,
+            base: file.base,
             segments,
             gravity,
             dof,
@@ -922,9 +950,36 @@ impl KdlEngine {
             .collect()
     }
 
-    /// The RNE (`ChainIdSolver_RNE::CartToJnt`) with base acceleration `−gravity`;
-    /// inputs already checked.
-    fn rne(&self, q: &[f64], qd: &[f64], qdd: &[f64], gravity: &Vector3<f64>) -> DVector<f64> {
+    /// `ChainIdSolver_RNE`'s `f_ext`: one wrench per segment, in its tip frame at its
+    /// tip origin, summed over the wrenches naming the segment. A wrench on the chain
+    /// base acts on no segment and is dropped.
+    fn segment_wrenches(&self, external: &[ExternalWrench]) -> Result<Vec<Wrench>, WrenchError> {
+        check_wrenches(external)?;
+        let mut f_ext = vec![Wrench::zero(); self.segments.len()];
+        for w in external {
+            let on = Wrench {
+                force: w.force,
+                torque: w.moment,
+            };
+            match self.segments.iter().position(|s| s.link == w.link) {
+                Some(k) => f_ext[k] += on,
+                None if w.link == self.base => {}
+                None => return Err(WrenchError::UnknownLink(w.link.clone())),
+            }
+        }
+        Ok(f_ext)
+    }
+
+    /// The RNE (`ChainIdSolver_RNE::CartToJnt`) with base acceleration `−gravity` and
+    /// external wrenches `f_ext` (empty for none); inputs already checked.
+    fn rne(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        gravity: &Vector3<f64>,
+        f_ext: &[Wrench],
+    ) -> DVector<f64> {
         let kin = self.kinematics(q);
         let n = self.segments.len();
         let mut forces = Vec::with_capacity(n);
@@ -933,7 +988,7 @@ impl KdlEngine {
             vel: -gravity,
             rot: Vector3::zeros(),
         };
-        for (s, (x, sub)) in self.segments.iter().zip(&kin) {
+        for (k, (s, (x, sub))) in self.segments.iter().zip(&kin).enumerate() {
             let (qdi, qddi) = match s.q_index {
                 Some(k) => (qd[k], qdd[k]),
                 None => (0.0, 0.0),
@@ -948,7 +1003,12 @@ impl KdlEngine {
             v = v_parent + vj;
             a = a_parent + sub.scaled(qddi) + v.cross(&vj);
             let i = &s.inertia;
-            forces.push(i.momentum(&a) + v.cross_wrench(&i.momentum(&v)));
+            let f = i.momentum(&a) + v.cross_wrench(&i.momentum(&v));
+            // `f = I·a + v ×* I·v − f_ext`: the wrench the segment needs from its joint.
+            forces.push(match f_ext.get(k) {
+                Some(e) => f - *e,
+                None => f,
+            });
         }
         let mut tau = DVector::zeros(self.dof);
         for k in (0..n).rev() {
@@ -1011,7 +1071,7 @@ impl KdlEngine {
     ) -> Result<DVector<f64>, KdlError> {
         check_state(self.dof, &[q, qd, tau])?;
         let zeros = vec![0.0; self.dof];
-        let bias = self.rne(q, qd, &zeros, &self.gravity);
+        let bias = self.rne(q, qd, &zeros, &self.gravity, &[]);
         let rhs = DVector::from_column_slice(tau) - bias;
         cholesky_solve(self.crba(q), rhs)
     }
@@ -1078,19 +1138,31 @@ impl DynamicsEngine for KdlEngine {
         qdd: &[f64],
     ) -> Result<DVector<f64>, StateError> {
         check_state(self.dof, &[q, qd, qdd])?;
-        Ok(self.rne(q, qd, qdd, &self.gravity))
+        Ok(self.rne(q, qd, qdd, &self.gravity, &[]))
+    }
+
+    fn inverse_dynamics_with_wrenches(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        external: &[ExternalWrench],
+    ) -> Result<DVector<f64>, WrenchError> {
+        check_state(self.dof, &[q, qd, qdd])?;
+        let f_ext = self.segment_wrenches(external)?;
+        Ok(self.rne(q, qd, qdd, &self.gravity, &f_ext))
     }
 
     fn gravity(&self, q: &[f64]) -> Result<DVector<f64>, StateError> {
         check_state(self.dof, &[q])?;
         let zeros = vec![0.0; self.dof];
-        Ok(self.rne(q, &zeros, &zeros, &self.gravity))
+        Ok(self.rne(q, &zeros, &zeros, &self.gravity, &[]))
     }
 
     fn coriolis(&self, q: &[f64], qd: &[f64]) -> Result<DVector<f64>, StateError> {
         check_state(self.dof, &[q, qd])?;
         let zeros = vec![0.0; self.dof];
-        Ok(self.rne(q, qd, &zeros, &Vector3::zeros()))
+        Ok(self.rne(q, qd, &zeros, &Vector3::zeros(), &[]))
     }
 
     fn mass_matrix(&self, q: &[f64]) -> Result<DMatrix<f64>, StateError> {

@@ -5,13 +5,19 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
-use super::engine::DynamicsEngine;
+use super::engine::{DynamicsEngine, ExternalWrench};
 use crate::model::statics::gravity_torques;
 use crate::model::{DynamicsView, Model};
 
 /// The agreement every engine pair must reach for "verified": relative to the
 /// larger magnitude, with the same number as an absolute floor near zero.
 pub const TOLERANCE: f64 = 1e-12;
+
+/// The bound on each force component of the random external wrenches (N): a hand
+/// pushing on a link.
+pub const WRENCH_FORCE: f64 = 50.0;
+/// The bound on each moment component of the random external wrenches (N·m).
+pub const WRENCH_MOMENT: f64 = 5.0;
 
 /// How the random states are drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -68,6 +74,26 @@ impl Sampler {
     pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
         let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
         lo + (hi - lo) * u
+    }
+
+    /// An index in `0..n` (`n > 0`).
+    pub fn index(&mut self, n: usize) -> usize {
+        (self.uniform(0.0, n as f64) as usize).min(n.saturating_sub(1))
+    }
+
+    /// A wrench on `link` with every force component within ±[`WRENCH_FORCE`] N and
+    /// every moment component within ±[`WRENCH_MOMENT`] N·m.
+    pub fn external_wrench(&mut self, link: &str) -> ExternalWrench {
+        let mut draw = |bound: f64| {
+            [
+                self.uniform(-bound, bound),
+                self.uniform(-bound, bound),
+                self.uniform(-bound, bound),
+            ]
+        };
+        let force = draw(WRENCH_FORCE);
+        let moment = draw(WRENCH_MOMENT);
+        ExternalWrench::new(link, force, moment)
     }
 
     /// A state of `model` within its limits and `bounds`.
@@ -215,8 +241,13 @@ impl CrossCheck {
 /// `model`: τ, g, M and FD compared engine by engine; for every engine the
 /// identities M = Mᵀ positive definite, FD(q, q̇, τ(q̈)) = q̈, τ = M·q̈ + C·q̇ + g,
 /// and g equal to the independent subtree-CoM statics; and τ = Y·π with the
-/// inertial-parameter regressor against the reference engine. `progress(k)` is called after
-/// state `k`.
+/// inertial-parameter regressor against the reference engine.
+///
+/// External wrenches, drawn from a second stream of the same seed (so the states are
+/// those of the seed alone): one on a random moving body's link, checked per engine
+/// against `τ(w) = τ − Jᵀ·w` with the typed body Jacobian, and that one plus a
+/// second on any link of the model (merged links included), compared engine by
+/// engine. `progress(k)` is called after state `k`.
 pub fn cross_check(
     model: &Model,
     engines: &[&dyn DynamicsEngine],
@@ -240,9 +271,21 @@ pub fn cross_check(
     };
     let pi = super::regressor::parameters(&view);
     let mut sampler = Sampler::new(seed);
+    let mut pushes = Sampler::new(seed.wrapping_add(0x6a09_e667_f3bc_c908));
     for k in 0..states {
         let s = sampler.state(model, bounds);
+        let external = (dof > 0).then(|| {
+            let body = 1 + pushes.index(dof);
+            let on_body = pushes.external_wrench(&view.bodies()[body].name);
+            let link = &model.links()[pushes.index(model.links().len())].name;
+            let on_any = pushes.external_wrench(link);
+            let jac = super::kinematics::body_jacobian(&view, &s.q, body)
+                .unwrap_or_else(|_| DMatrix::from_element(6, dof, f64::NAN));
+            let w = DVector::from_iterator(6, on_body.moment.iter().chain(&on_body.force).copied());
+            (on_body, on_any, jac.transpose() * w)
+        });
         let mut reference: Option<(DVector<f64>, DVector<f64>, DMatrix<f64>, DVector<f64>)> = None;
+        let mut reference_pushed: Option<DVector<f64>> = None;
         for e in engines {
             let name = e.name();
             let tau = e.inverse_dynamics(&s.q, &s.qd, &s.qdd);
@@ -281,6 +324,33 @@ pub fn cross_check(
             if let Ok(statics) = gravity_torques(&view, &s.q) {
                 let i = row(&mut rows, "g = statics", name);
                 rows[i].vector(&g, &statics);
+            }
+            if let Some((on_body, on_any, jtw)) = &external {
+                let i = row(&mut rows, "tau(w) = tau - J^T w", name);
+                match e.inverse_dynamics_with_wrenches(
+                    &s.q,
+                    &s.qd,
+                    &s.qdd,
+                    std::slice::from_ref(on_body),
+                ) {
+                    Ok(pushed) => rows[i].vector(&pushed, &(&tau - jtw)),
+                    Err(_) => rows[i].record(0, 0.0, f64::INFINITY),
+                }
+                let both = [on_body.clone(), on_any.clone()];
+                match (
+                    e.inverse_dynamics_with_wrenches(&s.q, &s.qd, &s.qdd, &both),
+                    &reference_pushed,
+                ) {
+                    (Ok(pushed), None) => reference_pushed = Some(pushed),
+                    (Ok(pushed), Some(r)) => {
+                        let i = row(&mut rows, "tau with wrenches", name);
+                        rows[i].vector(&pushed, r);
+                    }
+                    (Err(_), _) => {
+                        let i = row(&mut rows, "tau with wrenches", name);
+                        rows[i].record(0, 0.0, f64::INFINITY);
+                    }
+                }
             }
             // Engine against the reference.
             match &reference {

@@ -9,5 +9,7 @@ pub mod kinematics;
 pub mod regressor;
 pub mod rnea;
 
-pub use engine::{DynamicsEngine, StateError, check_state};
+pub use engine::{
+    DynamicsEngine, ExternalWrench, StateError, WrenchError, check_state, check_wrenches,
+};
 pub use rnea::{TypedEngine, gravity_as_base_acceleration};

@@ -19,12 +19,26 @@
 
 use nalgebra::{DMatrix, DVector, Vector3};
 
-use super::engine::{DynamicsEngine, StateError, check_state};
+use super::engine::{
+    DynamicsEngine, ExternalWrench, StateError, WrenchError, check_state, check_wrenches,
+};
 use super::joints::{JointTwist, LinkAcceleration, LinkTwist, at_rest, joints, relabel};
 use crate::model::merge::LinkRole;
-use crate::model::roles::{ParentLink, ThisLink};
+use crate::model::roles::{ParentLink, SourceLink, ThisLink};
 use crate::model::{DynamicsView, Model};
-use crate::semantics::{Acceleration, Inertia, MotionCoords, Net, Pose, Twist, World, Wrench};
+use crate::semantics::{
+    Acceleration, ForceCoords, Inertia, MotionCoords, Net, Pose, Twist, World, Wrench,
+};
+
+crate::tags! {
+    /// Whatever outside the model pushes on a link: the source of an
+    /// [`ExternalWrench`].
+    pub(crate) body Environment = "environment";
+}
+
+/// An external wrench moved to the body its link was merged into: on the body, at
+/// the body origin, in the body axes.
+type ExternalOnBody = Wrench<ThisLink, ThisLink, Environment, ThisLink>;
 
 /// The base acceleration that puts gravity into the recursion: the fixed base
 /// accelerates at `−g` relative to a frame falling freely with gravity, so every
@@ -66,15 +80,16 @@ pub fn forward_step<P: LinkRole, C: LinkRole>(
 }
 
 /// One backward step at the child: its joint wrench (exerted by the parent through
-/// the joint) from its Newton-Euler resultant and its children's reactions, the joint
-/// torque, and the reaction it passes to its parent about the parent's origin.
+/// the joint) from its Newton-Euler resultant and every other wrench on it (its
+/// children's reactions and the environment's pushes, `children`), the joint torque,
+/// and the reaction it passes to its parent about the parent's origin.
 pub fn backward_step<P: LinkRole, C: LinkRole>(
     net: &Wrench<C, C, Net, C>,
     children: &Wrench<C, C, Net, C>,
     s: &Twist<C, C, P, C>,
     child_in_parent: &Pose<C, P>,
 ) -> (f64, Wrench<P, P, C, P>) {
-    // Newton-Euler of the child: joint wrench + Σ reactions of its children = net, so
+    // Newton-Euler of the child: joint wrench + Σ every other wrench on it = net, so
     // the joint wrench is the rest; it is the one wrench the parent exerts on C.
     let joint: Wrench<C, C, P, C> = exerted_by::<P, C>(&(*net - *children));
     let tau = s.dot(&joint);
@@ -82,8 +97,8 @@ pub fn backward_step<P: LinkRole, C: LinkRole>(
     (tau, on_parent)
 }
 
-/// Names the source of the balance `net − Σ children`: the parent, the only other
-/// body touching `C` (no external wrenches here).
+/// Names the source of the balance `net − Σ others`: the parent, the only wrench on
+/// `C` not counted in the others.
 fn exerted_by<P: LinkRole, C: LinkRole>(balance: &Wrench<C, C, Net, C>) -> Wrench<C, C, P, C> {
     Wrench::assume_from_raw(*balance.as_coords())
 }
@@ -135,6 +150,8 @@ pub(crate) fn forward_pass(
 #[derive(Clone, Debug)]
 pub struct TypedEngine {
     view: DynamicsView,
+    /// Link names by link id, to place external wrenches.
+    links: Vec<String>,
 }
 
 impl TypedEngine {
@@ -156,6 +173,7 @@ impl TypedEngine {
     pub fn new(model: &Model) -> TypedEngine {
         TypedEngine {
             view: DynamicsView::new(model),
+            links: model.links().iter().map(|l| l.name.clone()).collect(),
         }
     }
 
@@ -164,8 +182,44 @@ impl TypedEngine {
         &self.view
     }
 
-    /// RNEA with a given gravity (zero for the velocity-product terms).
-    fn rnea(&self, q: &[f64], qd: &[f64], qdd: &[f64], g: &Vector3<f64>) -> DVector<f64> {
+    /// Each external wrench, from its link's origin and axes to the origin and axes of
+    /// the body the link was merged into (T5/F3 through the placement).
+    fn external_on_bodies(
+        &self,
+        external: &[ExternalWrench],
+    ) -> Result<Vec<(usize, ExternalOnBody)>, WrenchError> {
+        check_wrenches(external)?;
+        external
+            .iter()
+            .map(|w| {
+                let link = self
+                    .links
+                    .iter()
+                    .position(|n| *n == w.link)
+                    .ok_or_else(|| WrenchError::UnknownLink(w.link.clone()))?;
+                let placement = self.view.placement(link);
+                // The user's numbers, named: on the body the link is part of, at the
+                // link origin, in the link axes.
+                let at_link: Wrench<SourceLink, ThisLink, Environment, SourceLink> =
+                    Wrench::assume_from_raw(ForceCoords {
+                        moment: w.moment,
+                        force: w.force,
+                    });
+                Ok((placement.body, at_link.transform_by(&placement.pose)))
+            })
+            .collect()
+    }
+
+    /// RNEA with a given gravity (zero for the velocity-product terms) and external
+    /// wrenches already on their bodies.
+    fn rnea(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        g: &Vector3<f64>,
+        external: &[(usize, ExternalOnBody)],
+    ) -> DVector<f64> {
         let bodies = self.view.bodies();
         let n = bodies.len();
         let ForwardPass { v, a, x_cp, s } = forward_pass(&self.view, q, qd, qdd, g);
@@ -177,7 +231,12 @@ impl TypedEngine {
                 inertia.newton_euler(vi, ai)
             })
             .collect();
+        // Every wrench on a body but its parent's: the environment's now, the
+        // children's reactions as the backward pass reaches them (F1).
         let mut children: Vec<Wrench<ThisLink, ThisLink, Net, ThisLink>> = vec![Wrench::zero(); n];
+        for (b, w) in external {
+            children[*b] += w.into_net();
+        }
         let mut tau = DVector::zeros(n - 1);
         for i in (1..n).rev() {
             let (t, on_parent) = backward_step(&net[i], &children[i], &s[i], &x_cp[i]);
@@ -207,19 +266,31 @@ impl DynamicsEngine for TypedEngine {
         qdd: &[f64],
     ) -> Result<DVector<f64>, StateError> {
         check_state(self.dof(), &[q, qd, qdd])?;
-        Ok(self.rnea(q, qd, qdd, &self.view.gravity))
+        Ok(self.rnea(q, qd, qdd, &self.view.gravity, &[]))
+    }
+
+    fn inverse_dynamics_with_wrenches(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        external: &[ExternalWrench],
+    ) -> Result<DVector<f64>, WrenchError> {
+        check_state(self.dof(), &[q, qd, qdd])?;
+        let on_bodies = self.external_on_bodies(external)?;
+        Ok(self.rnea(q, qd, qdd, &self.view.gravity, &on_bodies))
     }
 
     fn gravity(&self, q: &[f64]) -> Result<DVector<f64>, StateError> {
         check_state(self.dof(), &[q])?;
         let zero = vec![0.0; self.dof()];
-        Ok(self.rnea(q, &zero, &zero, &self.view.gravity))
+        Ok(self.rnea(q, &zero, &zero, &self.view.gravity, &[]))
     }
 
     fn coriolis(&self, q: &[f64], qd: &[f64]) -> Result<DVector<f64>, StateError> {
         check_state(self.dof(), &[q, qd])?;
         let zero = vec![0.0; self.dof()];
-        Ok(self.rnea(q, qd, &zero, &Vector3::zeros()))
+        Ok(self.rnea(q, qd, &zero, &Vector3::zeros(), &[]))
     }
 
     /// The composite-rigid-body algorithm ([`crba`](super::crba)).
