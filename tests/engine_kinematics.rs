@@ -281,3 +281,77 @@ fn the_root_is_the_world_and_has_an_empty_jacobian() {
         assert_eq!(world_jacobian(&view, &q, 0).unwrap().norm(), 0.0, "{name}");
     }
 }
+
+/// The twist of a pose `x(q)` along `qd` (angular, linear, world axes) by central
+/// differences, as in [`finite_difference_twists`].
+fn finite_difference(
+    q: &[f64],
+    qd: &[f64],
+    x: impl Fn(&[f64]) -> semdyn::semantics::PoseCoords<f64>,
+) -> [Vector3<f64>; 2] {
+    let h = 1e-6;
+    let plus: Vec<f64> = q.iter().zip(qd).map(|(a, b)| a + h * b).collect();
+    let minus: Vec<f64> = q.iter().zip(qd).map(|(a, b)| a - h * b).collect();
+    let (p, m) = (x(&plus), x(&minus));
+    let dr = (p.rotation * m.rotation.inverse()).into_inner();
+    let skew = (dr - dr.transpose()) / 2.0;
+    let omega = Vector3::new(skew[(2, 1)], skew[(0, 2)], skew[(1, 0)]) / (2.0 * h);
+    [omega, (p.translation - m.translation) / (2.0 * h)]
+}
+
+#[test]
+fn frame_jacobians_of_every_link_and_named_frame_match_finite_differences() {
+    use semdyn::dynamics::kinematics::{JacobianAxes, frame_jacobian};
+    let mut rng = Rng(0x0bad_cafe_f00d_d00d);
+    let mut count = 0;
+    for (name, model) in all_models() {
+        let view = DynamicsView::new(&model);
+        let dof = view.dof();
+        let targets: Vec<(String, bool)> = model
+            .links()
+            .iter()
+            .map(|l| (l.name.clone(), true))
+            .chain(
+                model
+                    .frames()
+                    .iter()
+                    .filter(|f| model.link_id(&f.name).is_none())
+                    .map(|f| (f.name.clone(), false)),
+            )
+            .collect();
+        for _ in 0..3 {
+            let q = rng.vec(dof);
+            let qd = rng.vec(dof);
+            for (target, is_link) in &targets {
+                let pose = |q: &[f64]| {
+                    if *is_link {
+                        *link_pose(&model, &view, q, target).unwrap().as_coords()
+                    } else {
+                        *frame_pose(&model, &view, q, target).unwrap().as_coords()
+                    }
+                };
+                let [omega, v] = finite_difference(&q, &qd, pose);
+                let world =
+                    frame_jacobian(&model, &view, &q, target, JacobianAxes::WorldAligned).unwrap();
+                let [jw, jv] = rows(&world, &qd);
+                let err = (jw - omega).norm().max((jv - v).norm());
+                assert!(err < 1e-6, "{name} `{target}`, world axes: {err}");
+                let local = frame_jacobian(&model, &view, &q, target, JacobianAxes::Local).unwrap();
+                let r = pose(&q).rotation;
+                let [lw, lv] = rows(&local, &qd);
+                let err = (lw - r.inverse() * omega)
+                    .norm()
+                    .max((lv - r.inverse() * v).norm());
+                assert!(err < 1e-6, "{name} `{target}`, local axes: {err}");
+                count += 1;
+            }
+        }
+    }
+    assert!(count > 300, "{count} frames checked");
+    let model = semdyn::formats::read(&models_dir().join("synthetic/planar2.urdf"), None).unwrap();
+    let view = DynamicsView::new(&model);
+    assert_eq!(
+        frame_jacobian(&model, &view, &[0.0, 0.0], "hand", JacobianAxes::Local),
+        Err(KinematicsError::UnknownFrame("hand".to_string()))
+    );
+}

@@ -20,7 +20,7 @@ use std::path::{Path, PathBuf};
 
 use semdyn::conventions::featherstone::FeatherstoneEngine;
 use semdyn::conventions::kdl::KdlEngine;
-use semdyn::dynamics::{DynamicsEngine, ExternalWrench, TypedEngine, WrenchError, kinematics};
+use semdyn::dynamics::{DynamicsEngine, ExternalWrench, TypedEngine, kinematics};
 use semdyn::formats::{Format, FormatError};
 use semdyn::model::Model;
 
@@ -50,10 +50,11 @@ pub enum Quantity {
     M,
     /// Forward dynamics q̈(q, q̇, τ).
     Fd,
-    /// The Jacobian of `--link`'s body, at the body origin in world axes (Pinocchio
-    /// LOCAL_WORLD_ALIGNED), 6×dof row-major, angular rows first (typed engine).
+    /// The Jacobian of `--link` (a link or a named frame), at its origin in world
+    /// axes (Pinocchio LOCAL_WORLD_ALIGNED), 6×dof row-major, angular rows first
+    /// (typed engine).
     JWorld,
-    /// The same at the body origin in body axes (Pinocchio LOCAL).
+    /// The same at its origin in its own axes (Pinocchio LOCAL).
     JBody,
 }
 
@@ -301,20 +302,23 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
         read_csv(&opt.states, &text, &joints)?
     };
     let view = semdyn::model::DynamicsView::new(&model);
-    let jacobian_body = match opt.quantity {
+    let jacobian_target = match opt.quantity {
         Quantity::JWorld | Quantity::JBody => {
             let name = opt.link.as_deref().ok_or_else(|| {
                 bad(
                     &opt.states,
-                    "a Jacobian needs --link <link name>".to_string(),
+                    "a Jacobian needs --link <link or frame name>".to_string(),
                 )
             })?;
-            let id = model
-                .link_id(name)
-                .ok_or_else(|| bad(&opt.states, format!("the model has no link `{name}`")))?;
-            Some(view.placement(id).body)
+            if model.link_id(name).is_none() && !model.frames().iter().any(|f| f.name == name) {
+                return Err(bad(
+                    &opt.states,
+                    format!("the model has no link or frame `{name}`"),
+                ));
+            }
+            name
         }
-        _ => None,
+        _ => "",
     };
     let mut results: Vec<Vec<f64>> = Vec::with_capacity(states.len());
     for (i, s) in states.iter().enumerate() {
@@ -327,8 +331,7 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
                 ),
             ));
         }
-        // `?` turns a state error into the wrench error that also names links.
-        let evaluate = || -> Result<Vec<f64>, WrenchError> {
+        let evaluate = || -> Result<Vec<f64>, Box<dyn std::error::Error>> {
             Ok(match opt.quantity {
                 Quantity::Tau => engine
                     .inverse_dynamics_with_wrenches(&s.q, &s.qd, &s.qdd, &s.external)?
@@ -341,14 +344,13 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
                     .forward_dynamics(&s.q, &s.qd, &s.tau)?
                     .as_slice()
                     .to_vec(),
-                Quantity::JWorld => {
-                    kinematics::world_jacobian(&view, &s.q, jacobian_body.unwrap_or(0))?
-                        .transpose()
-                        .as_slice()
-                        .to_vec()
-                }
-                Quantity::JBody => {
-                    kinematics::body_jacobian(&view, &s.q, jacobian_body.unwrap_or(0))?
+                Quantity::JWorld | Quantity::JBody => {
+                    let axes = if opt.quantity == Quantity::JWorld {
+                        kinematics::JacobianAxes::WorldAligned
+                    } else {
+                        kinematics::JacobianAxes::Local
+                    };
+                    kinematics::frame_jacobian(&model, &view, &s.q, jacobian_target, axes)?
                         .transpose()
                         .as_slice()
                         .to_vec()

@@ -24,7 +24,9 @@
 //! | [`body_jacobian`] | `Twist(body origin \| body, World, [body])` | `LOCAL` | `ChainJntToJacSolver` followed by `changeBase(R_tipᵀ)` |
 //! | [`world_jacobian`] | `Twist(body origin \| body, World, [World])` | `LOCAL_WORLD_ALIGNED` | `ChainJntToJacSolver` (reference point at the tip, base axes) |
 //!
-//! Pinocchio's `WORLD` (reference point at the world origin) is not provided.
+//! [`frame_jacobian`] gives the same two for any link (merged ones included) or named
+//! frame, at its origin. Pinocchio's `WORLD` (reference point at the world origin) is
+//! not provided.
 //!
 //! Each column is typed: the joint's motion subspace `S_k`, the twist of body `k`
 //! relative to its parent at body `k`'s origin in its axes
@@ -81,9 +83,21 @@ impl Relabel for WorldPose<ThisLink> {
     }
 }
 
-/// The target body's stored world pose, read as the [`Target`]'s.
-fn as_target(x: &WorldPose<ThisLink>) -> WorldPose<Target> {
+/// A frame fixed to a body (a merged link, a named frame) as the Jacobian's
+/// [`Target`]: its pose in the body.
+fn as_target<F: crate::semantics::Frame>(x: &Pose<F, ThisLink>) -> Pose<Target, ThisLink> {
     Pose::assume_from_raw(*x.as_coords())
+}
+
+/// In which axes a frame Jacobian gives the twist (the reference point is the
+/// frame's origin either way).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JacobianAxes {
+    /// The frame's own axes (Pinocchio `LOCAL`).
+    Local,
+    /// The world axes (Pinocchio `LOCAL_WORLD_ALIGNED`; KDL's `ChainJntToJacSolver`
+    /// for a chain whose tip is the frame).
+    WorldAligned,
 }
 
 /// The pose of every body frame relative to the world at `q` (index = body, the root
@@ -151,13 +165,15 @@ pub fn frame_pose(
     Ok(poses[body].compose(&in_body))
 }
 
-/// The typed columns of the body Jacobian of `body`, with the target's world pose:
-/// `(q index, S_k moved to the target origin in target axes)` for every joint on the
-/// path from the root, the body's own first.
-fn body_columns(
+/// The typed columns of the Jacobian of a target frame fixed to `body` at
+/// `target_in_body`, with the target's world pose: `(q index, S_k moved to the target
+/// origin in target axes)` for every joint on the path from the root, the body's own
+/// first.
+fn target_columns(
     view: &DynamicsView,
     q: &[f64],
     body: BodyId,
+    target_in_body: &Pose<Target, ThisLink>,
 ) -> Result<(WorldPose<Target>, Vec<(usize, BodyColumn)>), StateError> {
     let n = view.bodies().len();
     assert!(
@@ -166,7 +182,7 @@ fn body_columns(
     );
     let poses = body_poses(view, q)?;
     let (_, s): (_, Vec<JointTwist>) = joints(view, q);
-    let target = as_target(&poses[body]);
+    let target = poses[body].compose(target_in_body);
     let world_in_target: Pose<World, Target> = target.inverse();
     let mut columns = Vec::new();
     let mut k = body;
@@ -183,6 +199,34 @@ fn write_column(jac: &mut DMatrix<f64>, j: usize, c: &MotionCoords<f64>) {
         jac[(r, j)] = c.angular[r];
         jac[(r + 3, j)] = c.linear[r];
     }
+}
+
+/// The Jacobian of a target frame fixed to `body`, in its own or the world axes.
+fn target_jacobian(
+    view: &DynamicsView,
+    q: &[f64],
+    body: BodyId,
+    target_in_body: &Pose<Target, ThisLink>,
+    axes: JacobianAxes,
+) -> Result<DMatrix<f64>, StateError> {
+    let (target, columns) = target_columns(view, q, body, target_in_body)?;
+    let r = target.orientation();
+    let mut jac = DMatrix::zeros(6, view.dof());
+    for (j, c) in &columns {
+        match axes {
+            JacobianAxes::Local => write_column(&mut jac, *j, c.as_coords()),
+            JacobianAxes::WorldAligned => {
+                let in_world: WorldColumn = c.express_in(&r);
+                write_column(&mut jac, *j, in_world.as_coords());
+            }
+        }
+    }
+    Ok(jac)
+}
+
+/// The identity placement: the target is the body frame itself.
+fn body_itself() -> Pose<Target, ThisLink> {
+    Pose::assume_from_raw(PoseCoords::identity())
 }
 
 /// The body Jacobian of `body` (Pinocchio `LOCAL`): `6 × dof`, angular rows first,
@@ -210,12 +254,7 @@ pub fn body_jacobian(
     q: &[f64],
     body: BodyId,
 ) -> Result<DMatrix<f64>, StateError> {
-    let (_, columns) = body_columns(view, q, body)?;
-    let mut jac = DMatrix::zeros(6, view.dof());
-    for (j, c) in &columns {
-        write_column(&mut jac, *j, c.as_coords());
-    }
-    Ok(jac)
+    target_jacobian(view, q, body, &body_itself(), JacobianAxes::Local)
 }
 
 /// The world-aligned Jacobian of `body` (Pinocchio `LOCAL_WORLD_ALIGNED`; KDL's
@@ -231,14 +270,56 @@ pub fn world_jacobian(
     q: &[f64],
     body: BodyId,
 ) -> Result<DMatrix<f64>, StateError> {
-    let (target, columns) = body_columns(view, q, body)?;
-    let r = target.orientation();
-    let mut jac = DMatrix::zeros(6, view.dof());
-    for (j, c) in &columns {
-        let in_world: WorldColumn = c.express_in(&r);
-        write_column(&mut jac, *j, in_world.as_coords());
-    }
-    Ok(jac)
+    target_jacobian(view, q, body, &body_itself(), JacobianAxes::WorldAligned)
+}
+
+/// The Jacobian of the frame `name` (Pinocchio `getFrameJacobian`): a named frame of
+/// the model (a tool point, a sensor) or any link, a link merged into its parent by
+/// a fixed joint included. `6 × dof`, angular rows first; `J·q̇` is the twist of the
+/// frame relative to the world **at the frame's origin**, in the frame's axes
+/// ([`JacobianAxes::Local`], `Twist(frame | frame, World, [frame])`) or the world's
+/// ([`JacobianAxes::WorldAligned`], `Twist(frame | frame, World, [World])`). A name
+/// that is both a link and a named frame means the link.
+///
+/// ```
+/// use semdyn::dynamics::kinematics::{JacobianAxes, frame_jacobian};
+/// use semdyn::model::DynamicsView;
+/// // A tool 1 m out on an arm turning about z: at q = 0 the tool origin moves along
+/// // +y at 1 m/s per rad/s.
+/// let model = semdyn::formats::urdf::read(r#"<robot name="p">
+///   <link name="base"/><link name="arm"/><link name="tool"/>
+///   <joint name="j" type="continuous"><parent link="base"/><child link="arm"/>
+///     <axis xyz="0 0 1"/></joint>
+///   <joint name="t" type="fixed"><parent link="arm"/><child link="tool"/>
+///     <origin xyz="1 0 0"/></joint></robot>"#)?;
+/// let view = DynamicsView::new(&model);
+/// let j = frame_jacobian(&model, &view, &[0.0], "tool", JacobianAxes::WorldAligned)?;
+/// assert_eq!(j.column(0).as_slice(), &[0.0, 0.0, 1.0, 0.0, 1.0, 0.0]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn frame_jacobian(
+    model: &Model,
+    view: &DynamicsView,
+    q: &[f64],
+    name: &str,
+    axes: JacobianAxes,
+) -> Result<DMatrix<f64>, KinematicsError> {
+    let (body, in_body) = match model.link_id(name) {
+        Some(id) => {
+            let placement = view.placement(id);
+            (placement.body, as_target(&placement.pose))
+        }
+        None => {
+            let named = model
+                .frames()
+                .iter()
+                .find(|f| f.name == name)
+                .ok_or_else(|| KinematicsError::UnknownFrame(name.to_owned()))?;
+            let (body, in_body) = view.frame_placement(named);
+            (body, as_target(&in_body))
+        }
+    };
+    Ok(target_jacobian(view, q, body, &in_body, axes)?)
 }
 
 #[cfg(test)]
