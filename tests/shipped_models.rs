@@ -20,12 +20,13 @@ const G: f64 = 9.81;
 
 /// The synthetic URDFs this test knows about; a file added to or removed from
 /// `models/synthetic` without updating this list fails [`every_shipped_urdf_loads`].
-const SYNTHETIC: [&str; 14] = [
+const SYNTHETIC: [&str; 17] = [
     "continuous.urdf",
     "fixed_rotated.urdf",
     "fixed_rotated_premerged.urdf",
     "inertial_rpy.urdf",
     "inertial_rpy_prerotated.urdf",
+    "massless_moving.urdf",
     "massless_tip.urdf",
     "negative_tilted_axes.urdf",
     "planar2.urdf",
@@ -35,6 +36,8 @@ const SYNTHETIC: [&str; 14] = [
     "tree.urdf",
     "youbot5.urdf",
     "../youbot/description.urdf",
+    "../ur5.urdf",
+    "../kinova6.urdf",
 ];
 
 fn models_dir() -> PathBuf {
@@ -149,6 +152,10 @@ fn every_authored_inertia_is_physically_valid() {
                 continue;
             };
             let c = i.as_coords();
+            if c.mass == 0.0 && c.rotational == nalgebra::Matrix3::zeros() {
+                // An authored zero (UR5's frame links): massless as authored.
+                continue;
+            }
             assert!(c.mass > 0.0, "{file}: link `{}` mass {}", link.name, c.mass);
             let about_com = c.about_com();
             assert!(
@@ -208,7 +215,9 @@ fn kdl_round_trip_of_every_chain_is_lossless_and_trees_are_refused() {
             );
         }
     }
-    assert_eq!(chains, 12, "every synthetic model but tree is a chain");
+    // Every synthetic model but tree, and kinova6; description (moving fingers) and
+    // ur5 (fixed frames off the base and the wrist) are trees.
+    assert_eq!(chains, 14, "chains among the shipped URDFs");
 }
 
 #[test]

@@ -9,6 +9,9 @@ pub enum ModelError {
     /// The model has no links.
     #[error("the model has no links")]
     Empty,
+    /// A chain was asked for to a link the model does not have.
+    #[error("no link `{0}` to end a chain at")]
+    UnknownTip(String),
     /// Two links share a name.
     #[error("link `{0}` is defined twice")]
     DuplicateLink(String),

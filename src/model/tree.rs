@@ -183,13 +183,69 @@ impl Model {
     /// joint named `<frame>_joint`: how formats without named frames (URDF) hold
     /// them.
     pub fn with_frames_as_links(&self) -> Result<Model, ModelError> {
+        let mut b = self.rebuild(|_| true);
+        for f in &self.frames {
+            b.link(&f.name);
+            b.joint(
+                JointSpec::new(
+                    &format!("{}_joint", f.name),
+                    JointKind::Fixed,
+                    &self.links[f.link].name,
+                    &f.name,
+                )
+                .origin(crate::model::merge::relabel(&f.pose)),
+            );
+        }
+        b.build()
+    }
+
+    /// The chain from the root to link `tip`: every link off that path (side
+    /// branches, moving or fixed, with their mass) dropped, with the joints and frames
+    /// on them. What KDL's `Tree::getChain(root, tip)` keeps of a tree (ORACLES K2),
+    /// so a tree's KDL numbers can be predicted.
+    ///
+    /// ```
+    /// let model = semdyn::formats::urdf::read(r#"<robot name="y">
+    ///   <link name="base"/><link name="left"/><link name="right"/>
+    ///   <joint name="l" type="continuous"><parent link="base"/><child link="left"/></joint>
+    ///   <joint name="r" type="continuous"><parent link="base"/><child link="right"/></joint>
+    /// </robot>"#)?;
+    /// let chain = model.chain_to("left")?;
+    /// assert!(chain.is_chain());
+    /// assert_eq!(chain.links().len(), 2);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn chain_to(&self, tip: &str) -> Result<Model, ModelError> {
+        let tip = self
+            .link_id(tip)
+            .ok_or_else(|| ModelError::UnknownTip(tip.to_owned()))?;
+        let mut on_path = vec![false; self.links.len()];
+        let mut at = Some(tip);
+        while let Some(l) = at {
+            on_path[l] = true;
+            at = self.links[l].parent_joint.map(|j| self.joints[j].parent);
+        }
+        let mut b = self.rebuild(|l| on_path[l]);
+        for f in self.frames.iter().filter(|f| on_path[f.link]) {
+            b.frame(&f.name, &self.links[f.link].name, f.pose);
+        }
+        b.build()
+    }
+
+    /// A builder holding this model's links for which `keep` holds, the joints
+    /// between them, the name, format, gravity and notes (not the named frames).
+    fn rebuild(&self, keep: impl Fn(LinkId) -> bool) -> ModelBuilder {
         let mut b = ModelBuilder::new(&self.name);
         b.format(self.format);
         b.gravity(self.gravity);
-        for l in &self.links {
+        for (_, l) in self.links.iter().enumerate().filter(|(i, _)| keep(*i)) {
             b.link_with(&l.name, l.inertial.clone(), l.source.clone());
         }
-        for j in &self.joints {
+        for j in self
+            .joints
+            .iter()
+            .filter(|j| keep(j.parent) && keep(j.child))
+        {
             b.joints.push(JointSpec {
                 name: j.name.clone(),
                 kind: j.kind,
@@ -203,20 +259,8 @@ impl Model {
                 source: j.source.clone(),
             });
         }
-        for f in &self.frames {
-            b.link(&f.name);
-            b.joint(
-                JointSpec::new(
-                    &format!("{}_joint", f.name),
-                    JointKind::Fixed,
-                    &self.links[f.link].name,
-                    &f.name,
-                )
-                .origin(crate::model::merge::relabel(&f.pose)),
-            );
-        }
         b.notes = self.notes.clone();
-        b.build()
+        b
     }
 
     /// Mutable access to a link's inertial (for equivalence tests and payloads);
