@@ -9,6 +9,7 @@
 use nalgebra::{Rotation3, Unit, Vector3};
 
 use crate::model::merge::LinkRole;
+use crate::model::merge::MergedBody;
 use crate::model::roles::{ParentLink, ThisLink};
 use crate::model::{DynamicsView, JointKind};
 use crate::semantics::{
@@ -46,14 +47,16 @@ pub(crate) fn unit_joint_twist<P: LinkRole, C: LinkRole>(
 }
 
 /// The pose of the child frame in the parent at joint value `q`: `Xtree · Xj(q)`, a
-/// rotation about or a translation along the axis.
-pub(crate) fn child_in_parent<P: LinkRole, C: LinkRole>(
-    x_tree: &Pose<JointZero, P>,
+/// rotation about or a translation along the axis. `Z` is the joint's zero: the
+/// frame fixed to the parent where the child frame is at `q = 0` ([`JointZero`] in
+/// the runtime loops, one marker per joint in a typed chain).
+pub(crate) fn child_in_parent<Z: Frame, P: LinkRole, C: LinkRole>(
+    x_tree: &Pose<Z, P>,
     kind: JointKind,
     axis: &Unit<Vector3<f64>>,
     q: f64,
 ) -> Pose<C, P> {
-    let motion: Pose<C, JointZero> = Pose::assume_from_raw(if kind.is_rotational() {
+    let motion: Pose<C, Z> = Pose::assume_from_raw(if kind.is_rotational() {
         PoseCoords {
             rotation: Rotation3::from_axis_angle(axis, q),
             translation: Vector3::zeros(),
@@ -64,7 +67,46 @@ pub(crate) fn child_in_parent<P: LinkRole, C: LinkRole>(
             translation: axis.into_inner() * q,
         }
     });
-    relabel_pose(&x_tree.compose(&motion))
+    x_tree.compose(&motion)
+}
+
+/// One movable joint typed between its two links: its zero `Z` (the child frame at
+/// `q = 0`, fixed to the parent `P`), its type and axis, and its motion subspace
+/// `S` (child `C` relative to `P`). What the fixed-size chains store per joint.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TypedJoint<Z: Frame, P: LinkRole, C: LinkRole> {
+    zero: Pose<Z, P>,
+    kind: JointKind,
+    axis: Unit<Vector3<f64>>,
+    /// The motion subspace `S`, constant in the child frame.
+    pub(crate) s: Twist<C, C, P, C>,
+}
+
+impl<Z: Frame, P: LinkRole, C: LinkRole> TypedJoint<Z, P, C> {
+    /// The joint of body `b` of a dynamics view, its stored roles (the origin of
+    /// [`ThisLink`] in [`ParentLink`]) read as the zero of this joint between `P` and
+    /// `C`: the one relabel, made once when a chain is built.
+    pub(crate) fn of_body(b: &MergedBody) -> TypedJoint<Z, P, C> {
+        TypedJoint {
+            zero: relabel_pose(&b.x_tree),
+            kind: b.kind,
+            axis: b.axis,
+            s: unit_joint_twist::<P, C>(b.kind, &b.axis),
+        }
+    }
+
+    /// The child's pose in the parent at joint value `q` ([`child_in_parent`]).
+    #[inline]
+    pub(crate) fn child_in_parent(&self, q: f64) -> Pose<C, P> {
+        child_in_parent(&self.zero, self.kind, &self.axis, q)
+    }
+}
+
+/// Body `b`'s inertia (stored about [`ThisLink`]'s origin in its axes) as the inertia
+/// of link `L` about its own origin in its own axes: the relabel a chain with a marker
+/// per link makes once, when it is built.
+pub(crate) fn link_inertia<L: LinkRole>(b: &MergedBody) -> Inertia<L, L, L> {
+    Inertia::assume_from_raw(*b.inertia.as_coords())
 }
 
 /// A stored pose read in other roles: the model's joint origin (the child frame at

@@ -1,13 +1,28 @@
 //! Rigid-body dynamics on the canonical model, written with the typed relations.
+//!
+//! # Module map
+//!
+//! - [`engine`]: the [`DynamicsEngine`] interface every engine offers (typed and
+//!   convention engines), and the state check they share.
+//! - [`rnea`]: the typed engine [`TypedEngine`]: recursive Newton-Euler with per-joint
+//!   steps generic over role markers, on a tree known at runtime.
+//! - [`fixed`]: [`FixedChain<N>`](fixed::FixedChain), the same steps for a serial
+//!   chain of `N` joints known at compile time: arrays, no allocation.
+//! - [`crba`], [`aba`]: the mass matrix and forward dynamics of the typed engine.
+//! - [`kinematics`]: forward kinematics and Jacobians.
+//! - [`regressor`]: the inertial-parameter regressor.
+//! - [`check`]: seeded states, the cross-check of the engines, the identities.
 
 pub mod aba;
 pub mod check;
 pub mod crba;
 pub mod engine;
+pub mod fixed;
 pub(crate) mod joints;
 pub mod kinematics;
 pub mod regressor;
 pub mod rnea;
 
 pub use engine::{DynamicsEngine, StateError, check_state};
+pub use fixed::{ChainError, FixedChain};
 pub use rnea::{TypedEngine, gravity_as_base_acceleration};

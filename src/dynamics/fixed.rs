@@ -1,0 +1,228 @@
+//! Fixed-size fast paths: the typed RNEA for a serial chain whose number of joints is
+//! known at compile time, [`FixedChain<N>`].
+//!
+//! Why: [`TypedEngine`](super::TypedEngine) walks a tree known only at runtime, so
+//! it keeps its per-body values in `Vec`s and returns a `DVector`; a controller
+//! running a known arm at 1 kHz wants neither the allocations nor the parent look-ups.
+//! `FixedChain<N>` stores its joints and inertias in arrays of `N` typed values,
+//! works on `[f64; N]` and allocates nothing per call.
+//!
+//! It is the same algorithm, not a second one: every joint is one
+//! [`forward_step`] and one [`backward_step`], the per-joint steps the runtime
+//! engine uses, and gravity enters through [`gravity_as_base_acceleration`]. Values
+//! change role between the two ends of a joint at one audited place, the crate's
+//! `relabel` (as in the runtime loop), so the results are those of `TypedEngine`
+//! (the tests compare them on random states, to the bit). The construction checks
+//! what the const generic cannot: that the view is a serial chain (body `i` hangs
+//! from body `i − 1`) with exactly `N` degrees of freedom ([`ChainError`]).
+//!
+//! ```
+//! use semdyn::dynamics::fixed::{ChainError, FixedChain};
+//! use semdyn::dynamics::{DynamicsEngine, TypedEngine};
+//!
+//! let model = semdyn::youbot::reference::store_model()?;
+//! let chain = FixedChain::<5>::new(&model)?;
+//! let (q, qd, qdd) = ([0.1, 0.6, -0.9, 0.5, 1.0], [0.3; 5], [-0.2; 5]);
+//! let tau: [f64; 5] = chain.inverse_dynamics(&q, &qd, &qdd)?;
+//! // The same numbers as the runtime engine.
+//! let runtime = TypedEngine::new(&model).inverse_dynamics(&q, &qd, &qdd)?;
+//! assert_eq!(tau.as_slice(), runtime.as_slice());
+//! // The length is part of the type: a 7-joint chain is refused when it is built.
+//! assert_eq!(
+//!     FixedChain::<7>::new(&model).unwrap_err(),
+//!     ChainError::Dof { expected: 7, found: 5 }
+//! );
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use nalgebra::Vector3;
+
+use super::engine::{StateError, check_state};
+use super::joints::{
+    JointZero, LinkAcceleration, LinkTwist, TypedJoint, at_rest, link_inertia, relabel,
+};
+use super::rnea::{backward_step, forward_step, gravity_as_base_acceleration};
+use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
+use crate::model::{BodyId, DynamicsView, Model};
+use crate::semantics::{Net, Pose, Wrench};
+
+/// Why a [`DynamicsView`] is not a `FixedChain<N>` (or a typed chain of a known
+/// robot).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ChainError {
+    /// A body does not hang from the body before it: the view is a tree (or its
+    /// bodies are not in chain order), which an `N`-joint chain cannot hold.
+    #[error(
+        "not a serial chain: {} (link `{link}`, body {body}) hangs from link `{parent}`, not from the previous body's link `{previous}`",
+        match joint { Some(j) => format!("joint `{j}`"), None => "the joint".to_owned() }
+    )]
+    NotSerial {
+        /// The offending body's index in the view.
+        body: BodyId,
+        /// Its movable joint's name (`None` when built from a view alone, which keeps
+        /// no joint names).
+        joint: Option<String>,
+        /// Its link (the body frame's link).
+        link: String,
+        /// The link of the body it hangs from.
+        parent: String,
+        /// The link of body `body − 1`, where a chain would have it hang.
+        previous: String,
+    },
+    /// The chain has another number of degrees of freedom than the type says.
+    #[error("the chain has {found} degrees of freedom, FixedChain<{expected}> needs {expected}")]
+    Dof {
+        /// `N`, the degrees of freedom of the type.
+        expected: usize,
+        /// The degrees of freedom of the model (movable joints, fixed ones merged).
+        found: usize,
+    },
+}
+
+/// Checks that `view` is a serial chain with `n` degrees of freedom; `model`, when
+/// given, names the offending joint.
+pub(crate) fn check_serial(
+    view: &DynamicsView,
+    model: Option<&Model>,
+    n: usize,
+) -> Result<(), ChainError> {
+    let bodies = view.bodies();
+    for (i, b) in bodies.iter().enumerate().skip(1) {
+        let p = b.parent.unwrap_or(0);
+        if p != i - 1 {
+            let joint = model
+                .zip(b.joint)
+                .and_then(|(m, j)| m.joints().get(j).map(|j| j.name.clone()));
+            return Err(ChainError::NotSerial {
+                body: i,
+                joint,
+                link: b.name.clone(),
+                parent: bodies[p].name.clone(),
+                previous: bodies[i - 1].name.clone(),
+            });
+        }
+    }
+    if view.dof() != n {
+        return Err(ChainError::Dof {
+            expected: n,
+            found: view.dof(),
+        });
+    }
+    Ok(())
+}
+
+/// A joint of the chain in the runtime engine's roles: its zero fixed to
+/// [`ParentLink`], its child [`ThisLink`].
+type ChainJoint = TypedJoint<JointZero, ParentLink, ThisLink>;
+
+/// The typed RNEA of a serial chain of `N` movable joints (fixed joints merged),
+/// without heap allocation: see the [module docs](self).
+///
+/// `q`, `q̇`, `q̈` and `τ` are in the order of the chain (the
+/// [`DynamicsView`]'s bodies `1..=N`), in the units of
+/// [`DynamicsEngine`](super::DynamicsEngine); gravity is the model's.
+#[derive(Clone, Debug)]
+pub struct FixedChain<const N: usize> {
+    /// Joint `i` (between bodies `i` and `i + 1` of the view).
+    joints: [ChainJoint; N],
+    /// The inertia of body `i + 1` about its origin, in its axes.
+    inertia: [LinkInertia; N],
+    /// Gravity in the root body's axes.
+    gravity: Vector3<f64>,
+}
+
+impl<const N: usize> FixedChain<N> {
+    /// The number of degrees of freedom, `N`.
+    pub const DOF: usize = N;
+
+    /// The chain of `model`, fixed joints merged ([`DynamicsView::new`]); errors name
+    /// the offending joint.
+    pub fn new(model: &Model) -> Result<FixedChain<N>, ChainError> {
+        let view = DynamicsView::new(model);
+        check_serial(&view, Some(model), N)?;
+        Ok(FixedChain::build(&view))
+    }
+
+    /// The chain of a dynamics view: a serial chain of `N` bodies after the root.
+    pub fn from_view(view: &DynamicsView) -> Result<FixedChain<N>, ChainError> {
+        check_serial(view, None, N)?;
+        Ok(FixedChain::build(view))
+    }
+
+    fn build(view: &DynamicsView) -> FixedChain<N> {
+        let bodies = &view.bodies()[1..];
+        FixedChain {
+            joints: core::array::from_fn(|i| ChainJoint::of_body(&bodies[i])),
+            inertia: core::array::from_fn(|i| link_inertia::<ThisLink>(&bodies[i])),
+            gravity: view.gravity,
+        }
+    }
+
+    /// Gravity in the root body's axes, as the chain uses it.
+    pub fn gravity_vector(&self) -> &Vector3<f64> {
+        &self.gravity
+    }
+
+    /// Inverse dynamics `τ = M(q)·q̈ + C(q, q̇)·q̇ + g(q)` (no external wrenches).
+    /// A NaN or infinite input is [`StateError::NonFinite`] (the first one found,
+    /// `q` before `q̇` before `q̈`).
+    pub fn inverse_dynamics(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> Result<[f64; N], StateError> {
+        check_state(N, &[q, qd, qdd])?;
+        Ok(self.rnea(q, qd, qdd, &self.gravity))
+    }
+
+    /// The gravity torques `g(q)`: RNEA at rest.
+    pub fn gravity(&self, q: &[f64; N]) -> Result<[f64; N], StateError> {
+        check_state(N, &[q])?;
+        Ok(self.rnea(q, &[0.0; N], &[0.0; N], &self.gravity))
+    }
+
+    /// The Coriolis and centrifugal torques `C(q, q̇)·q̇`: RNEA with `q̈ = 0` and
+    /// gravity off.
+    pub fn coriolis(&self, q: &[f64; N], qd: &[f64; N]) -> Result<[f64; N], StateError> {
+        check_state(N, &[q, qd])?;
+        Ok(self.rnea(q, qd, &[0.0; N], &Vector3::zeros()))
+    }
+
+    /// The recursion: out from the fixed root (at rest, accelerating at `−g`), one
+    /// [`forward_step`] per joint; back in, one Newton-Euler and one
+    /// [`backward_step`] per joint. The two `relabel`s are where a body's values,
+    /// computed as [`ThisLink`], are read by the next joint as its [`ParentLink`]
+    /// (forward) or as the reaction of its child (backward).
+    fn rnea(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N], g: &Vector3<f64>) -> [f64; N] {
+        let x_cp: [Pose<ThisLink, ParentLink>; N] =
+            core::array::from_fn(|i| self.joints[i].child_in_parent(q[i]));
+        let (mut v_p, _) = at_rest::<ThisLink>();
+        let mut a_p: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(g);
+        let mut v: [LinkTwist<ThisLink>; N] = [v_p; N];
+        let mut a: [LinkAcceleration<ThisLink>; N] = [a_p; N];
+        for i in 0..N {
+            (v_p, a_p) = forward_step(
+                &x_cp[i].inverse(),
+                &relabel(&v_p),
+                &relabel(&a_p),
+                &self.joints[i].s,
+                qd[i],
+                qdd[i],
+            );
+            v[i] = v_p;
+            a[i] = a_p;
+        }
+        let mut children: Wrench<ThisLink, ThisLink, Net, ThisLink> = Wrench::zero();
+        let mut tau = [0.0; N];
+        for i in (0..N).rev() {
+            let net = self.inertia[i].newton_euler(&v[i], &a[i]);
+            let (t, on_parent) = backward_step(&net, &children, &self.joints[i].s, &x_cp[i]);
+            tau[i] = t;
+            // The parent's only child (F1 with one term).
+            children = relabel(&on_parent).into_net();
+        }
+        tau
+    }
+}

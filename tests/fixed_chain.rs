@@ -1,0 +1,193 @@
+//! `FixedChain<N>` against the runtime typed engine: the same steps, so the same
+//! numbers (to the bit, checked to ≤ 1e-12 relative at the least), on random states of
+//! the youBot, the Panda and synthetic chains; trees and a wrong `N` are refused with
+//! the error that says why.
+
+use std::path::Path;
+
+use semdyn::dynamics::check::Sampler;
+use semdyn::dynamics::fixed::{ChainError, FixedChain};
+use semdyn::dynamics::{DynamicsEngine, StateError, TypedEngine};
+use semdyn::model::{DynamicsView, Model};
+
+fn model(file: &str) -> Model {
+    semdyn::formats::read(&Path::new(env!("CARGO_MANIFEST_DIR")).join(file), None).expect(file)
+}
+
+fn array<const N: usize>(rng: &mut Sampler, scale: f64) -> [f64; N] {
+    core::array::from_fn(|_| rng.uniform(-scale, scale))
+}
+
+/// `got` equals `want` to ≤ 1e-12 relative to the largest torque (floored at 1).
+fn close(got: &[f64], want: &[f64], what: &str) {
+    assert_eq!(got.len(), want.len());
+    let scale = want.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+    for (k, (g, w)) in got.iter().zip(want).enumerate() {
+        assert!(
+            (g - w).abs() <= 1e-12 * scale,
+            "{what}: τ{} = {g} vs {w}",
+            k + 1
+        );
+    }
+}
+
+/// Random states: the fixed chain and the runtime engine agree on τ, g and C·q̇.
+/// Returns how many of the compared vectors were bit-identical.
+fn agrees<const N: usize>(file: &str, seed: u64) -> (usize, usize) {
+    let m = model(file);
+    let chain = FixedChain::<N>::new(&m).expect(file);
+    let from_view = FixedChain::<N>::from_view(&DynamicsView::new(&m)).expect(file);
+    let engine = TypedEngine::new(&m);
+    let mut rng = Sampler::new(seed);
+    let (mut same, mut total) = (0, 0);
+    for _ in 0..200 {
+        let (q, qd, qdd) = (
+            array::<N>(&mut rng, 3.0),
+            array::<N>(&mut rng, 4.0),
+            array::<N>(&mut rng, 10.0),
+        );
+        let pairs = [
+            (
+                chain.inverse_dynamics(&q, &qd, &qdd).expect("state"),
+                engine.inverse_dynamics(&q, &qd, &qdd).expect("state"),
+            ),
+            (
+                chain.gravity(&q).expect("state"),
+                engine.gravity(&q).expect("state"),
+            ),
+            (
+                chain.coriolis(&q, &qd).expect("state"),
+                engine.coriolis(&q, &qd).expect("state"),
+            ),
+        ];
+        for (got, want) in &pairs {
+            close(got, want.as_slice(), file);
+            total += 1;
+            if got.as_slice() == want.as_slice() {
+                same += 1;
+            }
+        }
+        assert_eq!(
+            from_view.inverse_dynamics(&q, &qd, &qdd),
+            chain.inverse_dynamics(&q, &qd, &qdd)
+        );
+    }
+    (same, total)
+}
+
+#[test]
+fn youbot5_matches_the_typed_engine_to_the_bit() {
+    for file in [
+        "models/youbot/store.urdf",
+        "models/youbot/store_gripper.urdf",
+    ] {
+        let (same, total) = agrees::<5>(file, 1);
+        assert_eq!(same, total, "{file}: {same} of {total} bit-identical");
+    }
+}
+
+#[test]
+fn panda7_matches_the_typed_engine_to_the_bit() {
+    let (same, total) = agrees::<7>("models/panda7.urdf", 2);
+    assert_eq!(same, total, "{same} of {total} bit-identical");
+}
+
+#[test]
+fn synthetic_chains_match_the_typed_engine_to_the_bit() {
+    // Fixed joints merged (palm, massless tip, rotated fixed joints), prismatic
+    // joints, skewed and negative axes.
+    let results = [
+        agrees::<5>("models/synthetic/youbot5.urdf", 3),
+        agrees::<4>("models/synthetic/prismatic.urdf", 4),
+        agrees::<4>("models/synthetic/negative_tilted_axes.urdf", 5),
+        agrees::<3>("models/synthetic/equivalent/arm3.urdf", 6),
+        agrees::<2>("models/synthetic/fixed_rotated.urdf", 7),
+    ];
+    for (same, total) in results {
+        assert_eq!(same, total);
+    }
+}
+
+#[test]
+fn a_tree_is_refused_naming_the_joint_that_branches() {
+    let m = model("models/synthetic/tree.urdf");
+    let err = FixedChain::<5>::new(&m).unwrap_err();
+    let ChainError::NotSerial {
+        body,
+        joint,
+        link,
+        parent,
+        previous,
+        ..
+    } = &err
+    else {
+        panic!("{err:?}");
+    };
+    // Bodies in breadth-first order: torso, left_upper, right_upper, ...; the right
+    // shoulder hangs from the torso, not from the left upper arm before it.
+    assert_eq!((link.as_str(), parent.as_str()), ("right_upper", "torso"));
+    assert_eq!(previous, "left_upper");
+    assert_eq!(joint.as_deref(), Some("right_shoulder"));
+    assert_eq!(*body, 3);
+    let text = err.to_string();
+    assert!(
+        text.contains("joint `right_shoulder`") && text.contains("`torso`"),
+        "{text}"
+    );
+    // From a view alone there are no joint names; the links still say where.
+    let from_view = FixedChain::<5>::from_view(&DynamicsView::new(&m)).unwrap_err();
+    assert!(
+        matches!(&from_view, ChainError::NotSerial { joint: None, link, .. } if link == "right_upper"),
+        "{from_view:?}"
+    );
+    // A tree is refused whatever N is.
+    assert!(matches!(
+        FixedChain::<3>::new(&m),
+        Err(ChainError::NotSerial { .. })
+    ));
+}
+
+#[test]
+fn a_wrong_n_is_refused_with_both_numbers() {
+    let m = model("models/panda7.urdf");
+    let err = FixedChain::<5>::new(&m).unwrap_err();
+    assert_eq!(
+        err,
+        ChainError::Dof {
+            expected: 5,
+            found: 7
+        }
+    );
+    let text = err.to_string();
+    assert!(
+        text.contains('7') && text.contains("FixedChain<5>"),
+        "{text}"
+    );
+    assert_eq!(
+        FixedChain::<6>::new(&model("models/youbot/store.urdf")).unwrap_err(),
+        ChainError::Dof {
+            expected: 6,
+            found: 5
+        }
+    );
+    assert!(FixedChain::<7>::new(&m).is_ok());
+    assert_eq!(FixedChain::<7>::DOF, 7);
+}
+
+#[test]
+fn non_finite_inputs_are_errors() {
+    let chain = FixedChain::<5>::new(&model("models/youbot/store.urdf")).expect("chain");
+    let nan = [0.0, 0.0, f64::NAN, 0.0, 0.0];
+    assert!(matches!(
+        chain.inverse_dynamics(&[0.0; 5], &nan, &[0.0; 5]),
+        Err(StateError::NonFinite { index: 2, .. })
+    ));
+    assert!(matches!(
+        chain.gravity(&[f64::INFINITY, 0.0, 0.0, 0.0, 0.0]),
+        Err(StateError::NonFinite { index: 0, .. })
+    ));
+    assert!(matches!(
+        chain.coriolis(&[0.0; 5], &[0.0, 0.0, 0.0, 0.0, f64::NEG_INFINITY]),
+        Err(StateError::NonFinite { index: 4, .. })
+    ));
+}
