@@ -1,6 +1,7 @@
 //! Compile-time enforcement: every rule that can be violated in code is a compile error
 //! whose message names the rule (trybuild, pinned `.stderr` in `tests/ui/`), and the
-//! correct forms compile (`tests/ui/pass/`); the sealing holds (`tests/soundness/`).
+//! correct forms compile (`tests/ui/pass/`); the sealing holds (`tests/soundness/`); the
+//! typed youBot chain checks every link (`tests/chain_ui/`).
 //!
 //! The snapshots are exact compiler output of the pinned toolchain
 //! (`rust-toolchain.toml`). After an intended change of a message, regenerate them with
@@ -22,6 +23,9 @@ fn compile_fail_and_pass_cases() {
     // Model and format conversions written with the role markers: a conversion whose
     // frames do not chain does not compile.
     cases.compile_fail("tests/formats_ui/*.rs");
+    // A robot's chain written with a marker per link (the youBot arm): handing a
+    // joint's step another link's values does not compile.
+    cases.compile_fail("tests/chain_ui/*.rs");
 }
 
 /// The stems of the compile-fail cases, e.g. `T2_point_mismatch`.

@@ -16,6 +16,10 @@
 //! what the const generic cannot: that the view is a serial chain (body `i` hangs
 //! from body `i − 1`) with exactly `N` degrees of freedom ([`ChainError`]).
 //!
+//! For a robot whose links are all known, [`youbot::chain`](crate::youbot::chain) goes
+//! one step further: a marker per link, so every step of the recursion is checked by
+//! the compiler.
+//!
 //! ```
 //! use semdyn::dynamics::fixed::{ChainError, FixedChain};
 //! use semdyn::dynamics::{DynamicsEngine, TypedEngine};

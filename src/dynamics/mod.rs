@@ -12,6 +12,9 @@
 //! - [`kinematics`]: forward kinematics and Jacobians.
 //! - [`regressor`]: the inertial-parameter regressor.
 //! - [`check`]: seeded states, the cross-check of the engines, the identities.
+//!
+//! The typed chain of one robot, with a marker per link, is in
+//! [`youbot::chain`](crate::youbot::chain).
 
 pub mod aba;
 pub mod check;

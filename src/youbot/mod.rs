@@ -115,6 +115,7 @@
 //! Source tags `[Sx]` are those of the project's youbot/FACTS.md §11.
 
 pub mod angles;
+pub mod chain;
 pub mod joints;
 pub mod reference;
 
