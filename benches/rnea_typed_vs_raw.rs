@@ -2,7 +2,11 @@
 //! untyped RNEA of the same arithmetic on the raw coordinate kernels, same
 //! allocations, same order of operations, on the youBot store model (5 DoF) and the
 //! stripped Panda (7 DoF). The two must be bit-identical (checked before timing).
-//! Run: `cargo bench --bench rnea_typed_vs_raw`.
+//! Run: `cargo bench --bench rnea_typed_vs_raw`; instructions per call:
+//! `benches/count_instructions.sh rnea_typed_vs_raw`.
+
+// count_instructions: raw typed
+// count_instructions filters: rnea_youbot5 rnea_panda7
 
 use std::hint::black_box;
 use std::path::Path;
@@ -10,7 +14,7 @@ use std::path::Path;
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::{DVector, Rotation3, Vector3};
 use semdyn::dynamics::check::{Sampler, StateBounds, check_state_for_bench};
-use semdyn::dynamics::{DynamicsEngine, TypedEngine};
+use semdyn::dynamics::{DynamicsEngine, StateError, TypedEngine};
 use semdyn::model::DynamicsView;
 use semdyn::semantics::{ForceCoords, MotionCoords, PoseCoords};
 
@@ -87,6 +91,24 @@ fn raw_rnea(view: &DynamicsView, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<
     tau
 }
 
+/// The measured typed call, not inlined so that `benches/count_instructions.sh
+/// rnea_typed_vs_raw` finds it by name (`rnea_typed_vs_raw::typed`).
+#[inline(never)]
+fn typed(
+    engine: &TypedEngine,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+) -> Result<DVector<f64>, StateError> {
+    engine.inverse_dynamics(q, qd, qdd)
+}
+
+/// The measured raw call, not inlined, likewise (`rnea_typed_vs_raw::raw`).
+#[inline(never)]
+fn raw(view: &DynamicsView, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
+    raw_rnea(view, q, qd, qdd)
+}
+
 fn bench(c: &mut Criterion) {
     for (label, file) in [
         ("youbot5", "models/youbot/store.urdf"),
@@ -94,23 +116,30 @@ fn bench(c: &mut Criterion) {
     ] {
         let model = semdyn::formats::read(&Path::new(env!("CARGO_MANIFEST_DIR")).join(file), None)
             .expect("model");
-        let typed = TypedEngine::new(&model);
+        let engine = TypedEngine::new(&model);
         let view = DynamicsView::new(&model);
         let mut sampler = Sampler::new(11);
         for _ in 0..100 {
             let s = sampler.state(&model, &StateBounds::default());
-            let t = typed.inverse_dynamics(&s.q, &s.qd, &s.qdd).expect("state");
+            let t = engine.inverse_dynamics(&s.q, &s.qd, &s.qdd).expect("state");
             let r = raw_rnea(&view, &s.q, &s.qd, &s.qdd);
             assert_eq!(t, r, "{label}: typed and raw RNEA differ");
         }
         let s = sampler.state(&model, &StateBounds::default());
         let mut group = c.benchmark_group(format!("rnea_{label}"));
         let _ = group.bench_function("typed", |b| {
-            b.iter(|| typed.inverse_dynamics(black_box(&s.q), black_box(&s.qd), black_box(&s.qdd)))
+            b.iter(|| {
+                typed(
+                    &engine,
+                    black_box(&s.q),
+                    black_box(&s.qd),
+                    black_box(&s.qdd),
+                )
+            })
         });
         let _ = group.bench_function("raw", |b| {
             b.iter(|| {
-                raw_rnea(
+                raw(
                     black_box(&view),
                     black_box(&s.q),
                     black_box(&s.qd),

@@ -8,6 +8,8 @@
 //! medians is the cost of the types (expected 1.00 within noise).
 #![allow(missing_docs)]
 
+// count_instructions: raw typed
+
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
