@@ -11,12 +11,15 @@
 //!   map back to the source links, the model lint and its per-consumer table.
 //! - [`formats`]: URDF, KDL chain, Featherstone, youBot-store table and DH adapters,
 //!   each into the canonical model and back.
-//! - [`dynamics`]: the typed engine (RNEA, gravity, Coriolis, CRBA, ABA) and the
-//!   [`DynamicsEngine`](dynamics::DynamicsEngine) interface all engines share.
+//! - [`dynamics`]: the typed engine (RNEA, gravity, Coriolis, CRBA, ABA), the
+//!   fixed-size [`FixedChain<N>`](dynamics::FixedChain) for chains known at compile
+//!   time, and the [`DynamicsEngine`](dynamics::DynamicsEngine) interface all engines
+//!   share.
 //! - [`conventions`]: independent KDL-style and Featherstone-style engines, for the
 //!   cross-check.
 //! - [`youbot`]: the KUKA youBot arm: joint-angle conventions as types, candle offsets,
-//!   limits, the store model as the lint's reference.
+//!   limits, the store model as the lint's reference, the arm typed link by link
+//!   ([`youbot::chain`]).
 //! - [`notation`]: the notation guide (`docs/NOTATION.md`), with compiled examples.
 
 pub mod checked;

@@ -1,4 +1,5 @@
-//! The KUKA youBot arm: joint-angle conventions as types, candle offsets, joint limits.
+//! The KUKA youBot arm: joint-angle conventions as types, candle offsets, joint limits,
+//! and the arm as a chain typed link by link ([`chain`]).
 //!
 //! Several joint-angle conventions are in circulation for the youBot arm, and mixing
 //! them up is the most common source of error (youbot/FACTS.md §0). Here each
