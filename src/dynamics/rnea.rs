@@ -62,6 +62,7 @@ fn joint_acceleration<P: LinkRole, C: LinkRole>(
 
 /// One forward step: the child's twist and acceleration from its parent's, through
 /// the joint (typed for any parent/child pair).
+#[inline]
 pub fn forward_step<P: LinkRole, C: LinkRole>(
     parent_in_child: &Pose<P, C>,
     v_p: &LinkTwist<P>,
@@ -83,6 +84,7 @@ pub fn forward_step<P: LinkRole, C: LinkRole>(
 /// the joint) from its Newton-Euler resultant and every other wrench on it (its
 /// children's reactions and the environment's pushes, `children`), the joint torque,
 /// and the reaction it passes to its parent about the parent's origin.
+#[inline]
 pub fn backward_step<P: LinkRole, C: LinkRole>(
     net: &Wrench<C, C, Net, C>,
     children: &Wrench<C, C, Net, C>,
