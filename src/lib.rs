@@ -17,6 +17,8 @@
 //!   share.
 //! - [`conventions`]: independent KDL-style and Featherstone-style engines, for the
 //!   cross-check.
+//! - [`report`]: reports semdyn writes: the conformance table against Pinocchio, KDL
+//!   and MuJoCo ([`report::conformance`]).
 //! - [`youbot`]: the KUKA youBot arm: joint-angle conventions as types, candle offsets,
 //!   limits, the store model as the lint's reference, the arm typed link by link
 //!   ([`youbot::chain`]).
@@ -27,6 +29,7 @@ pub mod conventions;
 pub mod dynamics;
 pub mod formats;
 pub mod model;
+pub mod report;
 pub mod semantics;
 pub mod youbot;
 

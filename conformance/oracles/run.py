@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Golden vectors from the real libraries: Pinocchio, Orocos KDL and MuJoCo.
 
-usage: run.py KDL_HELPER CASE.toml [CASE.toml ...]
+usage: run.py [--out DIR] KDL_HELPER CASE.toml [CASE.toml ...]
 
 For each case (conformance/cases/*.toml: a model, a seed, counts of gravity-only,
 velocity-only and full random states) this draws the states, evaluates them in each
@@ -459,7 +459,11 @@ def mujoco_oracle(path, urdf, states):
 
 
 def main():
-    helper, cases = sys.argv[1], sys.argv[2:]
+    args = sys.argv[1:]
+    out_dir = ROOT / "conformance" / "golden"
+    if args[:1] == ["--out"]:
+        out_dir, args = Path(args[1]), args[2:]
+    helper, cases = args[0], args[1:]
     for case_path in cases:
         case = tomllib.loads(Path(case_path).read_text())
         name = Path(case_path).stem
@@ -483,13 +487,13 @@ def main():
                 mujoco=mujoco_oracle(model, urdf, states),
             ),
         )
-        out = ROOT / "conformance" / "golden" / f"{name}.json"
+        out = out_dir / f"{name}.json"
         out.write_text(json.dumps(golden, indent=1) + "\n")
         summary = ", ".join(
             f"{k}: {'refused' if 'refused' in v else str(len(v['results'])) + ' states'}"
             for k, v in golden["oracles"].items()
         )
-        print(f"{out.relative_to(ROOT)}: {summary}")
+        print(f"{out}: {summary}")
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 //! The subcommands. This is the only layer that prints.
 
 mod check;
+mod conformance;
 mod convert;
 mod eval;
 mod lint;
@@ -101,6 +102,20 @@ pub enum Command {
         #[arg(long)]
         link: Option<String>,
     },
+    /// Check every engine against the golden vectors of Pinocchio, Orocos KDL and
+    /// MuJoCo (`conformance/golden/`), with each library's conventions applied, and
+    /// optionally write the Markdown report. Exit 0 in agreement, 1 not, 2 unreadable.
+    Conformance {
+        /// The directory of golden files.
+        #[arg(long, default_value = "conformance/golden")]
+        golden: PathBuf,
+        /// The directory the golden files' model paths are relative to.
+        #[arg(long, default_value = ".")]
+        root: PathBuf,
+        /// Write the Markdown report here (`reports/conformance.md`).
+        #[arg(long)]
+        report: Option<PathBuf>,
+    },
     /// Convert a model between formats (through the canonical model).
     Convert {
         /// The model file.
@@ -170,13 +185,15 @@ pub enum CliError {
     },
     /// A model could not be written in the requested format.
     Convert(semdyn::formats::FormatError),
+    /// A golden file or its model could not be read.
+    Conformance(semdyn::report::conformance::ConformanceError),
 }
 
 impl CliError {
     /// The process exit code: 2 for unreadable input, 1 otherwise.
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::Model { .. } => 2,
+            CliError::Model { .. } | CliError::Conformance(_) => 2,
             _ => 1,
         }
     }
@@ -192,6 +209,7 @@ impl fmt::Display for CliError {
             CliError::Io(err) => write!(f, "cannot write the output: {err}"),
             CliError::Model { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Convert(error) => write!(f, "{error}"),
+            CliError::Conformance(error) => write!(f, "{error}"),
         }
     }
 }
@@ -257,6 +275,18 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
                 quantity,
                 json,
                 link,
+            },
+            out,
+        ),
+        Command::Conformance {
+            golden,
+            root,
+            report,
+        } => conformance::run(
+            &conformance::Options {
+                golden,
+                root,
+                report,
             },
             out,
         ),

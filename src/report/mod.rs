@@ -1,0 +1,3 @@
+//! Reports semdyn writes: the conformance table against the real libraries.
+
+pub mod conformance;
