@@ -45,6 +45,7 @@ class Urdf:
         children, parent_of = {}, {}
         self.has_damping = False
         self.has_limits = False
+        self.unnormalised_axes = []
         for j in robot.findall("joint"):
             kind, name = j.get("type"), j.get("name")
             parent = j.find("parent").get("link")
@@ -58,6 +59,11 @@ class Urdf:
                 raise SystemExit(f"{path}: mimic joint `{name}` is not supported here")
             if kind not in MOVABLE:
                 continue
+            axis = j.find("axis")
+            if axis is not None:
+                a = [float(x) for x in axis.get("xyz", "1 0 0").split()]
+                if abs(math.sqrt(sum(x * x for x in a)) - 1.0) > 1e-12:
+                    self.unnormalised_axes.append(name)
             lim = j.find("limit")
             lower = upper = None
             velocity = None
@@ -163,6 +169,8 @@ def pinocchio_oracle(path, urdf, states):
         )
     if urdf.has_damping:
         quirks.append("P6: URDF damping/friction are parsed into the model and not used by rnea/aba")
+    if urdf.unnormalised_axes:
+        quirks.append("P8: axes of " + ", ".join(urdf.unnormalised_axes) + " are not unit: normalised")
     if urdf.root_inertial:
         quirks.append("P6: the root link's inertia belongs to the universe joint and moves nothing")
 
@@ -264,6 +272,8 @@ def kdl_oracle(path, urdf, states, helper):
         quirks.append("K1: kdl_parser drops the root link's inertia (no effect on joint torques)")
     if urdf.has_damping:
         quirks.append("K3: URDF damping/friction are ignored")
+    if urdf.unnormalised_axes:
+        quirks.append("P8: axes of " + ", ".join(urdf.unnormalised_axes) + " are not unit: normalised")
     n = len(urdf.joints)
     # The helper works in chain order: ask it for the order first, then map the URDF
     # order there and back.
@@ -368,6 +378,8 @@ def mujoco_oracle(path, urdf, states):
         quirks.append("M1: the URDF's limits became jnt_limited; constraints are disabled")
     if urdf.has_damping:
         quirks.append("M2: the URDF's damping/friction became dof_damping/frictionloss; zeroed")
+    if urdf.unnormalised_axes:
+        quirks.append("M9: axes of " + ", ".join(urdf.unnormalised_axes) + " are not unit: normalised")
     xml = Path(path).read_text()
     xml = xml.replace("</robot>", COMPILER + "</robot>")
     try:
