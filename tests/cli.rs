@@ -235,6 +235,23 @@ fn check_catches_a_dropped_change_point_and_names_where() {
     assert!(row("M  ").ends_with("yes"), "{}", row("M  "));
 }
 
+/// `semdyn eval MODEL --states STATES --engine ENGINE --json`'s results, which must
+/// succeed.
+fn eval_results(model: &str, states: &std::path::Path, engine: &str) -> Vec<Vec<f64>> {
+    let (code, out, err) = semdyn_code(&[
+        "eval",
+        model,
+        "--states",
+        states.to_str().expect("utf-8"),
+        "--engine",
+        engine,
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    serde_json::from_value(v["results"].clone()).expect("results")
+}
+
 #[test]
 fn eval_gives_the_same_numbers_from_csv_and_json_and_every_engine() {
     let dir = std::env::temp_dir().join(format!("semdyn-eval-{}", std::process::id()));
@@ -254,19 +271,8 @@ fn eval_gives_the_same_numbers_from_csv_and_json_and_every_engine() {
                        {"q": [0.3, 0.6, -0.9, 0.5, 1.0], "qd": [0, 0.7, 0, 0, 0]}]}"#,
     )
     .expect("write");
-    let results = |states: &std::path::Path, engine: &str| -> Vec<Vec<f64>> {
-        let (code, out, err) = semdyn_code(&[
-            "eval",
-            "models/youbot/store.urdf",
-            "--states",
-            states.to_str().expect("utf-8"),
-            "--engine",
-            engine,
-            "--json",
-        ]);
-        assert_eq!(code, 0, "{err}");
-        let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
-        serde_json::from_value(v["results"].clone()).expect("results")
+    let results = |states: &std::path::Path, engine: &str| {
+        eval_results("models/youbot/store.urdf", states, engine)
     };
     let typed = results(&csv, "typed");
     // FACTS §2.5 row "J2 +30°" (state 1 is static): τ2 = −4.5478 N·m.
@@ -349,20 +355,8 @@ fn eval_applies_external_wrenches_from_csv_and_json() {
         r#"{"states": [{"q": [0.3, 0.5], "qd": [0, 1.2],
             "external": [{"link": "link2", "moment": [0, 2.0, 0]}]}]}"#,
     );
-    let tau = |states: &std::path::Path, engine: &str| -> Vec<f64> {
-        let (code, out, err) = semdyn_code(&[
-            "eval",
-            "models/synthetic/planar2.urdf",
-            "--states",
-            states.to_str().expect("utf-8"),
-            "--engine",
-            engine,
-            "--json",
-        ]);
-        assert_eq!(code, 0, "{err}");
-        let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
-        let r: Vec<Vec<f64>> = serde_json::from_value(v["results"].clone()).expect("results");
-        r[0].clone()
+    let tau = |states: &std::path::Path, engine: &str| {
+        eval_results("models/synthetic/planar2.urdf", states, engine)[0].clone()
     };
     // A moment of 2 N·m about y on link 2 of the planar arm (both axes along y) is
     // taken by both joints: each gives 2 N·m less.

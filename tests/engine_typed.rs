@@ -37,19 +37,7 @@ fn store_gravity_matches_the_statics_and_facts() {
             let g = e.gravity(q).expect("state");
             let s = gravity_torques(&view, q).expect("state");
             assert!((&g - &s).amax() < 1e-12, "{file} {name}: {g} vs {s}");
-            let tol = if *name == "arm horizontal" {
-                5e-4
-            } else {
-                5e-5
-            };
-            for k in 0..5 {
-                assert!(
-                    (g[k] - want[k]).abs() <= tol + 1e-12,
-                    "{file} {name} τ{}: {}",
-                    k + 1,
-                    g[k]
-                );
-            }
+            facts::assert_row(file, name, g.as_slice(), &want);
         }
     }
 }

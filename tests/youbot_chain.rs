@@ -97,21 +97,7 @@ fn reproduces_the_facts_gravity_vectors() {
         let arm = ArmChain::new(&model(file)).expect(file);
         for ((name, q), want) in facts::poses().iter().zip(column) {
             let g = arm.gravity(q).expect("state");
-            // The table has 4 decimals (3 on the horizontal row).
-            let tol = if *name == "arm horizontal" {
-                5e-4
-            } else {
-                5e-5
-            };
-            for k in 0..5 {
-                assert!(
-                    (g[k] - want[k]).abs() <= tol + 1e-12,
-                    "{file} {name} τ{}: {} vs {}",
-                    k + 1,
-                    g[k],
-                    want[k]
-                );
-            }
+            facts::assert_row(file, name, g.as_slice(), &want);
         }
     }
 }

@@ -53,3 +53,19 @@ pub const DESCRIPTION: [[f64; 5]; 5] = [
     [0.0, 0.8510, -0.5048, -0.0673, -0.0021],
     [0.0, -2.2454, 0.4835, -0.0142, -0.0003],
 ];
+
+/// Asserts that `g` reproduces the table's row `want` for pose `name` of `model`, to
+/// the table's rounding: 4 decimals, 3 on the "arm horizontal" row.
+#[allow(dead_code)]
+pub fn assert_row(model: &str, name: &str, g: &[f64], want: &[f64; 5]) {
+    let tol = if name == "arm horizontal" { 5e-4 } else { 5e-5 };
+    for k in 0..5 {
+        assert!(
+            (g[k] - want[k]).abs() <= tol + 1e-12,
+            "{model} {name} τ{}: {} vs {}",
+            k + 1,
+            g[k],
+            want[k]
+        );
+    }
+}
