@@ -17,6 +17,7 @@
 //!   share.
 //! - [`conventions`]: independent KDL-style and Featherstone-style engines, for the
 //!   cross-check.
+//! - [`bus`]: the arm's EtherCAT bus: semdyn's own I/O loop over ethercrab.
 //! - [`report`]: reports semdyn writes: the conformance table against Pinocchio, KDL
 //!   and MuJoCo ([`report::conformance`]).
 //! - [`youbot`]: the KUKA youBot arm: joint-angle conventions as types, candle offsets,
@@ -24,6 +25,7 @@
 //!   ([`youbot::chain`]).
 //! - [`notation`]: the notation guide (`docs/NOTATION.md`), with compiled examples.
 
+pub mod bus;
 pub mod checked;
 pub mod conventions;
 pub mod dynamics;
