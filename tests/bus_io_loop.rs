@@ -9,9 +9,8 @@ use std::time::Duration;
 use ethercrab::{Command, MainDevice, MainDeviceConfig, PduStorage, Timeouts};
 use semdyn::bus::io_loop::{IoLoop, Wire};
 
-/// Where a frame's first datagram's data starts: Ethernet (14), EtherCAT header (2),
-/// datagram header (10).
-const DATA: usize = 26;
+#[path = "support/ethercat_answer.rs"]
+mod device;
 
 /// Answers every frame as if `devices` devices each OR'd `byte` into a one-byte BRD
 /// and counted it: data = byte, WKC = devices; the source MAC's U/L bit set, as an
@@ -25,20 +24,9 @@ struct Answer {
     queue: VecDeque<Vec<u8>>,
 }
 
-impl Answer {
-    fn reply(&self, frame: &[u8]) -> Vec<u8> {
-        let mut r = frame.to_vec();
-        r[6] |= 0x02;
-        let len = usize::from(u16::from_le_bytes([r[DATA - 4], r[DATA - 3]]) & 0x07ff);
-        r[DATA..DATA + len].fill(self.byte);
-        r[DATA + len..DATA + len + 2].copy_from_slice(&self.devices.to_le_bytes());
-        r
-    }
-}
-
 impl Wire for Answer {
     fn send(&mut self, frame: &[u8]) -> std::io::Result<()> {
-        let reply = self.reply(frame);
+        let reply = device::answer(frame, self.devices, self.byte);
         if let Some(late) = self.held.take() {
             self.queue.push_back(late);
         }
