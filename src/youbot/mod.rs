@@ -1,5 +1,6 @@
 //! The KUKA youBot arm: joint-angle conventions as types, candle offsets, joint limits,
-//! and the arm as a chain typed link by link ([`chain`]).
+//! the arm as a chain typed link by link ([`chain`]), and the joint modules' protocol
+//! data as pure Rust, with no bus and no I/O (see [below](#protocol-data)).
 //!
 //! Several joint-angle conventions are in circulation for the youBot arm, and mixing
 //! them up is the most common source of error (youbot/FACTS.md §0). Here each
@@ -113,11 +114,21 @@
 //! # Ok::<(), semdyn::youbot::AngleError>(())
 //! ```
 //!
+//! # Protocol data
+//!
+//! The types the EtherCAT master and the emulated youBot segment share. Each encodes
+//! and decodes both directions, checks lengths and values, and never panics:
+//! - [`modes`]: the controller modes ([`ControllerMode`], FACTS §3.2);
+//! - [`flags`]: the 32-bit error / status word ([`ErrorFlags`], FACTS §3.3), with
+//!   faults told apart from status bits.
+//!
 //! Source tags `[Sx]` are those of the project's youbot/FACTS.md §11.
 
 pub mod angles;
 pub mod chain;
+pub mod flags;
 pub mod joints;
+pub mod modes;
 pub mod reference;
 
 pub use angles::{
@@ -126,4 +137,6 @@ pub use angles::{
     JointVelocities, LimitViolation, Luh, LuhAngles, OffsetSource, Quantity, Raw, RawAngles, Rpg,
     RpgAngles, Store, StoreAngles, Torque, Velocity,
 };
+pub use flags::ErrorFlags;
 pub use joints::{JOINT_COUNT, Joint};
+pub use modes::{ControllerMode, ModeError};
