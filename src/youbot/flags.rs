@@ -132,10 +132,14 @@ impl ErrorFlags {
     /// commutation procedure waits for it (FACTS §5).
     pub const MODULE_INITIALIZED: ErrorFlags = ErrorFlags(1 << 15);
     /// Bit 16 (0x10000): EtherCAT timeout. Fault: all motors stop; it stays set until
-    /// cleared with SAP 158 (`ClearMotorControllerTimeoutFlag`).
+    /// cleared with SAP [`CLEAR_MOTOR_CONTROLLER_TIMEOUT_FLAG`] (158).
+    ///
+    /// [`CLEAR_MOTOR_CONTROLLER_TIMEOUT_FLAG`]: crate::youbot::tmcl::axis::CLEAR_MOTOR_CONTROLLER_TIMEOUT_FLAG
     pub const ETHERCAT_TIMEOUT: ErrorFlags = ErrorFlags(1 << 16);
     /// Bit 17 (0x20000): I²t exceeded. Fault: the motor is stopped; cleared with SAP
-    /// 29 (`ClearI2tExceededFlag`).
+    /// [`CLEAR_I2T_EXCEEDED_FLAG`] (29).
+    ///
+    /// [`CLEAR_I2T_EXCEEDED_FLAG`]: crate::youbot::tmcl::axis::CLEAR_I2T_EXCEEDED_FLAG
     pub const I2T_EXCEEDED: ErrorFlags = ErrorFlags(1 << 17);
 
     /// The fault bits (see the [module docs](self#faults-and-status-bits)).

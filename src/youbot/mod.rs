@@ -120,7 +120,11 @@
 //! and decodes both directions, checks lengths and values, and never panics:
 //! - [`modes`]: the controller modes ([`ControllerMode`], FACTS §3.2);
 //! - [`flags`]: the 32-bit error / status word ([`ErrorFlags`], FACTS §3.3), with
-//!   faults told apart from status bits.
+//!   faults told apart from status bits;
+//! - [`pdo`]: the process-data layouts, 5 output bytes and 20 (firmware 1.48) or 32
+//!   (firmware 2.00) input bytes, little-endian (FACTS §3.1);
+//! - [`tmcl`]: the 8-byte TMCL mailbox frames, big-endian value, no mailbox header,
+//!   with the commands, status codes and axis parameter numbers (FACTS §4).
 //!
 //! Source tags `[Sx]` are those of the project's youbot/FACTS.md §11.
 
@@ -129,7 +133,9 @@ pub mod chain;
 pub mod flags;
 pub mod joints;
 pub mod modes;
+pub mod pdo;
 pub mod reference;
+pub mod tmcl;
 
 pub use angles::{
     Abc, AbcAngles, Acceleration, Angle, AngleError, Bound, CandleOffsets, CandleZero, Convention,
@@ -140,3 +146,5 @@ pub use angles::{
 pub use flags::ErrorFlags;
 pub use joints::{JOINT_COUNT, Joint};
 pub use modes::{ControllerMode, ModeError};
+pub use pdo::{Firmware, JointInputs, JointOutputs, PdoError};
+pub use tmcl::{Command, TmclError, TmclReply, TmclRequest, TmclStatus};

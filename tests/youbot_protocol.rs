@@ -1,0 +1,320 @@
+//! The youBot joint modules' protocol data (FACTS §3, §4, §6): hand-built byte arrays,
+//! round trips, every status code, and the unit conversions against the §6.2 table.
+
+use proptest::prelude::*;
+use semdyn::youbot::pdo::{self, Firmware, InputTail, JointInputs, JointOutputs, PdoError};
+use semdyn::youbot::tmcl::{
+    self, Command, FirmwareVersion, TmclError, TmclReply, TmclRequest, TmclStatus, axis,
+};
+use semdyn::youbot::{ControllerMode, ErrorFlags};
+
+// ---------------------------------------------------------------------------------------
+// PDO
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn outputs_by_hand_little_endian() {
+    // 0x01020304 in position mode: LSB first, then the mode byte.
+    let o = JointOutputs::new(ControllerMode::Position, 0x0102_0304);
+    assert_eq!(o.to_bytes(), [0x04, 0x03, 0x02, 0x01, 0x01]);
+    // -1 mA in current mode.
+    let o = pdo::decode_outputs(&[0xff, 0xff, 0xff, 0xff, 0x06]).unwrap();
+    assert_eq!(o, JointOutputs::new(ControllerMode::Current, -1));
+    assert_eq!(
+        pdo::decode_outputs(&[0, 0, 0, 0x80, 2]).unwrap().value,
+        i32::MIN
+    );
+}
+
+#[test]
+fn v2_00_inputs_by_hand() {
+    let mut bytes = [0u8; 32];
+    let words: [u32; 8] = [
+        0xfff7_0000, // position -589824 ticks
+        0x0000_01f4, // 500 mA
+        0x0000_0064, // 100 rpm
+        0x0000_8a00, // initialized | current mode | velocity mode
+        0xffff_fc18, // target position -1000
+        0x0000_00c8, // target current 200 mA
+        0xffff_ff9c, // target velocity -100 rpm
+        0x0000_0032, // ramp 50 rpm
+    ];
+    for (k, w) in words.iter().enumerate() {
+        bytes[4 * k..4 * k + 4].copy_from_slice(&w.to_le_bytes());
+    }
+    assert_eq!(bytes[..4], [0x00, 0x00, 0xf7, 0xff]);
+    let i = pdo::decode_inputs(&bytes, Firmware::V2_00).unwrap();
+    assert_eq!(i.actual_position, -589_824);
+    assert_eq!(i.actual_current, 500);
+    assert_eq!(i.actual_velocity, 100);
+    assert_eq!(
+        i.error_flags,
+        ErrorFlags::MODULE_INITIALIZED | ErrorFlags::CURRENT_MODE | ErrorFlags::VELOCITY_MODE
+    );
+    assert_eq!(
+        i.tail,
+        InputTail::V2_00 {
+            target_position: -1000,
+            target_current: 200,
+            target_velocity: -100,
+            ramp_generator_velocity: 50
+        }
+    );
+    assert_eq!(i.target_position(), Some(-1000));
+    assert_eq!(i.actual_pwm(), None);
+    let mut out = [0u8; 32];
+    pdo::encode_inputs(&i, &mut out).unwrap();
+    assert_eq!(out, bytes);
+}
+
+#[test]
+fn bytes_16_to_19_depend_on_the_firmware() {
+    // FACTS §9 item 8: the same four bytes are PWM on 1.48, target position on 2.00.
+    let mut b20 = [0u8; 20];
+    b20[16..20].copy_from_slice(&1799i32.to_le_bytes());
+    let mut b32 = [0u8; 32];
+    b32[16..20].copy_from_slice(&1799i32.to_le_bytes());
+    let fw = |b: &[u8]| Firmware::from_input_len(b.len()).unwrap();
+    let old = pdo::decode_inputs(&b20, fw(&b20)).unwrap();
+    let new = pdo::decode_inputs(&b32, fw(&b32)).unwrap();
+    assert_eq!(old.actual_pwm(), Some(1799));
+    assert_eq!(new.target_position(), Some(1799));
+    assert_eq!(old.firmware(), Firmware::V1_48);
+    assert_eq!(new.firmware(), Firmware::V2_00);
+}
+
+#[test]
+fn input_size_selects_the_firmware_or_names_the_size() {
+    assert_eq!(Firmware::from_input_len(20), Ok(Firmware::V1_48));
+    assert_eq!(Firmware::from_input_len(32), Ok(Firmware::V2_00));
+    for len in [0, 5, 16, 24, 33] {
+        assert_eq!(
+            Firmware::from_input_len(len),
+            Err(PdoError::UnsupportedInputLen { got: len })
+        );
+    }
+    let err = pdo::decode_inputs(&[0u8; 20], Firmware::V2_00).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "joint inputs for firmware 2.00 are 32 bytes, got 20"
+    );
+}
+
+fn flags() -> impl Strategy<Value = ErrorFlags> + Clone {
+    any::<u32>().prop_map(ErrorFlags::from_bits)
+}
+
+fn inputs() -> impl Strategy<Value = JointInputs> {
+    let common = (any::<i32>(), any::<i32>(), any::<i32>(), flags());
+    prop_oneof![
+        (common.clone(), any::<i32>())
+            .prop_map(|((p, c, v, f), pwm)| JointInputs::v1_48(p, c, v, f, pwm)),
+        (common, any::<[i32; 4]>()).prop_map(|((p, c, v, f), t)| JointInputs::v2_00(p, c, v, f, t)),
+    ]
+}
+
+proptest! {
+    #[test]
+    fn inputs_round_trip(i in inputs()) {
+        let mut buf = vec![0u8; i.firmware().input_len()];
+        pdo::encode_inputs(&i, &mut buf).unwrap();
+        let fw = Firmware::from_input_len(buf.len()).unwrap();
+        prop_assert_eq!(pdo::decode_inputs(&buf, fw), Ok(i));
+    }
+
+    #[test]
+    fn outputs_round_trip(value in any::<i32>(), mode in 0u8..8) {
+        let o = JointOutputs::new(ControllerMode::try_from(mode).unwrap(), value);
+        let mut buf = [0u8; pdo::OUTPUT_LEN];
+        pdo::encode_outputs(&o, &mut buf).unwrap();
+        prop_assert_eq!(&buf[..4], &value.to_le_bytes()[..]);
+        prop_assert_eq!(pdo::decode_outputs(&buf), Ok(o));
+    }
+
+    #[test]
+    fn any_bytes_decode_or_fail_without_panic(bytes in proptest::collection::vec(any::<u8>(), 0..40)) {
+        for fw in Firmware::ALL {
+            let r = pdo::decode_inputs(&bytes, fw);
+            prop_assert_eq!(r.is_ok(), bytes.len() == fw.input_len());
+        }
+        let _ = pdo::decode_outputs(&bytes);
+        let _ = TmclRequest::decode(&bytes);
+        let _ = TmclReply::decode(&bytes);
+        let _ = FirmwareVersion::parse(&bytes);
+    }
+
+    #[test]
+    fn tmcl_frames_round_trip(
+        module in any::<u8>(), idx in 0usize..Command::ALL.len(), ty in any::<u8>(),
+        motor in any::<u8>(), value in any::<i32>(), addr in any::<u8>(), s in 0usize..9,
+    ) {
+        let req = TmclRequest::new(module, Command::ALL[idx], ty, motor, value);
+        let bytes = req.to_bytes();
+        prop_assert_eq!(&bytes[4..], &value.to_be_bytes()[..]);
+        prop_assert_eq!(TmclRequest::decode(&bytes), Ok(req));
+        let reply = TmclReply::answer(&req, addr, TmclStatus::ALL[s], value);
+        prop_assert_eq!(TmclReply::decode(&reply.to_bytes()), Ok(reply));
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// TMCL
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn request_bytes_by_hand() {
+    // SAP 158 on the drive, value 0x00000001.
+    let r = TmclRequest::set_axis_parameter(axis::CLEAR_MOTOR_CONTROLLER_TIMEOUT_FLAG, 1);
+    assert_eq!(r.to_bytes(), [0, 5, 158, 0, 0, 0, 0, 1]);
+    // GAP 1 (actual position) decoded from hand bytes, value 0x12345678 MSB first.
+    let r = TmclRequest::decode(&[1, 6, 1, 0, 0x12, 0x34, 0x56, 0x78]).unwrap();
+    assert_eq!(r.module, tmcl::MODULE_GRIPPER);
+    assert_eq!(r.command, Command::GetAxisParameter);
+    assert_eq!(r.type_number, axis::ACTUAL_POSITION);
+    assert_eq!(r.value, 0x1234_5678);
+    // SGP bank 2 index 16 := 1 (youbot_driver's "calibrated").
+    let r = TmclRequest::set_global_parameter(
+        tmcl::BANK_USER_VARIABLES,
+        tmcl::USER_VARIABLE_CALIBRATED,
+        1,
+    );
+    assert_eq!(r.to_bytes(), [0, 9, 16, 2, 0, 0, 0, 1]);
+}
+
+#[test]
+fn reply_bytes_by_hand() {
+    let reply = TmclReply::decode(&[2, 1, 100, 6, 0xff, 0xff, 0xfc, 0x18]).unwrap();
+    assert_eq!(
+        reply,
+        TmclReply {
+            reply_address: 2,
+            module: 1,
+            status: TmclStatus::Ok,
+            command: 6,
+            value: -1000
+        }
+    );
+}
+
+#[test]
+fn every_status_code() {
+    let table: [(u8, TmclStatus, &str); 9] = [
+        (100, TmclStatus::Ok, "OK"),
+        (101, TmclStatus::LoadedIntoEeprom, "loaded into EEPROM"),
+        (1, TmclStatus::WrongChecksum, "wrong checksum"),
+        (2, TmclStatus::InvalidCommand, "invalid command"),
+        (3, TmclStatus::WrongType, "wrong type"),
+        (4, TmclStatus::InvalidValue, "invalid value"),
+        (5, TmclStatus::EepromLocked, "configuration EEPROM locked"),
+        (6, TmclStatus::CommandNotAvailable, "command not available"),
+        (
+            8,
+            TmclStatus::PasswordProtected,
+            "parameter password-protected",
+        ),
+    ];
+    let request = TmclRequest::get_axis_parameter(axis::ENCODER_RESOLUTION);
+    for (code, status, message) in table {
+        assert_eq!(TmclStatus::try_from(code), Ok(status));
+        assert_eq!(status.code(), code);
+        assert_eq!(status.message(), message);
+        assert_eq!(status.to_string(), format!("{message} (status {code})"));
+        let bytes = [2, 0, code, 6, 0, 0, 0x0f, 0xa0];
+        let reply = TmclReply::decode(&bytes).unwrap();
+        assert_eq!(reply.status, status);
+        assert_eq!(reply.to_bytes(), bytes);
+        match reply.check(&request) {
+            Ok(v) => {
+                assert_eq!(status, TmclStatus::Ok);
+                assert_eq!(v, 4000);
+            }
+            Err(e) => {
+                assert_ne!(status, TmclStatus::Ok);
+                assert_eq!(
+                    e,
+                    TmclError::Refused {
+                        command: Command::GetAxisParameter,
+                        type_number: 250,
+                        status
+                    }
+                );
+                assert_eq!(
+                    e.to_string(),
+                    format!("TMCL 6 (GAP) type 250 refused: {message} (status {code})")
+                );
+            }
+        }
+    }
+    for code in [0, 7, 9, 99, 102, 255] {
+        assert_eq!(
+            TmclReply::decode(&[2, 0, code, 6, 0, 0, 0, 0]),
+            Err(TmclError::UnknownStatus { status: code })
+        );
+        assert_eq!(
+            TmclError::UnknownStatus { status: code }.to_string(),
+            format!("TMCL status {code} is unknown")
+        );
+    }
+}
+
+#[test]
+fn a_reply_to_another_command_is_refused() {
+    let request = TmclRequest::get_axis_parameter(axis::ERROR_AND_STATUS);
+    let reply = TmclReply::decode(&[2, 0, 100, 5, 0, 0, 0, 0]).unwrap();
+    let err = reply.check(&request).unwrap_err();
+    assert_eq!(
+        err,
+        TmclError::CommandMismatch {
+            sent: Command::GetAxisParameter,
+            got: 5
+        }
+    );
+    assert_eq!(
+        err.to_string(),
+        "TMCL reply echoes command 5, the request was 6 (GAP)"
+    );
+}
+
+#[test]
+fn unknown_command_request_gets_an_invalid_command_answer() {
+    // What an emulator does with a request it cannot decode: status 2, command echoed.
+    let bytes = [0, 99, 0, 0, 0, 0, 0, 0];
+    assert_eq!(
+        TmclRequest::decode(&bytes),
+        Err(TmclError::UnknownCommand { command: 99 })
+    );
+    let reply = TmclReply {
+        reply_address: 2,
+        module: bytes[0],
+        status: TmclStatus::InvalidCommand,
+        command: bytes[1],
+        value: 0,
+    };
+    assert_eq!(reply.to_bytes(), [2, 0, 2, 99, 0, 0, 0, 0]);
+}
+
+#[test]
+fn firmware_version_strings() {
+    let v = FirmwareVersion::parse(b"841V1.48").unwrap();
+    assert_eq!(
+        (v.controller_type(), v.version(), v.firmware()),
+        (841, "1.48", Some(Firmware::V1_48))
+    );
+    let v = FirmwareVersion::parse(b"1610V2.00").unwrap();
+    assert_eq!(v.firmware(), Some(Firmware::V2_00));
+    assert_eq!(v.to_string(), "1610V2.00");
+    assert_eq!(Command::FirmwareVersion.code(), 136);
+}
+
+#[test]
+fn parameter_numbers_named_in_facts() {
+    assert_eq!(axis::CLEAR_MOTOR_CONTROLLER_TIMEOUT_FLAG, 158);
+    assert_eq!(axis::CLEAR_I2T_EXCEEDED_FLAG, 29);
+    assert_eq!(axis::INITIALIZE_JOINT, 15);
+    assert_eq!(axis::ERROR_AND_STATUS, 156);
+    assert_eq!(axis::COMMUTATION_MODE, 159);
+    assert_eq!(axis::ENCODER_RESOLUTION, 250);
+    assert_eq!(axis::APPROVE_PROTECTED_PARAMETERS, 248);
+    assert_eq!(axis::MOTOR_CONTROLLER_TIMEOUT, 90);
+    assert_eq!(axis::MAXIMUM_MOTOR_CURRENT, 6);
+}
