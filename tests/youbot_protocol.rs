@@ -6,7 +6,8 @@ use semdyn::youbot::pdo::{self, Firmware, InputTail, JointInputs, JointOutputs, 
 use semdyn::youbot::tmcl::{
     self, Command, FirmwareVersion, TmclError, TmclReply, TmclRequest, TmclStatus, axis,
 };
-use semdyn::youbot::{ControllerMode, ErrorFlags};
+use semdyn::youbot::units::{self, JointDrive, UnitError};
+use semdyn::youbot::{ControllerMode, ErrorFlags, Joint, JointTorques, Raw, RawAngles};
 
 // ---------------------------------------------------------------------------------------
 // PDO
@@ -317,4 +318,229 @@ fn parameter_numbers_named_in_facts() {
     assert_eq!(axis::APPROVE_PROTECTED_PARAMETERS, 248);
     assert_eq!(axis::MOTOR_CONTROLLER_TIMEOUT, 90);
     assert_eq!(axis::MAXIMUM_MOTOR_CURRENT, 6);
+}
+
+// ---------------------------------------------------------------------------------------
+// Units (FACTS §6)
+// ---------------------------------------------------------------------------------------
+
+/// A table entry and half a unit of its last printed digit.
+fn printed(s: &str) -> (f64, f64) {
+    let value: f64 = s.parse().unwrap();
+    let (mantissa, exponent) = match s.split_once('e') {
+        Some((m, e)) => (m, e.parse::<i32>().unwrap()),
+        None => (s, 0),
+    };
+    let decimals = mantissa.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
+    (value, 0.5 * 10f64.powi(exponent - decimals))
+}
+
+#[test]
+fn every_row_of_the_facts_6_2_table() {
+    // J | rad/tick | ticks/rad | (rad/s)/rpm | rpm/(rad/s) | N·m/A | A/N·m | N·m/mA
+    let table: [(&[Joint], [&str; 7]); 4] = [
+        (
+            &[Joint::J1, Joint::J2],
+            [
+                "1.006921e-5",
+                "99312.68",
+                "6.712805e-4",
+                "1489.690",
+                "5.2260",
+                "0.19135",
+                "5.226e-3",
+            ],
+        ),
+        (
+            &[Joint::J3],
+            [
+                "1.570796e-5",
+                "63661.98",
+                "1.047198e-3",
+                "954.930",
+                "3.3500",
+                "0.29851",
+                "3.350e-3",
+            ],
+        ),
+        (
+            &[Joint::J4],
+            [
+                "2.212389e-5",
+                "45200.00",
+                "1.474926e-3",
+                "678.000",
+                "3.6210",
+                "0.27617",
+                "3.621e-3",
+            ],
+        ),
+        (
+            &[Joint::J5],
+            [
+                "2.212389e-5",
+                "45200.00",
+                "1.474926e-3",
+                "678.000",
+                "3.4790",
+                "0.28744",
+                "3.479e-3",
+            ],
+        ),
+    ];
+    for (joints, row) in table {
+        for &joint in joints {
+            let d = JointDrive::arm(joint);
+            let ours = [
+                d.rad_per_tick(),
+                d.ticks_per_rad(),
+                d.rad_per_s_per_rpm(),
+                d.rpm_per_rad_per_s(),
+                d.nm_per_amp(),
+                d.amps_per_nm(),
+                d.nm_per_ma(),
+            ];
+            // The same numbers through the conversions themselves (one unit in).
+            let through = [
+                d.ticks_to_rad(1).abs(),
+                d.ticks_per_rad(),
+                d.rpm_to_rad_per_s(1).abs(),
+                d.rpm_per_rad_per_s(),
+                d.amps_to_torque(1.0),
+                d.torque_to_amps(1.0),
+                d.ma_to_torque(1).abs(),
+            ];
+            for (k, cell) in row.iter().enumerate() {
+                let (expected, tol) = printed(cell);
+                assert!(
+                    (ours[k] - expected).abs() <= tol,
+                    "{joint} column {}: {} vs table {cell}",
+                    k + 2,
+                    ours[k]
+                );
+                assert!((through[k] - ours[k]).abs() <= 1e-12 * ours[k].abs());
+            }
+        }
+    }
+}
+
+#[test]
+fn currents_for_the_urdf_efforts() {
+    // FACTS §6.2: 9.5, 9.5, 6, 2, 1 N·m need 1.818, 1.818, 1.791, 0.552, 0.287 A.
+    let efforts = [9.5, 9.5, 6.0, 2.0, 1.0];
+    let amps = ["1.818", "1.818", "1.791", "0.552", "0.287"];
+    for (j, joint) in Joint::ALL.into_iter().enumerate() {
+        let (expected, tol) = printed(amps[j]);
+        let d = JointDrive::arm(joint);
+        assert!(
+            (d.torque_to_amps(efforts[j]) - expected).abs() <= tol,
+            "{joint}"
+        );
+        // As a setpoint: truncated mA, negative on the inverted joints.
+        let ma = d.torque_to_ma(efforts[j]).unwrap();
+        assert_eq!(ma.signum(), if d.is_inverted() { -1 } else { 1 });
+        // Truncated to whole mA, and the table rounded to 0.5 mA.
+        assert!((f64::from(ma.abs()) / 1000.0 - expected).abs() <= 1e-3 + tol);
+    }
+}
+
+#[test]
+fn directions_follow_the_cfg() {
+    // InverseMovementDirection: true, true, false, true, true (FACTS §5).
+    let inverted: Vec<bool> = JointDrive::ARM
+        .iter()
+        .map(JointDrive::is_inverted)
+        .collect();
+    assert_eq!(inverted, [true, true, false, true, true]);
+    // The cfg's tick limits (all negative) are the raw ranges: ≥ 0 except J3.
+    let lower_limits = [-580_000, -260_000, -320_000, -155_000, -255_000];
+    let q = units::ticks_to_angles(&lower_limits);
+    let signs: Vec<f64> = q.as_array().iter().map(|v| v.signum()).collect();
+    assert_eq!(signs, [1.0, 1.0, -1.0, 1.0, 1.0]);
+    // 580000 ticks on J1 is 5.84 rad (the URDF's J1 range is 0 … 5.84 rad).
+    assert!((q.as_array()[0] - 5.8401).abs() < 1e-3);
+}
+
+#[test]
+fn vector_conversions_refuse_naming_the_joint() {
+    let q = RawAngles::try_new([0.0, 0.0, 0.0, 0.0, 1e6]).unwrap();
+    let err = units::angles_to_ticks(&q).unwrap_err();
+    assert!(matches!(
+        err,
+        UnitError::OutOfRange {
+            joint: Joint::J5,
+            ..
+        }
+    ));
+    let tau = JointTorques::<Raw>::try_new([0.0, 0.0, 1e9, 0.0, 0.0]).unwrap();
+    let err = units::torques_to_ma(&tau).unwrap_err();
+    assert!(matches!(
+        err,
+        UnitError::OutOfRange {
+            joint: Joint::J3,
+            quantity: "torque",
+            ..
+        }
+    ));
+    assert!(err.to_string().starts_with("J3 torque 1000000000 N·m is "));
+}
+
+fn joint() -> impl Strategy<Value = Joint> {
+    (0usize..5).prop_map(|i| Joint::from_index(i).unwrap())
+}
+
+proptest! {
+    #[test]
+    fn ticks_round_trip_exactly(j in joint(), ticks in any::<i32>()) {
+        let d = JointDrive::arm(j);
+        prop_assert_eq!(d.rad_to_ticks(d.ticks_to_rad(ticks)), Ok(ticks));
+    }
+
+    #[test]
+    fn rpm_round_trip_exactly(j in joint(), rpm in any::<i32>()) {
+        let d = JointDrive::arm(j);
+        prop_assert_eq!(d.rad_per_s_to_rpm(d.rpm_to_rad_per_s(rpm)), Ok(rpm));
+    }
+
+    #[test]
+    fn ma_round_trip_exactly(j in joint(), ma in any::<i32>()) {
+        let d = JointDrive::arm(j);
+        prop_assert_eq!(d.amps_to_ma(d.ma_to_amps(ma)), Ok(ma));
+        prop_assert_eq!(d.torque_to_ma(d.ma_to_torque(ma)), Ok(ma));
+    }
+
+    #[test]
+    fn angles_round_trip_within_half_a_tick(j in joint(), rad in -10.0f64..10.0) {
+        let d = JointDrive::arm(j);
+        let back = d.ticks_to_rad(d.rad_to_ticks(rad).unwrap());
+        prop_assert!((back - rad).abs() <= 0.5 * d.rad_per_tick() * (1.0 + 1e-9));
+    }
+
+    #[test]
+    fn velocities_round_trip_within_half_an_rpm(j in joint(), w in -50.0f64..50.0) {
+        let d = JointDrive::arm(j);
+        let back = d.rpm_to_rad_per_s(d.rad_per_s_to_rpm(w).unwrap());
+        prop_assert!((back - w).abs() <= 0.5 * d.rad_per_s_per_rpm() * (1.0 + 1e-9));
+    }
+
+    #[test]
+    fn torques_round_trip_within_one_ma(j in joint(), tau in -20.0f64..20.0) {
+        let d = JointDrive::arm(j);
+        let ma = d.torque_to_ma(tau).unwrap();
+        let back = d.ma_to_torque(ma);
+        // Truncation toward zero: never more, by less than 1 mA's worth.
+        prop_assert!(back.abs() <= tau.abs() + 1e-12);
+        prop_assert!((back - tau).abs() < d.nm_per_ma() * (1.0 + 1e-9));
+    }
+
+    #[test]
+    fn no_float_panics(j in joint(), x in any::<f64>()) {
+        let d = JointDrive::arm(j);
+        for r in [d.rad_to_ticks(x), d.rad_per_s_to_rpm(x), d.amps_to_ma(x), d.torque_to_ma(x)] {
+            if !x.is_finite() {
+                let is_not_finite = matches!(r, Err(UnitError::NotFinite { .. }));
+                prop_assert!(is_not_finite);
+            }
+        }
+    }
 }

@@ -589,7 +589,7 @@ impl<C: Convention, Q: Quantity> TryFrom<[f64; JOINT_COUNT]> for JointVector<C, 
 
 impl<C: Convention, Q: Quantity> JointVector<C, Q> {
     /// Wraps values known to be finite (internal).
-    const fn from_finite(values: [f64; JOINT_COUNT]) -> Self {
+    pub(crate) const fn from_finite(values: [f64; JOINT_COUNT]) -> Self {
         Self {
             values,
             tags: PhantomData,

@@ -124,7 +124,9 @@
 //! - [`pdo`]: the process-data layouts, 5 output bytes and 20 (firmware 1.48) or 32
 //!   (firmware 2.00) input bytes, little-endian (FACTS §3.1);
 //! - [`tmcl`]: the 8-byte TMCL mailbox frames, big-endian value, no mailbox header,
-//!   with the commands, status codes and axis parameter numbers (FACTS §4).
+//!   with the commands, status codes and axis parameter numbers (FACTS §4);
+//! - [`units`]: ticks ↔ rad, rpm ↔ rad/s, mA ↔ A ↔ N·m per joint, with the gear
+//!   ratios, torque constants and direction inversions of FACTS §5 and §6.
 //!
 //! Source tags `[Sx]` are those of the project's youbot/FACTS.md §11.
 
@@ -136,6 +138,7 @@ pub mod modes;
 pub mod pdo;
 pub mod reference;
 pub mod tmcl;
+pub mod units;
 
 pub use angles::{
     Abc, AbcAngles, Acceleration, Angle, AngleError, Bound, CandleOffsets, CandleZero, Convention,
@@ -148,3 +151,4 @@ pub use joints::{JOINT_COUNT, Joint};
 pub use modes::{ControllerMode, ModeError};
 pub use pdo::{Firmware, JointInputs, JointOutputs, PdoError};
 pub use tmcl::{Command, TmclError, TmclReply, TmclRequest, TmclStatus};
+pub use units::{JointDrive, UnitError};

@@ -2,7 +2,7 @@
 //!
 //! Every field is packed and **little-endian**. Values are motor-side raw: encoder
 //! ticks, mA and motor rpm, with no gear ratio and no direction inversion (convert
-//! with the `units` module).
+//! with [`units`](super::units)).
 //!
 //! **Outputs** (master → joint), 5 bytes on every firmware ([`JointOutputs`]):
 //!
@@ -299,13 +299,11 @@ impl JointInputs {
         error_flags: ErrorFlags,
         actual_pwm: i32,
     ) -> Self {
-        JointInputs {
-            actual_position,
-            actual_current,
-            actual_velocity,
+        Self::new(
+            [actual_position, actual_current, actual_velocity],
             error_flags,
-            tail: InputTail::V1_48 { actual_pwm },
-        }
+            InputTail::V1_48 { actual_pwm },
+        )
     }
 
     /// Firmware-2.00 inputs; `targets` is (target position \[ticks\], target current
@@ -317,17 +315,27 @@ impl JointInputs {
         error_flags: ErrorFlags,
         targets: [i32; 4],
     ) -> Self {
-        JointInputs {
-            actual_position,
-            actual_current,
-            actual_velocity,
+        Self::new(
+            [actual_position, actual_current, actual_velocity],
             error_flags,
-            tail: InputTail::V2_00 {
+            InputTail::V2_00 {
                 target_position: targets[0],
                 target_current: targets[1],
                 target_velocity: targets[2],
                 ramp_generator_velocity: targets[3],
             },
+        )
+    }
+
+    /// Inputs from the actual (position \[ticks\], current \[mA\], velocity \[rpm\]),
+    /// the flags and a firmware-specific tail.
+    pub const fn new(actuals: [i32; 3], error_flags: ErrorFlags, tail: InputTail) -> Self {
+        JointInputs {
+            actual_position: actuals[0],
+            actual_current: actuals[1],
+            actual_velocity: actuals[2],
+            error_flags,
+            tail,
         }
     }
 
