@@ -1,5 +1,6 @@
 //! The KUKA youBot arm: joint-angle conventions as types, candle offsets, joint limits,
-//! and the arm as a chain typed link by link ([`chain`]).
+//! the arm as a chain typed link by link ([`chain`]), and the joint modules' protocol
+//! data as pure Rust, with no bus and no I/O (see [below](#protocol-data)).
 //!
 //! Several joint-angle conventions are in circulation for the youBot arm, and mixing
 //! them up is the most common source of error (youbot/FACTS.md §0). Here each
@@ -113,12 +114,31 @@
 //! # Ok::<(), semdyn::youbot::AngleError>(())
 //! ```
 //!
+//! # Protocol data
+//!
+//! The types the EtherCAT master and the emulated youBot segment share. Each encodes
+//! and decodes both directions, checks lengths and values, and never panics:
+//! - [`modes`]: the controller modes ([`ControllerMode`], FACTS §3.2);
+//! - [`flags`]: the 32-bit error / status word ([`ErrorFlags`], FACTS §3.3), with
+//!   faults told apart from status bits;
+//! - [`pdo`]: the process-data layouts, 5 output bytes and 20 (firmware 1.48) or 32
+//!   (firmware 2.00) input bytes, little-endian (FACTS §3.1);
+//! - [`tmcl`]: the 8-byte TMCL mailbox frames, big-endian value, no mailbox header,
+//!   with the commands, status codes and axis parameter numbers (FACTS §4);
+//! - [`units`]: ticks ↔ rad, rpm ↔ rad/s, mA ↔ A ↔ N·m per joint, with the gear
+//!   ratios, torque constants and direction inversions of FACTS §5 and §6.
+//!
 //! Source tags `[Sx]` are those of the project's youbot/FACTS.md §11.
 
 pub mod angles;
 pub mod chain;
+pub mod flags;
 pub mod joints;
+pub mod modes;
+pub mod pdo;
 pub mod reference;
+pub mod tmcl;
+pub mod units;
 
 pub use angles::{
     Abc, AbcAngles, Acceleration, Angle, AngleError, Bound, CandleOffsets, CandleZero, Convention,
@@ -126,4 +146,9 @@ pub use angles::{
     JointVelocities, LimitViolation, Luh, LuhAngles, OffsetSource, Quantity, Raw, RawAngles, Rpg,
     RpgAngles, Store, StoreAngles, Torque, Velocity,
 };
+pub use flags::ErrorFlags;
 pub use joints::{JOINT_COUNT, Joint};
+pub use modes::{ControllerMode, ModeError};
+pub use pdo::{Firmware, JointInputs, JointOutputs, PdoError};
+pub use tmcl::{Command, TmclError, TmclReply, TmclRequest, TmclStatus};
+pub use units::{JointDrive, UnitError};
