@@ -22,6 +22,8 @@
 //! - [`youbot`]: the KUKA youBot arm: joint-angle conventions as types, candle offsets,
 //!   limits, the store model as the lint's reference, the arm typed link by link
 //!   ([`youbot::chain`]).
+//! - [`sim`]: emulated hardware for tests and CI: the EtherCAT slave controller
+//!   emulator and the youBot arm segment ([`sim::esc`]).
 //! - [`notation`]: the notation guide (`docs/NOTATION.md`), with compiled examples.
 
 pub mod checked;
@@ -31,6 +33,7 @@ pub mod formats;
 pub mod model;
 pub mod report;
 pub mod semantics;
+pub mod sim;
 pub mod youbot;
 
 #[doc = include_str!("../docs/NOTATION.md")]

@@ -1,0 +1,318 @@
+//! A chain of ESCs on one wire: frames in, the same frames out, processed in place in
+//! chain order (device 0 first), on an explicit virtual clock, with segment-level
+//! fault injection.
+
+use std::time::Duration;
+
+use super::al::{AlState, AlStatusCode};
+use super::esc::{Access, Esc, EscError};
+use super::fault::{Fault, Faults};
+use super::firmware::{Firmware, NoFirmware};
+use super::frame::{self, Command, FrameError};
+use super::sii::{SiiError, youbot};
+
+/// What became of a processed frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[must_use]
+pub enum Reply {
+    /// The buffer now holds the returning frame: hand it to the master.
+    Returned,
+    /// The devices processed the frame but the reply is lost (an injected fault): the
+    /// master sees nothing.
+    Dropped,
+}
+
+/// A segment of emulated ESCs. See the [module docs](self).
+///
+/// ```
+/// use semdyn::sim::esc::{Segment, Reply, frame::{Frame, FrameBuilder, Pdu}};
+/// use semdyn::sim::esc::sii::youbot::JointFirmware;
+/// use semdyn::sim::esc::Loopback;
+/// let mut seg = Segment::youbot_arm(JointFirmware::V148, |_| Box::new(Loopback::new()))?;
+/// let mut buf = FrameBuilder::new().pdu(Pdu::brd(0x0000, 1)).build();
+/// assert_eq!(seg.process_frame(&mut buf)?, Reply::Returned);
+/// assert_eq!(Frame::parse(&buf)?.datagrams[0].wkc, 6); // the counting BRD
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Default)]
+pub struct Segment {
+    devices: Vec<Esc>,
+    now: Duration,
+    faults: Faults,
+    frames: u64,
+}
+
+impl Segment {
+    /// An empty segment.
+    #[must_use]
+    pub fn new() -> Self {
+        Segment::default()
+    }
+
+    /// Appends a device at the end of the chain.
+    pub fn push(&mut self, esc: Esc) {
+        let n = self.devices.len();
+        if let Some(prev) = self.devices.last_mut() {
+            prev.set_position(n as u16 - 1, false);
+        }
+        let mut esc = esc;
+        esc.set_position(n as u16, true);
+        self.devices.push(esc);
+    }
+
+    /// The youBot arm as ethercrab meets it: the KR-843 power board (no firmware) and
+    /// five joints with the given firmware generation's SII, each joint's firmware
+    /// made by `joint(i)` for i in 1..=5. The SIIs are the authored
+    /// [`youbot`] images (assumptions, see there).
+    ///
+    /// # Errors
+    /// [`SiiError`] from the image builder, [`EscError`] from the ESC (neither happens
+    /// with the authored images).
+    pub fn youbot_arm(
+        firmware: youbot::JointFirmware,
+        mut joint: impl FnMut(usize) -> Box<dyn Firmware>,
+    ) -> Result<Self, SegmentBuildError> {
+        let mut seg = Segment::new();
+        seg.push(Esc::new(youbot::power_board(1)?, Box::new(NoFirmware))?);
+        for i in 1..=5 {
+            seg.push(Esc::new(youbot::joint(firmware, i as u32 + 1)?, joint(i))?);
+        }
+        Ok(seg)
+    }
+
+    /// Number of devices.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.devices.len()
+    }
+
+    /// Whether the segment has no device.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.devices.is_empty()
+    }
+
+    /// The device at chain position `i`.
+    #[must_use]
+    pub fn device(&self, i: usize) -> Option<&Esc> {
+        self.devices.get(i)
+    }
+
+    /// The device at chain position `i`, mutably.
+    pub fn device_mut(&mut self, i: usize) -> Option<&mut Esc> {
+        self.devices.get_mut(i)
+    }
+
+    /// The devices in chain order.
+    #[must_use]
+    pub fn devices(&self) -> &[Esc] {
+        &self.devices
+    }
+
+    /// The virtual time.
+    #[must_use]
+    pub fn now(&self) -> Duration {
+        self.now
+    }
+
+    /// Frames processed so far (dropped replies included, malformed frames not).
+    #[must_use]
+    pub fn frames(&self) -> u64 {
+        self.frames
+    }
+
+    /// Moves the virtual clock (there is no wall clock): watchdogs are evaluated and
+    /// every firmware is told.
+    pub fn advance(&mut self, dt: Duration) {
+        self.now += dt;
+        for d in &mut self.devices {
+            d.advance(self.now, dt);
+        }
+    }
+
+    /// Injects a fault (see [`Fault`]).
+    ///
+    /// # Errors
+    /// [`EscError::NoDevice`] if the fault names a position past the end.
+    pub fn inject(&mut self, fault: Fault) -> Result<(), EscError> {
+        let count = self.devices.len();
+        let check = |position: usize| {
+            if position < count {
+                Ok(position)
+            } else {
+                Err(EscError::NoDevice { position, count })
+            }
+        };
+        match fault {
+            Fault::ForceState {
+                device,
+                state,
+                code,
+            } => {
+                let i = check(device)?;
+                let now = self.now;
+                self.devices[i].force_state(state, code, now);
+            }
+            Fault::FreezeInputs { device, frozen } => {
+                let i = check(device)?;
+                self.devices[i].freeze_inputs(frozen);
+            }
+            other => self.faults.add(other),
+        }
+        Ok(())
+    }
+
+    /// Removes every pending frame-level fault and unfreezes all inputs.
+    pub fn clear_faults(&mut self) {
+        self.faults = Faults::default();
+        for d in &mut self.devices {
+            d.freeze_inputs(false);
+        }
+    }
+
+    /// Convenience for [`Fault::ForceState`] (SAFE-OP with a code, say).
+    ///
+    /// # Errors
+    /// [`EscError::NoDevice`] past the end.
+    pub fn force_state(
+        &mut self,
+        device: usize,
+        state: AlState,
+        code: AlStatusCode,
+    ) -> Result<(), EscError> {
+        self.inject(Fault::ForceState {
+            device,
+            state,
+            code,
+        })
+    }
+
+    /// Processes one Ethernet frame in place: every datagram passes every device in
+    /// chain order; data, WKC and ADP are updated, cmd/idx/IRQ/length are kept
+    /// (§2.6 F2), and the source MAC gets the U/L bit (F3). Then each device whose
+    /// process data moved runs one firmware cycle.
+    ///
+    /// # Errors
+    /// A [`FrameError`] for a malformed frame, which is left untouched and reaches no
+    /// device.
+    pub fn process_frame(&mut self, frame: &mut [u8]) -> Result<Reply, FrameError> {
+        let _count = frame::validate(frame)?;
+        let spans: Vec<_> = frame::spans(frame).collect();
+        let wkc_fault = self.faults.take_wkc_offset();
+        for span in spans {
+            let h = span.header;
+            let (data_part, rest) = frame.split_at_mut(span.wkc);
+            let data = &mut data_part[span.data..];
+            let mut wkc = u16::from_le_bytes([rest[0], rest[1]]);
+            let mut adp = h.adp();
+            let ado = u32::from(h.ado());
+            for dev in &mut self.devices {
+                wkc = wkc.wrapping_add(step(
+                    dev, h.command, &mut adp, ado, h.address, data, self.now,
+                ));
+            }
+            if let Some(delta) = wkc_fault {
+                wkc = wkc.wrapping_add_signed(delta);
+            }
+            rest[..2].copy_from_slice(&wkc.to_le_bytes());
+            if !h.command.is_logical() {
+                let at = span.adp_offset();
+                frame[at..at + 2].copy_from_slice(&adp.to_le_bytes());
+            }
+        }
+        for d in &mut self.devices {
+            d.end_of_frame(self.now);
+        }
+        // The returning frame's source MAC gets the locally-administered bit, so the
+        // master's own-frame filter (source 10:10:..) does not drop it.
+        frame[6] |= 0x02;
+        self.frames += 1;
+        if self.faults.take_drop() {
+            return Ok(Reply::Dropped);
+        }
+        Ok(Reply::Returned)
+    }
+
+    /// Processes a copy of `frame`; `None` when the reply was dropped.
+    ///
+    /// # Errors
+    /// As [`Segment::process_frame`].
+    pub fn exchange(&mut self, frame: &[u8]) -> Result<Option<Vec<u8>>, FrameError> {
+        let mut buf = frame.to_vec();
+        Ok(match self.process_frame(&mut buf)? {
+            Reply::Returned => Some(buf),
+            Reply::Dropped => None,
+        })
+    }
+}
+
+/// Why [`Segment::youbot_arm`] failed.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum SegmentBuildError {
+    /// An SII image.
+    #[error(transparent)]
+    Sii(#[from] SiiError),
+    /// An ESC.
+    #[error(transparent)]
+    Esc(#[from] EscError),
+}
+
+/// One datagram passing one device; returns the WKC increment and updates ADP.
+fn step(
+    dev: &mut Esc,
+    command: Command,
+    adp: &mut u16,
+    ado: u32,
+    logical: u32,
+    data: &mut [u8],
+    now: Duration,
+) -> u16 {
+    use Command::*;
+    let count = |b: bool| u16::from(b);
+    match command {
+        Nop | Brw => 0,
+        Aprd | Apwr | Aprw | Armw => {
+            let here = *adp == 0;
+            *adp = adp.wrapping_add(1);
+            match (command, here) {
+                (Aprd, true) => count(dev.ecat_access(ado, data, Access::Read, now)),
+                (Apwr, true) => count(dev.ecat_access(ado, data, Access::Write, now)),
+                (Aprw, true) => read_write(dev, ado, data, now),
+                (Armw, true) => count(dev.ecat_access(ado, data, Access::Read, now)),
+                (Armw, false) => count(dev.ecat_access(ado, data, Access::Write, now)),
+                _ => 0,
+            }
+        }
+        Fprd | Fpwr | Fprw | Frmw => {
+            let here = *adp == dev.station_address();
+            match (command, here) {
+                (Fprd, true) => count(dev.ecat_access(ado, data, Access::Read, now)),
+                (Fpwr, true) => count(dev.ecat_access(ado, data, Access::Write, now)),
+                (Fprw, true) => read_write(dev, ado, data, now),
+                (Frmw, true) => count(dev.ecat_access(ado, data, Access::Read, now)),
+                (Frmw, false) => count(dev.ecat_access(ado, data, Access::Write, now)),
+                _ => 0,
+            }
+        }
+        Brd => {
+            *adp = adp.wrapping_add(1);
+            count(dev.ecat_access(ado, data, Access::ReadOr, now))
+        }
+        Bwr => {
+            *adp = adp.wrapping_add(1);
+            count(dev.ecat_access(ado, data, Access::Write, now))
+        }
+        Lrd | Lwr | Lrw => dev.logical(command, logical, data, now),
+    }
+}
+
+/// APRW/FPRW at the addressed device: it writes the data as it arrived and returns
+/// what it held (+1 read, +2 write).
+fn read_write(dev: &mut Esc, ado: u32, data: &mut [u8], now: Duration) -> u16 {
+    let original = data.to_vec();
+    let read = dev.ecat_access(ado, data, Access::Read, now);
+    let mut incoming = original;
+    let written = dev.ecat_access(ado, &mut incoming, Access::Write, now);
+    u16::from(read) + 2 * u16::from(written)
+}
