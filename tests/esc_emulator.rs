@@ -703,3 +703,149 @@ fn throughput() {
         1e6 * s / n as f64
     );
 }
+
+/// A firmware that refuses OP until it has seen outputs, and sends no mailbox reply.
+#[derive(Debug, Default)]
+struct NeedsOutputs {
+    seen: bool,
+}
+
+impl semdyn::sim::esc::Firmware for NeedsOutputs {
+    fn cycle(&mut self, _: semdyn::sim::esc::CycleInfo, outputs: &[u8], _: &mut [u8]) {
+        self.seen |= outputs.iter().any(|&b| b != 0);
+    }
+    fn mailbox(&mut self, _: &[u8]) -> Option<Vec<u8>> {
+        None
+    }
+    fn al_request(&mut self, _: AlState, to: AlState) -> Result<(), AlStatusCode> {
+        if to == AlState::Op && !self.seen {
+            Err(AlStatusCode(0x001D))
+        } else {
+            Ok(())
+        }
+    }
+}
+
+#[test]
+fn firmware_can_refuse_and_stay_silent() {
+    let mut m = Master {
+        seg: Segment::youbot_arm(JointFirmware::V148, |_| Box::new(NeedsOutputs::default()))
+            .unwrap(),
+        index: 0,
+    };
+    m.bring_to_preop();
+    for i in 1..6 {
+        m.process_data(i, 20);
+    }
+    for i in 0..6 {
+        assert_eq!(m.request(i, 0x0004).0, 0x0004);
+    }
+    assert_eq!(
+        m.request(1, 0x0008),
+        (0x0014, 0x001D),
+        "no outputs seen yet"
+    );
+    // youbot_driver's way: process data before OP (request_into_op + tx_rx).
+    let mut out = vec![0u8; 125];
+    out[100] = 1;
+    assert_eq!(m.lrw(out).1, 15);
+    assert_eq!(m.request(1, 0x0018), (0x0008, 0));
+    // No reply: SM0 is released, SM1 stays empty.
+    assert_eq!(m.fpwr(1, 0x1000, &[1; 32]), 1);
+    assert_eq!(m.send(Pdu::fprd(station(1), 0x0805, 1)).0, vec![0x00]);
+    assert_eq!(m.send(Pdu::fprd(station(1), 0x1080, 32)).1, 0);
+}
+
+#[test]
+fn alias_config_errors_and_backdoor() {
+    let img = sii::SiiBuilder::new(sii::Identity::default())
+        .alias(0x0042)
+        .build()
+        .unwrap();
+    let mut seg = Segment::new();
+    seg.push(Esc::new(img.clone(), Box::new(Loopback::new())).unwrap());
+    let reply = seg
+        .exchange(&FrameBuilder::new().pdu(Pdu::aprd(0, 0x0012, 2)).build())
+        .unwrap()
+        .unwrap();
+    assert_eq!(
+        Frame::parse(&reply).unwrap().datagrams[0].data,
+        &[0x42, 0x00]
+    );
+    let bad = EscConfig {
+        dpram_size: 0,
+        ..EscConfig::default()
+    };
+    assert_eq!(
+        Esc::with_config(img.clone(), Box::new(Loopback::new()), bad)
+            .unwrap_err()
+            .to_string(),
+        "DPRAM of 0 bytes: need 1..=61440 bytes (0x1000..0xFFFF)"
+    );
+    let small = EscConfig {
+        dpram_size: 0x100,
+        ..EscConfig::default()
+    };
+    let joint = sii::youbot::joint(JointFirmware::V148, 1).unwrap();
+    let err = Esc::with_config(joint, Box::new(Loopback::new()), small).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "SII SyncManager 2 (0x1100, 5 bytes) lies outside the DPRAM 0x1000..0x1100"
+    );
+    let esc = seg.device(0).unwrap();
+    assert_eq!(esc.peek(0x0130, 2).unwrap(), &[0x01, 0x00]);
+    assert_eq!(
+        esc.peek(0x2FFF, 2).unwrap_err().to_string(),
+        "device 0 (station 0x0000): register 0x2fff + 2 bytes is past its memory end 0x3000"
+    );
+}
+
+/// Interesting registers for the random sequences below.
+const HOT: [u16; 12] = [
+    0x0010, 0x0120, 0x0130, 0x0502, 0x0508, 0x0600, 0x0620, 0x0800, 0x0808, 0x0810, 0x1000, 0x1080,
+];
+
+proptest! {
+    #[test]
+    fn random_register_sequences_never_panic(
+        steps in proptest::collection::vec(
+            (0u8..15, 0usize..HOT.len(), 0u16..24, proptest::collection::vec(any::<u8>(), 0..40), 0u64..50),
+            1..40,
+        ),
+    ) {
+        // Every device still has station address 0, so FP* datagrams with ADP 0 reach
+        // all of them: the SM, FMMU, AL and mailbox paths all get random input.
+        let mut seg = Segment::youbot_arm(JointFirmware::V148, |_| Box::new(Loopback::new())).unwrap();
+        for (cmd, hot, off, data, dt) in steps {
+            let command = Command::from_code(cmd).unwrap();
+            let ado = HOT[hot].wrapping_add(off);
+            let pdu = if command.is_logical() {
+                Pdu::logical(command, u32::from(off) * 5, data)
+            } else {
+                Pdu::with_physical(command, 0, ado, data)
+            };
+            let frame = FrameBuilder::new().pdu(pdu).build();
+            prop_assert!(seg.exchange(&frame).unwrap().is_some());
+            seg.advance(Duration::from_millis(dt));
+        }
+    }
+}
+
+#[test]
+fn sm_windows_outside_the_dpram_are_inactive() {
+    let mut m = Master::new(JointFirmware::V148);
+    m.init();
+    // A mailbox SM past the memory end and one over the registers: both accepted as
+    // register contents, neither reaches memory.
+    assert_eq!(
+        m.fpwr(1, 0x0800, &[0xF0, 0xFF, 0x00, 0x01, 0x26, 0, 1, 0]),
+        1
+    );
+    assert_eq!(
+        m.fpwr(1, 0x0808, &[0x00, 0x01, 0x20, 0x00, 0x22, 0, 1, 0]),
+        1
+    );
+    assert_eq!(m.send(Pdu::fpwr(station(1), 0xFFF0, &[1; 16])).1, 0);
+    assert_eq!(m.request(1, 0x0002), (0x0011, 0x0016));
+    assert_eq!(m.fprd_u16(1, 0x0110).0, 0x5A31, "registers untouched");
+}

@@ -387,8 +387,14 @@ impl Esc {
 
     /// Whether the master reaches SM `sm` now: mailboxes once enabled, process data
     /// only in SAFE-OP and OP (§2.6 S2).
+    /// An SM whose window is not inside the DPRAM (a master's misconfiguration) is
+    /// never active, so no window reaches into the registers or past the memory.
     fn sm_active(&self, sm: &SyncManager) -> bool {
-        sm.enabled() && (sm.is_mailbox() || self.al.state >= AlState::SafeOp)
+        let r = sm.range();
+        sm.enabled()
+            && r.start >= u32::from(reg::DPRAM_BASE)
+            && r.end <= self.mem.len() as u32
+            && (sm.is_mailbox() || self.al.state >= AlState::SafeOp)
     }
 
     /// The first active SM matching a role.

@@ -88,6 +88,18 @@ impl Loopback {
     pub fn new() -> Self {
         Loopback::default()
     }
+
+    /// Cycles run so far.
+    #[must_use]
+    pub fn cycles(&self) -> u32 {
+        self.cycles
+    }
+
+    /// The state of the last AL change it was told about.
+    #[must_use]
+    pub fn last_state(&self) -> Option<AlState> {
+        self.last_state
+    }
 }
 
 impl Firmware for Loopback {

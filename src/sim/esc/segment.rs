@@ -272,26 +272,24 @@ fn step(
     let count = |b: bool| u16::from(b);
     match command {
         Nop | Brw => 0,
-        Aprd | Apwr | Aprw | Armw => {
-            let here = *adp == 0;
-            *adp = adp.wrapping_add(1);
+        Aprd | Apwr | Aprw | Armw | Fprd | Fpwr | Fprw | Frmw => {
+            // Auto-increment: the device where ADP is 0 is addressed, every device
+            // increments ADP; configured address: ADP is the station address.
+            let here = if matches!(command, Aprd | Apwr | Aprw | Armw) {
+                let here = *adp == 0;
+                *adp = adp.wrapping_add(1);
+                here
+            } else {
+                *adp == dev.station_address()
+            };
             match (command, here) {
-                (Aprd, true) => count(dev.ecat_access(ado, data, Access::Read, now)),
-                (Apwr, true) => count(dev.ecat_access(ado, data, Access::Write, now)),
-                (Aprw, true) => read_write(dev, ado, data, now),
-                (Armw, true) => count(dev.ecat_access(ado, data, Access::Read, now)),
-                (Armw, false) => count(dev.ecat_access(ado, data, Access::Write, now)),
-                _ => 0,
-            }
-        }
-        Fprd | Fpwr | Fprw | Frmw => {
-            let here = *adp == dev.station_address();
-            match (command, here) {
-                (Fprd, true) => count(dev.ecat_access(ado, data, Access::Read, now)),
-                (Fpwr, true) => count(dev.ecat_access(ado, data, Access::Write, now)),
-                (Fprw, true) => read_write(dev, ado, data, now),
-                (Frmw, true) => count(dev.ecat_access(ado, data, Access::Read, now)),
-                (Frmw, false) => count(dev.ecat_access(ado, data, Access::Write, now)),
+                (Aprd | Fprd | Armw | Frmw, true) => {
+                    count(dev.ecat_access(ado, data, Access::Read, now))
+                }
+                (Apwr | Fpwr, true) | (Armw | Frmw, false) => {
+                    count(dev.ecat_access(ado, data, Access::Write, now))
+                }
+                (Aprw | Fprw, true) => read_write(dev, ado, data, now),
                 _ => 0,
             }
         }
