@@ -435,6 +435,9 @@ fn tmcl_mailbox_round_trip_and_wkc_zero_cases() {
     // The loopback answered at once: SM0 empty again, SM1 full (status bit 3).
     assert_eq!(m.send(Pdu::fprd(station(j), 0x0805, 1)).0, vec![0x00]);
     assert_eq!(m.send(Pdu::fprd(station(j), 0x080D, 1)).0, vec![0x08]);
+    // The status byte is the device's: a master write is counted but ignored.
+    assert_eq!(m.fpwr(j, 0x080D, &[0x00]), 1);
+    assert_eq!(m.send(Pdu::fprd(station(j), 0x080D, 1)).0, vec![0x08]);
     // A partial read (not the last byte) keeps it full.
     assert_eq!(
         m.send(Pdu::fprd(station(j), 0x1080, 8)),

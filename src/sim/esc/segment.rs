@@ -274,7 +274,8 @@ fn step(
         Nop | Brw => 0,
         Aprd | Apwr | Aprw | Armw | Fprd | Fpwr | Fprw | Frmw => {
             // Auto-increment: the device where ADP is 0 is addressed, every device
-            // increments ADP; configured address: ADP is the station address.
+            // increments ADP; configured address: ADP is the station address (alias
+            // addressing, DL control bit 24, is not modelled: ethercrab never enables it).
             let here = if matches!(command, Aprd | Apwr | Aprw | Armw) {
                 let here = *adp == 0;
                 *adp = adp.wrapping_add(1);
