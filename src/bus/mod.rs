@@ -3,6 +3,7 @@
 //!
 //! The `ArmBus` trait and its EtherCAT implementation build on this (issue 6).
 
+pub mod in_process;
 pub mod io_loop;
 #[cfg(target_os = "linux")]
 pub mod raw_socket;

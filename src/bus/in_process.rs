@@ -1,0 +1,66 @@
+//! The emulated youBot segment ([`sim::esc::Segment`](crate::sim::esc::Segment)) as a
+//! [`Wire`], in the same process: no privileges, no network, deterministic. Every
+//! frame the master sends is processed by the segment at once and its reply queued.
+//!
+//! The segment is shared (`Arc<Mutex<_>>`), so a test or the control loop can move
+//! its virtual clock and inject faults while the master runs.
+
+use std::collections::VecDeque;
+use std::io;
+use std::sync::{Arc, Mutex};
+
+use super::io_loop::Wire;
+use crate::sim::esc::{Reply, Segment};
+
+/// The in-process wire. See the [module docs](self).
+#[derive(Debug)]
+pub struct InProcess {
+    segment: Arc<Mutex<Segment>>,
+    replies: VecDeque<Vec<u8>>,
+}
+
+impl InProcess {
+    /// A wire to `segment`.
+    pub fn new(segment: Arc<Mutex<Segment>>) -> InProcess {
+        InProcess {
+            segment,
+            replies: VecDeque::new(),
+        }
+    }
+
+    /// The segment, to advance its clock or inject faults.
+    pub fn segment(&self) -> Arc<Mutex<Segment>> {
+        Arc::clone(&self.segment)
+    }
+}
+
+impl Wire for InProcess {
+    fn send(&mut self, frame: &[u8]) -> io::Result<()> {
+        let mut buf = frame.to_vec();
+        let reply = self
+            .segment
+            .lock()
+            .map_err(|_| io::Error::other("the emulated segment's lock is poisoned"))?
+            .process_frame(&mut buf)
+            .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e.to_string()))?;
+        if reply == Reply::Returned {
+            self.replies.push_back(buf);
+        }
+        Ok(())
+    }
+
+    fn receive(&mut self, buf: &mut [u8]) -> io::Result<Option<usize>> {
+        match self.replies.pop_front() {
+            None => Ok(None),
+            Some(f) if f.len() <= buf.len() => {
+                buf[..f.len()].copy_from_slice(&f);
+                Ok(Some(f.len()))
+            }
+            Some(f) => Err(io::Error::other(format!(
+                "a {}-byte reply does not fit the {}-byte receive buffer",
+                f.len(),
+                buf.len()
+            ))),
+        }
+    }
+}
