@@ -1,8 +1,11 @@
-//! The arm's bus: semdyn's own EtherCAT I/O loop over ethercrab's `PduTx`/`PduRx`
-//! ([`io_loop`]), usable with a raw socket or the in-process emulated segment.
-//!
-//! The `ArmBus` trait and its EtherCAT implementation build on this (issue 6).
+//! The arm's bus. [`arm::ArmBus`] is what a controller sees (SI units, TMCL, faults
+//! as typed errors); [`ethercat::EthercatArm`] implements it with ethercrab's
+//! `MainDevice` on semdyn's own I/O loop ([`io_loop`]), over a [`io_loop::Wire`]: a
+//! raw socket on the real arm ([`raw_socket`]) or the emulated segment in process
+//! ([`in_process`]).
 
+pub mod arm;
+pub mod ethercat;
 pub mod in_process;
 pub mod io_loop;
 #[cfg(target_os = "linux")]

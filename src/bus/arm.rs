@@ -1,0 +1,191 @@
+//! What a controller sees of the arm, whatever carries it: joint states in SI units
+//! (driver, i.e. raw, convention: FACTS §0), per-joint commands in a controller mode,
+//! TMCL parameters, and the faults the bus detects, as typed errors naming the joint
+//! or device.
+
+use std::time::Duration;
+
+use crate::youbot::flags::ErrorFlags;
+use crate::youbot::pdo::{Firmware, PdoError};
+use crate::youbot::tmcl::{FirmwareVersion, TmclError};
+use crate::youbot::units::UnitError;
+
+/// Joints of the arm.
+pub const JOINTS: usize = 5;
+
+/// The names a joint module answers with (FACTS §3, ETHERCAT.md §5): newer, older.
+pub const JOINT_MODULE_NAMES: [&str; 2] = ["TMCM-1610", "TMCM-KR-841"];
+
+/// The names the arm's power board answers with (the KR-845 seen on some arms).
+pub const POWER_BOARD_NAMES: [&str; 2] = ["KR-843", "KR-845"];
+
+/// One joint's command for one cycle, SI units, driver convention.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum JointCommand {
+    /// No current (controller mode stop).
+    Stop,
+    /// Hold this angle (rad).
+    Position(f64),
+    /// Turn at this rate (rad/s).
+    Velocity(f64),
+    /// Drive this motor current (A).
+    Current(f64),
+    /// Drive the current that gives this joint torque (N·m, through kt and the gear).
+    Torque(f64),
+    /// Initialise the commutation (mode initialise); needed before current control.
+    Initialise,
+}
+
+/// One joint's state as read in one cycle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointState {
+    /// Encoder ticks as reported.
+    pub ticks: i32,
+    /// Joint angle (rad).
+    pub position: f64,
+    /// Joint rate (rad/s).
+    pub velocity: f64,
+    /// Motor current (A).
+    pub current: f64,
+    /// The joint torque that current gives (N·m).
+    pub torque: f64,
+    /// The error / status word.
+    pub flags: ErrorFlags,
+}
+
+/// The arm's state after one cycle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArmState {
+    /// Per joint, joint 1 first.
+    pub joints: [JointState; JOINTS],
+    /// The cycle's working counter.
+    pub working_counter: u16,
+    /// How long the exchange took.
+    pub round_trip: Duration,
+}
+
+/// What the bus found wrong. Every variant names the joint (1..=5) or device.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum BusError {
+    /// The devices found are not a youBot arm.
+    #[error("not a youBot arm: expected a power board ({}) then five joint modules ({}); found {}", POWER_BOARD_NAMES.join(" or "), JOINT_MODULE_NAMES.join(" or "), found_list(.found))]
+    Discovery {
+        /// The devices found, in chain order.
+        found: Vec<String>,
+    },
+    /// A joint's process data is not a layout we know.
+    #[error("joint {joint}: {error}")]
+    Layout {
+        /// The joint.
+        joint: usize,
+        /// The layout error.
+        error: PdoError,
+    },
+    /// The joints run different firmware.
+    #[error(
+        "joint {joint} runs firmware {got:?}, joint 1 {expected:?}: every joint must run the same"
+    )]
+    MixedFirmware {
+        /// The joint.
+        joint: usize,
+        /// Joint 1's.
+        expected: Firmware,
+        /// This joint's.
+        got: Firmware,
+    },
+    /// A cycle's working counter is not what every device answering gives.
+    #[error("working counter {got}, expected {expected}: a device did not take part in the cycle")]
+    WorkingCounter {
+        /// Expected.
+        expected: u16,
+        /// Got.
+        got: u16,
+    },
+    /// A device left OP.
+    #[error("{device} is in {state}, not OP")]
+    DeviceState {
+        /// The device ("power board", "joint 3").
+        device: String,
+        /// Its state as ethercrab reports it.
+        state: String,
+    },
+    /// A joint reports a fault.
+    #[error("joint {joint} reports {flags}")]
+    JointFault {
+        /// The joint.
+        joint: usize,
+        /// The fault flags set.
+        flags: ErrorFlags,
+        /// The state read in the cycle that reported it.
+        state: Box<ArmState>,
+    },
+    /// A cycle took longer than its budget.
+    #[error("cycle overrun: the exchange took {took:?}, the budget is {budget:?}")]
+    Overrun {
+        /// How long it took.
+        took: Duration,
+        /// The budget.
+        budget: Duration,
+    },
+    /// A command could not be put into the joint's units.
+    #[error("joint {joint}: {error}")]
+    Command {
+        /// The joint.
+        joint: usize,
+        /// Why.
+        error: UnitError,
+    },
+    /// A TMCL exchange failed (refused, malformed, no reply).
+    #[error("joint {joint}: TMCL: {error}")]
+    Tmcl {
+        /// The joint.
+        joint: usize,
+        /// Why.
+        error: TmclError,
+    },
+    /// The mailbox did not answer in time.
+    #[error("joint {joint}: no TMCL reply after {polls} polls")]
+    MailboxTimeout {
+        /// The joint.
+        joint: usize,
+        /// How many times SM1 was polled.
+        polls: u32,
+    },
+    /// The EtherCAT master failed (timeouts, transitions, the wire).
+    #[error("EtherCAT: {0}")]
+    Ethercat(String),
+    /// No joint with this number.
+    #[error("no joint {0}: the arm's joints are 1 to 5")]
+    NoJoint(usize),
+}
+
+fn found_list(found: &[String]) -> String {
+    if found.is_empty() {
+        "no device".to_string()
+    } else {
+        found.join(", ")
+    }
+}
+
+impl From<ethercrab::error::Error> for BusError {
+    fn from(e: ethercrab::error::Error) -> Self {
+        BusError::Ethercat(e.to_string())
+    }
+}
+
+/// The arm over some bus: one cycle at a time, plus the joints' TMCL parameters.
+/// Bring-up is the implementation's constructor
+/// ([`EthercatArm::bring_up`](super::ethercat::EthercatArm::bring_up)).
+pub trait ArmBus {
+    /// The joints' firmware generation (from their process-data size).
+    fn firmware(&self) -> Firmware;
+    /// One cycle: the commands out, the joints' states in, every fault checked.
+    fn cycle(&mut self, commands: &[JointCommand; JOINTS]) -> Result<ArmState, BusError>;
+    /// A TMCL axis parameter of joint `joint` (1..=5).
+    fn get_parameter(&mut self, joint: usize, parameter: u8) -> Result<i32, BusError>;
+    /// Sets a TMCL axis parameter of joint `joint` (1..=5).
+    fn set_parameter(&mut self, joint: usize, parameter: u8, value: i32) -> Result<(), BusError>;
+    /// Joint `joint`'s firmware version, by TMCL.
+    fn firmware_version(&mut self, joint: usize) -> Result<FirmwareVersion, BusError>;
+}

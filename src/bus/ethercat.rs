@@ -1,0 +1,369 @@
+//! The arm over EtherCAT: ethercrab's `MainDevice` on semdyn's [`IoLoop`], over any
+//! [`Wire`] (a raw socket on the real arm, the emulated segment in process).
+//!
+//! Bring-up ([`EthercatArm::bring_up`]): discovery to PRE-OP, the devices checked by
+//! name (power board, then five joint modules; an error lists what was found), OP,
+//! then each joint's process-data layout chosen from its input size (FACTS §3.1, §9
+//! item 8) with all joints on one firmware. Commutation initialisation and clearing
+//! the EtherCAT-timeout flag are explicit steps of the controller
+//! ([`JointCommand::Initialise`], [`ArmBus::set_parameter`]), and so is calibration:
+//! nothing moves the arm on its own.
+//!
+//! Every [`cycle`](ArmBus::cycle) checks the working counter (every joint reads and
+//! writes: 5 + 2·5), that every device is in OP, the joints' fault flags, and the
+//! cycle's time against its budget; each is a [`BusError`] naming what failed.
+//!
+//! TMCL goes through the joint's raw mailbox (FACTS §4, ETHERCAT.md §5): the 8-byte
+//! request padded to the receive mailbox (SM0) written whole with FPWR, then the send
+//! mailbox (SM1) polled with FPRD until its "full" bit is set and read whole.
+
+use std::time::{Duration, Instant};
+
+use ethercrab::subdevice_group::Op;
+use ethercrab::{
+    Command, DefaultLock, MainDevice, MainDeviceConfig, PduStorage, SubDeviceGroup, Timeouts,
+};
+use futures_lite::future::block_on;
+
+use super::arm::{
+    ArmBus, ArmState, BusError, JOINT_MODULE_NAMES, JOINTS, JointCommand, JointState,
+    POWER_BOARD_NAMES,
+};
+use super::io_loop::{IoLoop, Wire};
+use crate::youbot::modes::ControllerMode;
+use crate::youbot::pdo::{Firmware, JointOutputs, OUTPUT_LEN, decode_inputs};
+use crate::youbot::tmcl::{Command as Tmcl, FirmwareVersion, TmclReply, TmclRequest};
+use crate::youbot::units::JointDrive;
+
+/// Devices one arm group holds (power board + five joints, with room).
+const MAX_DEVICES: usize = 8;
+/// Process-data bytes of the group (5 × (5 + 32) with room).
+const MAX_PDI: usize = 512;
+/// Frame slots of ethercrab's storage.
+const FRAMES: usize = 16;
+/// Bytes per frame slot (room for the whole process image and a mailbox).
+const FRAME_BYTES: usize = PduStorage::element_size(1100);
+
+/// SyncManager registers (ETHERCAT.md §2.6 R6): SM n at 0x0800 + 8·n.
+const SM_BASE: u16 = 0x0800;
+/// How many times SM1 is polled for a TMCL reply (youbot_driver: 100 tries).
+const MAILBOX_POLLS: u32 = 100;
+
+/// How the arm is brought up and run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BringUpOptions {
+    /// ethercrab's PDU timeout.
+    pub pdu_timeout: Duration,
+    /// How long the I/O loop waits when idle.
+    pub idle: Duration,
+    /// A cycle's exchange longer than this is an overrun (1 ms at 1 kHz).
+    pub cycle_budget: Duration,
+}
+
+impl Default for BringUpOptions {
+    fn default() -> Self {
+        BringUpOptions {
+            pdu_timeout: Duration::from_millis(30),
+            idle: Duration::from_micros(50),
+            cycle_budget: Duration::from_millis(1),
+        }
+    }
+}
+
+/// One joint module: its station address, mailbox windows and unit conversions.
+#[derive(Clone, Copy, Debug)]
+struct JointModule {
+    address: u16,
+    mailbox_out: (u16, u16),
+    mailbox_in: (u16, u16),
+    drive: JointDrive,
+}
+
+/// The youBot arm on EtherCAT. See the [module docs](self).
+pub struct EthercatArm<W: Wire + 'static> {
+    md: MainDevice<'static>,
+    group: SubDeviceGroup<MAX_DEVICES, MAX_PDI, DefaultLock, Op>,
+    io: IoLoop<W>,
+    joints: [JointModule; JOINTS],
+    firmware: Firmware,
+    expected_wkc: u16,
+    options: BringUpOptions,
+    /// How long bring-up took (discovery to OP).
+    pub bring_up_time: Duration,
+}
+
+impl<W: Wire + 'static> std::fmt::Debug for EthercatArm<W> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("EthercatArm")
+            .field("firmware", &self.firmware)
+            .field("joints", &self.joints)
+            .field("io", &self.io)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<W: Wire + 'static> EthercatArm<W> {
+    /// Brings the arm on `wire` up to OP: see the [module docs](self).
+    pub fn bring_up(wire: W, options: BringUpOptions) -> Result<EthercatArm<W>, BusError> {
+        // ethercrab's frame storage must outlive the MainDevice and splits once: one
+        // per arm, kept for the life of the process (a few kilobytes).
+        let storage: &'static PduStorage<FRAMES, FRAME_BYTES> =
+            Box::leak(Box::new(PduStorage::new()));
+        let (tx, rx, pdu_loop) = storage
+            .try_split()
+            .map_err(|()| BusError::Ethercat("the frame storage was already split".into()))?;
+        let io = IoLoop::spawn(tx, rx, wire, options.idle)
+            .map_err(|e| BusError::Ethercat(format!("cannot start the I/O thread: {e}")))?;
+        let md = MainDevice::new(
+            pdu_loop,
+            Timeouts {
+                pdu: options.pdu_timeout,
+                ..Timeouts::default()
+            },
+            MainDeviceConfig::default(),
+        );
+        let start = Instant::now();
+        let group =
+            block_on(md.init_single_group::<MAX_DEVICES, MAX_PDI>(ethercrab::std::ethercat_now))?;
+        let found: Vec<String> = group.iter(&md).map(|sd| sd.name().to_string()).collect();
+        let is = |name: &str, names: &[&str]| names.contains(&name);
+        if found.len() != 1 + JOINTS
+            || !is(&found[0], &POWER_BOARD_NAMES)
+            || !found[1..].iter().all(|n| is(n, &JOINT_MODULE_NAMES))
+        {
+            return Err(BusError::Discovery { found });
+        }
+        let mut joints = Vec::with_capacity(JOINTS);
+        for (k, sd) in group.iter(&md).skip(1).enumerate() {
+            let address = sd.configured_address();
+            let sm = |n: u16| -> Result<(u16, u16), BusError> {
+                let r: [u8; 4] = block_on(Command::fprd(address, SM_BASE + 8 * n).receive(&md))?;
+                Ok((
+                    u16::from_le_bytes([r[0], r[1]]),
+                    u16::from_le_bytes([r[2], r[3]]),
+                ))
+            };
+            joints.push(JointModule {
+                address,
+                mailbox_out: sm(0)?,
+                mailbox_in: sm(1)?,
+                drive: JointDrive::ARM[k],
+            });
+        }
+        let group = block_on(group.into_op(&md))?;
+        let bring_up_time = start.elapsed();
+        // The layout from each joint's input size, one firmware for all.
+        let mut firmware = None;
+        let mut expected_wkc = 0u16;
+        for (k, sd) in group.iter(&md).enumerate() {
+            let io = sd.io_raw();
+            let (inputs, outputs) = (io.inputs().len(), io.outputs().len());
+            expected_wkc += u16::from(inputs > 0) + 2 * u16::from(outputs > 0);
+            if k == 0 {
+                continue;
+            }
+            let joint = k;
+            let f = Firmware::from_input_len(inputs)
+                .map_err(|error| BusError::Layout { joint, error })?;
+            if outputs != OUTPUT_LEN {
+                return Err(BusError::Layout {
+                    joint,
+                    error: crate::youbot::pdo::PdoError::OutputLen { got: outputs },
+                });
+            }
+            match firmware {
+                None => firmware = Some(f),
+                Some(expected) if expected != f => {
+                    return Err(BusError::MixedFirmware {
+                        joint,
+                        expected,
+                        got: f,
+                    });
+                }
+                Some(_) => {}
+            }
+        }
+        let joints: [JointModule; JOINTS] = joints
+            .try_into()
+            .map_err(|_| BusError::Discovery { found: Vec::new() })?;
+        Ok(EthercatArm {
+            md,
+            group,
+            io,
+            joints,
+            firmware: firmware.unwrap_or(Firmware::V1_48),
+            expected_wkc,
+            options,
+            bring_up_time,
+        })
+    }
+
+    /// The I/O loop's counters (late or rejected replies, wire errors).
+    pub fn io_stats(&self) -> &super::io_loop::IoStats {
+        &self.io.stats
+    }
+
+    fn module(&self, joint: usize) -> Result<JointModule, BusError> {
+        joint
+            .checked_sub(1)
+            .and_then(|k| self.joints.get(k))
+            .copied()
+            .ok_or(BusError::NoJoint(joint))
+    }
+
+    /// One TMCL exchange with joint `joint`: the whole reply buffer.
+    fn mailbox(&mut self, joint: usize, request: &TmclRequest) -> Result<Vec<u8>, BusError> {
+        let m = self.module(joint)?;
+        let tmcl = |error| BusError::Tmcl { joint, error };
+        let mut out = vec![0u8; usize::from(m.mailbox_out.1)];
+        request.encode(&mut out).map_err(tmcl)?;
+        // The whole SM0 written: its last byte hands the request to the firmware; WKC
+        // 0 means the mailbox was still full.
+        let _ = block_on(
+            Command::fpwr(m.address, m.mailbox_out.0).send_receive_slice(&self.md, &out[..]),
+        )?;
+        let status = SM_BASE + 8 + 5;
+        for _ in 0..MAILBOX_POLLS {
+            let s: u8 = block_on(Command::fprd(m.address, status).receive(&self.md))?;
+            if s & 0x08 != 0 {
+                let reply = block_on(
+                    Command::fprd(m.address, m.mailbox_in.0)
+                        .receive_slice(&self.md, m.mailbox_in.1),
+                )?;
+                return Ok(reply.to_vec());
+            }
+        }
+        Err(BusError::MailboxTimeout {
+            joint,
+            polls: MAILBOX_POLLS,
+        })
+    }
+
+    fn tmcl(&mut self, joint: usize, request: TmclRequest) -> Result<i32, BusError> {
+        let reply = self.mailbox(joint, &request)?;
+        let tmcl = |error| BusError::Tmcl { joint, error };
+        TmclReply::decode(&reply)
+            .map_err(tmcl)?
+            .check(&request)
+            .map_err(tmcl)
+    }
+
+    fn outputs(&self, k: usize, command: &JointCommand) -> Result<JointOutputs, BusError> {
+        let d = &self.joints[k].drive;
+        let joint = k + 1;
+        let unit = |error| BusError::Command { joint, error };
+        let (mode, value) = match *command {
+            JointCommand::Stop => (ControllerMode::MotorStop, 0),
+            JointCommand::Position(rad) => {
+                (ControllerMode::Position, d.rad_to_ticks(rad).map_err(unit)?)
+            }
+            JointCommand::Velocity(w) => (
+                ControllerMode::Velocity,
+                d.rad_per_s_to_rpm(w).map_err(unit)?,
+            ),
+            JointCommand::Current(a) => (ControllerMode::Current, d.amps_to_ma(a).map_err(unit)?),
+            JointCommand::Torque(t) => (ControllerMode::Current, d.torque_to_ma(t).map_err(unit)?),
+            JointCommand::Initialise => (ControllerMode::Initialize, 0),
+        };
+        Ok(JointOutputs { value, mode })
+    }
+}
+
+impl<W: Wire + 'static> ArmBus for EthercatArm<W> {
+    fn firmware(&self) -> Firmware {
+        self.firmware
+    }
+
+    fn cycle(&mut self, commands: &[JointCommand; JOINTS]) -> Result<ArmState, BusError> {
+        let outputs: Vec<JointOutputs> = (0..JOINTS)
+            .map(|k| self.outputs(k, &commands[k]))
+            .collect::<Result<_, _>>()?;
+        for (sd, o) in self.group.iter(&self.md).skip(1).zip(&outputs) {
+            sd.io_raw_mut().outputs()[..OUTPUT_LEN].copy_from_slice(&o.to_bytes());
+        }
+        let t = Instant::now();
+        let r = block_on(self.group.tx_rx(&self.md))?;
+        let round_trip = t.elapsed();
+        // A device out of OP first: it also lowers the working counter, and this
+        // names it.
+        for (k, s) in r.subdevice_states.iter().enumerate() {
+            if *s != ethercrab::SubDeviceState::Op {
+                return Err(BusError::DeviceState {
+                    device: if k == 0 {
+                        "the power board".to_string()
+                    } else {
+                        format!("joint {k}")
+                    },
+                    state: format!("{s:?}"),
+                });
+            }
+        }
+        if r.working_counter != self.expected_wkc {
+            return Err(BusError::WorkingCounter {
+                expected: self.expected_wkc,
+                got: r.working_counter,
+            });
+        }
+        let mut joints = Vec::with_capacity(JOINTS);
+        for (k, sd) in self.group.iter(&self.md).skip(1).enumerate() {
+            let io = sd.io_raw();
+            let i =
+                decode_inputs(io.inputs(), self.firmware).map_err(|error| BusError::Layout {
+                    joint: k + 1,
+                    error,
+                })?;
+            let d = &self.joints[k].drive;
+            joints.push(JointState {
+                ticks: i.actual_position,
+                position: d.ticks_to_rad(i.actual_position),
+                velocity: d.rpm_to_rad_per_s(i.actual_velocity),
+                current: d.ma_to_amps(i.actual_current),
+                torque: d.ma_to_torque(i.actual_current),
+                flags: i.error_flags,
+            });
+        }
+        let joints: [JointState; JOINTS] = joints
+            .try_into()
+            .map_err(|_| BusError::Ethercat("the group lost a joint".into()))?;
+        let state = ArmState {
+            joints,
+            working_counter: r.working_counter,
+            round_trip,
+        };
+        if let Some(k) = state.joints.iter().position(|j| j.flags.has_fault()) {
+            return Err(BusError::JointFault {
+                joint: k + 1,
+                flags: state.joints[k].flags.faults(),
+                state: Box::new(state),
+            });
+        }
+        if round_trip > self.options.cycle_budget {
+            return Err(BusError::Overrun {
+                took: round_trip,
+                budget: self.options.cycle_budget,
+            });
+        }
+        Ok(state)
+    }
+
+    fn get_parameter(&mut self, joint: usize, parameter: u8) -> Result<i32, BusError> {
+        self.tmcl(joint, TmclRequest::get_axis_parameter(parameter))
+    }
+
+    fn set_parameter(&mut self, joint: usize, parameter: u8, value: i32) -> Result<(), BusError> {
+        self.tmcl(joint, TmclRequest::set_axis_parameter(parameter, value))
+            .map(|_| ())
+    }
+
+    fn firmware_version(&mut self, joint: usize) -> Result<FirmwareVersion, BusError> {
+        let request = TmclRequest::new(
+            crate::youbot::tmcl::MODULE_DRIVE,
+            Tmcl::FirmwareVersion,
+            0,
+            0,
+            0,
+        );
+        let reply = self.mailbox(joint, &request)?;
+        FirmwareVersion::parse(&reply).map_err(|error| BusError::Tmcl { joint, error })
+    }
+}

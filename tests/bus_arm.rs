@@ -1,0 +1,294 @@
+//! The arm over EtherCAT ([`EthercatArm`]) against the emulated segment: bring-up
+//! with both firmware generations, discovery errors, TMCL through the raw mailbox,
+//! commands and states in SI units, and every bus fault detected as a typed error
+//! naming the joint or device, the next cycle working again.
+//!
+//! The joints run a small stand-in firmware defined here (TMCL parameters, position
+//! mode as a perfect servo, settable flags): the full joint model is `semdyn::sim`'s
+//! own and is tested there.
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use semdyn::bus::arm::{ArmBus, BusError, JointCommand};
+use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
+use semdyn::bus::in_process::InProcess;
+use semdyn::sim::esc::sii::youbot::{self, JointFirmware};
+use semdyn::sim::esc::{
+    AlState, AlStatusCode, CycleInfo, Esc, Fault, Firmware, NoFirmware, Segment,
+};
+use semdyn::youbot::flags::ErrorFlags;
+use semdyn::youbot::modes::ControllerMode;
+use semdyn::youbot::pdo::{self, Firmware as Layout, JointInputs};
+use semdyn::youbot::tmcl::{Command, TmclReply, TmclRequest, TmclStatus, axis};
+
+/// A joint that answers TMCL from a parameter table, holds any commanded position
+/// exactly, and reports the flags it is told to.
+#[derive(Debug)]
+struct StandIn {
+    layout: Layout,
+    parameters: HashMap<u8, i32>,
+    position: i32,
+    flags: Arc<Mutex<ErrorFlags>>,
+}
+
+impl Firmware for StandIn {
+    fn cycle(&mut self, _: CycleInfo, outputs: &[u8], inputs: &mut [u8]) {
+        if let Ok(o) = pdo::decode_outputs(outputs)
+            && o.mode == ControllerMode::Position
+        {
+            self.position = o.value;
+        }
+        let flags = *self.flags.lock().expect("flags");
+        let i = match self.layout {
+            Layout::V1_48 => JointInputs::v1_48(self.position, 0, 0, flags, 0),
+            _ => JointInputs::v2_00(self.position, 0, 0, flags, [0; 4]),
+        };
+        let _ = pdo::encode_inputs(&i, inputs);
+    }
+
+    fn mailbox(&mut self, request: &[u8]) -> Option<Vec<u8>> {
+        let r = TmclRequest::decode(request).ok()?;
+        let version: &[u8] = match self.layout {
+            Layout::V1_48 => b"1610V1.48",
+            _ => b"1610V2.00",
+        };
+        let (status, value) = match r.command {
+            Command::FirmwareVersion => return Some(version.to_vec()),
+            Command::GetAxisParameter => match self.parameters.get(&r.type_number) {
+                Some(v) => (TmclStatus::Ok, *v),
+                None => (TmclStatus::WrongType, 0),
+            },
+            Command::SetAxisParameter => {
+                let _ = self.parameters.insert(r.type_number, r.value);
+                (TmclStatus::Ok, r.value)
+            }
+            _ => (TmclStatus::InvalidCommand, 0),
+        };
+        Some(TmclReply::answer(&r, 2, status, value).to_bytes().to_vec())
+    }
+}
+
+struct Rig {
+    arm: EthercatArm<InProcess>,
+    segment: Arc<Mutex<Segment>>,
+    flags: Vec<Arc<Mutex<ErrorFlags>>>,
+}
+
+fn rig(firmware: JointFirmware) -> Rig {
+    let layout = match firmware {
+        JointFirmware::V148 => Layout::V1_48,
+        _ => Layout::V2_00,
+    };
+    let flags: Vec<Arc<Mutex<ErrorFlags>>> = (0..5)
+        .map(|_| Arc::new(Mutex::new(ErrorFlags::MODULE_INITIALIZED)))
+        .collect();
+    let f = flags.clone();
+    let segment = Arc::new(Mutex::new(
+        Segment::youbot_arm(firmware, |i| {
+            Box::new(StandIn {
+                layout,
+                parameters: HashMap::from([(axis::MAXIMUM_MOTOR_CURRENT, 2000)]),
+                position: 0,
+                flags: Arc::clone(&f[i - 1]),
+            })
+        })
+        .expect("the arm"),
+    ));
+    let options = BringUpOptions {
+        cycle_budget: Duration::from_secs(1),
+        ..BringUpOptions::default()
+    };
+    let arm =
+        EthercatArm::bring_up(InProcess::new(Arc::clone(&segment)), options).expect("bring-up");
+    Rig {
+        arm,
+        segment,
+        flags,
+    }
+}
+
+const HOLD: [JointCommand; 5] = [JointCommand::Stop; 5];
+
+#[test]
+fn bring_up_picks_the_layout_from_the_input_size() {
+    for (firmware, layout) in [
+        (JointFirmware::V148, Layout::V1_48),
+        (JointFirmware::V200, Layout::V2_00),
+    ] {
+        let mut r = rig(firmware);
+        assert_eq!(r.arm.firmware(), layout);
+        let s = r.arm.cycle(&HOLD).expect("a clean cycle");
+        assert_eq!(s.working_counter, 15);
+        println!(
+            "{layout:?}: bring-up {:?}, cycle {:?}",
+            r.arm.bring_up_time, s.round_trip
+        );
+    }
+}
+
+#[test]
+fn an_arm_with_four_joints_is_refused_listing_what_was_found() {
+    let mut seg = Segment::new();
+    seg.push(Esc::new(youbot::power_board(1).expect("sii"), Box::new(NoFirmware)).expect("esc"));
+    for i in 0..4 {
+        seg.push(
+            Esc::new(
+                youbot::joint(JointFirmware::V148, 10 + i).expect("sii"),
+                Box::new(NoFirmware),
+            )
+            .expect("esc"),
+        );
+    }
+    let wire = InProcess::new(Arc::new(Mutex::new(seg)));
+    match EthercatArm::bring_up(wire, BringUpOptions::default()) {
+        Err(e @ BusError::Discovery { .. }) => {
+            let text = e.to_string();
+            assert!(
+                text.contains("found KR-843, TMCM-1610, TMCM-1610, TMCM-1610, TMCM-1610"),
+                "{text}"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn tmcl_reads_writes_and_refusals_go_through_the_mailbox() {
+    let mut r = rig(JointFirmware::V200);
+    let v = r.arm.firmware_version(3).expect("version");
+    assert_eq!((v.controller_type(), v.version()), (1610, "2.00"));
+    assert_eq!(
+        r.arm
+            .get_parameter(2, axis::MAXIMUM_MOTOR_CURRENT)
+            .expect("GAP"),
+        2000
+    );
+    r.arm
+        .set_parameter(2, axis::MAXIMUM_MOTOR_CURRENT, 1500)
+        .expect("SAP");
+    assert_eq!(
+        r.arm
+            .get_parameter(2, axis::MAXIMUM_MOTOR_CURRENT)
+            .expect("GAP"),
+        1500
+    );
+    // The other joints keep theirs.
+    assert_eq!(
+        r.arm
+            .get_parameter(4, axis::MAXIMUM_MOTOR_CURRENT)
+            .expect("GAP"),
+        2000
+    );
+    match r.arm.get_parameter(5, 42) {
+        Err(BusError::Tmcl { joint: 5, error }) => {
+            assert!(error.to_string().contains("3"), "{error}");
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(
+        r.arm.get_parameter(6, 6),
+        Err(BusError::NoJoint(6))
+    ));
+    // Cycles still run after mailbox traffic.
+    let _ = r.arm.cycle(&HOLD).expect("cycle");
+}
+
+#[test]
+fn a_position_command_comes_back_in_radians() {
+    let mut r = rig(JointFirmware::V148);
+    let mut cmd = HOLD;
+    cmd[0] = JointCommand::Position(0.5);
+    cmd[3] = JointCommand::Position(-1.2);
+    let _ = r.arm.cycle(&cmd).expect("cycle");
+    let s = r.arm.cycle(&cmd).expect("cycle");
+    // One encoder tick is about 1e-5 rad on the arm joints.
+    assert!(
+        (s.joints[0].position - 0.5).abs() < 2e-5,
+        "{}",
+        s.joints[0].position
+    );
+    assert!(
+        (s.joints[3].position + 1.2).abs() < 2e-5,
+        "{}",
+        s.joints[3].position
+    );
+    assert_eq!(s.joints[1].position, 0.0);
+    let bad = [JointCommand::Velocity(f64::NAN); 5];
+    assert!(matches!(
+        r.arm.cycle(&bad),
+        Err(BusError::Command { joint: 1, .. })
+    ));
+}
+
+#[test]
+fn every_bus_fault_is_named_and_the_next_cycle_works() {
+    let mut r = rig(JointFirmware::V200);
+    let _ = r.arm.cycle(&HOLD).expect("clean");
+    // A corrupted working counter.
+    r.segment
+        .lock()
+        .expect("segment")
+        .inject(Fault::WkcOffset {
+            frames: 1,
+            delta: -3,
+        })
+        .expect("fault");
+    assert!(matches!(
+        r.arm.cycle(&HOLD),
+        Err(BusError::WorkingCounter {
+            expected: 15,
+            got: 12
+        })
+    ));
+    let _ = r.arm.cycle(&HOLD).expect("recovered");
+    // A lost reply: ethercrab times the cycle out; the loop lives on.
+    r.segment
+        .lock()
+        .expect("segment")
+        .inject(Fault::DropReplies { frames: 1 })
+        .expect("fault");
+    assert!(matches!(r.arm.cycle(&HOLD), Err(BusError::Ethercat(_))));
+    let _ = r.arm.cycle(&HOLD).expect("recovered after a lost reply");
+    // A joint's fault flag.
+    *r.flags[2].lock().expect("flags") = ErrorFlags::MODULE_INITIALIZED | ErrorFlags::OVER_CURRENT;
+    // The inputs of the cycle that sets the flag are read in the next frame.
+    let mut seen = None;
+    for _ in 0..2 {
+        if let Err(e) = r.arm.cycle(&HOLD) {
+            seen = Some(e);
+            break;
+        }
+    }
+    match seen {
+        Some(BusError::JointFault {
+            joint: 3, flags, ..
+        }) => {
+            assert_eq!(flags, ErrorFlags::OVER_CURRENT)
+        }
+        other => panic!("{other:?}"),
+    }
+    *r.flags[2].lock().expect("flags") = ErrorFlags::MODULE_INITIALIZED;
+    let _ = r.arm.cycle(&HOLD);
+    let _ = r.arm.cycle(&HOLD).expect("flag cleared");
+    // A device that falls to SAFE-OP.
+    r.segment
+        .lock()
+        .expect("segment")
+        .force_state(4, AlState::SafeOp, AlStatusCode(0x001b))
+        .expect("fault");
+    let mut seen = None;
+    for _ in 0..2 {
+        if let Err(e) = r.arm.cycle(&HOLD) {
+            seen = Some(e);
+            break;
+        }
+    }
+    match seen {
+        Some(e @ BusError::DeviceState { .. }) => {
+            assert!(e.to_string().starts_with("joint 4 is in"), "{e}")
+        }
+        other => panic!("{other:?}"),
+    }
+}
