@@ -400,3 +400,13 @@ fn eval_applies_external_wrenches_from_csv_and_json() {
     assert!(err.contains("`w.link2.tx`"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn emulate_names_a_missing_interface() {
+    let (code, _, err) = semdyn_code(&["emulate", "--iface", "semdyn-no-such-if0"]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("semdyn-no-such-if0: No such device") && err.contains("CAP_NET_RAW"),
+        "{err}"
+    );
+}

@@ -10,3 +10,4 @@ pub mod in_process;
 pub mod io_loop;
 #[cfg(target_os = "linux")]
 pub mod raw_socket;
+pub mod serve;

@@ -3,6 +3,7 @@
 mod check;
 mod conformance;
 mod convert;
+mod emulate;
 mod eval;
 mod lint;
 mod rules;
@@ -116,6 +117,19 @@ pub enum Command {
         #[arg(long)]
         report: Option<PathBuf>,
     },
+    /// Serve the emulated youBot EtherCAT segment on a network interface (e.g. one
+    /// end of a veth pair) for a master on the other end. Needs CAP_NET_RAW.
+    Emulate {
+        /// The interface.
+        #[arg(long)]
+        iface: String,
+        /// The joints' firmware generation.
+        #[arg(long, value_enum, default_value_t = emulate::FirmwareChoice::V200)]
+        firmware: emulate::FirmwareChoice,
+        /// Stop after this many seconds (default: run until killed).
+        #[arg(long)]
+        seconds: Option<u64>,
+    },
     /// Convert a model between formats (through the canonical model).
     Convert {
         /// The model file.
@@ -187,6 +201,8 @@ pub enum CliError {
     Convert(semdyn::formats::FormatError),
     /// A golden file or its model could not be read.
     Conformance(semdyn::report::conformance::ConformanceError),
+    /// A network interface or the emulated segment could not be used.
+    Device(String),
 }
 
 impl CliError {
@@ -210,6 +226,7 @@ impl fmt::Display for CliError {
             CliError::Model { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Convert(error) => write!(f, "{error}"),
             CliError::Conformance(error) => write!(f, "{error}"),
+            CliError::Device(message) => write!(f, "{message}"),
         }
     }
 }
@@ -290,6 +307,11 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
             },
             out,
         ),
+        Command::Emulate {
+            iface,
+            firmware,
+            seconds,
+        } => emulate::run(&iface, firmware, seconds, out),
         Command::Convert {
             model,
             to,

@@ -1,0 +1,63 @@
+//! The emulated segment served on a [`Wire`]: the device end of a veth pair or a real
+//! interface, so that a master in another process (or namespace) meets the emulated
+//! arm through the kernel (`semdyn emulate --iface IF`).
+
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use super::io_loop::Wire;
+use crate::sim::esc::{Reply, Segment};
+
+/// Counters of a serving loop.
+#[derive(Debug, Default)]
+pub struct ServeStats {
+    /// Frames answered.
+    pub answered: AtomicU64,
+    /// Frames the segment refused as malformed (not answered).
+    pub malformed: AtomicU64,
+    /// Replies dropped by an injected fault.
+    pub dropped: AtomicU64,
+}
+
+/// Answers every EtherCAT frame arriving on `wire` with the segment's reply until
+/// `stop` is set; `idle` is how long it waits for a frame at a time. A wire error
+/// ends the loop with it.
+pub fn serve<W: Wire>(
+    wire: &mut W,
+    segment: &Arc<Mutex<Segment>>,
+    stop: &AtomicBool,
+    idle: Duration,
+    stats: &ServeStats,
+) -> std::io::Result<()> {
+    let mut buf = vec![0u8; 1600];
+    while !stop.load(Ordering::Relaxed) {
+        let Some(n) = wire.receive(&mut buf)? else {
+            wire.idle(idle);
+            continue;
+        };
+        let frame = &mut buf[..n];
+        // The master's own frames carry the 10:10:.. source; replies get the U/L
+        // bit, so a reply seen again (a tap, a loop) is not answered twice.
+        if frame.len() > 6 && frame[6] & 0x02 != 0 {
+            continue;
+        }
+        let reply = segment
+            .lock()
+            .map_err(|_| std::io::Error::other("the emulated segment's lock is poisoned"))?
+            .process_frame(frame);
+        match reply {
+            Ok(Reply::Returned) => {
+                wire.send(frame)?;
+                let _ = stats.answered.fetch_add(1, Ordering::Relaxed);
+            }
+            Ok(Reply::Dropped) => {
+                let _ = stats.dropped.fetch_add(1, Ordering::Relaxed);
+            }
+            Err(_) => {
+                let _ = stats.malformed.fetch_add(1, Ordering::Relaxed);
+            }
+        }
+    }
+    Ok(())
+}
