@@ -23,23 +23,30 @@ use semdyn::youbot::modes::ControllerMode;
 use semdyn::youbot::pdo::{self, Firmware as Layout, JointInputs};
 use semdyn::youbot::tmcl::{Command, TmclReply, TmclRequest, TmclStatus, axis};
 
-/// A joint that answers TMCL from a parameter table, holds any commanded position
-/// exactly, and reports the flags it is told to.
+/// A joint that answers TMCL from a parameter table, moves towards a commanded
+/// position at 1000 ticks a cycle (about 0.01 rad) or by 10 ticks a cycle in velocity
+/// mode, and reports the flags (and encoder jumps) it is told to.
 #[derive(Debug)]
 struct StandIn {
     layout: Layout,
     parameters: HashMap<u8, i32>,
     position: i32,
     flags: Arc<Mutex<ErrorFlags>>,
+    jump: Arc<Mutex<i32>>,
 }
 
 impl Firmware for StandIn {
     fn cycle(&mut self, _: CycleInfo, outputs: &[u8], inputs: &mut [u8]) {
-        if let Ok(o) = pdo::decode_outputs(outputs)
-            && o.mode == ControllerMode::Position
-        {
-            self.position = o.value;
+        if let Ok(o) = pdo::decode_outputs(outputs) {
+            match o.mode {
+                ControllerMode::Position => {
+                    self.position += (o.value - self.position).clamp(-1000, 1000)
+                }
+                ControllerMode::Velocity => self.position += 10 * o.value.signum(),
+                _ => {}
+            }
         }
+        self.position += std::mem::take(&mut *self.jump.lock().expect("jump"));
         let flags = *self.flags.lock().expect("flags");
         let i = match self.layout {
             Layout::V1_48 => JointInputs::v1_48(self.position, 0, 0, flags, 0),
@@ -74,6 +81,7 @@ struct Rig {
     arm: EthercatArm<InProcess>,
     segment: Arc<Mutex<Segment>>,
     flags: Vec<Arc<Mutex<ErrorFlags>>>,
+    jumps: Vec<Arc<Mutex<i32>>>,
 }
 
 fn rig(firmware: JointFirmware) -> Rig {
@@ -84,7 +92,8 @@ fn rig(firmware: JointFirmware) -> Rig {
     let flags: Vec<Arc<Mutex<ErrorFlags>>> = (0..5)
         .map(|_| Arc::new(Mutex::new(ErrorFlags::MODULE_INITIALIZED)))
         .collect();
-    let f = flags.clone();
+    let jumps: Vec<Arc<Mutex<i32>>> = (0..5).map(|_| Arc::new(Mutex::new(0))).collect();
+    let (f, j) = (flags.clone(), jumps.clone());
     let segment = Arc::new(Mutex::new(
         Segment::youbot_arm(firmware, |i| {
             Box::new(StandIn {
@@ -92,6 +101,7 @@ fn rig(firmware: JointFirmware) -> Rig {
                 parameters: HashMap::from([(axis::MAXIMUM_MOTOR_CURRENT, 2000)]),
                 position: 0,
                 flags: Arc::clone(&f[i - 1]),
+                jump: Arc::clone(&j[i - 1]),
             })
         })
         .expect("the arm"),
@@ -106,6 +116,7 @@ fn rig(firmware: JointFirmware) -> Rig {
         arm,
         segment,
         flags,
+        jumps,
     }
 }
 
@@ -201,8 +212,10 @@ fn a_position_command_comes_back_in_radians() {
     let mut cmd = HOLD;
     cmd[0] = JointCommand::Position(0.5);
     cmd[3] = JointCommand::Position(-1.2);
-    let _ = r.arm.cycle(&cmd).expect("cycle");
-    let s = r.arm.cycle(&cmd).expect("cycle");
+    let mut s = r.arm.cycle(&cmd).expect("cycle");
+    for _ in 0..400 {
+        s = r.arm.cycle(&cmd).expect("cycle");
+    }
     // One encoder tick is about 1e-5 rad on the arm joints.
     assert!(
         (s.joints[0].position - 0.5).abs() < 2e-5,
@@ -290,5 +303,66 @@ fn every_bus_fault_is_named_and_the_next_cycle_works() {
             assert!(e.to_string().starts_with("joint 4 is in"), "{e}")
         }
         other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn an_encoder_jump_and_frozen_inputs_are_caught_within_two_cycles() {
+    let mut r = rig(JointFirmware::V148);
+    let _ = r.arm.cycle(&HOLD).expect("clean");
+    let _ = r.arm.cycle(&HOLD).expect("clean");
+    // Joint 2's encoder jumps by 20000 ticks (about 0.2 rad in a 1 ms cycle).
+    *r.jumps[1].lock().expect("jump") = 20_000;
+    let mut seen = None;
+    for _ in 0..2 {
+        if let Err(e) = r.arm.cycle(&HOLD) {
+            seen = Some(e);
+            break;
+        }
+    }
+    match seen {
+        Some(BusError::EncoderJump {
+            joint: 2,
+            rad,
+            limit,
+            ..
+        }) => assert!(rad > limit),
+        other => panic!("{other:?}"),
+    }
+    let _ = r.arm.cycle(&HOLD).expect("after the jump");
+    // Joint 3 is driven in velocity mode: its inputs change every cycle, until the
+    // device's inputs freeze.
+    let mut drive = HOLD;
+    drive[2] = JointCommand::Velocity(0.2);
+    for _ in 0..5 {
+        let _ = r.arm.cycle(&drive).expect("moving");
+    }
+    let freeze = |frozen| Fault::FreezeInputs { device: 3, frozen };
+    r.segment
+        .lock()
+        .expect("segment")
+        .inject(freeze(true))
+        .expect("fault");
+    let mut seen = None;
+    for _ in 0..3 {
+        if let Err(e) = r.arm.cycle(&drive) {
+            seen = Some(e);
+            break;
+        }
+    }
+    assert!(
+        matches!(seen, Some(BusError::StaleInputs { joint: 3, .. })),
+        "{seen:?}"
+    );
+    // Released, the inputs are fresh again one cycle later (the firmware writes
+    // them after the frame that read them); at rest, unchanging inputs are no fault.
+    r.segment
+        .lock()
+        .expect("segment")
+        .inject(freeze(false))
+        .expect("fault");
+    let _ = r.arm.cycle(&HOLD);
+    for _ in 0..5 {
+        let _ = r.arm.cycle(&HOLD).expect("at rest");
     }
 }

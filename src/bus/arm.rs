@@ -120,6 +120,32 @@ pub enum BusError {
         /// The state read in the cycle that reported it.
         state: Box<ArmState>,
     },
+    /// A joint's encoder moved further in one cycle than the joint can turn.
+    #[error(
+        "joint {joint}: the encoder jumped from {from} to {to} ticks in one cycle ({rad:.4} rad; at most {limit:.4} rad is possible)"
+    )]
+    EncoderJump {
+        /// The joint.
+        joint: usize,
+        /// Ticks in the previous cycle.
+        from: i32,
+        /// Ticks now.
+        to: i32,
+        /// The jump (rad).
+        rad: f64,
+        /// The most the joint can turn in a cycle (rad).
+        limit: f64,
+    },
+    /// A joint's inputs stayed byte for byte the same while it was commanded to move.
+    #[error(
+        "joint {joint}: inputs unchanged for {cycles} cycles while commanded to move (stale process data)"
+    )]
+    StaleInputs {
+        /// The joint.
+        joint: usize,
+        /// Consecutive cycles with the same inputs.
+        cycles: u32,
+    },
     /// A cycle took longer than its budget.
     #[error("cycle overrun: the exchange took {took:?}, the budget is {budget:?}")]
     Overrun {

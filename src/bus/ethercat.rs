@@ -9,9 +9,11 @@
 //! ([`JointCommand::Initialise`], [`ArmBus::set_parameter`]), and so is calibration:
 //! nothing moves the arm on its own.
 //!
-//! Every [`cycle`](ArmBus::cycle) checks the working counter (every joint reads and
-//! writes: 5 + 2·5), that every device is in OP, the joints' fault flags, and the
-//! cycle's time against its budget; each is a [`BusError`] naming what failed.
+//! Every [`cycle`](ArmBus::cycle) checks that every device is in OP, the working
+//! counter (every joint reads and writes: 5 + 2·5), each joint's encoder against how
+//! far the joint can turn in a cycle, inputs that stop changing while a joint is
+//! driven (stale process data), the joints' fault flags, and the cycle's time
+//! against its budget; each is a [`BusError`] naming what failed.
 //!
 //! TMCL goes through the joint's raw mailbox (FACTS §4, ETHERCAT.md §5): the 8-byte
 //! request padded to the receive mailbox (SM0) written whole with FPWR, then the send
@@ -58,6 +60,12 @@ pub struct BringUpOptions {
     pub idle: Duration,
     /// A cycle's exchange longer than this is an overrun (1 ms at 1 kHz).
     pub cycle_budget: Duration,
+    /// The nominal cycle period, for the encoder-jump check.
+    pub cycle_period: Duration,
+    /// The fastest each joint can turn (rad/s): a larger step between two cycles is
+    /// an encoder jump. Default: the gears' maximum speeds of KUKA's data sheet
+    /// (FACTS §1.5, DynDat), with a factor 4 of margin applied in the check.
+    pub max_joint_rate: [f64; JOINTS],
 }
 
 impl Default for BringUpOptions {
@@ -66,6 +74,8 @@ impl Default for BringUpOptions {
             pdu_timeout: Duration::from_millis(30),
             idle: Duration::from_micros(50),
             cycle_budget: Duration::from_millis(1),
+            cycle_period: Duration::from_millis(1),
+            max_joint_rate: [3.531, 3.531, 5.73, 11.29, 11.57],
         }
     }
 }
@@ -88,6 +98,12 @@ pub struct EthercatArm<W: Wire + 'static> {
     firmware: Firmware,
     expected_wkc: u16,
     options: BringUpOptions,
+    /// Per joint: the last cycle's ticks and input bytes, and for how many cycles in
+    /// a row they have not changed.
+    last: [Option<(i32, Vec<u8>)>; JOINTS],
+    unchanged: [u32; JOINTS],
+    /// The commands of the previous cycle: the inputs read now show their effect.
+    previous_commands: [JointCommand; JOINTS],
     /// How long bring-up took (discovery to OP).
     pub bring_up_time: Duration,
 }
@@ -194,6 +210,9 @@ impl<W: Wire + 'static> EthercatArm<W> {
             firmware: firmware.unwrap_or(Firmware::V1_48),
             expected_wkc,
             options,
+            last: Default::default(),
+            unchanged: [0; JOINTS],
+            previous_commands: [JointCommand::Stop; JOINTS],
             bring_up_time,
         })
     }
@@ -246,6 +265,58 @@ impl<W: Wire + 'static> EthercatArm<W> {
             .map_err(tmcl)?
             .check(&request)
             .map_err(tmcl)
+    }
+
+    /// The encoder-jump and stale-input checks of joint `k` (0-based) under the
+    /// command whose effect these inputs show, remembering this cycle's inputs.
+    fn plausible(
+        &mut self,
+        k: usize,
+        bytes: &[u8],
+        ticks: i32,
+        command: &JointCommand,
+    ) -> Result<(), BusError> {
+        let joint = k + 1;
+        let d = self.joints[k].drive;
+        let previous = self.last[k].replace((ticks, bytes.to_vec()));
+        let Some((from, old)) = previous else {
+            return Ok(());
+        };
+        let rad = (f64::from(ticks) - f64::from(from)).abs() * d.rad_per_tick();
+        let limit = 4.0 * self.options.max_joint_rate[k] * self.options.cycle_period.as_secs_f64()
+            + 2.0 * d.rad_per_tick();
+        if rad > limit {
+            return Err(BusError::EncoderJump {
+                joint,
+                from,
+                to: ticks,
+                rad,
+                limit,
+            });
+        }
+        // Inputs that do not change at all are plausible at rest; not when the joint
+        // is driven (its encoder or at least its current moves).
+        let driven = match *command {
+            JointCommand::Velocity(w) => w != 0.0,
+            JointCommand::Current(a) => a != 0.0,
+            JointCommand::Torque(t) => t != 0.0,
+            JointCommand::Position(target) => {
+                (target - d.ticks_to_rad(ticks)).abs() > 1000.0 * d.rad_per_tick()
+            }
+            JointCommand::Stop | JointCommand::Initialise => false,
+        };
+        self.unchanged[k] = if old == bytes && driven {
+            self.unchanged[k] + 1
+        } else {
+            0
+        };
+        if self.unchanged[k] > 0 {
+            return Err(BusError::StaleInputs {
+                joint,
+                cycles: self.unchanged[k] + 1,
+            });
+        }
+        Ok(())
     }
 
     fn outputs(&self, k: usize, command: &JointCommand) -> Result<JointOutputs, BusError> {
@@ -305,8 +376,10 @@ impl<W: Wire + 'static> ArmBus for EthercatArm<W> {
             });
         }
         let mut joints = Vec::with_capacity(JOINTS);
+        let mut inputs = Vec::with_capacity(JOINTS);
         for (k, sd) in self.group.iter(&self.md).skip(1).enumerate() {
             let io = sd.io_raw();
+            inputs.push(io.inputs().to_vec());
             let i =
                 decode_inputs(io.inputs(), self.firmware).map_err(|error| BusError::Layout {
                     joint: k + 1,
@@ -325,6 +398,12 @@ impl<W: Wire + 'static> ArmBus for EthercatArm<W> {
         let joints: [JointState; JOINTS] = joints
             .try_into()
             .map_err(|_| BusError::Ethercat("the group lost a joint".into()))?;
+        // The inputs of this frame were written before the firmware saw this
+        // cycle's outputs: they show the previous cycle's commands at work.
+        let driving = std::mem::replace(&mut self.previous_commands, *commands);
+        for (k, bytes) in inputs.iter().enumerate() {
+            self.plausible(k, bytes, joints[k].ticks, &driving[k])?;
+        }
         let state = ArmState {
             joints,
             working_counter: r.working_counter,
