@@ -33,6 +33,7 @@ struct StandIn {
     position: i32,
     flags: Arc<Mutex<ErrorFlags>>,
     jump: Arc<Mutex<i32>>,
+    initialising: u32,
 }
 
 impl Firmware for StandIn {
@@ -43,6 +44,14 @@ impl Firmware for StandIn {
                     self.position += (o.value - self.position).clamp(-1000, 1000)
                 }
                 ControllerMode::Velocity => self.position += 10 * o.value.signum(),
+                // Commutation initialisation takes three cycles here.
+                ControllerMode::Initialize => {
+                    self.initialising += 1;
+                    if self.initialising >= 3 {
+                        let mut f = self.flags.lock().expect("flags");
+                        *f = *f | ErrorFlags::MODULE_INITIALIZED;
+                    }
+                }
                 _ => {}
             }
         }
@@ -102,6 +111,7 @@ fn rig(firmware: JointFirmware) -> Rig {
                 position: 0,
                 flags: Arc::clone(&f[i - 1]),
                 jump: Arc::clone(&j[i - 1]),
+                initialising: 0,
             })
         })
         .expect("the arm"),
@@ -364,5 +374,32 @@ fn an_encoder_jump_and_frozen_inputs_are_caught_within_two_cycles() {
     let _ = r.arm.cycle(&HOLD);
     for _ in 0..5 {
         let _ = r.arm.cycle(&HOLD).expect("at rest");
+    }
+}
+
+#[test]
+fn commutation_is_initialised_only_where_needed_and_only_when_asked() {
+    let mut r = rig(JointFirmware::V200);
+    for k in [1, 4] {
+        *r.flags[k].lock().expect("flags") = ErrorFlags::EMPTY;
+    }
+    let _ = r.arm.cycle(&HOLD).expect("cycle");
+    let cycles = r.arm.initialise_commutation(50).expect("initialised");
+    assert!((3..10).contains(&cycles), "{cycles}");
+    let s = r.arm.cycle(&HOLD).expect("cycle");
+    assert!(
+        s.joints
+            .iter()
+            .all(|j| j.flags.contains(ErrorFlags::MODULE_INITIALIZED))
+    );
+    // A joint that never initialises is named.
+    let mut r = rig(JointFirmware::V148);
+    *r.flags[2].lock().expect("flags") = ErrorFlags::EMPTY;
+    match r.arm.initialise_commutation(2) {
+        Err(BusError::NotInitialised {
+            joint: 3,
+            cycles: 2,
+        }) => {}
+        other => panic!("{other:?}"),
     }
 }

@@ -146,6 +146,14 @@ pub enum BusError {
         /// Consecutive cycles with the same inputs.
         cycles: u32,
     },
+    /// A joint did not report its commutation initialised in time.
+    #[error("joint {joint}: commutation not initialised after {cycles} cycles")]
+    NotInitialised {
+        /// The joint.
+        joint: usize,
+        /// Cycles waited.
+        cycles: usize,
+    },
     /// A cycle took longer than its budget.
     #[error("cycle overrun: the exchange took {took:?}, the budget is {budget:?}")]
     Overrun {

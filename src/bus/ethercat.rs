@@ -217,6 +217,38 @@ impl<W: Wire + 'static> EthercatArm<W> {
         })
     }
 
+    /// Initialises the commutation of every joint that does not report it done
+    /// (controller mode initialise, FACTS §3.2, ETHERCAT.md §5: needed before current
+    /// control), the others held stopped, cycling until all report "initialised"
+    /// (flag 0x8000) or `max_cycles` have passed. Returns the cycles it took. The
+    /// joints may move during initialisation, so this is an explicit step, never
+    /// done by bring-up.
+    pub fn initialise_commutation(&mut self, max_cycles: usize) -> Result<usize, BusError> {
+        let initialised = crate::youbot::flags::ErrorFlags::MODULE_INITIALIZED;
+        let mut state = self.cycle(&[JointCommand::Stop; JOINTS])?;
+        for k in 0..max_cycles {
+            let pending: Vec<usize> = (0..JOINTS)
+                .filter(|&j| !state.joints[j].flags.contains(initialised))
+                .collect();
+            if pending.is_empty() {
+                let _ = self.cycle(&[JointCommand::Stop; JOINTS])?;
+                return Ok(k);
+            }
+            let mut commands = [JointCommand::Stop; JOINTS];
+            for j in pending {
+                commands[j] = JointCommand::Initialise;
+            }
+            state = self.cycle(&commands)?;
+        }
+        let joint = (0..JOINTS)
+            .find(|&j| !state.joints[j].flags.contains(initialised))
+            .map_or(1, |j| j + 1);
+        Err(BusError::NotInitialised {
+            joint,
+            cycles: max_cycles,
+        })
+    }
+
     /// The I/O loop's counters (late or rejected replies, wire errors).
     pub fn io_stats(&self) -> &super::io_loop::IoStats {
         &self.io.stats
