@@ -49,7 +49,7 @@ impl Firmware for StandIn {
                     self.initialising += 1;
                     if self.initialising >= 3 {
                         let mut f = self.flags.lock().expect("flags");
-                        *f = *f | ErrorFlags::MODULE_INITIALIZED;
+                        *f |= ErrorFlags::MODULE_INITIALIZED;
                     }
                 }
                 _ => {}
