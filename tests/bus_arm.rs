@@ -132,6 +132,16 @@ fn rig(firmware: JointFirmware) -> Rig {
 
 const HOLD: [JointCommand; 5] = [JointCommand::Stop; 5];
 
+/// The first error of up to `cycles` cycles of `commands` (a fault must show within
+/// that many).
+fn first_error(
+    arm: &mut EthercatArm<InProcess>,
+    commands: &[JointCommand; 5],
+    cycles: usize,
+) -> Option<BusError> {
+    (0..cycles).find_map(|_| arm.cycle(commands).err())
+}
+
 #[test]
 fn bring_up_picks_the_layout_from_the_input_size() {
     for (firmware, layout) in [
@@ -277,13 +287,7 @@ fn every_bus_fault_is_named_and_the_next_cycle_works() {
     // A joint's fault flag.
     *r.flags[2].lock().expect("flags") = ErrorFlags::MODULE_INITIALIZED | ErrorFlags::OVER_CURRENT;
     // The inputs of the cycle that sets the flag are read in the next frame.
-    let mut seen = None;
-    for _ in 0..2 {
-        if let Err(e) = r.arm.cycle(&HOLD) {
-            seen = Some(e);
-            break;
-        }
-    }
+    let seen = first_error(&mut r.arm, &HOLD, 2);
     match seen {
         Some(BusError::JointFault {
             joint: 3, flags, ..
@@ -301,13 +305,7 @@ fn every_bus_fault_is_named_and_the_next_cycle_works() {
         .expect("segment")
         .force_state(4, AlState::SafeOp, AlStatusCode(0x001b))
         .expect("fault");
-    let mut seen = None;
-    for _ in 0..2 {
-        if let Err(e) = r.arm.cycle(&HOLD) {
-            seen = Some(e);
-            break;
-        }
-    }
+    let seen = first_error(&mut r.arm, &HOLD, 2);
     match seen {
         Some(e @ BusError::DeviceState { .. }) => {
             assert!(e.to_string().starts_with("joint 4 is in"), "{e}")
@@ -323,13 +321,7 @@ fn an_encoder_jump_and_frozen_inputs_are_caught_within_two_cycles() {
     let _ = r.arm.cycle(&HOLD).expect("clean");
     // Joint 2's encoder jumps by 20000 ticks (about 0.2 rad in a 1 ms cycle).
     *r.jumps[1].lock().expect("jump") = 20_000;
-    let mut seen = None;
-    for _ in 0..2 {
-        if let Err(e) = r.arm.cycle(&HOLD) {
-            seen = Some(e);
-            break;
-        }
-    }
+    let seen = first_error(&mut r.arm, &HOLD, 2);
     match seen {
         Some(BusError::EncoderJump {
             joint: 2,
@@ -353,13 +345,7 @@ fn an_encoder_jump_and_frozen_inputs_are_caught_within_two_cycles() {
         .expect("segment")
         .inject(freeze(true))
         .expect("fault");
-    let mut seen = None;
-    for _ in 0..3 {
-        if let Err(e) = r.arm.cycle(&drive) {
-            seen = Some(e);
-            break;
-        }
-    }
+    let seen = first_error(&mut r.arm, &drive, 3);
     assert!(
         matches!(seen, Some(BusError::StaleInputs { joint: 3, .. })),
         "{seen:?}"
