@@ -21,6 +21,15 @@ pub struct CycleInfo {
     pub now: Duration,
 }
 
+impl CycleInfo {
+    /// The information for an exchange in `state` at virtual time `now` (for driving a
+    /// firmware directly, in its unit tests).
+    #[must_use]
+    pub const fn new(state: AlState, now: Duration) -> Self {
+        CycleInfo { state, now }
+    }
+}
+
 /// The application behind one ESC.
 ///
 /// The ESC calls, all on the thread that processes frames:
