@@ -2,5 +2,17 @@
 //!
 //! - [`esc`]: the EtherCAT slave controller emulator (frames in, frames out) and the
 //!   emulated youBot arm segment.
+//! - [`joint`]: [`JointModule`], the TMCM-1610 joint firmware model behind an ESC, and
+//!   [`JointPort`], its interface to the mechanics.
+//! - [`plant`]: [`Plant`], the arm's rigid-body dynamics on virtual time.
+//! - [`youbot_segment`]: [`YoubotArm`], the segment of five joint modules over one
+//!   shared plant.
 
 pub mod esc;
+pub mod joint;
+pub mod plant;
+pub mod youbot_segment;
+
+pub use joint::{JointConfig, JointModule, JointPort, JointState, SingleInertia};
+pub use plant::{Friction, Plant, PlantConfig, PlantError, PlantPort, SharedPlant};
+pub use youbot_segment::{ArmConfig, SimError, YoubotArm};

@@ -1,0 +1,817 @@
+//! [`JointModule`]: a model of the TMCM-1610 joint firmware behind one emulated ESC
+//! (FACTS §3–§5, ETHERCAT.md §5), implementing [`Firmware`].
+//!
+//! The module reads its joint's state from a [`JointPort`] (raw convention, rad and
+//! rad/s, FACTS §0) and writes back the motor current it drives (A, joint direction,
+//! FACTS §6.1). The arm shares one [`Plant`](super::plant::Plant) between five modules
+//! through [`PlantPort`](super::plant::PlantPort); [`SingleInertia`] is a one-joint
+//! stand-in for unit tests.
+//!
+//! Everything inside the module is motor-side, as on the real controller: encoder
+//! ticks, motor rpm and mA, with no gear ratio and no direction inversion (FACTS §3.1).
+//! The joint's [`JointDrive`] converts at the port.
+//!
+//! # Timing
+//!
+//! - [`Firmware::cycle`] (one process-data exchange) latches the outputs and writes
+//!   the inputs from the present state. It does not run the control law.
+//! - [`Firmware::advance`] (the virtual clock moved by `dt`) runs the timers
+//!   (initialisation, EtherCAT timeout, I²t) and then **one step of the control law**,
+//!   whose current is held until the next `advance` (zero-order hold). The position
+//!   and velocity PIDs of the real controller run every 1 ms (parameter 133, FACTS
+//!   §3), so callers advance in steps of 1 ms; [`YoubotArm`](super::YoubotArm) does.
+//!
+//! # Model (assumptions marked)
+//!
+//! - **Current loop ideal** (assumption): the actual current equals the demanded
+//!   current, clamped to the maximum (parameter 6); no electrical dynamics.
+//! - **Velocity PI** (motor rpm → mA) with the TMCM-1630 scaling (FACTS §4, assumed to
+//!   carry over to the 1610): `mA = P/256·e + I/65536·Σe`, `Σ` summed once per
+//!   control step, the I term clipped to parameter 143 tenths of a percent of the
+//!   maximum current. Parameters 140, 141, 143.
+//! - **Position P** (ticks → rpm), `rpm = P/256·e_ticks`, limited to parameter 4
+//!   (maximum positioning velocity), feeding the velocity PI. Parameter 130. The
+//!   default gains (per joint, [`JointConfig::arm`]) are this model's, tuned to be
+//!   stable at 1 ms on the store model's inertias (assumption; the real defaults are
+//!   not in FACTS).
+//! - **Commutation initialisation**: until the module is initialised (status bit 15)
+//!   it drives only in velocity mode (block commutation on the Hall sensors,
+//!   assumption; ETHERCAT.md §5 says mode 7 comes before current control). Mode 7 or
+//!   SAP 15 := 1 (fw 1.48) initialises with the motor held at zero current; on fw 2.00
+//!   running in velocity mode at ≥ 50 rpm does it, as youbot_driver's 100 rpm procedure
+//!   expects (FACTS §5). Either takes [`JointConfig::init_time`] of virtual time
+//!   (assumption: 200 ms).
+//! - **Over-current** (bit 0): set while a current-mode demand exceeds parameter 6; the
+//!   current is clamped. Not latched (assumption). The velocity and position loops
+//!   saturate at the limit silently.
+//! - **I²t** (bit 17): `S` (parameter 27) follows `I²` (in mA²/1000) through a
+//!   first-order filter with time constant parameter 25 (ms); when `S` exceeds
+//!   parameter 26 the flag is set, parameter 28 counts, and the motor stops until SAP
+//!   29 clears the flag (FACTS §3). The scaling and the defaults (25 = 4000 ms, 26 =
+//!   2500²/1000: the DynDat nominal 2.5 A held forever) are assumptions.
+//! - **EtherCAT timeout** (bit 16): set when no process-data cycle happened for longer
+//!   than parameter 90 ms (default 100 ms, the silence ABC's virtual joint uses,
+//!   ETHERCAT.md §5; 0 disables), counted from the first cycle. The motor stops, and
+//!   outputs are ignored until SAP 158 clears the flag (FACTS §3); CLE (36) clears it
+//!   too.
+//! - **Motor halted** (bit 4): |actual rpm| ≤ parameter 9 (default 5 rpm, assumption).
+//!   **Position reached** (bit 14): position mode and |target − actual| ≤ parameter 10
+//!   ticks (default 5, ABC's value, FACTS §4).
+//! - **PWM mode** (5): the duty maps linearly onto the current, ±1799 (ubx's maximum,
+//!   FACTS §3.2) → ± parameter 6 (assumption: no voltage model).
+//! - Outputs act only in OP; in SAFE-OP, or after leaving OP, the motor stops.
+//!
+//! # TMCL mailbox (FACTS §4)
+//!
+//! Answered: SAP (5), GAP (6) on the table in [`JointModule::mailbox`], SGP/GGP (9/10)
+//! on bank 2 user variables, CLE (36), firmware version (136: `1610V1.48` or
+//! `1610V2.00`, the whole string, 9 bytes, in the reply buffer). Status codes:
+//! 100 OK; 2 for an unknown command byte; 6 for a known command that is not modelled
+//! (STAP, ROR, …) or a module address other than 0 (the gripper is not modelled);
+//! 3 for an unknown parameter or a write to a read-only one / a read of a write-only
+//! one (assumption: Trinamic firmware answers "wrong type" there); 4 for a motor or
+//! bank number other than 0 / 2, or an out-of-range value; 8 for a write to a
+//! password-protected parameter before SAP 248 (any value, assumption: the password is
+//! not known) approved them. A request shorter than 8 bytes gets no reply.
+//!
+//! ```
+//! use std::time::Duration;
+//! use semdyn::sim::esc::{AlState, CycleInfo, Firmware};
+//! use semdyn::sim::joint::{JointConfig, JointModule, SingleInertia};
+//! use semdyn::youbot::{Joint, pdo, tmcl::{self, TmclReply, TmclRequest, Command}};
+//!
+//! let joint = Joint::J3;
+//! let port = SingleInertia::new(joint, 0.02, 0.0);
+//! let mut config = JointConfig::arm(joint);
+//! config.initialized = true; // skip commutation initialisation
+//! let mut module = JointModule::new(joint, pdo::Firmware::V2_00, config, Box::new(port));
+//! let version = module.mailbox(&TmclRequest::new(0, Command::FirmwareVersion, 0, 0, 0).to_bytes()).unwrap();
+//! assert_eq!(&version[..9], b"1610V2.00");
+//! // Current mode, 500 mA, for 100 ms: the joint turns, the encoder counts.
+//! let mut inputs = [0u8; 32];
+//! let info = CycleInfo::new(AlState::Op, Duration::ZERO);
+//! module.cycle(info, &pdo::JointOutputs::new(semdyn::youbot::ControllerMode::Current, 500).to_bytes(), &mut inputs);
+//! for k in 1..=100 {
+//!     module.advance(Duration::from_millis(k), Duration::from_millis(1));
+//! }
+//! module.cycle(info, &[0, 0, 0, 0, 3], &mut inputs);
+//! let read = pdo::decode_inputs(&inputs, pdo::Firmware::V2_00)?;
+//! assert!(read.actual_position > 0 && read.actual_current == 500);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use std::fmt;
+use std::time::Duration;
+
+use crate::sim::esc::{AlState, CycleInfo, Firmware};
+use crate::youbot::Joint;
+use crate::youbot::flags::ErrorFlags;
+use crate::youbot::modes::ControllerMode;
+use crate::youbot::pdo::{self, InputTail, JointInputs, JointOutputs};
+use crate::youbot::tmcl::{self, Command, TmclReply, TmclRequest, TmclStatus, axis};
+use crate::youbot::units::{JointDrive, TICKS_PER_REVOLUTION};
+
+/// A joint's mechanical state in the raw convention (FACTS §0): rad and rad/s.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct JointState {
+    /// The raw joint angle \[rad\].
+    pub position: f64,
+    /// The raw joint velocity \[rad/s\].
+    pub velocity: f64,
+}
+
+/// What a [`JointModule`] sees of its joint: the shared interface between the
+/// firmware model and the mechanics.
+pub trait JointPort: Send + fmt::Debug {
+    /// The joint's present state (raw convention).
+    fn state(&self) -> JointState;
+
+    /// The motor current the module drives from now on, A in the joint direction
+    /// (`I = s·mA/1000`, FACTS §6.1). Non-finite values are treated as zero.
+    fn set_current(&mut self, amps: f64);
+
+    /// Virtual time moved by `dt` after the module set its current. A port over a
+    /// shared plant does nothing here (the plant's owner steps it once for all
+    /// joints); a standalone port integrates itself.
+    fn step(&mut self, dt: Duration) {
+        let _ = dt;
+    }
+}
+
+/// A one-joint mechanism for unit tests: a constant inertia with an optional constant
+/// load torque, no friction and no stops, stepped by semi-implicit Euler at each
+/// [`JointPort::step`].
+#[derive(Debug, Clone)]
+pub struct SingleInertia {
+    drive: JointDrive,
+    inertia: f64,
+    state: JointState,
+    amps: f64,
+    load: f64,
+}
+
+impl SingleInertia {
+    /// A joint of `inertia` kg·m² at raw angle `position`, at rest, for `joint`'s
+    /// drive constants (FACTS §5). A non-finite or non-positive inertia becomes 1.
+    #[must_use]
+    pub fn new(joint: Joint, inertia: f64, position: f64) -> Self {
+        let inertia = if inertia.is_finite() && inertia > 0.0 {
+            inertia
+        } else {
+            1.0
+        };
+        SingleInertia {
+            drive: JointDrive::arm(joint),
+            inertia,
+            state: JointState {
+                position: finite_or_zero(position),
+                velocity: 0.0,
+            },
+            amps: 0.0,
+            load: 0.0,
+        }
+    }
+
+    /// Adds a constant external torque \[N·m, raw direction\] (a gravity stand-in).
+    #[must_use]
+    pub fn with_load(mut self, torque: f64) -> Self {
+        self.load = finite_or_zero(torque);
+        self
+    }
+}
+
+impl JointPort for SingleInertia {
+    fn state(&self) -> JointState {
+        self.state
+    }
+
+    fn set_current(&mut self, amps: f64) {
+        self.amps = finite_or_zero(amps);
+    }
+
+    fn step(&mut self, dt: Duration) {
+        let h = dt.as_secs_f64();
+        let tau = self.drive.amps_to_torque(self.amps) + self.load;
+        self.state.velocity += h * tau / self.inertia;
+        self.state.position += h * self.state.velocity;
+    }
+}
+
+/// The configuration of one joint module: the power-on values of its parameters and
+/// of the model's own constants. Built with [`JointConfig::arm`], then adjusted.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct JointConfig {
+    /// Parameter 6, maximum motor current \[mA\]. Default 5000 (assumption; ubx caps
+    /// at 8000 in software, FACTS §1.5).
+    pub max_current_ma: i32,
+    /// Parameter 90, EtherCAT timeout \[ms\]; 0 disables. Default 100.
+    pub timeout_ms: i32,
+    /// Parameter 4, maximum positioning velocity \[rpm\]. Default 4000 (FACTS §4).
+    pub max_positioning_rpm: i32,
+    /// Parameter 9, motor-halted velocity \[rpm\]. Default 5 (assumption).
+    pub halted_rpm: i32,
+    /// Parameter 10, position-reached distance \[ticks\]. Default 5 (ABC, FACTS §4).
+    pub reached_ticks: i32,
+    /// Parameter 130, position P (`rpm = P/256·ticks`).
+    pub position_p: i32,
+    /// Parameter 140, velocity P (`mA = P/256·rpm`).
+    pub velocity_p: i32,
+    /// Parameter 141, velocity I (`mA = I/65536·Σrpm`).
+    pub velocity_i: i32,
+    /// Parameter 143, velocity I-clip, tenths of a percent of parameter 6.
+    pub velocity_i_clip: i32,
+    /// Parameter 25, I²t filter time constant \[ms\]. Default 4000 (assumption).
+    pub thermal_time_constant_ms: i32,
+    /// Parameter 26, I²t limit \[mA²/1000\]. Default 6250 (assumption, see the module
+    /// docs).
+    pub i2t_limit: i32,
+    /// Parameter 250, encoder ticks per motor revolution. Default 4000 (FACTS §5).
+    pub encoder_resolution: i32,
+    /// Whether the module starts initialised (commutated). Default `false`, as after
+    /// power-on.
+    pub initialized: bool,
+    /// How long commutation initialisation takes (assumption: 200 ms).
+    pub init_time: Duration,
+    /// The encoder value at raw angle 0. Default 0: the encoder starts calibrated
+    /// (assumption; youbot_driver zeroes it at the stops, FACTS §5).
+    pub encoder_offset: i32,
+}
+
+impl JointConfig {
+    /// The defaults for `joint`. The PID gains are this model's (assumption), chosen
+    /// for a velocity loop of about 100 rad/s and a position loop of about 15 1/s on
+    /// the store model's smallest joint inertias (J1 0.03, J2 0.1, J3 0.03, J4 0.005,
+    /// J5 0.0005 kg·m²), stable at the 1 ms control step.
+    #[must_use]
+    pub fn arm(joint: Joint) -> Self {
+        let (velocity_p, velocity_i) = match joint {
+            Joint::J1 => (100, 1300),
+            Joint::J2 => (330, 4300),
+            Joint::J3 => (150, 2000),
+            Joint::J4 => (25, 330),
+            Joint::J5 => (4, 50),
+        };
+        JointConfig {
+            max_current_ma: 5000,
+            timeout_ms: 100,
+            max_positioning_rpm: 4000,
+            halted_rpm: 5,
+            reached_ticks: 5,
+            position_p: 60,
+            velocity_p,
+            velocity_i,
+            velocity_i_clip: 1000,
+            thermal_time_constant_ms: 4000,
+            i2t_limit: 6250,
+            encoder_resolution: TICKS_PER_REVOLUTION as i32,
+            initialized: false,
+            init_time: Duration::from_millis(200),
+            encoder_offset: 0,
+        }
+    }
+}
+
+/// The maximum PWM duty (ubx's `PWM_VALUE_MAX`, FACTS §3.2).
+pub const PWM_MAX: i32 = 1799;
+
+/// The reply address the module answers with (the TMCL host address, assumption).
+pub const REPLY_ADDRESS: u8 = 2;
+
+/// The velocity from which fw 2.00's velocity-mode initialisation counts \[rpm\]
+/// (assumption; youbot_driver commands 100 rpm).
+const INIT_VELOCITY_RPM: f64 = 50.0;
+
+/// A TMCM-1610 joint module. See the [module docs](self).
+#[derive(Debug)]
+pub struct JointModule {
+    joint: Joint,
+    firmware: pdo::Firmware,
+    drive: JointDrive,
+    config: JointConfig,
+    port: Box<dyn JointPort>,
+    /// The outputs in force (after NO_MORE_ACTION and the stop rules).
+    command: JointOutputs,
+    op: bool,
+    now: Duration,
+    last_cycle: Option<Duration>,
+    /// Commutation initialisation in progress: virtual time spent so far.
+    initialising: Option<Duration>,
+    initialized: bool,
+    timeout: bool,
+    i2t_exceeded: bool,
+    i2t_sum: f64,
+    i2t_count: i32,
+    over_current: bool,
+    approved: bool,
+    /// The encoder value minus the quantised joint angle.
+    encoder_offset: i64,
+    /// The demanded current \[mA\], motor side, and the one applied (clamped).
+    target_ma: f64,
+    applied_ma: f64,
+    /// The velocity command of the position loop / velocity mode \[rpm\].
+    target_rpm: f64,
+    target_ticks: i32,
+    integral: f64,
+    user_variables: [i32; 256],
+    pwm: i32,
+}
+
+impl JointModule {
+    /// A module for `joint` with `firmware`'s process-data layout, over `port`.
+    #[must_use]
+    pub fn new(
+        joint: Joint,
+        firmware: pdo::Firmware,
+        config: JointConfig,
+        port: Box<dyn JointPort>,
+    ) -> Self {
+        let drive = drive_with_resolution(joint, config.encoder_resolution)
+            .unwrap_or(JointDrive::arm(joint));
+        JointModule {
+            joint,
+            firmware,
+            drive,
+            initialized: config.initialized,
+            encoder_offset: i64::from(config.encoder_offset),
+            config,
+            port,
+            command: JointOutputs::default(),
+            op: false,
+            now: Duration::ZERO,
+            last_cycle: None,
+            initialising: None,
+            timeout: false,
+            i2t_exceeded: false,
+            i2t_sum: 0.0,
+            i2t_count: 0,
+            over_current: false,
+            approved: false,
+            target_ma: 0.0,
+            applied_ma: 0.0,
+            target_rpm: 0.0,
+            target_ticks: 0,
+            integral: 0.0,
+            user_variables: [0; 256],
+            pwm: 0,
+        }
+    }
+
+    /// The joint this module drives.
+    #[must_use]
+    pub fn joint(&self) -> Joint {
+        self.joint
+    }
+
+    /// The present status flags (what the inputs and GAP 156 report).
+    #[must_use]
+    pub fn flags(&self) -> ErrorFlags {
+        let mut f = ErrorFlags::EMPTY;
+        let mut set = |on: bool, bit: ErrorFlags| {
+            if on {
+                f = f.union(bit);
+            }
+        };
+        let mode = self.command.mode;
+        set(self.over_current, ErrorFlags::OVER_CURRENT);
+        set(
+            self.actual_rpm().abs() <= f64::from(self.config.halted_rpm),
+            ErrorFlags::MOTOR_HALTED,
+        );
+        set(mode == ControllerMode::Pwm, ErrorFlags::PWM_MODE);
+        set(mode == ControllerMode::Velocity, ErrorFlags::VELOCITY_MODE);
+        set(mode == ControllerMode::Position, ErrorFlags::POSITION_MODE);
+        set(mode == ControllerMode::Current, ErrorFlags::CURRENT_MODE);
+        set(
+            mode == ControllerMode::Position
+                && (i64::from(self.target_ticks) - i64::from(self.actual_ticks())).abs()
+                    <= i64::from(self.config.reached_ticks),
+            ErrorFlags::POSITION_REACHED,
+        );
+        set(self.initialized, ErrorFlags::MODULE_INITIALIZED);
+        set(self.timeout, ErrorFlags::ETHERCAT_TIMEOUT);
+        set(self.i2t_exceeded, ErrorFlags::I2T_EXCEEDED);
+        f
+    }
+
+    /// The encoder value \[ticks\]: the joint angle quantised to whole ticks plus the
+    /// reference offset, saturated to `i32`.
+    #[must_use]
+    pub fn actual_ticks(&self) -> i32 {
+        let raw = self.drive.direction() * self.port.state().position * self.drive.ticks_per_rad();
+        // `as` saturates and maps NaN to 0: no panic on a broken state.
+        saturate(raw.round() as i64 + self.encoder_offset)
+    }
+
+    /// The motor velocity \[rpm\], unquantised (the controller's estimate is assumed
+    /// noiseless).
+    fn actual_rpm(&self) -> f64 {
+        finite_or_zero(
+            self.drive.direction() * self.port.state().velocity * self.drive.rpm_per_rad_per_s(),
+        )
+    }
+
+    /// The current applied to the motor \[mA, motor side\].
+    #[must_use]
+    pub fn applied_ma(&self) -> i32 {
+        saturate(self.applied_ma.trunc() as i64)
+    }
+
+    /// The inputs as the firmware generation lays them out.
+    #[must_use]
+    pub fn inputs(&self) -> JointInputs {
+        let actuals = [
+            self.actual_ticks(),
+            self.applied_ma(),
+            saturate(self.actual_rpm().round() as i64),
+        ];
+        let tail = match self.firmware {
+            pdo::Firmware::V1_48 => InputTail::V1_48 {
+                actual_pwm: self.pwm,
+            },
+            pdo::Firmware::V2_00 => InputTail::V2_00 {
+                target_position: self.target_ticks,
+                target_current: saturate(self.target_ma.trunc() as i64),
+                target_velocity: saturate(self.target_rpm.round() as i64),
+                ramp_generator_velocity: saturate(self.target_rpm.round() as i64),
+            },
+        };
+        JointInputs::new(actuals, self.flags(), tail)
+    }
+
+    /// Latches new outputs (mode changes reset the loops; set-reference acts at once).
+    fn latch(&mut self, outputs: JointOutputs) {
+        let previous = self.command;
+        let next = match outputs.mode {
+            ControllerMode::NoMoreAction => previous,
+            ControllerMode::SetPositionToReference => {
+                self.set_encoder(outputs.value);
+                JointOutputs::new(ControllerMode::MotorStop, 0)
+            }
+            _ => outputs,
+        };
+        if next.mode != previous.mode {
+            self.integral = 0.0;
+            if next.mode == ControllerMode::Initialize {
+                self.start_initialising();
+            }
+        }
+        self.command = next;
+    }
+
+    /// Starts commutation initialisation unless it is done or running.
+    fn start_initialising(&mut self) {
+        if !self.initialized && self.initialising.is_none() {
+            self.initialising = Some(Duration::ZERO);
+        }
+    }
+
+    /// Sets the encoder so that the present position reads `value`.
+    fn set_encoder(&mut self, value: i32) {
+        let now = i64::from(self.actual_ticks()) - self.encoder_offset;
+        self.encoder_offset = i64::from(value) - now;
+    }
+
+    /// The timers, then one step of the control law over `dt`.
+    fn control(&mut self, dt: Duration) {
+        let h = dt.as_secs_f64();
+        // EtherCAT timeout: silence longer than parameter 90, counted from the first
+        // cycle.
+        if let Some(last) = self.last_cycle
+            && self.config.timeout_ms > 0
+            && self.now.saturating_sub(last)
+                > Duration::from_millis(u64::from(self.config.timeout_ms.unsigned_abs()))
+        {
+            self.timeout = true;
+        }
+        // Initialisation progress.
+        if let Some(spent) = self.initialising {
+            let spent = spent + dt;
+            if spent >= self.config.init_time {
+                self.initialized = true;
+                self.initialising = None;
+            } else {
+                self.initialising = Some(spent);
+            }
+        }
+        let limit = f64::from(self.config.max_current_ma.max(0));
+        let demand = if !self.op || self.timeout || self.i2t_exceeded {
+            self.target_rpm = 0.0;
+            0.0
+        } else {
+            self.demand(h, limit)
+        };
+        self.target_ma = demand;
+        self.applied_ma = demand.clamp(-limit, limit);
+        // I²t: a first-order filter of I² (mA²/1000) with parameter 25's constant.
+        let tau = f64::from(self.config.thermal_time_constant_ms.max(1)) / 1000.0;
+        let i2 = self.applied_ma * self.applied_ma / 1000.0;
+        self.i2t_sum += (i2 - self.i2t_sum) * (h / tau).min(1.0);
+        if self.i2t_sum > f64::from(self.config.i2t_limit) && !self.i2t_exceeded {
+            self.i2t_exceeded = true;
+            self.i2t_count = self.i2t_count.saturating_add(1);
+            self.applied_ma = 0.0;
+        }
+        self.port
+            .set_current(self.drive.direction() * self.applied_ma / 1000.0);
+        self.port.step(dt);
+    }
+
+    /// The current demand \[mA\] of the mode in force.
+    fn demand(&mut self, h: f64, limit: f64) -> f64 {
+        let value = self.command.value;
+        self.over_current = false;
+        self.pwm = 0;
+        match self.command.mode {
+            ControllerMode::Velocity => {
+                if self.firmware == pdo::Firmware::V2_00
+                    && !self.initialized
+                    && self.actual_rpm().abs() >= INIT_VELOCITY_RPM
+                {
+                    self.start_initialising();
+                }
+                self.velocity_loop(f64::from(value), limit)
+            }
+            _ if !self.initialized => {
+                self.target_rpm = 0.0;
+                0.0
+            }
+            ControllerMode::Position => {
+                self.target_ticks = value;
+                let error = f64::from(value) - f64::from(self.actual_ticks());
+                let vmax = f64::from(self.config.max_positioning_rpm.max(0));
+                let rpm = (f64::from(self.config.position_p) / 256.0 * error).clamp(-vmax, vmax);
+                self.velocity_loop(rpm, limit)
+            }
+            ControllerMode::Current => {
+                self.target_rpm = 0.0;
+                let demand = f64::from(value);
+                self.over_current = demand.abs() > limit;
+                demand
+            }
+            ControllerMode::Pwm => {
+                self.target_rpm = 0.0;
+                self.pwm = value.clamp(-PWM_MAX, PWM_MAX);
+                f64::from(self.pwm) / f64::from(PWM_MAX) * limit
+            }
+            _ => {
+                let _ = h;
+                self.target_rpm = 0.0;
+                0.0
+            }
+        }
+    }
+
+    /// The velocity PI: `rpm` commanded → mA.
+    fn velocity_loop(&mut self, rpm: f64, limit: f64) -> f64 {
+        self.target_rpm = rpm;
+        let error = rpm - self.actual_rpm();
+        let ki = f64::from(self.config.velocity_i) / 65536.0;
+        let clip = limit * f64::from(self.config.velocity_i_clip.clamp(0, 1000)) / 1000.0;
+        if ki > 0.0 {
+            self.integral = (self.integral + error).clamp(-clip / ki, clip / ki);
+        }
+        let p = f64::from(self.config.velocity_p) / 256.0 * error;
+        (p + ki * self.integral).clamp(-limit, limit)
+    }
+
+    /// One TMCL request → reply.
+    fn answer(&mut self, request: &TmclRequest) -> (TmclStatus, i32) {
+        use TmclStatus::{CommandNotAvailable, InvalidValue, Ok as Done};
+        if request.module != tmcl::MODULE_DRIVE {
+            return (CommandNotAvailable, 0);
+        }
+        match request.command {
+            Command::GetAxisParameter | Command::SetAxisParameter
+                if request.motor != tmcl::MOTOR_JOINT =>
+            {
+                (InvalidValue, 0)
+            }
+            Command::GetAxisParameter => match self.get(request.type_number) {
+                Ok(v) => (Done, v),
+                Err(s) => (s, 0),
+            },
+            Command::SetAxisParameter => match self.set(request.type_number, request.value) {
+                Ok(()) => (Done, request.value),
+                Err(s) => (s, 0),
+            },
+            Command::GetGlobalParameter | Command::SetGlobalParameter
+                if request.motor != tmcl::BANK_USER_VARIABLES =>
+            {
+                (InvalidValue, 0)
+            }
+            Command::GetGlobalParameter => {
+                (Done, self.user_variables[usize::from(request.type_number)])
+            }
+            Command::SetGlobalParameter => {
+                // Indices 0–15 are password-protected (FACTS §4).
+                if request.type_number < 16 && !self.approved {
+                    return (TmclStatus::PasswordProtected, 0);
+                }
+                self.user_variables[usize::from(request.type_number)] = request.value;
+                (Done, request.value)
+            }
+            Command::ClearErrorFlags => {
+                self.timeout = false;
+                self.i2t_exceeded = false;
+                self.over_current = false;
+                (Done, 0)
+            }
+            _ => (CommandNotAvailable, 0),
+        }
+    }
+
+    /// GAP: the parameter's value, or the status that refuses it.
+    fn get(&self, parameter: u8) -> Result<i32, TmclStatus> {
+        let c = &self.config;
+        Ok(match parameter {
+            axis::TARGET_POSITION => self.target_ticks,
+            axis::ACTUAL_POSITION => self.actual_ticks(),
+            axis::TARGET_VELOCITY => saturate(self.target_rpm.round() as i64),
+            axis::ACTUAL_VELOCITY => saturate(self.actual_rpm().round() as i64),
+            axis::MAXIMUM_POSITIONING_VELOCITY => c.max_positioning_rpm,
+            axis::MAXIMUM_MOTOR_CURRENT => c.max_current_ma,
+            axis::MOTOR_HALTED_VELOCITY => c.halted_rpm,
+            axis::POSITION_TARGET_REACHED_DISTANCE => c.reached_ticks,
+            axis::RAMP_GENERATOR_SPEED => saturate(self.target_rpm.round() as i64),
+            axis::INITIALIZE_JOINT => i32::from(self.initialized),
+            axis::THERMAL_WINDING_TIME_CONSTANT => c.thermal_time_constant_ms,
+            axis::I2T_LIMIT => c.i2t_limit,
+            axis::I2T_SUM => saturate(self.i2t_sum as i64),
+            axis::I2T_EXCEED_COUNTER => self.i2t_count,
+            axis::MOTOR_CONTROLLER_TIMEOUT => c.timeout_ms,
+            axis::POSITION_PID_P => c.position_p,
+            axis::VELOCITY_PID_P => c.velocity_p,
+            axis::VELOCITY_PID_I => c.velocity_i,
+            axis::VELOCITY_PID_I_CLIP => c.velocity_i_clip,
+            axis::ACTUAL_MOTOR_CURRENT => self.applied_ma(),
+            axis::TARGET_CURRENT => saturate(self.target_ma.trunc() as i64),
+            axis::ERROR_AND_STATUS => self.flags().bits() as i32,
+            axis::ENCODER_RESOLUTION => c.encoder_resolution,
+            // Write-only (and unknown) parameters cannot be read.
+            _ => return Err(TmclStatus::WrongType),
+        })
+    }
+
+    /// SAP: stores the value, or the status that refuses it.
+    fn set(&mut self, parameter: u8, value: i32) -> Result<(), TmclStatus> {
+        let protected = matches!(
+            parameter,
+            axis::MAXIMUM_MOTOR_CURRENT
+                | axis::MOTOR_HALTED_VELOCITY
+                | axis::THERMAL_WINDING_TIME_CONSTANT
+                | axis::I2T_LIMIT
+                | axis::I2T_EXCEED_COUNTER
+                | axis::MOTOR_CONTROLLER_TIMEOUT
+                | axis::ENCODER_RESOLUTION
+        );
+        if protected && !self.approved {
+            return Err(TmclStatus::PasswordProtected);
+        }
+        let non_negative = |v: i32| {
+            if v >= 0 {
+                Ok(v)
+            } else {
+                Err(TmclStatus::InvalidValue)
+            }
+        };
+        let c = &mut self.config;
+        match parameter {
+            axis::I2T_EXCEED_COUNTER => self.i2t_count = non_negative(value)?,
+            axis::ACTUAL_POSITION => self.set_encoder(value),
+            axis::MAXIMUM_POSITIONING_VELOCITY => c.max_positioning_rpm = non_negative(value)?,
+            axis::MAXIMUM_MOTOR_CURRENT => c.max_current_ma = non_negative(value)?,
+            axis::MOTOR_HALTED_VELOCITY => c.halted_rpm = non_negative(value)?,
+            axis::POSITION_TARGET_REACHED_DISTANCE => c.reached_ticks = non_negative(value)?,
+            axis::INITIALIZE_JOINT => match value {
+                0 => {}
+                1 => self.start_initialising(),
+                _ => return Err(TmclStatus::InvalidValue),
+            },
+            axis::THERMAL_WINDING_TIME_CONSTANT => {
+                c.thermal_time_constant_ms = non_negative(value)?;
+            }
+            axis::I2T_LIMIT => c.i2t_limit = non_negative(value)?,
+            axis::CLEAR_I2T_EXCEEDED_FLAG => {
+                self.i2t_exceeded = false;
+                self.i2t_sum = 0.0;
+            }
+            axis::MOTOR_CONTROLLER_TIMEOUT => c.timeout_ms = non_negative(value)?,
+            axis::POSITION_PID_P => c.position_p = non_negative(value)?,
+            axis::VELOCITY_PID_P => c.velocity_p = non_negative(value)?,
+            axis::VELOCITY_PID_I => c.velocity_i = non_negative(value)?,
+            axis::VELOCITY_PID_I_CLIP => c.velocity_i_clip = non_negative(value)?,
+            axis::CLEAR_MOTOR_CONTROLLER_TIMEOUT_FLAG => {
+                self.timeout = false;
+                // The silence is over: count again from now.
+                self.last_cycle = self.last_cycle.map(|_| self.now);
+            }
+            axis::APPROVE_PROTECTED_PARAMETERS => self.approved = true,
+            axis::ENCODER_RESOLUTION => {
+                let drive =
+                    drive_with_resolution(self.joint, value).ok_or(TmclStatus::InvalidValue)?;
+                // Keep the reported position continuous across the change.
+                let before = self.actual_ticks();
+                self.drive = drive;
+                self.config.encoder_resolution = value;
+                self.set_encoder(before);
+            }
+            axis::TARGET_POSITION
+            | axis::TARGET_VELOCITY
+            | axis::ACTUAL_VELOCITY
+            | axis::RAMP_GENERATOR_SPEED
+            | axis::I2T_SUM
+            | axis::ACTUAL_MOTOR_CURRENT
+            | axis::TARGET_CURRENT
+            | axis::ERROR_AND_STATUS => return Err(TmclStatus::WrongType),
+            _ => return Err(TmclStatus::WrongType),
+        }
+        Ok(())
+    }
+
+    /// The firmware-version string (FACTS §3, §4).
+    fn version_string(&self) -> String {
+        format!("1610V{}", self.firmware.version())
+    }
+}
+
+impl Firmware for JointModule {
+    fn cycle(&mut self, info: CycleInfo, outputs: &[u8], inputs: &mut [u8]) {
+        self.now = info.now;
+        self.last_cycle = Some(info.now);
+        self.op = info.state == AlState::Op;
+        // A timeout holds the motor stopped until SAP 158: outputs are ignored.
+        if self.op && !self.timeout {
+            match pdo::decode_outputs(outputs) {
+                Ok(o) => self.latch(o),
+                // A malformed mode byte stops the motor (assumption).
+                Err(_) => self.latch(JointOutputs::new(ControllerMode::MotorStop, 0)),
+            }
+        }
+        // The input SM's length is the SII's; a mismatch leaves it untouched.
+        let _ = pdo::encode_inputs(&self.inputs(), inputs);
+    }
+
+    fn mailbox(&mut self, request: &[u8]) -> Option<Vec<u8>> {
+        let head: [u8; tmcl::FRAME_LEN] = request.get(..tmcl::FRAME_LEN)?.try_into().ok()?;
+        let parsed = match TmclRequest::decode(&head) {
+            Ok(r) => r,
+            Err(_) => {
+                let reply = TmclReply {
+                    reply_address: REPLY_ADDRESS,
+                    module: head[0],
+                    status: TmclStatus::InvalidCommand,
+                    command: head[1],
+                    value: 0,
+                };
+                return Some(reply.to_bytes().to_vec());
+            }
+        };
+        if parsed.command == Command::FirmwareVersion && parsed.module == tmcl::MODULE_DRIVE {
+            return Some(self.version_string().into_bytes());
+        }
+        let (status, value) = self.answer(&parsed);
+        Some(
+            TmclReply::answer(&parsed, REPLY_ADDRESS, status, value)
+                .to_bytes()
+                .to_vec(),
+        )
+    }
+
+    fn al_state_changed(&mut self, _from: AlState, to: AlState) {
+        if to != AlState::Op {
+            self.op = false;
+            self.command = JointOutputs::new(ControllerMode::MotorStop, 0);
+        }
+    }
+
+    fn advance(&mut self, now: Duration, dt: Duration) {
+        self.now = now;
+        self.control(dt);
+    }
+}
+
+/// The arm drive of `joint` with another encoder resolution, if it is positive.
+fn drive_with_resolution(joint: Joint, resolution: i32) -> Option<JointDrive> {
+    let arm = JointDrive::arm(joint);
+    let tpr = u32::try_from(resolution).ok()?;
+    let denominator = (1.0 / arm.gear_ratio()).round() as u32;
+    JointDrive::new(
+        joint,
+        1,
+        denominator,
+        tpr,
+        arm.torque_constant(),
+        arm.is_inverted(),
+    )
+}
+
+/// An `i64` saturated into `i32`.
+fn saturate(v: i64) -> i32 {
+    v.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
+}
+
+/// `x`, or 0 when it is NaN or infinite.
+fn finite_or_zero(x: f64) -> f64 {
+    if x.is_finite() { x } else { 0.0 }
+}

@@ -1,0 +1,404 @@
+//! [`Plant`]: the arm's rigid-body dynamics on virtual time, driven by the joint
+//! modules' motor currents.
+//!
+//! Per substep of length `h`:
+//!
+//! 1. joint torques from the currents, `τ_m = I·kt·N` ([`JointDrive::amps_to_torque`],
+//!    FACTS §6.1: no gearbox efficiency);
+//! 2. friction per joint ([`Friction`]): viscous `−b·q̇`; Coulomb `−τ_c·sign(q̇)` while
+//!    `|q̇| > v_stick`; below that, stiction cancels the joint's net drive
+//!    `τ_m − b·q̇ − (C·q̇ + g)_i` up to the breakaway torque `τ_s`. Cancelling the
+//!    *diagonal* drive is exact for one joint and an approximation for the coupled
+//!    chain (the off-diagonal mass terms can still creep a stuck joint; the Coulomb
+//!    sign-change rule below then stops it again);
+//! 3. `q̈` from semdyn's [`forward_dynamics`](DynamicsEngine::forward_dynamics) on the
+//!    model (store angles, FACTS §0: `q_store = q_raw − c` on all five joints, via
+//!    [`youbot::angles`](crate::youbot::angles));
+//! 4. **semi-implicit Euler**: `q̇ += h·q̈`, then `q += h·q̇`. A joint whose velocity
+//!    changes sign within a substep while Coulomb friction acts on it is stopped
+//!    (`q̇ = 0`): friction cannot reverse motion;
+//! 5. **joint stops as an inelastic clamp** (the raw URDF limits, FACTS §1.4): past a
+//!    limit the angle is set to the limit and an outward velocity to zero. No bounce,
+//!    unconditionally stable (a stiff spring-damper would need far smaller substeps).
+//!
+//! [`Plant::step`] splits its `dt` into `n = ⌈dt / max_substep⌉` equal substeps
+//! (default `max_substep` 100 µs, the current-loop period of FACTS §3), so a given
+//! sequence of `dt`s always gives the same bits.
+//!
+//! Defaults ([`PlantConfig::arm`]): friction from jeyaprakash's friction observer
+//! (FACTS §8 \[S4\]: breakaway τ_s = 1.260, 0.956, 0.486, 0.300, 0.177 N·m; Coulomb
+//! τ_c = 0.8·τ_s; stick below 0.02 rad/s) and the 0.1 N·m·s/rad viscous placeholder of
+//! jeyaprakash's Simbody simulation (FACTS §8); candle offsets
+//! [`CandleOffsets::quick_reference`]. No rotor inertia (the store model has none;
+//! the DynDat motor inertia has no unit, FACTS §2.2).
+//!
+//! ```
+//! use std::time::Duration;
+//! use semdyn::sim::plant::{Plant, PlantConfig};
+//! use semdyn::youbot::{Joint, RawAngles};
+//!
+//! let model = semdyn::youbot::reference::store_model()?;
+//! let mut plant = Plant::new(&model, PlantConfig::arm(), RawAngles::folded())?;
+//! // A current on J3 alone (raw J3 lies in −5.18…0): it moves away from its stop.
+//! plant.set_current(Joint::J3, -1.0);
+//! plant.step(Duration::from_millis(50))?;
+//! assert!(plant.state(Joint::J3).position < 0.0);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use std::sync::{Arc, Mutex, MutexGuard};
+use std::time::Duration;
+
+use thiserror::Error;
+
+use crate::dynamics::{DynamicsEngine, TypedEngine};
+use crate::model::Model;
+use crate::model::statics::StateError;
+use crate::youbot::angles::{
+    AngleError, CandleOffsets, JointLimits, JointTorques, JointVelocities, Raw, RawAngles,
+};
+use crate::youbot::joints::{JOINT_COUNT, Joint};
+use crate::youbot::units::JointDrive;
+
+use super::joint::{JointPort, JointState};
+
+/// Why the plant refused a model or a step.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum PlantError {
+    /// The model does not have the arm's five degrees of freedom.
+    #[error("the plant needs a 5-joint arm model, this one has {dof} degrees of freedom")]
+    Dof {
+        /// The model's degrees of freedom.
+        dof: usize,
+    },
+    /// The dynamics refused the state (it became non-finite).
+    #[error("{joint}: the dynamics refused the state: {source}")]
+    State {
+        /// The first joint with a non-finite value, J1 if none is known.
+        joint: Joint,
+        /// The engine's error.
+        source: StateError,
+    },
+    /// An angle vector was not finite.
+    #[error("plant state: {0}")]
+    Angle(#[from] AngleError),
+}
+
+/// One joint's friction: breakaway (static), Coulomb and viscous terms.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Friction {
+    /// Breakaway torque τ_s \[N·m\]: what stiction holds below `stick_velocity`.
+    pub static_torque: f64,
+    /// Coulomb torque τ_c \[N·m\] while moving.
+    pub coulomb: f64,
+    /// Viscous coefficient b \[N·m·s/rad\].
+    pub viscous: f64,
+    /// Below this |q̇| \[rad/s\] the joint counts as stuck.
+    pub stick_velocity: f64,
+}
+
+impl Friction {
+    /// No friction at all.
+    pub const NONE: Friction = Friction {
+        static_torque: 0.0,
+        coulomb: 0.0,
+        viscous: 0.0,
+        stick_velocity: 0.0,
+    };
+
+    /// The default for `joint` (see the [module docs](self), FACTS §8).
+    #[must_use]
+    pub const fn arm(joint: Joint) -> Friction {
+        let breakaway = match joint {
+            Joint::J1 => 1.260,
+            Joint::J2 => 0.956,
+            Joint::J3 => 0.486,
+            Joint::J4 => 0.300,
+            Joint::J5 => 0.177,
+        };
+        Friction {
+            static_torque: breakaway,
+            coulomb: 0.8 * breakaway,
+            viscous: 0.1,
+            stick_velocity: 0.02,
+        }
+    }
+}
+
+/// How the plant integrates and what it adds to the rigid bodies.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct PlantConfig {
+    /// Friction per joint, J1…J5.
+    pub friction: [Friction; JOINT_COUNT],
+    /// The joint stops in raw angles.
+    pub limits: JointLimits<Raw>,
+    /// The raw angles of the candle, to convert to the model's store angles.
+    pub offsets: CandleOffsets,
+    /// The longest integration substep.
+    pub max_substep: Duration,
+}
+
+impl PlantConfig {
+    /// The defaults: FACTS §8 friction, the URDF stops, the quick-reference offsets,
+    /// 100 µs substeps.
+    #[must_use]
+    pub fn arm() -> Self {
+        PlantConfig {
+            friction: Joint::ALL.map(Friction::arm),
+            limits: JointLimits::urdf(),
+            offsets: CandleOffsets::quick_reference(),
+            max_substep: Duration::from_micros(100),
+        }
+    }
+
+    /// As [`arm`](Self::arm) with no friction.
+    #[must_use]
+    pub fn frictionless() -> Self {
+        PlantConfig {
+            friction: [Friction::NONE; JOINT_COUNT],
+            ..PlantConfig::arm()
+        }
+    }
+}
+
+/// The arm's mechanics. See the [module docs](self).
+#[derive(Debug)]
+pub struct Plant {
+    engine: TypedEngine,
+    config: PlantConfig,
+    q: [f64; JOINT_COUNT],
+    qd: [f64; JOINT_COUNT],
+    amps: [f64; JOINT_COUNT],
+    time: Duration,
+}
+
+/// A plant shared by the five joint modules.
+pub type SharedPlant = Arc<Mutex<Plant>>;
+
+impl Plant {
+    /// The plant of `model` (the "true" arm; any 5-joint model in store angles, so
+    /// model error can be simulated) at raw angles `initial` (clamped into the
+    /// stops), at rest.
+    ///
+    /// # Errors
+    /// [`PlantError::Dof`] unless the model has five degrees of freedom.
+    pub fn new(model: &Model, config: PlantConfig, initial: RawAngles) -> Result<Self, PlantError> {
+        let engine = TypedEngine::new(model);
+        if engine.dof() != JOINT_COUNT {
+            return Err(PlantError::Dof { dof: engine.dof() });
+        }
+        let (lo, hi) = (config.limits.lower(), config.limits.upper());
+        let q = core::array::from_fn(|j| initial.as_array()[j].clamp(lo[j], hi[j]));
+        Ok(Plant {
+            engine,
+            config,
+            q,
+            qd: [0.0; JOINT_COUNT],
+            amps: [0.0; JOINT_COUNT],
+            time: Duration::ZERO,
+        })
+    }
+
+    /// The state of one joint (raw convention).
+    #[must_use]
+    pub fn state(&self, joint: Joint) -> JointState {
+        JointState {
+            position: self.q[joint.index()],
+            velocity: self.qd[joint.index()],
+        }
+    }
+
+    /// All raw joint angles.
+    #[must_use]
+    pub fn positions(&self) -> [f64; JOINT_COUNT] {
+        self.q
+    }
+
+    /// All raw joint velocities.
+    #[must_use]
+    pub fn velocities(&self) -> [f64; JOINT_COUNT] {
+        self.qd
+    }
+
+    /// The plant's virtual time (the sum of the steps).
+    #[must_use]
+    pub fn time(&self) -> Duration {
+        self.time
+    }
+
+    /// The motor current of `joint` from now on \[A, joint direction\]; NaN and
+    /// infinities count as zero.
+    pub fn set_current(&mut self, joint: Joint, amps: f64) {
+        self.amps[joint.index()] = if amps.is_finite() { amps } else { 0.0 };
+    }
+
+    /// The motor current of `joint` \[A, joint direction\].
+    #[must_use]
+    pub fn current(&self, joint: Joint) -> f64 {
+        self.amps[joint.index()]
+    }
+
+    /// The gravity torques `g(q)` at the present pose \[N·m, raw direction\]: what the
+    /// motors must supply to hold the arm.
+    ///
+    /// # Errors
+    /// [`PlantError`] if the state is not finite.
+    pub fn gravity(&self) -> Result<[f64; JOINT_COUNT], PlantError> {
+        let q = self.store_angles()?;
+        let g = self.engine.gravity(&q).map_err(state_error)?;
+        let g: [f64; JOINT_COUNT] = core::array::from_fn(|j| g[j]);
+        Ok(*JointTorques::<crate::youbot::Store>::try_new(g)?
+            .to_raw()
+            .as_array())
+    }
+
+    /// Advances by `dt` in equal substeps of at most `max_substep`.
+    ///
+    /// # Errors
+    /// [`PlantError::State`] if the dynamics refuse the state (it went non-finite);
+    /// the plant keeps its last good state.
+    pub fn step(&mut self, dt: Duration) -> Result<(), PlantError> {
+        let max = self
+            .config
+            .max_substep
+            .max(Duration::from_nanos(1))
+            .as_nanos();
+        let n = dt.as_nanos().div_ceil(max).max(1);
+        let h = dt.as_secs_f64() / n as f64;
+        for _ in 0..n {
+            self.substep(h)?;
+        }
+        self.time += dt;
+        Ok(())
+    }
+
+    /// The state in the model's (store) angles.
+    fn store_angles(&self) -> Result<[f64; JOINT_COUNT], PlantError> {
+        Ok(*RawAngles::try_new(self.q)?
+            .to_store(&self.config.offsets)
+            .as_array())
+    }
+
+    fn substep(&mut self, h: f64) -> Result<(), PlantError> {
+        let q = self.store_angles()?;
+        let qd = *JointVelocities::<Raw>::try_new(self.qd)?
+            .to_store()
+            .as_array();
+        let motor: [f64; JOINT_COUNT] =
+            core::array::from_fn(|j| JointDrive::ARM[j].amps_to_torque(self.amps[j]));
+        // C·q̇ + g in raw direction, for the stiction balance.
+        let bias = self
+            .engine
+            .inverse_dynamics(&q, &qd, &[0.0; JOINT_COUNT])
+            .map_err(state_error)?;
+        let bias =
+            *JointTorques::<crate::youbot::Store>::try_new(core::array::from_fn(|j| bias[j]))?
+                .to_raw()
+                .as_array();
+        let mut tau = [0.0; JOINT_COUNT];
+        let mut coulomb = [false; JOINT_COUNT];
+        for j in 0..JOINT_COUNT {
+            let f = &self.config.friction[j];
+            let v = self.qd[j];
+            let drive = motor[j] - f.viscous * v;
+            let friction = if v.abs() > f.stick_velocity {
+                coulomb[j] = f.coulomb > 0.0;
+                -f.coulomb * v.signum()
+            } else {
+                -(drive - bias[j]).clamp(-f.static_torque, f.static_torque)
+            };
+            tau[j] = drive + friction;
+        }
+        let tau_store = *JointTorques::<Raw>::try_new(tau)?.to_store().as_array();
+        let qdd = self
+            .engine
+            .forward_dynamics(&q, &qd, &tau_store)
+            .map_err(state_error)?;
+        let qdd: [f64; JOINT_COUNT] = core::array::from_fn(|j| qdd[j]);
+        let qdd = *crate::youbot::angles::JointAccelerations::<crate::youbot::Store>::try_new(qdd)?
+            .to_raw()
+            .as_array();
+        let (lo, hi) = (self.config.limits.lower(), self.config.limits.upper());
+        let mut next_q = self.q;
+        let mut next_qd = self.qd;
+        for j in 0..JOINT_COUNT {
+            let mut v = self.qd[j] + h * qdd[j];
+            if coulomb[j] && v * self.qd[j] < 0.0 {
+                v = 0.0;
+            }
+            let mut p = self.q[j] + h * v;
+            if p < lo[j] {
+                p = lo[j];
+                v = v.max(0.0);
+            } else if p > hi[j] {
+                p = hi[j];
+                v = v.min(0.0);
+            }
+            next_q[j] = p;
+            next_qd[j] = v;
+        }
+        if next_q.iter().chain(&next_qd).all(|x| x.is_finite()) {
+            self.q = next_q;
+            self.qd = next_qd;
+            Ok(())
+        } else {
+            let joint = (0..JOINT_COUNT)
+                .find(|&j| !(next_q[j].is_finite() && next_qd[j].is_finite()))
+                .and_then(Joint::from_index)
+                .unwrap_or(Joint::J1);
+            Err(PlantError::State {
+                joint,
+                source: StateError::NonFinite {
+                    index: joint.index(),
+                    value: next_q[joint.index()],
+                },
+            })
+        }
+    }
+}
+
+/// The engine's error, with the joint it names.
+fn state_error(source: StateError) -> PlantError {
+    let joint = match &source {
+        StateError::NonFinite { index, .. } => Joint::from_index(*index),
+        _ => None,
+    }
+    .unwrap_or(Joint::J1);
+    PlantError::State { joint, source }
+}
+
+/// One joint's view of a [`SharedPlant`]: the [`JointPort`] of the arm's modules.
+/// Its [`step`](JointPort::step) does nothing; the plant's owner steps the plant once
+/// for all joints.
+#[derive(Debug, Clone)]
+pub struct PlantPort {
+    plant: SharedPlant,
+    joint: Joint,
+}
+
+impl PlantPort {
+    /// The port of `joint` on `plant`.
+    #[must_use]
+    pub fn new(plant: SharedPlant, joint: Joint) -> Self {
+        PlantPort { plant, joint }
+    }
+
+    fn lock(&self) -> MutexGuard<'_, Plant> {
+        // A panic elsewhere while holding the lock leaves a usable plant: take it.
+        self.plant
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+}
+
+impl JointPort for PlantPort {
+    fn state(&self) -> JointState {
+        self.lock().state(self.joint)
+    }
+
+    fn set_current(&mut self, amps: f64) {
+        self.lock().set_current(self.joint, amps);
+    }
+}

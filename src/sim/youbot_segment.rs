@@ -1,0 +1,210 @@
+//! [`YoubotArm`]: the emulated youBot arm segment (power board + five
+//! [`JointModule`]s) over one shared [`Plant`], on one virtual clock.
+//!
+//! [`YoubotArm::advance`] moves time in control steps of at most
+//! [`ArmConfig::control_period`] (default 1 ms, the PID period of FACTS §3): each step
+//! advances the segment (the ESC watchdogs, then every module's timers and control
+//! law, which set the motor currents) and then steps the plant with those currents
+//! held. Frames go through [`process_frame`](YoubotArm::process_frame) (or
+//! [`segment_mut`](YoubotArm::segment_mut)) as for a bare [`Segment`].
+//!
+//! ```
+//! use std::time::Duration;
+//! use semdyn::sim::{ArmConfig, YoubotArm};
+//! use semdyn::sim::esc::sii::youbot::JointFirmware;
+//! use semdyn::youbot::Joint;
+//!
+//! let mut arm = YoubotArm::new(ArmConfig::new(JointFirmware::V148))?;
+//! assert_eq!(arm.segment().len(), 6);
+//! // Folded at the stops; with no process data the motors are off and the stops hold.
+//! arm.advance(Duration::from_millis(20))?;
+//! assert_eq!(arm.now(), Duration::from_millis(20));
+//! assert!(arm.positions()[Joint::J2.index()].abs() < 1e-3);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use std::sync::{Arc, Mutex, PoisonError};
+use std::time::Duration;
+
+use thiserror::Error;
+
+use crate::formats::FormatError;
+use crate::model::Model;
+use crate::sim::esc::sii::youbot::JointFirmware;
+use crate::sim::esc::{FrameError, Reply, Segment, SegmentBuildError};
+use crate::youbot::joints::{JOINT_COUNT, Joint};
+use crate::youbot::{RawAngles, pdo, reference};
+
+use super::joint::{JointConfig, JointModule};
+use super::plant::{Plant, PlantConfig, PlantError, PlantPort, SharedPlant};
+
+/// Why the emulated arm could not be built or advanced.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum SimError {
+    /// The store model did not load.
+    #[error("the store model: {0}")]
+    Model(#[from] FormatError),
+    /// The plant refused the model or a step.
+    #[error("the plant: {0}")]
+    Plant(#[from] PlantError),
+    /// The segment could not be built.
+    #[error("the segment: {0}")]
+    Segment(#[from] SegmentBuildError),
+}
+
+/// What to build.
+#[derive(Debug, Clone)]
+#[non_exhaustive]
+pub struct ArmConfig {
+    /// The joints' firmware generation (process-data layout, version string).
+    pub firmware: JointFirmware,
+    /// The "true" arm; `None` is the store model.
+    pub model: Option<Model>,
+    /// The initial pose in raw angles (default: folded, at the stops).
+    pub pose: RawAngles,
+    /// The plant's friction, stops, offsets and substep.
+    pub plant: PlantConfig,
+    /// Per joint, J1…J5.
+    pub joints: [JointConfig; JOINT_COUNT],
+    /// The longest step of the control law (default 1 ms).
+    pub control_period: Duration,
+}
+
+impl ArmConfig {
+    /// The defaults for `firmware`: store model, folded pose, [`PlantConfig::arm`],
+    /// [`JointConfig::arm`], 1 ms control period.
+    #[must_use]
+    pub fn new(firmware: JointFirmware) -> Self {
+        ArmConfig {
+            firmware,
+            model: None,
+            pose: RawAngles::folded(),
+            plant: PlantConfig::arm(),
+            joints: Joint::ALL.map(JointConfig::arm),
+            control_period: Duration::from_millis(1),
+        }
+    }
+
+    /// Starts at `pose` (raw angles; the candle is
+    /// `RawAngles::candle(&CandleOffsets::quick_reference())`).
+    #[must_use]
+    pub fn pose(mut self, pose: RawAngles) -> Self {
+        self.pose = pose;
+        self
+    }
+
+    /// Every module starts already initialised (commutated).
+    #[must_use]
+    pub fn initialized(mut self) -> Self {
+        for j in &mut self.joints {
+            j.initialized = true;
+        }
+        self
+    }
+}
+
+/// The emulated arm. See the [module docs](self).
+#[derive(Debug)]
+pub struct YoubotArm {
+    segment: Segment,
+    plant: SharedPlant,
+    control_period: Duration,
+}
+
+impl YoubotArm {
+    /// Builds the segment, the modules and the plant.
+    ///
+    /// # Errors
+    /// [`SimError`] if the store model does not load, the model is not a 5-joint arm,
+    /// or the segment cannot be built.
+    pub fn new(config: ArmConfig) -> Result<Self, SimError> {
+        let model = match config.model {
+            Some(m) => m,
+            None => reference::store_model()?,
+        };
+        let plant: SharedPlant =
+            Arc::new(Mutex::new(Plant::new(&model, config.plant, config.pose)?));
+        let firmware = match config.firmware {
+            JointFirmware::V148 => pdo::Firmware::V1_48,
+            JointFirmware::V200 => pdo::Firmware::V2_00,
+        };
+        let joints = config.joints;
+        let segment = Segment::youbot_arm(config.firmware, |i| {
+            let joint = Joint::from_index(i - 1).unwrap_or(Joint::J1);
+            Box::new(JointModule::new(
+                joint,
+                firmware,
+                joints[joint.index()].clone(),
+                Box::new(PlantPort::new(Arc::clone(&plant), joint)),
+            ))
+        })?;
+        Ok(YoubotArm {
+            segment,
+            plant,
+            control_period: config.control_period.max(Duration::from_micros(1)),
+        })
+    }
+
+    /// Moves virtual time by `dt` in control steps (see the [module docs](self)).
+    ///
+    /// # Errors
+    /// [`SimError::Plant`] if the plant's state went non-finite.
+    pub fn advance(&mut self, dt: Duration) -> Result<(), SimError> {
+        let mut left = dt;
+        while !left.is_zero() {
+            let step = left.min(self.control_period);
+            self.segment.advance(step);
+            self.lock().step(step)?;
+            left -= step;
+        }
+        Ok(())
+    }
+
+    /// Processes one frame ([`Segment::process_frame`]).
+    ///
+    /// # Errors
+    /// [`FrameError`] for a malformed frame.
+    pub fn process_frame(&mut self, frame: &mut [u8]) -> Result<Reply, FrameError> {
+        self.segment.process_frame(frame)
+    }
+
+    /// The segment.
+    #[must_use]
+    pub fn segment(&self) -> &Segment {
+        &self.segment
+    }
+
+    /// The segment, to process frames or inject faults.
+    pub fn segment_mut(&mut self) -> &mut Segment {
+        &mut self.segment
+    }
+
+    /// The virtual time.
+    #[must_use]
+    pub fn now(&self) -> Duration {
+        self.segment.now()
+    }
+
+    /// The shared plant (for instance to perturb the state or read currents).
+    #[must_use]
+    pub fn plant(&self) -> &SharedPlant {
+        &self.plant
+    }
+
+    /// The raw joint angles, J1…J5.
+    #[must_use]
+    pub fn positions(&self) -> [f64; JOINT_COUNT] {
+        self.lock().positions()
+    }
+
+    /// The raw joint velocities, J1…J5.
+    #[must_use]
+    pub fn velocities(&self) -> [f64; JOINT_COUNT] {
+        self.lock().velocities()
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, Plant> {
+        self.plant.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+}
