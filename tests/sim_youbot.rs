@@ -418,3 +418,23 @@ fn deterministic_same_inputs_same_bytes() {
     };
     assert_eq!(run(), run());
 }
+
+#[test]
+#[ignore = "a measurement, not a check"]
+fn throughput() {
+    let mut rig = Rig::new(
+        ArmConfig::new(JointFirmware::V148)
+            .pose(candle())
+            .initialized(),
+    );
+    rig.set(Joint::J2, ControllerMode::Velocity, 300);
+    let n = 20_000;
+    let t = std::time::Instant::now();
+    let _ = rig.run(n);
+    let s = t.elapsed().as_secs_f64();
+    println!(
+        "{n} cycles (LRW + 1 ms of arm) in {s:.3} s: {:.0} cycles/s, {:.1}× real time at 1 kHz",
+        n as f64 / s,
+        n as f64 / s / 1000.0
+    );
+}

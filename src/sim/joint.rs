@@ -815,3 +815,84 @@ fn saturate(v: i64) -> i32 {
 fn finite_or_zero(x: f64) -> f64 {
     if x.is_finite() { x } else { 0.0 }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn module(joint: Joint) -> JointModule {
+        let mut config = JointConfig::arm(joint);
+        config.initialized = true;
+        let port = SingleInertia::new(joint, 0.05, 0.0);
+        JointModule::new(joint, pdo::Firmware::V1_48, config, Box::new(port))
+    }
+
+    fn op(now: u64) -> CycleInfo {
+        CycleInfo::new(AlState::Op, Duration::from_millis(now))
+    }
+
+    #[test]
+    fn malformed_mailbox_requests_never_panic() {
+        let mut m = module(Joint::J2);
+        assert_eq!(m.mailbox(&[0, 6, 1]), None, "short: no reply");
+        for cmd in 0..=255u8 {
+            let reply = m.mailbox(&[0, cmd, 255, 7, 0xFF, 0xFF, 0xFF, 0xFF]);
+            assert!(reply.is_some_and(|r| r.len() >= 8));
+        }
+        // Malformed outputs (mode byte 9) stop the motor; NaN in the port is zero.
+        let mut inputs = [0u8; 20];
+        m.cycle(op(0), &[1, 0, 0, 0, 9], &mut inputs);
+        m.port.set_current(f64::NAN);
+        m.advance(Duration::from_millis(1), Duration::from_millis(1));
+        assert_eq!(m.applied_ma(), 0);
+    }
+
+    #[test]
+    fn i2t_trips_stops_the_motor_and_sap_29_clears_it() {
+        let mut m = module(Joint::J3);
+        let mut inputs = [0u8; 20];
+        m.cycle(
+            op(0),
+            &JointOutputs::new(ControllerMode::Current, 4000).to_bytes(),
+            &mut inputs,
+        );
+        let mut tripped = None;
+        for k in 1..=4000u64 {
+            // Keep the process data alive.
+            m.cycle(op(k), &[0, 0, 0, 0, 3], &mut inputs);
+            m.advance(Duration::from_millis(k), Duration::from_millis(1));
+            if tripped.is_none() && m.flags().contains(ErrorFlags::I2T_EXCEEDED) {
+                tripped = Some(k);
+            }
+        }
+        // 4 A against the 2.5 A limit through a 4 s filter: trips after about 2 s.
+        let k = tripped.expect("I²t exceeded");
+        assert!((1500..3000).contains(&k), "{k} ms");
+        assert_eq!(m.applied_ma(), 0);
+        assert_eq!(m.get(axis::I2T_EXCEED_COUNTER), Ok(1));
+        let clear = TmclRequest::set_axis_parameter(axis::CLEAR_I2T_EXCEEDED_FLAG, 0);
+        let reply = TmclReply::decode(&m.mailbox(&clear.to_bytes()).unwrap()).unwrap();
+        assert_eq!(reply.status, TmclStatus::Ok);
+        m.advance(Duration::from_millis(4001), Duration::from_millis(1));
+        assert!(!m.flags().contains(ErrorFlags::I2T_EXCEEDED));
+        assert_eq!(m.applied_ma(), 4000);
+    }
+
+    #[test]
+    fn velocity_mode_on_one_inertia_settles() {
+        let mut m = module(Joint::J1);
+        let mut inputs = [0u8; 20];
+        m.cycle(
+            op(0),
+            &JointOutputs::new(ControllerMode::Velocity, -1000).to_bytes(),
+            &mut inputs,
+        );
+        for k in 1..=500u64 {
+            m.cycle(op(k), &[0, 0, 0, 0, 3], &mut inputs);
+            m.advance(Duration::from_millis(k), Duration::from_millis(1));
+        }
+        assert!((m.actual_rpm() + 1000.0).abs() < 5.0, "{}", m.actual_rpm());
+        // −1000 motor rpm on the inverted J1 is positive raw velocity.
+        assert!(m.port.state().velocity > 0.0);
+    }
+}
