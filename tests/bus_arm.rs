@@ -25,7 +25,7 @@ use semdyn::youbot::tmcl::{Command, TmclReply, TmclRequest, TmclStatus, axis};
 
 /// A joint that answers TMCL from a parameter table, moves towards a commanded
 /// position at 1000 ticks a cycle (about 0.01 rad) or by 10 ticks a cycle in velocity
-/// mode, and reports the flags (and encoder jumps) it is told to.
+/// mode (reporting 150 rpm), and reports the flags (and encoder jumps) it is told to.
 #[derive(Debug)]
 struct StandIn {
     layout: Layout,
@@ -57,9 +57,14 @@ impl Firmware for StandIn {
         }
         self.position += std::mem::take(&mut *self.jump.lock().expect("jump"));
         let flags = *self.flags.lock().expect("flags");
+        // 10 ticks a 1 ms cycle is 150 motor rpm.
+        let rpm = match pdo::decode_outputs(outputs) {
+            Ok(o) if o.mode == ControllerMode::Velocity => 150 * o.value.signum(),
+            _ => 0,
+        };
         let i = match self.layout {
-            Layout::V1_48 => JointInputs::v1_48(self.position, 0, 0, flags, 0),
-            _ => JointInputs::v2_00(self.position, 0, 0, flags, [0; 4]),
+            Layout::V1_48 => JointInputs::v1_48(self.position, 0, rpm, flags, 0),
+            _ => JointInputs::v2_00(self.position, 0, rpm, flags, [0; 4]),
         };
         let _ = pdo::encode_inputs(&i, inputs);
     }

@@ -32,6 +32,8 @@ struct Rig {
 
 impl Rig {
     fn new(config: ArmConfig) -> Rig {
+        // Exact current readings: these tests check the firmware's arithmetic.
+        let config = config.current_noise(0);
         let fw = match config.firmware {
             JointFirmware::V148 => pdo::Firmware::V1_48,
             JointFirmware::V200 => pdo::Firmware::V2_00,

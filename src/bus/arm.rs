@@ -192,6 +192,78 @@ pub enum BusError {
     /// No joint with this number.
     #[error("no joint {0}: the arm's joints are 1 to 5")]
     NoJoint(usize),
+    /// A device that left OP could not be brought back.
+    #[error(
+        "cannot bring {device} back to OP: it is in {state} (AL status code {code:#06x}){hint}",
+        hint = if *.needs_bring_up { "; its configuration is gone, bring the arm up again" } else { "" }
+    )]
+    Recovery {
+        /// The device ("the power board", "joint 3").
+        device: String,
+        /// The state it is in.
+        state: String,
+        /// Its AL status code (0x001B: SM watchdog).
+        code: u16,
+        /// It fell to INIT (or BOOT), which drops the SyncManager and FMMU
+        /// configuration: only a new bring-up restores it.
+        needs_bring_up: bool,
+    },
+    /// A device did not go to INIT when the session was closed.
+    #[error("{device} did not go to INIT on close: it is in {state} (AL status code {code:#06x})")]
+    Shutdown {
+        /// The device ("the power board", "joint 3").
+        device: String,
+        /// The state it stayed in.
+        state: String,
+        /// Its AL status code.
+        code: u16,
+    },
+    /// Calibration failed on a joint.
+    #[error("joint {joint}: calibration failed: {why}")]
+    Calibration {
+        /// The joint.
+        joint: usize,
+        /// Why.
+        why: String,
+    },
+}
+
+/// How a device is named in errors: "the power board" (device 0), "joint k".
+pub(crate) fn device_name(device: usize) -> String {
+    if device == 0 {
+        "the power board".to_string()
+    } else {
+        format!("joint {device}")
+    }
+}
+
+/// A device found out of OP (or with its AL error indication set) by
+/// [`ArmBus::recover`], and brought back.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DeviceFault {
+    /// The device ("the power board", "joint 3").
+    pub device: String,
+    /// The state it was in ("SAFE-OP").
+    pub state: String,
+    /// Its AL status code (0x001B: SM watchdog, i.e. the bus was silent).
+    pub code: u16,
+}
+
+/// What [`ArmBus::recover`] found and did.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Recovery {
+    /// Devices that were out of OP, now back in OP.
+    pub devices: Vec<DeviceFault>,
+    /// Joints (1..=5) that reported the EtherCAT-timeout flag, now cleared by SAP 158.
+    pub timeouts_cleared: Vec<usize>,
+}
+
+impl Recovery {
+    /// Whether nothing needed recovering.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.devices.is_empty() && self.timeouts_cleared.is_empty()
+    }
 }
 
 fn found_list(found: &[String]) -> String {
@@ -222,4 +294,21 @@ pub trait ArmBus {
     fn set_parameter(&mut self, joint: usize, parameter: u8, value: i32) -> Result<(), BusError>;
     /// Joint `joint`'s firmware version, by TMCL.
     fn firmware_version(&mut self, joint: usize) -> Result<FirmwareVersion, BusError>;
+    /// A user variable of joint `joint` (TMCL global parameter bank 2; index 16 is
+    /// youbot_driver's "calibrated" mark, FACTS §4).
+    fn get_user_variable(&mut self, joint: usize, index: u8) -> Result<i32, BusError>;
+    /// Sets a user variable of joint `joint` (indices below 16 need SAP 248 first).
+    fn set_user_variable(&mut self, joint: usize, index: u8, value: i32) -> Result<(), BusError>;
+    /// After a bus silence or a device leaving OP: every device out of OP has its AL
+    /// error acknowledged and is brought back to OP, and every joint reporting the
+    /// EtherCAT-timeout flag has it cleared (SAP 158, FACTS §3.3). The joints stay
+    /// stopped until the next command; the checks that compare one cycle with the
+    /// previous start afresh. Never called by the bus on its own: the controller
+    /// decides whether it is safe to go on.
+    fn recover(&mut self) -> Result<Recovery, BusError>;
+    /// Ends the session: the motors get one last stop command, every device goes
+    /// to INIT (its outputs off), and the bus is released.
+    fn close(self) -> Result<(), BusError>
+    where
+        Self: Sized;
 }

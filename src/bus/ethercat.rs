@@ -28,8 +28,8 @@ use ethercrab::{
 use futures_lite::future::block_on;
 
 use super::arm::{
-    ArmBus, ArmState, BusError, JOINT_MODULE_NAMES, JOINTS, JointCommand, JointState,
-    POWER_BOARD_NAMES,
+    ArmBus, ArmState, BusError, DeviceFault, JOINT_MODULE_NAMES, JOINTS, JointCommand, JointState,
+    POWER_BOARD_NAMES, Recovery, device_name,
 };
 use super::io_loop::{IoLoop, Wire};
 use crate::youbot::modes::ControllerMode;
@@ -50,6 +50,34 @@ const FRAME_BYTES: usize = PduStorage::element_size(1100);
 const SM_BASE: u16 = 0x0800;
 /// How many times SM1 is polled for a TMCL reply (youbot_driver: 100 tries).
 const MAILBOX_POLLS: u32 = 100;
+/// AL control, AL status and AL status code registers (ETHERCAT.md §2.6).
+const AL_CONTROL: u16 = 0x0120;
+const AL_STATUS: u16 = 0x0130;
+const AL_STATUS_CODE: u16 = 0x0134;
+/// AL control's error-acknowledge bit and the state codes.
+const AL_ACK: u16 = 0x10;
+const AL_INIT: u16 = 0x1;
+const AL_PRE_OP: u16 = 0x2;
+const AL_SAFE_OP: u16 = 0x4;
+const AL_OP: u16 = 0x8;
+/// Exchanges per joint not compared with the one before after a restart of the
+/// checks: the first reads inputs from before the change (zeros after bring-up), the
+/// second is compared with nothing trustworthy.
+const UNCHECKED_AFTER_RESTART: u8 = 2;
+/// How long a device may take for one state change on recovery.
+const STATE_CHANGE_TIMEOUT: Duration = Duration::from_secs(5);
+
+/// An AL state code as the ETG names it.
+fn al_state_name(state: u16) -> String {
+    match state {
+        AL_INIT => "INIT".into(),
+        AL_PRE_OP => "PRE-OP".into(),
+        0x3 => "BOOT".into(),
+        AL_SAFE_OP => "SAFE-OP".into(),
+        AL_OP => "OP".into(),
+        other => format!("an unknown state {other:#x}"),
+    }
+}
 
 /// How the arm is brought up and run.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -66,6 +94,13 @@ pub struct BringUpOptions {
     /// an encoder jump. Default: the gears' maximum speeds of KUKA's data sheet
     /// (FACTS §1.5, DynDat), with a factor 4 of margin applied in the check.
     pub max_joint_rate: [f64; JOINTS],
+    /// Consecutive cycles of byte-for-byte identical inputs from a joint that is
+    /// driven but reports no motion, after which its process data counts as stale
+    /// (a stalled joint, e.g. against a stop, legitimately reads the same for a few
+    /// cycles when its current reading is quiet). Default 50. A joint that reports
+    /// a velocity fast enough to move its encoder by two ticks in a cycle and yet
+    /// repeats its inputs is stale at once.
+    pub stale_cycles: u32,
 }
 
 impl Default for BringUpOptions {
@@ -76,6 +111,7 @@ impl Default for BringUpOptions {
             cycle_budget: Duration::from_millis(1),
             cycle_period: Duration::from_millis(1),
             max_joint_rate: [3.531, 3.531, 5.73, 11.29, 11.57],
+            stale_cycles: 50,
         }
     }
 }
@@ -104,6 +140,11 @@ pub struct EthercatArm<W: Wire + 'static> {
     unchanged: [u32; JOINTS],
     /// The commands of the previous cycle: the inputs read now show their effect.
     previous_commands: [JointCommand; JOINTS],
+    /// Per joint, how many more exchanges are not compared with the one before:
+    /// after bring-up, recovery or an encoder set on purpose, the first exchange
+    /// reads inputs written before the change (process data refreshes the inputs one
+    /// exchange late).
+    unchecked: [u8; JOINTS],
     /// How long bring-up took (discovery to OP).
     pub bring_up_time: Duration,
 }
@@ -213,6 +254,7 @@ impl<W: Wire + 'static> EthercatArm<W> {
             last: Default::default(),
             unchanged: [0; JOINTS],
             previous_commands: [JointCommand::Stop; JOINTS],
+            unchecked: [UNCHECKED_AFTER_RESTART; JOINTS],
             bring_up_time,
         })
     }
@@ -247,6 +289,83 @@ impl<W: Wire + 'static> EthercatArm<W> {
             joint,
             cycles: max_cycles,
         })
+    }
+
+    /// The AL status register of the device at `address`: state and error bit.
+    fn al_status(&self, address: u16) -> Result<(u16, bool), BusError> {
+        let status: u16 = block_on(Command::fprd(address, AL_STATUS).receive(&self.md))?;
+        Ok((status & 0x0F, status & 0x10 != 0))
+    }
+
+    /// Brings device `k` at `address` from where it is up to OP, one state at a time,
+    /// acknowledging its error on each request. Returns the fault it was found in, or
+    /// `None` if it was in OP without error.
+    fn restore_op(&self, k: usize, address: u16) -> Result<Option<DeviceFault>, BusError> {
+        let (mut state, error) = self.al_status(address)?;
+        if state == AL_OP && !error {
+            return Ok(None);
+        }
+        let code: u16 = block_on(Command::fprd(address, AL_STATUS_CODE).receive(&self.md))?;
+        let fault = DeviceFault {
+            device: device_name(k),
+            state: al_state_name(state),
+            code,
+        };
+        let refused = |state: u16, code: u16| BusError::Recovery {
+            device: device_name(k),
+            state: al_state_name(state),
+            code,
+            needs_bring_up: !matches!(state, AL_PRE_OP | AL_SAFE_OP | AL_OP),
+        };
+        loop {
+            // OP with the error bit set only needs the acknowledgement.
+            let next = match state {
+                AL_PRE_OP => AL_SAFE_OP,
+                AL_SAFE_OP | AL_OP => AL_OP,
+                _ => return Err(refused(state, code)),
+            };
+            block_on(Command::fpwr(address, AL_CONTROL).send(&self.md, next | AL_ACK))?;
+            let deadline = Instant::now() + STATE_CHANGE_TIMEOUT;
+            let (now, error) = loop {
+                let (now, error) = self.al_status(address)?;
+                if now == next || error || Instant::now() > deadline {
+                    break (now, error);
+                }
+                std::thread::sleep(Duration::from_millis(1));
+            };
+            if error || now != next {
+                let code: u16 = block_on(Command::fprd(address, AL_STATUS_CODE).receive(&self.md))?;
+                return Err(refused(now, code));
+            }
+            if now == AL_OP {
+                return Ok(Some(fault));
+            }
+            state = now;
+        }
+    }
+
+    /// One exchange with every motor stopped, its inputs not checked.
+    fn stop_exchange(&mut self) -> Result<(), BusError> {
+        let stop = JointOutputs::new(ControllerMode::MotorStop, 0).to_bytes();
+        for sd in self.group.iter(&self.md).skip(1) {
+            sd.io_raw_mut().outputs()[..OUTPUT_LEN].copy_from_slice(&stop);
+        }
+        let _ = block_on(self.group.tx_rx(&self.md))?;
+        Ok(())
+    }
+
+    /// Forget what the cycle-to-cycle checks remember (after recovery, or an encoder
+    /// set on purpose): the next exchanges are not compared with the old ones.
+    fn restart_checks(&mut self, joint: Option<usize>) {
+        let joints = match joint {
+            Some(k) => k..k + 1,
+            None => 0..JOINTS,
+        };
+        for k in joints {
+            self.last[k] = None;
+            self.unchanged[k] = 0;
+            self.unchecked[k] = UNCHECKED_AFTER_RESTART;
+        }
     }
 
     /// The I/O loop's counters (late or rejected replies, wire errors).
@@ -305,12 +424,17 @@ impl<W: Wire + 'static> EthercatArm<W> {
         &mut self,
         k: usize,
         bytes: &[u8],
-        ticks: i32,
+        state: &JointState,
         command: &JointCommand,
     ) -> Result<(), BusError> {
+        let ticks = state.ticks;
         let joint = k + 1;
         let d = self.joints[k].drive;
         let previous = self.last[k].replace((ticks, bytes.to_vec()));
+        if self.unchecked[k] > 0 {
+            self.unchecked[k] -= 1;
+            return Ok(());
+        }
         let Some((from, old)) = previous else {
             return Ok(());
         };
@@ -337,12 +461,19 @@ impl<W: Wire + 'static> EthercatArm<W> {
             }
             JointCommand::Stop | JointCommand::Initialise => false,
         };
-        self.unchanged[k] = if old == bytes && driven {
+        let repeated = old == bytes;
+        // A joint that says it turns this fast must show a new encoder count.
+        let ticks_per_cycle =
+            state.velocity.abs() * self.options.cycle_period.as_secs_f64() * d.ticks_per_rad();
+        if repeated && ticks_per_cycle >= 2.0 {
+            return Err(BusError::StaleInputs { joint, cycles: 2 });
+        }
+        self.unchanged[k] = if repeated && driven {
             self.unchanged[k] + 1
         } else {
             0
         };
-        if self.unchanged[k] > 0 {
+        if self.unchanged[k] + 1 >= self.options.stale_cycles.max(2) {
             return Err(BusError::StaleInputs {
                 joint,
                 cycles: self.unchanged[k] + 1,
@@ -392,11 +523,7 @@ impl<W: Wire + 'static> ArmBus for EthercatArm<W> {
         for (k, s) in r.subdevice_states.iter().enumerate() {
             if *s != ethercrab::SubDeviceState::Op {
                 return Err(BusError::DeviceState {
-                    device: if k == 0 {
-                        "the power board".to_string()
-                    } else {
-                        format!("joint {k}")
-                    },
+                    device: device_name(k),
                     state: format!("{s:?}"),
                 });
             }
@@ -434,7 +561,7 @@ impl<W: Wire + 'static> ArmBus for EthercatArm<W> {
         // cycle's outputs: they show the previous cycle's commands at work.
         let driving = std::mem::replace(&mut self.previous_commands, *commands);
         for (k, bytes) in inputs.iter().enumerate() {
-            self.plausible(k, bytes, joints[k].ticks, &driving[k])?;
+            self.plausible(k, bytes, &joints[k], &driving[k])?;
         }
         let state = ArmState {
             joints,
@@ -462,8 +589,93 @@ impl<W: Wire + 'static> ArmBus for EthercatArm<W> {
     }
 
     fn set_parameter(&mut self, joint: usize, parameter: u8, value: i32) -> Result<(), BusError> {
-        self.tmcl(joint, TmclRequest::set_axis_parameter(parameter, value))
-            .map(|_| ())
+        let _ = self.tmcl(joint, TmclRequest::set_axis_parameter(parameter, value))?;
+        // A new encoder value is a jump on purpose, not a fault.
+        if parameter == crate::youbot::tmcl::axis::ACTUAL_POSITION {
+            self.restart_checks(Some(joint - 1));
+        }
+        Ok(())
+    }
+
+    fn get_user_variable(&mut self, joint: usize, index: u8) -> Result<i32, BusError> {
+        self.tmcl(
+            joint,
+            TmclRequest::get_global_parameter(crate::youbot::tmcl::BANK_USER_VARIABLES, index),
+        )
+    }
+
+    fn set_user_variable(&mut self, joint: usize, index: u8, value: i32) -> Result<(), BusError> {
+        self.tmcl(
+            joint,
+            TmclRequest::set_global_parameter(
+                crate::youbot::tmcl::BANK_USER_VARIABLES,
+                index,
+                value,
+            ),
+        )
+        .map(|_| ())
+    }
+
+    fn close(mut self) -> Result<(), BusError> {
+        self.stop_exchange()?;
+        // Down to INIT is always allowed (from any state, acknowledging any error):
+        // one broadcast write, then every device checked.
+        block_on(Command::bwr(AL_CONTROL).send(&self.md, AL_INIT | AL_ACK))?;
+        let addresses: Vec<u16> = self
+            .group
+            .iter(&self.md)
+            .map(|sd| sd.configured_address())
+            .collect();
+        for (k, &address) in addresses.iter().enumerate() {
+            let deadline = Instant::now() + STATE_CHANGE_TIMEOUT;
+            loop {
+                let (state, error) = self.al_status(address)?;
+                if state == AL_INIT && !error {
+                    break;
+                }
+                if Instant::now() > deadline {
+                    let code: u16 =
+                        block_on(Command::fprd(address, AL_STATUS_CODE).receive(&self.md))?;
+                    return Err(BusError::Shutdown {
+                        device: device_name(k),
+                        state: al_state_name(state),
+                        code,
+                    });
+                }
+                std::thread::sleep(Duration::from_millis(1));
+            }
+        }
+        // Dropping the I/O loop stops its thread.
+        Ok(())
+    }
+
+    fn recover(&mut self) -> Result<Recovery, BusError> {
+        use crate::youbot::flags::ErrorFlags;
+        use crate::youbot::tmcl::axis;
+        let addresses: Vec<u16> = self
+            .group
+            .iter(&self.md)
+            .map(|sd| sd.configured_address())
+            .collect();
+        let mut recovery = Recovery::default();
+        for (k, &address) in addresses.iter().enumerate() {
+            if let Some(fault) = self.restore_op(k, address)? {
+                recovery.devices.push(fault);
+            }
+        }
+        for joint in 1..=JOINTS {
+            let flags = self.get_parameter(joint, axis::ERROR_AND_STATUS)?;
+            if ErrorFlags::from_bits(flags as u32).contains(ErrorFlags::ETHERCAT_TIMEOUT) {
+                self.set_parameter(joint, axis::CLEAR_MOTOR_CONTROLLER_TIMEOUT_FLAG, 1)?;
+                recovery.timeouts_cleared.push(joint);
+            }
+        }
+        // One exchange with the motors stopped, unchecked: its inputs were written
+        // before the flags were cleared, so the controller's next cycle reads fresh ones.
+        self.stop_exchange()?;
+        self.restart_checks(None);
+        self.previous_commands = [JointCommand::Stop; JOINTS];
+        Ok(recovery)
     }
 
     fn firmware_version(&mut self, joint: usize) -> Result<FirmwareVersion, BusError> {

@@ -1,5 +1,6 @@
-//! The emulated youBot segment ([`sim::esc::Segment`](crate::sim::esc::Segment)) as a
-//! [`Wire`], in the same process: no privileges, no network, deterministic. Every
+//! The emulated youBot segment (a bare [`Segment`](crate::sim::esc::Segment) or the
+//! whole simulated arm, [`YoubotArm`](crate::sim::YoubotArm): anything
+//! [`Emulated`]) as a [`Wire`], in the same process: no privileges, no network, deterministic. Every
 //! frame the master sends is processed by the segment at once and its reply queued.
 //!
 //! The segment is shared (`Arc<Mutex<_>>`), so a test or the control loop can move
@@ -10,18 +11,19 @@ use std::io;
 use std::sync::{Arc, Mutex};
 
 use super::io_loop::Wire;
-use crate::sim::esc::{Reply, Segment};
+use crate::sim::Emulated;
+use crate::sim::esc::Reply;
 
 /// The in-process wire. See the [module docs](self).
 #[derive(Debug)]
-pub struct InProcess {
-    segment: Arc<Mutex<Segment>>,
+pub struct InProcess<E: Emulated = crate::sim::esc::Segment> {
+    segment: Arc<Mutex<E>>,
     replies: VecDeque<Vec<u8>>,
 }
 
-impl InProcess {
+impl<E: Emulated> InProcess<E> {
     /// A wire to `segment`.
-    pub fn new(segment: Arc<Mutex<Segment>>) -> InProcess {
+    pub fn new(segment: Arc<Mutex<E>>) -> InProcess<E> {
         InProcess {
             segment,
             replies: VecDeque::new(),
@@ -29,12 +31,12 @@ impl InProcess {
     }
 
     /// The segment, to advance its clock or inject faults.
-    pub fn segment(&self) -> Arc<Mutex<Segment>> {
+    pub fn segment(&self) -> Arc<Mutex<E>> {
         Arc::clone(&self.segment)
     }
 }
 
-impl Wire for InProcess {
+impl<E: Emulated> Wire for InProcess<E> {
     fn send(&mut self, frame: &[u8]) -> io::Result<()> {
         let mut buf = frame.to_vec();
         let reply = self

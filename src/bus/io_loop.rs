@@ -11,7 +11,7 @@
 //! wire inside `send_blocking`, and replies are fed to `receive_frame` only after it
 //! returned (the slot becomes `Sent` then).
 
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::task::{Wake, Waker};
 use std::thread::{self, JoinHandle, Thread};
@@ -79,11 +79,13 @@ impl Wake for Unpark {
 }
 
 /// The running loop: its counters, and the thread that gives back the halves and
-/// the wire when ethercrab releases them (`MainDevice::release_all`).
+/// the wire when ethercrab releases them (`MainDevice::release_all`). Dropped, it
+/// stops the thread and waits for it.
 pub struct IoLoop<W: Wire> {
     /// The counters.
     pub stats: Arc<IoStats>,
-    thread: JoinHandle<(PduTx<'static>, PduRx<'static>, W)>,
+    stop: Arc<AtomicBool>,
+    thread: Option<JoinHandle<(PduTx<'static>, PduRx<'static>, W)>>,
 }
 
 impl<W: Wire> std::fmt::Debug for IoLoop<W> {
@@ -104,17 +106,35 @@ impl<W: Wire + 'static> IoLoop<W> {
         idle: Duration,
     ) -> std::io::Result<IoLoop<W>> {
         let stats = Arc::new(IoStats::default());
-        let s = Arc::clone(&stats);
+        let stop = Arc::new(AtomicBool::new(false));
+        let (s, halt) = (Arc::clone(&stats), Arc::clone(&stop));
         let thread = thread::Builder::new()
             .name("semdyn-ethercat-io".into())
-            .spawn(move || run(tx, rx, wire, &s, idle))?;
-        Ok(IoLoop { stats, thread })
+            .spawn(move || run(tx, rx, wire, &s, &halt, idle))?;
+        Ok(IoLoop {
+            stats,
+            stop,
+            thread: Some(thread),
+        })
     }
 
     /// Waits for the loop to end (after `MainDevice::release_all`) and returns the
     /// halves and the wire.
-    pub fn join(self) -> thread::Result<(PduTx<'static>, PduRx<'static>, W)> {
-        self.thread.join()
+    pub fn join(mut self) -> thread::Result<(PduTx<'static>, PduRx<'static>, W)> {
+        match self.thread.take() {
+            Some(t) => t.join(),
+            None => Err(Box::new("the I/O loop was already joined")),
+        }
+    }
+}
+
+impl<W: Wire> Drop for IoLoop<W> {
+    fn drop(&mut self) {
+        if let Some(t) = self.thread.take() {
+            self.stop.store(true, Ordering::Release);
+            t.thread().unpark();
+            let _ = t.join();
+        }
     }
 }
 
@@ -123,6 +143,7 @@ fn run<W: Wire>(
     mut rx: PduRx<'static>,
     mut wire: W,
     stats: &IoStats,
+    stop: &AtomicBool,
     idle: Duration,
 ) -> (PduTx<'static>, PduRx<'static>, W) {
     let waker = Waker::from(Arc::new(Unpark(thread::current())));
@@ -166,7 +187,7 @@ fn run<W: Wire>(
                 }
             }
         }
-        if tx.should_exit() {
+        if tx.should_exit() || stop.load(Ordering::Acquire) {
             break;
         }
         if !worked {

@@ -2,9 +2,11 @@
 //! as typed errors); [`ethercat::EthercatArm`] implements it with ethercrab's
 //! `MainDevice` on semdyn's own I/O loop ([`io_loop`]), over a [`io_loop::Wire`]: a
 //! raw socket on the real arm ([`raw_socket`]) or the emulated segment in process
-//! ([`in_process`]).
+//! ([`in_process`]). Calibration against the stops ([`calibration`]) is a separate,
+//! explicit command over any [`arm::ArmBus`].
 
 pub mod arm;
+pub mod calibration;
 pub mod ethercat;
 pub mod in_process;
 pub mod io_loop;

@@ -7,7 +7,8 @@ use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use super::io_loop::Wire;
-use crate::sim::esc::{Reply, Segment};
+use crate::sim::Emulated;
+use crate::sim::esc::Reply;
 
 /// Counters of a serving loop.
 #[derive(Debug, Default)]
@@ -23,9 +24,9 @@ pub struct ServeStats {
 /// Answers every EtherCAT frame arriving on `wire` with the segment's reply until
 /// `stop` is set; `idle` is how long it waits for a frame at a time. A wire error
 /// ends the loop with it.
-pub fn serve<W: Wire>(
+pub fn serve<W: Wire, E: Emulated>(
     wire: &mut W,
-    segment: &Arc<Mutex<Segment>>,
+    segment: &Arc<Mutex<E>>,
     stop: &AtomicBool,
     idle: Duration,
     stats: &ServeStats,

@@ -236,7 +236,17 @@ pub struct JointConfig {
     /// The encoder value at raw angle 0. Default 0: the encoder starts calibrated
     /// (assumption; youbot_driver zeroes it at the stops, FACTS §5).
     pub encoder_offset: i32,
+    /// The current reading's noise: each control step the reported current (inputs
+    /// and GAP 150) is the applied one plus a deterministic pseudo-random whole
+    /// number of mA in ±this. Default 0 here; [`ArmConfig`](super::ArmConfig) sets
+    /// [`CURRENT_NOISE_MA`] (a real module's ADC reading is never perfectly still,
+    /// which is what tells a stalled joint from frozen process data).
+    pub current_noise_ma: i32,
 }
+
+/// The current-reading noise of the emulated arm \[mA, ±\] (assumption: a few least
+/// significant counts of the module's current measurement).
+pub const CURRENT_NOISE_MA: i32 = 3;
 
 impl JointConfig {
     /// The defaults for `joint`. The PID gains are this model's (assumption), chosen
@@ -268,6 +278,7 @@ impl JointConfig {
             initialized: false,
             init_time: Duration::from_millis(200),
             encoder_offset: 0,
+            current_noise_ma: 0,
         }
     }
 }
@@ -315,6 +326,9 @@ pub struct JointModule {
     integral: f64,
     user_variables: [i32; 256],
     pwm: i32,
+    /// The current reading's noise sample \[mA\] and the generator's state.
+    noise_ma: i32,
+    noise_state: u32,
 }
 
 impl JointModule {
@@ -354,6 +368,9 @@ impl JointModule {
             integral: 0.0,
             user_variables: [0; 256],
             pwm: 0,
+            noise_ma: 0,
+            // xorshift32 must not start at 0; one seed per joint.
+            noise_state: 0x9E37_79B9 ^ (joint.index() as u32 + 1),
         }
     }
 
@@ -417,12 +434,35 @@ impl JointModule {
         saturate(self.applied_ma.trunc() as i64)
     }
 
+    /// The current as the module measures and reports it \[mA\]: the applied current
+    /// plus the reading's noise ([`JointConfig::current_noise_ma`]).
+    #[must_use]
+    pub fn measured_ma(&self) -> i32 {
+        saturate(i64::from(self.applied_ma()) + i64::from(self.noise_ma))
+    }
+
+    /// The next noise sample: xorshift32, uniform whole mA in ±`current_noise_ma`.
+    fn next_noise(&mut self) {
+        let n = self.config.current_noise_ma.max(0);
+        if n == 0 {
+            self.noise_ma = 0;
+            return;
+        }
+        let mut x = self.noise_state;
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        self.noise_state = x;
+        let span = 2 * n.unsigned_abs() + 1;
+        self.noise_ma = (x % span) as i32 - n;
+    }
+
     /// The inputs as the firmware generation lays them out.
     #[must_use]
     pub fn inputs(&self) -> JointInputs {
         let actuals = [
             self.actual_ticks(),
-            self.applied_ma(),
+            self.measured_ma(),
             saturate(self.actual_rpm().round() as i64),
         ];
         let tail = match self.firmware {
@@ -475,6 +515,7 @@ impl JointModule {
     /// The timers, then one step of the control law over `dt`.
     fn control(&mut self, dt: Duration) {
         let h = dt.as_secs_f64();
+        self.next_noise();
         // EtherCAT timeout: silence longer than parameter 90, counted from the first
         // cycle.
         if let Some(last) = self.last_cycle
@@ -644,7 +685,7 @@ impl JointModule {
             axis::VELOCITY_PID_P => c.velocity_p,
             axis::VELOCITY_PID_I => c.velocity_i,
             axis::VELOCITY_PID_I_CLIP => c.velocity_i_clip,
-            axis::ACTUAL_MOTOR_CURRENT => self.applied_ma(),
+            axis::ACTUAL_MOTOR_CURRENT => self.measured_ma(),
             axis::TARGET_CURRENT => saturate(self.target_ma.trunc() as i64),
             axis::ERROR_AND_STATUS => self.flags().bits() as i32,
             axis::ENCODER_RESOLUTION => c.encoder_resolution,

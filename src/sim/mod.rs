@@ -13,6 +13,26 @@ pub mod joint;
 pub mod plant;
 pub mod youbot_segment;
 
+/// Anything that answers EtherCAT frames in place, as a segment of devices does: the
+/// bare [`esc::Segment`] or the whole simulated arm ([`YoubotArm`]). The bus's
+/// in-process wire and `serve` work with either.
+pub trait Emulated: Send {
+    /// Processes one frame in place; see [`esc::Segment::process_frame`].
+    fn process_frame(&mut self, frame: &mut [u8]) -> Result<esc::Reply, esc::FrameError>;
+}
+
+impl Emulated for esc::Segment {
+    fn process_frame(&mut self, frame: &mut [u8]) -> Result<esc::Reply, esc::FrameError> {
+        esc::Segment::process_frame(self, frame)
+    }
+}
+
+impl Emulated for YoubotArm {
+    fn process_frame(&mut self, frame: &mut [u8]) -> Result<esc::Reply, esc::FrameError> {
+        YoubotArm::process_frame(self, frame)
+    }
+}
+
 pub use joint::{JointConfig, JointModule, JointPort, JointState, SingleInertia};
 pub use plant::{Friction, Plant, PlantConfig, PlantError, PlantPort, SharedPlant};
 pub use youbot_segment::{ArmConfig, SimError, YoubotArm};

@@ -35,7 +35,7 @@ use crate::sim::esc::{FrameError, Reply, Segment, SegmentBuildError};
 use crate::youbot::joints::{JOINT_COUNT, Joint};
 use crate::youbot::{RawAngles, pdo, reference};
 
-use super::joint::{JointConfig, JointModule};
+use super::joint::{CURRENT_NOISE_MA, JointConfig, JointModule};
 use super::plant::{Plant, PlantConfig, PlantError, PlantPort, SharedPlant};
 
 /// Why the emulated arm could not be built or advanced.
@@ -69,11 +69,17 @@ pub struct ArmConfig {
     pub joints: [JointConfig; JOINT_COUNT],
     /// The longest step of the control law (default 1 ms).
     pub control_period: Duration,
+    /// Virtual time that passes with every process-data exchange (a frame with a
+    /// logical datagram), so that a master cycling the bus also runs the arm: one
+    /// plant step per process-data cycle. `None` (the default): time moves only by
+    /// [`YoubotArm::advance`].
+    pub time_per_cycle: Option<Duration>,
 }
 
 impl ArmConfig {
     /// The defaults for `firmware`: store model, folded pose, [`PlantConfig::arm`],
-    /// [`JointConfig::arm`], 1 ms control period.
+    /// [`JointConfig::arm`] with the current readings' noise [`CURRENT_NOISE_MA`],
+    /// 1 ms control period.
     #[must_use]
     pub fn new(firmware: JointFirmware) -> Self {
         ArmConfig {
@@ -81,9 +87,21 @@ impl ArmConfig {
             model: None,
             pose: RawAngles::folded(),
             plant: PlantConfig::arm(),
-            joints: Joint::ALL.map(JointConfig::arm),
+            joints: Joint::ALL.map(|j| JointConfig {
+                current_noise_ma: CURRENT_NOISE_MA,
+                ..JointConfig::arm(j)
+            }),
             control_period: Duration::from_millis(1),
+            time_per_cycle: None,
         }
+    }
+
+    /// Every process-data exchange moves virtual time by `dt` (the master's cycle),
+    /// stepping the plant: see [`ArmConfig::time_per_cycle`].
+    #[must_use]
+    pub fn time_per_cycle(mut self, dt: Duration) -> Self {
+        self.time_per_cycle = Some(dt);
+        self
     }
 
     /// Starts at `pose` (raw angles; the candle is
@@ -91,6 +109,16 @@ impl ArmConfig {
     #[must_use]
     pub fn pose(mut self, pose: RawAngles) -> Self {
         self.pose = pose;
+        self
+    }
+
+    /// The current readings' noise on every joint \[mA, ±\] (default
+    /// [`CURRENT_NOISE_MA`]; 0 for exact readings).
+    #[must_use]
+    pub fn current_noise(mut self, ma: i32) -> Self {
+        for j in &mut self.joints {
+            j.current_noise_ma = ma;
+        }
         self
     }
 
@@ -110,6 +138,9 @@ pub struct YoubotArm {
     segment: Segment,
     plant: SharedPlant,
     control_period: Duration,
+    time_per_cycle: Option<Duration>,
+    /// The first plant failure while time moved with a process-data exchange.
+    failure: Option<SimError>,
 }
 
 impl YoubotArm {
@@ -143,6 +174,8 @@ impl YoubotArm {
             segment,
             plant,
             control_period: config.control_period.max(Duration::from_micros(1)),
+            time_per_cycle: config.time_per_cycle,
+            failure: None,
         })
     }
 
@@ -165,8 +198,26 @@ impl YoubotArm {
     ///
     /// # Errors
     /// [`FrameError`] for a malformed frame.
+    ///
+    /// With [`ArmConfig::time_per_cycle`], a frame carrying process data (a logical
+    /// datagram) then moves virtual time; a plant failure then is kept for
+    /// [`YoubotArm::take_failure`] and time stops moving.
     pub fn process_frame(&mut self, frame: &mut [u8]) -> Result<Reply, FrameError> {
-        self.segment.process_frame(frame)
+        let process_data = crate::sim::esc::frame::Frame::parse(frame)
+            .map(|f| f.datagrams.iter().any(|d| d.header.command.is_logical()))
+            .unwrap_or(false);
+        let reply = self.segment.process_frame(frame)?;
+        if let (true, Some(dt), None) = (process_data, self.time_per_cycle, &self.failure)
+            && let Err(e) = self.advance(dt)
+        {
+            self.failure = Some(e);
+        }
+        Ok(reply)
+    }
+
+    /// The plant failure that stopped time moving with the process data, if any.
+    pub fn take_failure(&mut self) -> Option<SimError> {
+        self.failure.take()
     }
 
     /// The segment.

@@ -1,0 +1,275 @@
+//! Calibration: homing every joint against its mechanical stop, so that the encoder
+//! reads 0 at the stop (the raw convention's "home" = folded, FACTS §0, §5).
+//!
+//! An explicit command, never run by bring-up or recovery: the joints move, all at
+//! once, to the folded pose. As youbot_driver does it (FACTS §5 \[S8\]):
+//!
+//! 1. each joint turns at one joint rpm (0.1047 rad/s) in the +motor-tick direction,
+//!    the direction of its stop at raw angle 0;
+//! 2. when its motor current exceeds the joint's threshold (2.0, 0.5, 1.0, 0.5,
+//!    0.5 A) it gets zero current;
+//! 3. 100 ms later its encoder is set (SAP 1) so that the stop reads 0;
+//! 4. user variable 16 is set to 1, youbot_driver's "calibrated" mark, which
+//!    survives until the module loses power ([`is_calibrated`]).
+//!
+//! Two checks a careful engineer adds to that recipe: a current above the threshold
+//! counts only once the joint has also stopped turning (gravity on a joint on its way
+//! to the stop also raises the current), and the encoder is set from the ticks read
+//! when the stop was detected, so a joint that relaxes off the stop during the
+//! 100 ms does not shift its zero. Joints that are not being calibrated, or are done,
+//! hold still in velocity mode at 0 (not stop mode, in which the arm would sag).
+//!
+//! ```
+//! use std::sync::{Arc, Mutex};
+//! use std::time::Duration;
+//! use semdyn::bus::arm::{ArmBus, JointCommand};
+//! use semdyn::bus::calibration::{CalibrationOptions, calibrate, is_calibrated};
+//! use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
+//! use semdyn::bus::in_process::InProcess;
+//! use semdyn::sim::esc::sii::youbot::JointFirmware;
+//! use semdyn::sim::{ArmConfig, YoubotArm};
+//! use semdyn::youbot::RawAngles;
+//!
+//! // J5 alone, 0.05 rad from its stop, its encoder reading 1234 at power-on.
+//! let mut config = ArmConfig::new(JointFirmware::V200)
+//!     .pose(RawAngles::try_new([0.0, 0.0, 0.0, 0.0, 0.05])?)
+//!     .initialized()
+//!     .time_per_cycle(Duration::from_millis(1));
+//! config.joints[4].encoder_offset = 1234;
+//! let sim = Arc::new(Mutex::new(YoubotArm::new(config)?));
+//! let options = BringUpOptions { cycle_budget: Duration::from_secs(1), ..Default::default() };
+//! let mut arm = EthercatArm::bring_up(InProcess::new(Arc::clone(&sim)), options)?;
+//! // Faster than the default (one joint rpm, 0.5 A) to keep the example short.
+//! let only_j5 = CalibrationOptions {
+//!     joints: [false, false, false, false, true],
+//!     speed: 0.5,
+//!     stop_current: [2.0, 0.5, 1.0, 0.5, 0.2],
+//!     ..Default::default()
+//! };
+//! let done = calibrate(&mut arm, &only_j5)?;
+//! assert_eq!(done.joints.len(), 1);
+//! // The old encoder read 1234 at the stop; now the stop reads 0.
+//! let j5 = done.joints[0];
+//! assert!((j5.ticks_at_stop - 1234).abs() <= 2, "{j5:?}");
+//! // (Process data shows the new encoder one exchange later.)
+//! let _ = arm.cycle(&[JointCommand::Velocity(0.0); 5])?;
+//! let now = arm.cycle(&[JointCommand::Velocity(0.0); 5])?;
+//! // The new zero is the stop: the bus reads the plant's raw angle (the joint
+//! // relaxed about 0.001 rad off the stop in the 100 ms without current).
+//! let plant = sim.lock().unwrap().positions()[4];
+//! assert!((now.joints[4].position - plant).abs() < 1e-4, "{:?} vs {plant}", now.joints[4]);
+//! assert_eq!(is_calibrated(&mut arm)?, [false, false, false, false, true]);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use super::arm::{ArmBus, ArmState, BusError, JOINTS, JointCommand};
+use crate::youbot::flags::ErrorFlags;
+use crate::youbot::tmcl::{USER_VARIABLE_CALIBRATED, axis};
+use crate::youbot::units::JointDrive;
+
+/// How to calibrate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CalibrationOptions {
+    /// The joint rate towards the stop \[rad/s, joint side\]. Default one joint rpm.
+    pub speed: f64,
+    /// Per joint, the motor current that says "at the stop" \[A\] (youbot_driver's
+    /// `CalibrationMaxCurrent`, FACTS §5).
+    pub stop_current: [f64; JOINTS],
+    /// Below this joint rate \[rad/s\] a joint counts as stopped. Default 0.01.
+    pub stopped_rate: f64,
+    /// Cycles with zero current at the stop before the encoder is set (youbot_driver:
+    /// 100 ms, i.e. 100 cycles at 1 kHz).
+    pub settle_cycles: usize,
+    /// Give up after this many cycles (default 60 000: a minute at 1 kHz; J1 needs
+    /// about 56 s over its whole 5.84 rad at one joint rpm).
+    pub max_cycles: usize,
+    /// Which joints to calibrate, J1 first.
+    pub joints: [bool; JOINTS],
+}
+
+impl Default for CalibrationOptions {
+    fn default() -> Self {
+        CalibrationOptions {
+            speed: std::f64::consts::TAU / 60.0,
+            stop_current: [2.0, 0.5, 1.0, 0.5, 0.5],
+            stopped_rate: 0.01,
+            settle_cycles: 100,
+            max_cycles: 60_000,
+            joints: [true; JOINTS],
+        }
+    }
+}
+
+/// One joint's calibration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointCalibration {
+    /// The joint (1..=5).
+    pub joint: usize,
+    /// Cycles until the stop was detected.
+    pub cycles: usize,
+    /// The encoder at the stop before calibration \[ticks\]: how far the old zero was.
+    pub ticks_at_stop: i32,
+    /// The motor current that detected the stop \[A\].
+    pub current_at_stop: f64,
+}
+
+/// What [`calibrate`] did, per calibrated joint.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Calibration {
+    /// The calibrated joints, in joint order.
+    pub joints: Vec<JointCalibration>,
+}
+
+/// Where one joint is in the procedure.
+#[derive(Clone, Copy, Debug)]
+enum Phase {
+    Holding,
+    Seeking,
+    Settling { stop: JointCalibration, left: usize },
+}
+
+/// Calibrates the joints `options.joints` selects: see the [module docs](self).
+/// The joints must be commutated (flag "initialised") first.
+///
+/// # Errors
+/// [`BusError::Calibration`] for bad options, an uncommutated joint, or a joint that
+/// found no stop within `max_cycles`; any bus fault of the cycles or the TMCL
+/// exchanges.
+pub fn calibrate<B: ArmBus + ?Sized>(
+    arm: &mut B,
+    options: &CalibrationOptions,
+) -> Result<Calibration, BusError> {
+    check(options)?;
+    let hold = [JointCommand::Velocity(0.0); JOINTS];
+    // Two cycles: right after bring-up the first reads inputs not yet written.
+    let _ = arm.cycle(&hold)?;
+    let mut state = arm.cycle(&hold)?;
+    let mut phase: [Phase; JOINTS] = core::array::from_fn(|k| match options.joints[k] {
+        true => Phase::Seeking,
+        false => Phase::Holding,
+    });
+    for (k, p) in phase.iter().enumerate() {
+        let initialised = state.joints[k]
+            .flags
+            .contains(ErrorFlags::MODULE_INITIALIZED);
+        if matches!(p, Phase::Seeking) && !initialised {
+            return Err(BusError::Calibration {
+                joint: k + 1,
+                why: "its commutation is not initialised (initialise it first)".into(),
+            });
+        }
+    }
+    let mut done = Calibration::default();
+    for cycle in 0..options.max_cycles {
+        for (k, p) in phase.iter_mut().enumerate() {
+            *p = step(arm, options, &state, k, *p, cycle, &mut done)?;
+        }
+        if phase.iter().all(|p| matches!(p, Phase::Holding)) {
+            done.joints.sort_by_key(|j| j.joint);
+            return Ok(done);
+        }
+        let commands = core::array::from_fn(|k| match phase[k] {
+            Phase::Holding => JointCommand::Velocity(0.0),
+            Phase::Seeking => JointCommand::Velocity(toward_stop(k, options.speed)),
+            Phase::Settling { .. } => JointCommand::Current(0.0),
+        });
+        state = arm.cycle(&commands)?;
+    }
+    let joint = phase
+        .iter()
+        .position(|p| !matches!(p, Phase::Holding))
+        .map_or(1, |k| k + 1);
+    Err(BusError::Calibration {
+        joint,
+        why: format!("no stop found in {} cycles", options.max_cycles),
+    })
+}
+
+/// Whether each joint carries the "calibrated" mark (user variable 16 = 1).
+///
+/// # Errors
+/// Any TMCL failure.
+pub fn is_calibrated<B: ArmBus + ?Sized>(arm: &mut B) -> Result<[bool; JOINTS], BusError> {
+    let mut marks = [false; JOINTS];
+    for (k, mark) in marks.iter_mut().enumerate() {
+        *mark = arm.get_user_variable(k + 1, USER_VARIABLE_CALIBRATED)? == 1;
+    }
+    Ok(marks)
+}
+
+fn check(options: &CalibrationOptions) -> Result<(), BusError> {
+    let bad = |joint: usize, why: String| Err(BusError::Calibration { joint, why });
+    if !(options.speed.is_finite() && options.speed > 0.0) {
+        return bad(
+            1,
+            format!("the speed {} rad/s is not positive", options.speed),
+        );
+    }
+    if !(options.stopped_rate.is_finite() && options.stopped_rate > 0.0) {
+        return bad(
+            1,
+            format!(
+                "the stopped rate {} rad/s is not positive",
+                options.stopped_rate
+            ),
+        );
+    }
+    for (k, &amps) in options.stop_current.iter().enumerate() {
+        if options.joints[k] && !(amps.is_finite() && amps > 0.0) {
+            return bad(k + 1, format!("the stop current {amps} A is not positive"));
+        }
+    }
+    Ok(())
+}
+
+/// The joint rate (raw convention) that turns joint `k`'s motor the +tick way.
+fn toward_stop(k: usize, speed: f64) -> f64 {
+    JointDrive::ARM[k].direction() * speed
+}
+
+/// One joint's phase after reading `state` in cycle `cycle`.
+fn step<B: ArmBus + ?Sized>(
+    arm: &mut B,
+    options: &CalibrationOptions,
+    state: &ArmState,
+    k: usize,
+    phase: Phase,
+    cycle: usize,
+    done: &mut Calibration,
+) -> Result<Phase, BusError> {
+    let j = &state.joints[k];
+    Ok(match phase {
+        Phase::Holding => Phase::Holding,
+        Phase::Seeking
+            if j.current.abs() > options.stop_current[k]
+                && j.velocity.abs() < options.stopped_rate =>
+        {
+            Phase::Settling {
+                stop: JointCalibration {
+                    joint: k + 1,
+                    cycles: cycle,
+                    ticks_at_stop: j.ticks,
+                    current_at_stop: j.current,
+                },
+                left: options.settle_cycles,
+            }
+        }
+        Phase::Seeking => Phase::Seeking,
+        Phase::Settling { stop, left } if left > 0 => Phase::Settling {
+            stop,
+            left: left - 1,
+        },
+        Phase::Settling { stop, .. } => {
+            // The stop reads 0: the encoder now reads how far the joint is off it.
+            let off = i64::from(j.ticks) - i64::from(stop.ticks_at_stop);
+            let value = i32::try_from(off).map_err(|_| BusError::Calibration {
+                joint: k + 1,
+                why: format!("moved {off} ticks off the stop while settling"),
+            })?;
+            arm.set_parameter(k + 1, axis::ACTUAL_POSITION, value)?;
+            arm.set_user_variable(k + 1, USER_VARIABLE_CALIBRATED, 1)?;
+            done.joints.push(stop);
+            Phase::Holding
+        }
+    })
+}

@@ -1,0 +1,259 @@
+//! The whole stack in one process: ethercrab on semdyn's I/O loop ([`EthercatArm`])
+//! driving the simulated youBot ([`YoubotArm`]: five TMCM-1610 firmware models over
+//! the store model's dynamics, virtual time moving one millisecond per process-data
+//! cycle). TMCL through the mailbox, commutation initialisation, a current step and
+//! position mode seen through the bus in SI units, and the emulator's throughput.
+
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use semdyn::bus::arm::{ArmBus, JointCommand};
+use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
+use semdyn::bus::in_process::InProcess;
+use semdyn::sim::esc::AlState;
+use semdyn::sim::esc::sii::youbot::JointFirmware;
+use semdyn::sim::{ArmConfig, YoubotArm};
+use semdyn::youbot::RawAngles;
+use semdyn::youbot::angles::CandleOffsets;
+use semdyn::youbot::tmcl::axis;
+
+fn stack(config: ArmConfig) -> (EthercatArm<InProcess<YoubotArm>>, Arc<Mutex<YoubotArm>>) {
+    let sim = Arc::new(Mutex::new(
+        YoubotArm::new(config.time_per_cycle(Duration::from_millis(1))).expect("the arm"),
+    ));
+    let options = BringUpOptions {
+        // In process there is no wire to wait for: generous limits, so that a loaded
+        // machine running tests side by side does not time out a PDU.
+        cycle_budget: Duration::from_secs(1),
+        pdu_timeout: Duration::from_secs(2),
+        ..BringUpOptions::default()
+    };
+    let arm = EthercatArm::bring_up(InProcess::new(Arc::clone(&sim)), options).expect("bring-up");
+    (arm, sim)
+}
+
+fn candle() -> RawAngles {
+    RawAngles::candle(&CandleOffsets::quick_reference())
+}
+
+const STOP: [JointCommand; 5] = [JointCommand::Stop; 5];
+
+#[test]
+fn bring_up_tmcl_and_commutation_through_ethercrab() {
+    let (mut arm, _sim) = stack(ArmConfig::new(JointFirmware::V200).pose(candle()));
+    let v = arm.firmware_version(1).expect("version");
+    assert_eq!((v.controller_type(), v.version()), (1610, "2.00"));
+    // Protected parameters need the approval first (SAP 248).
+    arm.set_parameter(2, axis::APPROVE_PROTECTED_PARAMETERS, 1)
+        .expect("approval");
+    arm.set_parameter(2, axis::MAXIMUM_MOTOR_CURRENT, 3000)
+        .expect("SAP");
+    assert_eq!(
+        arm.get_parameter(2, axis::MAXIMUM_MOTOR_CURRENT)
+            .expect("GAP"),
+        3000
+    );
+    // Commutation initialisation takes virtual time: 200 ms of 1 ms cycles.
+    let cycles = arm.initialise_commutation(1000).expect("initialised");
+    assert!((150..400).contains(&cycles), "{cycles} cycles");
+}
+
+#[test]
+fn a_current_step_and_position_mode_seen_through_the_bus() {
+    let (mut arm, sim) = stack(
+        ArmConfig::new(JointFirmware::V148)
+            .pose(candle())
+            .initialized(),
+    );
+    // The first exchange reads inputs the firmware has not written yet.
+    let _ = arm.cycle(&STOP).expect("cycle");
+    let before = arm.cycle(&STOP).expect("cycle").joints[2].position;
+    // +0.3 A on J3 (raw direction) for 100 ms: the joint turns the raw-positive way.
+    let mut cmd = STOP;
+    cmd[2] = JointCommand::Current(0.3);
+    let mut s = arm.cycle(&cmd).expect("cycle");
+    for _ in 0..100 {
+        s = arm.cycle(&cmd).expect("cycle");
+    }
+    assert!(
+        s.joints[2].position > before + 0.01,
+        "{before} → {}",
+        s.joints[2].position
+    );
+    assert!(
+        // Within the reading's ±3 mA noise.
+        (s.joints[2].current - 0.3).abs() < 4e-3,
+        "{}",
+        s.joints[2].current
+    );
+    // The bus reads what the plant does (the encoder, one cycle behind).
+    let plant = sim.lock().expect("sim").positions()[2];
+    assert!(
+        (plant - s.joints[2].position).abs() < 0.05,
+        "{plant} vs {}",
+        s.joints[2].position
+    );
+    // Position mode on J4 reaches its target while J3 holds where it is (in stop
+    // mode it would fall freely: the store model has no rotor inertia to slow it).
+    let hold = s.joints[2].position;
+    let target = s.joints[3].position + 0.3;
+    let mut cmd = STOP;
+    cmd[2] = JointCommand::Position(hold);
+    cmd[3] = JointCommand::Position(target);
+    for _ in 0..1200 {
+        s = arm.cycle(&cmd).expect("cycle");
+    }
+    assert!(
+        (s.joints[3].position - target).abs() < 0.01,
+        "{} vs {target}",
+        s.joints[3].position
+    );
+    assert!(
+        (s.joints[2].position - hold).abs() < 0.01,
+        "{} vs {hold}",
+        s.joints[2].position
+    );
+}
+
+#[test]
+fn emulator_throughput_in_virtual_cycles_per_second() {
+    let (mut arm, sim) = stack(
+        ArmConfig::new(JointFirmware::V200)
+            .pose(candle())
+            .initialized(),
+    );
+    let t0 = sim.lock().expect("sim").now();
+    let n = 2000;
+    let start = Instant::now();
+    for _ in 0..n {
+        let _ = arm.cycle(&STOP).expect("cycle");
+    }
+    let wall = start.elapsed();
+    let virtual_time = sim.lock().expect("sim").now() - t0;
+    assert_eq!(virtual_time, Duration::from_millis(n));
+    println!(
+        "{n} cycles through ethercrab: {:.0} virtual cycles per wall second ({:.1}× real time at 1 kHz)",
+        n as f64 / wall.as_secs_f64(),
+        virtual_time.as_secs_f64() / wall.as_secs_f64()
+    );
+}
+
+#[test]
+fn ethercat_timeout_after_silence_then_recovery_through_ethercrab() {
+    use semdyn::bus::arm::BusError;
+    use semdyn::youbot::ErrorFlags;
+    for firmware in [JointFirmware::V148, JointFirmware::V200] {
+        // Folded at the stops: with the motors off the arm rests there.
+        let (mut arm, sim) = stack(ArmConfig::new(firmware).initialized());
+        for _ in 0..5 {
+            let _ = arm.cycle(&STOP).expect("cycle");
+        }
+        assert!(arm.recover().expect("nothing to recover").is_empty());
+        // 150 ms without process data: parameter 90 (100 ms) and the SM watchdog
+        // (100 ms) both expire.
+        sim.lock()
+            .expect("sim")
+            .advance(Duration::from_millis(150))
+            .expect("advance");
+        let flags = arm
+            .get_parameter(2, axis::ERROR_AND_STATUS)
+            .expect("GAP 156 works in SAFE-OP");
+        assert!(
+            ErrorFlags::from_bits(flags as u32).contains(ErrorFlags::ETHERCAT_TIMEOUT),
+            "{flags:#x}"
+        );
+        match arm.cycle(&STOP) {
+            Err(BusError::DeviceState { device, state }) => {
+                assert_eq!(device, "joint 1");
+                assert!(state.contains("SafeOp"), "{state}");
+            }
+            other => panic!("{other:?}"),
+        }
+        let recovery = arm.recover().expect("recovery");
+        assert_eq!(recovery.timeouts_cleared, vec![1, 2, 3, 4, 5]);
+        let devices: Vec<&str> = recovery.devices.iter().map(|d| d.device.as_str()).collect();
+        assert_eq!(
+            devices,
+            ["joint 1", "joint 2", "joint 3", "joint 4", "joint 5"]
+        );
+        assert!(
+            recovery
+                .devices
+                .iter()
+                .all(|d| d.state == "SAFE-OP" && d.code == 0x001B),
+            "{recovery:?}"
+        );
+        // Back in OP, the flag gone, and the joints obey again.
+        let mut s = arm.cycle(&STOP).expect("cycle after recovery");
+        for _ in 0..2 {
+            s = arm.cycle(&STOP).expect("cycle after recovery");
+        }
+        assert!(
+            s.joints
+                .iter()
+                .all(|j| !j.flags.contains(ErrorFlags::ETHERCAT_TIMEOUT)),
+            "{s:?}"
+        );
+        let target = s.joints[3].position + 0.2;
+        let mut cmd = STOP;
+        cmd[3] = JointCommand::Position(target);
+        for _ in 0..600 {
+            s = arm.cycle(&cmd).expect("cycle");
+        }
+        assert!(
+            (s.joints[3].position - target).abs() < 0.01,
+            "{firmware:?}: {} vs {target}",
+            s.joints[3].position
+        );
+        assert!(arm.recover().expect("nothing left").is_empty());
+        // Closing stops the motors and takes every device to INIT.
+        arm.close().expect("close");
+        let sim = sim.lock().expect("sim");
+        for d in sim.segment().devices() {
+            assert_eq!(d.al_status().state, AlState::Init, "{d:?}");
+        }
+    }
+}
+
+#[test]
+fn calibration_homes_every_joint_against_its_stop() {
+    use semdyn::bus::calibration::{CalibrationOptions, calibrate, is_calibrated};
+    // 0.1 rad off every stop; encoders reading anything at power-on.
+    let offsets = [5000, -3000, 777, 12_345, -4242];
+    let mut config = ArmConfig::new(JointFirmware::V200)
+        .pose(RawAngles::try_new([0.1, 0.1, -0.1, 0.1, 0.1]).expect("pose"))
+        .initialized();
+    for (j, offset) in config.joints.iter_mut().zip(offsets) {
+        j.encoder_offset = offset;
+    }
+    let (mut arm, sim) = stack(config);
+    assert_eq!(is_calibrated(&mut arm).expect("marks"), [false; 5]);
+    let options = CalibrationOptions {
+        speed: 0.5,
+        ..CalibrationOptions::default()
+    };
+    let done = calibrate(&mut arm, &options).expect("calibrated");
+    assert_eq!(done.joints.len(), 5);
+    for (j, offset) in done.joints.iter().zip(offsets) {
+        // The stop is where the old encoder read its power-on offset (raw angle 0),
+        // found by a current above the threshold, not before.
+        assert!((j.ticks_at_stop - offset).abs() <= 2, "{j:?}");
+        assert!(
+            j.current_at_stop.abs() > options.stop_current[j.joint - 1],
+            "{j:?}"
+        );
+    }
+    assert_eq!(is_calibrated(&mut arm).expect("marks"), [true; 5]);
+    let hold = [JointCommand::Velocity(0.0); 5];
+    let _ = arm.cycle(&hold).expect("cycle");
+    let s = arm.cycle(&hold).expect("cycle");
+    let plant = sim.lock().expect("sim").positions();
+    for (k, (j, p)) in s.joints.iter().zip(plant).enumerate() {
+        assert!(
+            (j.position - p).abs() < 1e-3,
+            "joint {}: the bus reads {} rad, the plant is at {p} rad",
+            k + 1,
+            j.position,
+        );
+    }
+}
