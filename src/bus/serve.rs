@@ -4,7 +4,7 @@
 
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use super::io_loop::Wire;
 use crate::sim::Emulated;
@@ -21,20 +21,53 @@ pub struct ServeStats {
     pub dropped: AtomicU64,
 }
 
+/// What moves the served segment's virtual time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Clock {
+    /// The wall clock: between frames the segment advances by the time that passed,
+    /// so a master that falls silent meets the watchdogs and the joints' EtherCAT
+    /// timeout as on the real arm.
+    Wall,
+    /// Only the frames (the emulation's own rule, e.g.
+    /// [`ArmConfig::time_per_cycle`](crate::sim::ArmConfig::time_per_cycle)):
+    /// deterministic, independent of the machine's speed.
+    Frames,
+}
+
 /// Answers every EtherCAT frame arriving on `wire` with the segment's reply until
-/// `stop` is set; `idle` is how long it waits for a frame at a time. A wire error
-/// ends the loop with it.
+/// `stop` is set; `idle` is how long it waits for a frame at a time. With
+/// [`Clock::Wall`] the segment is advanced after each reply and while idle (the
+/// reply is not delayed by the simulation). A wire error, or an emulation that
+/// cannot go on, ends the loop with it.
 pub fn serve<W: Wire, E: Emulated>(
     wire: &mut W,
     segment: &Arc<Mutex<E>>,
     stop: &AtomicBool,
     idle: Duration,
+    clock: Clock,
     stats: &ServeStats,
 ) -> std::io::Result<()> {
     let mut buf = vec![0u8; 1600];
+    let lock = || {
+        segment
+            .lock()
+            .map_err(|_| std::io::Error::other("the emulated segment's lock is poisoned"))
+    };
+    let mut last = Instant::now();
+    let mut follow_wall = |segment: &mut E| -> std::io::Result<()> {
+        if clock == Clock::Wall {
+            let now = Instant::now();
+            segment
+                .advance(now - last)
+                .map_err(|e| std::io::Error::other(format!("the emulation stopped: {e}")))?;
+            last = now;
+        }
+        Ok(())
+    };
     while !stop.load(Ordering::Relaxed) {
         let Some(n) = wire.receive(&mut buf)? else {
             wire.idle(idle);
+            follow_wall(&mut *lock()?)?;
             continue;
         };
         let frame = &mut buf[..n];
@@ -43,10 +76,8 @@ pub fn serve<W: Wire, E: Emulated>(
         if frame.len() > 6 && frame[6] & 0x02 != 0 {
             continue;
         }
-        let reply = segment
-            .lock()
-            .map_err(|_| std::io::Error::other("the emulated segment's lock is poisoned"))?
-            .process_frame(frame);
+        let mut emulated = lock()?;
+        let reply = emulated.process_frame(frame);
         match reply {
             Ok(Reply::Returned) => {
                 wire.send(frame)?;
@@ -59,6 +90,7 @@ pub fn serve<W: Wire, E: Emulated>(
                 let _ = stats.malformed.fetch_add(1, Ordering::Relaxed);
             }
         }
+        follow_wall(&mut emulated)?;
     }
     Ok(())
 }

@@ -1,5 +1,6 @@
-//! `semdyn emulate --iface IF`: the emulated youBot segment served on a network
-//! interface (a veth end), until interrupted.
+//! `semdyn emulate --iface IF`: the emulated youBot arm (five joint firmware models
+//! over the store model's dynamics) served on a network interface (a veth end),
+//! until interrupted.
 
 use std::io::Write;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -7,9 +8,11 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use semdyn::bus::raw_socket::RawSocket;
-use semdyn::bus::serve::{ServeStats, serve};
+use semdyn::bus::serve::{Clock, ServeStats, serve};
 use semdyn::sim::esc::sii::youbot::JointFirmware;
-use semdyn::sim::esc::{NoFirmware, Segment};
+use semdyn::sim::{ArmConfig, YoubotArm};
+use semdyn::youbot::RawAngles;
+use semdyn::youbot::angles::CandleOffsets;
 
 use super::CliError;
 
@@ -24,18 +27,70 @@ pub enum FirmwareChoice {
     V200,
 }
 
-pub fn run(
-    iface: &str,
-    firmware: FirmwareChoice,
-    seconds: Option<u64>,
-    out: &mut dyn Write,
-) -> Result<u8, CliError> {
+/// The pose the emulated arm starts in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum PoseChoice {
+    /// Folded at the stops (raw angles 0), as after calibration at power-off.
+    Folded,
+    /// Straight up (the quick-reference candle offsets).
+    Candle,
+}
+
+/// What moves the emulated arm's time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ClockChoice {
+    /// The wall clock, as the real arm (a silent master trips the timeouts).
+    Wall,
+    /// One millisecond per process-data frame: deterministic, whatever the speed.
+    Frames,
+}
+
+/// How the emulated arm is served.
+#[derive(Clone, Copy, Debug)]
+pub struct EmulateArgs<'a> {
+    /// The interface.
+    pub iface: &'a str,
+    /// The joints' firmware.
+    pub firmware: FirmwareChoice,
+    /// Stop after this many seconds.
+    pub seconds: Option<u64>,
+    /// The starting pose.
+    pub pose: PoseChoice,
+    /// Joints start commutated.
+    pub commutated: bool,
+    /// The clock.
+    pub clock: ClockChoice,
+}
+
+pub fn run(args: EmulateArgs<'_>, out: &mut dyn Write) -> Result<u8, CliError> {
+    let EmulateArgs {
+        iface,
+        firmware,
+        seconds,
+        pose,
+        commutated,
+        clock,
+    } = args;
     let firmware = match firmware {
         FirmwareChoice::V148 => JointFirmware::V148,
         FirmwareChoice::V200 => JointFirmware::V200,
     };
-    let segment = Segment::youbot_arm(firmware, |_| Box::new(NoFirmware))
-        .map_err(|e| CliError::Device(format!("the emulated arm: {e}")))?;
+    let mut config = ArmConfig::new(firmware).pose(match pose {
+        PoseChoice::Folded => RawAngles::folded(),
+        PoseChoice::Candle => RawAngles::candle(&CandleOffsets::quick_reference()),
+    });
+    if commutated {
+        config = config.initialized();
+    }
+    let clock = match clock {
+        ClockChoice::Wall => Clock::Wall,
+        ClockChoice::Frames => {
+            config = config.time_per_cycle(Duration::from_millis(1));
+            Clock::Frames
+        }
+    };
+    let segment =
+        YoubotArm::new(config).map_err(|e| CliError::Device(format!("the emulated arm: {e}")))?;
     let segment = Arc::new(Mutex::new(segment));
     let mut wire = RawSocket::open(iface).map_err(|e| {
         CliError::Device(format!(
@@ -44,7 +99,7 @@ pub fn run(
     })?;
     writeln!(
         out,
-        "semdyn emulate: youBot arm (power board + 5 joints, firmware {firmware:?}) on {iface}"
+        "semdyn emulate: youBot arm (power board + 5 joints, firmware {firmware:?}, {pose:?}, {clock:?} clock) on {iface}"
     )?;
     out.flush()?;
     let stop = Arc::new(AtomicBool::new(false));
@@ -62,6 +117,7 @@ pub fn run(
         &segment,
         &stop,
         Duration::from_micros(100),
+        clock,
         &stats,
     )
     .map_err(|e| CliError::Device(format!("{iface}: {e}")))?;

@@ -129,6 +129,16 @@ pub enum Command {
         /// Stop after this many seconds (default: run until killed).
         #[arg(long)]
         seconds: Option<u64>,
+        /// The pose the arm starts in.
+        #[arg(long, value_enum, default_value_t = emulate::PoseChoice::Folded)]
+        pose: emulate::PoseChoice,
+        /// Start with every joint's commutation initialised (as after a previous
+        /// session), instead of as after power-on.
+        #[arg(long)]
+        commutated: bool,
+        /// What moves the arm's time: the wall clock, or 1 ms per process-data frame.
+        #[arg(long, value_enum, default_value_t = emulate::ClockChoice::Wall)]
+        clock: emulate::ClockChoice,
     },
     /// Convert a model between formats (through the canonical model).
     Convert {
@@ -311,7 +321,20 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
             iface,
             firmware,
             seconds,
-        } => emulate::run(&iface, firmware, seconds, out),
+            pose,
+            commutated,
+            clock,
+        } => emulate::run(
+            emulate::EmulateArgs {
+                iface: &iface,
+                firmware,
+                seconds,
+                pose,
+                commutated,
+                clock,
+            },
+            out,
+        ),
         Command::Convert {
             model,
             to,

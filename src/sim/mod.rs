@@ -19,17 +19,32 @@ pub mod youbot_segment;
 pub trait Emulated: Send {
     /// Processes one frame in place; see [`esc::Segment::process_frame`].
     fn process_frame(&mut self, frame: &mut [u8]) -> Result<esc::Reply, esc::FrameError>;
+    /// Moves virtual time by `dt` (a served segment follows the wall clock this way).
+    ///
+    /// # Errors
+    /// [`SimError`] if the emulation cannot go on (the plant's state went
+    /// non-finite).
+    fn advance(&mut self, dt: std::time::Duration) -> Result<(), SimError>;
 }
 
 impl Emulated for esc::Segment {
     fn process_frame(&mut self, frame: &mut [u8]) -> Result<esc::Reply, esc::FrameError> {
         esc::Segment::process_frame(self, frame)
     }
+
+    fn advance(&mut self, dt: std::time::Duration) -> Result<(), SimError> {
+        esc::Segment::advance(self, dt);
+        Ok(())
+    }
 }
 
 impl Emulated for YoubotArm {
     fn process_frame(&mut self, frame: &mut [u8]) -> Result<esc::Reply, esc::FrameError> {
         YoubotArm::process_frame(self, frame)
+    }
+
+    fn advance(&mut self, dt: std::time::Duration) -> Result<(), SimError> {
+        YoubotArm::advance(self, dt)
     }
 }
 
