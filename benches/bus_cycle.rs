@@ -55,7 +55,7 @@ fn cycle(c: &mut Criterion) {
 
 fn bring_up(c: &mut Criterion) {
     let mut group = c.benchmark_group("bring_up");
-    group.sample_size(10);
+    let _ = group.sample_size(10);
     for (name, firmware) in [
         ("fw1.48", JointFirmware::V148),
         ("fw2.00", JointFirmware::V200),
