@@ -34,6 +34,7 @@ struct StandIn {
     flags: Arc<Mutex<ErrorFlags>>,
     jump: Arc<Mutex<i32>>,
     initialising: u32,
+    initialise_requested: bool,
 }
 
 impl Firmware for StandIn {
@@ -44,15 +45,19 @@ impl Firmware for StandIn {
                     self.position += (o.value - self.position).clamp(-1000, 1000)
                 }
                 ControllerMode::Velocity => self.position += 10 * o.value.signum(),
-                // Commutation initialisation takes three cycles here.
-                ControllerMode::Initialize => {
-                    self.initialising += 1;
-                    if self.initialising >= 3 {
-                        let mut f = self.flags.lock().expect("flags");
-                        *f |= ErrorFlags::MODULE_INITIALIZED;
-                    }
-                }
                 _ => {}
+            }
+            // Commutation initialisation takes three cycles here: in mode 7, in
+            // velocity mode on fw 2.00, or after SAP 15 := 1 (fw 1.48).
+            if self.initialise_requested
+                || o.mode == ControllerMode::Initialize
+                || (o.mode == ControllerMode::Velocity && self.layout == Layout::V2_00)
+            {
+                self.initialising += 1;
+                if self.initialising >= 3 {
+                    let mut f = self.flags.lock().expect("flags");
+                    *f |= ErrorFlags::MODULE_INITIALIZED;
+                }
             }
         }
         self.position += std::mem::take(&mut *self.jump.lock().expect("jump"));
@@ -82,6 +87,9 @@ impl Firmware for StandIn {
                 None => (TmclStatus::WrongType, 0),
             },
             Command::SetAxisParameter => {
+                if r.type_number == axis::INITIALIZE_JOINT && r.value == 1 {
+                    self.initialise_requested = true;
+                }
                 let _ = self.parameters.insert(r.type_number, r.value);
                 (TmclStatus::Ok, r.value)
             }
@@ -117,6 +125,7 @@ fn rig(firmware: JointFirmware) -> Rig {
                 flags: Arc::clone(&f[i - 1]),
                 jump: Arc::clone(&j[i - 1]),
                 initialising: 0,
+                initialise_requested: false,
             })
         })
         .expect("the arm"),

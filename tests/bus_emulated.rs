@@ -26,6 +26,7 @@ fn bring_up(firmware: JointFirmware, input_len: usize) {
         rx,
         InProcess::new(Arc::clone(&segment)),
         Duration::from_micros(100),
+        Duration::ZERO,
     )
     .expect("io thread");
     let md = MainDevice::new(pdu_loop, Timeouts::default(), MainDeviceConfig::default());

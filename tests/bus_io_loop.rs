@@ -56,7 +56,7 @@ fn master(wire: Answer) -> (MainDevice<'static>, IoLoop<Answer>) {
     let storage: &'static PduStorage<8, { PduStorage::element_size(64) }> =
         Box::leak(Box::new(PduStorage::new()));
     let (tx, rx, pdu_loop) = storage.try_split().expect("a fresh storage splits");
-    let io = IoLoop::spawn(tx, rx, wire, Duration::from_millis(1)).expect("thread");
+    let io = IoLoop::spawn(tx, rx, wire, Duration::from_millis(1), Duration::ZERO).expect("thread");
     let md = MainDevice::new(
         pdu_loop,
         Timeouts {

@@ -7,15 +7,15 @@
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use semdyn::bus::arm::{ArmBus, JointCommand};
-use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
+use semdyn::bus::arm::{ArmBus, BusError, JointCommand};
+use semdyn::bus::ethercat::{BringUpOptions, Commutation, EthercatArm};
 use semdyn::bus::in_process::InProcess;
 use semdyn::sim::esc::AlState;
 use semdyn::sim::esc::sii::youbot::JointFirmware;
 use semdyn::sim::{ArmConfig, YoubotArm};
 use semdyn::youbot::RawAngles;
 use semdyn::youbot::angles::CandleOffsets;
-use semdyn::youbot::tmcl::axis;
+use semdyn::youbot::tmcl::{TmclError, TmclStatus, axis};
 
 fn stack(config: ArmConfig) -> (EthercatArm<InProcess<YoubotArm>>, Arc<Mutex<YoubotArm>>) {
     let sim = Arc::new(Mutex::new(
@@ -43,7 +43,19 @@ fn bring_up_tmcl_and_commutation_through_ethercrab() {
     let (mut arm, _sim) = stack(ArmConfig::new(JointFirmware::V200).pose(candle()));
     let v = arm.firmware_version(1).expect("version");
     assert_eq!((v.controller_type(), v.version()), (1610, "2.00"));
-    // Protected parameters need the approval first (SAP 248).
+    // Protected parameters need the approval first (SAP 248): refused without it,
+    // with the module's status as a typed error naming the joint.
+    match arm.set_parameter(2, axis::MAXIMUM_MOTOR_CURRENT, 3000) {
+        Err(BusError::Tmcl {
+            joint: 2,
+            error:
+                TmclError::Refused {
+                    status: TmclStatus::PasswordProtected,
+                    ..
+                },
+        }) => {}
+        other => panic!("{other:?}"),
+    }
     arm.set_parameter(2, axis::APPROVE_PROTECTED_PARAMETERS, 1)
         .expect("approval");
     arm.set_parameter(2, axis::MAXIMUM_MOTOR_CURRENT, 3000)
@@ -53,9 +65,25 @@ fn bring_up_tmcl_and_commutation_through_ethercrab() {
             .expect("GAP"),
         3000
     );
-    // Commutation initialisation takes virtual time: 200 ms of 1 ms cycles.
-    let cycles = arm.initialise_commutation(1000).expect("initialised");
-    assert!((150..400).contains(&cycles), "{cycles} cycles");
+    // Commutation initialisation takes virtual time: 200 ms of 1 ms cycles once
+    // started. youbot_driver's way on fw 2.00 starts it when the motor turns at
+    // speed in velocity mode, which takes the velocity loop a while against the
+    // joints' static friction.
+    let cycles = arm.initialise_commutation(5000).expect("initialised");
+    assert!((200..3000).contains(&cycles), "{cycles} cycles");
+    for (firmware, method) in [
+        (JointFirmware::V148, Commutation::Driver),
+        (JointFirmware::V200, Commutation::InitializeMode),
+    ] {
+        let (mut arm, _sim) = stack(ArmConfig::new(firmware).pose(candle()));
+        let cycles = arm
+            .initialise_commutation_with(method, 1000)
+            .expect("initialised");
+        assert!(
+            (150..400).contains(&cycles),
+            "{firmware:?} {method:?}: {cycles} cycles"
+        );
+    }
 }
 
 #[test]
@@ -116,6 +144,51 @@ fn a_current_step_and_position_mode_seen_through_the_bus() {
 }
 
 #[test]
+fn velocity_and_torque_modes_through_the_offsets_and_signs() {
+    let (mut arm, sim) = stack(
+        ArmConfig::new(JointFirmware::V200)
+            .pose(candle())
+            .initialized(),
+    );
+    let _ = arm.cycle(&STOP).expect("cycle");
+    let s = arm.cycle(&STOP).expect("cycle");
+    let start = s.joints.map(|j| j.position);
+    // Every joint held where it is, then J1 (inverted in the driver) turned at
+    // +0.2 rad/s and J4 (inverted) driven with +0.5 N·m: both must go the
+    // raw-positive way, and the bus must read what the plant does.
+    let mut cmd: [JointCommand; 5] = start.map(JointCommand::Position);
+    cmd[0] = JointCommand::Velocity(0.2);
+    cmd[3] = JointCommand::Torque(0.5);
+    let mut s = s;
+    for _ in 0..150 {
+        s = arm.cycle(&cmd).expect("cycle");
+    }
+    assert!(
+        (s.joints[0].velocity - 0.2).abs() < 0.02,
+        "J1 turns at {} rad/s",
+        s.joints[0].velocity
+    );
+    assert!(s.joints[0].position > start[0] + 0.02, "{:?}", s.joints[0]);
+    // ±3 mA of reading noise is ±0.011 N·m on J4.
+    assert!(
+        (s.joints[3].torque - 0.5).abs() < 0.015,
+        "J4 torque {}",
+        s.joints[3].torque
+    );
+    assert!(s.joints[3].position > start[3] + 0.01, "{:?}", s.joints[3]);
+    let plant = sim.lock().expect("sim").positions();
+    for k in [0, 3] {
+        assert!(
+            (plant[k] - s.joints[k].position).abs() < 0.05,
+            "joint {}: plant {} vs bus {}",
+            k + 1,
+            plant[k],
+            s.joints[k].position
+        );
+    }
+}
+
+#[test]
 fn emulator_throughput_in_virtual_cycles_per_second() {
     let (mut arm, sim) = stack(
         ArmConfig::new(JointFirmware::V200)
@@ -140,7 +213,6 @@ fn emulator_throughput_in_virtual_cycles_per_second() {
 
 #[test]
 fn ethercat_timeout_after_silence_then_recovery_through_ethercrab() {
-    use semdyn::bus::arm::BusError;
     use semdyn::youbot::ErrorFlags;
     for firmware in [JointFirmware::V148, JointFirmware::V200] {
         // Folded at the stops: with the motors off the arm rests there.

@@ -25,13 +25,13 @@ use ethercrab::subdevice_group::Op;
 use ethercrab::{
     Command, DefaultLock, MainDevice, MainDeviceConfig, PduStorage, SubDeviceGroup, Timeouts,
 };
-use futures_lite::future::block_on;
 
 use super::arm::{
     ArmBus, ArmState, BusError, DeviceFault, JOINT_MODULE_NAMES, JOINTS, JointCommand, JointState,
     POWER_BOARD_NAMES, Recovery, device_name,
 };
 use super::io_loop::{IoLoop, Wire};
+use super::spin;
 use crate::youbot::modes::ControllerMode;
 use crate::youbot::pdo::{Firmware, JointOutputs, OUTPUT_LEN, decode_inputs};
 use crate::youbot::tmcl::{Command as Tmcl, FirmwareVersion, TmclReply, TmclRequest};
@@ -101,6 +101,10 @@ pub struct BringUpOptions {
     /// a velocity fast enough to move its encoder by two ticks in a cycle and yet
     /// repeats its inputs is stale at once.
     pub stale_cycles: u32,
+    /// How long the master spins waiting for a reply before it parks the thread
+    /// ([`super::spin`]); also the I/O thread's spin before it idles. Default
+    /// 200 µs; zero parks at once.
+    pub spin: Duration,
 }
 
 impl Default for BringUpOptions {
@@ -112,9 +116,24 @@ impl Default for BringUpOptions {
             cycle_period: Duration::from_millis(1),
             max_joint_rate: [3.531, 3.531, 5.73, 11.29, 11.57],
             stale_cycles: 50,
+            spin: Duration::from_micros(200),
         }
     }
 }
+
+/// How [`EthercatArm::initialise_commutation_with`] initialises the commutation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Commutation {
+    /// As youbot_driver does it (FACTS §5): the EtherCAT-timeout flag cleared on
+    /// every joint (SAP 158); then on firmware 1.48 SAP 15 := 1 on each joint, on
+    /// 2.00 100 motor rpm in velocity mode, until the joint reports "initialised".
+    Driver,
+    /// Controller mode 7 (INITIALIZE, FACTS §3.2) until the flag shows.
+    InitializeMode,
+}
+
+/// The motor speed youbot_driver turns a fw-2.00 joint at to commutate \[rpm\].
+const DRIVER_INIT_RPM: i32 = 100;
 
 /// One joint module: its station address, mailbox windows and unit conversions.
 #[derive(Clone, Copy, Debug)]
@@ -169,7 +188,7 @@ impl<W: Wire + 'static> EthercatArm<W> {
         let (tx, rx, pdu_loop) = storage
             .try_split()
             .map_err(|()| BusError::Ethercat("the frame storage was already split".into()))?;
-        let io = IoLoop::spawn(tx, rx, wire, options.idle)
+        let io = IoLoop::spawn(tx, rx, wire, options.idle, options.spin)
             .map_err(|e| BusError::Ethercat(format!("cannot start the I/O thread: {e}")))?;
         let md = MainDevice::new(
             pdu_loop,
@@ -180,8 +199,10 @@ impl<W: Wire + 'static> EthercatArm<W> {
             MainDeviceConfig::default(),
         );
         let start = Instant::now();
-        let group =
-            block_on(md.init_single_group::<MAX_DEVICES, MAX_PDI>(ethercrab::std::ethercat_now))?;
+        let group = spin::block_on(
+            md.init_single_group::<MAX_DEVICES, MAX_PDI>(ethercrab::std::ethercat_now),
+            options.spin,
+        )?;
         let found: Vec<String> = group.iter(&md).map(|sd| sd.name().to_string()).collect();
         let is = |name: &str, names: &[&str]| names.contains(&name);
         if found.len() != 1 + JOINTS
@@ -194,7 +215,10 @@ impl<W: Wire + 'static> EthercatArm<W> {
         for (k, sd) in group.iter(&md).skip(1).enumerate() {
             let address = sd.configured_address();
             let sm = |n: u16| -> Result<(u16, u16), BusError> {
-                let r: [u8; 4] = block_on(Command::fprd(address, SM_BASE + 8 * n).receive(&md))?;
+                let r: [u8; 4] = spin::block_on(
+                    Command::fprd(address, SM_BASE + 8 * n).receive(&md),
+                    options.spin,
+                )?;
                 Ok((
                     u16::from_le_bytes([r[0], r[1]]),
                     u16::from_le_bytes([r[2], r[3]]),
@@ -207,7 +231,7 @@ impl<W: Wire + 'static> EthercatArm<W> {
                 drive: JointDrive::ARM[k],
             });
         }
-        let group = block_on(group.into_op(&md))?;
+        let group = spin::block_on(group.into_op(&md), options.spin)?;
         let bring_up_time = start.elapsed();
         // The layout from each joint's input size, one firmware for all.
         let mut firmware = None;
@@ -259,32 +283,65 @@ impl<W: Wire + 'static> EthercatArm<W> {
         })
     }
 
-    /// Initialises the commutation of every joint that does not report it done
-    /// (controller mode initialise, FACTS §3.2, ETHERCAT.md §5: needed before current
-    /// control), the others held stopped, cycling until all report "initialised"
-    /// (flag 0x8000) or `max_cycles` have passed. Returns the cycles it took. The
-    /// joints may move during initialisation, so this is an explicit step, never
-    /// done by bring-up.
+    /// Initialises the commutation of every joint that does not report it done, as
+    /// youbot_driver does ([`Commutation::Driver`]). See
+    /// [`initialise_commutation_with`](Self::initialise_commutation_with).
     pub fn initialise_commutation(&mut self, max_cycles: usize) -> Result<usize, BusError> {
+        self.initialise_commutation_with(Commutation::Driver, max_cycles)
+    }
+
+    /// Initialises the commutation of every joint that does not report it done
+    /// (needed before current control, FACTS §3.2, §5), the others held stopped,
+    /// cycling until all report "initialised" (flag 0x8000) or `max_cycles` have
+    /// passed. Returns the cycles it took. The joints may move during
+    /// initialisation, so this is an explicit step, never done by bring-up.
+    pub fn initialise_commutation_with(
+        &mut self,
+        method: Commutation,
+        max_cycles: usize,
+    ) -> Result<usize, BusError> {
+        use crate::youbot::tmcl::axis;
         let initialised = crate::youbot::flags::ErrorFlags::MODULE_INITIALIZED;
-        let mut state = self.cycle(&[JointCommand::Stop; JOINTS])?;
-        for k in 0..max_cycles {
-            let pending: Vec<usize> = (0..JOINTS)
+        if method == Commutation::Driver {
+            // youbot_driver clears the EtherCAT-timeout flag first.
+            for joint in 1..=JOINTS {
+                self.set_parameter(joint, axis::CLEAR_MOTOR_CONTROLLER_TIMEOUT_FLAG, 1)?;
+            }
+        }
+        let stop = [JointCommand::Stop; JOINTS];
+        // Two exchanges: right after bring-up the first reads inputs not yet written.
+        let _ = self.cycle(&stop)?;
+        let mut state = self.cycle(&stop)?;
+        let pending = |state: &ArmState| -> Vec<usize> {
+            (0..JOINTS)
                 .filter(|&j| !state.joints[j].flags.contains(initialised))
-                .collect();
-            if pending.is_empty() {
-                let _ = self.cycle(&[JointCommand::Stop; JOINTS])?;
+                .collect()
+        };
+        if method == Commutation::Driver && self.firmware == Firmware::V1_48 {
+            for j in pending(&state) {
+                self.set_parameter(j + 1, axis::INITIALIZE_JOINT, 1)?;
+            }
+        }
+        for k in 0..max_cycles {
+            let waiting = pending(&state);
+            if waiting.is_empty() {
+                let _ = self.cycle(&stop)?;
                 return Ok(k);
             }
-            let mut commands = [JointCommand::Stop; JOINTS];
-            for j in pending {
-                commands[j] = JointCommand::Initialise;
+            let mut commands = stop;
+            for j in waiting {
+                commands[j] = match (method, self.firmware) {
+                    (Commutation::InitializeMode, _) => JointCommand::Initialise,
+                    (Commutation::Driver, Firmware::V1_48) => JointCommand::Stop,
+                    // 100 motor rpm in velocity mode until the flag shows.
+                    (Commutation::Driver, Firmware::V2_00) => JointCommand::Velocity(
+                        self.joints[j].drive.rpm_to_rad_per_s(DRIVER_INIT_RPM),
+                    ),
+                };
             }
             state = self.cycle(&commands)?;
         }
-        let joint = (0..JOINTS)
-            .find(|&j| !state.joints[j].flags.contains(initialised))
-            .map_or(1, |j| j + 1);
+        let joint = pending(&state).first().map_or(1, |j| j + 1);
         Err(BusError::NotInitialised {
             joint,
             cycles: max_cycles,
@@ -293,7 +350,10 @@ impl<W: Wire + 'static> EthercatArm<W> {
 
     /// The AL status register of the device at `address`: state and error bit.
     fn al_status(&self, address: u16) -> Result<(u16, bool), BusError> {
-        let status: u16 = block_on(Command::fprd(address, AL_STATUS).receive(&self.md))?;
+        let status: u16 = spin::block_on(
+            Command::fprd(address, AL_STATUS).receive(&self.md),
+            self.options.spin,
+        )?;
         Ok((status & 0x0F, status & 0x10 != 0))
     }
 
@@ -305,7 +365,10 @@ impl<W: Wire + 'static> EthercatArm<W> {
         if state == AL_OP && !error {
             return Ok(None);
         }
-        let code: u16 = block_on(Command::fprd(address, AL_STATUS_CODE).receive(&self.md))?;
+        let code: u16 = spin::block_on(
+            Command::fprd(address, AL_STATUS_CODE).receive(&self.md),
+            self.options.spin,
+        )?;
         let fault = DeviceFault {
             device: device_name(k),
             state: al_state_name(state),
@@ -324,7 +387,10 @@ impl<W: Wire + 'static> EthercatArm<W> {
                 AL_SAFE_OP | AL_OP => AL_OP,
                 _ => return Err(refused(state, code)),
             };
-            block_on(Command::fpwr(address, AL_CONTROL).send(&self.md, next | AL_ACK))?;
+            spin::block_on(
+                Command::fpwr(address, AL_CONTROL).send(&self.md, next | AL_ACK),
+                self.options.spin,
+            )?;
             let deadline = Instant::now() + STATE_CHANGE_TIMEOUT;
             let (now, error) = loop {
                 let (now, error) = self.al_status(address)?;
@@ -334,7 +400,10 @@ impl<W: Wire + 'static> EthercatArm<W> {
                 std::thread::sleep(Duration::from_millis(1));
             };
             if error || now != next {
-                let code: u16 = block_on(Command::fprd(address, AL_STATUS_CODE).receive(&self.md))?;
+                let code: u16 = spin::block_on(
+                    Command::fprd(address, AL_STATUS_CODE).receive(&self.md),
+                    self.options.spin,
+                )?;
                 return Err(refused(now, code));
             }
             if now == AL_OP {
@@ -350,7 +419,7 @@ impl<W: Wire + 'static> EthercatArm<W> {
         for sd in self.group.iter(&self.md).skip(1) {
             sd.io_raw_mut().outputs()[..OUTPUT_LEN].copy_from_slice(&stop);
         }
-        let _ = block_on(self.group.tx_rx(&self.md))?;
+        let _ = spin::block_on(self.group.tx_rx(&self.md), self.options.spin)?;
         Ok(())
     }
 
@@ -389,16 +458,21 @@ impl<W: Wire + 'static> EthercatArm<W> {
         request.encode(&mut out).map_err(tmcl)?;
         // The whole SM0 written: its last byte hands the request to the firmware; WKC
         // 0 means the mailbox was still full.
-        let _ = block_on(
+        let _ = spin::block_on(
             Command::fpwr(m.address, m.mailbox_out.0).send_receive_slice(&self.md, &out[..]),
+            self.options.spin,
         )?;
         let status = SM_BASE + 8 + 5;
         for _ in 0..MAILBOX_POLLS {
-            let s: u8 = block_on(Command::fprd(m.address, status).receive(&self.md))?;
+            let s: u8 = spin::block_on(
+                Command::fprd(m.address, status).receive(&self.md),
+                self.options.spin,
+            )?;
             if s & 0x08 != 0 {
-                let reply = block_on(
+                let reply = spin::block_on(
                     Command::fprd(m.address, m.mailbox_in.0)
                         .receive_slice(&self.md, m.mailbox_in.1),
+                    self.options.spin,
                 )?;
                 return Ok(reply.to_vec());
             }
@@ -516,7 +590,7 @@ impl<W: Wire + 'static> ArmBus for EthercatArm<W> {
             sd.io_raw_mut().outputs()[..OUTPUT_LEN].copy_from_slice(&o.to_bytes());
         }
         let t = Instant::now();
-        let r = block_on(self.group.tx_rx(&self.md))?;
+        let r = spin::block_on(self.group.tx_rx(&self.md), self.options.spin)?;
         let round_trip = t.elapsed();
         // A device out of OP first: it also lowers the working counter, and this
         // names it.
@@ -620,7 +694,10 @@ impl<W: Wire + 'static> ArmBus for EthercatArm<W> {
         self.stop_exchange()?;
         // Down to INIT is always allowed (from any state, acknowledging any error):
         // one broadcast write, then every device checked.
-        block_on(Command::bwr(AL_CONTROL).send(&self.md, AL_INIT | AL_ACK))?;
+        spin::block_on(
+            Command::bwr(AL_CONTROL).send(&self.md, AL_INIT | AL_ACK),
+            self.options.spin,
+        )?;
         let addresses: Vec<u16> = self
             .group
             .iter(&self.md)
@@ -634,8 +711,10 @@ impl<W: Wire + 'static> ArmBus for EthercatArm<W> {
                     break;
                 }
                 if Instant::now() > deadline {
-                    let code: u16 =
-                        block_on(Command::fprd(address, AL_STATUS_CODE).receive(&self.md))?;
+                    let code: u16 = spin::block_on(
+                        Command::fprd(address, AL_STATUS_CODE).receive(&self.md),
+                        self.options.spin,
+                    )?;
                     return Err(BusError::Shutdown {
                         device: device_name(k),
                         state: al_state_name(state),

@@ -97,20 +97,23 @@ impl<W: Wire> std::fmt::Debug for IoLoop<W> {
 }
 
 impl<W: Wire + 'static> IoLoop<W> {
-    /// Starts the loop on its own thread. `idle` is how long it waits when there is
-    /// nothing to send or receive (it is woken early when ethercrab queues a frame).
+    /// Starts the loop on its own thread. With nothing to send or receive it keeps
+    /// polling for `spin` after the last work (a parked thread takes tens of
+    /// microseconds to wake), then waits `idle` at a time (it is woken early when
+    /// ethercrab queues a frame).
     pub fn spawn(
         tx: PduTx<'static>,
         rx: PduRx<'static>,
         wire: W,
         idle: Duration,
+        spin: Duration,
     ) -> std::io::Result<IoLoop<W>> {
         let stats = Arc::new(IoStats::default());
         let stop = Arc::new(AtomicBool::new(false));
         let (s, halt) = (Arc::clone(&stats), Arc::clone(&stop));
         let thread = thread::Builder::new()
             .name("semdyn-ethercat-io".into())
-            .spawn(move || run(tx, rx, wire, &s, &halt, idle))?;
+            .spawn(move || run(tx, rx, wire, &s, &halt, idle, spin))?;
         Ok(IoLoop {
             stats,
             stop,
@@ -145,7 +148,9 @@ fn run<W: Wire>(
     stats: &IoStats,
     stop: &AtomicBool,
     idle: Duration,
+    spin: Duration,
 ) -> (PduTx<'static>, PduRx<'static>, W) {
+    let mut last_work = std::time::Instant::now();
     let waker = Waker::from(Arc::new(Unpark(thread::current())));
     let mut buf = vec![0u8; 1600];
     loop {
@@ -190,7 +195,11 @@ fn run<W: Wire>(
         if tx.should_exit() || stop.load(Ordering::Acquire) {
             break;
         }
-        if !worked {
+        if worked {
+            last_work = std::time::Instant::now();
+        } else if last_work.elapsed() < spin {
+            std::thread::yield_now();
+        } else {
             wire.idle(idle);
         }
     }

@@ -13,3 +13,4 @@ pub mod io_loop;
 #[cfg(target_os = "linux")]
 pub mod raw_socket;
 pub mod serve;
+pub mod spin;
