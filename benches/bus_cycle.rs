@@ -20,6 +20,7 @@ fn options() -> BringUpOptions {
     // Timing, not judging: no cycle is an overrun here.
     BringUpOptions {
         cycle_budget: Duration::from_secs(1),
+        eeprom_timeout: Duration::from_secs(1),
         ..BringUpOptions::default()
     }
 }

@@ -99,6 +99,16 @@ impl Firmware for StandIn {
     }
 }
 
+/// No overrun in process; wall-time limits that only catch hangs (a loaded test
+/// machine is slow). The PDU timeout stays ethercrab's: the fault tests drop replies.
+fn options() -> BringUpOptions {
+    BringUpOptions {
+        cycle_budget: Duration::from_secs(1),
+        eeprom_timeout: Duration::from_secs(2),
+        ..BringUpOptions::default()
+    }
+}
+
 struct Rig {
     arm: EthercatArm<InProcess>,
     segment: Arc<Mutex<Segment>>,
@@ -130,12 +140,8 @@ fn rig(firmware: JointFirmware) -> Rig {
         })
         .expect("the arm"),
     ));
-    let options = BringUpOptions {
-        cycle_budget: Duration::from_secs(1),
-        ..BringUpOptions::default()
-    };
     let arm =
-        EthercatArm::bring_up(InProcess::new(Arc::clone(&segment)), options).expect("bring-up");
+        EthercatArm::bring_up(InProcess::new(Arc::clone(&segment)), options()).expect("bring-up");
     Rig {
         arm,
         segment,
@@ -187,7 +193,7 @@ fn an_arm_with_four_joints_is_refused_listing_what_was_found() {
         );
     }
     let wire = InProcess::new(Arc::new(Mutex::new(seg)));
-    match EthercatArm::bring_up(wire, BringUpOptions::default()) {
+    match EthercatArm::bring_up(wire, options()) {
         Err(e @ BusError::Discovery { .. }) => {
             let text = e.to_string();
             assert!(

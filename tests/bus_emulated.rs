@@ -29,7 +29,13 @@ fn bring_up(firmware: JointFirmware, input_len: usize) {
         Duration::ZERO,
     )
     .expect("io thread");
-    let md = MainDevice::new(pdu_loop, Timeouts::default(), MainDeviceConfig::default());
+    // Wall-time limits that only catch hangs: a loaded test machine is slow.
+    let timeouts = Timeouts {
+        pdu: Duration::from_secs(2),
+        eeprom: Duration::from_secs(2),
+        ..Timeouts::default()
+    };
+    let md = MainDevice::new(pdu_loop, timeouts, MainDeviceConfig::default());
     let start = Instant::now();
     let group = futures_lite::future::block_on(
         md.init_single_group::<8, 512>(ethercrab::std::ethercat_now),

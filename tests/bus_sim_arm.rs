@@ -26,6 +26,7 @@ fn stack(config: ArmConfig) -> (EthercatArm<InProcess<YoubotArm>>, Arc<Mutex<You
         // machine running tests side by side does not time out a PDU.
         cycle_budget: Duration::from_secs(1),
         pdu_timeout: Duration::from_secs(2),
+        eeprom_timeout: Duration::from_secs(2),
         ..BringUpOptions::default()
     };
     let arm = EthercatArm::bring_up(InProcess::new(Arc::clone(&sim)), options).expect("bring-up");

@@ -101,6 +101,7 @@ fn a_thousand_hertz_through_a_veth_pair() {
     let wire = RawSocket::open("ecm0").expect("AF_PACKET on ecm0");
     let options = BringUpOptions {
         pdu_timeout: Duration::from_millis(100),
+        eeprom_timeout: Duration::from_secs(2),
         cycle_budget: Duration::from_secs(1),
         ..BringUpOptions::default()
     };

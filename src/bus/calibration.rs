@@ -37,7 +37,11 @@
 //!     .time_per_cycle(Duration::from_millis(1));
 //! config.joints[4].encoder_offset = 1234;
 //! let sim = Arc::new(Mutex::new(YoubotArm::new(config)?));
-//! let options = BringUpOptions { cycle_budget: Duration::from_secs(1), ..Default::default() };
+//! let options = BringUpOptions {
+//!     cycle_budget: Duration::from_secs(1),
+//!     eeprom_timeout: Duration::from_secs(1),
+//!     ..Default::default()
+//! };
 //! let mut arm = EthercatArm::bring_up(InProcess::new(Arc::clone(&sim)), options)?;
 //! // Faster than the default (one joint rpm, 0.5 A) to keep the example short.
 //! let only_j5 = CalibrationOptions {

@@ -84,6 +84,9 @@ fn al_state_name(state: u16) -> String {
 pub struct BringUpOptions {
     /// ethercrab's PDU timeout.
     pub pdu_timeout: Duration,
+    /// ethercrab's EEPROM (SII) timeout: how long one SII read may take in wall time
+    /// (default ethercrab's; a loaded machine running an emulated arm needs more).
+    pub eeprom_timeout: Duration,
     /// How long the I/O loop waits when idle.
     pub idle: Duration,
     /// A cycle's exchange longer than this is an overrun (1 ms at 1 kHz).
@@ -98,8 +101,8 @@ pub struct BringUpOptions {
     /// driven but reports no motion, after which its process data counts as stale
     /// (a stalled joint, e.g. against a stop, legitimately reads the same for a few
     /// cycles when its current reading is quiet). Default 50. A joint that reports
-    /// a velocity fast enough to move its encoder by two ticks in a cycle and yet
-    /// repeats its inputs is stale at once.
+    /// a velocity fast enough to move its encoder by two ticks in a cycle is stale
+    /// after three identical reads (one repeat is plausible under cycle jitter).
     pub stale_cycles: u32,
     /// How long the master spins waiting for a reply before it parks the thread
     /// ([`super::spin`]); also the I/O thread's spin before it idles. Default
@@ -111,6 +114,7 @@ impl Default for BringUpOptions {
     fn default() -> Self {
         BringUpOptions {
             pdu_timeout: Duration::from_millis(30),
+            eeprom_timeout: Timeouts::default().eeprom,
             idle: Duration::from_micros(50),
             cycle_budget: Duration::from_millis(1),
             cycle_period: Duration::from_millis(1),
@@ -194,6 +198,7 @@ impl<W: Wire + 'static> EthercatArm<W> {
             pdu_loop,
             Timeouts {
                 pdu: options.pdu_timeout,
+                eeprom: options.eeprom_timeout,
                 ..Timeouts::default()
             },
             MainDeviceConfig::default(),
@@ -536,18 +541,23 @@ impl<W: Wire + 'static> EthercatArm<W> {
             JointCommand::Stop | JointCommand::Initialise => false,
         };
         let repeated = old == bytes;
-        // A joint that says it turns this fast must show a new encoder count.
+        // A joint that says it turns this fast must show a new encoder count. One
+        // repeat is allowed: two exchanges can fall into one of the module's 1 ms
+        // update periods when the master's cycle jitters.
         let ticks_per_cycle =
             state.velocity.abs() * self.options.cycle_period.as_secs_f64() * d.ticks_per_rad();
-        if repeated && ticks_per_cycle >= 2.0 {
-            return Err(BusError::StaleInputs { joint, cycles: 2 });
-        }
-        self.unchanged[k] = if repeated && driven {
+        let moving = ticks_per_cycle >= 2.0;
+        self.unchanged[k] = if repeated && (driven || moving) {
             self.unchanged[k] + 1
         } else {
             0
         };
-        if self.unchanged[k] + 1 >= self.options.stale_cycles.max(2) {
+        let limit = if moving {
+            3
+        } else {
+            self.options.stale_cycles.max(3)
+        };
+        if self.unchanged[k] + 1 >= limit {
             return Err(BusError::StaleInputs {
                 joint,
                 cycles: self.unchanged[k] + 1,

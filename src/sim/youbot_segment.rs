@@ -1,8 +1,9 @@
 //! [`YoubotArm`]: the emulated youBot arm segment (power board + five
 //! [`JointModule`]s) over one shared [`Plant`], on one virtual clock.
 //!
-//! [`YoubotArm::advance`] moves time in control steps of at most
-//! [`ArmConfig::control_period`] (default 1 ms, the PID period of FACTS §3): each step
+//! [`YoubotArm::advance`] moves time in whole control steps of
+//! [`ArmConfig::control_period`] (default 1 ms, the PID period of FACTS §3; a
+//! remainder is kept for the next call): each step
 //! advances the segment (the ESC watchdogs, then every module's timers and control
 //! law, which set the motor currents) and then steps the plant with those currents
 //! held. Frames go through [`process_frame`](YoubotArm::process_frame) (or
@@ -67,7 +68,7 @@ pub struct ArmConfig {
     pub plant: PlantConfig,
     /// Per joint, J1…J5.
     pub joints: [JointConfig; JOINT_COUNT],
-    /// The longest step of the control law (default 1 ms).
+    /// The period of the modules' control law and of the plant steps (default 1 ms).
     pub control_period: Duration,
     /// Virtual time that passes with every process-data exchange (a frame with a
     /// logical datagram), so that a master cycling the bus also runs the arm: one
@@ -139,6 +140,8 @@ pub struct YoubotArm {
     plant: SharedPlant,
     control_period: Duration,
     time_per_cycle: Option<Duration>,
+    /// Time given to [`advance`](Self::advance) not yet run (less than a period).
+    pending: Duration,
     /// The first plant failure while time moved with a process-data exchange.
     failure: Option<SimError>,
 }
@@ -175,6 +178,7 @@ impl YoubotArm {
             plant,
             control_period: config.control_period.max(Duration::from_micros(1)),
             time_per_cycle: config.time_per_cycle,
+            pending: Duration::ZERO,
             failure: None,
         })
     }
@@ -184,12 +188,14 @@ impl YoubotArm {
     /// # Errors
     /// [`SimError::Plant`] if the plant's state went non-finite.
     pub fn advance(&mut self, dt: Duration) -> Result<(), SimError> {
-        let mut left = dt;
-        while !left.is_zero() {
-            let step = left.min(self.control_period);
-            self.segment.advance(step);
-            self.lock().step(step)?;
-            left -= step;
+        // The modules' control law runs once per PID period, whatever the caller's
+        // steps (a served arm follows the wall clock in uneven slices): time moves in
+        // whole periods, and a remainder waits for the next call.
+        self.pending += dt;
+        while self.pending >= self.control_period {
+            self.segment.advance(self.control_period);
+            self.lock().step(self.control_period)?;
+            self.pending -= self.control_period;
         }
         Ok(())
     }
