@@ -7,6 +7,10 @@
 //! mode as a perfect servo, settable flags): the full joint model is `semdyn::sim`'s
 //! own and is tested there.
 
+#[path = "support/first_error.rs"]
+mod first_error;
+use first_error::first_error;
+
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
@@ -154,14 +158,6 @@ const HOLD: [JointCommand; 5] = [JointCommand::Stop; 5];
 
 /// The first error of up to `cycles` cycles of `commands` (a fault must show within
 /// that many).
-fn first_error(
-    arm: &mut EthercatArm<InProcess>,
-    commands: &[JointCommand; 5],
-    cycles: usize,
-) -> Option<BusError> {
-    (0..cycles).find_map(|_| arm.cycle(commands).err())
-}
-
 #[test]
 fn bring_up_picks_the_layout_from_the_input_size() {
     for (firmware, layout) in [

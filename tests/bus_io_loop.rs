@@ -83,6 +83,14 @@ fn a_broadcast_read_goes_out_and_its_reply_comes_back() {
         assert_eq!(v, 0x11);
     }
     let stats = &io.stats;
+    // The I/O thread counts a reply after handing it over, so the last count may
+    // land just after the master has its answer.
+    let start = std::time::Instant::now();
+    while stats.received.load(std::sync::atomic::Ordering::Relaxed) < 50
+        && start.elapsed() < Duration::from_secs(1)
+    {
+        std::thread::sleep(Duration::from_millis(1));
+    }
     assert_eq!(stats.sent.load(std::sync::atomic::Ordering::Relaxed), 50);
     assert_eq!(
         stats.received.load(std::sync::atomic::Ordering::Relaxed),

@@ -4,6 +4,10 @@
 //! cycle). TMCL through the mailbox, commutation initialisation, a current step and
 //! position mode seen through the bus in SI units, and the emulator's throughput.
 
+#[path = "support/first_error.rs"]
+mod first_error;
+use first_error::first_error;
+
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -142,6 +146,158 @@ fn a_current_step_and_position_mode_seen_through_the_bus() {
         "{} vs {hold}",
         s.joints[2].position
     );
+}
+
+#[test]
+fn every_injected_fault_is_named_within_two_cycles_and_the_bus_goes_on() {
+    use semdyn::sim::JointFault;
+    use semdyn::sim::esc::{AlStatusCode, Fault};
+    use semdyn::youbot::{ErrorFlags, Joint};
+    // Folded at the stops, motors off: the arm rests, nothing but the faults changes.
+    let (mut arm, sim) = stack(ArmConfig::new(JointFirmware::V200).initialized());
+    for _ in 0..3 {
+        let _ = arm.cycle(&STOP).expect("cycle");
+    }
+    let joint_fault = |fault| {
+        sim.lock()
+            .expect("sim")
+            .inject_joint(Joint::J3, fault)
+            .expect("inject");
+    };
+    let frame_fault = |fault| {
+        sim.lock()
+            .expect("sim")
+            .segment_mut()
+            .inject(fault)
+            .expect("inject");
+    };
+    let flag_of = |e: Option<BusError>| match e {
+        Some(BusError::JointFault {
+            joint: 3, flags, ..
+        }) => flags,
+        other => panic!("{other:?}"),
+    };
+    // The firmware's own faults, each reported with its flag and joint.
+    joint_fault(JointFault::OverCurrent(Duration::from_millis(3)));
+    let flags = flag_of(first_error(&mut arm, &STOP, 2));
+    assert!(flags.contains(ErrorFlags::OVER_CURRENT), "{flags}");
+    // A current spike clears itself.
+    for _ in 0..5 {
+        let _ = arm.cycle(&STOP);
+    }
+    let _ = arm.cycle(&STOP).expect("the spike is over");
+    joint_fault(JointFault::I2tExceeded);
+    let flags = flag_of(first_error(&mut arm, &STOP, 2));
+    assert!(flags.contains(ErrorFlags::I2T_EXCEEDED), "{flags}");
+    arm.set_parameter(3, axis::CLEAR_I2T_EXCEEDED_FLAG, 1)
+        .expect("SAP 29");
+    let _ = arm.cycle(&STOP);
+    let _ = arm.cycle(&STOP).expect("I²t cleared");
+    joint_fault(JointFault::EthercatTimeout);
+    let flags = flag_of(first_error(&mut arm, &STOP, 2));
+    assert!(flags.contains(ErrorFlags::ETHERCAT_TIMEOUT), "{flags}");
+    assert_eq!(arm.recover().expect("recover").timeouts_cleared, vec![3]);
+    let _ = arm.cycle(&STOP).expect("timeout cleared");
+    joint_fault(JointFault::EncoderJump(50_000));
+    match first_error(&mut arm, &STOP, 2) {
+        Some(BusError::EncoderJump { joint: 3, .. }) => {}
+        other => panic!("{other:?}"),
+    }
+    let _ = arm.cycle(&STOP).expect("after the jump");
+    // The frame-level faults.
+    frame_fault(Fault::WkcOffset {
+        frames: 1,
+        delta: -2,
+    });
+    match first_error(&mut arm, &STOP, 2) {
+        Some(BusError::WorkingCounter {
+            expected: 15,
+            got: 13,
+        }) => {}
+        other => panic!("{other:?}"),
+    }
+    let _ = arm.cycle(&STOP).expect("WKC back");
+    frame_fault(Fault::ForceState {
+        device: 4,
+        state: AlState::SafeOp,
+        code: AlStatusCode::SM_WATCHDOG,
+    });
+    match first_error(&mut arm, &STOP, 2) {
+        Some(BusError::DeviceState { device, .. }) => assert_eq!(device, "joint 4"),
+        other => panic!("{other:?}"),
+    }
+    let recovery = arm.recover().expect("recover");
+    assert_eq!(recovery.devices.len(), 1, "{recovery:?}");
+    let _ = arm.cycle(&STOP).expect("back in OP");
+    // A lost reply is an error of one cycle; the next works (a late one: below).
+    frame_fault(Fault::DropReplies { frames: 1 });
+    assert!(matches!(
+        first_error(&mut arm, &STOP, 2),
+        Some(BusError::Ethercat(_))
+    ));
+    let _ = arm.cycle(&STOP).expect("after the lost reply");
+    // Frozen inputs while J3 turns away from its stop (raw J3 lies in −5.18…0).
+    let mut drive = STOP;
+    drive[2] = JointCommand::Velocity(-0.3);
+    let mut s = arm.cycle(&drive).expect("J3 turning");
+    for _ in 0..300 {
+        s = arm.cycle(&drive).expect("J3 turning");
+    }
+    assert!(s.joints[2].velocity < -0.2, "{:?}", s.joints[2]);
+    frame_fault(Fault::FreezeInputs {
+        device: 3,
+        frozen: true,
+    });
+    match first_error(&mut arm, &drive, 3) {
+        Some(BusError::StaleInputs { joint: 3, .. }) => {}
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn a_late_reply_costs_one_cycle_and_the_loop_carries_on() {
+    use semdyn::sim::esc::Fault;
+    let sim = Arc::new(Mutex::new(
+        YoubotArm::new(
+            ArmConfig::new(JointFirmware::V148)
+                .initialized()
+                .time_per_cycle(Duration::from_millis(1)),
+        )
+        .expect("the arm"),
+    ));
+    let options = BringUpOptions {
+        cycle_budget: Duration::from_secs(1),
+        pdu_timeout: Duration::from_millis(20),
+        eeprom_timeout: Duration::from_secs(2),
+        ..BringUpOptions::default()
+    };
+    let mut arm =
+        EthercatArm::bring_up(InProcess::new(Arc::clone(&sim)), options).expect("bring-up");
+    for _ in 0..3 {
+        let _ = arm.cycle(&STOP).expect("cycle");
+    }
+    sim.lock()
+        .expect("sim")
+        .segment_mut()
+        .inject(Fault::DelayReplies {
+            frames: 1,
+            by: Duration::from_millis(60),
+        })
+        .expect("inject");
+    assert!(
+        matches!(arm.cycle(&STOP), Err(BusError::Ethercat(_))),
+        "the late cycle times out"
+    );
+    // The late reply arrives while the next cycles run: they work, and the I/O loop
+    // counts it instead of dying.
+    let start = std::time::Instant::now();
+    while start.elapsed() < Duration::from_millis(100) {
+        let _ = arm.cycle(&STOP).expect("the loop goes on");
+    }
+    let stats = arm.io_stats();
+    let counted = stats.rejected.load(std::sync::atomic::Ordering::Relaxed)
+        + stats.ignored.load(std::sync::atomic::Ordering::Relaxed);
+    assert!(counted >= 1, "{stats:?}");
 }
 
 #[test]

@@ -102,6 +102,11 @@ fn a_thousand_hertz_through_a_veth_pair() {
     let options = BringUpOptions {
         pdu_timeout: Duration::from_millis(100),
         eeprom_timeout: Duration::from_secs(2),
+        // The emulator shares this (maybe 2-core) machine: the master parks instead
+        // of spinning, so the emulator's thread gets the CPU, and a few missed 1 ms
+        // updates of the emulated joints are not taken for frozen inputs.
+        spin: Duration::ZERO,
+        stale_cycles_moving: 10,
         cycle_budget: Duration::from_secs(1),
         ..BringUpOptions::default()
     };

@@ -102,8 +102,12 @@ pub struct BringUpOptions {
     /// (a stalled joint, e.g. against a stop, legitimately reads the same for a few
     /// cycles when its current reading is quiet). Default 50. A joint that reports
     /// a velocity fast enough to move its encoder by two ticks in a cycle is stale
-    /// after three identical reads (one repeat is plausible under cycle jitter).
+    /// after [`stale_cycles_moving`](Self::stale_cycles_moving) identical reads.
     pub stale_cycles: u32,
+    /// Identical reads after which a joint that reports motion is stale. Default 3:
+    /// one repeat is plausible when two exchanges fall into one of the module's 1 ms
+    /// update periods under cycle jitter.
+    pub stale_cycles_moving: u32,
     /// How long the master spins waiting for a reply before it parks the thread
     /// ([`super::spin`]); also the I/O thread's spin before it idles. Default
     /// 200 µs; zero parks at once.
@@ -120,6 +124,7 @@ impl Default for BringUpOptions {
             cycle_period: Duration::from_millis(1),
             max_joint_rate: [3.531, 3.531, 5.73, 11.29, 11.57],
             stale_cycles: 50,
+            stale_cycles_moving: 3,
             spin: Duration::from_micros(200),
         }
     }
@@ -541,9 +546,7 @@ impl<W: Wire + 'static> EthercatArm<W> {
             JointCommand::Stop | JointCommand::Initialise => false,
         };
         let repeated = old == bytes;
-        // A joint that says it turns this fast must show a new encoder count. One
-        // repeat is allowed: two exchanges can fall into one of the module's 1 ms
-        // update periods when the master's cycle jitters.
+        // A joint that says it turns this fast must show a new encoder count soon.
         let ticks_per_cycle =
             state.velocity.abs() * self.options.cycle_period.as_secs_f64() * d.ticks_per_rad();
         let moving = ticks_per_cycle >= 2.0;
@@ -553,9 +556,9 @@ impl<W: Wire + 'static> EthercatArm<W> {
             0
         };
         let limit = if moving {
-            3
+            self.options.stale_cycles_moving.max(2)
         } else {
-            self.options.stale_cycles.max(3)
+            self.options.stale_cycles.max(2)
         };
         if self.unchanged[k] + 1 >= limit {
             return Err(BusError::StaleInputs {

@@ -9,6 +9,7 @@
 use std::collections::VecDeque;
 use std::io;
 use std::sync::{Arc, Mutex};
+use std::time::Instant;
 
 use super::io_loop::Wire;
 use crate::sim::Emulated;
@@ -18,7 +19,8 @@ use crate::sim::esc::Reply;
 #[derive(Debug)]
 pub struct InProcess<E: Emulated = crate::sim::esc::Segment> {
     segment: Arc<Mutex<E>>,
-    replies: VecDeque<Vec<u8>>,
+    /// Replies and when they may be received (later for an injected delay).
+    replies: VecDeque<(Instant, Vec<u8>)>,
 }
 
 impl<E: Emulated> InProcess<E> {
@@ -45,14 +47,20 @@ impl<E: Emulated> Wire for InProcess<E> {
             .map_err(|_| io::Error::other("the emulated segment's lock is poisoned"))?
             .process_frame(&mut buf)
             .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e.to_string()))?;
-        if reply == Reply::Returned {
-            self.replies.push_back(buf);
+        let now = Instant::now();
+        match reply {
+            Reply::Returned => self.replies.push_back((now, buf)),
+            Reply::Delayed(by) => self.replies.push_back((now + by, buf)),
+            Reply::Dropped => {}
         }
         Ok(())
     }
 
     fn receive(&mut self, buf: &mut [u8]) -> io::Result<Option<usize>> {
-        match self.replies.pop_front() {
+        // The first reply that is due: a delayed one lets later ones pass.
+        let now = Instant::now();
+        let due = self.replies.iter().position(|(at, _)| *at <= now);
+        match due.and_then(|i| self.replies.remove(i)).map(|(_, f)| f) {
             None => Ok(None),
             Some(f) if f.len() <= buf.len() => {
                 buf[..f.len()].copy_from_slice(&f);

@@ -54,6 +54,8 @@ pub fn serve<W: Wire, E: Emulated>(
             .map_err(|_| std::io::Error::other("the emulated segment's lock is poisoned"))
     };
     let mut last = Instant::now();
+    // Replies held back by an injected delay, with when they leave.
+    let mut delayed: Vec<(Instant, Vec<u8>)> = Vec::new();
     let mut follow_wall = |segment: &mut E| -> std::io::Result<()> {
         if clock == Clock::Wall {
             let now = Instant::now();
@@ -65,6 +67,13 @@ pub fn serve<W: Wire, E: Emulated>(
         Ok(())
     };
     while !stop.load(Ordering::Relaxed) {
+        let now = Instant::now();
+        let (due, held): (Vec<_>, Vec<_>) = delayed.drain(..).partition(|(at, _)| *at <= now);
+        delayed = held;
+        for (_, frame) in due {
+            wire.send(&frame)?;
+            let _ = stats.answered.fetch_add(1, Ordering::Relaxed);
+        }
         let Some(n) = wire.receive(&mut buf)? else {
             wire.idle(idle);
             follow_wall(&mut *lock()?)?;
@@ -83,6 +92,7 @@ pub fn serve<W: Wire, E: Emulated>(
                 wire.send(frame)?;
                 let _ = stats.answered.fetch_add(1, Ordering::Relaxed);
             }
+            Ok(Reply::Delayed(by)) => delayed.push((Instant::now() + by, frame.to_vec())),
             Ok(Reply::Dropped) => {
                 let _ = stats.dropped.fetch_add(1, Ordering::Relaxed);
             }

@@ -244,6 +244,25 @@ pub struct JointConfig {
     pub current_noise_ma: i32,
 }
 
+/// A fault injected into a joint module ([`JointModule::inject`],
+/// [`YoubotArm::inject_joint`](super::YoubotArm::inject_joint)): what the firmware
+/// would report or do, each cleared the way the real module clears it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum JointFault {
+    /// Over-current (flag bit 0) for this long of virtual time, as a current spike:
+    /// it clears itself.
+    OverCurrent(Duration),
+    /// The EtherCAT timeout (bit 16, motor stopped) as if the bus had been silent;
+    /// cleared by SAP 158.
+    EthercatTimeout,
+    /// I²t exceeded (bit 17, motor stopped); cleared by SAP 29.
+    I2tExceeded,
+    /// The encoder count jumps by this many ticks (a glitch of the encoder or its
+    /// counter).
+    EncoderJump(i32),
+}
+
 /// The current-reading noise of the emulated arm \[mA, ±\] (assumption: a few least
 /// significant counts of the module's current measurement).
 pub const CURRENT_NOISE_MA: i32 = 3;
@@ -329,6 +348,8 @@ pub struct JointModule {
     /// The current reading's noise sample \[mA\] and the generator's state.
     noise_ma: i32,
     noise_state: u32,
+    /// An injected over-current: virtual time it still lasts.
+    forced_over_current: Duration,
 }
 
 impl JointModule {
@@ -371,6 +392,7 @@ impl JointModule {
             noise_ma: 0,
             // xorshift32 must not start at 0; one seed per joint.
             noise_state: 0x9E37_79B9 ^ (joint.index() as u32 + 1),
+            forced_over_current: Duration::ZERO,
         }
     }
 
@@ -378,6 +400,16 @@ impl JointModule {
     #[must_use]
     pub fn joint(&self) -> Joint {
         self.joint
+    }
+
+    /// Injects `fault` (see [`JointFault`]).
+    pub fn inject(&mut self, fault: JointFault) {
+        match fault {
+            JointFault::OverCurrent(d) => self.forced_over_current = d,
+            JointFault::EthercatTimeout => self.timeout = true,
+            JointFault::I2tExceeded => self.i2t_exceeded = true,
+            JointFault::EncoderJump(ticks) => self.encoder_offset += i64::from(ticks),
+        }
     }
 
     /// The present status flags (what the inputs and GAP 156 report).
@@ -390,7 +422,10 @@ impl JointModule {
             }
         };
         let mode = self.command.mode;
-        set(self.over_current, ErrorFlags::OVER_CURRENT);
+        set(
+            self.over_current || !self.forced_over_current.is_zero(),
+            ErrorFlags::OVER_CURRENT,
+        );
         set(
             self.actual_rpm().abs() <= f64::from(self.config.halted_rpm),
             ErrorFlags::MOTOR_HALTED,
@@ -516,6 +551,7 @@ impl JointModule {
     fn control(&mut self, dt: Duration) {
         let h = dt.as_secs_f64();
         self.next_noise();
+        self.forced_over_current = self.forced_over_current.saturating_sub(dt);
         // EtherCAT timeout: silence longer than parameter 90, counted from the first
         // cycle.
         if let Some(last) = self.last_cycle
@@ -777,6 +813,10 @@ impl JointModule {
 }
 
 impl Firmware for JointModule {
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(self)
+    }
+
     fn cycle(&mut self, info: CycleInfo, outputs: &[u8], inputs: &mut [u8]) {
         self.now = info.now;
         self.last_cycle = Some(info.now);

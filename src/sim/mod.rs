@@ -48,6 +48,6 @@ impl Emulated for YoubotArm {
     }
 }
 
-pub use joint::{JointConfig, JointModule, JointPort, JointState, SingleInertia};
+pub use joint::{JointConfig, JointFault, JointModule, JointPort, JointState, SingleInertia};
 pub use plant::{Friction, Plant, PlantConfig, PlantError, PlantPort, SharedPlant};
 pub use youbot_segment::{ArmConfig, SimError, YoubotArm};

@@ -36,7 +36,7 @@ use crate::sim::esc::{FrameError, Reply, Segment, SegmentBuildError};
 use crate::youbot::joints::{JOINT_COUNT, Joint};
 use crate::youbot::{RawAngles, pdo, reference};
 
-use super::joint::{CURRENT_NOISE_MA, JointConfig, JointModule};
+use super::joint::{CURRENT_NOISE_MA, JointConfig, JointFault, JointModule};
 use super::plant::{Plant, PlantConfig, PlantError, PlantPort, SharedPlant};
 
 /// Why the emulated arm could not be built or advanced.
@@ -52,6 +52,12 @@ pub enum SimError {
     /// The segment could not be built.
     #[error("the segment: {0}")]
     Segment(#[from] SegmentBuildError),
+    /// A joint's device does not run the joint model.
+    #[error("{joint:?} has no joint module to inject a fault into")]
+    NoJointModule {
+        /// The joint.
+        joint: Joint,
+    },
 }
 
 /// What to build.
@@ -219,6 +225,22 @@ impl YoubotArm {
             self.failure = Some(e);
         }
         Ok(reply)
+    }
+
+    /// Injects `fault` into joint `joint`'s module (see [`JointFault`]); frame-level
+    /// faults go through [`Segment::inject`] on [`segment_mut`](Self::segment_mut).
+    ///
+    /// # Errors
+    /// [`SimError::NoJointModule`] if that device is not a [`JointModule`].
+    pub fn inject_joint(&mut self, joint: Joint, fault: JointFault) -> Result<(), SimError> {
+        let module = self
+            .segment
+            .device_mut(joint.index() + 1)
+            .and_then(|d| d.firmware_mut().as_any_mut())
+            .and_then(|a| a.downcast_mut::<JointModule>())
+            .ok_or(SimError::NoJointModule { joint })?;
+        module.inject(fault);
+        Ok(())
     }
 
     /// The plant failure that stopped time moving with the process data, if any.

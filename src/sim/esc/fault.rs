@@ -13,6 +13,15 @@ pub enum Fault {
         /// How many replies to drop.
         frames: u32,
     },
+    /// The next `frames` replies leave `by` later (wall time; the transport holds
+    /// them): a master whose PDU timeout is shorter sees a late reply arrive after
+    /// it gave up, the case that kills ethercrab's stock task (ETHERCAT.md §7).
+    DelayReplies {
+        /// How many replies to delay.
+        frames: u32,
+        /// By how much.
+        by: std::time::Duration,
+    },
     /// Adds `delta` (wrapping) to the WKC of every datagram of the next `frames`
     /// frames.
     WkcOffset {
@@ -46,6 +55,7 @@ pub enum Fault {
 pub(crate) struct Faults {
     drop_replies: u32,
     wkc: Option<(u32, i16)>,
+    delay: Option<(u32, std::time::Duration)>,
 }
 
 impl Faults {
@@ -55,6 +65,7 @@ impl Faults {
                 self.drop_replies = self.drop_replies.saturating_add(frames)
             }
             Fault::WkcOffset { frames, delta } if frames > 0 => self.wkc = Some((frames, delta)),
+            Fault::DelayReplies { frames, by } if frames > 0 => self.delay = Some((frames, by)),
             _ => {}
         }
     }
@@ -64,6 +75,13 @@ impl Faults {
         let (left, delta) = self.wkc?;
         self.wkc = (left > 1).then_some((left - 1, delta));
         Some(delta)
+    }
+
+    /// How long to delay this frame's reply, counting it down.
+    pub(crate) fn take_delay(&mut self) -> Option<std::time::Duration> {
+        let (left, by) = self.delay?;
+        self.delay = (left > 1).then_some((left - 1, by));
+        Some(by)
     }
 
     /// Whether to drop this frame's reply, counting it down.

@@ -68,6 +68,12 @@ pub trait Firmware: Send + fmt::Debug {
     fn advance(&mut self, now: Duration, dt: Duration) {
         let _ = (now, dt);
     }
+
+    /// The firmware as `Any`, for a simulation that reaches its own firmware type
+    /// behind the ESC (fault injection into a joint model); `None` by default.
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        None
+    }
 }
 
 /// No application: inputs untouched, no mailbox replies.

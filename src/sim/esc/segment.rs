@@ -20,6 +20,9 @@ pub enum Reply {
     /// The devices processed the frame but the reply is lost (an injected fault): the
     /// master sees nothing.
     Dropped,
+    /// The buffer holds the returning frame, to be handed to the master this much
+    /// later (an injected fault; the transport keeps it meanwhile).
+    Delayed(std::time::Duration),
 }
 
 /// A segment of emulated ESCs. See the [module docs](self).
@@ -230,17 +233,21 @@ impl Segment {
         if self.faults.take_drop() {
             return Ok(Reply::Dropped);
         }
+        if let Some(by) = self.faults.take_delay() {
+            return Ok(Reply::Delayed(by));
+        }
         Ok(Reply::Returned)
     }
 
-    /// Processes a copy of `frame`; `None` when the reply was dropped.
+    /// Processes a copy of `frame`; `None` when the reply was dropped (a delayed reply
+    /// is returned at once: delaying is the transport's part).
     ///
     /// # Errors
     /// As [`Segment::process_frame`].
     pub fn exchange(&mut self, frame: &[u8]) -> Result<Option<Vec<u8>>, FrameError> {
         let mut buf = frame.to_vec();
         Ok(match self.process_frame(&mut buf)? {
-            Reply::Returned => Some(buf),
+            Reply::Returned | Reply::Delayed(_) => Some(buf),
             Reply::Dropped => None,
         })
     }
