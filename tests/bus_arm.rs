@@ -202,6 +202,38 @@ fn an_arm_with_four_joints_is_refused_listing_what_was_found() {
 }
 
 #[test]
+fn an_arm_of_another_identity_is_refused_naming_the_device() {
+    use semdyn::bus::arm::ArmIdentity;
+    use semdyn::sim::esc::sii::youbot::{
+        ASSUMED_JOINT_PRODUCT, ASSUMED_POWER_BOARD_PRODUCT, ASSUMED_VENDOR_ID,
+    };
+    let expect = |joint| ArmIdentity {
+        vendor: ASSUMED_VENDOR_ID,
+        power_board: ASSUMED_POWER_BOARD_PRODUCT,
+        joint,
+    };
+    let bring_up = |identity| {
+        let seg = Segment::youbot_arm(JointFirmware::V200, |_| Box::new(NoFirmware)).expect("arm");
+        let options = BringUpOptions {
+            identity: Some(identity),
+            ..options()
+        };
+        EthercatArm::bring_up(InProcess::new(Arc::new(Mutex::new(seg))), options)
+    };
+    assert!(bring_up(expect(ASSUMED_JOINT_PRODUCT)).is_ok());
+    match bring_up(expect(1611)) {
+        Err(e @ BusError::Identity { .. }) => {
+            let text = e.to_string();
+            assert!(
+                text.starts_with("joint 1 (TMCM-1610) has vendor") && text.contains("product 1611"),
+                "{text}"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
 fn tmcl_reads_writes_and_refusals_go_through_the_mailbox() {
     let mut r = rig(JointFirmware::V200);
     let v = r.arm.firmware_version(3).expect("version");

@@ -74,6 +74,25 @@ pub enum BusError {
         /// The devices found, in chain order.
         found: Vec<String>,
     },
+    /// A device has the right name but not the identity the arm was expected to have
+    /// ([`BringUpOptions::identity`](super::ethercat::BringUpOptions::identity)).
+    #[error(
+        "{device} ({name}) has vendor {vendor:#010x} product {product}, expected vendor {expected_vendor:#010x} product {expected_product}"
+    )]
+    Identity {
+        /// The device ("the power board", "joint 3").
+        device: String,
+        /// Its SII name.
+        name: String,
+        /// Its vendor ID.
+        vendor: u32,
+        /// Its product code.
+        product: u32,
+        /// The expected vendor ID.
+        expected_vendor: u32,
+        /// The expected product code.
+        expected_product: u32,
+    },
     /// A joint's process data is not a layout we know.
     #[error("joint {joint}: {error}")]
     Layout {
@@ -226,6 +245,19 @@ pub enum BusError {
         /// Why.
         why: String,
     },
+}
+
+/// The SII identity an arm's devices must have, when known (no public source gives
+/// the youBot's vendor ID or product codes, FACTS §3: read them from a real module's
+/// EEPROM and pin them here; the emulator's are placeholders).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ArmIdentity {
+    /// The vendor ID of every device.
+    pub vendor: u32,
+    /// The power board's product code.
+    pub power_board: u32,
+    /// A joint module's product code.
+    pub joint: u32,
 }
 
 /// How a device is named in errors: "the power board" (device 0), "joint k".

@@ -2,7 +2,8 @@
 //! [`Wire`] (a raw socket on the real arm, the emulated segment in process).
 //!
 //! Bring-up ([`EthercatArm::bring_up`]): discovery to PRE-OP, the devices checked by
-//! name (power board, then five joint modules; an error lists what was found), OP,
+//! name (power board, then five joint modules; an error lists what was found) and,
+//! when one is given, by SII identity ([`BringUpOptions::identity`]), OP,
 //! then each joint's process-data layout chosen from its input size (FACTS §3.1, §9
 //! item 8) with all joints on one firmware. Commutation initialisation and clearing
 //! the EtherCAT-timeout flag are explicit steps of the controller
@@ -27,8 +28,8 @@ use ethercrab::{
 };
 
 use super::arm::{
-    ArmBus, ArmState, BusError, DeviceFault, JOINT_MODULE_NAMES, JOINTS, JointCommand, JointState,
-    POWER_BOARD_NAMES, Recovery, device_name,
+    ArmBus, ArmIdentity, ArmState, BusError, DeviceFault, JOINT_MODULE_NAMES, JOINTS, JointCommand,
+    JointState, POWER_BOARD_NAMES, Recovery, device_name,
 };
 use super::io_loop::{IoLoop, Wire};
 use super::spin;
@@ -82,6 +83,9 @@ fn al_state_name(state: u16) -> String {
 /// How the arm is brought up and run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BringUpOptions {
+    /// Besides the names, the SII identity every device must have; `None` (the
+    /// default): names only, as the drivers do.
+    pub identity: Option<ArmIdentity>,
     /// ethercrab's PDU timeout.
     pub pdu_timeout: Duration,
     /// ethercrab's EEPROM (SII) timeout: how long one SII read may take in wall time
@@ -117,6 +121,7 @@ pub struct BringUpOptions {
 impl Default for BringUpOptions {
     fn default() -> Self {
         BringUpOptions {
+            identity: None,
             pdu_timeout: Duration::from_millis(30),
             eeprom_timeout: Timeouts::default().eeprom,
             idle: Duration::from_micros(50),
@@ -220,6 +225,26 @@ impl<W: Wire + 'static> EthercatArm<W> {
             || !found[1..].iter().all(|n| is(n, &JOINT_MODULE_NAMES))
         {
             return Err(BusError::Discovery { found });
+        }
+        if let Some(expected) = options.identity {
+            for (k, sd) in group.iter(&md).enumerate() {
+                let id = sd.identity();
+                let product = if k == 0 {
+                    expected.power_board
+                } else {
+                    expected.joint
+                };
+                if id.vendor_id != expected.vendor || id.product_id != product {
+                    return Err(BusError::Identity {
+                        device: device_name(k),
+                        name: sd.name().to_string(),
+                        vendor: id.vendor_id,
+                        product: id.product_id,
+                        expected_vendor: expected.vendor,
+                        expected_product: product,
+                    });
+                }
+            }
         }
         let mut joints = Vec::with_capacity(JOINTS);
         for (k, sd) in group.iter(&md).skip(1).enumerate() {
