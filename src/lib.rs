@@ -29,6 +29,7 @@
 
 pub mod bus;
 pub mod checked;
+pub mod control;
 pub mod conventions;
 pub mod dynamics;
 pub mod formats;

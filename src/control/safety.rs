@@ -1,0 +1,406 @@
+//! The safety layer: the only path from a controller to the arm's bus.
+//!
+//! As the seed thesis's safety controller (§3, "Safety controller"), every cycle
+//! checks, before a torque reaches the bus:
+//!
+//! 1. the command: finite on every joint, or the layer trips; then clamped to the
+//!    joint's torque limit (a [`TorqueLimitSet`] of FACTS §1.5 / thesis table 3.1);
+//! 2. the last state read: finite, each position inside its range by a margin, each
+//!    velocity within its limit;
+//!
+//! and after the exchange the state just read (the same checks), and the bus itself
+//! (every [`BusError`]: working counter, device state, stale inputs, fault flags,
+//! encoder jumps, overruns). On any failure it **trips**: it commands zero velocity on
+//! every joint at once (an extra exchange in the same call, so the arm is held even if
+//! the controller stops calling), keeps commanding it on every later call, and
+//! reports which check failed on which joint with the values ([`Trip`]). Only a new
+//! layer (after the operator's decision) lets torques through again.
+//!
+//! Conventions: joint angles, rates and torques in the raw (driver) convention of
+//! [`ArmBus`], SI units.
+//!
+//! ```
+//! use semdyn::control::safety::{SafetyLimits, TorqueLimitSet};
+//! let limits = SafetyLimits::youbot(TorqueLimitSet::Existing);
+//! assert_eq!(limits.torque, [9.5, 9.5, 6.0, 2.0, 1.0]);
+//! // The safe range is inside the joint range by the margin (raw J3: −5.18…0).
+//! assert_eq!(limits.safe_range(2), (-5.183628 + 0.1, -0.1));
+//! ```
+
+use crate::bus::arm::{ArmBus, ArmState, BusError, JOINTS, JointCommand};
+use crate::youbot::JointLimits;
+use crate::youbot::angles::Raw;
+
+/// The per-joint torque maxima of the thesis's table 3.1 (FACTS §1.5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TorqueLimitSet {
+    /// "Existing τ_max": the URDF efforts = KUKA DynDat gear Mg (9.5, 9.5, 6, 2, 1) N·m.
+    Existing,
+    /// "New τ_max" = τ_nominal · gear reduction (12.901, 12.901, 8.270, 4.175,
+    /// 1.755) N·m.
+    New,
+}
+
+impl TorqueLimitSet {
+    /// The limits, J1 first \[N·m\].
+    #[must_use]
+    pub const fn torques(self) -> [f64; JOINTS] {
+        match self {
+            TorqueLimitSet::Existing => [9.5, 9.5, 6.0, 2.0, 1.0],
+            TorqueLimitSet::New => [12.901, 12.901, 8.270, 4.175, 1.755],
+        }
+    }
+}
+
+/// The limits the layer enforces (raw convention, SI).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SafetyLimits {
+    /// The joints' ranges, lower ends \[rad\].
+    pub lower: [f64; JOINTS],
+    /// The joints' ranges, upper ends \[rad\].
+    pub upper: [f64; JOINTS],
+    /// How far inside its range a joint must stay \[rad\]: the safe range is
+    /// `[lower + margin, upper − margin]`.
+    pub margin: f64,
+    /// The largest joint rate \[rad/s\].
+    pub velocity: [f64; JOINTS],
+    /// The largest joint torque \[N·m\]: commands are clamped to ±this.
+    pub torque: [f64; JOINTS],
+}
+
+/// The default margin inside the joint ranges \[rad\] (the thesis used 0.5 rad in its
+/// experiments; that excludes most of J2's 2.7 rad range, so the default is smaller).
+pub const DEFAULT_MARGIN: f64 = 0.1;
+
+impl SafetyLimits {
+    /// The youBot arm: the youbot_description ranges ([`JointLimits::urdf`]) with the
+    /// [`DEFAULT_MARGIN`], the URDF velocity limit π/2 rad/s on every joint, and
+    /// `torques`.
+    #[must_use]
+    pub fn youbot(torques: TorqueLimitSet) -> Self {
+        let range: JointLimits<Raw> = JointLimits::urdf();
+        SafetyLimits {
+            lower: *range.lower(),
+            upper: *range.upper(),
+            margin: DEFAULT_MARGIN,
+            velocity: [std::f64::consts::FRAC_PI_2; JOINTS],
+            torque: torques.torques(),
+        }
+    }
+
+    /// Joint `k`'s (0-based) safe range `[lower + margin, upper − margin]` \[rad\].
+    #[must_use]
+    pub fn safe_range(&self, k: usize) -> (f64, f64) {
+        (self.lower[k] + self.margin, self.upper[k] - self.margin)
+    }
+
+    /// Checks that every limit is finite and positive and every safe range non-empty.
+    ///
+    /// # Errors
+    /// [`LimitsError`] naming the joint and the value.
+    pub fn validate(&self) -> Result<(), LimitsError> {
+        if !(self.margin.is_finite() && self.margin >= 0.0) {
+            return Err(LimitsError::Margin {
+                margin: self.margin,
+            });
+        }
+        for k in 0..JOINTS {
+            let joint = k + 1;
+            let (lo, hi) = self.safe_range(k);
+            if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+                return Err(LimitsError::Range {
+                    joint,
+                    lower: lo,
+                    upper: hi,
+                });
+            }
+            for (what, v) in [("velocity", self.velocity[k]), ("torque", self.torque[k])] {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(LimitsError::NotPositive {
+                        joint,
+                        what,
+                        value: v,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Limits that cannot be enforced.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum LimitsError {
+    /// An empty or non-finite safe range.
+    #[error("joint {joint}: the safe range [{lower}, {upper}] rad is empty or not finite")]
+    Range {
+        /// The joint.
+        joint: usize,
+        /// Its lower end.
+        lower: f64,
+        /// Its upper end.
+        upper: f64,
+    },
+    /// A margin that is negative or not a number.
+    #[error("the margin {margin} rad is not a non-negative number")]
+    Margin {
+        /// The margin.
+        margin: f64,
+    },
+    /// A velocity or torque limit that is not a positive number.
+    #[error("joint {joint}: the {what} limit {value} is not positive")]
+    NotPositive {
+        /// The joint.
+        joint: usize,
+        /// "velocity" or "torque".
+        what: &'static str,
+        /// The value.
+        value: f64,
+    },
+}
+
+/// Why the layer tripped: which check, which joint, the values.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Trip {
+    /// The controller asked for a torque that is not a number.
+    #[error("joint {joint}: the commanded torque is {value} (not finite)")]
+    NonFiniteCommand {
+        /// The joint.
+        joint: usize,
+        /// The value.
+        value: f64,
+    },
+    /// The bus read a position or velocity that is not a number.
+    #[error("joint {joint}: the {quantity} read is {value} (not finite)")]
+    NonFiniteState {
+        /// The joint.
+        joint: usize,
+        /// "position" or "velocity".
+        quantity: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// A joint left its safe range.
+    #[error(
+        "joint {joint}: position {value:.4} rad outside the safe range [{lower:.4}, {upper:.4}] rad"
+    )]
+    Position {
+        /// The joint.
+        joint: usize,
+        /// Its position.
+        value: f64,
+        /// The safe range's lower end.
+        lower: f64,
+        /// The safe range's upper end.
+        upper: f64,
+    },
+    /// A joint turned faster than its limit.
+    #[error("joint {joint}: velocity {value:.4} rad/s beyond the limit ±{limit:.4} rad/s")]
+    Velocity {
+        /// The joint.
+        joint: usize,
+        /// Its velocity.
+        value: f64,
+        /// The limit.
+        limit: f64,
+    },
+    /// The bus reported a fault (its message names the joint or device).
+    #[error("bus: {0}")]
+    Bus(String),
+}
+
+/// The command of the safe state: zero velocity on every joint.
+pub const SAFE_STATE: [JointCommand; JOINTS] = [JointCommand::Velocity(0.0); JOINTS];
+
+/// What the layer counted.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SafetyStats {
+    /// Cycles that wrote the controller's torques.
+    pub torque_cycles: u64,
+    /// Joint torques clamped to their limit.
+    pub clamped: u64,
+    /// Cycles that wrote the safe state.
+    pub safe_cycles: u64,
+}
+
+/// The safety layer over a bus. See the [module docs](self).
+#[derive(Debug)]
+pub struct SafetyLayer<B: ArmBus> {
+    bus: B,
+    limits: SafetyLimits,
+    last: Option<ArmState>,
+    trip: Option<Trip>,
+    stats: SafetyStats,
+}
+
+impl<B: ArmBus> SafetyLayer<B> {
+    /// The layer over `bus` with `limits`.
+    ///
+    /// # Errors
+    /// [`LimitsError`] if the limits cannot be enforced.
+    pub fn new(bus: B, limits: SafetyLimits) -> Result<Self, LimitsError> {
+        limits.validate()?;
+        Ok(SafetyLayer {
+            bus,
+            limits,
+            last: None,
+            trip: None,
+            stats: SafetyStats::default(),
+        })
+    }
+
+    /// One cycle with the controller's joint torques \[N·m, raw convention\]: checked,
+    /// clamped, written, and the state read checked; see the [module docs](self).
+    /// Returns the state read.
+    ///
+    /// # Errors
+    /// The [`Trip`] that stopped the layer (this cycle or before): the arm has been
+    /// commanded to zero velocity.
+    pub fn torque_cycle(&mut self, torques: &[f64; JOINTS]) -> Result<ArmState, Trip> {
+        if let Some(trip) = &self.trip {
+            let trip = trip.clone();
+            self.write_safe_state();
+            return Err(trip);
+        }
+        let commands = match self
+            .commands(torques)
+            .and_then(|c| self.check_last().map(|()| c))
+        {
+            Ok(c) => c,
+            Err(trip) => return Err(self.stop(trip)),
+        };
+        match self.bus.cycle(&commands) {
+            Ok(state) => {
+                self.stats.torque_cycles += 1;
+                let checked = check_state(&self.limits, &state);
+                self.last = Some(state.clone());
+                match checked {
+                    Ok(()) => Ok(state),
+                    Err(trip) => Err(self.stop(trip)),
+                }
+            }
+            Err(e) => Err(self.stop(Trip::Bus(e.to_string()))),
+        }
+    }
+
+    /// Why the layer tripped, if it has.
+    #[must_use]
+    pub fn tripped(&self) -> Option<&Trip> {
+        self.trip.as_ref()
+    }
+
+    /// The limits in force.
+    #[must_use]
+    pub fn limits(&self) -> &SafetyLimits {
+        &self.limits
+    }
+
+    /// What the layer counted.
+    #[must_use]
+    pub fn stats(&self) -> SafetyStats {
+        self.stats
+    }
+
+    /// The last state read.
+    #[must_use]
+    pub fn last_state(&self) -> Option<&ArmState> {
+        self.last.as_ref()
+    }
+
+    /// The bus, to read (TMCL parameters, counters) but not to command.
+    #[must_use]
+    pub fn bus(&self) -> &B {
+        &self.bus
+    }
+
+    /// Ends the layer: the safe state once more, then the bus back.
+    pub fn into_bus(mut self) -> B {
+        self.write_safe_state();
+        self.bus
+    }
+
+    /// The torque commands, finite and clamped, or the trip.
+    fn commands(&mut self, torques: &[f64; JOINTS]) -> Result<[JointCommand; JOINTS], Trip> {
+        let mut commands = SAFE_STATE;
+        for (k, (&t, c)) in torques.iter().zip(commands.iter_mut()).enumerate() {
+            if !t.is_finite() {
+                return Err(Trip::NonFiniteCommand {
+                    joint: k + 1,
+                    value: t,
+                });
+            }
+            let limit = self.limits.torque[k];
+            if t.abs() > limit {
+                self.stats.clamped += 1;
+            }
+            *c = JointCommand::Torque(t.clamp(-limit, limit));
+        }
+        Ok(commands)
+    }
+
+    /// The checks on the last state read (none before the first cycle).
+    fn check_last(&self) -> Result<(), Trip> {
+        match &self.last {
+            Some(s) => check_state(&self.limits, s),
+            None => Ok(()),
+        }
+    }
+
+    /// Trips: the safe state written now, the trip kept and returned.
+    fn stop(&mut self, trip: Trip) -> Trip {
+        self.trip = Some(trip.clone());
+        self.write_safe_state();
+        trip
+    }
+
+    /// Writes zero velocity on every joint. A failing bus cannot be helped here: the
+    /// trip is already recorded, and the joints' own EtherCAT timeout stops the
+    /// motors when the bus is gone.
+    fn write_safe_state(&mut self) {
+        self.stats.safe_cycles += 1;
+        if let Ok(state) = self.bus.cycle(&SAFE_STATE) {
+            self.last = Some(state);
+        }
+    }
+}
+
+/// The checks on one state read.
+fn check_state(limits: &SafetyLimits, state: &ArmState) -> Result<(), Trip> {
+    for (k, j) in state.joints.iter().enumerate() {
+        let joint = k + 1;
+        for (quantity, value) in [("position", j.position), ("velocity", j.velocity)] {
+            if !value.is_finite() {
+                return Err(Trip::NonFiniteState {
+                    joint,
+                    quantity,
+                    value,
+                });
+            }
+        }
+        let (lower, upper) = limits.safe_range(k);
+        if j.position < lower || j.position > upper {
+            return Err(Trip::Position {
+                joint,
+                value: j.position,
+                lower,
+                upper,
+            });
+        }
+        if j.velocity.abs() > limits.velocity[k] {
+            return Err(Trip::Velocity {
+                joint,
+                value: j.velocity,
+                limit: limits.velocity[k],
+            });
+        }
+    }
+    Ok(())
+}
+
+impl From<BusError> for Trip {
+    fn from(e: BusError) -> Self {
+        Trip::Bus(e.to_string())
+    }
+}
