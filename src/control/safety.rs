@@ -1,20 +1,18 @@
 //! The safety layer: the only path from a controller to the arm's bus.
 //!
 //! As the seed thesis's safety controller (§3, "Safety controller"), every cycle
-//! checks, before a torque reaches the bus:
+//! checks the command before a torque reaches the bus: finite on every joint, or
+//! the layer trips; then clamped to the joint's torque limit (a [`TorqueLimitSet`]
+//! of FACTS §1.5 / thesis table 3.1). After the exchange it checks the state just
+//! read (finite, each position inside its range by a margin, each velocity within
+//! its limit) and the bus itself (every [`BusError`]: working counter, device
+//! state, stale inputs, fault flags, encoder jumps, overruns).
 //!
-//! 1. the command: finite on every joint, or the layer trips; then clamped to the
-//!    joint's torque limit (a [`TorqueLimitSet`] of FACTS §1.5 / thesis table 3.1);
-//! 2. the last state read: finite, each position inside its range by a margin, each
-//!    velocity within its limit;
-//!
-//! and after the exchange the state just read (the same checks), and the bus itself
-//! (every [`BusError`]: working counter, device state, stale inputs, fault flags,
-//! encoder jumps, overruns). On any failure it **trips**: it commands zero velocity on
-//! every joint at once (an extra exchange in the same call, so the arm is held even if
-//! the controller stops calling), keeps commanding it on every later call, and
-//! reports which check failed on which joint with the values ([`Trip`]). Only a new
-//! layer (after the operator's decision) lets torques through again.
+//! On any failure it **trips**: it commands zero velocity on every joint at once (an
+//! extra exchange in the same call, so the arm is held even if the controller stops
+//! calling), keeps commanding it on every later call, and reports which check failed
+//! on which joint with the values ([`Trip`]). Only a new layer (after the operator's
+//! decision) lets torques through again.
 //!
 //! Conventions: joint angles, rates and torques in the raw (driver) convention of
 //! [`ArmBus`], SI units.
@@ -264,10 +262,8 @@ impl<B: ArmBus> SafetyLayer<B> {
             self.write_safe_state();
             return Err(trip);
         }
-        let commands = match self
-            .commands(torques)
-            .and_then(|c| self.check_last().map(|()| c))
-        {
+        // (The state read last cycle was checked when it was read.)
+        let commands = match self.commands(torques) {
             Ok(c) => c,
             Err(trip) => return Err(self.stop(trip)),
         };
@@ -338,14 +334,6 @@ impl<B: ArmBus> SafetyLayer<B> {
             *c = JointCommand::Torque(t.clamp(-limit, limit));
         }
         Ok(commands)
-    }
-
-    /// The checks on the last state read (none before the first cycle).
-    fn check_last(&self) -> Result<(), Trip> {
-        match &self.last {
-            Some(s) => check_state(&self.limits, s),
-            None => Ok(()),
-        }
     }
 
     /// Trips: the safe state written now, the trip kept and returned.
