@@ -145,7 +145,7 @@ pub fn calibrate<B: ArmBus + ?Sized>(
 ) -> Result<Calibration, BusError> {
     check(options)?;
     let hold = [JointCommand::Velocity(0.0); JOINTS];
-    // Two cycles: right after bring-up the first reads inputs not yet written.
+    // Inputs can be an exchange old: the flags are judged on the second read.
     let _ = arm.cycle(&hold)?;
     let mut state = arm.cycle(&hold)?;
     let mut phase: [Phase; JOINTS] = core::array::from_fn(|k| match options.joints[k] {

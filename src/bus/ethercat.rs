@@ -302,7 +302,7 @@ impl<W: Wire + 'static> EthercatArm<W> {
         let joints: [JointModule; JOINTS] = joints
             .try_into()
             .map_err(|_| BusError::Discovery { found: Vec::new() })?;
-        Ok(EthercatArm {
+        let mut arm = EthercatArm {
             md,
             group,
             io,
@@ -315,7 +315,12 @@ impl<W: Wire + 'static> EthercatArm<W> {
             previous_commands: [JointCommand::Stop; JOINTS],
             unchecked: [UNCHECKED_AFTER_RESTART; JOINTS],
             bring_up_time,
-        })
+        };
+        // One exchange with the motors stopped: the first reads the input image as it
+        // was before the devices wrote it (zeros), so the caller's first cycle reads
+        // the joints' own inputs.
+        arm.stop_exchange()?;
+        Ok(arm)
     }
 
     /// Initialises the commutation of every joint that does not report it done, as
@@ -344,7 +349,8 @@ impl<W: Wire + 'static> EthercatArm<W> {
             }
         }
         let stop = [JointCommand::Stop; JOINTS];
-        // Two exchanges: right after bring-up the first reads inputs not yet written.
+        // Inputs can be an exchange old (the emulator writes them after each frame):
+        // the flags are judged on the second read.
         let _ = self.cycle(&stop)?;
         let mut state = self.cycle(&stop)?;
         let pending = |state: &ArmState| -> Vec<usize> {

@@ -246,12 +246,12 @@ impl Plant {
     /// # Errors
     /// [`PlantError`] if the state is not finite.
     pub fn gravity(&self) -> Result<[f64; JOINT_COUNT], PlantError> {
-        let q = self.store_angles()?;
-        let g = self.engine.gravity(&q).map_err(state_error)?;
-        let g: [f64; JOINT_COUNT] = core::array::from_fn(|j| g[j]);
-        Ok(*JointTorques::<crate::youbot::Store>::try_new(g)?
-            .to_raw()
-            .as_array())
+        use crate::youbot::gravity::{GravityError, raw_gravity};
+        raw_gravity(&self.engine, &self.config.offsets, self.q).map_err(|e| match e {
+            GravityError::Angle(a) => PlantError::Angle(a),
+            GravityError::State(s) => state_error(s),
+            GravityError::Dof { dof } => PlantError::Dof { dof },
+        })
     }
 
     /// Advances by `dt` in equal substeps of at most `max_substep`.

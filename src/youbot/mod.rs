@@ -133,6 +133,7 @@
 pub mod angles;
 pub mod chain;
 pub mod flags;
+pub mod gravity;
 pub mod joints;
 pub mod modes;
 pub mod pdo;

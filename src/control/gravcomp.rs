@@ -1,0 +1,283 @@
+//! Gravity compensation: every cycle, the joint torques `g(q)` of the controller's
+//! model at the angles just read, through the [`SafetyLayer`] to the bus.
+//!
+//! The model is in store angles (the youBot model convention); the bus speaks raw
+//! angles and torques. [`raw_gravity`] does the conversion through the candle
+//! offsets and the direction signs, and the bus turns torques into motor currents
+//! (kt and gear reduction, per joint).
+//!
+//! ```
+//! use std::sync::atomic::AtomicBool;
+//! use std::sync::{Arc, Mutex};
+//! use std::time::Duration;
+//! use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
+//! use semdyn::bus::in_process::InProcess;
+//! use semdyn::control::gravcomp::{GravityCompensation, RunOptions, run};
+//! use semdyn::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
+//! use semdyn::sim::esc::sii::youbot::JointFirmware;
+//! use semdyn::sim::{ArmConfig, YoubotArm};
+//! use semdyn::youbot::RawAngles;
+//! use semdyn::youbot::angles::CandleOffsets;
+//!
+//! let offsets = CandleOffsets::quick_reference();
+//! let config = ArmConfig::new(JointFirmware::V200)
+//!     .pose(RawAngles::candle(&offsets))
+//!     .initialized()
+//!     .time_per_cycle(Duration::from_millis(1));
+//! let sim = Arc::new(Mutex::new(YoubotArm::new(config)?));
+//! let options = BringUpOptions { cycle_budget: Duration::from_secs(1), ..Default::default() };
+//! let arm = EthercatArm::bring_up(InProcess::new(sim), options)?;
+//! let mut layer = SafetyLayer::new(arm, SafetyLimits::youbot(TorqueLimitSet::Existing))?;
+//! let controller = GravityCompensation::new(&semdyn::youbot::reference::store_model()?, offsets)?;
+//! // 0.2 s of virtual time: the arm stays where it is.
+//! let report = run(&mut layer, &controller, &RunOptions::free_running(200), &AtomicBool::new(false));
+//! assert!(report.fault.is_none(), "{:?}", report.fault);
+//! assert!(report.max_drift.iter().all(|d| *d < 1e-3), "{:?}", report.max_drift);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use crate::bus::arm::{ArmBus, ArmState, JOINTS};
+use crate::dynamics::{DynamicsEngine, TypedEngine};
+use crate::model::Model;
+use crate::youbot::angles::CandleOffsets;
+use crate::youbot::gravity::{GravityError, raw_gravity};
+
+use super::safety::{SafetyLayer, Trip};
+
+/// The gravity-compensating controller: the model's `g(q)` in raw torques.
+#[derive(Debug)]
+pub struct GravityCompensation {
+    engine: TypedEngine,
+    offsets: CandleOffsets,
+}
+
+impl GravityCompensation {
+    /// The controller for `model` (store angles) with `offsets` between the raw and
+    /// the store convention.
+    ///
+    /// # Errors
+    /// [`GravityError::Dof`] unless the model has the arm's five joints.
+    pub fn new(model: &Model, offsets: CandleOffsets) -> Result<Self, GravityError> {
+        let engine = TypedEngine::new(model);
+        if engine.dof() != JOINTS {
+            return Err(GravityError::Dof { dof: engine.dof() });
+        }
+        Ok(GravityCompensation { engine, offsets })
+    }
+
+    /// The torques that hold the arm at the angles of `state` \[N·m, raw\].
+    ///
+    /// # Errors
+    /// [`GravityError`] for a non-finite angle.
+    pub fn torques(&self, state: &ArmState) -> Result<[f64; JOINTS], GravityError> {
+        raw_gravity(
+            &self.engine,
+            &self.offsets,
+            state.joints.map(|j| j.position),
+        )
+    }
+}
+
+/// How long and how fast to run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunOptions {
+    /// How many cycles.
+    pub cycles: usize,
+    /// `Some(period)`: each cycle starts on its period of the wall clock (the real
+    /// arm, or an emulator on an interface). `None`: as fast as the bus answers (an
+    /// in-process emulator whose time moves per cycle).
+    pub period: Option<Duration>,
+}
+
+impl RunOptions {
+    /// `cycles` cycles as fast as the bus answers.
+    #[must_use]
+    pub fn free_running(cycles: usize) -> Self {
+        RunOptions {
+            cycles,
+            period: None,
+        }
+    }
+
+    /// `cycles` cycles at 1 kHz of the wall clock.
+    #[must_use]
+    pub fn at_1khz(cycles: usize) -> Self {
+        RunOptions {
+            cycles,
+            period: Some(Duration::from_millis(1)),
+        }
+    }
+}
+
+/// What a run did: drift, torques, cycle times, the fault that stopped it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunReport {
+    /// Cycles completed.
+    pub cycles: usize,
+    /// The angles at the start (the first state read) \[rad, raw\].
+    pub start: [f64; JOINTS],
+    /// The angles at the end \[rad, raw\].
+    pub end: [f64; JOINTS],
+    /// The largest |q − q_start| over the run, per joint \[rad\].
+    pub max_drift: [f64; JOINTS],
+    /// The mean torque commanded, per joint \[N·m\].
+    pub mean_torque: [f64; JOINTS],
+    /// The largest |torque| commanded, per joint \[N·m\].
+    pub max_torque: [f64; JOINTS],
+    /// The controller's compute time per cycle: p50, p99, max.
+    pub compute: [Duration; 3],
+    /// The whole cycle (compute, safety checks, bus exchange): p50, p99, max.
+    pub cycle: [Duration; 3],
+    /// What stopped the run early: the safety layer's trip, or the controller's error.
+    pub fault: Option<String>,
+    /// Whether the operator stopped it.
+    pub interrupted: bool,
+}
+
+/// Runs gravity compensation through `layer` until `options.cycles` have passed,
+/// `stop` is set (Ctrl-C) or a fault trips the layer (the arm is then held at zero
+/// velocity by the layer). Never panics; the report says what happened.
+pub fn run<B: ArmBus>(
+    layer: &mut SafetyLayer<B>,
+    controller: &GravityCompensation,
+    options: &RunOptions,
+    stop: &AtomicBool,
+) -> RunReport {
+    let mut report = RunReport {
+        cycles: 0,
+        start: [0.0; JOINTS],
+        end: [0.0; JOINTS],
+        max_drift: [0.0; JOINTS],
+        mean_torque: [0.0; JOINTS],
+        max_torque: [0.0; JOINTS],
+        compute: [Duration::ZERO; 3],
+        cycle: [Duration::ZERO; 3],
+        fault: None,
+        interrupted: false,
+    };
+    // The first read, with no torque for one cycle.
+    let mut state = match layer.torque_cycle(&[0.0; JOINTS]) {
+        Ok(s) => s,
+        Err(trip) => {
+            report.fault = Some(trip.to_string());
+            return report;
+        }
+    };
+    report.start = state.joints.map(|j| j.position);
+    let (mut compute, mut cycle) = (Vec::with_capacity(options.cycles), Vec::new());
+    cycle.reserve(options.cycles);
+    let mut sum = [0.0; JOINTS];
+    let start = Instant::now();
+    for k in 0..options.cycles {
+        if stop.load(Ordering::Relaxed) {
+            report.interrupted = true;
+            break;
+        }
+        if let Some(period) = options.period {
+            let due = start + period * u32::try_from(k).unwrap_or(u32::MAX);
+            if let Some(wait) = due.checked_duration_since(Instant::now()) {
+                std::thread::sleep(wait);
+            }
+        }
+        let t0 = Instant::now();
+        let torques = match controller.torques(&state) {
+            Ok(t) => t,
+            Err(e) => {
+                // Into the safe state: a non-finite command trips the layer.
+                let _ = layer.torque_cycle(&[f64::NAN; JOINTS]);
+                report.fault = Some(format!("the controller: {e}"));
+                break;
+            }
+        };
+        compute.push(t0.elapsed());
+        let result: Result<ArmState, Trip> = layer.torque_cycle(&torques);
+        cycle.push(t0.elapsed());
+        match result {
+            Ok(s) => state = s,
+            Err(trip) => {
+                report.fault = Some(trip.to_string());
+                break;
+            }
+        }
+        report.cycles += 1;
+        for j in 0..JOINTS {
+            let q = state.joints[j].position;
+            report.max_drift[j] = report.max_drift[j].max((q - report.start[j]).abs());
+            sum[j] += torques[j];
+            report.max_torque[j] = report.max_torque[j].max(torques[j].abs());
+        }
+    }
+    report.end = state.joints.map(|j| j.position);
+    if report.cycles > 0 {
+        report.mean_torque = sum.map(|s| s / report.cycles as f64);
+    }
+    report.compute = percentiles(&mut compute);
+    report.cycle = percentiles(&mut cycle);
+    report
+}
+
+/// p50, p99 and max of `v` (zeros when empty).
+fn percentiles(v: &mut [Duration]) -> [Duration; 3] {
+    if v.is_empty() {
+        return [Duration::ZERO; 3];
+    }
+    v.sort_unstable();
+    let at = |p: f64| v[((v.len() - 1) as f64 * p).round() as usize];
+    [at(0.5), at(0.99), v[v.len() - 1]]
+}
+
+impl RunReport {
+    /// The report as Markdown: drift and torque per joint, cycle times, the fault.
+    #[must_use]
+    pub fn to_markdown(&self, title: &str) -> String {
+        use std::fmt::Write as _;
+        let mut s = String::new();
+        let _ = writeln!(s, "# {title}\n");
+        let _ = writeln!(
+            s,
+            "{} cycles{}; {}.\n",
+            self.cycles,
+            if self.interrupted {
+                " (stopped by the operator)"
+            } else {
+                ""
+            },
+            match &self.fault {
+                Some(f) => format!("stopped by a fault: {f}"),
+                None => "no fault".to_string(),
+            }
+        );
+        let _ = writeln!(
+            s,
+            "| joint | start (rad) | end (rad) | max drift (mrad) | mean τ (N·m) | max abs τ (N·m) |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|");
+        for j in 0..JOINTS {
+            let _ = writeln!(
+                s,
+                "| J{} | {:.5} | {:.5} | {:.4} | {:.4} | {:.4} |",
+                j + 1,
+                self.start[j],
+                self.end[j],
+                self.max_drift[j] * 1e3,
+                self.mean_torque[j],
+                self.max_torque[j]
+            );
+        }
+        let us = |d: Duration| d.as_secs_f64() * 1e6;
+        let _ = writeln!(
+            s,
+            "\n| cycle time (µs) | p50 | p99 | max |\n|---|---|---|---|\n| compute g(q) | {:.2} | {:.2} | {:.2} |\n| whole cycle | {:.2} | {:.2} | {:.2} |",
+            us(self.compute[0]),
+            us(self.compute[1]),
+            us(self.compute[2]),
+            us(self.cycle[0]),
+            us(self.cycle[1]),
+            us(self.cycle[2]),
+        );
+        s
+    }
+}
