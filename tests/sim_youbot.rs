@@ -290,11 +290,15 @@ fn with_zero_current_gravity_folds_j2_onto_its_stop() {
     let _ = rig.run(3000);
     let upper = JointLimits::urdf().upper()[1];
     let (q, qd) = (rig.arm().positions(), rig.arm().velocities());
-    assert!((q[1] - upper).abs() < 1e-9, "J2 at {} (stop {upper})", q[1]);
-    assert_eq!(qd[1], 0.0);
+    // At the stop, or held by stiction a hair before it (the last few µrad come at
+    // less than the stick velocity).
+    // The other joints sticking and slipping nudge it against the stop: at rest up to
+    // a few mrad/s.
+    assert!((q[1] - upper).abs() < 1e-5, "J2 at {} (stop {upper})", q[1]);
+    assert!(qd[1].abs() < 0.01, "J2 at {} rad/s", qd[1]);
     // And it stays there.
     let _ = rig.run(500);
-    assert!((rig.arm().positions()[1] - upper).abs() < 1e-9);
+    assert!((rig.arm().positions()[1] - upper).abs() < 1e-5);
 }
 
 #[test]

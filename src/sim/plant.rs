@@ -9,8 +9,10 @@
 //!    `|q̇| > v_stick`; below that, stiction cancels the joint's net drive
 //!    `τ_m − b·q̇ − (C·q̇ + g)_i` up to the breakaway torque `τ_s`. Cancelling the
 //!    *diagonal* drive is exact for one joint and an approximation for the coupled
-//!    chain (the off-diagonal mass terms can still creep a stuck joint; the Coulomb
-//!    sign-change rule below then stops it again);
+//!    chain. A joint held by stiction is **stuck** (Karnopp): its velocity is set to
+//!    zero and it does not move in that substep, so a slow joint stops instead of
+//!    creeping on at up to `v_stick` (with only its net drive cancelled, nothing would
+//!    take its remaining velocity away);
 //! 3. `q̈` from semdyn's [`forward_dynamics`](DynamicsEngine::forward_dynamics) on the
 //!    model (store angles, FACTS §0: `q_store = q_raw − c` on all five joints, via
 //!    [`youbot::angles`](crate::youbot::angles));
@@ -299,6 +301,7 @@ impl Plant {
                 .as_array();
         let mut tau = [0.0; JOINT_COUNT];
         let mut coulomb = [false; JOINT_COUNT];
+        let mut stuck = [false; JOINT_COUNT];
         for j in 0..JOINT_COUNT {
             let f = &self.config.friction[j];
             let v = self.qd[j];
@@ -307,7 +310,9 @@ impl Plant {
                 coulomb[j] = f.coulomb > 0.0;
                 -f.coulomb * v.signum()
             } else {
-                -(drive - bias[j]).clamp(-f.static_torque, f.static_torque)
+                let net = drive - bias[j];
+                stuck[j] = f.static_torque > 0.0 && net.abs() <= f.static_torque;
+                -net.clamp(-f.static_torque, f.static_torque)
             };
             tau[j] = drive + friction;
         }
@@ -325,7 +330,7 @@ impl Plant {
         let mut next_qd = self.qd;
         for j in 0..JOINT_COUNT {
             let mut v = self.qd[j] + h * qdd[j];
-            if coulomb[j] && v * self.qd[j] < 0.0 {
+            if (coulomb[j] && v * self.qd[j] < 0.0) || stuck[j] {
                 v = 0.0;
             }
             let mut p = self.q[j] + h * v;
