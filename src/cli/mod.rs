@@ -5,6 +5,7 @@ mod conformance;
 mod convert;
 mod emulate;
 mod eval;
+mod gravcomp;
 mod lint;
 mod rules;
 
@@ -139,6 +140,41 @@ pub enum Command {
         /// What moves the arm's time: the wall clock, or 1 ms per process-data frame.
         #[arg(long, value_enum, default_value_t = emulate::ClockChoice::Wall)]
         clock: emulate::ClockChoice,
+    },
+    /// Verified gravity compensation: check the controller's model (refusing an
+    /// unverified one), bring the arm up, hold it with g(q) through the safety layer
+    /// every 1 ms, and write a report (drift, torques, cycle times, faults). Exit 0
+    /// when the run ended without a fault, 1 with one or on an unverified model, 2
+    /// for unreadable input.
+    Gravcomp {
+        /// The controller's model.
+        #[arg(long, default_value = "models/youbot/store.urdf")]
+        model: PathBuf,
+        /// The bus.
+        #[arg(long, value_enum, default_value_t = gravcomp::BusChoice::Emulated)]
+        bus: gravcomp::BusChoice,
+        /// The interface for `--bus ethercat`.
+        #[arg(long)]
+        iface: Option<String>,
+        /// How long \[s\] (virtual time on the emulated arm).
+        #[arg(long, default_value_t = 10.0)]
+        duration: f64,
+        /// The emulated arm's start pose.
+        #[arg(long, value_enum, default_value_t = gravcomp::PoseChoice::Candle)]
+        pose: gravcomp::PoseChoice,
+        /// The emulated arm's "true" model (default: the store model), to simulate
+        /// model error.
+        #[arg(long)]
+        plant: Option<PathBuf>,
+        /// The emulated joints' firmware.
+        #[arg(long, value_enum, default_value_t = emulate::FirmwareChoice::V200)]
+        firmware: emulate::FirmwareChoice,
+        /// The torque limit set of the safety layer.
+        #[arg(long, value_enum, default_value_t = gravcomp::LimitChoice::Existing)]
+        torque_limits: gravcomp::LimitChoice,
+        /// Where to write the report.
+        #[arg(long, default_value = "reports/gravcomp.md")]
+        report: PathBuf,
     },
     /// Convert a model between formats (through the canonical model).
     Convert {
@@ -332,6 +368,30 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
                 pose,
                 commutated,
                 clock,
+            },
+            out,
+        ),
+        Command::Gravcomp {
+            model,
+            bus,
+            iface,
+            duration,
+            pose,
+            plant,
+            firmware,
+            torque_limits,
+            report,
+        } => gravcomp::run_gravcomp(
+            &gravcomp::Options {
+                model,
+                bus,
+                iface,
+                duration,
+                pose,
+                plant,
+                firmware,
+                limits: torque_limits,
+                report,
             },
             out,
         ),

@@ -1,0 +1,256 @@
+//! `semdyn gravcomp`: verified gravity compensation. The controller's model is
+//! checked as `semdyn check` does (the table printed; an unverified model is refused
+//! with the reason), the arm brought up (the in-process emulated arm by default, or
+//! EtherCAT on an interface), then every cycle `g(q)` through the safety layer until
+//! the duration ends, Ctrl-C, or a fault; the report goes to `reports/`.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use semdyn::bus::arm::ArmBus;
+use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
+use semdyn::bus::in_process::InProcess;
+use semdyn::control::gravcomp::{GravityCompensation, RunOptions, RunReport, run};
+use semdyn::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
+use semdyn::sim::esc::sii::youbot::JointFirmware;
+use semdyn::sim::{ArmConfig, YoubotArm};
+use semdyn::youbot::RawAngles;
+use semdyn::youbot::angles::CandleOffsets;
+
+use super::CliError;
+use super::emulate::FirmwareChoice;
+
+/// Which bus.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum BusChoice {
+    /// The emulated arm in this process (no hardware, no privileges).
+    Emulated,
+    /// EtherCAT on `--iface` (the real arm, or `semdyn emulate` on a veth end).
+    Ethercat,
+}
+
+/// The emulated arm's start pose, as offsets from the candle (raw angles).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum PoseChoice {
+    /// Straight up.
+    Candle,
+    /// J2 leaning 0.5 rad.
+    Lean,
+    /// J2 −0.5, J3 +0.5 rad.
+    Bend,
+    /// J1 +0.5, J2 +0.3, J3 −0.6, J4 +0.4 rad.
+    Reach,
+    /// J2 +0.6, J3 −1.0, J4 +0.8, J5 +0.5 rad.
+    Fold,
+}
+
+impl PoseChoice {
+    fn offsets(self) -> [f64; 5] {
+        match self {
+            PoseChoice::Candle => [0.0; 5],
+            PoseChoice::Lean => [0.0, 0.5, 0.0, 0.0, 0.0],
+            PoseChoice::Bend => [0.0, -0.5, 0.5, 0.0, 0.0],
+            PoseChoice::Reach => [0.5, 0.3, -0.6, 0.4, 0.0],
+            PoseChoice::Fold => [0.0, 0.6, -1.0, 0.8, 0.5],
+        }
+    }
+}
+
+/// The torque limit set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum LimitChoice {
+    /// The thesis's "existing" τ_max (URDF efforts).
+    Existing,
+    /// The thesis's "new" τ_max (nominal torque × gear reduction).
+    New,
+}
+
+/// The options of `semdyn gravcomp`.
+#[derive(Clone, Debug)]
+pub struct Options {
+    pub model: PathBuf,
+    pub bus: BusChoice,
+    pub iface: Option<String>,
+    pub duration: f64,
+    pub pose: PoseChoice,
+    pub plant: Option<PathBuf>,
+    pub firmware: FirmwareChoice,
+    pub limits: LimitChoice,
+    pub report: PathBuf,
+}
+
+/// Set by Ctrl-C.
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+extern "C" fn on_interrupt(_: libc::c_int) {
+    INTERRUPTED.store(true, Ordering::Relaxed);
+}
+
+#[allow(unsafe_code)]
+fn catch_ctrl_c() {
+    // SAFETY: the handler only stores to an atomic, which is async-signal-safe; the
+    // function pointer has the C signature `signal` expects.
+    unsafe {
+        let _ = libc::signal(
+            libc::SIGINT,
+            on_interrupt as extern "C" fn(libc::c_int) as libc::sighandler_t,
+        );
+    }
+}
+
+pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
+    if !(opt.duration.is_finite() && opt.duration > 0.0 && opt.duration <= 86_400.0) {
+        writeln!(
+            out,
+            "semdyn gravcomp: --duration {} s is not a duration between 0 and a day",
+            opt.duration
+        )?;
+        return Ok(2);
+    }
+    // 1. Verify the controller's model; refuse an unverified one.
+    let verdict = super::check::run(
+        &super::check::Options {
+            path: opt.model.clone(),
+            format: None,
+            json: false,
+            states: 2000,
+            seed: 1,
+            inject_fault: None,
+        },
+        out,
+    )?;
+    if verdict != 0 {
+        writeln!(
+            out,
+            "semdyn gravcomp: refusing to start: {} is {} (see above); gravity compensation runs only on a verified model",
+            opt.model.display(),
+            if verdict == 2 {
+                "unreadable"
+            } else {
+                "not verified"
+            }
+        )?;
+        return Ok(verdict);
+    }
+    let read = |p: &Path| {
+        semdyn::formats::read(p, None).map_err(|error| CliError::Model {
+            path: p.to_path_buf(),
+            error,
+        })
+    };
+    let model = read(&opt.model)?;
+    let offsets = CandleOffsets::quick_reference();
+    let controller = GravityCompensation::new(&model, offsets)
+        .map_err(|e| CliError::Device(format!("the controller: {e}")))?;
+    let cycles = (opt.duration * 1000.0).round() as usize;
+    let limits = SafetyLimits::youbot(match opt.limits {
+        LimitChoice::Existing => TorqueLimitSet::Existing,
+        LimitChoice::New => TorqueLimitSet::New,
+    });
+    let firmware = match opt.firmware {
+        FirmwareChoice::V148 => JointFirmware::V148,
+        FirmwareChoice::V200 => JointFirmware::V200,
+    };
+    catch_ctrl_c();
+    let device = |e: &dyn std::fmt::Display| CliError::Device(e.to_string());
+    // 2. The arm, 3. the loop.
+    let (report, title) = match opt.bus {
+        BusChoice::Emulated => {
+            let candle = RawAngles::candle(&offsets);
+            let pose = opt.pose.offsets();
+            let q = core::array::from_fn(|k| candle.as_array()[k] + pose[k]);
+            let mut config = ArmConfig::new(firmware)
+                .pose(RawAngles::try_new(q).map_err(|e| device(&e))?)
+                .initialized()
+                .time_per_cycle(Duration::from_millis(1));
+            if let Some(p) = &opt.plant {
+                config.model = Some(read(p)?);
+            }
+            let sim = Arc::new(Mutex::new(YoubotArm::new(config).map_err(|e| device(&e))?));
+            let options = BringUpOptions {
+                cycle_budget: Duration::from_secs(1),
+                ..BringUpOptions::default()
+            };
+            let arm =
+                EthercatArm::bring_up(InProcess::new(sim), options).map_err(|e| device(&e))?;
+            writeln!(
+                out,
+                "semdyn gravcomp: the emulated arm ({firmware:?}, {:?} pose) is in OP after {:?}; {} s of virtual time",
+                opt.pose, arm.bring_up_time, opt.duration
+            )?;
+            let report = hold(arm, limits, &controller, RunOptions::free_running(cycles))?;
+            (
+                report,
+                format!("Gravity compensation: emulated arm, {:?} pose", opt.pose),
+            )
+        }
+        BusChoice::Ethercat => {
+            #[cfg(target_os = "linux")]
+            {
+                let Some(iface) = &opt.iface else {
+                    writeln!(out, "semdyn gravcomp: --bus ethercat needs --iface IF")?;
+                    return Ok(2);
+                };
+                let wire = semdyn::bus::raw_socket::RawSocket::open(iface).map_err(|e| {
+                    CliError::Device(format!(
+                        "{iface}: {e} (an AF_PACKET socket needs CAP_NET_RAW: root, setcap, or unshare -Urn)"
+                    ))
+                })?;
+                let mut arm = EthercatArm::bring_up(wire, BringUpOptions::default())
+                    .map_err(|e| device(&e))?;
+                writeln!(
+                    out,
+                    "semdyn gravcomp: the arm on {iface} is in OP after {:?}; commutating",
+                    arm.bring_up_time
+                )?;
+                let _ = arm.initialise_commutation(5000).map_err(|e| device(&e))?;
+                let report = hold(arm, limits, &controller, RunOptions::at_1khz(cycles))?;
+                (report, format!("Gravity compensation: EtherCAT on {iface}"))
+            }
+            #[cfg(not(target_os = "linux"))]
+            {
+                writeln!(
+                    out,
+                    "semdyn gravcomp: --bus ethercat needs Linux (AF_PACKET)"
+                )?;
+                return Ok(2);
+            }
+        }
+    };
+    // 4. The report.
+    let text = format!(
+        "{}\nController model: `{}`; torque limits: {:?}.\n",
+        report.to_markdown(&title),
+        opt.model.display(),
+        opt.limits
+    );
+    if let Some(dir) = opt.report.parent() {
+        std::fs::create_dir_all(dir)?;
+    }
+    std::fs::write(&opt.report, &text)?;
+    writeln!(out, "{text}")?;
+    writeln!(
+        out,
+        "semdyn gravcomp: report written to {}",
+        opt.report.display()
+    )?;
+    Ok(u8::from(report.fault.is_some()))
+}
+
+/// The loop behind the safety layer, then the bus closed.
+fn hold<B: ArmBus>(
+    arm: B,
+    limits: SafetyLimits,
+    controller: &GravityCompensation,
+    options: RunOptions,
+) -> Result<RunReport, CliError> {
+    let mut layer = SafetyLayer::new(arm, limits)
+        .map_err(|e| CliError::Device(format!("the safety limits: {e}")))?;
+    let report = run(&mut layer, controller, &options, &INTERRUPTED);
+    // Closing is best effort: the report is what matters now.
+    let _ = layer.into_bus().close();
+    Ok(report)
+}
