@@ -9,7 +9,7 @@ use std::time::Duration;
 
 use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
 use semdyn::bus::in_process::InProcess;
-use semdyn::control::gravcomp::{GravityCompensation, RunOptions, RunReport, run};
+use semdyn::control::gravcomp::{GravityCompensation, ModelAngles, RunOptions, RunReport, run};
 use semdyn::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
 use semdyn::model::Model;
 use semdyn::sim::esc::sii::youbot::JointFirmware;
@@ -28,7 +28,17 @@ const POSES: [[f64; 5]; 6] = [
     [-0.8, -0.4, 0.3, -0.5, -0.5],
 ];
 
+/// A run and the plant's own g(q) at its end (what holding really takes).
 fn hold(pose: [f64; 5], plant: Option<Model>, controller: &Model, seconds: usize) -> RunReport {
+    hold_with_true_gravity(pose, plant, (controller, ModelAngles::Store), seconds).0
+}
+
+fn hold_with_true_gravity(
+    pose: [f64; 5],
+    plant: Option<Model>,
+    (controller, angles): (&Model, ModelAngles),
+    seconds: usize,
+) -> (RunReport, [f64; 5]) {
     let offsets = CandleOffsets::quick_reference();
     let candle = RawAngles::candle(&offsets);
     let q = core::array::from_fn(|k| candle.as_array()[k] + pose[k]);
@@ -44,16 +54,87 @@ fn hold(pose: [f64; 5], plant: Option<Model>, controller: &Model, seconds: usize
         eeprom_timeout: Duration::from_secs(2),
         ..BringUpOptions::default()
     };
-    let arm = EthercatArm::bring_up(InProcess::new(sim), options).expect("bring-up");
+    let arm = EthercatArm::bring_up(InProcess::new(Arc::clone(&sim)), options).expect("bring-up");
     let mut layer =
         SafetyLayer::new(arm, SafetyLimits::youbot(TorqueLimitSet::Existing)).expect("layer");
-    let gc = GravityCompensation::new(controller, offsets).expect("controller");
-    run(
+    let gc = GravityCompensation::with_angles(controller, angles, offsets).expect("controller");
+    let report = run(
         &mut layer,
         &gc,
         &RunOptions::free_running(seconds * 1000),
         &AtomicBool::new(false),
+    );
+    let g = sim
+        .lock()
+        .expect("sim")
+        .plant()
+        .lock()
+        .expect("plant")
+        .gravity()
+        .expect("g");
+    (report, g)
+}
+
+/// Every link 10 % heavier (mass, first moment and rotational inertia scaled
+/// together: the same shapes, denser).
+fn heavier(model: &Model, factor: f64) -> Model {
+    use semdyn::model::Inertial;
+    use semdyn::model::roles::LinkInertia;
+    let mut m = model.clone();
+    for id in 0..m.links().len() {
+        let mut c = *m.link(id).inertial.effective().as_coords();
+        c.mass *= factor;
+        c.first_moment *= factor;
+        c.rotational *= factor;
+        *m.inertial_mut(id) = Inertial::Authored(LinkInertia::assume_from_raw(c));
+    }
+    m
+}
+
+#[test]
+fn model_error_shows_in_drift_and_torque_error() {
+    let store = store_model().expect("store model");
+    let description = semdyn::formats::read(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/youbot/description.urdf"),
+        None,
     )
+    .expect("description")
+    .chain_to("arm_link_5")
+    .expect("the arm without the gripper");
+    let lean = POSES[1];
+    let (matched, g_true) = hold_with_true_gravity(lean, None, (&store, ModelAngles::Store), 60);
+    // youbot_description's q is the driver's raw angle (FACTS §0).
+    for (name, plant, controller) in [
+        (
+            "plant 10 % heavier",
+            Some(heavier(&store, 1.1)),
+            (&store, ModelAngles::Store),
+        ),
+        (
+            "youbot_description as the controller",
+            None,
+            (&description, ModelAngles::Raw),
+        ),
+    ] {
+        let (r, g) = hold_with_true_gravity(lean, plant, controller, 60);
+        let end_torque_error: Vec<f64> = (0..5).map(|j| r.mean_torque[j] - g[j]).collect();
+        println!(
+            "{name}: {} cycles, fault {:?}; max drift {:?} mrad; mean τ − true g at the end {:?} N·m",
+            r.cycles,
+            r.fault,
+            r.max_drift.map(|d| d * 1e3),
+            end_torque_error
+        );
+        // The defect shows: more drift than with the matched model on some joint, or
+        // a torque error beyond the matched run's.
+        let worse_drift = (0..5).any(|j| r.max_drift[j] > matched.max_drift[j] + 1e-6);
+        let matched_error = (0..5).map(|j| (matched.mean_torque[j] - g_true[j]).abs());
+        let worse_torque = end_torque_error
+            .iter()
+            .zip(matched_error)
+            .any(|(e, m)| e.abs() > m + 1e-3);
+        assert!(worse_drift || worse_torque, "{name}: {r:?}");
+    }
 }
 
 #[test]

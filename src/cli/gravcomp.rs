@@ -13,7 +13,7 @@ use std::time::Duration;
 use semdyn::bus::arm::ArmBus;
 use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
 use semdyn::bus::in_process::InProcess;
-use semdyn::control::gravcomp::{GravityCompensation, RunOptions, RunReport, run};
+use semdyn::control::gravcomp::{GravityCompensation, ModelAngles, RunOptions, RunReport, run};
 use semdyn::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
 use semdyn::sim::esc::sii::youbot::JointFirmware;
 use semdyn::sim::{ArmConfig, YoubotArm};
@@ -68,10 +68,20 @@ pub enum LimitChoice {
     New,
 }
 
+/// The joint-angle convention of the controller's model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum AnglesChoice {
+    /// Store angles, zero at the candle (the store model).
+    Store,
+    /// Raw driver angles, zero at the stops (youbot_description).
+    Raw,
+}
+
 /// The options of `semdyn gravcomp`.
 #[derive(Clone, Debug)]
 pub struct Options {
     pub model: PathBuf,
+    pub model_angles: AnglesChoice,
     pub bus: BusChoice,
     pub iface: Option<String>,
     pub duration: f64,
@@ -81,6 +91,9 @@ pub struct Options {
     pub limits: LimitChoice,
     pub report: PathBuf,
 }
+
+/// The youBot arm's last link.
+const ARM_TIP: &str = "arm_link_5";
 
 /// Set by Ctrl-C.
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
@@ -141,9 +154,25 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
             error,
         })
     };
-    let model = read(&opt.model)?;
+    let mut model = read(&opt.model)?;
+    // A whole youBot description (gripper fingers included): the arm is the chain to
+    // its last link.
+    if model.dof() > 5 && model.link_id(ARM_TIP).is_some() {
+        model = model.chain_to(ARM_TIP).map_err(|e| {
+            CliError::Device(format!("the arm chain of {}: {e}", opt.model.display()))
+        })?;
+        writeln!(
+            out,
+            "semdyn gravcomp: controlling the chain to {ARM_TIP} ({} joints)",
+            model.dof()
+        )?;
+    }
     let offsets = CandleOffsets::quick_reference();
-    let controller = GravityCompensation::new(&model, offsets)
+    let angles = match opt.model_angles {
+        AnglesChoice::Store => ModelAngles::Store,
+        AnglesChoice::Raw => ModelAngles::Raw,
+    };
+    let controller = GravityCompensation::with_angles(&model, angles, offsets)
         .map_err(|e| CliError::Device(format!("the controller: {e}")))?;
     let cycles = (opt.duration * 1000.0).round() as usize;
     let limits = SafetyLimits::youbot(match opt.limits {

@@ -150,6 +150,10 @@ pub enum Command {
         /// The controller's model.
         #[arg(long, default_value = "models/youbot/store.urdf")]
         model: PathBuf,
+        /// The joint-angle convention of the controller's model: store (zero at the
+        /// candle) or raw (zero at the stops, as youbot_description).
+        #[arg(long, value_enum, default_value_t = gravcomp::AnglesChoice::Store)]
+        model_angles: gravcomp::AnglesChoice,
         /// The bus.
         #[arg(long, value_enum, default_value_t = gravcomp::BusChoice::Emulated)]
         bus: gravcomp::BusChoice,
@@ -373,6 +377,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
         ),
         Command::Gravcomp {
             model,
+            model_angles,
             bus,
             iface,
             duration,
@@ -384,6 +389,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
         } => gravcomp::run_gravcomp(
             &gravcomp::Options {
                 model,
+                model_angles,
                 bus,
                 iface,
                 duration,

@@ -42,30 +42,56 @@ use std::time::{Duration, Instant};
 use crate::bus::arm::{ArmBus, ArmState, JOINTS};
 use crate::dynamics::{DynamicsEngine, TypedEngine};
 use crate::model::Model;
-use crate::youbot::angles::CandleOffsets;
+use crate::youbot::angles::{CandleOffsets, Raw, Store};
 use crate::youbot::gravity::{GravityError, raw_gravity};
 
 use super::safety::{SafetyLayer, Trip};
+
+/// The joint-angle convention of the controller's model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModelAngles {
+    /// Store angles, zero at the candle (the store model, FACTS §0).
+    Store,
+    /// Raw (driver) angles, zero at the stops (youbot_description's `q`).
+    Raw,
+}
 
 /// The gravity-compensating controller: the model's `g(q)` in raw torques.
 #[derive(Debug)]
 pub struct GravityCompensation {
     engine: TypedEngine,
     offsets: CandleOffsets,
+    angles: ModelAngles,
 }
 
 impl GravityCompensation {
-    /// The controller for `model` (store angles) with `offsets` between the raw and
+    /// The controller for `model` in store angles, with `offsets` between the raw and
     /// the store convention.
     ///
     /// # Errors
     /// [`GravityError::Dof`] unless the model has the arm's five joints.
     pub fn new(model: &Model, offsets: CandleOffsets) -> Result<Self, GravityError> {
+        Self::with_angles(model, ModelAngles::Store, offsets)
+    }
+
+    /// The controller for `model` whose joint angles are in `angles`.
+    ///
+    /// # Errors
+    /// [`GravityError::Dof`] unless the model has the arm's five joints.
+    pub fn with_angles(
+        model: &Model,
+        angles: ModelAngles,
+        offsets: CandleOffsets,
+    ) -> Result<Self, GravityError> {
         let engine = TypedEngine::new(model);
         if engine.dof() != JOINTS {
             return Err(GravityError::Dof { dof: engine.dof() });
         }
-        Ok(GravityCompensation { engine, offsets })
+        Ok(GravityCompensation {
+            engine,
+            offsets,
+            angles,
+        })
     }
 
     /// The torques that hold the arm at the angles of `state` \[N·m, raw\].
@@ -73,11 +99,11 @@ impl GravityCompensation {
     /// # Errors
     /// [`GravityError`] for a non-finite angle.
     pub fn torques(&self, state: &ArmState) -> Result<[f64; JOINTS], GravityError> {
-        raw_gravity(
-            &self.engine,
-            &self.offsets,
-            state.joints.map(|j| j.position),
-        )
+        let q = state.joints.map(|j| j.position);
+        match self.angles {
+            ModelAngles::Store => raw_gravity::<Store, _>(&self.engine, &self.offsets, q),
+            ModelAngles::Raw => raw_gravity::<Raw, _>(&self.engine, &self.offsets, q),
+        }
     }
 }
 

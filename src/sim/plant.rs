@@ -249,11 +249,13 @@ impl Plant {
     /// [`PlantError`] if the state is not finite.
     pub fn gravity(&self) -> Result<[f64; JOINT_COUNT], PlantError> {
         use crate::youbot::gravity::{GravityError, raw_gravity};
-        raw_gravity(&self.engine, &self.config.offsets, self.q).map_err(|e| match e {
-            GravityError::Angle(a) => PlantError::Angle(a),
-            GravityError::State(s) => state_error(s),
-            GravityError::Dof { dof } => PlantError::Dof { dof },
-        })
+        raw_gravity::<crate::youbot::Store, _>(&self.engine, &self.config.offsets, self.q).map_err(
+            |e| match e {
+                GravityError::Angle(a) => PlantError::Angle(a),
+                GravityError::State(s) => state_error(s),
+                GravityError::Dof { dof } => PlantError::Dof { dof },
+            },
+        )
     }
 
     /// Advances by `dt` in equal substeps of at most `max_substep`.

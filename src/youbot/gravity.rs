@@ -1,11 +1,12 @@
 //! The arm's gravity torques in the raw (driver) convention: the raw angles taken to
-//! the model's store angles through the candle offsets, `g(q)` from an engine on the
-//! store model, the torques taken back to raw directions. What a gravity-compensating
+//! the model's convention `C` through the candle offsets (store angles for the store
+//! model; raw for youbot_description, whose `q` is the driver's), `g(q)` from an
+//! engine on the model, the torques taken back to raw directions. What a gravity-compensating
 //! controller commands and what the simulated plant's motors must supply to hold.
 
 use crate::dynamics::{DynamicsEngine, StateError};
 
-use super::angles::{AngleError, CandleOffsets, JointTorques, RawAngles, Store};
+use super::angles::{AngleError, CandleOffsets, Convention, JointTorques, RawAngles};
 use super::joints::JOINT_COUNT;
 
 /// Why the gravity torques could not be computed.
@@ -27,12 +28,13 @@ pub enum GravityError {
 }
 
 /// `g(q)` \[N·m, raw direction\] at raw angles `q` \[rad\], with `engine` on a model
-/// in store angles and `offsets` relating the two conventions.
+/// whose joint angles are in convention `C` (e.g. [`Store`](super::angles::Store)),
+/// `offsets` relating `C` to raw.
 ///
 /// # Errors
 /// [`GravityError`] for a non-finite angle, a refused state or a model of another
 /// size.
-pub fn raw_gravity<E: DynamicsEngine + ?Sized>(
+pub fn raw_gravity<C: Convention, E: DynamicsEngine + ?Sized>(
     engine: &E,
     offsets: &CandleOffsets,
     q: [f64; JOINT_COUNT],
@@ -40,8 +42,8 @@ pub fn raw_gravity<E: DynamicsEngine + ?Sized>(
     if engine.dof() != JOINT_COUNT {
         return Err(GravityError::Dof { dof: engine.dof() });
     }
-    let q_store = RawAngles::try_new(q)?.to_store(offsets);
-    let g = engine.gravity(q_store.as_array())?;
+    let q_model = RawAngles::try_new(q)?.convert::<C>(offsets);
+    let g = engine.gravity(q_model.as_array())?;
     let g: [f64; JOINT_COUNT] = core::array::from_fn(|j| g[j]);
-    Ok(*JointTorques::<Store>::try_new(g)?.to_raw().as_array())
+    Ok(*JointTorques::<C>::try_new(g)?.to_raw().as_array())
 }
