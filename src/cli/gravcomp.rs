@@ -78,17 +78,39 @@ pub enum AnglesChoice {
 }
 
 /// The options of `semdyn gravcomp`.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, clap::Args)]
 pub struct Options {
+    /// The controller's model.
+    #[arg(long, default_value = "models/youbot/store.urdf")]
     pub model: PathBuf,
+    /// The joint-angle convention of the controller's model: store (zero at the
+    /// candle) or raw (zero at the stops, as youbot_description).
+    #[arg(long, value_enum, default_value_t = AnglesChoice::Store)]
     pub model_angles: AnglesChoice,
+    /// The bus.
+    #[arg(long, value_enum, default_value_t = BusChoice::Emulated)]
     pub bus: BusChoice,
+    /// The interface for `--bus ethercat`.
+    #[arg(long)]
     pub iface: Option<String>,
+    /// How long, in seconds (virtual time on the emulated arm).
+    #[arg(long, default_value_t = 10.0)]
     pub duration: f64,
+    /// The emulated arm's start pose.
+    #[arg(long, value_enum, default_value_t = PoseChoice::Candle)]
     pub pose: PoseChoice,
+    /// The emulated arm's "true" model (default: the store model), to simulate
+    /// model error.
+    #[arg(long)]
     pub plant: Option<PathBuf>,
+    /// The emulated joints' firmware.
+    #[arg(long, value_enum, default_value_t = FirmwareChoice::V200)]
     pub firmware: FirmwareChoice,
-    pub limits: LimitChoice,
+    /// The torque limit set of the safety layer.
+    #[arg(long, value_enum, default_value_t = LimitChoice::Existing)]
+    pub torque_limits: LimitChoice,
+    /// Where to write the report.
+    #[arg(long, default_value = "reports/gravcomp.md")]
     pub report: PathBuf,
 }
 
@@ -175,7 +197,7 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
     let controller = GravityCompensation::with_angles(&model, angles, offsets)
         .map_err(|e| CliError::Device(format!("the controller: {e}")))?;
     let cycles = (opt.duration * 1000.0).round() as usize;
-    let limits = SafetyLimits::youbot(match opt.limits {
+    let limits = SafetyLimits::youbot(match opt.torque_limits {
         LimitChoice::Existing => TorqueLimitSet::Existing,
         LimitChoice::New => TorqueLimitSet::New,
     });
@@ -254,7 +276,7 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
         "{}\nController model: `{}`; torque limits: {:?}.\n",
         report.to_markdown(&title),
         opt.model.display(),
-        opt.limits
+        opt.torque_limits
     );
     if let Some(dir) = opt.report.parent() {
         std::fs::create_dir_all(dir)?;

@@ -146,40 +146,7 @@ pub enum Command {
     /// every 1 ms, and write a report (drift, torques, cycle times, faults). Exit 0
     /// when the run ended without a fault, 1 with one or on an unverified model, 2
     /// for unreadable input.
-    Gravcomp {
-        /// The controller's model.
-        #[arg(long, default_value = "models/youbot/store.urdf")]
-        model: PathBuf,
-        /// The joint-angle convention of the controller's model: store (zero at the
-        /// candle) or raw (zero at the stops, as youbot_description).
-        #[arg(long, value_enum, default_value_t = gravcomp::AnglesChoice::Store)]
-        model_angles: gravcomp::AnglesChoice,
-        /// The bus.
-        #[arg(long, value_enum, default_value_t = gravcomp::BusChoice::Emulated)]
-        bus: gravcomp::BusChoice,
-        /// The interface for `--bus ethercat`.
-        #[arg(long)]
-        iface: Option<String>,
-        /// How long \[s\] (virtual time on the emulated arm).
-        #[arg(long, default_value_t = 10.0)]
-        duration: f64,
-        /// The emulated arm's start pose.
-        #[arg(long, value_enum, default_value_t = gravcomp::PoseChoice::Candle)]
-        pose: gravcomp::PoseChoice,
-        /// The emulated arm's "true" model (default: the store model), to simulate
-        /// model error.
-        #[arg(long)]
-        plant: Option<PathBuf>,
-        /// The emulated joints' firmware.
-        #[arg(long, value_enum, default_value_t = emulate::FirmwareChoice::V200)]
-        firmware: emulate::FirmwareChoice,
-        /// The torque limit set of the safety layer.
-        #[arg(long, value_enum, default_value_t = gravcomp::LimitChoice::Existing)]
-        torque_limits: gravcomp::LimitChoice,
-        /// Where to write the report.
-        #[arg(long, default_value = "reports/gravcomp.md")]
-        report: PathBuf,
-    },
+    Gravcomp(gravcomp::Options),
     /// Convert a model between formats (through the canonical model).
     Convert {
         /// The model file.
@@ -375,32 +342,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
             },
             out,
         ),
-        Command::Gravcomp {
-            model,
-            model_angles,
-            bus,
-            iface,
-            duration,
-            pose,
-            plant,
-            firmware,
-            torque_limits,
-            report,
-        } => gravcomp::run_gravcomp(
-            &gravcomp::Options {
-                model,
-                model_angles,
-                bus,
-                iface,
-                duration,
-                pose,
-                plant,
-                firmware,
-                limits: torque_limits,
-                report,
-            },
-            out,
-        ),
+        Command::Gravcomp(options) => gravcomp::run_gravcomp(&options, out),
         Command::Convert {
             model,
             to,
