@@ -158,3 +158,121 @@ fn the_matched_model_holds_six_poses_for_a_minute_within_a_milliradian() {
         );
     }
 }
+
+#[test]
+fn every_fault_ends_in_the_safe_state_and_no_command_beyond_the_limits_is_written() {
+    use semdyn::bus::arm::JOINTS;
+    use semdyn::sim::JointFault;
+    use semdyn::sim::esc::{AlState, AlStatusCode, Fault};
+    use semdyn::youbot::units::JointDrive;
+    use semdyn::youbot::{ControllerMode, Joint};
+    let store = store_model().expect("store model");
+    let offsets = CandleOffsets::quick_reference();
+    type Inject = Box<dyn Fn(&mut YoubotArm)>;
+    let joint = |f: JointFault| -> Inject {
+        Box::new(move |a: &mut YoubotArm| a.inject_joint(Joint::J3, f).expect("inject"))
+    };
+    let frame = |f: Fault| -> Inject {
+        Box::new(move |a: &mut YoubotArm| a.segment_mut().inject(f).expect("inject"))
+    };
+    let faults: Vec<(&str, Inject, usize)> = vec![
+        (
+            "over-current",
+            joint(JointFault::OverCurrent(Duration::from_millis(5))),
+            2,
+        ),
+        ("EtherCAT timeout", joint(JointFault::EthercatTimeout), 2),
+        ("I²t", joint(JointFault::I2tExceeded), 2),
+        ("encoder jump", joint(JointFault::EncoderJump(50_000)), 2),
+        (
+            "working counter",
+            frame(Fault::WkcOffset {
+                frames: 1,
+                delta: -2,
+            }),
+            2,
+        ),
+        (
+            "device to SAFE-OP",
+            frame(Fault::ForceState {
+                device: 2,
+                state: AlState::SafeOp,
+                code: AlStatusCode::SM_WATCHDOG,
+            }),
+            2,
+        ),
+        ("lost reply", frame(Fault::DropReplies { frames: 1 }), 2),
+        // At rest, frozen inputs show only as too many identical reads of driven
+        // joints (`BringUpOptions::stale_cycles`, 50).
+        (
+            "frozen inputs",
+            frame(Fault::FreezeInputs {
+                device: 3,
+                frozen: true,
+            }),
+            52,
+        ),
+    ];
+    let max_ma: [i32; JOINTS] = core::array::from_fn(|k| {
+        JointDrive::ARM[k]
+            .torque_to_ma(TorqueLimitSet::Existing.torques()[k])
+            .expect("mA")
+            .abs()
+            + 1
+    });
+    for (name, inject, within) in faults {
+        let candle = RawAngles::candle(&offsets);
+        let q = core::array::from_fn(|k| candle.as_array()[k] + POSES[1][k]);
+        let config = ArmConfig::new(JointFirmware::V200)
+            .pose(RawAngles::try_new(q).expect("pose"))
+            .initialized()
+            .time_per_cycle(Duration::from_millis(1));
+        let sim = Arc::new(Mutex::new(YoubotArm::new(config).expect("the arm")));
+        let options = BringUpOptions {
+            cycle_budget: Duration::from_secs(1),
+            eeprom_timeout: Duration::from_secs(2),
+            ..BringUpOptions::default()
+        };
+        let arm =
+            EthercatArm::bring_up(InProcess::new(Arc::clone(&sim)), options).expect("bring-up");
+        let mut layer =
+            SafetyLayer::new(arm, SafetyLimits::youbot(TorqueLimitSet::Existing)).expect("layer");
+        let gc = GravityCompensation::new(&store, offsets).expect("controller");
+        let stop = AtomicBool::new(false);
+        let before = run(&mut layer, &gc, &RunOptions::free_running(300), &stop);
+        assert!(before.fault.is_none(), "{name}: {:?}", before.fault);
+        inject(&mut sim.lock().expect("sim"));
+        let after = run(&mut layer, &gc, &RunOptions::free_running(300), &stop);
+        // The report names the fault, reached within `within` cycles of the fault.
+        assert!(after.fault.is_some(), "{name}: no fault reported");
+        assert!(
+            after.cycles < within,
+            "{name}: {} cycles, {:?}",
+            after.cycles,
+            after.fault
+        );
+        // The emulator's own record: every joint now holds zero velocity (or its
+        // module holds the motor stopped on its own), and no current beyond the limit
+        // was ever commanded.
+        let mut sim = sim.lock().expect("sim");
+        for j in Joint::ALL {
+            let r = sim.joint_commands(j).expect("record");
+            assert!(
+                r.motor_stopped || (r.last.mode == ControllerMode::Velocity && r.last.value == 0),
+                "{name}: {j:?} last commanded {:?}",
+                r.last
+            );
+            assert!(
+                r.max_current_ma <= max_ma[j.index()],
+                "{name}: {j:?} was commanded {} mA, the limit is {} mA",
+                r.max_current_ma,
+                max_ma[j.index()]
+            );
+        }
+        println!(
+            "{name}: safe after {} cycles: {}",
+            after.cycles,
+            after.fault.unwrap_or_default()
+        );
+    }
+}

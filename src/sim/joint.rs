@@ -263,6 +263,21 @@ pub enum JointFault {
     EncoderJump(i32),
 }
 
+/// What a joint module was commanded over its life, as the module saw it: the
+/// emulator-side record a test checks a controller's safety against.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct CommandRecord {
+    /// Process-data commands latched.
+    pub commands: u64,
+    /// The largest |current| commanded in current mode \[mA\].
+    pub max_current_ma: i32,
+    /// The command in force now.
+    pub last: JointOutputs,
+    /// Whether the module holds its motor stopped on its own whatever the command
+    /// (not in OP, the EtherCAT timeout, I²t exceeded).
+    pub motor_stopped: bool,
+}
+
 /// The current-reading noise of the emulated arm \[mA, ±\] (assumption: a few least
 /// significant counts of the module's current measurement).
 pub const CURRENT_NOISE_MA: i32 = 3;
@@ -350,6 +365,7 @@ pub struct JointModule {
     noise_state: u32,
     /// An injected over-current: virtual time it still lasts.
     forced_over_current: Duration,
+    record: CommandRecord,
 }
 
 impl JointModule {
@@ -393,6 +409,7 @@ impl JointModule {
             // xorshift32 must not start at 0; one seed per joint.
             noise_state: 0x9E37_79B9 ^ (joint.index() as u32 + 1),
             forced_over_current: Duration::ZERO,
+            record: CommandRecord::default(),
         }
     }
 
@@ -400,6 +417,16 @@ impl JointModule {
     #[must_use]
     pub fn joint(&self) -> Joint {
         self.joint
+    }
+
+    /// What the module was commanded so far.
+    #[must_use]
+    pub fn commands(&self) -> CommandRecord {
+        CommandRecord {
+            last: self.command,
+            motor_stopped: !self.op || self.timeout || self.i2t_exceeded,
+            ..self.record
+        }
     }
 
     /// Injects `fault` (see [`JointFault`]).
@@ -516,6 +543,13 @@ impl JointModule {
 
     /// Latches new outputs (mode changes reset the loops; set-reference acts at once).
     fn latch(&mut self, outputs: JointOutputs) {
+        self.record.commands += 1;
+        if outputs.mode == ControllerMode::Current {
+            self.record.max_current_ma = self
+                .record
+                .max_current_ma
+                .max(outputs.value.saturating_abs());
+        }
         let previous = self.command;
         let next = match outputs.mode {
             ControllerMode::NoMoreAction => previous,

@@ -48,6 +48,8 @@ impl Emulated for YoubotArm {
     }
 }
 
-pub use joint::{JointConfig, JointFault, JointModule, JointPort, JointState, SingleInertia};
+pub use joint::{
+    CommandRecord, JointConfig, JointFault, JointModule, JointPort, JointState, SingleInertia,
+};
 pub use plant::{Friction, Plant, PlantConfig, PlantError, PlantPort, SharedPlant};
 pub use youbot_segment::{ArmConfig, SimError, YoubotArm};

@@ -36,7 +36,7 @@ use crate::sim::esc::{FrameError, Reply, Segment, SegmentBuildError};
 use crate::youbot::joints::{JOINT_COUNT, Joint};
 use crate::youbot::{RawAngles, pdo, reference};
 
-use super::joint::{CURRENT_NOISE_MA, JointConfig, JointFault, JointModule};
+use super::joint::{CURRENT_NOISE_MA, CommandRecord, JointConfig, JointFault, JointModule};
 use super::plant::{Plant, PlantConfig, PlantError, PlantPort, SharedPlant};
 
 /// Why the emulated arm could not be built or advanced.
@@ -233,14 +233,25 @@ impl YoubotArm {
     /// # Errors
     /// [`SimError::NoJointModule`] if that device is not a [`JointModule`].
     pub fn inject_joint(&mut self, joint: Joint, fault: JointFault) -> Result<(), SimError> {
-        let module = self
-            .segment
+        self.module_mut(joint)?.inject(fault);
+        Ok(())
+    }
+
+    /// What joint `joint`'s module was commanded so far (the emulator's own record,
+    /// independent of the master).
+    ///
+    /// # Errors
+    /// [`SimError::NoJointModule`] if that device is not a [`JointModule`].
+    pub fn joint_commands(&mut self, joint: Joint) -> Result<CommandRecord, SimError> {
+        Ok(self.module_mut(joint)?.commands())
+    }
+
+    fn module_mut(&mut self, joint: Joint) -> Result<&mut JointModule, SimError> {
+        self.segment
             .device_mut(joint.index() + 1)
             .and_then(|d| d.firmware_mut().as_any_mut())
             .and_then(|a| a.downcast_mut::<JointModule>())
-            .ok_or(SimError::NoJointModule { joint })?;
-        module.inject(fault);
-        Ok(())
+            .ok_or(SimError::NoJointModule { joint })
     }
 
     /// The plant failure that stopped time moving with the process data, if any.
