@@ -45,36 +45,50 @@ pub enum ClockChoice {
     Frames,
 }
 
-/// How the emulated arm is served.
-#[derive(Clone, Copy, Debug)]
-pub struct EmulateArgs<'a> {
+/// How the emulated arm is served (`semdyn emulate`).
+#[derive(Clone, Debug, clap::Args)]
+pub struct Options {
     /// The interface.
-    pub iface: &'a str,
-    /// The joints' firmware.
+    #[arg(long)]
+    pub iface: String,
+    /// The joints' firmware generation.
+    #[arg(long, value_enum, default_value_t = FirmwareChoice::V200)]
     pub firmware: FirmwareChoice,
-    /// Stop after this many seconds.
+    /// Stop after this many seconds (default: run until killed).
+    #[arg(long)]
     pub seconds: Option<u64>,
-    /// The starting pose.
+    /// The pose the arm starts in.
+    #[arg(long, value_enum, default_value_t = PoseChoice::Folded)]
     pub pose: PoseChoice,
-    /// Joints start commutated.
+    /// Start with every joint's commutation initialised (as after a previous
+    /// session), instead of as after power-on.
+    #[arg(long)]
     pub commutated: bool,
-    /// The clock.
+    /// What moves the arm's time: the wall clock, or 1 ms per process-data frame.
+    #[arg(long, value_enum, default_value_t = ClockChoice::Wall)]
     pub clock: ClockChoice,
 }
 
-pub fn run(args: EmulateArgs<'_>, out: &mut dyn Write) -> Result<u8, CliError> {
-    let EmulateArgs {
-        iface,
+impl From<FirmwareChoice> for JointFirmware {
+    fn from(f: FirmwareChoice) -> Self {
+        match f {
+            FirmwareChoice::V148 => JointFirmware::V148,
+            FirmwareChoice::V200 => JointFirmware::V200,
+        }
+    }
+}
+
+pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
+    let Options {
+        ref iface,
         firmware,
         seconds,
         pose,
         commutated,
         clock,
-    } = args;
-    let firmware = match firmware {
-        FirmwareChoice::V148 => JointFirmware::V148,
-        FirmwareChoice::V200 => JointFirmware::V200,
-    };
+    } = *opt;
+    let iface = iface.as_str();
+    let firmware = JointFirmware::from(firmware);
     let mut config = ArmConfig::new(firmware).pose(match pose {
         PoseChoice::Folded => RawAngles::folded(),
         PoseChoice::Candle => RawAngles::candle(&CandleOffsets::quick_reference()),

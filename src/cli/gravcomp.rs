@@ -201,10 +201,7 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
         LimitChoice::Existing => TorqueLimitSet::Existing,
         LimitChoice::New => TorqueLimitSet::New,
     });
-    let firmware = match opt.firmware {
-        FirmwareChoice::V148 => JointFirmware::V148,
-        FirmwareChoice::V200 => JointFirmware::V200,
-    };
+    let firmware = JointFirmware::from(opt.firmware);
     catch_ctrl_c();
     let device = |e: &dyn std::fmt::Display| CliError::Device(e.to_string());
     // 2. The arm, 3. the loop.

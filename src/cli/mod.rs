@@ -118,29 +118,10 @@ pub enum Command {
         #[arg(long)]
         report: Option<PathBuf>,
     },
-    /// Serve the emulated youBot EtherCAT segment on a network interface (e.g. one
-    /// end of a veth pair) for a master on the other end. Needs CAP_NET_RAW.
-    Emulate {
-        /// The interface.
-        #[arg(long)]
-        iface: String,
-        /// The joints' firmware generation.
-        #[arg(long, value_enum, default_value_t = emulate::FirmwareChoice::V200)]
-        firmware: emulate::FirmwareChoice,
-        /// Stop after this many seconds (default: run until killed).
-        #[arg(long)]
-        seconds: Option<u64>,
-        /// The pose the arm starts in.
-        #[arg(long, value_enum, default_value_t = emulate::PoseChoice::Folded)]
-        pose: emulate::PoseChoice,
-        /// Start with every joint's commutation initialised (as after a previous
-        /// session), instead of as after power-on.
-        #[arg(long)]
-        commutated: bool,
-        /// What moves the arm's time: the wall clock, or 1 ms per process-data frame.
-        #[arg(long, value_enum, default_value_t = emulate::ClockChoice::Wall)]
-        clock: emulate::ClockChoice,
-    },
+    /// Serve the emulated youBot arm (joint firmware models over the store model's
+    /// dynamics) as an EtherCAT segment on a network interface (e.g. one end of a
+    /// veth pair) for a master on the other end. Needs CAP_NET_RAW.
+    Emulate(emulate::Options),
     /// Verified gravity compensation: check the controller's model (refusing an
     /// unverified one), bring the arm up, hold it with g(q) through the safety layer
     /// every 1 ms, and write a report (drift, torques, cycle times, faults). Exit 0
@@ -324,24 +305,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
             },
             out,
         ),
-        Command::Emulate {
-            iface,
-            firmware,
-            seconds,
-            pose,
-            commutated,
-            clock,
-        } => emulate::run(
-            emulate::EmulateArgs {
-                iface: &iface,
-                firmware,
-                seconds,
-                pose,
-                commutated,
-                clock,
-            },
-            out,
-        ),
+        Command::Emulate(options) => emulate::run(&options, out),
         Command::Gravcomp(options) => gravcomp::run_gravcomp(&options, out),
         Command::Convert {
             model,

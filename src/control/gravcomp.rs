@@ -193,8 +193,8 @@ pub fn run<B: ArmBus>(
         }
     };
     report.start = state.joints.map(|j| j.position);
-    let (mut compute, mut cycle) = (Vec::with_capacity(options.cycles), Vec::new());
-    cycle.reserve(options.cycles);
+    let mut compute = Vec::with_capacity(options.cycles);
+    let mut cycle = Vec::with_capacity(options.cycles);
     let mut sum = [0.0; JOINTS];
     let start = Instant::now();
     for k in 0..options.cycles {
