@@ -3,8 +3,12 @@
 //! (`NoFirmware`: the master, the I/O thread and the ESC emulator alone) and with the
 //! whole simulated arm (`YoubotArm`: five joint firmware models and one 1 ms plant
 //! step of the store model's dynamics per cycle); and bring-up from discovery to OP
-//! for both firmware generations. Run: `cargo bench --bench bus_cycle`.
+//! for both firmware generations; and one gravity-compensation cycle: its compute
+//! part (g(q) of the store model in raw angles to joint torques) and the whole cycle
+//! (compute, the safety layer's checks, the exchange with the simulated arm, which
+//! holds the candle pose). Run: `cargo bench --bench bus_cycle`.
 
+use std::hint::black_box;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
@@ -12,9 +16,14 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use semdyn::bus::arm::{ArmBus, JointCommand};
 use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
 use semdyn::bus::in_process::InProcess;
+use semdyn::control::gravcomp::GravityCompensation;
+use semdyn::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
 use semdyn::sim::esc::sii::youbot::JointFirmware;
 use semdyn::sim::esc::{NoFirmware, Segment};
 use semdyn::sim::{ArmConfig, YoubotArm};
+use semdyn::youbot::RawAngles;
+use semdyn::youbot::angles::CandleOffsets;
+use semdyn::youbot::reference::store_model;
 
 fn options() -> BringUpOptions {
     // Timing, not judging: no cycle is an overrun here.
@@ -32,7 +41,11 @@ fn bare(firmware: JointFirmware) -> Arc<Mutex<Segment>> {
 }
 
 fn simulated(firmware: JointFirmware) -> Arc<Mutex<YoubotArm>> {
-    let config = ArmConfig::new(firmware)
+    simulated_config(ArmConfig::new(firmware))
+}
+
+fn simulated_config(config: ArmConfig) -> Arc<Mutex<YoubotArm>> {
+    let config = config
         .initialized()
         .time_per_cycle(Duration::from_millis(1));
     Arc::new(Mutex::new(YoubotArm::new(config).expect("arm")))
@@ -72,5 +85,28 @@ fn bring_up(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, cycle, bring_up);
+fn gravcomp(c: &mut Criterion) {
+    let offsets = CandleOffsets::quick_reference();
+    let model = store_model().expect("store model");
+    let controller = GravityCompensation::new(&model, offsets).expect("controller");
+    let config = ArmConfig::new(JointFirmware::V200).pose(RawAngles::candle(&offsets));
+    let arm = EthercatArm::bring_up(InProcess::new(simulated_config(config)), options())
+        .expect("bring-up");
+    let mut layer =
+        SafetyLayer::new(arm, SafetyLimits::youbot(TorqueLimitSet::Existing)).expect("layer");
+    let mut state = layer.torque_cycle(&[0.0; 5]).expect("first read");
+    let mut group = c.benchmark_group("gravcomp");
+    let _ = group.bench_function("compute", |b| {
+        b.iter(|| controller.torques(black_box(&state)).expect("g"))
+    });
+    let _ = group.bench_function("cycle_simulated_arm", |b| {
+        b.iter(|| {
+            let tau = controller.torques(&state).expect("g");
+            state = layer.torque_cycle(&tau).expect("no trip");
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, cycle, bring_up, gravcomp);
 criterion_main!(benches);

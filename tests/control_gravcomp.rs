@@ -9,14 +9,16 @@ use std::time::Duration;
 
 use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
 use semdyn::bus::in_process::InProcess;
-use semdyn::control::gravcomp::{GravityCompensation, ModelAngles, RunOptions, RunReport, run};
+use semdyn::control::gravcomp::{
+    GravityCompensation, ModelAngles, RunOptions, RunReport, run, run_with,
+};
 use semdyn::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
 use semdyn::model::Model;
 use semdyn::sim::esc::sii::youbot::JointFirmware;
-use semdyn::sim::{ArmConfig, YoubotArm};
-use semdyn::youbot::RawAngles;
+use semdyn::sim::{ArmConfig, ArmFault, YoubotArm};
 use semdyn::youbot::angles::CandleOffsets;
 use semdyn::youbot::reference::store_model;
+use semdyn::youbot::{Joint, RawAngles};
 
 /// Raw poses: the candle and five others, as offsets from it \[rad\].
 const POSES: [[f64; 5]; 6] = [
@@ -30,7 +32,7 @@ const POSES: [[f64; 5]; 6] = [
 
 /// A run and the plant's own g(q) at its end (what holding really takes).
 fn hold(pose: [f64; 5], plant: Option<Model>, controller: &Model, seconds: usize) -> RunReport {
-    hold_with_true_gravity(pose, plant, (controller, ModelAngles::Store), seconds).0
+    hold_with_true_gravity(pose, plant, (controller, ModelAngles::Store), seconds, None).0
 }
 
 fn hold_with_true_gravity(
@@ -38,6 +40,7 @@ fn hold_with_true_gravity(
     plant: Option<Model>,
     (controller, angles): (&Model, ModelAngles),
     seconds: usize,
+    inject: Option<(ArmFault, usize)>,
 ) -> (RunReport, [f64; 5]) {
     let offsets = CandleOffsets::quick_reference();
     let candle = RawAngles::candle(&offsets);
@@ -58,11 +61,20 @@ fn hold_with_true_gravity(
     let mut layer =
         SafetyLayer::new(arm, SafetyLimits::youbot(TorqueLimitSet::Existing)).expect("layer");
     let gc = GravityCompensation::with_angles(controller, angles, offsets).expect("controller");
-    let report = run(
+    let report = run_with(
         &mut layer,
         &gc,
         &RunOptions::free_running(seconds * 1000),
         &AtomicBool::new(false),
+        |k| {
+            if let Some((fault, at)) = inject
+                && k == at
+            {
+                fault
+                    .inject(&mut sim.lock().expect("sim"), Joint::J3)
+                    .expect("inject");
+            }
+        },
     );
     let g = sim
         .lock()
@@ -75,20 +87,42 @@ fn hold_with_true_gravity(
     (report, g)
 }
 
-/// Every link 10 % heavier (mass, first moment and rotational inertia scaled
-/// together: the same shapes, denser).
-fn heavier(model: &Model, factor: f64) -> Model {
-    use semdyn::model::Inertial;
-    use semdyn::model::roles::LinkInertia;
-    let mut m = model.clone();
-    for id in 0..m.links().len() {
-        let mut c = *m.link(id).inertial.effective().as_coords();
-        c.mass *= factor;
-        c.first_moment *= factor;
-        c.rotational *= factor;
-        *m.inertial_mut(id) = Inertial::Authored(LinkInertia::assume_from_raw(c));
-    }
-    m
+/// The committed report `reports/<file>` (written by `semdyn gravcomp`, its command
+/// line inside) says what this run says: the same cycles, fault and per-joint rows
+/// (the cycle times are the machine's and are not compared).
+fn assert_as_committed(run: &RunReport, file: &str) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("reports")
+        .join(file);
+    let committed = std::fs::read_to_string(&path).expect("the committed report");
+    let fresh = run.to_markdown("");
+    let facts = |text: &str| -> Vec<String> {
+        text.lines()
+            .filter(|l| l.contains(" cycles") || l.starts_with("| J"))
+            .take(6)
+            .map(str::to_string)
+            .collect()
+    };
+    assert_eq!(
+        facts(&committed),
+        facts(&fresh),
+        "{} is out of date: rerun the command in it",
+        path.display()
+    );
+}
+
+#[test]
+fn a_fault_injected_mid_run_is_reported_as_committed() {
+    let store = store_model().expect("store model");
+    let (r, _) = hold_with_true_gravity(
+        POSES[1],
+        None,
+        (&store, ModelAngles::Store),
+        60,
+        Some((ArmFault::EncoderJump, 30_000)),
+    );
+    assert_eq!(r.cycles, 30_001, "{:?}", r.fault);
+    assert_as_committed(&r, "gravcomp-lean-encoder-jump.md");
 }
 
 #[test]
@@ -102,21 +136,26 @@ fn model_error_shows_in_drift_and_torque_error() {
     .chain_to("arm_link_5")
     .expect("the arm without the gripper");
     let lean = POSES[1];
-    let (matched, g_true) = hold_with_true_gravity(lean, None, (&store, ModelAngles::Store), 60);
+    let (matched, g_true) =
+        hold_with_true_gravity(lean, None, (&store, ModelAngles::Store), 60, None);
+    assert_as_committed(&matched, "gravcomp-lean-matched.md");
     // youbot_description's q is the driver's raw angle (FACTS §0).
-    for (name, plant, controller) in [
+    for (name, plant, controller, committed) in [
         (
             "plant 10 % heavier",
-            Some(heavier(&store, 1.1)),
+            Some(store.with_inertia_scaled(1.1).expect("scaled")),
             (&store, ModelAngles::Store),
+            "gravcomp-lean-plant-heavier.md",
         ),
         (
             "youbot_description as the controller",
             None,
             (&description, ModelAngles::Raw),
+            "gravcomp-lean-description.md",
         ),
     ] {
-        let (r, g) = hold_with_true_gravity(lean, plant, controller, 60);
+        let (r, g) = hold_with_true_gravity(lean, plant, controller, 60, None);
+        assert_as_committed(&r, committed);
         let end_torque_error: Vec<f64> = (0..5).map(|j| r.mean_torque[j] - g[j]).collect();
         println!(
             "{name}: {} cycles, fault {:?}; max drift {:?} mrad; mean τ − true g at the end {:?} N·m",
@@ -162,57 +201,27 @@ fn the_matched_model_holds_six_poses_for_a_minute_within_a_milliradian() {
 #[test]
 fn every_fault_ends_in_the_safe_state_and_no_command_beyond_the_limits_is_written() {
     use semdyn::bus::arm::JOINTS;
-    use semdyn::sim::JointFault;
-    use semdyn::sim::esc::{AlState, AlStatusCode, Fault};
+    use semdyn::sim::ArmFault;
     use semdyn::youbot::units::JointDrive;
     use semdyn::youbot::{ControllerMode, Joint};
     let store = store_model().expect("store model");
     let offsets = CandleOffsets::quick_reference();
-    type Inject = Box<dyn Fn(&mut YoubotArm)>;
-    let joint = |f: JointFault| -> Inject {
-        Box::new(move |a: &mut YoubotArm| a.inject_joint(Joint::J3, f).expect("inject"))
+    // Each fault, how many cycles after the injection it may take to reach the safe
+    // state, and what the report must say. At rest, frozen inputs show only as too
+    // many identical reads of driven joints (`BringUpOptions::stale_cycles`, 50): the
+    // fault becomes visible 50 cycles in.
+    let expected = |f: ArmFault| -> (usize, &str) {
+        match f {
+            ArmFault::OverCurrent => (2, "joint 3 reports over-current"),
+            ArmFault::EthercatTimeout => (2, "joint 3 reports EtherCAT timeout"),
+            ArmFault::I2t => (2, "joint 3 reports I2t exceeded"),
+            ArmFault::EncoderJump => (2, "joint 3: the encoder jumped"),
+            ArmFault::WorkingCounter => (2, "working counter 13, expected 15"),
+            ArmFault::SafeOp => (2, "joint 3 is in SafeOp"),
+            ArmFault::LostReply | ArmFault::LateReply => (2, "timeout"),
+            ArmFault::FrozenInputs => (52, "joint 3: inputs unchanged for 50 cycles"),
+        }
     };
-    let frame = |f: Fault| -> Inject {
-        Box::new(move |a: &mut YoubotArm| a.segment_mut().inject(f).expect("inject"))
-    };
-    let faults: Vec<(&str, Inject, usize)> = vec![
-        (
-            "over-current",
-            joint(JointFault::OverCurrent(Duration::from_millis(5))),
-            2,
-        ),
-        ("EtherCAT timeout", joint(JointFault::EthercatTimeout), 2),
-        ("I²t", joint(JointFault::I2tExceeded), 2),
-        ("encoder jump", joint(JointFault::EncoderJump(50_000)), 2),
-        (
-            "working counter",
-            frame(Fault::WkcOffset {
-                frames: 1,
-                delta: -2,
-            }),
-            2,
-        ),
-        (
-            "device to SAFE-OP",
-            frame(Fault::ForceState {
-                device: 2,
-                state: AlState::SafeOp,
-                code: AlStatusCode::SM_WATCHDOG,
-            }),
-            2,
-        ),
-        ("lost reply", frame(Fault::DropReplies { frames: 1 }), 2),
-        // At rest, frozen inputs show only as too many identical reads of driven
-        // joints (`BringUpOptions::stale_cycles`, 50).
-        (
-            "frozen inputs",
-            frame(Fault::FreezeInputs {
-                device: 3,
-                frozen: true,
-            }),
-            52,
-        ),
-    ];
     let max_ma: [i32; JOINTS] = core::array::from_fn(|k| {
         JointDrive::ARM[k]
             .torque_to_ma(TorqueLimitSet::Existing.torques()[k])
@@ -220,7 +229,9 @@ fn every_fault_ends_in_the_safe_state_and_no_command_beyond_the_limits_is_writte
             .abs()
             + 1
     });
-    for (name, inject, within) in faults {
+    for fault in ArmFault::ALL {
+        let name = fault.name();
+        let (within, says) = expected(fault);
         let candle = RawAngles::candle(&offsets);
         let q = core::array::from_fn(|k| candle.as_array()[k] + POSES[1][k]);
         let config = ArmConfig::new(JointFirmware::V200)
@@ -241,10 +252,16 @@ fn every_fault_ends_in_the_safe_state_and_no_command_beyond_the_limits_is_writte
         let stop = AtomicBool::new(false);
         let before = run(&mut layer, &gc, &RunOptions::free_running(300), &stop);
         assert!(before.fault.is_none(), "{name}: {:?}", before.fault);
-        inject(&mut sim.lock().expect("sim"));
+        fault
+            .inject(&mut sim.lock().expect("sim"), Joint::J3)
+            .expect("inject");
         let after = run(&mut layer, &gc, &RunOptions::free_running(300), &stop);
         // The report names the fault, reached within `within` cycles of the fault.
-        assert!(after.fault.is_some(), "{name}: no fault reported");
+        let reported = after.fault.clone().unwrap_or_default();
+        assert!(
+            reported.contains(says),
+            "{name}: the report says {reported:?}"
+        );
         assert!(
             after.cycles < within,
             "{name}: {} cycles, {:?}",
@@ -269,10 +286,6 @@ fn every_fault_ends_in_the_safe_state_and_no_command_beyond_the_limits_is_writte
                 max_ma[j.index()]
             );
         }
-        println!(
-            "{name}: safe after {} cycles: {}",
-            after.cycles,
-            after.fault.unwrap_or_default()
-        );
+        println!("{name}: safe after {} cycles: {}", after.cycles, reported);
     }
 }

@@ -13,12 +13,14 @@ use std::time::Duration;
 use semdyn::bus::arm::ArmBus;
 use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
 use semdyn::bus::in_process::InProcess;
-use semdyn::control::gravcomp::{GravityCompensation, ModelAngles, RunOptions, RunReport, run};
+use semdyn::control::gravcomp::{
+    GravityCompensation, ModelAngles, RunOptions, RunReport, run_with,
+};
 use semdyn::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
 use semdyn::sim::esc::sii::youbot::JointFirmware;
-use semdyn::sim::{ArmConfig, YoubotArm};
-use semdyn::youbot::RawAngles;
+use semdyn::sim::{ArmConfig, ArmFault, YoubotArm};
 use semdyn::youbot::angles::CandleOffsets;
+use semdyn::youbot::{Joint, RawAngles};
 
 use super::CliError;
 use super::emulate::FirmwareChoice;
@@ -103,6 +105,21 @@ pub struct Options {
     /// model error.
     #[arg(long)]
     pub plant: Option<PathBuf>,
+    /// Every link of the emulated arm's model this many times as dense (mass, first
+    /// moment and inertia): 1.1 is a plant 10 % heavier than the controller thinks.
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    pub plant_scale: f64,
+    /// Inject a fault into the emulated arm: over-current, ethercat-timeout, i2t,
+    /// encoder-jump, working-counter, safe-op, lost-reply, late-reply or
+    /// frozen-inputs.
+    #[arg(long)]
+    pub inject: Option<ArmFault>,
+    /// When to inject it, in seconds of virtual time (default: half the duration).
+    #[arg(long)]
+    pub inject_at: Option<f64>,
+    /// The joint (1 to 5) a joint fault is injected on.
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u8).range(1..=5))]
+    pub inject_joint: u8,
     /// The emulated joints' firmware.
     #[arg(long, value_enum, default_value_t = FirmwareChoice::V200)]
     pub firmware: FirmwareChoice,
@@ -142,6 +159,39 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
             out,
             "semdyn gravcomp: --duration {} s is not a duration between 0 and a day",
             opt.duration
+        )?;
+        return Ok(2);
+    }
+    let cycles = (opt.duration * 1000.0).round() as usize;
+    // The fault to inject: what, on which joint, before which cycle.
+    let injection = match opt.inject {
+        None => None,
+        Some(_) if opt.bus != BusChoice::Emulated => {
+            writeln!(
+                out,
+                "semdyn gravcomp: --inject needs --bus emulated (faults are injected into the emulated arm)"
+            )?;
+            return Ok(2);
+        }
+        Some(fault) => {
+            let at = opt.inject_at.unwrap_or(opt.duration / 2.0);
+            if !(at.is_finite() && at >= 0.0 && at < opt.duration) {
+                writeln!(
+                    out,
+                    "semdyn gravcomp: --inject-at {at} s is not within the run's {} s",
+                    opt.duration
+                )?;
+                return Ok(2);
+            }
+            let joint = Joint::from_index(usize::from(opt.inject_joint) - 1).unwrap_or(Joint::J3);
+            Some((fault, joint, (at * 1000.0).round() as usize))
+        }
+    };
+    if !(opt.plant_scale.is_finite() && opt.plant_scale > 0.0) {
+        writeln!(
+            out,
+            "semdyn gravcomp: --plant-scale {} is not a positive factor",
+            opt.plant_scale
         )?;
         return Ok(2);
     }
@@ -196,7 +246,6 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
     };
     let controller = GravityCompensation::with_angles(&model, angles, offsets)
         .map_err(|e| CliError::Device(format!("the controller: {e}")))?;
-    let cycles = (opt.duration * 1000.0).round() as usize;
     let limits = SafetyLimits::youbot(match opt.torque_limits {
         LimitChoice::Existing => TorqueLimitSet::Existing,
         LimitChoice::New => TorqueLimitSet::New,
@@ -204,6 +253,8 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
     let firmware = JointFirmware::from(opt.firmware);
     catch_ctrl_c();
     let device = |e: &dyn std::fmt::Display| CliError::Device(e.to_string());
+    // Lines for the report beyond the run's own.
+    let mut notes: Vec<String> = Vec::new();
     // 2. The arm, 3. the loop.
     let (report, title) = match opt.bus {
         BusChoice::Emulated => {
@@ -217,7 +268,20 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
             if let Some(p) = &opt.plant {
                 config.model = Some(read(p)?);
             }
+            if opt.plant_scale != 1.0 {
+                let plant = match config.model.take() {
+                    Some(m) => m,
+                    None => semdyn::youbot::reference::store_model()
+                        .map_err(|e| CliError::Device(format!("the store model: {e}")))?,
+                };
+                config.model = Some(
+                    plant
+                        .with_inertia_scaled(opt.plant_scale)
+                        .map_err(|e| device(&e))?,
+                );
+            }
             let sim = Arc::new(Mutex::new(YoubotArm::new(config).map_err(|e| device(&e))?));
+            let emulator = Arc::clone(&sim);
             let options = BringUpOptions {
                 cycle_budget: Duration::from_secs(1),
                 ..BringUpOptions::default()
@@ -229,11 +293,39 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
                 "semdyn gravcomp: the emulated arm ({firmware:?}, {:?} pose) is in OP after {:?}; {} s of virtual time",
                 opt.pose, arm.bring_up_time, opt.duration
             )?;
-            let report = hold(arm, limits, &controller, RunOptions::free_running(cycles))?;
-            (
-                report,
-                format!("Gravity compensation: emulated arm, {:?} pose", opt.pose),
-            )
+            let mut injected = None;
+            let inject = |k: usize| match injection {
+                Some((fault, joint, at)) if k == at => {
+                    injected = Some(match emulator.lock() {
+                        Ok(mut arm) => fault.inject(&mut arm, joint).map_err(|e| e.to_string()),
+                        Err(_) => Err("the emulated arm's lock is poisoned".to_string()),
+                    });
+                }
+                _ => {}
+            };
+            let report = hold(
+                arm,
+                limits,
+                &controller,
+                RunOptions::free_running(cycles),
+                inject,
+            )?;
+            let mut title = format!("Gravity compensation: emulated arm, {:?} pose", opt.pose);
+            if opt.plant_scale != 1.0 {
+                title += &format!(", plant inertia × {}", opt.plant_scale);
+            }
+            // What holding the end pose really takes: the plant's own g(q).
+            let plant_g = emulator
+                .lock()
+                .ok()
+                .and_then(|arm| arm.plant().lock().ok().and_then(|p| p.gravity().ok()));
+            if let Some(g) = plant_g {
+                notes.push(torque_error_table(&report, &g));
+            }
+            if let Some((fault, joint, at)) = injection {
+                notes.push(injection_note(fault.describe(joint), at, &report, injected));
+            }
+            (report, title)
         }
         BusChoice::Ethercat => {
             #[cfg(target_os = "linux")]
@@ -255,7 +347,13 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
                     arm.bring_up_time
                 )?;
                 let _ = arm.initialise_commutation(5000).map_err(|e| device(&e))?;
-                let report = hold(arm, limits, &controller, RunOptions::at_1khz(cycles))?;
+                let report = hold(
+                    arm,
+                    limits,
+                    &controller,
+                    RunOptions::at_1khz(cycles),
+                    |_| (),
+                )?;
                 (report, format!("Gravity compensation: EtherCAT on {iface}"))
             }
             #[cfg(not(target_os = "linux"))]
@@ -269,12 +367,21 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
         }
     };
     // 4. The report.
-    let text = format!(
-        "{}\nController model: `{}`; torque limits: {:?}.\n",
+    let invocation: Vec<String> = std::env::args_os()
+        .skip(1)
+        .map(|a| a.to_string_lossy().into_owned())
+        .collect();
+    let mut text = format!(
+        "{}\nRun: `semdyn {}`.\n\nController model: `{}` ({:?} angles); torque limits: {:?}.\n",
         report.to_markdown(&title),
+        invocation.join(" "),
         opt.model.display(),
+        opt.model_angles,
         opt.torque_limits
     );
+    for n in notes {
+        text += &format!("\n{n}\n");
+    }
     if let Some(dir) = opt.report.parent() {
         std::fs::create_dir_all(dir)?;
     }
@@ -288,17 +395,63 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
     Ok(u8::from(report.fault.is_some()))
 }
 
-/// The loop behind the safety layer, then the bus closed.
+/// The loop behind the safety layer (`before_cycle` called before each cycle),
+/// then the bus closed.
 fn hold<B: ArmBus>(
     arm: B,
     limits: SafetyLimits,
     controller: &GravityCompensation,
     options: RunOptions,
+    before_cycle: impl FnMut(usize),
 ) -> Result<RunReport, CliError> {
     let mut layer = SafetyLayer::new(arm, limits)
         .map_err(|e| CliError::Device(format!("the safety limits: {e}")))?;
-    let report = run(&mut layer, controller, &options, &INTERRUPTED);
+    let report = run_with(&mut layer, controller, &options, &INTERRUPTED, before_cycle);
     // Closing is best effort: the report is what matters now.
     let _ = layer.into_bus().close();
     Ok(report)
+}
+
+/// The report's line on an injected fault: what, when, and how the run ended.
+fn injection_note(
+    what: String,
+    at: usize,
+    report: &RunReport,
+    injected: Option<Result<(), String>>,
+) -> String {
+    let when = format!(
+        "{what}, injected at {:.3} s (before cycle {at})",
+        at as f64 / 1000.0
+    );
+    match (injected, &report.fault) {
+        (None, _) => format!(
+            "Fault injection: {when}: not reached (the run ended at cycle {}).",
+            report.cycles
+        ),
+        (Some(Err(e)), _) => format!("Fault injection: {when}: failed: {e}."),
+        (Some(Ok(())), Some(fault)) => format!(
+            "Fault injection: {when}. The safety layer stopped the run {} cycle(s) later, in the safe state (zero velocity on every joint): {fault}.",
+            report.cycles.saturating_sub(at)
+        ),
+        (Some(Ok(())), None) => format!(
+            "Fault injection: {when}. The safety layer did not trip: the run went on to its end ({} cycles).",
+            report.cycles
+        ),
+    }
+}
+
+/// The emulated plant's own g(q) at the end of the run against the mean torque
+/// commanded: the controller model's torque error.
+fn torque_error_table(report: &RunReport, plant_g: &[f64; 5]) -> String {
+    let mut t = String::from(
+        "Torque error: what the emulated plant needs to hold its end pose (its own g(q)) against the mean torque commanded.\n\n| joint | plant's g(q_end) (N·m) | mean τ − plant's g (N·m) |\n|---|---|---|",
+    );
+    for (j, g) in plant_g.iter().enumerate() {
+        t += &format!(
+            "\n| J{} | {g:.4} | {:.4} |",
+            j + 1,
+            report.mean_torque[j] - g
+        );
+    }
+    t
 }

@@ -172,6 +172,18 @@ pub fn run<B: ArmBus>(
     options: &RunOptions,
     stop: &AtomicBool,
 ) -> RunReport {
+    run_with(layer, controller, options, stop, |_| ())
+}
+
+/// [`run`], calling `before_cycle(k)` before cycle `k` (0-based) is computed: the
+/// place to inject a fault into an emulated arm at a chosen time, or to log.
+pub fn run_with<B: ArmBus>(
+    layer: &mut SafetyLayer<B>,
+    controller: &GravityCompensation,
+    options: &RunOptions,
+    stop: &AtomicBool,
+    mut before_cycle: impl FnMut(usize),
+) -> RunReport {
     let mut report = RunReport {
         cycles: 0,
         start: [0.0; JOINTS],
@@ -208,6 +220,7 @@ pub fn run<B: ArmBus>(
                 std::thread::sleep(wait);
             }
         }
+        before_cycle(k);
         let t0 = Instant::now();
         let torques = match controller.torques(&state) {
             Ok(t) => t,

@@ -114,6 +114,12 @@ pub enum ModelError {
         /// The value.
         value: f64,
     },
+    /// An inertia scale factor that is not a finite positive number.
+    #[error("scaling every link's inertia by {factor}: the factor must be finite and positive")]
+    BadInertiaScale {
+        /// The factor given.
+        factor: f64,
+    },
     /// A mimic joint names a joint that does not exist.
     #[error("joint `{joint}` mimics joint `{target}`, which does not exist")]
     MissingMimicTarget {

@@ -269,6 +269,42 @@ impl Model {
         &mut self.links[i].inertial
     }
 
+    /// The same model with every link `factor` times as dense: mass, first moment
+    /// and rotational inertia scaled together, so the centres of mass and the shapes
+    /// stay (a plant whose masses are 10 % off is `with_inertia_scaled(1.1)`).
+    /// Links without an inertial stay without.
+    ///
+    /// ```
+    /// # let model = semdyn::youbot::reference::store_model()?;
+    /// let heavier = model.with_inertia_scaled(1.1)?;
+    /// let mass = |m: &semdyn::model::Model| -> f64 {
+    ///     m.links().iter().map(|l| l.inertial.effective().as_coords().mass).sum()
+    /// };
+    /// assert!((mass(&heavier) - 1.1 * mass(&model)).abs() < 1e-12);
+    /// assert!(model.with_inertia_scaled(-1.0).is_err());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`ModelError::BadInertiaScale`] unless `factor` is finite and positive.
+    pub fn with_inertia_scaled(&self, factor: f64) -> Result<Model, ModelError> {
+        if !(factor.is_finite() && factor > 0.0) {
+            return Err(ModelError::BadInertiaScale { factor });
+        }
+        let mut m = self.clone();
+        for link in &mut m.links {
+            if let Inertial::Authored(i) = &link.inertial {
+                let mut c = *i.as_coords();
+                c.mass *= factor;
+                c.first_moment *= factor;
+                c.rotational *= factor;
+                link.inertial =
+                    Inertial::Authored(crate::model::roles::LinkInertia::assume_from_raw(c));
+            }
+        }
+        Ok(m)
+    }
+
     /// Mutable access to a joint's origin, axis and limits; the topology stays fixed.
     pub fn joint_mut(&mut self, j: JointId) -> JointMut<'_> {
         let joint = &mut self.joints[j];

@@ -1,5 +1,6 @@
 //! Simulation of the hardware semdyn drives, for tests and CI without a robot.
 //!
+//! - [`arm_fault`]: [`ArmFault`], every fault the emulated arm can show, by name.
 //! - [`esc`]: the EtherCAT slave controller emulator (frames in, frames out) and the
 //!   emulated youBot arm segment.
 //! - [`joint`]: [`JointModule`], the TMCM-1610 joint firmware model behind an ESC, and
@@ -8,6 +9,7 @@
 //! - [`youbot_segment`]: [`YoubotArm`], the segment of five joint modules over one
 //!   shared plant.
 
+pub mod arm_fault;
 pub mod esc;
 pub mod joint;
 pub mod plant;
@@ -48,6 +50,7 @@ impl Emulated for YoubotArm {
     }
 }
 
+pub use arm_fault::{ArmFault, UnknownFault};
 pub use joint::{
     CommandRecord, JointConfig, JointFault, JointModule, JointPort, JointState, SingleInertia,
 };

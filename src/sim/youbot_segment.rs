@@ -52,6 +52,9 @@ pub enum SimError {
     /// The segment could not be built.
     #[error("the segment: {0}")]
     Segment(#[from] SegmentBuildError),
+    /// The segment refused a fault (no such device).
+    #[error("injecting a fault: {0}")]
+    Inject(#[from] crate::sim::esc::EscError),
     /// A joint's device does not run the joint model.
     #[error("{joint:?} has no joint module to inject a fault into")]
     NoJointModule {
