@@ -71,6 +71,33 @@ fn agrees<const N: usize>(file: &str, seed: u64) -> (usize, usize) {
             from_view.inverse_dynamics(&q, &qd, &qdd),
             chain.inverse_dynamics(&q, &qd, &qdd)
         );
+        // M(q): the runtime CRBA's steps on arrays, so the same numbers.
+        let m_chain = chain.mass_matrix(&q).expect("state");
+        let m_engine = engine.mass_matrix(&q).expect("state");
+        for (i, row) in m_chain.iter().enumerate() {
+            let want: Vec<f64> = (0..N).map(|j| m_engine[(i, j)]).collect();
+            close(row, &want, &format!("{file}: M row {i}"));
+            total += 1;
+            if row.as_slice() == want.as_slice() {
+                same += 1;
+            }
+        }
+        // FD: CRBA + Cholesky here, the ABA there: another algorithm, so agreement
+        // to rounding (relative to the largest q̈), and back through the RNEA.
+        let tau = chain.inverse_dynamics(&q, &qd, &qdd).expect("state");
+        let a = chain.forward_dynamics(&q, &qd, &tau).expect("state");
+        let aba = engine.forward_dynamics(&q, &qd, &tau).expect("state");
+        let scale = aba.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+        for k in 0..N {
+            assert!(
+                (a[k] - aba[k]).abs() <= 1e-9 * scale && (a[k] - qdd[k]).abs() <= 1e-9 * scale,
+                "{file}: q̈{} = {} (CRBA+Cholesky) vs {} (ABA) vs {} (the state)",
+                k + 1,
+                a[k],
+                aba[k],
+                qdd[k]
+            );
+        }
     }
     (same, total)
 }
@@ -189,5 +216,41 @@ fn non_finite_inputs_are_errors() {
     assert!(matches!(
         chain.coriolis(&[0.0; 5], &[0.0, 0.0, 0.0, 0.0, f64::NEG_INFINITY]),
         Err(StateError::NonFinite { index: 4, .. })
+    ));
+    assert!(matches!(
+        chain.mass_matrix(&[0.0, f64::NAN, 0.0, 0.0, 0.0]),
+        Err(StateError::NonFinite { index: 1, .. })
+    ));
+    assert!(matches!(
+        chain.forward_dynamics(&[0.0; 5], &[0.0; 5], &[0.0, 0.0, 0.0, f64::NAN, 0.0]),
+        Err(StateError::NonFinite { index: 3, .. })
+    ));
+}
+
+#[test]
+fn a_massless_moving_link_makes_forward_dynamics_an_error_not_a_number() {
+    // Link 2 and everything after it without mass: M(q) is singular.
+    let m = semdyn::formats::urdf::read(
+        r#"<robot name="r"><link name="a"/>
+          <link name="b"><inertial><mass value="1"/>
+            <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+          <link name="c"/>
+          <joint name="j1" type="revolute"><parent link="a"/><child link="b"/>
+            <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+          <joint name="j2" type="revolute"><parent link="b"/><child link="c"/>
+            <origin xyz="0.3 0 0"/><axis xyz="0 1 0"/>
+            <limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#,
+    )
+    .expect("model");
+    let chain = FixedChain::<2>::new(&m).expect("chain");
+    let state = ([0.1, 0.2], [0.0; 2], [0.0, 0.5]);
+    // As the runtime engine's ABA: an error naming a joint, never a NaN returned.
+    assert!(matches!(
+        chain.forward_dynamics(&state.0, &state.1, &state.2),
+        Err(StateError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        TypedEngine::new(&m).forward_dynamics(&state.0, &state.1, &state.2),
+        Err(StateError::NonFinite { .. })
     ));
 }

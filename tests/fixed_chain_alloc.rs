@@ -1,6 +1,6 @@
 //! `FixedChain<N>` and the youBot `ArmChain` allocate nothing per call: a counting
 //! allocator (per thread, so parallel tests do not interfere) sees no allocation
-//! during τ, `g` and `C·q̇`, while the runtime engine's call does allocate.
+//! during τ, `g`, `C·q̇`, `M` and FD (the fixed chain), while the runtime engine's call does allocate.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -50,6 +50,8 @@ fn no_allocation_per_call() {
     assert!(tau.is_ok());
     assert_eq!(allocations(|| fixed.gravity(&q)).0, 0);
     assert_eq!(allocations(|| fixed.coriolis(&q, &qd)).0, 0);
+    assert_eq!(allocations(|| fixed.mass_matrix(&q)).0, 0);
+    assert_eq!(allocations(|| fixed.forward_dynamics(&q, &qd, &qdd)).0, 0);
     assert_eq!(allocations(|| arm.inverse_dynamics(&q, &qd, &qdd)).0, 0);
     assert_eq!(allocations(|| arm.gravity(&q)).0, 0);
     assert_eq!(allocations(|| arm.coriolis(&q, &qd)).0, 0);

@@ -127,7 +127,7 @@ fn head(variant: &str, label: &str, algo: &str, detail: &str) -> String {
     )
 }
 
-fn print_check(label: &str, algo: &str, detail: &str, values: &[Vec<f64>]) {
+fn print_check(variant: &str, label: &str, algo: &str, detail: &str, values: &[Vec<f64>]) {
     let rows: Vec<String> = values
         .iter()
         .map(|r| {
@@ -137,7 +137,7 @@ fn print_check(label: &str, algo: &str, detail: &str, values: &[Vec<f64>]) {
         .collect();
     println!(
         "{},\"values\":[{}]}}",
-        head("typed", label, algo, detail),
+        head(variant, label, algo, detail),
         rows.join(",")
     );
 }
@@ -208,10 +208,11 @@ fn run(args: &Args) -> Result<(), String> {
 fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<(), String> {
     let chain = FixedChain::<N>::new(model).map_err(|e| e.to_string())?;
     let engine = TypedEngine::new(model);
+    let view = DynamicsView::new(model);
     let arrays = |v: &[Vec<f64>]| -> Vec<[f64; N]> {
         v.iter().map(|r| core::array::from_fn(|i| r[i])).collect()
     };
-    let (q, qd, qdd) = (arrays(&s.q), arrays(&s.qd), arrays(&s.qdd));
+    let (q, qd, qdd, tau) = (arrays(&s.q), arrays(&s.qd), arrays(&s.qdd), arrays(&s.tau));
     let count = q.len();
     let label = args.label.as_str();
     let err = |e: semdyn::dynamics::StateError| e.to_string();
@@ -225,21 +226,67 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
                     .to_vec(),
             );
             g.push(chain.gravity(&q[k]).map_err(err)?.to_vec());
-            // Row-major.
-            let mk = engine.mass_matrix(&s.q[k]).map_err(err)?;
-            m.push(mk.transpose().as_slice().to_vec());
+            m.push(chain.mass_matrix(&q[k]).map_err(err)?.concat());
+            fd.push(
+                chain
+                    .forward_dynamics(&q[k], &qd[k], &tau[k])
+                    .map_err(err)?
+                    .to_vec(),
+            );
+        }
+        // The runtime engine's RNEA and ABA and the untyped twin, checked like the
+        // rest since they are timed too.
+        let (mut runtime, mut twin, mut aba) = (vec![], vec![], vec![]);
+        for k in 0..count {
+            let t = engine
+                .inverse_dynamics(&s.q[k], &s.qd[k], &s.qdd[k])
+                .map_err(err)?;
+            runtime.push(t.as_slice().to_vec());
+            twin.push(
+                raw_rnea::raw_rnea(&view, &s.q[k], &s.qd[k], &s.qdd[k])
+                    .as_slice()
+                    .to_vec(),
+            );
             let a = engine
                 .forward_dynamics(&s.q[k], &s.qd[k], &s.tau[k])
                 .map_err(err)?;
-            fd.push(a.as_slice().to_vec());
+            aba.push(a.as_slice().to_vec());
         }
-        print_check(label, "rnea", "FixedChain::inverse_dynamics", &rnea);
-        print_check(label, "gravity", "FixedChain::gravity", &g);
-        print_check(label, "mass_matrix", "TypedEngine::mass_matrix", &m);
         print_check(
+            "typed",
+            label,
+            "rnea_runtime",
+            "TypedEngine::inverse_dynamics",
+            &runtime,
+        );
+        print_check(
+            "untyped",
+            label,
+            "rnea_runtime",
+            "raw twin of TypedEngine::inverse_dynamics",
+            &twin,
+        );
+        print_check(
+            "typed",
+            label,
+            "forward_dynamics_aba",
+            "TypedEngine::forward_dynamics (ABA)",
+            &aba,
+        );
+        print_check(
+            "typed",
+            label,
+            "rnea",
+            "FixedChain::inverse_dynamics",
+            &rnea,
+        );
+        print_check("typed", label, "gravity", "FixedChain::gravity", &g);
+        print_check("typed", label, "mass_matrix", "FixedChain::mass_matrix", &m);
+        print_check(
+            "typed",
             label,
             "forward_dynamics",
-            "TypedEngine::forward_dynamics",
+            "FixedChain::forward_dynamics",
             &fd,
         );
         return Ok(());
@@ -261,14 +308,19 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
         |k| first(chain.gravity(&q[k])),
     );
     time_algo(
-        ("typed", label, "mass_matrix", "TypedEngine::mass_matrix"),
+        (
+            "typed",
+            label,
+            "mass_matrix",
+            "FixedChain::mass_matrix (CRBA)",
+        ),
         quick,
         count,
         1,
         |k| {
-            engine
-                .mass_matrix(&s.q[k])
-                .map(|m| m[0])
+            chain
+                .mass_matrix(&q[k])
+                .map(|m| m[0][0])
                 .unwrap_or(f64::NAN)
         },
     );
@@ -277,7 +329,19 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
             "typed",
             label,
             "forward_dynamics",
-            "TypedEngine::forward_dynamics",
+            "FixedChain::forward_dynamics (CRBA, RNEA bias, Cholesky)",
+        ),
+        quick,
+        count,
+        1,
+        |k| first(chain.forward_dynamics(&q[k], &qd[k], &tau[k])),
+    );
+    time_algo(
+        (
+            "typed",
+            label,
+            "forward_dynamics_aba",
+            "TypedEngine::forward_dynamics (ABA, runtime tree)",
         ),
         quick,
         count,
@@ -311,7 +375,6 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
     );
     // The pair that shows what the types cost: the runtime engine's typed RNEA and its
     // untyped twin on the same kernels.
-    let view = DynamicsView::new(model);
     time_algo(
         (
             "typed",

@@ -5,7 +5,7 @@
 //! |---|---|---|
 //! | `Xup_i = (Xtree · Xj(q))⁻¹` | `Pose` compose and inverse | X2 |
 //! | `I^c_λ += Xupᵀ·I^c_i·Xup` | `Inertia::transform_by`, `lump_into` with the frozen-subtree [`Rigid`] proof, `+` ([`lump`]) | I2 |
-//! | `F = I^c_i·S_i` | `Inertia::newton_euler` of the composite for a unit `q̈_i` from rest | I1 |
+//! | `F = I^c_i·S_i` | `Inertia::newton_euler_at_rest` of the composite for a unit `q̈_i` from rest (the parent held: `rebase_rigid`) | I1, T6 |
 //! | `H_ii = S_iᵀ·F` | `Twist::dot` ([`backward_step`] of the RNEA) | F4 |
 //! | `F ← Xupᵀ·F`, `H_ji = S_jᵀ·F` | `Wrench::reaction`, `transform_by`, `dot` ([`backward_step`] with the bodies above at rest) | F5, F3, F4 |
 //!
@@ -24,12 +24,12 @@
 
 use nalgebra::DMatrix;
 
-use super::joints::{at_rest, joints, relabel};
-use super::rnea::{backward_step, forward_step};
+use super::joints::{JointTwist, LinkAcceleration, joints, relabel};
+use super::rnea::{backward_step, joint_acceleration};
 use crate::model::DynamicsView;
 use crate::model::merge::lump;
-use crate::model::roles::{ParentLink, ThisLink};
-use crate::semantics::{Inertia, Net, Rigid, Wrench};
+use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
+use crate::semantics::{Net, Pose, Rigid, World, Wrench};
 
 #[allow(unsafe_code)]
 fn frozen_subtree_rigidity() -> Rigid<ThisLink, ParentLink> {
@@ -70,34 +70,21 @@ pub fn mass_matrix(view: &DynamicsView, q: &[f64]) -> DMatrix<f64> {
     let parent = |i: usize| bodies[i].parent.unwrap_or(0);
     let (x_cp, s) = joints(view, q);
     // Composites, leaves to root (bodies are stored parents first).
-    let mut composite: Vec<Inertia<ThisLink, ThisLink, ThisLink>> =
-        bodies.iter().map(|b| b.inertia).collect();
+    let mut composite: Vec<LinkInertia> = bodies.iter().map(|b| b.inertia).collect();
     for i in (1..n).rev() {
         let p = parent(i);
         if p == 0 {
             continue; // the fixed root has no column
         }
-        let grown = lump(
-            &relabel(&composite[p]),
-            &composite[i],
-            &x_cp[i],
-            frozen_subtree_rigidity(),
-        );
-        composite[p] = relabel(&grown);
+        composite[p] = grow_composite(&composite[p], &composite[i], &x_cp[i]);
     }
     let mut m = DMatrix::zeros(n - 1, n - 1);
     for i in 1..n {
-        let (v_p, a_p) = at_rest::<ParentLink>();
-        let (v, a) = forward_step(&x_cp[i].inverse(), &v_p, &a_p, &s[i], 0.0, 1.0);
-        let f: Wrench<ThisLink, ThisLink, Net, ThisLink> = composite[i].newton_euler(&v, &a);
-        let (h_ii, mut up) = backward_step(&f, &Wrench::zero(), &s[i], &x_cp[i]);
+        let (h_ii, mut up) = column_head(&composite[i], &s[i], &x_cp[i]);
         m[(i - 1, i - 1)] = h_ii;
         let mut j = parent(i);
         while j != 0 {
-            // Body j is at rest and unaccelerated: its resultant is zero, and the only
-            // wrench on it besides its joint's is the reaction carried up from i.
-            let (h_ji, next) =
-                backward_step(&Wrench::zero(), &relabel(&up).into_net(), &s[j], &x_cp[j]);
+            let (h_ji, next) = carry_up(&up, &s[j], &x_cp[j]);
             m[(i - 1, j - 1)] = h_ji;
             m[(j - 1, i - 1)] = h_ji;
             up = next;
@@ -105,4 +92,59 @@ pub fn mass_matrix(view: &DynamicsView, q: &[f64]) -> DMatrix<f64> {
         }
     }
     m
+}
+
+#[allow(unsafe_code)]
+fn parent_held() -> Rigid<ParentLink, World> {
+    // SAFETY: the CRBA premise for column i: q̈ = e_i from rest, gravity off, so every
+    // body outside body i's subtree (its parent among them) is at rest and unaccelerated
+    // relative to the world at this instant.
+    unsafe { Rigid::assume() }
+}
+
+/// The reaction a column's joint passes to its parent.
+pub(crate) type Reaction = Wrench<ParentLink, ParentLink, ThisLink, ParentLink>;
+
+/// A parent's composite grown by one child's (the child with its subtree): moved to
+/// the parent by the child's pose and lumped with the frozen-subtree proof.
+#[inline]
+pub(crate) fn grow_composite(
+    parent: &LinkInertia,
+    child: &LinkInertia,
+    child_in_parent: &Pose<ThisLink, ParentLink>,
+) -> LinkInertia {
+    let grown = lump(
+        &relabel(parent),
+        child,
+        child_in_parent,
+        frozen_subtree_rigidity(),
+    );
+    relabel(&grown)
+}
+
+/// The diagonal entry of a column, `H_ii = S_iᵀ·I^c_i·S_i`, and the reaction joint `i`
+/// passes up: the composite, from rest, accelerating at `q̈_i = 1`.
+#[inline]
+pub(crate) fn column_head(
+    composite: &LinkInertia,
+    s: &JointTwist,
+    child_in_parent: &Pose<ThisLink, ParentLink>,
+) -> (f64, Reaction) {
+    // From rest, with the parent held: the composite's acceleration relative to the
+    // world is its joint's, S·1, and its resultant I·S.
+    let a: LinkAcceleration<ThisLink> = joint_acceleration(s, 1.0).rebase_rigid(&parent_held());
+    let f: Wrench<ThisLink, ThisLink, Net, ThisLink> = composite.newton_euler_at_rest(&a);
+    backward_step(&f, &Wrench::zero(), s, child_in_parent)
+}
+
+/// An entry above the diagonal, `H_ji`, at an ancestor `j` of the column's body, and
+/// the reaction `j` passes on: body `j` is at rest and unaccelerated, so its resultant
+/// is zero and the only other wrench on it is the reaction carried up from below.
+#[inline]
+pub(crate) fn carry_up(
+    up: &Reaction,
+    s: &JointTwist,
+    child_in_parent: &Pose<ThisLink, ParentLink>,
+) -> (f64, Reaction) {
+    backward_step(&Wrench::zero(), &relabel(up).into_net(), s, child_in_parent)
 }

@@ -41,11 +41,14 @@
 
 use nalgebra::Vector3;
 
+use super::crba::{carry_up, column_head, grow_composite};
 use super::engine::{StateError, check_state};
 use super::joints::{
     JointZero, LinkAcceleration, LinkTwist, TypedJoint, at_rest, link_inertia, relabel,
 };
-use super::rnea::{backward_step, forward_step, gravity_as_base_acceleration};
+use super::rnea::{
+    backward_step, forward_step, forward_step_at_rest, gravity_as_base_acceleration,
+};
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
 use crate::model::{BodyId, DynamicsView, Model};
 use crate::semantics::{Net, Pose, Wrench};
@@ -181,10 +184,43 @@ impl<const N: usize> FixedChain<N> {
         Ok(self.rnea(q, qd, qdd, &self.gravity))
     }
 
-    /// The gravity torques `g(q)`: RNEA at rest.
+    /// The gravity torques `g(q)`: the RNEA at rest. With every twist zero the
+    /// forward pass only carries the base's `−g` out ([`forward_step_at_rest`]) and
+    /// each body's resultant is `I·a` ([`Inertia::newton_euler_at_rest`]); the
+    /// backward pass is the RNEA's. The same torques as the full recursion with zero
+    /// rates, at about half its products.
+    ///
+    /// [`Inertia::newton_euler_at_rest`]: crate::semantics::Inertia::newton_euler_at_rest
     pub fn gravity(&self, q: &[f64; N]) -> Result<[f64; N], StateError> {
         check_state(N, &[q])?;
-        Ok(self.rnea(q, &[0.0; N], &[0.0; N], &self.gravity))
+        let x_cp = self.poses(q);
+        let mut a_p: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(&self.gravity);
+        let mut a: [LinkAcceleration<ThisLink>; N] = [a_p; N];
+        for i in 0..N {
+            a_p = forward_step_at_rest(&x_cp[i].inverse(), &relabel(&a_p));
+            a[i] = a_p;
+        }
+        Ok(self.backward(&x_cp, |i| self.inertia[i].newton_euler_at_rest(&a[i])))
+    }
+
+    /// The backward pass from the tip: `net(i)` is body `i`'s Newton-Euler resultant;
+    /// each joint's torque and the reaction it passes to its parent, one
+    /// [`backward_step`] per joint.
+    #[inline]
+    fn backward(
+        &self,
+        x_cp: &[Pose<ThisLink, ParentLink>; N],
+        net: impl Fn(usize) -> Wrench<ThisLink, ThisLink, Net, ThisLink>,
+    ) -> [f64; N] {
+        let mut children: Wrench<ThisLink, ThisLink, Net, ThisLink> = Wrench::zero();
+        let mut tau = [0.0; N];
+        for i in (0..N).rev() {
+            let (t, on_parent) = backward_step(&net(i), &children, &self.joints[i].s, &x_cp[i]);
+            tau[i] = t;
+            // The parent's only child (F1 with one term).
+            children = relabel(&on_parent).into_net();
+        }
+        tau
     }
 
     /// The Coriolis and centrifugal torques `C(q, q̇)·q̇`: RNEA with `q̈ = 0` and
@@ -194,14 +230,85 @@ impl<const N: usize> FixedChain<N> {
         Ok(self.rnea(q, qd, &[0.0; N], &Vector3::zeros()))
     }
 
+    /// The joint-space mass matrix `M(q)`, row `i` and column `j` at `[i][j]`: the
+    /// composite-rigid-body algorithm of [`crba`](super::crba), its steps shared
+    /// (composites grown leaves to root, each column's head and the entries above it
+    /// carried up the chain), on arrays.
+    pub fn mass_matrix(&self, q: &[f64; N]) -> Result<[[f64; N]; N], StateError> {
+        check_state(N, &[q])?;
+        Ok(self.crba(&self.poses(q)))
+    }
+
+    /// Forward dynamics `q̈ = M(q)⁻¹·(τ − C(q, q̇)·q̇ − g(q))`: `M` by the CRBA, the
+    /// bias by the RNEA at `q̈ = 0` (the joint poses computed once for both), and a
+    /// Cholesky solve. `M` is positive definite when every moving subtree has mass;
+    /// otherwise `q̈` is not finite and the error names the first such joint, as the
+    /// runtime engine's ABA does.
+    pub fn forward_dynamics(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau: &[f64; N],
+    ) -> Result<[f64; N], StateError> {
+        check_state(N, &[q, qd, tau])?;
+        let x_cp = self.poses(q);
+        let bias = self.rnea_at(&x_cp, qd, &[0.0; N], &self.gravity);
+        let rhs = core::array::from_fn(|i| tau[i] - bias[i]);
+        let qdd = cholesky_solve(self.crba(&x_cp), rhs);
+        match qdd.iter().position(|x| !x.is_finite()) {
+            None => Ok(qdd),
+            Some(index) => Err(StateError::NonFinite {
+                index,
+                value: qdd[index],
+            }),
+        }
+    }
+
+    /// Every joint's child pose in its parent at `q`.
+    #[inline]
+    fn poses(&self, q: &[f64; N]) -> [Pose<ThisLink, ParentLink>; N] {
+        core::array::from_fn(|i| self.joints[i].child_in_parent(q[i]))
+    }
+
+    /// The CRBA on the chain: composites from the tip in, then per column its head
+    /// and the entries above it.
+    fn crba(&self, x_cp: &[Pose<ThisLink, ParentLink>; N]) -> [[f64; N]; N] {
+        let mut composite = self.inertia;
+        for i in (1..N).rev() {
+            composite[i - 1] = grow_composite(&composite[i - 1], &composite[i], &x_cp[i]);
+        }
+        let mut m = [[0.0; N]; N];
+        for i in 0..N {
+            let (h_ii, mut up) = column_head(&composite[i], &self.joints[i].s, &x_cp[i]);
+            m[i][i] = h_ii;
+            for j in (0..i).rev() {
+                let (h_ji, next) = carry_up(&up, &self.joints[j].s, &x_cp[j]);
+                m[i][j] = h_ji;
+                m[j][i] = h_ji;
+                up = next;
+            }
+        }
+        m
+    }
+
     /// The recursion: out from the fixed root (at rest, accelerating at `−g`), one
     /// [`forward_step`] per joint; back in, one Newton-Euler and one
     /// [`backward_step`] per joint. The two `relabel`s are where a body's values,
     /// computed as [`ThisLink`], are read by the next joint as its [`ParentLink`]
     /// (forward) or as the reaction of its child (backward).
     fn rnea(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N], g: &Vector3<f64>) -> [f64; N] {
-        let x_cp: [Pose<ThisLink, ParentLink>; N] =
-            core::array::from_fn(|i| self.joints[i].child_in_parent(q[i]));
+        self.rnea_at(&self.poses(q), qd, qdd, g)
+    }
+
+    /// [`rnea`](Self::rnea) with the joint poses given.
+    #[inline]
+    fn rnea_at(
+        &self,
+        x_cp: &[Pose<ThisLink, ParentLink>; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+        g: &Vector3<f64>,
+    ) -> [f64; N] {
         let (mut v_p, _) = at_rest::<ThisLink>();
         let mut a_p: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(g);
         let mut v: [LinkTwist<ThisLink>; N] = [v_p; N];
@@ -218,15 +325,43 @@ impl<const N: usize> FixedChain<N> {
             v[i] = v_p;
             a[i] = a_p;
         }
-        let mut children: Wrench<ThisLink, ThisLink, Net, ThisLink> = Wrench::zero();
-        let mut tau = [0.0; N];
-        for i in (0..N).rev() {
-            let net = self.inertia[i].newton_euler(&v[i], &a[i]);
-            let (t, on_parent) = backward_step(&net, &children, &self.joints[i].s, &x_cp[i]);
-            tau[i] = t;
-            // The parent's only child (F1 with one term).
-            children = relabel(&on_parent).into_net();
-        }
-        tau
+        self.backward(x_cp, |i| self.inertia[i].newton_euler(&v[i], &a[i]))
     }
+}
+
+/// Solves `M·x = b` for a symmetric positive definite `M` by Cholesky (`M = L·Lᵀ`, `L`
+/// overwriting the lower triangle), then forward and back substitution. A pivot that
+/// is not positive (a massless moving subtree) makes the result NaN, which the caller
+/// reports.
+fn cholesky_solve<const N: usize>(mut m: [[f64; N]; N], mut b: [f64; N]) -> [f64; N] {
+    let mut inv_diag = [0.0; N];
+    for j in 0..N {
+        let row_j = m[j];
+        let d = m[j][j] - row_j[..j].iter().map(|l| l * l).sum::<f64>();
+        inv_diag[j] = if d > 0.0 { 1.0 / d.sqrt() } else { f64::NAN };
+        for row in m.iter_mut().skip(j + 1) {
+            let s = row[j]
+                - row[..j]
+                    .iter()
+                    .zip(&row_j[..j])
+                    .map(|(a, b)| a * b)
+                    .sum::<f64>();
+            row[j] = s * inv_diag[j];
+        }
+    }
+    for i in 0..N {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= m[i][k] * b[k];
+        }
+        b[i] = s * inv_diag[i];
+    }
+    for i in (0..N).rev() {
+        let mut s = b[i];
+        for k in i + 1..N {
+            s -= m[k][i] * b[k];
+        }
+        b[i] = s * inv_diag[i];
+    }
+    b
 }

@@ -27,7 +27,7 @@ use crate::model::merge::LinkRole;
 use crate::model::roles::{ParentLink, SourceLink, ThisLink};
 use crate::model::{DynamicsView, Model};
 use crate::semantics::{
-    Acceleration, ForceCoords, Inertia, MotionCoords, Net, Pose, Twist, World, Wrench,
+    Acceleration, ForceCoords, Inertia, MotionCoords, Net, Pose, Rigid, Twist, World, Wrench,
 };
 
 crate::tags! {
@@ -53,7 +53,7 @@ pub fn gravity_as_base_acceleration<L: LinkRole>(g: &Vector3<f64>) -> LinkAccele
 
 /// The joint acceleration `S·q̈`: `S` is constant in the child frame, so the joint
 /// adds no `Ṡ·q̇` term.
-fn joint_acceleration<P: LinkRole, C: LinkRole>(
+pub(crate) fn joint_acceleration<P: LinkRole, C: LinkRole>(
     s: &Twist<C, C, P, C>,
     qdd: f64,
 ) -> Acceleration<C, C, P, C> {
@@ -78,6 +78,27 @@ pub fn forward_step<P: LinkRole, C: LinkRole>(
     let v_c = v_pc.compose(&v_joint);
     let a_c = a_pc.compose_moving(&v_pc, &a_joint, &v_joint);
     (v_c, a_c)
+}
+
+/// One forward step at rest (`q̇ = q̈ = 0` on every joint up to here, the base
+/// accelerating at `−g`): the child's acceleration is its parent's carried across the
+/// joint, and no twist enters (every body's is zero). What [`forward_step`] computes
+/// with zero rates, without its products of zeros.
+#[inline]
+pub fn forward_step_at_rest<P: LinkRole, C: LinkRole>(
+    parent_in_child: &Pose<P, C>,
+    a_p: &LinkAcceleration<P>,
+) -> LinkAcceleration<C> {
+    let a_pc: Acceleration<C, P, World, C> = a_p.transform_by(parent_in_child);
+    a_pc.rebody_rigid(&joint_at_rest::<P, C>())
+}
+
+#[allow(unsafe_code)]
+fn joint_at_rest<P: LinkRole, C: LinkRole>() -> Rigid<P, C> {
+    // SAFETY: used only by `forward_step_at_rest`, whose callers pass a state where this
+    // joint has zero rate and zero acceleration (g(q): q̇ = q̈ = 0): at that instant the
+    // child moves with its parent, to second order, as one rigid body.
+    unsafe { Rigid::assume() }
 }
 
 /// One backward step at the child: its joint wrench (exerted by the parent through

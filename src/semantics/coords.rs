@@ -369,10 +369,19 @@ impl<T: Real> InertiaCoords<T> {
     /// `h' = h − m·p`, `I' = I + [h]×[p]× + [p]×[h]× − m·[p]×[p]×`.
     #[inline]
     pub fn shift(&self, p: &Vector3<T>) -> Self {
-        let sp = skew(p);
-        let sh = skew(&self.first_moment);
+        // With [a]×[b]× = b·aᵀ − (a·b)·1 and u = h − (m/2)·p, the three skew products
+        // are p·uᵀ + u·pᵀ − 2(p·u)·1: two outer products instead of three 3×3
+        // matrix products (the CRBA's composites and the ABA's articulated inertias
+        // shift once per joint).
+        let two = T::one() + T::one();
+        let u = self.first_moment - p * (self.mass / two);
+        let diagonal = two * p.dot(&u);
+        let mut rotational = self.rotational + p * u.transpose() + u * p.transpose();
+        for k in 0..3 {
+            rotational[(k, k)] -= diagonal;
+        }
         InertiaCoords {
-            rotational: self.rotational + sh * sp + sp * sh - sp * sp * self.mass,
+            rotational,
             first_moment: self.first_moment - p * self.mass,
             mass: self.mass,
         }

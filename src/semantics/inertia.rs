@@ -144,6 +144,41 @@ impl<Of: Body, About: Point, In: Basis, T: Real> Inertia<Of, About, In, T> {
         Wrench::assume_from_raw(inertial.add(&gyroscopic))
     }
 
+    /// I1 for a body momentarily at rest (zero twist relative to the inertial body
+    /// `W`): Newton–Euler without its gyroscopic term, `f = I·a`. The caller states
+    /// that the body is at rest: gravity at `q̇ = 0` (the body accelerating only by
+    /// the `−g` of the base) and the mass-matrix columns (a composite accelerated
+    /// from rest) need no twist, and [`newton_euler`](Self::newton_euler) with a zero
+    /// twist computes the same wrench with a product of zeros more.
+    ///
+    /// ```
+    /// use semdyn::semantics::{Acceleration, Inertia, InertiaCoords, MotionCoords, Twist, World};
+    /// use nalgebra::{Matrix3, Vector3};
+    /// semdyn::tags! { link Link; }
+    /// let i = Inertia::<Link, Link, Link>::assume_from_raw(InertiaCoords::from_com(
+    ///     2.0, &Vector3::new(0.1, 0.0, 0.0), &Matrix3::identity()));
+    /// let a = Acceleration::<Link, Link, World, Link>::assume_from_raw(MotionCoords {
+    ///     angular: Vector3::new(0.0, 0.0, 1.0),
+    ///     linear: Vector3::new(0.0, 0.0, 9.81),
+    /// });
+    /// let at_rest = Twist::<Link, Link, World, Link>::assume_from_raw(MotionCoords::zero());
+    /// assert_eq!(i.newton_euler_at_rest(&a), i.newton_euler(&at_rest, &a));
+    /// ```
+    #[inline]
+    pub fn newton_euler_at_rest<P3, B3, W3, In3, K>(
+        &self,
+        a: &Acceleration<P3, B3, W3, In3, K, T>,
+    ) -> Wrench<About, Of, Net, In, T>
+    where
+        P3: Point + I1Point<About>,
+        B3: Body + I1Body<Of>,
+        W3: Body + I1Inertial,
+        In3: Basis + I1Basis<In>,
+        K: AccelKind + A3Kind<Spatial>,
+    {
+        Wrench::assume_from_raw(self.coords.apply(a.as_coords()))
+    }
+
     /// I1 (no inertial requirement): the kinetic energy `½ v·(I·v)` of `Of` moving with
     /// twist `v`.
     #[inline]
