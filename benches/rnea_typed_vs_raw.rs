@@ -1,7 +1,9 @@
 //! Zero cost, part three: the typed RNEA (`TypedEngine::inverse_dynamics`) against an
 //! untyped RNEA of the same arithmetic on the raw coordinate kernels, same
 //! allocations, same order of operations, on the youBot store model (5 DoF) and the
-//! stripped Panda (7 DoF). The two must be bit-identical (checked before timing).
+//! stripped Panda (7 DoF); and the same for the fixed-size `FixedChain<N>` against its
+//! untyped twin `RawChain<N>` (arrays, no allocation). Each pair must be
+//! bit-identical (checked before timing).
 //! Run: `cargo bench --bench rnea_typed_vs_raw`; instructions per call:
 //! `benches/count_instructions.sh rnea_typed_vs_raw`.
 
@@ -14,12 +16,12 @@ use std::path::Path;
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::DVector;
 use semdyn::dynamics::check::{Sampler, StateBounds};
-use semdyn::dynamics::{DynamicsEngine, StateError, TypedEngine};
+use semdyn::dynamics::{DynamicsEngine, FixedChain, StateError, TypedEngine};
 use semdyn::model::DynamicsView;
 
 #[path = "support/raw_rnea.rs"]
 mod raw_rnea;
-use raw_rnea::raw_rnea;
+use raw_rnea::{RawChain, raw_rnea};
 
 /// The measured typed call, not inlined so that `benches/count_instructions.sh
 /// rnea_typed_vs_raw` finds it by name (`rnea_typed_vs_raw::typed`).
@@ -78,7 +80,40 @@ fn bench(c: &mut Criterion) {
             })
         });
         group.finish();
+        match model.dof() {
+            5 => fixed_pair::<5>(c, label, &model),
+            7 => fixed_pair::<7>(c, label, &model),
+            n => panic!("{label}: {n} joints"),
+        }
     }
+}
+
+/// The fixed-size pair: `FixedChain<N>` (typed) against its untyped twin
+/// `RawChain<N>`, bit-identical (checked first), each call behind `black_box`.
+fn fixed_pair<const N: usize>(c: &mut Criterion, label: &str, model: &semdyn::model::Model) {
+    let chain = FixedChain::<N>::new(model).expect("chain");
+    let raw_chain = RawChain::<N>::new(&DynamicsView::new(model));
+    let mut sampler = Sampler::new(12);
+    let arr = |v: &[f64]| -> [f64; N] { core::array::from_fn(|i| v[i]) };
+    for _ in 0..100 {
+        let s = sampler.state(model, &StateBounds::default());
+        let (q, qd, qdd) = (arr(&s.q), arr(&s.qd), arr(&s.qdd));
+        assert_eq!(
+            chain.inverse_dynamics(&q, &qd, &qdd).expect("state"),
+            raw_chain.inverse_dynamics(&q, &qd, &qdd),
+            "{label}: FixedChain and its raw twin differ"
+        );
+    }
+    let s = sampler.state(model, &StateBounds::default());
+    let (q, qd, qdd) = (arr(&s.q), arr(&s.qd), arr(&s.qdd));
+    let mut group = c.benchmark_group(format!("fixed_rnea_{label}"));
+    let _ = group.bench_function("typed", |b| {
+        b.iter(|| chain.inverse_dynamics(black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
+    let _ = group.bench_function("raw", |b| {
+        b.iter(|| raw_chain.inverse_dynamics(black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
+    group.finish();
 }
 
 criterion_group!(benches, bench);

@@ -209,6 +209,7 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
     let chain = FixedChain::<N>::new(model).map_err(|e| e.to_string())?;
     let engine = TypedEngine::new(model);
     let view = DynamicsView::new(model);
+    let raw_chain = raw_rnea::RawChain::<N>::new(&view);
     let arrays = |v: &[Vec<f64>]| -> Vec<[f64; N]> {
         v.iter().map(|r| core::array::from_fn(|i| r[i])).collect()
     };
@@ -280,6 +281,16 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
             "FixedChain::inverse_dynamics",
             &rnea,
         );
+        let raw: Vec<Vec<f64>> = (0..count)
+            .map(|k| raw_chain.inverse_dynamics(&q[k], &qd[k], &qdd[k]).to_vec())
+            .collect();
+        print_check(
+            "untyped",
+            label,
+            "rnea",
+            "raw twin of FixedChain::inverse_dynamics",
+            &raw,
+        );
         print_check("typed", label, "gravity", "FixedChain::gravity", &g);
         print_check("typed", label, "mass_matrix", "FixedChain::mass_matrix", &m);
         print_check(
@@ -299,6 +310,18 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
         count,
         1,
         |k| first(chain.inverse_dynamics(&q[k], &qd[k], &qdd[k])),
+    );
+    time_algo(
+        (
+            "untyped",
+            label,
+            "rnea",
+            "raw twin of FixedChain::inverse_dynamics",
+        ),
+        quick,
+        count,
+        1,
+        |k| raw_chain.inverse_dynamics(&q[k], &qd[k], &qdd[k])[0],
     );
     time_algo(
         ("typed", label, "gravity", "FixedChain::gravity"),

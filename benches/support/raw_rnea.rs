@@ -80,3 +80,91 @@ pub fn raw_rnea(view: &DynamicsView, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVec
     }
     tau
 }
+
+/// The untyped twin of `FixedChain<N>::inverse_dynamics`: the chain's numbers in
+/// arrays of raw coordinates, the same kernels in the same order as the typed
+/// fixed-size recursion, no allocation per call.
+pub struct RawChain<const N: usize> {
+    x_tree: [PoseCoords<f64>; N],
+    axis: [nalgebra::Unit<Vector3<f64>>; N],
+    rotational: [bool; N],
+    s: [MotionCoords<f64>; N],
+    inertia: [semdyn::semantics::InertiaCoords<f64>; N],
+    gravity: Vector3<f64>,
+}
+
+impl<const N: usize> RawChain<N> {
+    /// The chain of `view`'s bodies `1..=N` (a serial chain, as `FixedChain` checks).
+    pub fn new(view: &DynamicsView) -> RawChain<N> {
+        let b = &view.bodies()[1..=N];
+        RawChain {
+            x_tree: core::array::from_fn(|i| *b[i].x_tree.as_coords()),
+            axis: core::array::from_fn(|i| b[i].axis),
+            rotational: core::array::from_fn(|i| b[i].kind.is_rotational()),
+            s: core::array::from_fn(|i| {
+                if b[i].kind.is_rotational() {
+                    MotionCoords {
+                        angular: b[i].axis.into_inner(),
+                        linear: Vector3::zeros(),
+                    }
+                } else {
+                    MotionCoords {
+                        angular: Vector3::zeros(),
+                        linear: b[i].axis.into_inner(),
+                    }
+                }
+            }),
+            inertia: core::array::from_fn(|i| *b[i].inertia.as_coords()),
+            gravity: view.gravity,
+        }
+    }
+
+    /// τ(q, q̇, q̈).
+    pub fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        check_state_for_bench(N, &[q, qd, qdd]);
+        let x_cp: [PoseCoords<f64>; N] = core::array::from_fn(|i| {
+            let motion = if self.rotational[i] {
+                PoseCoords {
+                    rotation: Rotation3::from_axis_angle(&self.axis[i], q[i]),
+                    translation: Vector3::zeros(),
+                }
+            } else {
+                PoseCoords {
+                    rotation: Rotation3::identity(),
+                    translation: self.axis[i].into_inner() * q[i],
+                }
+            };
+            self.x_tree[i].compose(&motion)
+        });
+        let mut v_p = MotionCoords::zero();
+        let mut a_p = MotionCoords {
+            angular: Vector3::zeros(),
+            linear: -self.gravity,
+        };
+        let mut v = [v_p; N];
+        let mut a = [a_p; N];
+        for i in 0..N {
+            let x = x_cp[i].inverse();
+            let v_pc = v_p.transform(&x);
+            let a_pc = a_p.transform(&x);
+            let vj = self.s[i].scale(qd[i]);
+            let aj = self.s[i].scale(qdd[i]);
+            v_p = v_pc.add(&vj);
+            a_p = a_pc.add(&aj).add(&v_pc.cross_motion(&vj));
+            v[i] = v_p;
+            a[i] = a_p;
+        }
+        let mut children = ForceCoords::zero();
+        let mut tau = [0.0; N];
+        for i in (0..N).rev() {
+            let inertia = &self.inertia[i];
+            let net = inertia
+                .apply(&a[i])
+                .add(&v[i].cross_force(&inertia.apply(&v[i])));
+            let joint = net.sub(&children);
+            tau[i] = self.s[i].dot(&joint);
+            children = joint.neg().transform(&x_cp[i]);
+        }
+        tau
+    }
+}

@@ -62,7 +62,7 @@ pub(crate) fn joint_acceleration<P: LinkRole, C: LinkRole>(
 
 /// One forward step: the child's twist and acceleration from its parent's, through
 /// the joint (typed for any parent/child pair).
-#[inline]
+#[inline(always)]
 pub fn forward_step<P: LinkRole, C: LinkRole>(
     parent_in_child: &Pose<P, C>,
     v_p: &LinkTwist<P>,
@@ -84,7 +84,7 @@ pub fn forward_step<P: LinkRole, C: LinkRole>(
 /// accelerating at `−g`): the child's acceleration is its parent's carried across the
 /// joint, and no twist enters (every body's is zero). What [`forward_step`] computes
 /// with zero rates, without its products of zeros.
-#[inline]
+#[inline(always)]
 pub fn forward_step_at_rest<P: LinkRole, C: LinkRole>(
     parent_in_child: &Pose<P, C>,
     a_p: &LinkAcceleration<P>,
@@ -105,7 +105,7 @@ fn joint_at_rest<P: LinkRole, C: LinkRole>() -> Rigid<P, C> {
 /// the joint) from its Newton-Euler resultant and every other wrench on it (its
 /// children's reactions and the environment's pushes, `children`), the joint torque,
 /// and the reaction it passes to its parent about the parent's origin.
-#[inline]
+#[inline(always)]
 pub fn backward_step<P: LinkRole, C: LinkRole>(
     net: &Wrench<C, C, Net, C>,
     children: &Wrench<C, C, Net, C>,

@@ -155,6 +155,7 @@ impl DynamicsView {
 /// One fixed-joint merge, typed: the child's inertia (about its origin, in its axes)
 /// is re-expressed in the parent's axes and shifted to the parent's origin by the
 /// child's pose, counted as part of the parent by the rigidity proof, and added.
+#[inline]
 pub fn lump<P: LinkRole, C: LinkRole>(
     parent: &Inertia<P, P, P>,
     child: &Inertia<C, C, C>,
