@@ -8,6 +8,24 @@ use semdyn::dynamics::check::check_state_for_bench;
 use semdyn::model::DynamicsView;
 use semdyn::semantics::{ForceCoords, MotionCoords, PoseCoords};
 
+/// The child's pose in the parent at `q`, by the kernels the typed
+/// `child_in_parent` calls.
+fn joint_pose(
+    x_tree: &PoseCoords<f64>,
+    rotational: bool,
+    axis: &nalgebra::Unit<Vector3<f64>>,
+    q: f64,
+) -> PoseCoords<f64> {
+    if rotational {
+        x_tree.then_rotate_about(axis, q)
+    } else {
+        x_tree.compose(&PoseCoords {
+            rotation: Rotation3::identity(),
+            translation: axis.into_inner() * q,
+        })
+    }
+}
+
 /// The untyped twin: the same kernels the typed operations call, in the same order.
 pub fn raw_rnea(view: &DynamicsView, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
     check_state_for_bench(view.dof(), &[q, qd, qdd]);
@@ -18,18 +36,12 @@ pub fn raw_rnea(view: &DynamicsView, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVec
     x_cp.push(PoseCoords::identity());
     s.push(MotionCoords::zero());
     for (b, qk) in bodies.iter().skip(1).zip(q) {
-        let motion = if b.kind.is_rotational() {
-            PoseCoords {
-                rotation: Rotation3::from_axis_angle(&b.axis, *qk),
-                translation: Vector3::zeros(),
-            }
-        } else {
-            PoseCoords {
-                rotation: Rotation3::identity(),
-                translation: b.axis.into_inner() * *qk,
-            }
-        };
-        x_cp.push(b.x_tree.as_coords().compose(&motion));
+        x_cp.push(joint_pose(
+            b.x_tree.as_coords(),
+            b.kind.is_rotational(),
+            &b.axis,
+            *qk,
+        ));
         s.push(if b.kind.is_rotational() {
             MotionCoords {
                 angular: b.axis.into_inner(),
@@ -123,18 +135,7 @@ impl<const N: usize> RawChain<N> {
     pub fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
         check_state_for_bench(N, &[q, qd, qdd]);
         let x_cp: [PoseCoords<f64>; N] = core::array::from_fn(|i| {
-            let motion = if self.rotational[i] {
-                PoseCoords {
-                    rotation: Rotation3::from_axis_angle(&self.axis[i], q[i]),
-                    translation: Vector3::zeros(),
-                }
-            } else {
-                PoseCoords {
-                    rotation: Rotation3::identity(),
-                    translation: self.axis[i].into_inner() * q[i],
-                }
-            };
-            self.x_tree[i].compose(&motion)
+            joint_pose(&self.x_tree[i], self.rotational[i], &self.axis[i], q[i])
         });
         let mut v_p = MotionCoords::zero();
         let mut a_p = MotionCoords {

@@ -56,16 +56,14 @@ pub(crate) fn child_in_parent<Z: Frame, P: LinkRole, C: LinkRole>(
     axis: &Unit<Vector3<f64>>,
     q: f64,
 ) -> Pose<C, P> {
-    let motion: Pose<C, Z> = Pose::assume_from_raw(if kind.is_rotational() {
-        PoseCoords {
-            rotation: Rotation3::from_axis_angle(axis, q),
-            translation: Vector3::zeros(),
-        }
-    } else {
-        PoseCoords {
-            rotation: Rotation3::identity(),
-            translation: axis.into_inner() * q,
-        }
+    if kind.is_rotational() {
+        // X_tree · Rot(axis, q), C's pose in P: `x_tree.compose(&Xj)` with Xj the pose
+        // of C in Z, by the kernel that skips Rodrigues' formula for a coordinate axis.
+        return Pose::assume_from_raw(x_tree.as_coords().then_rotate_about(axis, q));
+    }
+    let motion: Pose<C, Z> = Pose::assume_from_raw(PoseCoords {
+        rotation: Rotation3::identity(),
+        translation: axis.into_inner() * q,
     });
     x_tree.compose(&motion)
 }

@@ -297,6 +297,53 @@ impl<T: Real> PoseCoords<T> {
         }
     }
 
+    /// `X_ab · Rot(axis, q)`, the child of a revolute joint in its parent: the
+    /// rotation `R_ab·Rot(axis, q)` (built directly from `sin q`, `cos q` when the
+    /// axis is a coordinate axis, ±x, ±y or ±z, as nearly every URDF joint's is;
+    /// Rodrigues' formula otherwise), the translation `X_ab`'s (no product with the
+    /// rotation's zero translation).
+    ///
+    /// ```
+    /// use nalgebra::{Rotation3, Unit, Vector3};
+    /// use semdyn::semantics::PoseCoords;
+    /// let x = PoseCoords {
+    ///     rotation: Rotation3::from_euler_angles(0.3, -0.2, 1.1),
+    ///     translation: Vector3::new(0.1, 0.2, 0.3),
+    /// };
+    /// for axis in [Vector3::x_axis(), -Vector3::y_axis(), Vector3::z_axis(),
+    ///              -Vector3::z_axis(), Unit::new_normalize(Vector3::new(0.0, 1.0, 1.0))] {
+    ///     let general = x.compose(&PoseCoords {
+    ///         rotation: Rotation3::from_axis_angle(&axis, 0.7),
+    ///         translation: Vector3::zeros(),
+    ///     });
+    ///     let fast = x.then_rotate_about(&axis, 0.7);
+    ///     assert!((fast.rotation.matrix() - general.rotation.matrix()).norm() < 1e-15);
+    ///     assert_eq!(fast.translation, general.translation);
+    /// }
+    /// ```
+    #[inline]
+    pub fn then_rotate_about(&self, axis: &nalgebra::Unit<Vector3<T>>, q: T) -> Self {
+        let (zero, one) = (T::zero(), T::one());
+        let (x, y, z) = (axis[0], axis[1], axis[2]);
+        let (s, c) = q.sin_cos();
+        let joint = if x == zero && y == zero && (z == one || z == -one) {
+            let s = s * z;
+            Matrix3::new(c, -s, zero, s, c, zero, zero, zero, one)
+        } else if y == zero && z == zero && (x == one || x == -one) {
+            let s = s * x;
+            Matrix3::new(one, zero, zero, zero, c, -s, zero, s, c)
+        } else if x == zero && z == zero && (y == one || y == -one) {
+            let s = s * y;
+            Matrix3::new(c, zero, s, zero, one, zero, -s, zero, c)
+        } else {
+            *Rotation3::from_axis_angle(axis, q).matrix()
+        };
+        PoseCoords {
+            rotation: Rotation3::from_matrix_unchecked(self.rotation.matrix() * joint),
+            translation: self.translation,
+        }
+    }
+
     /// `X_ab⁻¹ = X_ba`.
     #[inline]
     pub fn inverse(&self) -> Self {
@@ -390,9 +437,20 @@ impl<T: Real> InertiaCoords<T> {
     /// Re-expresses in another basis: `h' = R·h`, `I' = R·I·Rᵀ`.
     #[inline]
     pub fn rotate(&self, r: &Rotation3<T>) -> Self {
+        // R·I·Rᵀ is symmetric: A = R·I in full, then only the six entries
+        // A_i·R_j (i ≤ j) of A·Rᵀ, mirrored (45 multiplications instead of 54).
         let m = r.matrix();
+        let a = m * self.rotational;
+        let mut rotational = Matrix3::zeros();
+        for i in 0..3 {
+            for j in i..3 {
+                let e = a[(i, 0)] * m[(j, 0)] + a[(i, 1)] * m[(j, 1)] + a[(i, 2)] * m[(j, 2)];
+                rotational[(i, j)] = e;
+                rotational[(j, i)] = e;
+            }
+        }
         InertiaCoords {
-            rotational: m * self.rotational * m.transpose(),
+            rotational,
             first_moment: r * self.first_moment,
             mass: self.mass,
         }
