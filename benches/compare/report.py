@@ -541,6 +541,15 @@ def report(args):
                      f"{ref_lib} {ref_variant} {ref_algo} | {fmt_ns(r['min']) if r else '–'} | "
                      f"{fmt_ratio(rmin)} | <= {limit:.3g} | {verdict} | {fmt_ratio(rmed)} |")
 
+    # The people's part: what the profile says stands in the way of the targets not met
+    # (benches/compare/analysis.md, kept by whoever changes the speed).
+    analysis = Path(__file__).with_name("analysis.md")
+    if analysis.exists():
+        L.append("")
+        L.append("## What stands in the way (from the profile)")
+        L.append("")
+        L.extend(analysis.read_text().rstrip("\n").splitlines())
+
     # Floor.
     L.append("")
     L.append("## Against the arithmetic floor")

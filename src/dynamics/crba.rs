@@ -24,7 +24,7 @@
 
 use nalgebra::DMatrix;
 
-use super::joints::{JointTwist, LinkAcceleration, joints, relabel};
+use super::joints::{ChildLink, JointTwist, LinkAcceleration, joints, relabel};
 use super::rnea::{backward_step, joint_acceleration};
 use crate::model::DynamicsView;
 use crate::model::merge::lump;
@@ -146,5 +146,21 @@ pub(crate) fn carry_up(
     s: &JointTwist,
     child_in_parent: &Pose<ThisLink, ParentLink>,
 ) -> (f64, Reaction) {
-    backward_step(&Wrench::zero(), &relabel(up).into_net(), s, child_in_parent)
+    // What the child below exerts on body j, at j's origin in j's axes. Body j is at
+    // rest and unaccelerated, so its resultant is zero: its parent exerts the opposite
+    // through the joint (τ_j = Sᵀ·(−from_child)), and j passes from_child on to its
+    // parent unchanged. What `backward_step` gives with a zero resultant, without its
+    // subtraction from zero and double negation.
+    let from_child: Wrench<ThisLink, ThisLink, ChildLink, ThisLink> = relabel(up);
+    let tau = -s.dot(&from_child);
+    (tau, passed_on(&from_child).transform_by(child_in_parent))
+}
+
+/// A wrench a body at rest with zero resultant receives from its child, read as the
+/// wrench it exerts on its parent: the same coordinates, at the same point, in the
+/// same axes (Newton's third law at both joints of a body that transmits it).
+fn passed_on(
+    from_child: &Wrench<ThisLink, ThisLink, ChildLink, ThisLink>,
+) -> Wrench<ThisLink, ParentLink, ThisLink, ThisLink> {
+    Wrench::assume_from_raw(*from_child.as_coords())
 }

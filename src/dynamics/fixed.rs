@@ -1,5 +1,6 @@
-//! Fixed-size fast paths: the typed RNEA for a serial chain whose number of joints is
-//! known at compile time, [`FixedChain<N>`].
+//! Fixed-size fast paths: the typed RNEA, `g(q)`, `M(q)` (CRBA) and forward dynamics
+//! for a serial chain whose number of joints is known at compile time,
+//! [`FixedChain<N>`].
 //!
 //! Why: [`TypedEngine`](super::TypedEngine) walks a tree known only at runtime, so
 //! it keeps its per-body values in `Vec`s and returns a `DVector`; a controller
@@ -9,7 +10,12 @@
 //!
 //! It is the same algorithm, not a second one: every joint is one
 //! [`forward_step`] and one [`backward_step`], the per-joint steps the runtime
-//! engine uses, and gravity enters through [`gravity_as_base_acceleration`]. Values
+//! engine uses, and gravity enters through [`gravity_as_base_acceleration`]. `M(q)` is
+//! the runtime CRBA's steps on arrays ([`crba`](super::crba)'s `grow_composite`,
+//! `column_head`, `carry_up`); `g(q)` is the RNEA at rest ([`forward_step_at_rest`]:
+//! no twist, so no velocity products); forward dynamics is `M(q)` and the RNEA's bias
+//! with a Cholesky solve (the runtime engine's is the ABA; the two agree to rounding,
+//! which the tests check). Values
 //! change role between the two ends of a joint at one audited place, the crate's
 //! `relabel` (as in the runtime loop), so the results are those of `TypedEngine`
 //! (the tests compare them on random states, to the bit). The construction checks
