@@ -254,3 +254,60 @@ fn a_massless_moving_link_makes_forward_dynamics_an_error_not_a_number() {
         Err(StateError::NonFinite { .. })
     ));
 }
+
+#[test]
+fn a_batch_gives_each_state_its_own_torques_to_the_bit() {
+    use semdyn::dynamics::fixed::{BatchError, LANES};
+    let chain = FixedChain::<7>::new(&model("models/panda7.urdf")).expect("chain");
+    let mut rng = Sampler::new(9);
+    // Whole lanes and a remainder.
+    let n = 3 * LANES + 5;
+    let q: Vec<[f64; 7]> = (0..n).map(|_| array(&mut rng, 3.0)).collect();
+    let qd: Vec<[f64; 7]> = (0..n).map(|_| array(&mut rng, 4.0)).collect();
+    let qdd: Vec<[f64; 7]> = (0..n).map(|_| array(&mut rng, 10.0)).collect();
+    let mut tau = vec![[f64::NAN; 7]; n];
+    chain
+        .inverse_dynamics_batch(&q, &qd, &qdd, &mut tau)
+        .expect("batch");
+    for k in 0..n {
+        assert_eq!(
+            tau[k],
+            chain
+                .inverse_dynamics(&q[k], &qd[k], &qdd[k])
+                .expect("state"),
+            "state {k}"
+        );
+    }
+    // Bad input: nothing computed, the error says what and where.
+    let mut short = vec![[0.0; 7]; n - 1];
+    assert_eq!(
+        chain.inverse_dynamics_batch(&q, &qd, &qdd, &mut short),
+        Err(BatchError::Lengths {
+            q: n,
+            qd: n,
+            qdd: n,
+            tau: n - 1
+        })
+    );
+    let mut bad = qd.clone();
+    bad[LANES + 2][4] = f64::INFINITY;
+    let mut untouched = vec![[1.5; 7]; n];
+    let e = chain
+        .inverse_dynamics_batch(&q, &bad, &qdd, &mut untouched)
+        .unwrap_err();
+    assert!(
+        matches!(
+            e,
+            BatchError::State {
+                state,
+                error: StateError::NonFinite { index: 4, .. }
+            } if state == LANES + 2
+        ),
+        "{e}"
+    );
+    assert!(untouched.iter().all(|t| *t == [1.5; 7]), "nothing written");
+    assert!(
+        e.to_string().starts_with(&format!("state {}: ", LANES + 2)),
+        "{e}"
+    );
+}

@@ -52,6 +52,11 @@ fn no_allocation_per_call() {
     assert_eq!(allocations(|| fixed.coriolis(&q, &qd)).0, 0);
     assert_eq!(allocations(|| fixed.mass_matrix(&q)).0, 0);
     assert_eq!(allocations(|| fixed.forward_dynamics(&q, &qd, &qdd)).0, 0);
+    let (bq, bqd, bqdd) = (vec![q; 20], vec![qd; 20], vec![qdd; 20]);
+    let mut btau = vec![[0.0; 5]; 20];
+    let (n, r) = allocations(|| fixed.inverse_dynamics_batch(&bq, &bqd, &bqdd, &mut btau));
+    assert_eq!(n, 0);
+    assert!(r.is_ok());
     assert_eq!(allocations(|| arm.inverse_dynamics(&q, &qd, &qdd)).0, 0);
     assert_eq!(allocations(|| arm.gravity(&q)).0, 0);
     assert_eq!(allocations(|| arm.coriolis(&q, &qd)).0, 0);

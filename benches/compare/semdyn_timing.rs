@@ -378,22 +378,25 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
     );
     // A batch of 10⁴ states (the samples repeated), per state.
     const BATCH: usize = 10_000;
-    let states: Vec<usize> = (0..BATCH).map(|i| i % count).collect();
+    let (bq, bqd, bqdd): (Vec<[f64; N]>, Vec<[f64; N]>, Vec<[f64; N]>) = (
+        (0..BATCH).map(|i| q[i % count]).collect(),
+        (0..BATCH).map(|i| qd[i % count]).collect(),
+        (0..BATCH).map(|i| qdd[i % count]).collect(),
+    );
+    let mut btau = vec![[0.0; N]; BATCH];
     time_algo(
         (
             "typed",
             label,
             "rnea_batch",
-            "FixedChain::inverse_dynamics over 10^4 states",
+            "FixedChain::inverse_dynamics_batch over 10^4 states",
         ),
         quick,
         1,
         BATCH,
-        |_| {
-            states
-                .iter()
-                .map(|&k| first(chain.inverse_dynamics(&q[k], &qd[k], &qdd[k])))
-                .sum()
+        |_| match chain.inverse_dynamics_batch(&bq, &bqd, &bqdd, &mut btau) {
+            Ok(()) => btau.iter().map(|t| t[0]).sum(),
+            Err(_) => f64::NAN,
         },
     );
     // The pair that shows what the types cost: the runtime engine's typed RNEA and its

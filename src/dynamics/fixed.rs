@@ -125,6 +125,36 @@ pub(crate) fn check_serial(
     Ok(())
 }
 
+/// How many states [`FixedChain::inverse_dynamics_batch`] carries through the
+/// recursion side by side.
+pub const LANES: usize = 8;
+
+/// Why [`FixedChain::inverse_dynamics_batch`] computed nothing.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum BatchError {
+    /// The slices differ in length.
+    #[error("the batch's slices differ in length: q {q}, q̇ {qd}, q̈ {qdd}, τ {tau}")]
+    Lengths {
+        /// States in `q`.
+        q: usize,
+        /// States in `q̇`.
+        qd: usize,
+        /// States in `q̈`.
+        qdd: usize,
+        /// Room in `τ`.
+        tau: usize,
+    },
+    /// A state is not finite.
+    #[error("state {state}: {error}")]
+    State {
+        /// Its index in the batch.
+        state: usize,
+        /// What is wrong with it.
+        error: StateError,
+    },
+}
+
 /// A joint of the chain in the runtime engine's roles: its zero fixed to
 /// [`ParentLink`], its child [`ThisLink`].
 type ChainJoint = TypedJoint<JointZero, ParentLink, ThisLink>;
@@ -304,6 +334,104 @@ impl<const N: usize> FixedChain<N> {
     /// (forward) or as the reaction of its child (backward).
     fn rnea(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N], g: &Vector3<f64>) -> [f64; N] {
         self.rnea_at(&self.poses(q), qd, qdd, g)
+    }
+
+    /// Inverse dynamics for a batch of states, `tau[k] = τ(q[k], q̇[k], q̈[k])`: the
+    /// states go through the recursion [`LANES`] at a time, joint by joint, so that the
+    /// processor overlaps their independent arithmetic (one state's recursion is a
+    /// chain of dependent steps). Each state's torques are those of
+    /// [`inverse_dynamics`](Self::inverse_dynamics), to the bit. Every state is checked
+    /// before anything is computed.
+    ///
+    /// ```
+    /// use semdyn::dynamics::fixed::FixedChain;
+    /// let chain = FixedChain::<5>::new(&semdyn::youbot::reference::store_model()?)?;
+    /// let q: Vec<[f64; 5]> = (0..10).map(|k| [0.1 * k as f64; 5]).collect();
+    /// let (qd, qdd) = (vec![[0.2; 5]; 10], vec![[-0.3; 5]; 10]);
+    /// let mut tau = vec![[0.0; 5]; 10];
+    /// chain.inverse_dynamics_batch(&q, &qd, &qdd, &mut tau)?;
+    /// assert_eq!(tau[7], chain.inverse_dynamics(&q[7], &qd[7], &qdd[7])?);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`BatchError::Lengths`] if the four slices differ in length;
+    /// [`BatchError::State`] naming the first state with a NaN or infinite value.
+    pub fn inverse_dynamics_batch(
+        &self,
+        q: &[[f64; N]],
+        qd: &[[f64; N]],
+        qdd: &[[f64; N]],
+        tau: &mut [[f64; N]],
+    ) -> Result<(), BatchError> {
+        if qd.len() != q.len() || qdd.len() != q.len() || tau.len() != q.len() {
+            return Err(BatchError::Lengths {
+                q: q.len(),
+                qd: qd.len(),
+                qdd: qdd.len(),
+                tau: tau.len(),
+            });
+        }
+        for k in 0..q.len() {
+            check_state(N, &[&q[k], &qd[k], &qdd[k]])
+                .map_err(|error| BatchError::State { state: k, error })?;
+        }
+        let full = q.len() / LANES * LANES;
+        for k in (0..full).step_by(LANES) {
+            let lanes = self.rnea_lanes::<LANES>(
+                core::array::from_fn(|l| &q[k + l]),
+                core::array::from_fn(|l| &qd[k + l]),
+                core::array::from_fn(|l| &qdd[k + l]),
+            );
+            tau[k..k + LANES].copy_from_slice(&lanes);
+        }
+        for k in full..q.len() {
+            tau[k] = self.rnea(&q[k], &qd[k], &qdd[k], &self.gravity);
+        }
+        Ok(())
+    }
+
+    /// The RNEA for `L` states side by side: the same steps as [`rnea_at`](Self::rnea_at)
+    /// for each, interleaved joint by joint.
+    #[inline]
+    fn rnea_lanes<const L: usize>(
+        &self,
+        q: [&[f64; N]; L],
+        qd: [&[f64; N]; L],
+        qdd: [&[f64; N]; L],
+    ) -> [[f64; N]; L] {
+        let x_cp: [[Pose<ThisLink, ParentLink>; N]; L] = core::array::from_fn(|l| self.poses(q[l]));
+        let (v0, _) = at_rest::<ThisLink>();
+        let a0: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(&self.gravity);
+        let (mut v_p, mut a_p) = ([v0; L], [a0; L]);
+        let mut v: [[LinkTwist<ThisLink>; N]; L] = [[v0; N]; L];
+        let mut a: [[LinkAcceleration<ThisLink>; N]; L] = [[a0; N]; L];
+        for i in 0..N {
+            for l in 0..L {
+                (v_p[l], a_p[l]) = forward_step(
+                    &x_cp[l][i].inverse(),
+                    &relabel(&v_p[l]),
+                    &relabel(&a_p[l]),
+                    &self.joints[i].s,
+                    qd[l][i],
+                    qdd[l][i],
+                );
+                v[l][i] = v_p[l];
+                a[l][i] = a_p[l];
+            }
+        }
+        let mut children: [Wrench<ThisLink, ThisLink, Net, ThisLink>; L] = [Wrench::zero(); L];
+        let mut tau = [[0.0; N]; L];
+        for i in (0..N).rev() {
+            for l in 0..L {
+                let net = self.inertia[i].newton_euler(&v[l][i], &a[l][i]);
+                let (t, on_parent) =
+                    backward_step(&net, &children[l], &self.joints[i].s, &x_cp[l][i]);
+                tau[l][i] = t;
+                children[l] = relabel(&on_parent).into_net();
+            }
+        }
+        tau
     }
 
     /// [`rnea`](Self::rnea) with the joint poses given.
