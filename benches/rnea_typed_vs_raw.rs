@@ -100,7 +100,7 @@ fn fixed_pair<const N: usize>(c: &mut Criterion, label: &str, model: &semdyn::mo
         let (q, qd, qdd) = (arr(&s.q), arr(&s.qd), arr(&s.qdd));
         assert_eq!(
             chain.inverse_dynamics(&q, &qd, &qdd).expect("state"),
-            raw_chain.inverse_dynamics(&q, &qd, &qdd),
+            raw_chain.inverse_dynamics(&q, &qd, &qdd).expect("state"),
             "{label}: FixedChain and its raw twin differ"
         );
     }

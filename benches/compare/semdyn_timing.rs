@@ -282,8 +282,13 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
             &rnea,
         );
         let raw: Vec<Vec<f64>> = (0..count)
-            .map(|k| raw_chain.inverse_dynamics(&q[k], &qd[k], &qdd[k]).to_vec())
-            .collect();
+            .map(|k| {
+                raw_chain
+                    .inverse_dynamics(&q[k], &qd[k], &qdd[k])
+                    .map(|t| t.to_vec())
+            })
+            .collect::<Result<_, _>>()
+            .map_err(err)?;
         print_check(
             "untyped",
             label,
@@ -321,7 +326,7 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
         quick,
         count,
         1,
-        |k| raw_chain.inverse_dynamics(&q[k], &qd[k], &qdd[k])[0],
+        |k| first(raw_chain.inverse_dynamics(&q[k], &qd[k], &qdd[k])),
     );
     time_algo(
         ("typed", label, "gravity", "FixedChain::gravity"),

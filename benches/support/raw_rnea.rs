@@ -131,9 +131,14 @@ impl<const N: usize> RawChain<N> {
         }
     }
 
-    /// τ(q, q̇, q̈).
-    pub fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
-        check_state_for_bench(N, &[q, qd, qdd]);
+    /// τ(q, q̇, q̈), with the same state check and the same `Result` as the typed call.
+    pub fn inverse_dynamics(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> Result<[f64; N], semdyn::dynamics::StateError> {
+        semdyn::dynamics::engine::check_state(N, &[q, qd, qdd])?;
         let x_cp: [PoseCoords<f64>; N] = core::array::from_fn(|i| {
             joint_pose(&self.x_tree[i], self.rotational[i], &self.axis[i], q[i])
         });
@@ -166,6 +171,6 @@ impl<const N: usize> RawChain<N> {
             tau[i] = self.s[i].dot(&joint);
             children = joint.neg().transform(&x_cp[i]);
         }
-        tau
+        Ok(tau)
     }
 }

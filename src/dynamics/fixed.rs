@@ -210,6 +210,7 @@ impl<const N: usize> FixedChain<N> {
     /// Inverse dynamics `τ = M(q)·q̈ + C(q, q̇)·q̇ + g(q)` (no external wrenches).
     /// A NaN or infinite input is [`StateError::NonFinite`] (the first one found,
     /// `q` before `q̇` before `q̈`).
+    #[inline]
     pub fn inverse_dynamics(
         &self,
         q: &[f64; N],
@@ -332,6 +333,7 @@ impl<const N: usize> FixedChain<N> {
     /// [`backward_step`] per joint. The two `relabel`s are where a body's values,
     /// computed as [`ThisLink`], are read by the next joint as its [`ParentLink`]
     /// (forward) or as the reaction of its child (backward).
+    #[inline]
     fn rnea(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N], g: &Vector3<f64>) -> [f64; N] {
         self.rnea_at(&self.poses(q), qd, qdd, g)
     }
