@@ -380,10 +380,13 @@ impl<const N: usize> FixedChain<N> {
         }
         let full = q.len() / LANES * LANES;
         for k in (0..full).step_by(LANES) {
+            let x_cp: [[Pose<ThisLink, ParentLink>; N]; LANES] =
+                core::array::from_fn(|l| self.poses(&q[k + l]));
             let lanes = self.rnea_lanes::<LANES>(
-                core::array::from_fn(|l| &q[k + l]),
+                core::array::from_fn(|l| &x_cp[l]),
                 core::array::from_fn(|l| &qd[k + l]),
                 core::array::from_fn(|l| &qdd[k + l]),
+                &self.gravity,
             );
             tau[k..k + LANES].copy_from_slice(&lanes);
         }
@@ -393,18 +396,19 @@ impl<const N: usize> FixedChain<N> {
         Ok(())
     }
 
-    /// The RNEA for `L` states side by side: the same steps as [`rnea_at`](Self::rnea_at)
-    /// for each, interleaved joint by joint.
-    #[inline]
+    /// The RNEA for `L` states side by side, each with its joint poses given: the
+    /// forward and backward steps joint by joint, every state's step in turn. One
+    /// state is `L = 1` ([`rnea_at`](Self::rnea_at)).
+    #[inline(always)]
     fn rnea_lanes<const L: usize>(
         &self,
-        q: [&[f64; N]; L],
+        x_cp: [&[Pose<ThisLink, ParentLink>; N]; L],
         qd: [&[f64; N]; L],
         qdd: [&[f64; N]; L],
+        g: &Vector3<f64>,
     ) -> [[f64; N]; L] {
-        let x_cp: [[Pose<ThisLink, ParentLink>; N]; L] = core::array::from_fn(|l| self.poses(q[l]));
         let (v0, _) = at_rest::<ThisLink>();
-        let a0: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(&self.gravity);
+        let a0: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(g);
         let (mut v_p, mut a_p) = ([v0; L], [a0; L]);
         let mut v: [[LinkTwist<ThisLink>; N]; L] = [[v0; N]; L];
         let mut a: [[LinkAcceleration<ThisLink>; N]; L] = [[a0; N]; L];
@@ -430,6 +434,7 @@ impl<const N: usize> FixedChain<N> {
                 let (t, on_parent) =
                     backward_step(&net, &children[l], &self.joints[i].s, &x_cp[l][i]);
                 tau[l][i] = t;
+                // The parent's only child (F1 with one term).
                 children[l] = relabel(&on_parent).into_net();
             }
         }
@@ -445,23 +450,8 @@ impl<const N: usize> FixedChain<N> {
         qdd: &[f64; N],
         g: &Vector3<f64>,
     ) -> [f64; N] {
-        let (mut v_p, _) = at_rest::<ThisLink>();
-        let mut a_p: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(g);
-        let mut v: [LinkTwist<ThisLink>; N] = [v_p; N];
-        let mut a: [LinkAcceleration<ThisLink>; N] = [a_p; N];
-        for i in 0..N {
-            (v_p, a_p) = forward_step(
-                &x_cp[i].inverse(),
-                &relabel(&v_p),
-                &relabel(&a_p),
-                &self.joints[i].s,
-                qd[i],
-                qdd[i],
-            );
-            v[i] = v_p;
-            a[i] = a_p;
-        }
-        self.backward(x_cp, |i| self.inertia[i].newton_euler(&v[i], &a[i]))
+        let [tau] = self.rnea_lanes::<1>([x_cp], [qd], [qdd], g);
+        tau
     }
 }
 
