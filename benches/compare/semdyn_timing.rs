@@ -54,8 +54,6 @@ fn parse_args() -> Result<Args, String> {
             "--samples" => samples = Some(value()?),
             "--label" => label = Some(value()?),
             "--quick" => quick = true,
-            // cargo bench passes this to harness-less targets.
-            "--bench" => {}
             _ => return Err(format!("unknown option {k}\n{usage}")),
         }
     }

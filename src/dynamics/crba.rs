@@ -7,7 +7,7 @@
 //! | `I^c_λ += Xupᵀ·I^c_i·Xup` | `Inertia::transform_by`, `lump_into` with the frozen-subtree [`Rigid`] proof, `+` ([`lump`]) | I2 |
 //! | `F = I^c_i·S_i` | `Inertia::newton_euler_at_rest` of the composite for a unit `q̈_i` from rest (the parent held: `rebase_rigid`) | I1, T6 |
 //! | `H_ii = S_iᵀ·F` | `Twist::dot` ([`backward_step`] of the RNEA) | F4 |
-//! | `F ← Xupᵀ·F`, `H_ji = S_jᵀ·F` | `Wrench::reaction`, `transform_by`, `dot` ([`backward_step`] with the bodies above at rest) | F5, F3, F4 |
+//! | `F ← Xupᵀ·F`, `H_ji = S_jᵀ·F` | the child's wrench passed on by a body at rest (`passed_on`), `transform_by`, `dot` (`carry_up`) | F5, F3, F4 |
 //!
 //! Column `i` of `M(q)` is the joint force for `q̈ = e_i` from rest, gravity off. In
 //! that motion every joint inside the subtree rooted at body `i` has zero rate and
