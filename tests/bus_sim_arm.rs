@@ -6,35 +6,23 @@
 
 #[path = "support/first_error.rs"]
 mod first_error;
+#[path = "support/simulated_arm.rs"]
+mod simulated_arm;
 use first_error::first_error;
 
-use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use semdyn::bus::arm::{ArmBus, BusError, JointCommand};
-use semdyn::bus::ethercat::{BringUpOptions, Commutation, EthercatArm};
-use semdyn::bus::in_process::InProcess;
+use semdyn::bus::ethercat::{BringUpOptions, Commutation};
+use semdyn::sim::ArmConfig;
 use semdyn::sim::esc::AlState;
 use semdyn::sim::esc::sii::youbot::JointFirmware;
-use semdyn::sim::{ArmConfig, YoubotArm};
 use semdyn::youbot::RawAngles;
 use semdyn::youbot::angles::CandleOffsets;
 use semdyn::youbot::tmcl::{TmclError, TmclStatus, axis};
 
-fn stack(config: ArmConfig) -> (EthercatArm<InProcess<YoubotArm>>, Arc<Mutex<YoubotArm>>) {
-    let sim = Arc::new(Mutex::new(
-        YoubotArm::new(config.time_per_cycle(Duration::from_millis(1))).expect("the arm"),
-    ));
-    let options = BringUpOptions {
-        // In process there is no wire to wait for: generous limits, so that a loaded
-        // machine running tests side by side does not time out a PDU.
-        cycle_budget: Duration::from_secs(1),
-        pdu_timeout: Duration::from_secs(2),
-        eeprom_timeout: Duration::from_secs(2),
-        ..BringUpOptions::default()
-    };
-    let arm = EthercatArm::bring_up(InProcess::new(Arc::clone(&sim)), options).expect("bring-up");
-    (arm, sim)
+fn stack(config: ArmConfig) -> simulated_arm::Stack {
+    simulated_arm::bring_up(config, simulated_arm::generous())
 }
 
 fn candle() -> RawAngles {
@@ -257,22 +245,13 @@ fn every_injected_fault_is_named_within_two_cycles_and_the_bus_goes_on() {
 #[test]
 fn a_late_reply_costs_one_cycle_and_the_loop_carries_on() {
     use semdyn::sim::esc::Fault;
-    let sim = Arc::new(Mutex::new(
-        YoubotArm::new(
-            ArmConfig::new(JointFirmware::V148)
-                .initialized()
-                .time_per_cycle(Duration::from_millis(1)),
-        )
-        .expect("the arm"),
-    ));
-    let options = BringUpOptions {
-        cycle_budget: Duration::from_secs(1),
-        pdu_timeout: Duration::from_millis(20),
-        eeprom_timeout: Duration::from_secs(2),
-        ..BringUpOptions::default()
-    };
-    let mut arm =
-        EthercatArm::bring_up(InProcess::new(Arc::clone(&sim)), options).expect("bring-up");
+    let (mut arm, sim) = simulated_arm::bring_up(
+        ArmConfig::new(JointFirmware::V148).initialized(),
+        BringUpOptions {
+            pdu_timeout: Duration::from_millis(20),
+            ..simulated_arm::generous()
+        },
+    );
     for _ in 0..3 {
         let _ = arm.cycle(&STOP).expect("cycle");
     }

@@ -5,9 +5,11 @@
 
 use std::sync::atomic::AtomicBool;
 use std::sync::{Arc, Mutex};
-use std::time::Duration;
 
 use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
+
+#[path = "support/simulated_arm.rs"]
+mod simulated_arm;
 use semdyn::bus::in_process::InProcess;
 use semdyn::control::gravcomp::{
     GravityCompensation, ModelAngles, RunOptions, RunReport, run, run_with,
@@ -30,6 +32,31 @@ const POSES: [[f64; 5]; 6] = [
     [-0.8, -0.4, 0.3, -0.5, -0.5],
 ];
 
+/// The commutated arm (firmware 2.00) at `pose`, offsets from the candle in raw
+/// angles.
+fn lean_or(pose: [f64; 5]) -> ArmConfig {
+    let candle = RawAngles::candle(&CandleOffsets::quick_reference());
+    let q = core::array::from_fn(|k| candle.as_array()[k] + pose[k]);
+    ArmConfig::new(JointFirmware::V200)
+        .pose(RawAngles::try_new(q).expect("pose"))
+        .initialized()
+}
+
+/// The arm brought up and behind the safety layer (the "existing" torque limits),
+/// with the simulation.
+fn guarded(
+    config: ArmConfig,
+    options: BringUpOptions,
+) -> (
+    SafetyLayer<EthercatArm<InProcess<YoubotArm>>>,
+    Arc<Mutex<YoubotArm>>,
+) {
+    let (arm, sim) = simulated_arm::bring_up(config, options);
+    let layer =
+        SafetyLayer::new(arm, SafetyLimits::youbot(TorqueLimitSet::Existing)).expect("layer");
+    (layer, sim)
+}
+
 /// A run and the plant's own g(q) at its end (what holding really takes).
 fn hold(pose: [f64; 5], plant: Option<Model>, controller: &Model, seconds: usize) -> RunReport {
     hold_with_true_gravity(pose, plant, (controller, ModelAngles::Store), seconds, None).0
@@ -43,23 +70,9 @@ fn hold_with_true_gravity(
     inject: Option<(ArmFault, usize)>,
 ) -> (RunReport, [f64; 5]) {
     let offsets = CandleOffsets::quick_reference();
-    let candle = RawAngles::candle(&offsets);
-    let q = core::array::from_fn(|k| candle.as_array()[k] + pose[k]);
-    let mut config = ArmConfig::new(JointFirmware::V200)
-        .pose(RawAngles::try_new(q).expect("pose"))
-        .initialized()
-        .time_per_cycle(Duration::from_millis(1));
+    let mut config = lean_or(pose);
     config.model = plant;
-    let sim = Arc::new(Mutex::new(YoubotArm::new(config).expect("the arm")));
-    let options = BringUpOptions {
-        cycle_budget: Duration::from_secs(1),
-        pdu_timeout: Duration::from_secs(2),
-        eeprom_timeout: Duration::from_secs(2),
-        ..BringUpOptions::default()
-    };
-    let arm = EthercatArm::bring_up(InProcess::new(Arc::clone(&sim)), options).expect("bring-up");
-    let mut layer =
-        SafetyLayer::new(arm, SafetyLimits::youbot(TorqueLimitSet::Existing)).expect("layer");
+    let (mut layer, sim) = guarded(config, simulated_arm::generous());
     let gc = GravityCompensation::with_angles(controller, angles, offsets).expect("controller");
     let report = run_with(
         &mut layer,
@@ -232,22 +245,14 @@ fn every_fault_ends_in_the_safe_state_and_no_command_beyond_the_limits_is_writte
     for fault in ArmFault::ALL {
         let name = fault.name();
         let (within, says) = expected(fault);
-        let candle = RawAngles::candle(&offsets);
-        let q = core::array::from_fn(|k| candle.as_array()[k] + POSES[1][k]);
-        let config = ArmConfig::new(JointFirmware::V200)
-            .pose(RawAngles::try_new(q).expect("pose"))
-            .initialized()
-            .time_per_cycle(Duration::from_millis(1));
-        let sim = Arc::new(Mutex::new(YoubotArm::new(config).expect("the arm")));
-        let options = BringUpOptions {
-            cycle_budget: Duration::from_secs(1),
-            eeprom_timeout: Duration::from_secs(2),
-            ..BringUpOptions::default()
-        };
-        let arm =
-            EthercatArm::bring_up(InProcess::new(Arc::clone(&sim)), options).expect("bring-up");
-        let mut layer =
-            SafetyLayer::new(arm, SafetyLimits::youbot(TorqueLimitSet::Existing)).expect("layer");
+        // The default 30 ms PDU timeout, so that a late reply is one.
+        let (mut layer, sim) = guarded(
+            lean_or(POSES[1]),
+            BringUpOptions {
+                pdu_timeout: BringUpOptions::default().pdu_timeout,
+                ..simulated_arm::generous()
+            },
+        );
         let gc = GravityCompensation::new(&store, offsets).expect("controller");
         let stop = AtomicBool::new(false);
         let before = run(&mut layer, &gc, &RunOptions::free_running(300), &stop);
