@@ -325,21 +325,28 @@ impl<T: Real> PoseCoords<T> {
     pub fn then_rotate_about(&self, axis: &nalgebra::Unit<Vector3<T>>, q: T) -> Self {
         let (zero, one) = (T::zero(), T::one());
         let (x, y, z) = (axis[0], axis[1], axis[2]);
-        let (s, c) = q.sin_cos();
-        let joint = if x == zero && y == zero && (z == one || z == -one) {
-            let s = s * z;
-            Matrix3::new(c, -s, zero, s, c, zero, zero, zero, one)
+        let (s, c) = super::trig::sin_cos(q);
+        let r = self.rotation.matrix();
+        // About a coordinate axis k (sign σ), R·Rot(±k, q) keeps column k and mixes the
+        // other two, (a, b) ↦ (c·a + σs·b, c·b − σs·a): 12 products instead of 27.
+        let mix = |a: usize, b: usize, s: T| {
+            let (ca, cb) = (r.column(a), r.column(b));
+            (ca * c + cb * s, cb * c - ca * s)
+        };
+        let rotation = if x == zero && y == zero && (z == one || z == -one) {
+            let (c0, c1) = mix(0, 1, s * z);
+            Matrix3::from_columns(&[c0, c1, r.column(2).into_owned()])
         } else if y == zero && z == zero && (x == one || x == -one) {
-            let s = s * x;
-            Matrix3::new(one, zero, zero, zero, c, -s, zero, s, c)
+            let (c1, c2) = mix(1, 2, s * x);
+            Matrix3::from_columns(&[r.column(0).into_owned(), c1, c2])
         } else if x == zero && z == zero && (y == one || y == -one) {
-            let s = s * y;
-            Matrix3::new(c, zero, s, zero, one, zero, -s, zero, c)
+            let (c2, c0) = mix(2, 0, s * y);
+            Matrix3::from_columns(&[c0, r.column(1).into_owned(), c2])
         } else {
-            *Rotation3::from_axis_angle(axis, q).matrix()
+            r * rodrigues(axis, s, c)
         };
         PoseCoords {
-            rotation: Rotation3::from_matrix_unchecked(self.rotation.matrix() * joint),
+            rotation: Rotation3::from_matrix_unchecked(rotation),
             translation: self.translation,
         }
     }
@@ -359,6 +366,12 @@ impl<T: Real> PoseCoords<T> {
     pub fn transform_point(&self, x: &Vector3<T>) -> Vector3<T> {
         self.rotation * x + self.translation
     }
+}
+
+/// `Rot(axis, q)` from `sin q` and `cos q` (Rodrigues): `c·1 + s·[a]× + (1 − c)·a·aᵀ`.
+fn rodrigues<T: Real>(axis: &nalgebra::Unit<Vector3<T>>, s: T, c: T) -> Matrix3<T> {
+    let a = axis.as_ref();
+    Matrix3::identity() * c + skew(a) * s + a * a.transpose() * (T::one() - c)
 }
 
 impl<T: Real> InertiaCoords<T> {

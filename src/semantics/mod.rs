@@ -33,6 +33,7 @@ pub mod relation;
 pub mod rules;
 pub mod tags;
 pub mod term;
+pub mod trig;
 pub mod twist;
 pub mod wrench;
 
