@@ -8,6 +8,10 @@
 //! no call and no branch on the quadrant. Arguments beyond [`FAST_RANGE`] (and NaN or
 //! infinite ones) go to the library's `sin_cos`.
 
+// The constants are written with the digits they are published with; each rounds to
+// the intended double.
+#![allow(clippy::excessive_precision)]
+
 use core::any::Any;
 
 use super::Real;
@@ -60,7 +64,7 @@ const ROUND: f64 = 6_755_399_441_055_744.0;
 /// ```
 #[inline]
 pub fn sin_cos_f64(x: f64) -> (f64, f64) {
-    if !(x.abs() <= FAST_RANGE) {
+    if x.is_nan() || x.abs() > FAST_RANGE {
         return x.sin_cos(); // large, infinite or NaN
     }
     let k = (x * core::f64::consts::FRAC_2_PI + ROUND) - ROUND;
