@@ -162,15 +162,19 @@ impl<const N: usize> RawChain<N> {
         }
         let mut children = ForceCoords::zero();
         let mut tau = [0.0; N];
-        for i in (0..N).rev() {
+        let net = |i: usize| {
             let inertia = &self.inertia[i];
-            let net = inertia
+            inertia
                 .apply(&a[i])
-                .add(&v[i].cross_force(&inertia.apply(&v[i])));
-            let joint = net.sub(&children);
+                .add(&v[i].cross_force(&inertia.apply(&v[i])))
+        };
+        for i in (1..N).rev() {
+            let joint = net(i).sub(&children);
             tau[i] = self.s[i].dot(&joint);
             children = joint.neg().transform(&x_cp[i]);
         }
+        // As the typed chain: joint 0's reaction on the fixed root is not computed.
+        tau[0] = self.s[0].dot(&net(0).sub(&children));
         Ok(tau)
     }
 }

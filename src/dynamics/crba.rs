@@ -152,8 +152,16 @@ pub(crate) fn carry_up(
     // parent unchanged. What `backward_step` gives with a zero resultant, without its
     // subtraction from zero and double negation.
     let from_child: Wrench<ThisLink, ThisLink, ChildLink, ThisLink> = relabel(up);
-    let tau = -s.dot(&from_child);
+    let tau = ancestor_entry(up, s);
     (tau, passed_on(&from_child).transform_by(child_in_parent))
+}
+
+/// [`carry_up`]'s entry alone, `H_ji = Sᵀ·(−from_child)`: what the topmost ancestor
+/// (whose reaction on the fixed root nothing reads) needs.
+#[inline]
+pub(crate) fn ancestor_entry(up: &Reaction, s: &JointTwist) -> f64 {
+    let from_child: Wrench<ThisLink, ThisLink, ChildLink, ThisLink> = relabel(up);
+    -s.dot(&from_child)
 }
 
 /// A wrench a body at rest with zero resultant receives from its child, read as the

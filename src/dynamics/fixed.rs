@@ -47,13 +47,14 @@
 
 use nalgebra::Vector3;
 
-use super::crba::{carry_up, column_head, grow_composite};
+use super::crba::{ancestor_entry, carry_up, column_head, grow_composite};
 use super::engine::{StateError, check_state};
 use super::joints::{
     JointZero, LinkAcceleration, LinkTwist, TypedJoint, at_rest, link_inertia, relabel,
 };
 use super::rnea::{
     backward_step, forward_step, forward_step_at_rest, gravity_as_base_acceleration,
+    root_joint_torque,
 };
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
 use crate::model::{BodyId, DynamicsView, Model};
@@ -318,12 +319,19 @@ impl<const N: usize> FixedChain<N> {
         for i in 0..N {
             let (h_ii, mut up) = column_head(&composite[i], &self.joints[i].s, &x_cp[i]);
             m[i][i] = h_ii;
-            for j in (0..i).rev() {
+            if i == 0 {
+                continue;
+            }
+            for j in (1..i).rev() {
                 let (h_ji, next) = carry_up(&up, &self.joints[j].s, &x_cp[j]);
                 m[i][j] = h_ji;
                 m[j][i] = h_ji;
                 up = next;
             }
+            // Joint 0's reaction on the fixed root is not an entry: only its torque.
+            let h_0i = ancestor_entry(&up, &self.joints[0].s);
+            m[i][0] = h_0i;
+            m[0][i] = h_0i;
         }
         m
     }
@@ -428,7 +436,7 @@ impl<const N: usize> FixedChain<N> {
         }
         let mut children: [Wrench<ThisLink, ThisLink, Net, ThisLink>; L] = [Wrench::zero(); L];
         let mut tau = [[0.0; N]; L];
-        for i in (0..N).rev() {
+        for i in (1..N).rev() {
             for l in 0..L {
                 let net = self.inertia[i].newton_euler(&v[l][i], &a[l][i]);
                 let (t, on_parent) =
@@ -437,6 +445,13 @@ impl<const N: usize> FixedChain<N> {
                 // The parent's only child (F1 with one term).
                 children[l] = relabel(&on_parent).into_net();
             }
+        }
+        // Joint 0's reaction on the fixed root is not read: only its torque. (Peeling
+        // it measured 2–3 % off the batch and FD, nothing on the single RNEA, and made
+        // `g`'s backward pass slower, which keeps the plain loop.)
+        for l in 0..L {
+            let net = self.inertia[0].newton_euler(&v[l][0], &a[l][0]);
+            tau[l][0] = root_joint_torque(&net, &children[l], &self.joints[0].s);
         }
         tau
     }

@@ -112,12 +112,31 @@ pub fn backward_step<P: LinkRole, C: LinkRole>(
     s: &Twist<C, C, P, C>,
     child_in_parent: &Pose<C, P>,
 ) -> (f64, Wrench<P, P, C, P>) {
-    // Newton-Euler of the child: joint wrench + Σ every other wrench on it = net, so
-    // the joint wrench is the rest; it is the one wrench the parent exerts on C.
-    let joint: Wrench<C, C, P, C> = exerted_by::<P, C>(&(*net - *children));
+    let joint = joint_wrench::<P, C>(net, children);
     let tau = s.dot(&joint);
     let on_parent: Wrench<P, P, C, P> = joint.reaction().transform_by(child_in_parent);
     (tau, on_parent)
+}
+
+/// [`backward_step`]'s torque alone: what the joint at the root (whose reaction on the
+/// fixed base nothing reads) needs.
+#[inline(always)]
+pub(crate) fn root_joint_torque<P: LinkRole, C: LinkRole>(
+    net: &Wrench<C, C, Net, C>,
+    children: &Wrench<C, C, Net, C>,
+    s: &Twist<C, C, P, C>,
+) -> f64 {
+    s.dot(&joint_wrench::<P, C>(net, children))
+}
+
+/// Newton-Euler of the child: joint wrench + Σ every other wrench on it = net, so the
+/// joint wrench is the rest; it is the one wrench the parent exerts on C.
+#[inline(always)]
+fn joint_wrench<P: LinkRole, C: LinkRole>(
+    net: &Wrench<C, C, Net, C>,
+    children: &Wrench<C, C, Net, C>,
+) -> Wrench<C, C, P, C> {
+    exerted_by::<P, C>(&(*net - *children))
 }
 
 /// Names the source of the balance `net − Σ others`: the parent, the only wrench on
