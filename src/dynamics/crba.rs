@@ -152,8 +152,10 @@ pub(crate) fn carry_up(
     // parent unchanged. What `backward_step` gives with a zero resultant, without its
     // subtraction from zero and double negation.
     let from_child: Wrench<ThisLink, ThisLink, ChildLink, ThisLink> = relabel(up);
-    let tau = ancestor_entry(up, s);
-    (tau, passed_on(&from_child).transform_by(child_in_parent))
+    (
+        ancestor_entry(up, s),
+        passed_on(&from_child).transform_by(child_in_parent),
+    )
 }
 
 /// [`carry_up`]'s entry alone, `H_ji = Sᵀ·(−from_child)`: what the topmost ancestor

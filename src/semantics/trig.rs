@@ -149,7 +149,14 @@ mod tests {
 
     #[test]
     fn any_real_takes_the_fast_path_for_f64_only() {
-        assert_eq!(sin_cos(0.7_f64), sin_cos_f64(0.7));
+        // An argument where the inline result and the library's differ in the last
+        // bit, so that the dispatch is seen, not assumed.
+        let x = (1..10_000)
+            .map(|k| k as f64 * 1e-3)
+            .find(|x| sin_cos_f64(*x) != x.sin_cos())
+            .expect("the two differ somewhere in the last bit");
+        assert_eq!(sin_cos(x), sin_cos_f64(x));
+        assert_ne!(sin_cos(x), x.sin_cos());
         assert_eq!(sin_cos(0.7_f32), 0.7_f32.sin_cos());
     }
 }
