@@ -290,9 +290,20 @@ impl<const N: usize> FixedChain<N> {
     ) -> Result<[f64; N], StateError> {
         check_state(N, &[q, qd, tau])?;
         let x_cp = self.poses(q);
-        let bias = self.rnea_at(&x_cp, qd, &[0.0; N], &self.gravity);
+        // The bias's forward pass runs from the root out and the composites grow from
+        // the tip in: two chains of dependent steps that share nothing but the poses,
+        // so each forward step is issued beside one composite step for the processor
+        // to overlap (FD 795 → 732 / 527 → 481 ns, panda7 / youbot5, against the
+        // bias and then the whole CRBA).
+        let mut composite = self.inertia;
+        let [bias] = self.rnea_lanes_beside::<1>([&x_cp], [qd], [&[0.0; N]], &self.gravity, |i| {
+            let k = N - 1 - i;
+            if k > 0 {
+                composite[k - 1] = grow_composite(&composite[k - 1], &composite[k], &x_cp[k]);
+            }
+        });
         let rhs = core::array::from_fn(|i| tau[i] - bias[i]);
-        let qdd = cholesky_solve(self.crba(&x_cp), rhs);
+        let qdd = cholesky_solve(self.crba_columns(&x_cp, &composite), rhs);
         match qdd.iter().position(|x| !x.is_finite()) {
             None => Ok(qdd),
             Some(index) => Err(StateError::NonFinite {
@@ -315,6 +326,17 @@ impl<const N: usize> FixedChain<N> {
         for i in (1..N).rev() {
             composite[i - 1] = grow_composite(&composite[i - 1], &composite[i], &x_cp[i]);
         }
+        self.crba_columns(x_cp, &composite)
+    }
+
+    /// The CRBA's second half: per column its head and the entries above it, from the
+    /// composites.
+    #[inline]
+    fn crba_columns(
+        &self,
+        x_cp: &[Pose<ThisLink, ParentLink>; N],
+        composite: &[LinkInertia; N],
+    ) -> [[f64; N]; N] {
         let mut m = [[0.0; N]; N];
         for i in 0..N {
             let (h_ii, mut up) = column_head(&composite[i], &self.joints[i].s, &x_cp[i]);
@@ -415,6 +437,21 @@ impl<const N: usize> FixedChain<N> {
         qdd: [&[f64; N]; L],
         g: &Vector3<f64>,
     ) -> [[f64; N]; L] {
+        self.rnea_lanes_beside(x_cp, qd, qdd, g, |_| {})
+    }
+
+    /// [`rnea_lanes`](Self::rnea_lanes) with other work issued beside the forward
+    /// pass: `beside(i)` runs after every state's forward step at joint `i`. The
+    /// recursion's results do not depend on it.
+    #[inline(always)]
+    fn rnea_lanes_beside<const L: usize>(
+        &self,
+        x_cp: [&[Pose<ThisLink, ParentLink>; N]; L],
+        qd: [&[f64; N]; L],
+        qdd: [&[f64; N]; L],
+        g: &Vector3<f64>,
+        mut beside: impl FnMut(usize),
+    ) -> [[f64; N]; L] {
         let (v0, _) = at_rest::<ThisLink>();
         let a0: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(g);
         let (mut v_p, mut a_p) = ([v0; L], [a0; L]);
@@ -433,6 +470,7 @@ impl<const N: usize> FixedChain<N> {
                 v[l][i] = v_p[l];
                 a[l][i] = a_p[l];
             }
+            beside(i);
         }
         let mut children: [Wrench<ThisLink, ThisLink, Net, ThisLink>; L] = [Wrench::zero(); L];
         let mut tau = [[0.0; N]; L];
