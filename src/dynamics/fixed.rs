@@ -47,7 +47,7 @@
 
 use nalgebra::Vector3;
 
-use super::crba::{ancestor_entry, carry_up, column_head, grow_composite};
+use super::crba::{Reaction, ancestor_entry, carry_up, column_head, grow_composite};
 use super::engine::{StateError, check_state};
 use super::joints::{
     JointZero, LinkAcceleration, LinkTwist, TypedJoint, at_rest, link_inertia, relabel,
@@ -338,20 +338,23 @@ impl<const N: usize> FixedChain<N> {
         composite: &[LinkInertia; N],
     ) -> [[f64; N]; N] {
         let mut m = [[0.0; N]; N];
+        let mut up: [Reaction; N] = [Wrench::zero(); N];
         for i in 0..N {
-            let (h_ii, mut up) = column_head(&composite[i], &self.joints[i].s, &x_cp[i]);
-            m[i][i] = h_ii;
-            if i == 0 {
-                continue;
-            }
-            for j in (1..i).rev() {
-                let (h_ji, next) = carry_up(&up, &self.joints[j].s, &x_cp[j]);
+            (m[i][i], up[i]) = column_head(&composite[i], &self.joints[i].s, &x_cp[i]);
+        }
+        // Every column's reaction crosses joint j together, so the columns' independent
+        // chains of carry-ups overlap and share the joint's pose.
+        for j in (1..N.saturating_sub(1)).rev() {
+            for (i, up_i) in up.iter_mut().enumerate().skip(j + 1) {
+                let (h_ji, next) = carry_up(up_i, &self.joints[j].s, &x_cp[j]);
                 m[i][j] = h_ji;
                 m[j][i] = h_ji;
-                up = next;
+                *up_i = next;
             }
-            // Joint 0's reaction on the fixed root is not an entry: only its torque.
-            let h_0i = ancestor_entry(&up, &self.joints[0].s);
+        }
+        // Joint 0's reaction on the fixed root is not an entry: only its torque.
+        for i in 1..N {
+            let h_0i = ancestor_entry(&up[i], &self.joints[0].s);
             m[i][0] = h_0i;
             m[0][i] = h_0i;
         }
