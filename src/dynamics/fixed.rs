@@ -270,8 +270,10 @@ impl<const N: usize> FixedChain<N> {
 
     /// The joint-space mass matrix `M(q)`, row `i` and column `j` at `[i][j]`: the
     /// composite-rigid-body algorithm of [`crba`](super::crba), its steps shared
-    /// (composites grown leaves to root, each column's head and the entries above it
-    /// carried up the chain), on arrays.
+    /// (the composite grown by one body, each column's head, the entries above it
+    /// carried up the chain), in one sweep from the tip in: at each joint the columns
+    /// below cross it, its own column starts, and the composite grows, so the
+    /// independent chains overlap.
     pub fn mass_matrix(&self, q: &[f64; N]) -> Result<[[f64; N]; N], StateError> {
         check_state(N, &[q])?;
         Ok(self.crba(&self.poses(q)))
@@ -290,20 +292,18 @@ impl<const N: usize> FixedChain<N> {
     ) -> Result<[f64; N], StateError> {
         check_state(N, &[q, qd, tau])?;
         let x_cp = self.poses(q);
-        // The bias's forward pass runs from the root out and the composites grow from
-        // the tip in: two chains of dependent steps that share nothing but the poses,
-        // so each forward step is issued beside one composite step for the processor
-        // to overlap (FD 795 → 732 / 527 → 481 ns, panda7 / youbot5, against the
-        // bias and then the whole CRBA).
-        let mut composite = self.inertia;
+        // The bias's forward pass runs from the root out and the CRBA's sweep from the
+        // tip in: chains of dependent steps that share nothing but the poses, so each
+        // forward step is issued beside one sweep step for the processor to overlap.
+        // (Composites grown beside the forward pass took FD 795 → 730 / 525 → 476 ns,
+        // panda7 / youbot5; with the sweep it stays there, 717 / 478, while `M` alone
+        // gained 16 %.)
+        let mut sweep = CrbaSweep::new(&self.inertia[N - 1]);
         let [bias] = self.rnea_lanes_beside::<1>([&x_cp], [qd], [&[0.0; N]], &self.gravity, |i| {
-            let k = N - 1 - i;
-            if k > 0 {
-                composite[k - 1] = grow_composite(&composite[k - 1], &composite[k], &x_cp[k]);
-            }
+            sweep.step(self, &x_cp, N - 1 - i);
         });
         let rhs = core::array::from_fn(|i| tau[i] - bias[i]);
-        let qdd = cholesky_solve(self.crba_columns(&x_cp, &composite), rhs);
+        let qdd = cholesky_solve(sweep.m, rhs);
         match qdd.iter().position(|x| !x.is_finite()) {
             None => Ok(qdd),
             Some(index) => Err(StateError::NonFinite {
@@ -319,46 +319,16 @@ impl<const N: usize> FixedChain<N> {
         core::array::from_fn(|i| self.joints[i].child_in_parent(q[i]))
     }
 
-    /// The CRBA on the chain: composites from the tip in, then per column its head
-    /// and the entries above it.
+    /// The CRBA on the chain, one [`CrbaSweep`] step per joint from the tip in. (All
+    /// composites first, then each column from its head up, measured 447 / 288 ns on
+    /// panda7 / youbot5; the sweep, which overlaps the composites' chain with the
+    /// columns', 377 / 252.)
     fn crba(&self, x_cp: &[Pose<ThisLink, ParentLink>; N]) -> [[f64; N]; N] {
-        let mut composite = self.inertia;
-        for i in (1..N).rev() {
-            composite[i - 1] = grow_composite(&composite[i - 1], &composite[i], &x_cp[i]);
+        let mut sweep = CrbaSweep::new(&self.inertia[N - 1]);
+        for k in (0..N).rev() {
+            sweep.step(self, x_cp, k);
         }
-        self.crba_columns(x_cp, &composite)
-    }
-
-    /// The CRBA's second half: per column its head and the entries above it, from the
-    /// composites.
-    #[inline]
-    fn crba_columns(
-        &self,
-        x_cp: &[Pose<ThisLink, ParentLink>; N],
-        composite: &[LinkInertia; N],
-    ) -> [[f64; N]; N] {
-        let mut m = [[0.0; N]; N];
-        let mut up: [Reaction; N] = [Wrench::zero(); N];
-        for i in 0..N {
-            (m[i][i], up[i]) = column_head(&composite[i], &self.joints[i].s, &x_cp[i]);
-        }
-        // Every column's reaction crosses joint j together, so the columns' independent
-        // chains of carry-ups overlap and share the joint's pose.
-        for j in (1..N.saturating_sub(1)).rev() {
-            for (i, up_i) in up.iter_mut().enumerate().skip(j + 1) {
-                let (h_ji, next) = carry_up(up_i, &self.joints[j].s, &x_cp[j]);
-                m[i][j] = h_ji;
-                m[j][i] = h_ji;
-                *up_i = next;
-            }
-        }
-        // Joint 0's reaction on the fixed root is not an entry: only its torque.
-        for i in 1..N {
-            let h_0i = ancestor_entry(&up[i], &self.joints[0].s);
-            m[i][0] = h_0i;
-            m[0][i] = h_0i;
-        }
-        m
+        sweep.m
     }
 
     /// The recursion: out from the fixed root (at rest, accelerating at `−g`), one
@@ -508,6 +478,54 @@ impl<const N: usize> FixedChain<N> {
     ) -> [f64; N] {
         let [tau] = self.rnea_lanes::<1>([x_cp], [qd], [qdd], g);
         tau
+    }
+}
+
+/// The CRBA on a chain as one sweep from the tip in: at joint `k` the columns below
+/// cross it, column `k` starts, and the composite grows by one body. The three need
+/// only what the step at `k + 1` left, not each other, so the composite's chain of
+/// dependent steps and the columns' overlap (and forward dynamics can issue each step
+/// beside a step of the bias's forward pass).
+struct CrbaSweep<const N: usize> {
+    /// The composite of the body at the current joint and everything below it.
+    composite: LinkInertia,
+    /// Column `i`'s reaction, carried up to the joint before the current one.
+    up: [Reaction; N],
+    /// `M(q)`, filled as the sweep goes.
+    m: [[f64; N]; N],
+}
+
+impl<const N: usize> CrbaSweep<N> {
+    /// Before the tip: the tip's composite is its own inertia.
+    #[inline(always)]
+    fn new(tip: &LinkInertia) -> CrbaSweep<N> {
+        CrbaSweep {
+            composite: *tip,
+            up: [Wrench::zero(); N],
+            m: [[0.0; N]; N],
+        }
+    }
+
+    /// The step at joint `k`; the steps run `k = N − 1` down to 0.
+    #[inline(always)]
+    fn step(&mut self, chain: &FixedChain<N>, x_cp: &[Pose<ThisLink, ParentLink>; N], k: usize) {
+        let (s, x) = (&chain.joints[k].s, &x_cp[k]);
+        for i in k + 1..N {
+            let h_ki = if k == 0 {
+                // Joint 0's reaction on the fixed root is not an entry: only its torque.
+                ancestor_entry(&self.up[i], s)
+            } else {
+                let (h_ki, next) = carry_up(&self.up[i], s, x);
+                self.up[i] = next;
+                h_ki
+            };
+            self.m[i][k] = h_ki;
+            self.m[k][i] = h_ki;
+        }
+        (self.m[k][k], self.up[k]) = column_head(&self.composite, s, x);
+        if k > 0 {
+            self.composite = grow_composite(&chain.inertia[k - 1], &self.composite, x);
+        }
     }
 }
 
