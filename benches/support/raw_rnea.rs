@@ -63,9 +63,8 @@ pub fn raw_rnea(view: &DynamicsView, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVec
     });
     for i in 1..n {
         let p = bodies[i].parent.unwrap_or(0);
-        let x = x_cp[i].inverse();
-        let v_pc = v[p].transform(&x);
-        let a_pc = a[p].transform(&x);
+        let v_pc = v[p].transform_inverse(&x_cp[i]);
+        let a_pc = a[p].transform_inverse(&x_cp[i]);
         let vj = s[i].scale(qd[i - 1]);
         let aj = s[i].scale(qdd[i - 1]);
         let vi = v_pc.add(&vj);
@@ -150,9 +149,8 @@ impl<const N: usize> RawChain<N> {
         let mut v = [v_p; N];
         let mut a = [a_p; N];
         for i in 0..N {
-            let x = x_cp[i].inverse();
-            let v_pc = v_p.transform(&x);
-            let a_pc = a_p.transform(&x);
+            let v_pc = v_p.transform_inverse(&x_cp[i]);
+            let a_pc = a_p.transform_inverse(&x_cp[i]);
             let vj = self.s[i].scale(qd[i]);
             let aj = self.s[i].scale(qdd[i]);
             v_p = v_pc.add(&vj);

@@ -193,7 +193,7 @@ fn exerted_by<P: LinkRole, C: LinkRole>(balance: &Wrench<C, C, Net, C>) -> Wrenc
 /// One forward step of the last pass: `q̈` of the joint from the parent's
 /// acceleration, and the child's acceleration.
 fn forward_solve<P: LinkRole, C: LinkRole>(
-    parent_in_child: &Pose<P, C>,
+    child_in_parent: &Pose<C, P>,
     v_p: &LinkTwist<P>,
     a_p: &LinkAcceleration<P>,
     s: &Twist<C, C, P, C>,
@@ -201,9 +201,9 @@ fn forward_solve<P: LinkRole, C: LinkRole>(
     joint: &JointSolve,
 ) -> (f64, LinkAcceleration<C>) {
     // a' = Xup·a_p + c: the child's acceleration with its joint not accelerating.
-    let (_, a_free) = forward_step(parent_in_child, v_p, a_p, s, qd, 0.0);
+    let (_, a_free) = forward_step(child_in_parent, v_p, a_p, s, qd, 0.0);
     let qdd = (joint.u - joint.u_vec.dot(&motion6(a_free.as_coords()))) / joint.d;
-    let (_, a) = forward_step(parent_in_child, v_p, a_p, s, qd, qdd);
+    let (_, a) = forward_step(child_in_parent, v_p, a_p, s, qd, qdd);
     (qdd, a)
 }
 
@@ -247,7 +247,6 @@ pub fn forward_dynamics(view: &DynamicsView, q: &[f64], qd: &[f64], tau: &[f64])
     }
     let parent = |i: usize| bodies[i].parent.unwrap_or(0);
     let (x_cp, s): (Vec<Pose<ThisLink, ParentLink>>, Vec<JointTwist>) = joints(view, q);
-    let x_pc: Vec<Pose<ParentLink, ThisLink>> = x_cp.iter().map(|x| x.inverse()).collect();
     // Pass 1, root to leaves: velocities, bias accelerations, gyroscopic terms.
     let (v_root, _) = at_rest::<ThisLink>();
     let mut v: Vec<LinkTwist<ThisLink>> = vec![v_root];
@@ -257,7 +256,7 @@ pub fn forward_dynamics(view: &DynamicsView, q: &[f64], qd: &[f64], tau: &[f64])
         // its joint not accelerating.
         let (_, still) = at_rest::<ParentLink>();
         let (vi, ci) = forward_step(
-            &x_pc[i],
+            &x_cp[i],
             &relabel(&v[parent(i)]),
             &still,
             &s[i],
@@ -305,7 +304,7 @@ pub fn forward_dynamics(view: &DynamicsView, q: &[f64], qd: &[f64], tau: &[f64])
         let p = parent(i);
         let joint = solve[i].as_ref().expect("every moving body was solved");
         let (qdd_i, ai) = forward_solve(
-            &x_pc[i],
+            &x_cp[i],
             &relabel(&v[p]),
             &relabel(&a[p]),
             &s[i],

@@ -235,7 +235,7 @@ impl<const N: usize> FixedChain<N> {
         let mut a_p: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(&self.gravity);
         let mut a: [LinkAcceleration<ThisLink>; N] = [a_p; N];
         for i in 0..N {
-            a_p = forward_step_at_rest(&x_cp[i].inverse(), &relabel(&a_p));
+            a_p = forward_step_at_rest(&x_cp[i], &relabel(&a_p));
             a[i] = a_p;
         }
         Ok(self.backward(&x_cp, |i| self.inertia[i].newton_euler_at_rest(&a[i])))
@@ -433,7 +433,7 @@ impl<const N: usize> FixedChain<N> {
         for i in 0..N {
             for l in 0..L {
                 (v_p[l], a_p[l]) = forward_step(
-                    &x_cp[l][i].inverse(),
+                    &x_cp[l][i],
                     &relabel(&v_p[l]),
                     &relabel(&a_p[l]),
                     &self.joints[i].s,

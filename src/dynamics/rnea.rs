@@ -64,15 +64,15 @@ pub(crate) fn joint_acceleration<P: LinkRole, C: LinkRole>(
 /// the joint (typed for any parent/child pair).
 #[inline(always)]
 pub fn forward_step<P: LinkRole, C: LinkRole>(
-    parent_in_child: &Pose<P, C>,
+    child_in_parent: &Pose<C, P>,
     v_p: &LinkTwist<P>,
     a_p: &LinkAcceleration<P>,
     s: &Twist<C, C, P, C>,
     qd: f64,
     qdd: f64,
 ) -> (LinkTwist<C>, LinkAcceleration<C>) {
-    let v_pc: Twist<C, P, World, C> = v_p.transform_by(parent_in_child);
-    let a_pc: Acceleration<C, P, World, C> = a_p.transform_by(parent_in_child);
+    let v_pc: Twist<C, P, World, C> = v_p.transform_by_inverse(child_in_parent);
+    let a_pc: Acceleration<C, P, World, C> = a_p.transform_by_inverse(child_in_parent);
     let v_joint: Twist<C, C, P, C> = *s * qd;
     let a_joint = joint_acceleration(s, qdd);
     let v_c = v_pc.compose(&v_joint);
@@ -86,10 +86,10 @@ pub fn forward_step<P: LinkRole, C: LinkRole>(
 /// with zero rates, without its products of zeros.
 #[inline(always)]
 pub fn forward_step_at_rest<P: LinkRole, C: LinkRole>(
-    parent_in_child: &Pose<P, C>,
+    child_in_parent: &Pose<C, P>,
     a_p: &LinkAcceleration<P>,
 ) -> LinkAcceleration<C> {
-    let a_pc: Acceleration<C, P, World, C> = a_p.transform_by(parent_in_child);
+    let a_pc: Acceleration<C, P, World, C> = a_p.transform_by_inverse(child_in_parent);
     a_pc.rebody_rigid(&joint_at_rest::<P, C>())
 }
 
@@ -174,7 +174,7 @@ pub(crate) fn forward_pass(
     for (i, b) in view.bodies().iter().enumerate().skip(1) {
         let p = b.parent.unwrap_or(0);
         let (vi, ai) = forward_step(
-            &x_cp[i].inverse(),
+            &x_cp[i],
             &relabel(&v[p]),
             &relabel(&a[p]),
             &s[i],

@@ -148,6 +148,21 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
         Acceleration::assume_from_raw(self.coords.transform(x.as_coords()))
     }
 
+    /// T5 by the inverse of a pose, as for twists
+    /// ([`Twist::transform_by_inverse`](crate::semantics::Twist::transform_by_inverse)).
+    #[inline]
+    pub fn transform_by_inverse<Src: Frame, Dst: Frame>(
+        &self,
+        x: &Pose<Dst, Src, T>,
+    ) -> Acceleration<Dst::Origin, Of, Wrt, Dst::Axes, Spatial, T>
+    where
+        K: A3Kind<Spatial>,
+        Src::Origin: T5Point<At>,
+        Src::Axes: T5Basis<In>,
+    {
+        Acceleration::assume_from_raw(self.coords.transform_inverse(x.as_coords()))
+    }
+
     /// A1: `a_EC = a_ED + a_DC + v_ED ×ₘ v_DC`, from this acceleration `a_ED`, its twist
     /// `v_ED`, and the acceleration and twist of `C` relative to `D` (same point, same
     /// basis). Spatial accelerations only (A3).

@@ -112,6 +112,20 @@ impl<T: Real> MotionCoords<T> {
         }
     }
 
+    /// The motion transform by the inverse of `x`, the pose of `{a}` in `{b}`: from
+    /// `{b}`'s origin in `[b]` to `{a}`'s origin in `[a]` (`ω' = Rᵀω`,
+    /// `v' = Rᵀ(v − p × ω)`). The same motion as [`transform`](Self::transform) by
+    /// [`PoseCoords::inverse`], without forming the inverse's translation `−Rᵀp`
+    /// (15 flops per use, on every forward step of the RNEA).
+    #[inline]
+    pub fn transform_inverse(&self, x: &PoseCoords<T>) -> Self {
+        let r_t = x.rotation.inverse();
+        MotionCoords {
+            angular: r_t * self.angular,
+            linear: r_t * (self.linear - x.translation.cross(&self.angular)),
+        }
+    }
+
     /// Both parts negated.
     #[inline]
     pub fn neg(&self) -> Self {

@@ -156,6 +156,20 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Twist<At, Of, Wrt, In, 
         Twist::assume_from_raw(self.coords.transform(x.as_coords()))
     }
 
+    /// T5 by the inverse of a pose: what [`transform_by`](Self::transform_by) gives for
+    /// `x.inverse()`, for `x` the pose of `Dst` in `Src`, without forming the inverse.
+    #[inline]
+    pub fn transform_by_inverse<Src: Frame, Dst: Frame>(
+        &self,
+        x: &Pose<Dst, Src, T>,
+    ) -> Twist<Dst::Origin, Of, Wrt, Dst::Axes, T>
+    where
+        Src::Origin: T5Point<At>,
+        Src::Axes: T5Basis<In>,
+    {
+        Twist::assume_from_raw(self.coords.transform_inverse(x.as_coords()))
+    }
+
     /// T6: relabels the reference body `Wrt` as `New`, rigidly attached to it.
     #[inline]
     pub fn rebase_rigid<W0: Body, New: Body>(

@@ -13,9 +13,9 @@
 //! recursion in [`ArmChain`] is
 //!
 //! ```text
-//! (v1, a1) = forward_step::<ArmLink0, ArmLink1>(X_10, v0, a0, S1, q̇1, q̈1)
+//! (v1, a1) = forward_step::<ArmLink0, ArmLink1>(X_01, v0, a0, S1, q̇1, q̈1)
 //! …
-//! (v5, a5) = forward_step::<ArmLink4, ArmLink5>(X_54, v4, a4, S5, q̇5, q̈5)
+//! (v5, a5) = forward_step::<ArmLink4, ArmLink5>(X_45, v4, a4, S5, q̇5, q̈5)
 //! (τ5, r5) = backward_step::<ArmLink4, ArmLink5>(I5·a5 + v5 ×* I5·v5, 0, S5, X_45)
 //! (τ4, r4) = backward_step::<ArmLink3, ArmLink4>(I4·a4 + v4 ×* I4·v4, r5, S4, X_34)
 //! …
@@ -30,12 +30,12 @@
 //! use semdyn::semantics::{Acceleration, MotionCoords, Pose, PoseCoords, Twist, World};
 //! use semdyn::youbot::chain::{ArmLink2, ArmLink3, ArmLink4};
 //!
-//! let x_43 = Pose::<ArmLink3, ArmLink4>::assume_from_raw(PoseCoords::identity());
+//! let x_34 = Pose::<ArmLink4, ArmLink3>::assume_from_raw(PoseCoords::identity());
 //! let v2 = Twist::<ArmLink2, ArmLink2, World, ArmLink2>::assume_from_raw(MotionCoords::zero());
 //! let a3 = Acceleration::<ArmLink3, ArmLink3, World, ArmLink3>::assume_from_raw(MotionCoords::zero());
 //! let s4 = Twist::<ArmLink4, ArmLink4, ArmLink3, ArmLink4>::assume_from_raw(MotionCoords::zero());
 //! // expected `Twist<ArmLink3, ArmLink3, World, ArmLink3>`, found `Twist<ArmLink2, …>`
-//! let _ = forward_step::<ArmLink3, ArmLink4>(&x_43, &v2, &a3, &s4, 0.0, 0.0);
+//! let _ = forward_step::<ArmLink3, ArmLink4>(&x_34, &v2, &a3, &s4, 0.0, 0.0);
 //! ```
 //!
 //! The results are those of the runtime engine (the tests compare them on random
@@ -258,16 +258,11 @@ impl ArmChain {
             &self.joint4.s,
             &self.joint5.s,
         );
-        let (v1, a1) =
-            forward_step::<ArmLink0, ArmLink1>(&x_01.inverse(), &v0, &a0, s1, qd[0], qdd[0]);
-        let (v2, a2) =
-            forward_step::<ArmLink1, ArmLink2>(&x_12.inverse(), &v1, &a1, s2, qd[1], qdd[1]);
-        let (v3, a3) =
-            forward_step::<ArmLink2, ArmLink3>(&x_23.inverse(), &v2, &a2, s3, qd[2], qdd[2]);
-        let (v4, a4) =
-            forward_step::<ArmLink3, ArmLink4>(&x_34.inverse(), &v3, &a3, s4, qd[3], qdd[3]);
-        let (v5, a5) =
-            forward_step::<ArmLink4, ArmLink5>(&x_45.inverse(), &v4, &a4, s5, qd[4], qdd[4]);
+        let (v1, a1) = forward_step::<ArmLink0, ArmLink1>(&x_01, &v0, &a0, s1, qd[0], qdd[0]);
+        let (v2, a2) = forward_step::<ArmLink1, ArmLink2>(&x_12, &v1, &a1, s2, qd[1], qdd[1]);
+        let (v3, a3) = forward_step::<ArmLink2, ArmLink3>(&x_23, &v2, &a2, s3, qd[2], qdd[2]);
+        let (v4, a4) = forward_step::<ArmLink3, ArmLink4>(&x_34, &v3, &a3, s4, qd[3], qdd[3]);
+        let (v5, a5) = forward_step::<ArmLink4, ArmLink5>(&x_45, &v4, &a4, s5, qd[4], qdd[4]);
 
         // In: each link's Newton-Euler resultant, its joint torque, and the reaction
         // it passes to its parent (the parent's only child, F1 with one term).

@@ -6,12 +6,12 @@ use semdyn::semantics::{Acceleration, MotionCoords, Pose, PoseCoords, Twist, Wor
 use semdyn::youbot::chain::{ArmLink2, ArmLink3, ArmLink4};
 
 fn main() {
-    let x_43 = Pose::<ArmLink3, ArmLink4>::assume_from_raw(PoseCoords::identity());
+    let x_34 = Pose::<ArmLink4, ArmLink3>::assume_from_raw(PoseCoords::identity());
     let s4 = Twist::<ArmLink4, ArmLink4, ArmLink3, ArmLink4>::assume_from_raw(MotionCoords::zero());
     let v2 = Twist::<ArmLink2, ArmLink2, World, ArmLink2>::assume_from_raw(MotionCoords::zero());
     let v3 = Twist::<ArmLink3, ArmLink3, World, ArmLink3>::assume_from_raw(MotionCoords::zero());
     let a3 =
         Acceleration::<ArmLink3, ArmLink3, World, ArmLink3>::assume_from_raw(MotionCoords::zero());
-    let _ok = forward_step::<ArmLink3, ArmLink4>(&x_43, &v3, &a3, &s4, 0.0, 0.0);
-    let _ = forward_step::<ArmLink3, ArmLink4>(&x_43, &v2, &a3, &s4, 0.0, 0.0);
+    let _ok = forward_step::<ArmLink3, ArmLink4>(&x_34, &v3, &a3, &s4, 0.0, 0.0);
+    let _ = forward_step::<ArmLink3, ArmLink4>(&x_34, &v2, &a3, &s4, 0.0, 0.0);
 }
