@@ -562,4 +562,35 @@ mod tests {
         assert!(at_com.rotational.norm() < 1e-12);
         assert!(at_com.first_moment.norm() < 1e-12);
     }
+
+    #[test]
+    fn inverse_transform_undoes_the_transform_and_matches_the_inverse_pose() {
+        let x = PoseCoords {
+            rotation: Rotation3::from_euler_angles(0.3, -1.1, 2.4),
+            translation: v(0.2, -0.7, 1.5),
+        };
+        let m = MotionCoords {
+            angular: v(1.0, -2.0, 0.5),
+            linear: v(-0.3, 0.8, 2.0),
+        };
+        let via_inverse = m.transform(&x.inverse());
+        let direct = m.transform_inverse(&x);
+        assert!((direct.angular - via_inverse.angular).norm() < 1e-14);
+        assert!((direct.linear - via_inverse.linear).norm() < 1e-14);
+        // And it is the inverse map: forward then back gives the motion again.
+        let back = m.transform(&x).transform_inverse(&x);
+        assert!((back.angular - m.angular).norm() < 1e-14);
+        assert!((back.linear - m.linear).norm() < 1e-14);
+        // A spin about z through {b}'s origin, seen at {a}'s origin 1 m along x: the
+        // point there moves at ω × r = +y.
+        let spin = MotionCoords {
+            angular: v(0.0, 0.0, 1.0),
+            linear: v(0.0, 0.0, 0.0),
+        };
+        let x_t = PoseCoords {
+            rotation: Rotation3::identity(),
+            translation: v(1.0, 0.0, 0.0),
+        };
+        assert_eq!(spin.transform_inverse(&x_t).linear, v(0.0, 1.0, 0.0));
+    }
 }
