@@ -382,9 +382,19 @@ impl<const N: usize> FixedChain<N> {
                 .map_err(|error| BatchError::State { state: k, error })?;
         }
         let full = q.len() / LANES * LANES;
+        // One buffer for every group's poses, filled in place: built by
+        // `core::array::from_fn` they were copied twice per group through `memcpy`
+        // (8 % of the batch's time; batch 291 → 284 / 204 → 197 ns, panda7 / youbot5).
+        // It starts as the chain at its zero, overwritten by every group. (Writing each
+        // group's torques straight into `tau`, rather than copying them there,
+        // measured 15 % slower.)
+        let mut x_cp: [[Pose<ThisLink, ParentLink>; N]; LANES] = [self.poses(&[0.0; N]); LANES];
         for k in (0..full).step_by(LANES) {
-            let x_cp: [[Pose<ThisLink, ParentLink>; N]; LANES] =
-                core::array::from_fn(|l| self.poses(&q[k + l]));
+            for (l, x_l) in x_cp.iter_mut().enumerate() {
+                for (i, x) in x_l.iter_mut().enumerate() {
+                    *x = self.joints[i].child_in_parent(q[k + l][i]);
+                }
+            }
             let lanes = self.rnea_lanes::<LANES>(
                 core::array::from_fn(|l| &x_cp[l]),
                 core::array::from_fn(|l| &qd[k + l]),
