@@ -447,12 +447,20 @@ impl<T: Real> InertiaCoords<T> {
         // are p·uᵀ + u·pᵀ − 2(p·u)·1: two outer products instead of three 3×3
         // matrix products (the CRBA's composites and the ABA's articulated inertias
         // shift once per joint).
+        // The result is symmetric: only the six entries i ≤ j are computed, mirrored.
         let two = T::one() + T::one();
         let u = self.first_moment - p * (self.mass / two);
         let diagonal = two * p.dot(&u);
-        let mut rotational = self.rotational + p * u.transpose() + u * p.transpose();
-        for k in 0..3 {
-            rotational[(k, k)] -= diagonal;
+        let mut rotational = self.rotational;
+        for i in 0..3 {
+            for j in i..3 {
+                let mut e = self.rotational[(i, j)] + p[i] * u[j] + u[i] * p[j];
+                if i == j {
+                    e -= diagonal;
+                }
+                rotational[(i, j)] = e;
+                rotational[(j, i)] = e;
+            }
         }
         InertiaCoords {
             rotational,
