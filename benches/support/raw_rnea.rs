@@ -102,6 +102,9 @@ pub struct RawChain<const N: usize> {
     s: [MotionCoords<f64>; N],
     inertia: [semdyn::semantics::InertiaCoords<f64>; N],
     gravity: Vector3<f64>,
+    /// Every `S` has no linear part: the recursion takes the revolute arithmetic, as
+    /// the typed chain does.
+    revolute: bool,
 }
 
 impl<const N: usize> RawChain<N> {
@@ -127,6 +130,7 @@ impl<const N: usize> RawChain<N> {
             }),
             inertia: core::array::from_fn(|i| *b[i].inertia.as_coords()),
             gravity: view.gravity,
+            revolute: b.iter().all(|b| b.kind.is_rotational()),
         }
     }
 
@@ -141,6 +145,22 @@ impl<const N: usize> RawChain<N> {
         let x_cp: [PoseCoords<f64>; N] = core::array::from_fn(|i| {
             joint_pose(&self.x_tree[i], self.rotational[i], &self.axis[i], q[i])
         });
+        Ok(if self.revolute {
+            self.recursion::<true>(&x_cp, qd, qdd)
+        } else {
+            self.recursion::<false>(&x_cp, qd, qdd)
+        })
+    }
+
+    /// The recursion, with the revolute arithmetic when `REVOLUTE` (the typed chain's
+    /// `forward_step_revolute`, in the same order).
+    #[inline(always)]
+    fn recursion<const REVOLUTE: bool>(
+        &self,
+        x_cp: &[PoseCoords<f64>; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> [f64; N] {
         let mut v_p = MotionCoords::zero();
         let mut a_p = MotionCoords {
             angular: Vector3::zeros(),
@@ -151,10 +171,23 @@ impl<const N: usize> RawChain<N> {
         for i in 0..N {
             let v_pc = v_p.transform_inverse(&x_cp[i]);
             let a_pc = a_p.transform_inverse(&x_cp[i]);
-            let vj = self.s[i].scale(qd[i]);
-            let aj = self.s[i].scale(qdd[i]);
-            v_p = v_pc.add(&vj);
-            a_p = a_pc.add(&aj).add(&v_pc.cross_motion(&vj));
+            if REVOLUTE {
+                let axis = self.s[i].angular;
+                let w = axis * qd[i];
+                v_p = MotionCoords {
+                    angular: v_pc.angular + w,
+                    linear: v_pc.linear,
+                };
+                a_p = MotionCoords {
+                    angular: a_pc.angular + axis * qdd[i] + v_pc.angular.cross(&w),
+                    linear: a_pc.linear + v_pc.linear.cross(&w),
+                };
+            } else {
+                let vj = self.s[i].scale(qd[i]);
+                let aj = self.s[i].scale(qdd[i]);
+                v_p = v_pc.add(&vj);
+                a_p = a_pc.add(&aj).add(&v_pc.cross_motion(&vj));
+            }
             v[i] = v_p;
             a[i] = a_p;
         }
@@ -168,11 +201,21 @@ impl<const N: usize> RawChain<N> {
         };
         for i in (1..N).rev() {
             let joint = net(i).sub(&children);
-            tau[i] = self.s[i].dot(&joint);
+            tau[i] = torque::<REVOLUTE>(&self.s[i], &joint);
             children = joint.neg().transform(&x_cp[i]);
         }
         // As the typed chain: joint 0's reaction on the fixed root is not computed.
-        tau[0] = self.s[0].dot(&net(0).sub(&children));
-        Ok(tau)
+        tau[0] = torque::<REVOLUTE>(&self.s[0], &net(0).sub(&children));
+        tau
+    }
+}
+
+/// `Sᵀ·f`, without the zero half's term when `REVOLUTE`.
+#[inline(always)]
+fn torque<const REVOLUTE: bool>(s: &MotionCoords<f64>, f: &ForceCoords<f64>) -> f64 {
+    if REVOLUTE {
+        s.angular.dot(&f.moment)
+    } else {
+        s.dot(f)
     }
 }

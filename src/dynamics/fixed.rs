@@ -10,7 +10,11 @@
 //!
 //! It is the same algorithm, not a second one: every joint is one
 //! [`forward_step`] and one [`backward_step`], the per-joint steps the runtime
-//! engine uses, and gravity enters through [`gravity_as_base_acceleration`]. `M(q)` is
+//! engine uses, and gravity enters through [`gravity_as_base_acceleration`]. When
+//! every joint's motion subspace has no linear part (`S = (a, 0)`: revolute joints,
+//! as on both shipped arms) the RNEA takes the same steps' revolute arithmetic, which
+//! skips the products of that zero half (`forward_step_revolute`; RNEA 326 → 300 /
+//! 244 → 224 ns, batch 281 → 257 / 197 → 185, panda7 / youbot5). `M(q)` is
 //! the runtime CRBA's steps on arrays ([`crba`](super::crba)'s `grow_composite`,
 //! `column_head`, `carry_up`); `g(q)` is the RNEA at rest ([`forward_step_at_rest`]:
 //! no twist, so no velocity products); forward dynamics is `M(q)` and the RNEA's bias
@@ -53,8 +57,9 @@ use super::joints::{
     JointZero, LinkAcceleration, LinkTwist, TypedJoint, at_rest, link_inertia, relabel,
 };
 use super::rnea::{
-    backward_step, forward_step, forward_step_at_rest, gravity_as_base_acceleration,
-    root_joint_torque,
+    backward_step, backward_step_revolute, forward_step, forward_step_at_rest,
+    forward_step_revolute, gravity_as_base_acceleration, is_revolute, root_joint_torque,
+    root_joint_torque_revolute,
 };
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
 use crate::model::{BodyId, DynamicsView, Model};
@@ -174,6 +179,9 @@ pub struct FixedChain<const N: usize> {
     inertia: [LinkInertia; N],
     /// Gravity in the root body's axes.
     gravity: Vector3<f64>,
+    /// Every joint's motion subspace has no linear part (`S = (a, 0)`, revolute
+    /// joints about axes through the child origins): the RNEA takes the revolute steps.
+    revolute: bool,
 }
 
 impl<const N: usize> FixedChain<N> {
@@ -196,8 +204,10 @@ impl<const N: usize> FixedChain<N> {
 
     fn build(view: &DynamicsView) -> FixedChain<N> {
         let bodies = &view.bodies()[1..];
+        let joints: [ChainJoint; N] = core::array::from_fn(|i| ChainJoint::of_body(&bodies[i]));
         FixedChain {
-            joints: core::array::from_fn(|i| ChainJoint::of_body(&bodies[i])),
+            revolute: joints.iter().all(|j| is_revolute(&j.s)),
+            joints,
             inertia: core::array::from_fn(|i| link_inertia::<ThisLink>(&bodies[i])),
             gravity: view.gravity,
         }
@@ -433,8 +443,44 @@ impl<const N: usize> FixedChain<N> {
         qd: [&[f64; N]; L],
         qdd: [&[f64; N]; L],
         g: &Vector3<f64>,
+        beside: impl FnMut(usize),
+    ) -> [[f64; N]; L] {
+        // One branch per call, on a flag fixed when the chain was built: each arm is
+        // the whole recursion, compiled with its joint steps.
+        if self.revolute {
+            self.rnea_lanes_of::<L, true>(x_cp, qd, qdd, g, beside)
+        } else {
+            self.rnea_lanes_of::<L, false>(x_cp, qd, qdd, g, beside)
+        }
+    }
+
+    /// [`rnea_lanes_beside`](Self::rnea_lanes_beside) with the joint steps chosen at
+    /// compile time: `REVOLUTE` takes the steps for `S = (a, 0)`
+    /// ([`forward_step_revolute`]), whose results are the general steps'.
+    #[inline(always)]
+    fn rnea_lanes_of<const L: usize, const REVOLUTE: bool>(
+        &self,
+        x_cp: [&[Pose<ThisLink, ParentLink>; N]; L],
+        qd: [&[f64; N]; L],
+        qdd: [&[f64; N]; L],
+        g: &Vector3<f64>,
         mut beside: impl FnMut(usize),
     ) -> [[f64; N]; L] {
+        let forward = if REVOLUTE {
+            forward_step_revolute
+        } else {
+            forward_step
+        };
+        let backward = if REVOLUTE {
+            backward_step_revolute
+        } else {
+            backward_step
+        };
+        let root = if REVOLUTE {
+            root_joint_torque_revolute
+        } else {
+            root_joint_torque
+        };
         let (v0, _) = at_rest::<ThisLink>();
         let a0: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(g);
         let (mut v_p, mut a_p) = ([v0; L], [a0; L]);
@@ -442,7 +488,7 @@ impl<const N: usize> FixedChain<N> {
         let mut a: [[LinkAcceleration<ThisLink>; N]; L] = [[a0; N]; L];
         for i in 0..N {
             for l in 0..L {
-                (v_p[l], a_p[l]) = forward_step(
+                (v_p[l], a_p[l]) = forward(
                     &x_cp[l][i],
                     &relabel(&v_p[l]),
                     &relabel(&a_p[l]),
@@ -460,8 +506,7 @@ impl<const N: usize> FixedChain<N> {
         for i in (1..N).rev() {
             for l in 0..L {
                 let net = self.inertia[i].newton_euler(&v[l][i], &a[l][i]);
-                let (t, on_parent) =
-                    backward_step(&net, &children[l], &self.joints[i].s, &x_cp[l][i]);
+                let (t, on_parent) = backward(&net, &children[l], &self.joints[i].s, &x_cp[l][i]);
                 tau[l][i] = t;
                 // The parent's only child (F1 with one term).
                 children[l] = relabel(&on_parent).into_net();
@@ -472,7 +517,7 @@ impl<const N: usize> FixedChain<N> {
         // `g`'s backward pass slower, which keeps the plain loop.)
         for l in 0..L {
             let net = self.inertia[0].newton_euler(&v[l][0], &a[l][0]);
-            tau[l][0] = root_joint_torque(&net, &children[l], &self.joints[0].s);
+            tau[l][0] = root(&net, &children[l], &self.joints[0].s);
         }
         tau
     }

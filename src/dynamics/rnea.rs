@@ -3,9 +3,9 @@
 //!
 //! | line | typed operation | rules |
 //! |---|---|---|
-//! | `X_pc = (Xtree · Xj(q))⁻¹` | `Pose` compose and inverse | X2 |
-//! | `v_c = X_pc·v_p + S·q̇` | `Twist::transform_by`, then `compose` with the joint twist | T5, T2 |
-//! | `a_c = X_pc·a_p + S·q̈ + v × S·q̇` | `Acceleration::transform_by`, `compose_moving` | T5, A1 |
+//! | `X_cp = Xtree · Xj(q)` | `Pose` compose | X2 |
+//! | `v_c = X_cp⁻¹·v_p + S·q̇` | `Twist::transform_by_inverse`, then `compose` with the joint twist | T5, T2 |
+//! | `a_c = X_cp⁻¹·a_p + S·q̈ + v × S·q̇` | `Acceleration::transform_by_inverse`, `compose_moving` | T5, A1 |
 //! | `f_c = I·a + v ×* I·v` | `Inertia::newton_euler` relative to [`World`] | I1 |
 //! | `f_joint = f_c − Σ children's reactions` | wrenches on one body superposed | F1 |
 //! | `τ = Sᵀ·f_joint` | `Twist::dot` of the joint twist with the joint wrench | F4 |
@@ -80,6 +80,48 @@ pub fn forward_step<P: LinkRole, C: LinkRole>(
     (v_c, a_c)
 }
 
+/// [`forward_step`] for a joint whose motion subspace has no linear part, `S = (a, 0)`:
+/// a revolute joint about an axis through the child's origin (every joint of the
+/// shipped arms). The same relations (T5, T2, A1) and the same sums in the same order,
+/// without the products and sums of the zero half:
+/// `v_c = (ω_pc + a·q̇, v_pc)`, `a_c = (α_pc + a·q̈ + ω_pc × a·q̇, a_pc + v_pc × a·q̇)`.
+/// Its results are [`forward_step`]'s (they can differ only in the sign of a zero,
+/// which compares equal); the caller checks the premise once, when the chain is built
+/// ([`is_revolute`]).
+#[inline(always)]
+pub(crate) fn forward_step_revolute<P: LinkRole, C: LinkRole>(
+    child_in_parent: &Pose<C, P>,
+    v_p: &LinkTwist<P>,
+    a_p: &LinkAcceleration<P>,
+    s: &Twist<C, C, P, C>,
+    qd: f64,
+    qdd: f64,
+) -> (LinkTwist<C>, LinkAcceleration<C>) {
+    debug_assert!(is_revolute(s));
+    let v_pc: Twist<C, P, World, C> = v_p.transform_by_inverse(child_in_parent);
+    let a_pc: Acceleration<C, P, World, C> = a_p.transform_by_inverse(child_in_parent);
+    let axis = s.as_coords().angular;
+    let w_joint = axis * qd;
+    let (v, a) = (v_pc.as_coords(), a_pc.as_coords());
+    // v_pc.compose(S·q̇) and a_pc.compose_moving(v_pc, S·q̈, S·q̇) with S's linear part
+    // zero: the same frames, points and bodies as `forward_step`'s results.
+    let v_c = Twist::assume_from_raw(MotionCoords {
+        angular: v.angular + w_joint,
+        linear: v.linear,
+    });
+    let a_c = Acceleration::assume_from_raw(MotionCoords {
+        angular: a.angular + axis * qdd + v.angular.cross(&w_joint),
+        linear: a.linear + v.linear.cross(&w_joint),
+    });
+    (v_c, a_c)
+}
+
+/// Whether a joint's motion subspace has no linear part (`S = (a, 0)`), the premise of
+/// the revolute steps ([`forward_step_revolute`], [`backward_step_revolute`]).
+pub(crate) fn is_revolute<P: LinkRole, C: LinkRole>(s: &Twist<C, C, P, C>) -> bool {
+    s.as_coords().linear == Vector3::zeros()
+}
+
 /// One forward step at rest (`q̇ = q̈ = 0` on every joint up to here, the base
 /// accelerating at `−g`): the child's acceleration is its parent's carried across the
 /// joint, and no twist enters (every body's is zero). What [`forward_step`] computes
@@ -116,6 +158,42 @@ pub fn backward_step<P: LinkRole, C: LinkRole>(
     let tau = s.dot(&joint);
     let on_parent: Wrench<P, P, C, P> = joint.reaction().transform_by(child_in_parent);
     (tau, on_parent)
+}
+
+/// [`backward_step`] for a joint with `S = (a, 0)` ([`forward_step_revolute`]): the
+/// torque is `a·n`, without the product of the zero half with the force.
+#[inline(always)]
+pub(crate) fn backward_step_revolute<P: LinkRole, C: LinkRole>(
+    net: &Wrench<C, C, Net, C>,
+    children: &Wrench<C, C, Net, C>,
+    s: &Twist<C, C, P, C>,
+    child_in_parent: &Pose<C, P>,
+) -> (f64, Wrench<P, P, C, P>) {
+    debug_assert!(is_revolute(s));
+    let joint = joint_wrench::<P, C>(net, children);
+    let tau = revolute_torque(s, &joint);
+    let on_parent: Wrench<P, P, C, P> = joint.reaction().transform_by(child_in_parent);
+    (tau, on_parent)
+}
+
+/// [`root_joint_torque`] for a joint with `S = (a, 0)`.
+#[inline(always)]
+pub(crate) fn root_joint_torque_revolute<P: LinkRole, C: LinkRole>(
+    net: &Wrench<C, C, Net, C>,
+    children: &Wrench<C, C, Net, C>,
+    s: &Twist<C, C, P, C>,
+) -> f64 {
+    debug_assert!(is_revolute(s));
+    revolute_torque(s, &joint_wrench::<P, C>(net, children))
+}
+
+/// F4, `Sᵀ·f = a·n` for `S = (a, 0)`: the pairing without the zero half's term.
+#[inline(always)]
+fn revolute_torque<P: LinkRole, C: LinkRole>(
+    s: &Twist<C, C, P, C>,
+    joint: &Wrench<C, C, P, C>,
+) -> f64 {
+    s.as_coords().angular.dot(&joint.as_coords().moment)
 }
 
 /// [`backward_step`]'s torque alone: what the joint at the root (whose reaction on the
@@ -359,5 +437,80 @@ impl DynamicsEngine for TypedEngine {
                 value: qdd[index],
             }),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::{Rotation3, Unit};
+
+    use super::*;
+    use crate::dynamics::check::Sampler;
+    use crate::semantics::PoseCoords;
+
+    fn vector(rng: &mut Sampler, scale: f64) -> Vector3<f64> {
+        Vector3::new(
+            rng.uniform(-scale, scale),
+            rng.uniform(-scale, scale),
+            rng.uniform(-scale, scale),
+        )
+    }
+
+    fn motion(rng: &mut Sampler) -> MotionCoords {
+        MotionCoords {
+            angular: vector(rng, 3.0),
+            linear: vector(rng, 3.0),
+        }
+    }
+
+    #[test]
+    fn the_revolute_steps_give_the_general_steps_results() {
+        let mut rng = Sampler::new(11);
+        for _ in 0..1000 {
+            let axis = Unit::new_normalize(vector(&mut rng, 1.0));
+            let s: JointTwist = Twist::assume_from_raw(MotionCoords {
+                angular: axis.into_inner(),
+                linear: Vector3::zeros(),
+            });
+            assert!(is_revolute(&s));
+            let x: Pose<ThisLink, ParentLink> = Pose::assume_from_raw(PoseCoords {
+                rotation: Rotation3::from_scaled_axis(vector(&mut rng, 3.0)),
+                translation: vector(&mut rng, 0.5),
+            });
+            let v_p: LinkTwist<ParentLink> = Twist::assume_from_raw(motion(&mut rng));
+            let a_p: LinkAcceleration<ParentLink> = Acceleration::assume_from_raw(motion(&mut rng));
+            let (qd, qdd) = (rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
+            let (v, a) = forward_step(&x, &v_p, &a_p, &s, qd, qdd);
+            let (v_r, a_r) = forward_step_revolute(&x, &v_p, &a_p, &s, qd, qdd);
+            // `==` on the coordinates: equal to the bit, up to the sign of a zero.
+            assert_eq!(v.as_coords(), v_r.as_coords());
+            assert_eq!(a.as_coords(), a_r.as_coords());
+
+            let wrench = |rng: &mut Sampler| ForceCoords {
+                moment: vector(rng, 5.0),
+                force: vector(rng, 5.0),
+            };
+            let net: Wrench<ThisLink, ThisLink, Net, ThisLink> =
+                Wrench::assume_from_raw(wrench(&mut rng));
+            let children: Wrench<ThisLink, ThisLink, Net, ThisLink> =
+                Wrench::assume_from_raw(wrench(&mut rng));
+            let (tau, up) = backward_step(&net, &children, &s, &x);
+            let (tau_r, up_r) = backward_step_revolute(&net, &children, &s, &x);
+            assert_eq!(tau, tau_r);
+            assert_eq!(up.as_coords(), up_r.as_coords());
+            assert_eq!(
+                root_joint_torque(&net, &children, &s),
+                root_joint_torque_revolute(&net, &children, &s)
+            );
+        }
+    }
+
+    #[test]
+    fn a_prismatic_subspace_is_not_revolute() {
+        let s: JointTwist = Twist::assume_from_raw(MotionCoords {
+            angular: Vector3::zeros(),
+            linear: Vector3::z(),
+        });
+        assert!(!is_revolute(&s));
     }
 }
