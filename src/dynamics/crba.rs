@@ -25,11 +25,11 @@
 use nalgebra::DMatrix;
 
 use super::joints::{ChildLink, JointTwist, LinkAcceleration, joints, relabel};
-use super::rnea::{backward_step, joint_acceleration};
+use super::rnea::{backward_step, backward_step_revolute, is_revolute, joint_acceleration};
 use crate::model::DynamicsView;
 use crate::model::merge::lump;
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
-use crate::semantics::{Net, Pose, Rigid, World, Wrench};
+use crate::semantics::{ForceCoords, Net, Pose, Rigid, World, Wrench};
 
 #[allow(unsafe_code)]
 fn frozen_subtree_rigidity() -> Rigid<ThisLink, ParentLink> {
@@ -84,7 +84,7 @@ pub fn mass_matrix(view: &DynamicsView, q: &[f64]) -> DMatrix<f64> {
         m[(i - 1, i - 1)] = h_ii;
         let mut j = parent(i);
         while j != 0 {
-            let (h_ji, next) = carry_up(&up, &s[j], &x_cp[j]);
+            let (h_ji, next) = carry_up::<false>(&up, &s[j], &x_cp[j]);
             m[(i - 1, j - 1)] = h_ji;
             m[(j - 1, i - 1)] = h_ji;
             up = next;
@@ -137,11 +137,32 @@ pub(crate) fn column_head(
     backward_step(&f, &Wrench::zero(), s, child_in_parent)
 }
 
+/// [`column_head`] for a joint with `S = (a, 0)`
+/// ([`forward_step_revolute`](super::rnea::forward_step_revolute)): the composite's
+/// resultant for the unit joint acceleration `(a, 0)` is `(I_o·a, −h × a)`, without
+/// the products of the zero half, and the rest is the revolute backward step. Its
+/// results are [`column_head`]'s (up to the sign of a zero).
+#[inline(always)]
+pub(crate) fn column_head_revolute(
+    composite: &LinkInertia,
+    s: &JointTwist,
+    child_in_parent: &Pose<ThisLink, ParentLink>,
+) -> (f64, Reaction) {
+    debug_assert!(is_revolute(s));
+    // From rest, with the parent held, as in `column_head`: I·S about the link origin.
+    let (i, axis) = (composite.as_coords(), s.as_coords().angular);
+    let f: Wrench<ThisLink, ThisLink, Net, ThisLink> = Wrench::assume_from_raw(ForceCoords {
+        moment: i.rotational * axis,
+        force: -i.first_moment.cross(&axis),
+    });
+    backward_step_revolute(&f, &Wrench::zero(), s, child_in_parent)
+}
+
 /// An entry above the diagonal, `H_ji`, at an ancestor `j` of the column's body, and
 /// the reaction `j` passes on: body `j` is at rest and unaccelerated, so its resultant
 /// is zero and the only other wrench on it is the reaction carried up from below.
 #[inline]
-pub(crate) fn carry_up(
+pub(crate) fn carry_up<const REVOLUTE: bool>(
     up: &Reaction,
     s: &JointTwist,
     child_in_parent: &Pose<ThisLink, ParentLink>,
@@ -153,17 +174,23 @@ pub(crate) fn carry_up(
     // subtraction from zero and double negation.
     let from_child: Wrench<ThisLink, ThisLink, ChildLink, ThisLink> = relabel(up);
     (
-        ancestor_entry(up, s),
+        ancestor_entry::<REVOLUTE>(up, s),
         passed_on(&from_child).transform_by(child_in_parent),
     )
 }
 
 /// [`carry_up`]'s entry alone, `H_ji = Sᵀ·(−from_child)`: what the topmost ancestor
-/// (whose reaction on the fixed root nothing reads) needs.
+/// (whose reaction on the fixed root nothing reads) needs. `REVOLUTE` (`S = (a, 0)`)
+/// pairs only the moment, `−a·n`.
 #[inline]
-pub(crate) fn ancestor_entry(up: &Reaction, s: &JointTwist) -> f64 {
+pub(crate) fn ancestor_entry<const REVOLUTE: bool>(up: &Reaction, s: &JointTwist) -> f64 {
     let from_child: Wrench<ThisLink, ThisLink, ChildLink, ThisLink> = relabel(up);
-    -s.dot(&from_child)
+    if REVOLUTE {
+        debug_assert!(is_revolute(s));
+        -s.as_coords().angular.dot(&from_child.as_coords().moment)
+    } else {
+        -s.dot(&from_child)
+    }
 }
 
 /// A wrench a body at rest with zero resultant receives from its child, read as the

@@ -51,7 +51,9 @@
 
 use nalgebra::Vector3;
 
-use super::crba::{Reaction, ancestor_entry, carry_up, column_head, grow_composite};
+use super::crba::{
+    Reaction, ancestor_entry, carry_up, column_head, column_head_revolute, grow_composite,
+};
 use super::engine::{StateError, check_state};
 use super::joints::{
     JointZero, LinkAcceleration, LinkTwist, TypedJoint, at_rest, link_inertia, relabel,
@@ -309,8 +311,13 @@ impl<const N: usize> FixedChain<N> {
         // panda7 / youbot5; with the sweep it stays there, 717 / 478, while `M` alone
         // gained 16 %.)
         let mut sweep = CrbaSweep::new(&self.inertia[N - 1]);
+        let revolute = self.revolute;
         let [bias] = self.rnea_lanes_beside::<1>([&x_cp], [qd], [&[0.0; N]], &self.gravity, |i| {
-            sweep.step(self, &x_cp, N - 1 - i);
+            if revolute {
+                sweep.step::<true>(self, &x_cp, N - 1 - i);
+            } else {
+                sweep.step::<false>(self, &x_cp, N - 1 - i);
+            }
         });
         let rhs = core::array::from_fn(|i| tau[i] - bias[i]);
         let qdd = cholesky_solve(sweep.m, rhs);
@@ -335,8 +342,14 @@ impl<const N: usize> FixedChain<N> {
     /// columns', 377 / 252.)
     fn crba(&self, x_cp: &[Pose<ThisLink, ParentLink>; N]) -> [[f64; N]; N] {
         let mut sweep = CrbaSweep::new(&self.inertia[N - 1]);
-        for k in (0..N).rev() {
-            sweep.step(self, x_cp, k);
+        if self.revolute {
+            for k in (0..N).rev() {
+                sweep.step::<true>(self, x_cp, k);
+            }
+        } else {
+            for k in (0..N).rev() {
+                sweep.step::<false>(self, x_cp, k);
+            }
         }
         sweep.m
     }
@@ -563,21 +576,32 @@ impl<const N: usize> CrbaSweep<N> {
 
     /// The step at joint `k`; the steps run `k = N − 1` down to 0.
     #[inline(always)]
-    fn step(&mut self, chain: &FixedChain<N>, x_cp: &[Pose<ThisLink, ParentLink>; N], k: usize) {
+    /// `REVOLUTE` takes the steps for `S = (a, 0)` ([`FixedChain`]'s flag), whose
+    /// results are the general steps'.
+    fn step<const REVOLUTE: bool>(
+        &mut self,
+        chain: &FixedChain<N>,
+        x_cp: &[Pose<ThisLink, ParentLink>; N],
+        k: usize,
+    ) {
         let (s, x) = (&chain.joints[k].s, &x_cp[k]);
         for i in k + 1..N {
             let h_ki = if k == 0 {
                 // Joint 0's reaction on the fixed root is not an entry: only its torque.
-                ancestor_entry(&self.up[i], s)
+                ancestor_entry::<REVOLUTE>(&self.up[i], s)
             } else {
-                let (h_ki, next) = carry_up(&self.up[i], s, x);
+                let (h_ki, next) = carry_up::<REVOLUTE>(&self.up[i], s, x);
                 self.up[i] = next;
                 h_ki
             };
             self.m[i][k] = h_ki;
             self.m[k][i] = h_ki;
         }
-        (self.m[k][k], self.up[k]) = column_head(&self.composite, s, x);
+        (self.m[k][k], self.up[k]) = if REVOLUTE {
+            column_head_revolute(&self.composite, s, x)
+        } else {
+            column_head(&self.composite, s, x)
+        };
         if k > 0 {
             self.composite = grow_composite(&chain.inertia[k - 1], &self.composite, x);
         }
