@@ -12,9 +12,10 @@
 //! [`forward_step`] and one [`backward_step`], the per-joint steps the runtime
 //! engine uses, and gravity enters through [`gravity_as_base_acceleration`]. When
 //! every joint's motion subspace has no linear part (`S = (a, 0)`: revolute joints,
-//! as on both shipped arms) the RNEA takes the same steps' revolute arithmetic, which
-//! skips the products of that zero half (`forward_step_revolute`; RNEA 326 → 300 /
-//! 244 → 224 ns, batch 281 → 257 / 197 → 185, panda7 / youbot5). `M(q)` is
+//! as on both shipped arms) the RNEA and the CRBA take the same steps' revolute
+//! arithmetic, which skips the products of that zero half (`forward_step_revolute`,
+//! `column_head_revolute`; RNEA 326 → 300 / 244 → 224 ns, batch 281 → 257 / 197 → 185,
+//! `M` 370 → 344 / 248 → 230, panda7 / youbot5). `M(q)` is
 //! the runtime CRBA's steps on arrays ([`crba`](super::crba)'s `grow_composite`,
 //! `column_head`, `carry_up`); `g(q)` is the RNEA at rest ([`forward_step_at_rest`]:
 //! no twist, so no velocity products); forward dynamics is `M(q)` and the RNEA's bias
