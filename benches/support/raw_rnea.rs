@@ -153,7 +153,7 @@ impl<const N: usize> RawChain<N> {
     }
 
     /// The recursion, with the revolute arithmetic when `REVOLUTE` (the typed chain's
-    /// `forward_step_revolute`, in the same order).
+    /// `forward_step_of::<true>`, in the same order).
     #[inline(always)]
     fn recursion<const REVOLUTE: bool>(
         &self,

@@ -25,7 +25,7 @@
 use nalgebra::DMatrix;
 
 use super::joints::{ChildLink, JointTwist, LinkAcceleration, joints, relabel};
-use super::rnea::{backward_step, backward_step_revolute, is_revolute, joint_acceleration};
+use super::rnea::{backward_step, backward_step_of, is_revolute, joint_acceleration};
 use crate::model::DynamicsView;
 use crate::model::merge::lump;
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
@@ -80,7 +80,7 @@ pub fn mass_matrix(view: &DynamicsView, q: &[f64]) -> DMatrix<f64> {
     }
     let mut m = DMatrix::zeros(n - 1, n - 1);
     for i in 1..n {
-        let (h_ii, mut up) = column_head(&composite[i], &s[i], &x_cp[i]);
+        let (h_ii, mut up) = column_head::<false>(&composite[i], &s[i], &x_cp[i]);
         m[(i - 1, i - 1)] = h_ii;
         let mut j = parent(i);
         while j != 0 {
@@ -123,39 +123,32 @@ pub(crate) fn grow_composite(
 }
 
 /// The diagonal entry of a column, `H_ii = S_iᵀ·I^c_i·S_i`, and the reaction joint `i`
-/// passes up: the composite, from rest, accelerating at `q̈_i = 1`.
+/// passes up: the composite, from rest, accelerating at `q̈_i = 1`. `REVOLUTE`
+/// (`S = (a, 0)`, as in [`forward_step_of`](super::rnea::forward_step_of)) takes the
+/// resultant as `(I_o·a, −h × a)` and the revolute backward step, without the products
+/// of the zero half; the results are the general arithmetic's (up to the sign of a
+/// zero).
 #[inline]
-pub(crate) fn column_head(
+pub(crate) fn column_head<const REVOLUTE: bool>(
     composite: &LinkInertia,
     s: &JointTwist,
     child_in_parent: &Pose<ThisLink, ParentLink>,
 ) -> (f64, Reaction) {
+    if REVOLUTE {
+        debug_assert!(is_revolute(s));
+        // From rest, with the parent held, as below: I·S about the link origin.
+        let (i, axis) = (composite.as_coords(), s.as_coords().angular);
+        let f: Wrench<ThisLink, ThisLink, Net, ThisLink> = Wrench::assume_from_raw(ForceCoords {
+            moment: i.rotational * axis,
+            force: -i.first_moment.cross(&axis),
+        });
+        return backward_step_of::<true, _, _>(&f, &Wrench::zero(), s, child_in_parent);
+    }
     // From rest, with the parent held: the composite's acceleration relative to the
     // world is its joint's, S·1, and its resultant I·S.
     let a: LinkAcceleration<ThisLink> = joint_acceleration(s, 1.0).rebase_rigid(&parent_held());
     let f: Wrench<ThisLink, ThisLink, Net, ThisLink> = composite.newton_euler_at_rest(&a);
     backward_step(&f, &Wrench::zero(), s, child_in_parent)
-}
-
-/// [`column_head`] for a joint with `S = (a, 0)`
-/// ([`forward_step_revolute`](super::rnea::forward_step_revolute)): the composite's
-/// resultant for the unit joint acceleration `(a, 0)` is `(I_o·a, −h × a)`, without
-/// the products of the zero half, and the rest is the revolute backward step. Its
-/// results are [`column_head`]'s (up to the sign of a zero).
-#[inline(always)]
-pub(crate) fn column_head_revolute(
-    composite: &LinkInertia,
-    s: &JointTwist,
-    child_in_parent: &Pose<ThisLink, ParentLink>,
-) -> (f64, Reaction) {
-    debug_assert!(is_revolute(s));
-    // From rest, with the parent held, as in `column_head`: I·S about the link origin.
-    let (i, axis) = (composite.as_coords(), s.as_coords().angular);
-    let f: Wrench<ThisLink, ThisLink, Net, ThisLink> = Wrench::assume_from_raw(ForceCoords {
-        moment: i.rotational * axis,
-        force: -i.first_moment.cross(&axis),
-    });
-    backward_step_revolute(&f, &Wrench::zero(), s, child_in_parent)
 }
 
 /// An entry above the diagonal, `H_ji`, at an ancestor `j` of the column's body, and

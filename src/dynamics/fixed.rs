@@ -9,12 +9,13 @@
 //! works on `[f64; N]` and allocates nothing per call.
 //!
 //! It is the same algorithm, not a second one: every joint is one
-//! [`forward_step`] and one [`backward_step`], the per-joint steps the runtime
-//! engine uses, and gravity enters through [`gravity_as_base_acceleration`]. When
+//! [`forward_step`](super::rnea::forward_step) and one [`backward_step`], the per-joint
+//! steps the runtime engine uses, and gravity enters through
+//! [`gravity_as_base_acceleration`]. When
 //! every joint's motion subspace has no linear part (`S = (a, 0)`: revolute joints,
 //! as on both shipped arms) the RNEA and the CRBA take the same steps' revolute
-//! arithmetic, which skips the products of that zero half (`forward_step_revolute`,
-//! `column_head_revolute`; RNEA 326 → 300 / 244 → 224 ns, batch 281 → 257 / 197 → 185,
+//! arithmetic, which skips the products of that zero half (`forward_step_of`,
+//! `column_head`; RNEA 326 → 300 / 244 → 224 ns, batch 281 → 257 / 197 → 185,
 //! `M` 370 → 344 / 248 → 230, panda7 / youbot5). `M(q)` is
 //! the runtime CRBA's steps on arrays ([`crba`](super::crba)'s `grow_composite`,
 //! `column_head`, `carry_up`); `g(q)` is the RNEA at rest ([`forward_step_at_rest`]:
@@ -52,17 +53,14 @@
 
 use nalgebra::Vector3;
 
-use super::crba::{
-    Reaction, ancestor_entry, carry_up, column_head, column_head_revolute, grow_composite,
-};
+use super::crba::{Reaction, ancestor_entry, carry_up, column_head, grow_composite};
 use super::engine::{StateError, check_state};
 use super::joints::{
     JointZero, LinkAcceleration, LinkTwist, TypedJoint, at_rest, link_inertia, relabel,
 };
 use super::rnea::{
-    backward_step, backward_step_revolute, forward_step, forward_step_at_rest,
-    forward_step_revolute, gravity_as_base_acceleration, is_revolute, root_joint_torque,
-    root_joint_torque_revolute,
+    backward_step, backward_step_of, forward_step_at_rest, forward_step_of,
+    gravity_as_base_acceleration, is_revolute, root_joint_torque,
 };
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
 use crate::model::{BodyId, DynamicsView, Model};
@@ -356,8 +354,8 @@ impl<const N: usize> FixedChain<N> {
     }
 
     /// The recursion: out from the fixed root (at rest, accelerating at `−g`), one
-    /// [`forward_step`] per joint; back in, one Newton-Euler and one
-    /// [`backward_step`] per joint. The two `relabel`s are where a body's values,
+    /// [`forward_step`](super::rnea::forward_step) per joint; back in, one
+    /// Newton-Euler and one [`backward_step`] per joint. The two `relabel`s are where a body's values,
     /// computed as [`ThisLink`], are read by the next joint as its [`ParentLink`]
     /// (forward) or as the reaction of its child (backward).
     #[inline]
@@ -470,7 +468,7 @@ impl<const N: usize> FixedChain<N> {
 
     /// [`rnea_lanes_beside`](Self::rnea_lanes_beside) with the joint steps chosen at
     /// compile time: `REVOLUTE` takes the steps for `S = (a, 0)`
-    /// ([`forward_step_revolute`]), whose results are the general steps'.
+    /// ([`forward_step_of`]), whose results are the general steps'.
     #[inline(always)]
     fn rnea_lanes_of<const L: usize, const REVOLUTE: bool>(
         &self,
@@ -480,21 +478,6 @@ impl<const N: usize> FixedChain<N> {
         g: &Vector3<f64>,
         mut beside: impl FnMut(usize),
     ) -> [[f64; N]; L] {
-        let forward = if REVOLUTE {
-            forward_step_revolute
-        } else {
-            forward_step
-        };
-        let backward = if REVOLUTE {
-            backward_step_revolute
-        } else {
-            backward_step
-        };
-        let root = if REVOLUTE {
-            root_joint_torque_revolute
-        } else {
-            root_joint_torque
-        };
         let (v0, _) = at_rest::<ThisLink>();
         let a0: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(g);
         let (mut v_p, mut a_p) = ([v0; L], [a0; L]);
@@ -502,7 +485,7 @@ impl<const N: usize> FixedChain<N> {
         let mut a: [[LinkAcceleration<ThisLink>; N]; L] = [[a0; N]; L];
         for i in 0..N {
             for l in 0..L {
-                (v_p[l], a_p[l]) = forward(
+                (v_p[l], a_p[l]) = forward_step_of::<REVOLUTE, _, _>(
                     &x_cp[l][i],
                     &relabel(&v_p[l]),
                     &relabel(&a_p[l]),
@@ -520,7 +503,12 @@ impl<const N: usize> FixedChain<N> {
         for i in (1..N).rev() {
             for l in 0..L {
                 let net = self.inertia[i].newton_euler(&v[l][i], &a[l][i]);
-                let (t, on_parent) = backward(&net, &children[l], &self.joints[i].s, &x_cp[l][i]);
+                let (t, on_parent) = backward_step_of::<REVOLUTE, _, _>(
+                    &net,
+                    &children[l],
+                    &self.joints[i].s,
+                    &x_cp[l][i],
+                );
                 tau[l][i] = t;
                 // The parent's only child (F1 with one term).
                 children[l] = relabel(&on_parent).into_net();
@@ -531,7 +519,7 @@ impl<const N: usize> FixedChain<N> {
         // `g`'s backward pass slower, which keeps the plain loop.)
         for l in 0..L {
             let net = self.inertia[0].newton_euler(&v[l][0], &a[l][0]);
-            tau[l][0] = root(&net, &children[l], &self.joints[0].s);
+            tau[l][0] = root_joint_torque::<REVOLUTE, _, _>(&net, &children[l], &self.joints[0].s);
         }
         tau
     }
@@ -598,11 +586,7 @@ impl<const N: usize> CrbaSweep<N> {
             self.m[i][k] = h_ki;
             self.m[k][i] = h_ki;
         }
-        (self.m[k][k], self.up[k]) = if REVOLUTE {
-            column_head_revolute(&self.composite, s, x)
-        } else {
-            column_head(&self.composite, s, x)
-        };
+        (self.m[k][k], self.up[k]) = column_head::<REVOLUTE>(&self.composite, s, x);
         if k > 0 {
             self.composite = grow_composite(&chain.inertia[k - 1], &self.composite, x);
         }

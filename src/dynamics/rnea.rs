@@ -71,25 +71,19 @@ pub fn forward_step<P: LinkRole, C: LinkRole>(
     qd: f64,
     qdd: f64,
 ) -> (LinkTwist<C>, LinkAcceleration<C>) {
-    let v_pc: Twist<C, P, World, C> = v_p.transform_by_inverse(child_in_parent);
-    let a_pc: Acceleration<C, P, World, C> = a_p.transform_by_inverse(child_in_parent);
-    let v_joint: Twist<C, C, P, C> = *s * qd;
-    let a_joint = joint_acceleration(s, qdd);
-    let v_c = v_pc.compose(&v_joint);
-    let a_c = a_pc.compose_moving(&v_pc, &a_joint, &v_joint);
-    (v_c, a_c)
+    forward_step_of::<false, P, C>(child_in_parent, v_p, a_p, s, qd, qdd)
 }
 
-/// [`forward_step`] for a joint whose motion subspace has no linear part, `S = (a, 0)`:
-/// a revolute joint about an axis through the child's origin (every joint of the
-/// shipped arms). The same relations (T5, T2, A1) and the same sums in the same order,
-/// without the products and sums of the zero half:
-/// `v_c = (ω_pc + a·q̇, v_pc)`, `a_c = (α_pc + a·q̈ + ω_pc × a·q̇, a_pc + v_pc × a·q̇)`.
-/// Its results are [`forward_step`]'s (they can differ only in the sign of a zero,
-/// which compares equal); the caller checks the premise once, when the chain is built
-/// ([`is_revolute`]).
+/// [`forward_step`], its arithmetic chosen at compile time. `REVOLUTE` is for a joint
+/// whose motion subspace has no linear part, `S = (a, 0)`: a revolute joint about an
+/// axis through the child's origin (every joint of the shipped arms). The same
+/// relations (T5, T2, A1) and the same sums in the same order, without the products
+/// and sums of the zero half: `v_c = (ω_pc + a·q̇, v_pc)`,
+/// `a_c = (α_pc + a·q̈ + ω_pc × a·q̇, a_pc + v_pc × a·q̇)`. Its results are the general
+/// arithmetic's (they can differ only in the sign of a zero, which compares equal);
+/// the caller checks the premise once, when the chain is built ([`is_revolute`]).
 #[inline(always)]
-pub(crate) fn forward_step_revolute<P: LinkRole, C: LinkRole>(
+pub(crate) fn forward_step_of<const REVOLUTE: bool, P: LinkRole, C: LinkRole>(
     child_in_parent: &Pose<C, P>,
     v_p: &LinkTwist<P>,
     a_p: &LinkAcceleration<P>,
@@ -97,14 +91,21 @@ pub(crate) fn forward_step_revolute<P: LinkRole, C: LinkRole>(
     qd: f64,
     qdd: f64,
 ) -> (LinkTwist<C>, LinkAcceleration<C>) {
-    debug_assert!(is_revolute(s));
     let v_pc: Twist<C, P, World, C> = v_p.transform_by_inverse(child_in_parent);
     let a_pc: Acceleration<C, P, World, C> = a_p.transform_by_inverse(child_in_parent);
+    if !REVOLUTE {
+        let v_joint: Twist<C, C, P, C> = *s * qd;
+        let a_joint = joint_acceleration(s, qdd);
+        let v_c = v_pc.compose(&v_joint);
+        let a_c = a_pc.compose_moving(&v_pc, &a_joint, &v_joint);
+        return (v_c, a_c);
+    }
+    debug_assert!(is_revolute(s));
     let axis = s.as_coords().angular;
     let w_joint = axis * qd;
     let (v, a) = (v_pc.as_coords(), a_pc.as_coords());
     // v_pc.compose(S·q̇) and a_pc.compose_moving(v_pc, S·q̈, S·q̇) with S's linear part
-    // zero: the same frames, points and bodies as `forward_step`'s results.
+    // zero: the same frames, points and bodies as the general arithmetic's results.
     let v_c = Twist::assume_from_raw(MotionCoords {
         angular: v.angular + w_joint,
         linear: v.linear,
@@ -117,7 +118,7 @@ pub(crate) fn forward_step_revolute<P: LinkRole, C: LinkRole>(
 }
 
 /// Whether a joint's motion subspace has no linear part (`S = (a, 0)`), the premise of
-/// the revolute steps ([`forward_step_revolute`], [`backward_step_revolute`]).
+/// the revolute steps (`REVOLUTE` in [`forward_step_of`], [`backward_step_of`]).
 pub(crate) fn is_revolute<P: LinkRole, C: LinkRole>(s: &Twist<C, C, P, C>) -> bool {
     s.as_coords().linear == Vector3::zeros()
 }
@@ -154,57 +155,49 @@ pub fn backward_step<P: LinkRole, C: LinkRole>(
     s: &Twist<C, C, P, C>,
     child_in_parent: &Pose<C, P>,
 ) -> (f64, Wrench<P, P, C, P>) {
-    let joint = joint_wrench::<P, C>(net, children);
-    let tau = s.dot(&joint);
-    let on_parent: Wrench<P, P, C, P> = joint.reaction().transform_by(child_in_parent);
-    (tau, on_parent)
+    backward_step_of::<false, P, C>(net, children, s, child_in_parent)
 }
 
-/// [`backward_step`] for a joint with `S = (a, 0)` ([`forward_step_revolute`]): the
-/// torque is `a·n`, without the product of the zero half with the force.
+/// [`backward_step`], its pairing chosen at compile time: `REVOLUTE`
+/// (`S = (a, 0)`, as in [`forward_step_of`]) takes the torque as `a·n`, without the
+/// product of the zero half with the force ([`joint_torque`]).
 #[inline(always)]
-pub(crate) fn backward_step_revolute<P: LinkRole, C: LinkRole>(
+pub(crate) fn backward_step_of<const REVOLUTE: bool, P: LinkRole, C: LinkRole>(
     net: &Wrench<C, C, Net, C>,
     children: &Wrench<C, C, Net, C>,
     s: &Twist<C, C, P, C>,
     child_in_parent: &Pose<C, P>,
 ) -> (f64, Wrench<P, P, C, P>) {
-    debug_assert!(is_revolute(s));
     let joint = joint_wrench::<P, C>(net, children);
-    let tau = revolute_torque(s, &joint);
+    let tau = joint_torque::<REVOLUTE, P, C>(s, &joint);
     let on_parent: Wrench<P, P, C, P> = joint.reaction().transform_by(child_in_parent);
     (tau, on_parent)
 }
 
-/// [`root_joint_torque`] for a joint with `S = (a, 0)`.
+/// F4, the joint torque `Sᵀ·f` of the joint wrench: `Twist::dot`, or `a·n` when
+/// `REVOLUTE` (`S = (a, 0)`, the pairing without the zero half's term).
 #[inline(always)]
-pub(crate) fn root_joint_torque_revolute<P: LinkRole, C: LinkRole>(
-    net: &Wrench<C, C, Net, C>,
-    children: &Wrench<C, C, Net, C>,
-    s: &Twist<C, C, P, C>,
-) -> f64 {
-    debug_assert!(is_revolute(s));
-    revolute_torque(s, &joint_wrench::<P, C>(net, children))
-}
-
-/// F4, `Sᵀ·f = a·n` for `S = (a, 0)`: the pairing without the zero half's term.
-#[inline(always)]
-fn revolute_torque<P: LinkRole, C: LinkRole>(
+fn joint_torque<const REVOLUTE: bool, P: LinkRole, C: LinkRole>(
     s: &Twist<C, C, P, C>,
     joint: &Wrench<C, C, P, C>,
 ) -> f64 {
-    s.as_coords().angular.dot(&joint.as_coords().moment)
+    if REVOLUTE {
+        debug_assert!(is_revolute(s));
+        s.as_coords().angular.dot(&joint.as_coords().moment)
+    } else {
+        s.dot(joint)
+    }
 }
 
-/// [`backward_step`]'s torque alone: what the joint at the root (whose reaction on the
-/// fixed base nothing reads) needs.
+/// [`backward_step_of`]'s torque alone: what the joint at the root (whose reaction on
+/// the fixed base nothing reads) needs.
 #[inline(always)]
-pub(crate) fn root_joint_torque<P: LinkRole, C: LinkRole>(
+pub(crate) fn root_joint_torque<const REVOLUTE: bool, P: LinkRole, C: LinkRole>(
     net: &Wrench<C, C, Net, C>,
     children: &Wrench<C, C, Net, C>,
     s: &Twist<C, C, P, C>,
 ) -> f64 {
-    s.dot(&joint_wrench::<P, C>(net, children))
+    joint_torque::<REVOLUTE, P, C>(s, &joint_wrench::<P, C>(net, children))
 }
 
 /// Newton-Euler of the child: joint wrench + Σ every other wrench on it = net, so the
@@ -481,7 +474,7 @@ mod tests {
             let a_p: LinkAcceleration<ParentLink> = Acceleration::assume_from_raw(motion(&mut rng));
             let (qd, qdd) = (rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
             let (v, a) = forward_step(&x, &v_p, &a_p, &s, qd, qdd);
-            let (v_r, a_r) = forward_step_revolute(&x, &v_p, &a_p, &s, qd, qdd);
+            let (v_r, a_r) = forward_step_of::<true, _, _>(&x, &v_p, &a_p, &s, qd, qdd);
             // `==` on the coordinates: equal to the bit, up to the sign of a zero.
             assert_eq!(v.as_coords(), v_r.as_coords());
             assert_eq!(a.as_coords(), a_r.as_coords());
@@ -495,12 +488,12 @@ mod tests {
             let children: Wrench<ThisLink, ThisLink, Net, ThisLink> =
                 Wrench::assume_from_raw(wrench(&mut rng));
             let (tau, up) = backward_step(&net, &children, &s, &x);
-            let (tau_r, up_r) = backward_step_revolute(&net, &children, &s, &x);
+            let (tau_r, up_r) = backward_step_of::<true, _, _>(&net, &children, &s, &x);
             assert_eq!(tau, tau_r);
             assert_eq!(up.as_coords(), up_r.as_coords());
             assert_eq!(
-                root_joint_torque(&net, &children, &s),
-                root_joint_torque_revolute(&net, &children, &s)
+                root_joint_torque::<false, _, _>(&net, &children, &s),
+                root_joint_torque::<true, _, _>(&net, &children, &s)
             );
         }
     }
