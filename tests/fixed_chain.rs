@@ -311,3 +311,24 @@ fn a_batch_gives_each_state_its_own_torques_to_the_bit() {
         "{e}"
     );
 }
+
+#[test]
+fn a_chain_without_joints_gives_empty_results() {
+    // Only a fixed joint: no degree of freedom, so every result is empty, not a panic.
+    let m = semdyn::formats::urdf::read(
+        r#"<robot name="r"><link name="base"/><link name="tool">
+          <inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+          <joint name="weld" type="fixed"><parent link="base"/><child link="tool"/></joint></robot>"#,
+    )
+    .expect("model");
+    let chain = FixedChain::<0>::new(&m).expect("a chain of no joints");
+    assert_eq!(chain.inverse_dynamics(&[], &[], &[]), Ok([]));
+    assert_eq!(chain.gravity(&[]), Ok([]));
+    assert_eq!(chain.mass_matrix(&[]), Ok([]));
+    assert_eq!(chain.forward_dynamics(&[], &[], &[]), Ok([]));
+    let mut tau = vec![[0.0; 0]; 9];
+    assert_eq!(
+        chain.inverse_dynamics_batch(&[[]; 9], &[[]; 9], &[[]; 9], &mut tau),
+        Ok(())
+    );
+}

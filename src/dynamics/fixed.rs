@@ -309,7 +309,10 @@ impl<const N: usize> FixedChain<N> {
         // (Composites grown beside the forward pass took FD 795 → 730 / 525 → 476 ns,
         // panda7 / youbot5; with the sweep it stays there, 717 / 478, while `M` alone
         // gained 16 %.)
-        let mut sweep = CrbaSweep::new(&self.inertia[N - 1]);
+        let Some(tip) = self.inertia.last() else {
+            return Ok([0.0; N]); // no joint: nothing to accelerate
+        };
+        let mut sweep = CrbaSweep::new(tip);
         let revolute = self.revolute;
         let [bias] = self.rnea_lanes_beside::<1>([&x_cp], [qd], [&[0.0; N]], &self.gravity, |i| {
             if revolute {
@@ -340,7 +343,10 @@ impl<const N: usize> FixedChain<N> {
     /// panda7 / youbot5; the sweep, which overlaps the composites' chain with the
     /// columns', 377 / 252.)
     fn crba(&self, x_cp: &[Pose<ThisLink, ParentLink>; N]) -> [[f64; N]; N] {
-        let mut sweep = CrbaSweep::new(&self.inertia[N - 1]);
+        let Some(tip) = self.inertia.last() else {
+            return [[0.0; N]; N]; // no joint: M is 0 × 0
+        };
+        let mut sweep = CrbaSweep::new(tip);
         if self.revolute {
             for k in (0..N).rev() {
                 sweep.step::<true>(self, x_cp, k);
@@ -516,10 +522,14 @@ impl<const N: usize> FixedChain<N> {
         }
         // Joint 0's reaction on the fixed root is not read: only its torque. (Peeling
         // it measured 2–3 % off the batch and FD, nothing on the single RNEA, and made
-        // `g`'s backward pass slower, which keeps the plain loop.)
-        for l in 0..L {
-            let net = self.inertia[0].newton_euler(&v[l][0], &a[l][0]);
-            tau[l][0] = root_joint_torque::<REVOLUTE, _, _>(&net, &children[l], &self.joints[0].s);
+        // `g`'s backward pass slower, which keeps the plain loop.) A chain of no joints
+        // has no joint 0.
+        if N > 0 {
+            for l in 0..L {
+                let net = self.inertia[0].newton_euler(&v[l][0], &a[l][0]);
+                tau[l][0] =
+                    root_joint_torque::<REVOLUTE, _, _>(&net, &children[l], &self.joints[0].s);
+            }
         }
         tau
     }
