@@ -111,26 +111,29 @@ impl<const N: usize> RawChain<N> {
     /// The chain of `view`'s bodies `1..=N` (a serial chain, as `FixedChain` checks).
     pub fn new(view: &DynamicsView) -> RawChain<N> {
         let b = &view.bodies()[1..=N];
+        let s: [MotionCoords<f64>; N] = core::array::from_fn(|i| {
+            if b[i].kind.is_rotational() {
+                MotionCoords {
+                    angular: b[i].axis.into_inner(),
+                    linear: Vector3::zeros(),
+                }
+            } else {
+                MotionCoords {
+                    angular: Vector3::zeros(),
+                    linear: b[i].axis.into_inner(),
+                }
+            }
+        });
+        // The typed chain's premise, checked on S itself.
+        let revolute = s.iter().all(|s| s.linear == Vector3::zeros());
         RawChain {
             x_tree: core::array::from_fn(|i| *b[i].x_tree.as_coords()),
             axis: core::array::from_fn(|i| b[i].axis),
             rotational: core::array::from_fn(|i| b[i].kind.is_rotational()),
-            s: core::array::from_fn(|i| {
-                if b[i].kind.is_rotational() {
-                    MotionCoords {
-                        angular: b[i].axis.into_inner(),
-                        linear: Vector3::zeros(),
-                    }
-                } else {
-                    MotionCoords {
-                        angular: Vector3::zeros(),
-                        linear: b[i].axis.into_inner(),
-                    }
-                }
-            }),
+            s,
             inertia: core::array::from_fn(|i| *b[i].inertia.as_coords()),
             gravity: view.gravity,
-            revolute: b.iter().all(|b| b.kind.is_rotational()),
+            revolute,
         }
     }
 
@@ -172,16 +175,7 @@ impl<const N: usize> RawChain<N> {
             let v_pc = v_p.transform_inverse(&x_cp[i]);
             let a_pc = a_p.transform_inverse(&x_cp[i]);
             if REVOLUTE {
-                let axis = self.s[i].angular;
-                let w = axis * qd[i];
-                v_p = MotionCoords {
-                    angular: v_pc.angular + w,
-                    linear: v_pc.linear,
-                };
-                a_p = MotionCoords {
-                    angular: a_pc.angular + axis * qdd[i] + v_pc.angular.cross(&w),
-                    linear: a_pc.linear + v_pc.linear.cross(&w),
-                };
+                (v_p, a_p) = v_pc.across_revolute(&a_pc, &self.s[i].angular, qd[i], qdd[i]);
             } else {
                 let vj = self.s[i].scale(qd[i]);
                 let aj = self.s[i].scale(qdd[i]);

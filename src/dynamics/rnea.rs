@@ -101,20 +101,15 @@ pub(crate) fn forward_step_of<const REVOLUTE: bool, P: LinkRole, C: LinkRole>(
         return (v_c, a_c);
     }
     debug_assert!(is_revolute(s));
-    let axis = s.as_coords().angular;
-    let w_joint = axis * qd;
-    let (v, a) = (v_pc.as_coords(), a_pc.as_coords());
     // v_pc.compose(S·q̇) and a_pc.compose_moving(v_pc, S·q̈, S·q̇) with S's linear part
     // zero: the same frames, points and bodies as the general arithmetic's results.
-    let v_c = Twist::assume_from_raw(MotionCoords {
-        angular: v.angular + w_joint,
-        linear: v.linear,
-    });
-    let a_c = Acceleration::assume_from_raw(MotionCoords {
-        angular: a.angular + axis * qdd + v.angular.cross(&w_joint),
-        linear: a.linear + v.linear.cross(&w_joint),
-    });
-    (v_c, a_c)
+    let (v_c, a_c) =
+        v_pc.as_coords()
+            .across_revolute(a_pc.as_coords(), &s.as_coords().angular, qd, qdd);
+    (
+        Twist::assume_from_raw(v_c),
+        Acceleration::assume_from_raw(a_c),
+    )
 }
 
 /// Whether a joint's motion subspace has no linear part (`S = (a, 0)`), the premise of

@@ -126,6 +126,28 @@ impl<T: Real> MotionCoords<T> {
         }
     }
 
+    /// Across a revolute joint with motion subspace `S = (a, 0)` (the axis `a` through
+    /// the child's origin): from the parent's twist `self` and spatial acceleration
+    /// `a_p`, both already carried to the child's origin in its axes, the child's,
+    /// `v = (ω + a·q̇, v)` and `a_c = (α + a·q̈ + ω × a·q̇, a_lin + v × a·q̇)`. These are
+    /// `v + S·q̇` and `a_p + S·q̈ + v ×ₘ S·q̇` without the products of `S`'s zero half
+    /// (the same sums in the same order, so the same numbers up to the sign of a
+    /// zero).
+    #[inline]
+    pub fn across_revolute(&self, a_p: &Self, axis: &Vector3<T>, qd: T, qdd: T) -> (Self, Self) {
+        let w_joint = axis * qd;
+        (
+            MotionCoords {
+                angular: self.angular + w_joint,
+                linear: self.linear,
+            },
+            MotionCoords {
+                angular: a_p.angular + axis * qdd + self.angular.cross(&w_joint),
+                linear: a_p.linear + self.linear.cross(&w_joint),
+            },
+        )
+    }
+
     /// Both parts negated.
     #[inline]
     pub fn neg(&self) -> Self {
