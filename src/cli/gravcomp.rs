@@ -14,7 +14,7 @@ use semdyn::bus::arm::ArmBus;
 use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
 use semdyn::bus::in_process::InProcess;
 use semdyn::control::gravcomp::{
-    GravityCompensation, ModelAngles, RunOptions, RunReport, run_with,
+    GravityCompensation, ModelAngles, RunOptions, RunReport, four_places, run_with,
 };
 use semdyn::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
 use semdyn::sim::esc::sii::youbot::JointFirmware;
@@ -448,9 +448,10 @@ fn torque_error_table(report: &RunReport, plant_g: &[f64; 5]) -> String {
     );
     for (j, g) in plant_g.iter().enumerate() {
         t += &format!(
-            "\n| J{} | {g:.4} | {:.4} |",
+            "\n| J{} | {} | {} |",
             j + 1,
-            report.mean_torque[j] - g
+            four_places(*g),
+            four_places(report.mean_torque[j] - g)
         );
     }
     t

@@ -297,13 +297,13 @@ impl RunReport {
         for j in 0..JOINTS {
             let _ = writeln!(
                 s,
-                "| J{} | {:.5} | {:.5} | {:.4} | {:.4} | {:.4} |",
+                "| J{} | {:.5} | {:.5} | {} | {} | {} |",
                 j + 1,
                 self.start[j],
                 self.end[j],
-                self.max_drift[j] * 1e3,
-                self.mean_torque[j],
-                self.max_torque[j]
+                four_places(self.max_drift[j] * 1e3),
+                four_places(self.mean_torque[j]),
+                four_places(self.max_torque[j])
             );
         }
         let us = |d: Duration| d.as_secs_f64() * 1e6;
@@ -318,5 +318,36 @@ impl RunReport {
             us(self.cycle[2]),
         );
         s
+    }
+}
+
+/// `x` to four decimals, as the reports write torques and drifts: a value that rounds
+/// to zero is written `0.0000` whatever its sign (a mean torque of −1e-17 is rounding,
+/// not a direction), so a report does not change with the sign of a rounding error.
+///
+/// ```
+/// use semdyn::control::gravcomp::four_places;
+/// assert_eq!(four_places(-3e-17), "0.0000");
+/// assert_eq!(four_places(-4.37021), "-4.3702");
+/// ```
+pub fn four_places(x: f64) -> String {
+    let s = format!("{x:.4}");
+    if s == "-0.0000" {
+        "0.0000".to_string()
+    } else {
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::four_places;
+
+    #[test]
+    fn a_value_that_rounds_to_zero_is_written_without_a_sign() {
+        assert_eq!(four_places(-1e-17), "0.0000");
+        assert_eq!(four_places(1e-17), "0.0000");
+        assert_eq!(four_places(-0.00006), "-0.0001");
+        assert_eq!(four_places(-4.37021), "-4.3702");
     }
 }

@@ -4,31 +4,32 @@
 //! | line | typed operation | rules |
 //! |---|---|---|
 //! | `Xup_i = (Xtree · Xj(q))⁻¹` | `Pose` compose and inverse | X2 |
-//! | `I^c_λ += Xupᵀ·I^c_i·Xup` | `Inertia::transform_by`, `lump_into` with the frozen-subtree [`Rigid`] proof, `+` ([`lump`]) | I2 |
+//! | `I^c_λ += Xupᵀ·I^c_i·Xup` | `Inertia::transform_by`, `lump_into` with the frozen-subtree [`Rigid`] proof, `+` ([`lump`](crate::model::merge::lump)) | I2 |
 //! | `F = I^c_i·S_i` | `Inertia::newton_euler_at_rest` of the composite for a unit `q̈_i` from rest (the parent held: `rebase_rigid`) | I1, T6 |
-//! | `H_ii = S_iᵀ·F` | `Twist::dot` ([`backward_step`] of the RNEA) | F4 |
+//! | `H_ii = S_iᵀ·F` | `Twist::dot` ([`backward_step`](super::rnea::backward_step) of the RNEA) | F4 |
 //! | `F ← Xupᵀ·F`, `H_ji = S_jᵀ·F` | the child's wrench passed on by a body at rest (`passed_on`), `transform_by`, `dot` (`carry_up`) | F5, F3, F4 |
 //!
 //! Column `i` of `M(q)` is the joint force for `q̈ = e_i` from rest, gravity off. In
 //! that motion every joint inside the subtree rooted at body `i` has zero rate and
 //! zero acceleration, so the subtree moves as one rigid body with body `i`: its
 //! inertia is the composite `I^c_i`, and each child is lumped into its parent exactly
-//! like a fixed joint of the merge ([`lump`]). That premise is the one physical
+//! like a fixed joint of the merge ([`lump`](crate::model::merge::lump)). That premise is the one physical
 //! assertion of the algorithm, made once in `frozen_subtree_rigidity`. Outside the
 //! subtree every body is at rest and unaccelerated, so the wrench a joint `j` above `i`
 //! transmits is the one of joint `i` carried up the path: the RNEA's
-//! [`backward_step`] on bodies whose own Newton-Euler resultant is zero.
+//! [`backward_step`](super::rnea::backward_step) on bodies whose own Newton-Euler resultant is zero.
 //!
 //! The joint-kinematics helpers and the role relabels below are shared with
 //! [`aba`](super::aba) (crate-internal).
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Vector3};
 
 use super::joints::{ChildLink, JointTwist, LinkAcceleration, joints, relabel};
-use super::rnea::{backward_step, backward_step_of, is_revolute, joint_acceleration};
+use super::rnea::{axis_dot, backward_step_of, is_revolute, joint_acceleration};
 use crate::model::DynamicsView;
-use crate::model::merge::lump;
+use crate::model::merge::lump_sparse;
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
+use crate::semantics::coords::DENSE;
 use crate::semantics::{ForceCoords, Net, Pose, Rigid, World, Wrench};
 
 #[allow(unsafe_code)]
@@ -76,15 +77,15 @@ pub fn mass_matrix(view: &DynamicsView, q: &[f64]) -> DMatrix<f64> {
         if p == 0 {
             continue; // the fixed root has no column
         }
-        composite[p] = grow_composite(&composite[p], &composite[i], &x_cp[i]);
+        composite[p] = grow_composite::<DENSE, DENSE>(&composite[p], &composite[i], &x_cp[i]);
     }
     let mut m = DMatrix::zeros(n - 1, n - 1);
     for i in 1..n {
-        let (h_ii, mut up) = column_head::<false>(&composite[i], &s[i], &x_cp[i]);
+        let (h_ii, mut up) = column_head::<false, DENSE, DENSE>(&composite[i], &s[i], &x_cp[i]);
         m[(i - 1, i - 1)] = h_ii;
         let mut j = parent(i);
         while j != 0 {
-            let (h_ji, next) = carry_up::<false>(&up, &s[j], &x_cp[j]);
+            let (h_ji, next) = carry_up::<false, DENSE, DENSE>(&up, &s[j], &x_cp[j]);
             m[(i - 1, j - 1)] = h_ji;
             m[(j - 1, i - 1)] = h_ji;
             up = next;
@@ -106,14 +107,16 @@ fn parent_held() -> Rigid<ParentLink, World> {
 pub(crate) type Reaction = Wrench<ParentLink, ParentLink, ThisLink, ParentLink>;
 
 /// A parent's composite grown by one child's (the child with its subtree): moved to
-/// the parent by the child's pose and lumped with the frozen-subtree proof.
+/// the parent by the child's pose and lumped with the frozen-subtree proof. `(RA, A)`
+/// are the known zeros of the pose's rotation (as for every step below; [`DENSE`]:
+/// none), whose products the fixed-size chain skips.
 #[inline]
-pub(crate) fn grow_composite(
+pub(crate) fn grow_composite<const RA: usize, const A: usize>(
     parent: &LinkInertia,
     child: &LinkInertia,
     child_in_parent: &Pose<ThisLink, ParentLink>,
 ) -> LinkInertia {
-    let grown = lump(
+    let grown = lump_sparse::<RA, A, _, _>(
         &relabel(parent),
         child,
         child_in_parent,
@@ -129,7 +132,7 @@ pub(crate) fn grow_composite(
 /// of the zero half; the results are the general arithmetic's (up to the sign of a
 /// zero).
 #[inline]
-pub(crate) fn column_head<const REVOLUTE: bool>(
+pub(crate) fn column_head<const REVOLUTE: bool, const RA: usize, const A: usize>(
     composite: &LinkInertia,
     s: &JointTwist,
     child_in_parent: &Pose<ThisLink, ParentLink>,
@@ -138,24 +141,32 @@ pub(crate) fn column_head<const REVOLUTE: bool>(
         debug_assert!(is_revolute(s));
         // From rest, with the parent held, as below: I·S about the link origin.
         let (i, axis) = (composite.as_coords(), s.as_coords().angular);
-        let f: Wrench<ThisLink, ThisLink, Net, ThisLink> = Wrench::assume_from_raw(ForceCoords {
-            moment: i.rotational * axis,
-            force: -i.first_moment.cross(&axis),
-        });
-        return backward_step_of::<true, _, _>(&f, &Wrench::zero(), s, child_in_parent);
+        let (moment, force) = if RA == DENSE {
+            (i.rotational * axis, -i.first_moment.cross(&axis))
+        } else {
+            // About ±e_A ([`axis_dot`]): I_o's column A, and h × a's two terms in a_A.
+            let (h, b, c) = (&i.first_moment, (A + 1) % 3, (A + 2) % 3);
+            let mut h_cross_a = Vector3::zeros();
+            h_cross_a[b] = h[c] * axis[A];
+            h_cross_a[c] = -(h[b] * axis[A]);
+            (i.rotational.column(A) * axis[A], -h_cross_a)
+        };
+        let f: Wrench<ThisLink, ThisLink, Net, ThisLink> =
+            Wrench::assume_from_raw(ForceCoords { moment, force });
+        return backward_step_of::<true, RA, A, _, _>(&f, &Wrench::zero(), s, child_in_parent);
     }
     // From rest, with the parent held: the composite's acceleration relative to the
     // world is its joint's, S·1, and its resultant I·S.
     let a: LinkAcceleration<ThisLink> = joint_acceleration(s, 1.0).rebase_rigid(&parent_held());
     let f: Wrench<ThisLink, ThisLink, Net, ThisLink> = composite.newton_euler_at_rest(&a);
-    backward_step(&f, &Wrench::zero(), s, child_in_parent)
+    backward_step_of::<false, RA, A, _, _>(&f, &Wrench::zero(), s, child_in_parent)
 }
 
 /// An entry above the diagonal, `H_ji`, at an ancestor `j` of the column's body, and
 /// the reaction `j` passes on: body `j` is at rest and unaccelerated, so its resultant
 /// is zero and the only other wrench on it is the reaction carried up from below.
 #[inline]
-pub(crate) fn carry_up<const REVOLUTE: bool>(
+pub(crate) fn carry_up<const REVOLUTE: bool, const RA: usize, const A: usize>(
     up: &Reaction,
     s: &JointTwist,
     child_in_parent: &Pose<ThisLink, ParentLink>,
@@ -167,8 +178,8 @@ pub(crate) fn carry_up<const REVOLUTE: bool>(
     // subtraction from zero and double negation.
     let from_child: Wrench<ThisLink, ThisLink, ChildLink, ThisLink> = relabel(up);
     (
-        ancestor_entry::<REVOLUTE>(up, s),
-        passed_on(&from_child).transform_by(child_in_parent),
+        ancestor_entry::<REVOLUTE, RA, A>(up, s),
+        passed_on(&from_child).transform_by_sparse::<RA, A, _, _>(child_in_parent),
     )
 }
 
@@ -176,11 +187,14 @@ pub(crate) fn carry_up<const REVOLUTE: bool>(
 /// (whose reaction on the fixed root nothing reads) needs. `REVOLUTE` (`S = (a, 0)`)
 /// pairs only the moment, `−a·n`.
 #[inline]
-pub(crate) fn ancestor_entry<const REVOLUTE: bool>(up: &Reaction, s: &JointTwist) -> f64 {
+pub(crate) fn ancestor_entry<const REVOLUTE: bool, const RA: usize, const A: usize>(
+    up: &Reaction,
+    s: &JointTwist,
+) -> f64 {
     let from_child: Wrench<ThisLink, ThisLink, ChildLink, ThisLink> = relabel(up);
     if REVOLUTE {
         debug_assert!(is_revolute(s));
-        -s.as_coords().angular.dot(&from_child.as_coords().moment)
+        -axis_dot::<RA, A>(&s.as_coords().angular, &from_child.as_coords().moment)
     } else {
         -s.dot(&from_child)
     }

@@ -16,7 +16,16 @@
 //! as on both shipped arms) the RNEA and the CRBA take the same steps' revolute
 //! arithmetic, which skips the products of that zero half (`forward_step_of`,
 //! `column_head`; RNEA 326 → 300 / 244 → 224 ns, batch 281 → 257 / 197 → 185,
-//! `M` 370 → 344 / 248 → 230, panda7 / youbot5). `M(q)` is
+//! `M` 370 → 344 / 248 → 230, panda7 / youbot5). The CRBA's steps also skip the
+//! products of each joint rotation's known zeros: about the coordinate axis `e_a`,
+//! below a tree rotation that maps `e_a` to `±e_ra` exactly (quarter turns, which
+//! the dynamics view stores exactly,
+//! [`snap_quarter_turns`](crate::model::rotation::snap_quarter_turns)), the rotation
+//! is zero along row `ra` and column `a` but where they cross, at every `q`. Each
+//! sweep step is compiled for its joint's `(ra, a)`, one jump per joint
+//! ([`coords::known_zero`](crate::semantics::coords::known_zero); a composite's
+//! rotation in 40 flops instead of 90, a wrench's in 14 instead of 30, the axis
+//! products in one term: `M` 344 → 288 / 230 → 204). `M(q)` is
 //! the runtime CRBA's steps on arrays ([`crba`](super::crba)'s `grow_composite`,
 //! `column_head`, `carry_up`); `g(q)` is the RNEA at rest ([`forward_step_at_rest`]:
 //! no twist, so no velocity products); forward dynamics is `M(q)` and the RNEA's bias
@@ -64,6 +73,8 @@ use super::rnea::{
 };
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
 use crate::model::{BodyId, DynamicsView, Model};
+use crate::semantics::coords::DENSE;
+use crate::semantics::trig::sin_cos_each;
 use crate::semantics::{Net, Pose, Wrench};
 
 /// Why a [`DynamicsView`] is not a `FixedChain<N>` (or a typed chain of a known
@@ -183,6 +194,9 @@ pub struct FixedChain<const N: usize> {
     /// Every joint's motion subspace has no linear part (`S = (a, 0)`, revolute
     /// joints about axes through the child origins): the RNEA takes the revolute steps.
     revolute: bool,
+    /// The known zeros of each joint's rotation at every `q`, `(RA, A)` of the sparse
+    /// kernels ([`TypedJoint::rotation_zeros`]): the CRBA skips their products.
+    zeros: [(usize, usize); N],
 }
 
 impl<const N: usize> FixedChain<N> {
@@ -208,6 +222,7 @@ impl<const N: usize> FixedChain<N> {
         let joints: [ChainJoint; N] = core::array::from_fn(|i| ChainJoint::of_body(&bodies[i]));
         FixedChain {
             revolute: joints.iter().all(|j| is_revolute(&j.s)),
+            zeros: core::array::from_fn(|i| joints[i].rotation_zeros()),
             joints,
             inertia: core::array::from_fn(|i| link_inertia::<ThisLink>(&bodies[i])),
             gravity: view.gravity,
@@ -287,7 +302,7 @@ impl<const N: usize> FixedChain<N> {
     /// independent chains overlap.
     pub fn mass_matrix(&self, q: &[f64; N]) -> Result<[[f64; N]; N], StateError> {
         check_state(N, &[q])?;
-        Ok(self.crba(&self.poses(q)))
+        Ok(self.crba(q))
     }
 
     /// Forward dynamics `q̈ = M(q)⁻¹·(τ − C(q, q̇)·q̇ − g(q))`: `M` by the CRBA, the
@@ -316,9 +331,9 @@ impl<const N: usize> FixedChain<N> {
         let revolute = self.revolute;
         let [bias] = self.rnea_lanes_beside::<1>([&x_cp], [qd], [&[0.0; N]], &self.gravity, |i| {
             if revolute {
-                sweep.step::<true>(self, &x_cp, N - 1 - i);
+                sweep.step::<true>(self, &x_cp[N - 1 - i], N - 1 - i);
             } else {
-                sweep.step::<false>(self, &x_cp, N - 1 - i);
+                sweep.step::<false>(self, &x_cp[N - 1 - i], N - 1 - i);
             }
         });
         let rhs = core::array::from_fn(|i| tau[i] - bias[i]);
@@ -335,25 +350,34 @@ impl<const N: usize> FixedChain<N> {
     /// Every joint's child pose in its parent at `q`.
     #[inline]
     fn poses(&self, q: &[f64; N]) -> [Pose<ThisLink, ParentLink>; N] {
-        core::array::from_fn(|i| self.joints[i].child_in_parent(q[i]))
+        // Filled in place: built by `core::array::from_fn` the array was copied once
+        // more through `memcpy` (7 % of `M`'s samples; M 285 → 266 / 205 → 173 ns,
+        // panda7 / youbot5). It starts as the chain at its zero, every entry
+        // overwritten.
+        let mut x_cp = core::array::from_fn(|i| self.joints[i].child_at_zero());
+        for (i, x) in x_cp.iter_mut().enumerate() {
+            *x = self.joints[i].child_in_parent(q[i]);
+        }
+        x_cp
     }
 
     /// The CRBA on the chain, one [`CrbaSweep`] step per joint from the tip in. (All
     /// composites first, then each column from its head up, measured 447 / 288 ns on
     /// panda7 / youbot5; the sweep, which overlaps the composites' chain with the
     /// columns', 377 / 252.)
-    fn crba(&self, x_cp: &[Pose<ThisLink, ParentLink>; N]) -> [[f64; N]; N] {
+    fn crba(&self, q: &[f64; N]) -> [[f64; N]; N] {
         let Some(tip) = self.inertia.last() else {
             return [[0.0; N]; N]; // no joint: M is 0 × 0
         };
+        let x_cp = self.poses(q);
         let mut sweep = CrbaSweep::new(tip);
         if self.revolute {
             for k in (0..N).rev() {
-                sweep.step::<true>(self, x_cp, k);
+                sweep.step::<true>(self, &x_cp[k], k);
             }
         } else {
             for k in (0..N).rev() {
-                sweep.step::<false>(self, x_cp, k);
+                sweep.step::<false>(self, &x_cp[k], k);
             }
         }
         sweep.m
@@ -419,8 +443,9 @@ impl<const N: usize> FixedChain<N> {
         let mut x_cp: [[Pose<ThisLink, ParentLink>; N]; LANES] = [self.poses(&[0.0; N]); LANES];
         for k in (0..full).step_by(LANES) {
             for (l, x_l) in x_cp.iter_mut().enumerate() {
+                let (sin, cos) = sin_cos_each(&q[k + l]);
                 for (i, x) in x_l.iter_mut().enumerate() {
-                    *x = self.joints[i].child_in_parent(q[k + l][i]);
+                    *x = self.joints[i].child_in_parent_sin_cos(q[k + l][i], sin[i], cos[i]);
                 }
             }
             let lanes = self.rnea_lanes::<LANES>(
@@ -509,7 +534,7 @@ impl<const N: usize> FixedChain<N> {
         for i in (1..N).rev() {
             for l in 0..L {
                 let net = self.inertia[i].newton_euler(&v[l][i], &a[l][i]);
-                let (t, on_parent) = backward_step_of::<REVOLUTE, _, _>(
+                let (t, on_parent) = backward_step_of::<REVOLUTE, DENSE, DENSE, _, _>(
                     &net,
                     &children[l],
                     &self.joints[i].s,
@@ -574,31 +599,56 @@ impl<const N: usize> CrbaSweep<N> {
     }
 
     /// The step at joint `k`; the steps run `k = N − 1` down to 0.
-    #[inline(always)]
     /// `REVOLUTE` takes the steps for `S = (a, 0)` ([`FixedChain`]'s flag), whose
     /// results are the general steps'.
+    #[inline(always)]
     fn step<const REVOLUTE: bool>(
         &mut self,
         chain: &FixedChain<N>,
-        x_cp: &[Pose<ThisLink, ParentLink>; N],
+        x: &Pose<ThisLink, ParentLink>,
         k: usize,
     ) {
-        let (s, x) = (&chain.joints[k].s, &x_cp[k]);
+        // One jump per joint to the step compiled for its rotation's known zeros: the
+        // inertia rotation in 40 flops instead of 90, each wrench rotation in 14
+        // instead of 30.
+        match chain.zeros[k] {
+            (0, 0) => self.step_of::<REVOLUTE, 0, 0>(chain, x, k),
+            (0, 1) => self.step_of::<REVOLUTE, 0, 1>(chain, x, k),
+            (0, 2) => self.step_of::<REVOLUTE, 0, 2>(chain, x, k),
+            (1, 0) => self.step_of::<REVOLUTE, 1, 0>(chain, x, k),
+            (1, 1) => self.step_of::<REVOLUTE, 1, 1>(chain, x, k),
+            (1, 2) => self.step_of::<REVOLUTE, 1, 2>(chain, x, k),
+            (2, 0) => self.step_of::<REVOLUTE, 2, 0>(chain, x, k),
+            (2, 1) => self.step_of::<REVOLUTE, 2, 1>(chain, x, k),
+            (2, 2) => self.step_of::<REVOLUTE, 2, 2>(chain, x, k),
+            _ => self.step_of::<REVOLUTE, DENSE, DENSE>(chain, x, k),
+        }
+    }
+
+    /// [`step`](Self::step) for a joint whose rotation has the known zeros `(RA, A)`.
+    #[inline]
+    fn step_of<const REVOLUTE: bool, const RA: usize, const A: usize>(
+        &mut self,
+        chain: &FixedChain<N>,
+        x: &Pose<ThisLink, ParentLink>,
+        k: usize,
+    ) {
+        let s = &chain.joints[k].s;
         for i in k + 1..N {
             let h_ki = if k == 0 {
                 // Joint 0's reaction on the fixed root is not an entry: only its torque.
-                ancestor_entry::<REVOLUTE>(&self.up[i], s)
+                ancestor_entry::<REVOLUTE, RA, A>(&self.up[i], s)
             } else {
-                let (h_ki, next) = carry_up::<REVOLUTE>(&self.up[i], s, x);
+                let (h_ki, next) = carry_up::<REVOLUTE, RA, A>(&self.up[i], s, x);
                 self.up[i] = next;
                 h_ki
             };
             self.m[i][k] = h_ki;
             self.m[k][i] = h_ki;
         }
-        (self.m[k][k], self.up[k]) = column_head::<REVOLUTE>(&self.composite, s, x);
+        (self.m[k][k], self.up[k]) = column_head::<REVOLUTE, RA, A>(&self.composite, s, x);
         if k > 0 {
-            self.composite = grow_composite(&chain.inertia[k - 1], &self.composite, x);
+            self.composite = grow_composite::<RA, A>(&chain.inertia[k - 1], &self.composite, x);
         }
     }
 }

@@ -12,6 +12,8 @@ use crate::model::merge::LinkRole;
 use crate::model::merge::MergedBody;
 use crate::model::roles::{ParentLink, ThisLink};
 use crate::model::{DynamicsView, JointKind};
+use crate::semantics::coords::{DENSE, has_known_zeros};
+use crate::semantics::trig::sin_cos_f64;
 use crate::semantics::{
     Acceleration, Frame, Inertia, MotionCoords, Pose, PoseCoords, Twist, World, Wrench,
 };
@@ -56,10 +58,30 @@ pub(crate) fn child_in_parent<Z: Frame, P: LinkRole, C: LinkRole>(
     axis: &Unit<Vector3<f64>>,
     q: f64,
 ) -> Pose<C, P> {
+    let (sin, cos) = if kind.is_rotational() {
+        sin_cos_f64(q)
+    } else {
+        (0.0, 1.0) // not read
+    };
+    child_in_parent_sin_cos(x_tree, kind, axis, q, sin, cos)
+}
+
+/// [`child_in_parent`] with `sin q` and `cos q` given (a chain computes every joint's
+/// at once, [`sin_cos_each`](crate::semantics::trig::sin_cos_each)); a prismatic
+/// joint reads only `q`.
+#[inline]
+pub(crate) fn child_in_parent_sin_cos<Z: Frame, P: LinkRole, C: LinkRole>(
+    x_tree: &Pose<Z, P>,
+    kind: JointKind,
+    axis: &Unit<Vector3<f64>>,
+    q: f64,
+    sin: f64,
+    cos: f64,
+) -> Pose<C, P> {
     if kind.is_rotational() {
         // X_tree · Rot(axis, q), C's pose in P: `x_tree.compose(&Xj)` with Xj the pose
         // of C in Z, by the kernel that skips Rodrigues' formula for a coordinate axis.
-        return Pose::assume_from_raw(x_tree.as_coords().then_rotate_about(axis, q));
+        return Pose::assume_from_raw(x_tree.as_coords().then_rotate_about_sin_cos(axis, sin, cos));
     }
     let motion: Pose<C, Z> = Pose::assume_from_raw(PoseCoords {
         rotation: Rotation3::identity(),
@@ -93,10 +115,49 @@ impl<Z: Frame, P: LinkRole, C: LinkRole> TypedJoint<Z, P, C> {
         }
     }
 
+    /// The known zeros every [`child_in_parent`](Self::child_in_parent) rotation has,
+    /// as the `(RA, A)` of the sparse kernels
+    /// ([`known_zero`](crate::semantics::coords::known_zero)), or `(DENSE, DENSE)`.
+    /// About the coordinate axis `±e_a` the rotation is `R_tree·Rot(e_a, q)`, built
+    /// with column `a` kept and the other two mixed: when `R_tree` has the zeros of
+    /// some `(ra, a)` exactly, so has the rotation at every `q`. A prismatic joint's
+    /// rotation is `R_tree` itself.
+    pub(crate) fn rotation_zeros(&self) -> (usize, usize) {
+        let r = &self.zero.as_coords().rotation;
+        let axes: Vec<usize> = if self.kind.is_rotational() {
+            // The axis `then_rotate_about` takes as a coordinate axis: exactly ±e_a.
+            let a = self.axis.as_ref();
+            (0..3)
+                .filter(|&k| a[k].abs() == 1.0 && (0..3).all(|j| j == k || a[j] == 0.0))
+                .collect()
+        } else {
+            (0..3).collect()
+        };
+        axes.into_iter()
+            .flat_map(|a| (0..3).map(move |ra| (ra, a)))
+            .find(|&(ra, a)| has_known_zeros(r, ra, a))
+            .unwrap_or((DENSE, DENSE))
+    }
+
+    /// The child's pose in the parent at `q = 0`: the joint's zero, which is where the
+    /// child frame is at `q = 0` (what [`child_in_parent`](Self::child_in_parent)
+    /// gives at 0, without its arithmetic).
+    #[inline]
+    pub(crate) fn child_at_zero(&self) -> Pose<C, P> {
+        relabel_pose(&self.zero)
+    }
+
     /// The child's pose in the parent at joint value `q` ([`child_in_parent`]).
     #[inline]
     pub(crate) fn child_in_parent(&self, q: f64) -> Pose<C, P> {
         child_in_parent(&self.zero, self.kind, &self.axis, q)
+    }
+
+    /// [`child_in_parent`](Self::child_in_parent) with `sin q` and `cos q` given
+    /// ([`child_in_parent_sin_cos`]).
+    #[inline]
+    pub(crate) fn child_in_parent_sin_cos(&self, q: f64, sin: f64, cos: f64) -> Pose<C, P> {
+        child_in_parent_sin_cos(&self.zero, self.kind, &self.axis, q, sin, cos)
     }
 }
 

@@ -26,6 +26,7 @@ use super::joints::{JointTwist, LinkAcceleration, LinkTwist, at_rest, joints, re
 use crate::model::merge::LinkRole;
 use crate::model::roles::{ParentLink, SourceLink, ThisLink};
 use crate::model::{DynamicsView, Model};
+use crate::semantics::coords::DENSE;
 use crate::semantics::{
     Acceleration, ForceCoords, Inertia, MotionCoords, Net, Pose, Rigid, Twist, World, Wrench,
 };
@@ -150,37 +151,62 @@ pub fn backward_step<P: LinkRole, C: LinkRole>(
     s: &Twist<C, C, P, C>,
     child_in_parent: &Pose<C, P>,
 ) -> (f64, Wrench<P, P, C, P>) {
-    backward_step_of::<false, P, C>(net, children, s, child_in_parent)
+    backward_step_of::<false, DENSE, DENSE, P, C>(net, children, s, child_in_parent)
 }
 
 /// [`backward_step`], its pairing chosen at compile time: `REVOLUTE`
 /// (`S = (a, 0)`, as in [`forward_step_of`]) takes the torque as `a·n`, without the
-/// product of the zero half with the force ([`joint_torque`]).
+/// product of the zero half with the force ([`joint_torque`]). `(RA, A)` are the
+/// known zeros of the pose's rotation ([`Wrench::transform_by_sparse`]; [`DENSE`]:
+/// none).
 #[inline(always)]
-pub(crate) fn backward_step_of<const REVOLUTE: bool, P: LinkRole, C: LinkRole>(
+pub(crate) fn backward_step_of<
+    const REVOLUTE: bool,
+    const RA: usize,
+    const A: usize,
+    P: LinkRole,
+    C: LinkRole,
+>(
     net: &Wrench<C, C, Net, C>,
     children: &Wrench<C, C, Net, C>,
     s: &Twist<C, C, P, C>,
     child_in_parent: &Pose<C, P>,
 ) -> (f64, Wrench<P, P, C, P>) {
     let joint = joint_wrench::<P, C>(net, children);
-    let tau = joint_torque::<REVOLUTE, P, C>(s, &joint);
-    let on_parent: Wrench<P, P, C, P> = joint.reaction().transform_by(child_in_parent);
+    let tau = joint_torque::<REVOLUTE, RA, A, P, C>(s, &joint);
+    let on_parent: Wrench<P, P, C, P> = joint
+        .reaction()
+        .transform_by_sparse::<RA, A, _, _>(child_in_parent);
     (tau, on_parent)
 }
 
 /// F4, the joint torque `Sᵀ·f` of the joint wrench: `Twist::dot`, or `a·n` when
 /// `REVOLUTE` (`S = (a, 0)`, the pairing without the zero half's term).
 #[inline(always)]
-fn joint_torque<const REVOLUTE: bool, P: LinkRole, C: LinkRole>(
+fn joint_torque<const REVOLUTE: bool, const RA: usize, const A: usize, P: LinkRole, C: LinkRole>(
     s: &Twist<C, C, P, C>,
     joint: &Wrench<C, C, P, C>,
 ) -> f64 {
     if REVOLUTE {
         debug_assert!(is_revolute(s));
-        s.as_coords().angular.dot(&joint.as_coords().moment)
+        axis_dot::<RA, A>(&s.as_coords().angular, &joint.as_coords().moment)
     } else {
         s.dot(joint)
+    }
+}
+
+/// `a·n`, a revolute joint's pairing of its axis with a moment. A revolute joint whose
+/// rotation has the known zeros `(RA, A)` turns about `±e_A`
+/// ([`TypedJoint::rotation_zeros`](super::joints::TypedJoint::rotation_zeros) takes
+/// `A` from the axis), so the pairing is `a_A·n_A`: the full dot product's value (its
+/// other terms are exact zeros) up to the sign of a zero.
+#[inline(always)]
+pub(crate) fn axis_dot<const RA: usize, const A: usize>(a: &Vector3<f64>, n: &Vector3<f64>) -> f64 {
+    if RA == DENSE {
+        a.dot(n)
+    } else {
+        debug_assert!((0..3).all(|k| k == A || a[k] == 0.0));
+        a[A] * n[A]
     }
 }
 
@@ -192,7 +218,7 @@ pub(crate) fn root_joint_torque<const REVOLUTE: bool, P: LinkRole, C: LinkRole>(
     children: &Wrench<C, C, Net, C>,
     s: &Twist<C, C, P, C>,
 ) -> f64 {
-    joint_torque::<REVOLUTE, P, C>(s, &joint_wrench::<P, C>(net, children))
+    joint_torque::<REVOLUTE, DENSE, DENSE, P, C>(s, &joint_wrench::<P, C>(net, children))
 }
 
 /// Newton-Euler of the child: joint wrench + Σ every other wrench on it = net, so the
@@ -483,7 +509,8 @@ mod tests {
             let children: Wrench<ThisLink, ThisLink, Net, ThisLink> =
                 Wrench::assume_from_raw(wrench(&mut rng));
             let (tau, up) = backward_step(&net, &children, &s, &x);
-            let (tau_r, up_r) = backward_step_of::<true, _, _>(&net, &children, &s, &x);
+            let (tau_r, up_r) =
+                backward_step_of::<true, DENSE, DENSE, _, _>(&net, &children, &s, &x);
             assert_eq!(tau, tau_r);
             assert_eq!(up.as_coords(), up_r.as_coords());
             assert_eq!(

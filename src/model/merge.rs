@@ -13,6 +13,7 @@ use super::joint::{JointId, JointKind, LinkId};
 use super::roles::AttachedFrame;
 use super::roles::{JointOrigin, LinkInertia, MergedLink, SourceLink, ThisLink};
 use super::tree::{Model, NamedFrame};
+use crate::semantics::coords::DENSE;
 use crate::semantics::{Basis, Body, Frame, Inertia, Point, Pose, PoseCoords, Rigid};
 
 /// Index of a body in a [`DynamicsView`] (0 is the fixed root body).
@@ -34,7 +35,10 @@ pub struct MergedBody {
     pub kind: JointKind,
     /// The unit joint axis in the body frame.
     pub axis: Unit<Vector3<f64>>,
-    /// The body frame in the parent body's frame at `q = 0`.
+    /// The body frame in the parent body's frame at `q = 0`. A rotation within
+    /// rounding of quarter turns is stored as the exact signed permutation
+    /// ([`snap_quarter_turns`](super::rotation::snap_quarter_turns)), so the zeros of
+    /// every joint's rotation are exact zeros.
     pub x_tree: JointOrigin,
     /// The body's inertia about its origin in its axes, merged links included.
     pub inertia: LinkInertia,
@@ -99,7 +103,7 @@ impl DynamicsView {
                     joint: Some(joint.child - 1),
                     kind: joint.kind,
                     axis: joint.axis,
-                    x_tree: relabel(&in_body),
+                    x_tree: relabel(&snapped(&in_body)),
                     inertia: child.inertial.effective(),
                     links: vec![joint.child],
                 });
@@ -162,8 +166,28 @@ pub fn lump<P: LinkRole, C: LinkRole>(
     child_in_parent: &Pose<C, P>,
     rigid: Rigid<C, P>,
 ) -> Inertia<P, P, P> {
-    let moved: Inertia<C, P, P> = child.transform_by(child_in_parent);
+    lump_sparse::<DENSE, DENSE, P, C>(parent, child, child_in_parent, rigid)
+}
+
+/// [`lump`] by a pose whose rotation has the known zeros of `(RA, A)`
+/// ([`Inertia::transform_by_sparse`]): the same inertia up to the sign of a zero.
+#[inline(always)]
+pub(crate) fn lump_sparse<const RA: usize, const A: usize, P: LinkRole, C: LinkRole>(
+    parent: &Inertia<P, P, P>,
+    child: &Inertia<C, C, C>,
+    child_in_parent: &Pose<C, P>,
+    rigid: Rigid<C, P>,
+) -> Inertia<P, P, P> {
+    let moved: Inertia<C, P, P> = child.transform_by_sparse::<RA, A, _, _>(child_in_parent);
     *parent + moved.lump_into(&rigid)
+}
+
+/// A pose with its rotation snapped to exact quarter turns when within rounding of them.
+fn snapped<A: Frame, B: Frame>(x: &Pose<A, B>) -> Pose<A, B> {
+    Pose::assume_from_raw(PoseCoords {
+        rotation: super::rotation::snap_quarter_turns(&x.as_coords().rotation),
+        translation: x.as_coords().translation,
+    })
 }
 
 /// A marker playing a whole link: body, point, basis and a frame made of itself.

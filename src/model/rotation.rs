@@ -24,6 +24,50 @@ pub fn from_rpy(rpy: [f64; 3]) -> Rotation3<f64> {
     rot_z(rpy[2]) * rot_y(rpy[1]) * rot_x(rpy[0])
 }
 
+/// `r` as the exact signed permutation it is within rounding of, or `r` unchanged.
+///
+/// A rotation written as quarter turns (rpy `1.5707963267948966`, `${pi/2}`) comes out
+/// of the trigonometry with `cos(π/2)` = 6.1e-17 and products of such terms where the
+/// intended matrix has zeros, and 1 − 1e-32 where it has ones. When every entry is
+/// within 4ε of 0 or ±1 (and the result is a proper rotation) those are set exact:
+/// a change far below what the file's angles resolve, which makes the zeros exact for
+/// the kernels that skip their products
+/// ([`InertiaCoords::rotate_sparse`](crate::semantics::InertiaCoords::rotate_sparse)).
+/// Any other rotation, even 1e-12 from a quarter turn, is kept as written.
+///
+/// ```
+/// use semdyn::model::rotation::{from_rpy, snap_quarter_turns};
+/// let r = from_rpy([-std::f64::consts::FRAC_PI_2, 0.0, std::f64::consts::PI]);
+/// assert!(r.matrix()[(1, 1)] != 0.0); // cos(π/2) times cos(π): about 6e-17
+/// let exact = snap_quarter_turns(&r);
+/// assert_eq!(exact.matrix().as_slice(), &[-1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, -1.0, 0.0]);
+/// let tilted = from_rpy([1e-12, 0.0, 0.0]);
+/// assert_eq!(snap_quarter_turns(&tilted), tilted);
+/// ```
+pub fn snap_quarter_turns(r: &Rotation3<f64>) -> Rotation3<f64> {
+    const TOLERANCE: f64 = 4.0 * f64::EPSILON;
+    let m = r.matrix();
+    let snapped = m.map(|x| {
+        if x.abs() <= TOLERANCE {
+            0.0
+        } else if (x.abs() - 1.0).abs() <= TOLERANCE {
+            x.signum()
+        } else {
+            f64::NAN
+        }
+    });
+    // A signed permutation: one ±1 per row and per column, determinant +1.
+    let one_per_line = (0..3).all(|k| {
+        snapped.row(k).iter().filter(|x| **x != 0.0).count() == 1
+            && snapped.column(k).iter().filter(|x| **x != 0.0).count() == 1
+    });
+    if snapped.iter().all(|x| x.is_finite()) && one_per_line && snapped.determinant() == 1.0 {
+        Rotation3::from_matrix_unchecked(snapped)
+    } else {
+        *r
+    }
+}
+
 /// The URDF roll-pitch-yaw of `r` (pitch in [−π/2, π/2]; at the singularity roll
 /// takes the whole rotation about the common axis). Pitch comes from `atan2`, not
 /// `asin`, so angles near ±π/2 keep full precision.

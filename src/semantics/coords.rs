@@ -73,6 +73,57 @@ pub(crate) fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
     v.cross_matrix()
 }
 
+/// The `RA` and `A` of a `_sparse` kernel that knows no zero of its rotation: the full
+/// products.
+pub const DENSE: usize = 3;
+
+/// Whether entry `(i, j)` of a rotation is a known zero when `R·e_a = ±e_ra`: row `ra`
+/// and column `a` are zero except where they meet (`ra` = [`DENSE`]: none is).
+///
+/// A revolute joint about the coordinate axis `e_a`, whose tree rotation maps `e_a`
+/// to `±e_ra` exactly, has such a rotation at every `q`: `R_tree·Rot(e_a, q)` keeps
+/// column `a` and mixes the other two, whose row `ra` is zero. Nearly every URDF joint
+/// is one (a coordinate axis below quarter turns,
+/// [`snap_quarter_turns`](crate::model::rotation::snap_quarter_turns)).
+#[inline(always)]
+pub const fn known_zero(ra: usize, a: usize, i: usize, j: usize) -> bool {
+    ra < DENSE && ((i == ra) != (j == a))
+}
+
+/// Whether every known zero of `(ra, a)` ([`known_zero`]) is an exact zero of `r`: the
+/// premise of the `_sparse` kernels, checked once where a rotation's shape is decided.
+pub fn has_known_zeros<T: Real>(r: &Rotation3<T>, ra: usize, a: usize) -> bool {
+    let m = r.matrix();
+    (0..3).all(|i| (0..3).all(|j| !known_zero(ra, a, i, j) || m[(i, j)] == T::zero()))
+}
+
+/// `Σ_k term(k)` over the `k` whose rotation entry `(i, k)` is not a known zero, left
+/// to right. With the zeros exact this is the full sum's value (up to the sign of a
+/// zero): adding an exact zero changes nothing, and the other terms keep their order.
+#[inline(always)]
+fn sum_known<T: Real, const RA: usize, const A: usize>(i: usize, term: impl Fn(usize) -> T) -> T {
+    let mut sum: Option<T> = None;
+    for k in 0..3 {
+        if !known_zero(RA, A, i, k) {
+            let t = term(k);
+            sum = Some(match sum {
+                Some(s) => s + t,
+                None => t,
+            });
+        }
+    }
+    sum.unwrap_or_else(T::zero)
+}
+
+/// `R·x` without the products of `R`'s known zeros (`(RA, A)`, [`known_zero`]).
+#[inline(always)]
+fn rotate_known<T: Real, const RA: usize, const A: usize>(
+    r: &Matrix3<T>,
+    x: &Vector3<T>,
+) -> Vector3<T> {
+    Vector3::from_fn(|i, _| sum_known::<T, RA, A>(i, |k| r[(i, k)] * x[k]))
+}
+
 impl<T: Real> MotionCoords<T> {
     /// Both parts zero.
     #[inline]
@@ -277,6 +328,24 @@ impl<T: Real> ForceCoords<T> {
         }
     }
 
+    /// [`transform`](Self::transform) for a pose whose rotation has the known zeros
+    /// of `(RA, A)` ([`known_zero`], debug-checked): their products skipped (`R·f` in
+    /// 7 flops instead of 15), the result the same up to the sign of a zero.
+    /// `RA = A =` [`DENSE`] is `transform` itself.
+    #[inline(always)]
+    pub fn transform_sparse<const RA: usize, const A: usize>(&self, x: &PoseCoords<T>) -> Self {
+        if RA == DENSE {
+            return self.transform(x);
+        }
+        debug_assert!(has_known_zeros(&x.rotation, RA, A));
+        let r = x.rotation.matrix();
+        let force = rotate_known::<T, RA, A>(r, &self.force);
+        ForceCoords {
+            moment: rotate_known::<T, RA, A>(r, &self.moment) + x.translation.cross(&force),
+            force,
+        }
+    }
+
     /// Both parts negated.
     #[inline]
     pub fn neg(&self) -> Self {
@@ -359,9 +428,17 @@ impl<T: Real> PoseCoords<T> {
     /// ```
     #[inline]
     pub fn then_rotate_about(&self, axis: &nalgebra::Unit<Vector3<T>>, q: T) -> Self {
+        let (s, c) = super::trig::sin_cos(q);
+        self.then_rotate_about_sin_cos(axis, s, c)
+    }
+
+    /// [`then_rotate_about`](Self::then_rotate_about) with `sin q` and `cos q` given:
+    /// a chain computes every joint's at once
+    /// ([`sin_cos_each`](super::trig::sin_cos_each)).
+    #[inline]
+    pub fn then_rotate_about_sin_cos(&self, axis: &nalgebra::Unit<Vector3<T>>, s: T, c: T) -> Self {
         let (zero, one) = (T::zero(), T::one());
         let (x, y, z) = (axis[0], axis[1], axis[2]);
-        let (s, c) = super::trig::sin_cos(q);
         let r = self.rotation.matrix();
         // About a coordinate axis k (sign σ), R·Rot(±k, q) keeps column k and mixes the
         // other two, (a, b) ↦ (c·a + σs·b, c·b − σs·a): 12 products instead of 27.
@@ -513,11 +590,49 @@ impl<T: Real> InertiaCoords<T> {
         }
     }
 
+    /// [`rotate`](Self::rotate) by a rotation with the known zeros of `(RA, A)`
+    /// ([`known_zero`], debug-checked): their products skipped, the same sums in the
+    /// same order otherwise, so the same result up to the sign of a zero. With one
+    /// coordinate axis fixed, `R·I·Rᵀ` and `R·h` take 40 flops instead of 90 (the
+    /// CRBA's composites rotate once per joint).
+    #[inline(always)]
+    pub fn rotate_sparse<const RA: usize, const A: usize>(&self, r: &Rotation3<T>) -> Self {
+        if RA == DENSE {
+            return self.rotate(r);
+        }
+        debug_assert!(has_known_zeros(r, RA, A));
+        let m = r.matrix();
+        let i = &self.rotational;
+        let a =
+            Matrix3::from_fn(|row, col| sum_known::<T, RA, A>(row, |k| m[(row, k)] * i[(k, col)]));
+        let mut rotational = Matrix3::zeros();
+        for row in 0..3 {
+            for col in row..3 {
+                let e = sum_known::<T, RA, A>(col, |k| a[(row, k)] * m[(col, k)]);
+                rotational[(row, col)] = e;
+                rotational[(col, row)] = e;
+            }
+        }
+        InertiaCoords {
+            rotational,
+            first_moment: rotate_known::<T, RA, A>(m, &self.first_moment),
+            mass: self.mass,
+        }
+    }
+
     /// Rotates into `[b]` then shifts to `{b}`'s origin, for the pose of `{a}` in `{b}`.
     #[inline]
     pub fn transform(&self, x: &PoseCoords<T>) -> Self {
         // In [b], the new point ({b}'s origin) relative to the old ({a}'s) is −p.
         self.rotate(&x.rotation).shift(&-x.translation)
+    }
+
+    /// [`transform`](Self::transform) by a pose whose rotation has the known zeros of
+    /// `(RA, A)` ([`rotate_sparse`](Self::rotate_sparse)).
+    #[inline(always)]
+    pub fn transform_sparse<const RA: usize, const A: usize>(&self, x: &PoseCoords<T>) -> Self {
+        self.rotate_sparse::<RA, A>(&x.rotation)
+            .shift(&-x.translation)
     }
 
     /// Sum (composite body).
@@ -591,6 +706,83 @@ mod tests {
         let at_com = i.shift(&v(0.0, 0.0, 3.0));
         assert!(at_com.rotational.norm() < 1e-12);
         assert!(at_com.first_moment.norm() < 1e-12);
+    }
+
+    /// A rotation `R_tree·Rot(e_a, q)` with `R_tree·e_a = ±e_ra` exactly: random
+    /// entries where no zero is known.
+    fn rotation_with_known_zeros(ra: usize, a: usize, seed: f64) -> Rotation3<f64> {
+        let m = Matrix3::from_fn(|i, j| {
+            if known_zero(ra, a, i, j) {
+                0.0
+            } else {
+                (seed * (1.0 + (3 * i + j) as f64)).sin()
+            }
+        });
+        Rotation3::from_matrix_unchecked(m)
+    }
+
+    #[test]
+    fn sparse_kernels_give_the_dense_results_when_the_zeros_are_exact() {
+        // Not orthonormal: the kernels only read entries, and general values catch a
+        // skipped term that is not zero or a sum in another order.
+        let inertia = InertiaCoords {
+            rotational: Matrix3::new(2.1, -0.3, 0.7, -0.3, 1.7, 0.2, 0.7, 0.2, 0.9),
+            first_moment: v(0.4, -1.3, 0.6),
+            mass: 2.5,
+        };
+        let force = ForceCoords {
+            moment: v(1.5, -0.2, 3.1),
+            force: v(-0.6, 2.2, 0.9),
+        };
+        let bits = |m: &[f64]| m.iter().map(|x| (x + 0.0).to_bits()).collect::<Vec<_>>();
+        for seed in [0.3, 1.7, -2.9] {
+            for (ra, a) in (0..4).flat_map(|ra| (0..4).map(move |a| (ra, a))) {
+                if (ra == DENSE) != (a == DENSE) {
+                    continue;
+                }
+                let r = rotation_with_known_zeros(ra, a, seed);
+                assert!(has_known_zeros(&r, ra, a));
+                let x = PoseCoords {
+                    rotation: r,
+                    translation: v(0.3, -0.8, 0.5),
+                };
+                macro_rules! each {
+                    ($($ra:literal, $a:literal);*) => {
+                        match (ra, a) {
+                            $(($ra, $a) => (
+                                inertia.transform_sparse::<$ra, $a>(&x),
+                                force.transform_sparse::<$ra, $a>(&x),
+                            ),)*
+                            _ => unreachable!(),
+                        }
+                    };
+                }
+                let (i_sparse, f_sparse) =
+                    each!(0, 0; 0, 1; 0, 2; 1, 0; 1, 1; 1, 2; 2, 0; 2, 1; 2, 2; 3, 3);
+                let (i_dense, f_dense) = (inertia.transform(&x), force.transform(&x));
+                assert_eq!(
+                    bits(i_sparse.rotational.as_slice()),
+                    bits(i_dense.rotational.as_slice()),
+                    "({ra}, {a})"
+                );
+                assert_eq!(
+                    bits(i_sparse.first_moment.as_slice()),
+                    bits(i_dense.first_moment.as_slice())
+                );
+                assert_eq!(
+                    bits(f_sparse.moment.as_slice()),
+                    bits(f_dense.moment.as_slice())
+                );
+                assert_eq!(
+                    bits(f_sparse.force.as_slice()),
+                    bits(f_dense.force.as_slice())
+                );
+            }
+        }
+        // A known zero that is not zero is refused by the check.
+        let mut m = *rotation_with_known_zeros(2, 2, 0.3).matrix();
+        m[(2, 0)] = 6.1e-17;
+        assert!(!has_known_zeros(&Rotation3::from_matrix_unchecked(m), 2, 2));
     }
 
     #[test]

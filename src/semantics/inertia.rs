@@ -92,6 +92,22 @@ impl<Of: Body, About: Point, In: Basis, T: Real> Inertia<Of, About, In, T> {
         Inertia::assume_from_raw(self.coords.transform(x.as_coords()))
     }
 
+    /// [`transform_by`](Self::transform_by) by a pose whose rotation has the known
+    /// zeros of `(RA, A)` (debug-checked): the same rule, the products of those zeros
+    /// skipped, the same coordinates up to the sign of a zero
+    /// ([`InertiaCoords::transform_sparse`](crate::semantics::InertiaCoords::transform_sparse)).
+    #[inline(always)]
+    pub fn transform_by_sparse<const RA: usize, const A: usize, Src: Frame, Dst: Frame>(
+        &self,
+        x: &Pose<Src, Dst, T>,
+    ) -> Inertia<Of, Dst::Origin, Dst::Axes, T>
+    where
+        Src::Origin: I2Point<About>,
+        Src::Axes: I2Basis<In>,
+    {
+        Inertia::assume_from_raw(self.coords.transform_sparse::<RA, A>(x.as_coords()))
+    }
+
     /// I2: counts this inertia as part of body `Parent`, to which `Of` is rigidly
     /// attached (fixed-joint lumping), so that it can be added to `Parent`'s inertia.
     #[inline]

@@ -67,24 +67,83 @@ pub fn sin_cos_f64(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() > FAST_RANGE {
         return x.sin_cos(); // large, infinite or NaN
     }
-    let k = (x * core::f64::consts::FRAC_2_PI + ROUND) - ROUND;
-    let r = ((x - k * PIO2_HI) - k * PIO2_MID) - k * PIO2_LO;
-    let z = r * r;
-    let sin_r = r + r * z * poly(&SIN, z);
-    let cos_r = 1.0 - 0.5 * z + z * z * poly(&COS, z);
+    in_range(x)
+}
+
+/// [`sin_cos_f64`] of every entry, as `(sines, cosines)`: the same values, bit for
+/// bit, computed side by side (the entries' polynomials are independent, so the
+/// compiler pairs them in vector registers). A joint chain's poses take every joint's
+/// sine and cosine at once.
+///
+/// ```
+/// use semdyn::semantics::trig::{sin_cos_each, sin_cos_f64};
+/// let q = [0.1, -2.3, 3.9, 1e4, f64::NAN];
+/// let (s, c) = sin_cos_each(&q);
+/// for i in 0..4 {
+///     assert_eq!((s[i], c[i]), sin_cos_f64(q[i]));
+/// }
+/// assert!(s[4].is_nan() && c[4].is_nan());
+/// ```
+#[inline]
+pub fn sin_cos_each<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
+    let (mut s, mut c) = ([0.0; N], [0.0; N]);
+    if x.iter().any(|x| x.is_nan() || x.abs() > FAST_RANGE) {
+        for i in 0..N {
+            (s[i], c[i]) = sin_cos_f64(x[i]);
+        }
+    } else {
+        let mut i = 0;
+        while i + 2 <= N {
+            let (s2, c2) = in_range_pair([x[i], x[i + 1]]);
+            (s[i], s[i + 1], c[i], c[i + 1]) = (s2[0], s2[1], c2[0], c2[1]);
+            i += 2;
+        }
+        if i < N {
+            (s[i], c[i]) = in_range(x[i]);
+        }
+    }
+    (s, c)
+}
+
+/// The inline sines and cosines of two `x` within [`FAST_RANGE`], each step written
+/// for both so that the compiler pairs them in vector registers: no branch, and the
+/// quadrant's selection on the bits.
+#[inline(always)]
+fn in_range_pair(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+    let map = |f: &dyn Fn(usize) -> f64| [f(0), f(1)];
+    let shifted = map(&|i| x[i] * core::f64::consts::FRAC_2_PI + ROUND);
+    let k = map(&|i| shifted[i] - ROUND);
+    let r = map(&|i| ((x[i] - k[i] * PIO2_HI) - k[i] * PIO2_MID) - k[i] * PIO2_LO);
+    let z = map(&|i| r[i] * r[i]);
+    let ps = map(&|i| poly(&SIN, z[i]));
+    let pc = map(&|i| poly(&COS, z[i]));
+    let sin_r = map(&|i| r[i] + r[i] * z[i] * ps[i]);
+    let cos_r = map(&|i| 1.0 - 0.5 * z[i] + z[i] * z[i] * pc[i]);
     // x = k·π/2 + r: quadrant k mod 4 gives (sin r, cos r), (cos r, −sin r),
     // (−sin r, −cos r), (−cos r, sin r). Selected and negated on the bits: the quadrant
     // of a random angle is unpredictable, and a mispredicted branch costs more than
-    // the polynomials.
-    let quadrant = k as i64 as u64;
-    let odd = (quadrant & 1).wrapping_neg();
-    let (sin_bits, cos_bits) = (sin_r.to_bits(), cos_r.to_bits());
-    let s = (cos_bits & odd) | (sin_bits & !odd);
-    let c = (sin_bits & odd) | (cos_bits & !odd);
-    (
-        f64::from_bits(s ^ ((quadrant & 2) << 62)),
-        f64::from_bits(c ^ ((quadrant.wrapping_add(1) & 2) << 62)),
-    )
+    // the polynomials. The bits of the rounding sum hold k's low bits (ROUND's
+    // mantissa is 2⁵¹ above them, a multiple of 4), so k mod 4 needs no conversion.
+    let mut s = [0.0; 2];
+    let mut c = [0.0; 2];
+    for i in 0..2 {
+        let quadrant = shifted[i].to_bits();
+        let odd = (quadrant & 1).wrapping_neg();
+        let (sin_bits, cos_bits) = (sin_r[i].to_bits(), cos_r[i].to_bits());
+        let sb = (cos_bits & odd) | (sin_bits & !odd);
+        let cb = (sin_bits & odd) | (cos_bits & !odd);
+        s[i] = f64::from_bits(sb ^ ((quadrant & 2) << 62));
+        c[i] = f64::from_bits(cb ^ ((quadrant.wrapping_add(1) & 2) << 62));
+    }
+    (s, c)
+}
+
+/// The inline sine and cosine of an `x` within [`FAST_RANGE`]: [`in_range_pair`]'s
+/// arithmetic, one lane of it.
+#[inline(always)]
+fn in_range(x: f64) -> (f64, f64) {
+    let (s, c) = in_range_pair([x, x]);
+    (s[0], c[0])
 }
 
 /// `c[0] + z·c[1] + … + z⁵·c[5]` by Horner's rule.
@@ -145,6 +204,32 @@ mod tests {
         let (s, c) = sin_cos_f64(f64::INFINITY);
         assert!(s.is_nan() && c.is_nan());
         assert_eq!(sin_cos_f64(0.0), (0.0, 1.0));
+    }
+
+    #[test]
+    fn each_entry_is_the_single_result_to_the_bit() {
+        // Odd and even lengths (the last entry of an odd one is computed alone), every
+        // quadrant, and an array with one argument beyond the fast range.
+        let mut x = [0.0; 7];
+        for k in 0..20_000 {
+            for (i, xi) in x.iter_mut().enumerate() {
+                *xi = ((k * 7 + i) as f64 * 0.618_033_988_75).sin() * 12.0;
+            }
+            let (s, c) = sin_cos_each(&x);
+            for i in 0..7 {
+                assert_eq!((s[i].to_bits(), c[i].to_bits()), {
+                    let (s1, c1) = sin_cos_f64(x[i]);
+                    (s1.to_bits(), c1.to_bits())
+                });
+            }
+            let pair = [x[0], x[1]];
+            let (s2, c2) = sin_cos_each(&pair);
+            assert_eq!((s2[1], c2[1]), sin_cos_f64(x[1]));
+        }
+        let (s, c) = sin_cos_each(&[0.5, 2.0e3, f64::INFINITY]);
+        assert_eq!((s[0], c[0]), sin_cos_f64(0.5));
+        assert_eq!((s[1], c[1]), 2.0e3f64.sin_cos());
+        assert!(s[2].is_nan() && c[2].is_nan());
     }
 
     #[test]

@@ -127,6 +127,22 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
         Wrench::assume_from_raw(self.coords.transform(x.as_coords()))
     }
 
+    /// [`transform_by`](Self::transform_by) by a pose whose rotation has the known
+    /// zeros of `(RA, A)` (debug-checked): the same rule, the products of those zeros
+    /// skipped, the same coordinates up to the sign of a zero
+    /// ([`ForceCoords::transform_sparse`](crate::semantics::ForceCoords::transform_sparse)).
+    #[inline(always)]
+    pub fn transform_by_sparse<const RA: usize, const A: usize, Src: Frame, Dst: Frame>(
+        &self,
+        x: &Pose<Src, Dst, T>,
+    ) -> Wrench<Dst::Origin, On, By, Dst::Axes, T>
+    where
+        Src::Origin: F3Point<At>,
+        Src::Axes: F3Basis<In>,
+    {
+        Wrench::assume_from_raw(self.coords.transform_sparse::<RA, A>(x.as_coords()))
+    }
+
     /// F5: the equal and opposite wrench, exerted by `On` on `By`. Only a wrench
     /// exerted by a body has one.
     #[inline]
