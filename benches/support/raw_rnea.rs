@@ -145,9 +145,11 @@ impl<const N: usize> RawChain<N> {
         qdd: &[f64; N],
     ) -> Result<[f64; N], semdyn::dynamics::StateError> {
         semdyn::dynamics::engine::check_state(N, &[q, qd, qdd])?;
-        let x_cp: [PoseCoords<f64>; N] = core::array::from_fn(|i| {
-            joint_pose(&self.x_tree[i], self.rotational[i], &self.axis[i], q[i])
-        });
+        // Filled in place, as the typed chain's poses (no `memcpy` of a built array).
+        let mut x_cp: [PoseCoords<f64>; N] = self.x_tree;
+        for (i, x) in x_cp.iter_mut().enumerate() {
+            *x = joint_pose(&self.x_tree[i], self.rotational[i], &self.axis[i], q[i]);
+        }
         Ok(if self.revolute {
             self.recursion::<true>(&x_cp, qd, qdd)
         } else {

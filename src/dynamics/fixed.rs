@@ -75,7 +75,32 @@ use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
 use crate::model::{BodyId, DynamicsView, Model};
 use crate::semantics::coords::DENSE;
 use crate::semantics::trig::sin_cos_each;
-use crate::semantics::{Net, Pose, Wrench};
+use crate::semantics::{ForceCoords, Net, Pose, Wrench};
+
+/// `$body` compiled for the known zeros `$zeros` (a joint's `(RA, A)`,
+/// [`TypedJoint::rotation_zeros`]), with `$ra` and `$a` the constants: one arm per
+/// pattern, chosen by one jump.
+macro_rules! with_known_zeros {
+    ($zeros:expr, |$ra:ident, $a:ident| $body:expr) => {
+        match $zeros {
+            (0, 0) => with_known_zeros!(@ 0, 0, $ra, $a, $body),
+            (0, 1) => with_known_zeros!(@ 0, 1, $ra, $a, $body),
+            (0, 2) => with_known_zeros!(@ 0, 2, $ra, $a, $body),
+            (1, 0) => with_known_zeros!(@ 1, 0, $ra, $a, $body),
+            (1, 1) => with_known_zeros!(@ 1, 1, $ra, $a, $body),
+            (1, 2) => with_known_zeros!(@ 1, 2, $ra, $a, $body),
+            (2, 0) => with_known_zeros!(@ 2, 0, $ra, $a, $body),
+            (2, 1) => with_known_zeros!(@ 2, 1, $ra, $a, $body),
+            (2, 2) => with_known_zeros!(@ 2, 2, $ra, $a, $body),
+            _ => with_known_zeros!(@ DENSE, DENSE, $ra, $a, $body),
+        }
+    };
+    (@ $r:expr, $c:expr, $ra:ident, $a:ident, $body:expr) => {{
+        const $ra: usize = $r;
+        const $a: usize = $c;
+        $body
+    }};
+}
 
 /// Why a [`DynamicsView`] is not a `FixedChain<N>` (or a typed chain of a known
 /// robot).
@@ -588,13 +613,20 @@ struct CrbaSweep<const N: usize> {
 }
 
 impl<const N: usize> CrbaSweep<N> {
-    /// Before the tip: the tip's composite is its own inertia.
+    /// Before the tip: the tip's composite is its own inertia. Every reaction and
+    /// entry starts as NaN, "not computed": the sweep writes each before it is read
+    /// (an entry missed would show, not pass as zero), and a fill that is not all
+    /// zero bytes is stored inline rather than by a call to `memset` (6 % of panda7's
+    /// samples: `M` 271 → 255 ns, youbot5 unchanged).
     #[inline(always)]
     fn new(tip: &LinkInertia) -> CrbaSweep<N> {
         CrbaSweep {
             composite: *tip,
-            up: [Wrench::zero(); N],
-            m: [[0.0; N]; N],
+            up: [Wrench::assume_from_raw(ForceCoords {
+                moment: Vector3::repeat(f64::NAN),
+                force: Vector3::repeat(f64::NAN),
+            }); N],
+            m: [[f64::NAN; N]; N],
         }
     }
 
@@ -611,18 +643,8 @@ impl<const N: usize> CrbaSweep<N> {
         // One jump per joint to the step compiled for its rotation's known zeros: the
         // inertia rotation in 40 flops instead of 90, each wrench rotation in 14
         // instead of 30.
-        match chain.zeros[k] {
-            (0, 0) => self.step_of::<REVOLUTE, 0, 0>(chain, x, k),
-            (0, 1) => self.step_of::<REVOLUTE, 0, 1>(chain, x, k),
-            (0, 2) => self.step_of::<REVOLUTE, 0, 2>(chain, x, k),
-            (1, 0) => self.step_of::<REVOLUTE, 1, 0>(chain, x, k),
-            (1, 1) => self.step_of::<REVOLUTE, 1, 1>(chain, x, k),
-            (1, 2) => self.step_of::<REVOLUTE, 1, 2>(chain, x, k),
-            (2, 0) => self.step_of::<REVOLUTE, 2, 0>(chain, x, k),
-            (2, 1) => self.step_of::<REVOLUTE, 2, 1>(chain, x, k),
-            (2, 2) => self.step_of::<REVOLUTE, 2, 2>(chain, x, k),
-            _ => self.step_of::<REVOLUTE, DENSE, DENSE>(chain, x, k),
-        }
+        with_known_zeros!(chain.zeros[k], |RA, A| self
+            .step_of::<REVOLUTE, RA, A>(chain, x, k))
     }
 
     /// [`step`](Self::step) for a joint whose rotation has the known zeros `(RA, A)`.
