@@ -145,6 +145,7 @@ pub(crate) fn column_head<const REVOLUTE: bool, const RA: usize, const A: usize>
             (i.rotational * axis, -i.first_moment.cross(&axis))
         } else {
             // About ±e_A ([`axis_dot`]): I_o's column A, and h × a's two terms in a_A.
+            debug_assert!((0..3).all(|k| k == A || axis[k] == 0.0));
             let (h, b, c) = (&i.first_moment, (A + 1) % 3, (A + 2) % 3);
             let mut h_cross_a = Vector3::zeros();
             h_cross_a[b] = h[c] * axis[A];

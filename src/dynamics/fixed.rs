@@ -17,14 +17,14 @@
 //! arithmetic, which skips the products of that zero half (`forward_step_of`,
 //! `column_head`; RNEA 326 → 300 / 244 → 224 ns, batch 281 → 257 / 197 → 185,
 //! `M` 370 → 344 / 248 → 230, panda7 / youbot5). The CRBA's steps also skip the
-//! products of each joint rotation's known zeros: about the coordinate axis `e_a`,
-//! below a tree rotation that maps `e_a` to `±e_ra` exactly (quarter turns, which
-//! the dynamics view stores exactly,
+//! products of each joint rotation's known zeros: about the coordinate axis `±e_a`,
+//! below a tree rotation whose row `ra` and column `a` are exactly zero but where
+//! they cross (quarter turns, which the dynamics view stores exactly,
 //! [`snap_quarter_turns`](crate::model::rotation::snap_quarter_turns)), the rotation
-//! is zero along row `ra` and column `a` but where they cross, at every `q`. Each
+//! has the same zeros at every `q`. Each
 //! sweep step is compiled for its joint's `(ra, a)`, one jump per joint
 //! ([`coords::known_zero`](crate::semantics::coords::known_zero); a composite's
-//! rotation in 40 flops instead of 90, a wrench's in 14 instead of 30, the axis
+//! rotation in 40 to 44 flops instead of 90, a wrench's in 14 instead of 30, the axis
 //! products in one term: `M` 344 → 288 / 230 → 204). `M(q)` is
 //! the runtime CRBA's steps on arrays ([`crba`](super::crba)'s `grow_composite`,
 //! `column_head`, `carry_up`); `g(q)` is the RNEA at rest ([`forward_step_at_rest`]:

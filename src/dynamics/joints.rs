@@ -118,22 +118,22 @@ impl<Z: Frame, P: LinkRole, C: LinkRole> TypedJoint<Z, P, C> {
     /// The known zeros every [`child_in_parent`](Self::child_in_parent) rotation has,
     /// as the `(RA, A)` of the sparse kernels
     /// ([`known_zero`](crate::semantics::coords::known_zero)), or `(DENSE, DENSE)`.
-    /// About the coordinate axis `±e_a` the rotation is `R_tree·Rot(e_a, q)`, built
+    /// About the coordinate axis `±e_a` the rotation is `R_tree·Rot(±e_a, q)`, built
     /// with column `a` kept and the other two mixed: when `R_tree` has the zeros of
     /// some `(ra, a)` exactly, so has the rotation at every `q`. A prismatic joint's
     /// rotation is `R_tree` itself.
     pub(crate) fn rotation_zeros(&self) -> (usize, usize) {
         let r = &self.zero.as_coords().rotation;
-        let axes: Vec<usize> = if self.kind.is_rotational() {
-            // The axis `then_rotate_about` takes as a coordinate axis: exactly ±e_a.
-            let a = self.axis.as_ref();
-            (0..3)
-                .filter(|&k| a[k].abs() == 1.0 && (0..3).all(|j| j == k || a[j] == 0.0))
-                .collect()
-        } else {
-            (0..3).collect()
+        let a = self.axis.as_ref();
+        // A revolute joint's rotation keeps the pattern only about the axis
+        // `then_rotate_about` takes as a coordinate axis: exactly ±e_a. A prismatic
+        // joint's is `R_tree`'s, whatever the axis.
+        let candidate = |k: usize| {
+            !self.kind.is_rotational()
+                || (a[k].abs() == 1.0 && (0..3).all(|j| j == k || a[j] == 0.0))
         };
-        axes.into_iter()
+        (0..3)
+            .filter(|&k| candidate(k))
             .flat_map(|a| (0..3).map(move |ra| (ra, a)))
             .find(|&(ra, a)| has_known_zeros(r, ra, a))
             .unwrap_or((DENSE, DENSE))

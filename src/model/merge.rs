@@ -37,8 +37,8 @@ pub struct MergedBody {
     pub axis: Unit<Vector3<f64>>,
     /// The body frame in the parent body's frame at `q = 0`. A rotation within
     /// rounding of quarter turns is stored as the exact signed permutation
-    /// ([`snap_quarter_turns`](super::rotation::snap_quarter_turns)), so the zeros of
-    /// every joint's rotation are exact zeros.
+    /// ([`snap_quarter_turns`](super::rotation::snap_quarter_turns)), so that a
+    /// quarter-turn tree rotation's zeros are exact zeros.
     pub x_tree: JointOrigin,
     /// The body's inertia about its origin in its axes, merged links included.
     pub inertia: LinkInertia,

@@ -31,8 +31,10 @@ pub fn from_rpy(rpy: [f64; 3]) -> Rotation3<f64> {
 /// intended matrix has zeros, and 1 − 1e-32 where it has ones. When every entry is
 /// within 4ε of 0 or ±1 (and the result is a proper rotation) those are set exact:
 /// a change far below what the file's angles resolve, which makes the zeros exact for
-/// the kernels that skip their products
-/// ([`InertiaCoords::rotate_sparse`](crate::semantics::InertiaCoords::rotate_sparse)).
+/// kernels that skip their products (the CRBA of
+/// [`FixedChain`](crate::dynamics::fixed::FixedChain),
+/// [`known_zero`](crate::semantics::coords::known_zero)). A genuine rotation smaller
+/// than about 1e-15 rad is taken for none.
 /// Any other rotation, even 1e-12 from a quarter turn, is kept as written.
 ///
 /// ```

@@ -77,17 +77,25 @@ pub(crate) fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
 /// products.
 pub const DENSE: usize = 3;
 
-/// Whether entry `(i, j)` of a rotation is a known zero when `R·e_a = ±e_ra`: row `ra`
-/// and column `a` are zero except where they meet (`ra` = [`DENSE`]: none is).
+/// Whether entry `(i, j)` of a rotation is a known zero for the pattern `(ra, a)`: row
+/// `ra` and column `a` are zero except where they meet (`ra` = [`DENSE`]: none is).
 ///
-/// A revolute joint about the coordinate axis `e_a`, whose tree rotation maps `e_a`
-/// to `±e_ra` exactly, has such a rotation at every `q`: `R_tree·Rot(e_a, q)` keeps
-/// column `a` and mixes the other two, whose row `ra` is zero. Nearly every URDF joint
-/// is one (a coordinate axis below quarter turns,
-/// [`snap_quarter_turns`](crate::model::rotation::snap_quarter_turns)).
+/// A revolute joint about the coordinate axis `±e_a`, whose tree rotation has row
+/// `ra` and column `a` exactly zero but where they meet, has such a rotation at every
+/// `q`: `R_tree·Rot(±e_a, q)` keeps column `a` and mixes the other two, whose row `ra`
+/// is zero. Nearly every URDF joint is one (a coordinate axis below quarter turns,
+/// which the dynamics view stores exactly,
+/// [`snap_quarter_turns`](crate::model::rotation::snap_quarter_turns)). The
+/// fixed-size chains' CRBA skips the products of these zeros.
 #[inline(always)]
 pub const fn known_zero(ra: usize, a: usize, i: usize, j: usize) -> bool {
     ra < DENSE && ((i == ra) != (j == a))
+}
+
+/// Whether `(ra, a)` names a pattern: both [`DENSE`], or both a coordinate index. The
+/// sparse kernels refuse any other pair at compile time.
+const fn is_pattern(ra: usize, a: usize) -> bool {
+    (ra == DENSE && a == DENSE) || (ra < DENSE && a < DENSE)
 }
 
 /// Whether every known zero of `(ra, a)` ([`known_zero`]) is an exact zero of `r`: the
@@ -329,11 +337,16 @@ impl<T: Real> ForceCoords<T> {
     }
 
     /// [`transform`](Self::transform) for a pose whose rotation has the known zeros
-    /// of `(RA, A)` ([`known_zero`], debug-checked): their products skipped (`R·f` in
-    /// 7 flops instead of 15), the result the same up to the sign of a zero.
-    /// `RA = A =` [`DENSE`] is `transform` itself.
+    /// of `(RA, A)` ([`known_zero`]): their products skipped (`R·f` in 7 flops instead
+    /// of 15), the result the same up to the sign of a zero. `RA = A =` [`DENSE`] is
+    /// `transform` itself. The premise is the caller's (checked in debug builds only):
+    /// crate-internal, used where [`has_known_zeros`] was established once.
     #[inline(always)]
-    pub fn transform_sparse<const RA: usize, const A: usize>(&self, x: &PoseCoords<T>) -> Self {
+    pub(crate) fn transform_sparse<const RA: usize, const A: usize>(
+        &self,
+        x: &PoseCoords<T>,
+    ) -> Self {
+        const { assert!(is_pattern(RA, A)) };
         if RA == DENSE {
             return self.transform(x);
         }
@@ -591,12 +604,15 @@ impl<T: Real> InertiaCoords<T> {
     }
 
     /// [`rotate`](Self::rotate) by a rotation with the known zeros of `(RA, A)`
-    /// ([`known_zero`], debug-checked): their products skipped, the same sums in the
-    /// same order otherwise, so the same result up to the sign of a zero. With one
-    /// coordinate axis fixed, `R·I·Rᵀ` and `R·h` take 40 flops instead of 90 (the
-    /// CRBA's composites rotate once per joint).
+    /// ([`known_zero`]): their products skipped, the same sums in the same order
+    /// otherwise, so the same result up to the sign of a zero. With one coordinate
+    /// axis fixed, `R·I·Rᵀ` and `R·h` take 40 to 44 flops (by `RA`) instead of 90 (the
+    /// CRBA's composites rotate once per joint). The premise is the caller's (checked
+    /// in debug builds only): crate-internal, as
+    /// [`ForceCoords::transform_sparse`].
     #[inline(always)]
-    pub fn rotate_sparse<const RA: usize, const A: usize>(&self, r: &Rotation3<T>) -> Self {
+    pub(crate) fn rotate_sparse<const RA: usize, const A: usize>(&self, r: &Rotation3<T>) -> Self {
+        const { assert!(is_pattern(RA, A)) };
         if RA == DENSE {
             return self.rotate(r);
         }
@@ -630,7 +646,10 @@ impl<T: Real> InertiaCoords<T> {
     /// [`transform`](Self::transform) by a pose whose rotation has the known zeros of
     /// `(RA, A)` ([`rotate_sparse`](Self::rotate_sparse)).
     #[inline(always)]
-    pub fn transform_sparse<const RA: usize, const A: usize>(&self, x: &PoseCoords<T>) -> Self {
+    pub(crate) fn transform_sparse<const RA: usize, const A: usize>(
+        &self,
+        x: &PoseCoords<T>,
+    ) -> Self {
         self.rotate_sparse::<RA, A>(&x.rotation)
             .shift(&-x.translation)
     }

@@ -94,10 +94,11 @@ impl<Of: Body, About: Point, In: Basis, T: Real> Inertia<Of, About, In, T> {
 
     /// [`transform_by`](Self::transform_by) by a pose whose rotation has the known
     /// zeros of `(RA, A)` (debug-checked): the same rule, the products of those zeros
-    /// skipped, the same coordinates up to the sign of a zero
+    /// skipped, the same coordinates up to the sign of a zero (crate-internal: the
+    /// premise is the caller's)
     /// ([`InertiaCoords::transform_sparse`](crate::semantics::InertiaCoords::transform_sparse)).
     #[inline(always)]
-    pub fn transform_by_sparse<const RA: usize, const A: usize, Src: Frame, Dst: Frame>(
+    pub(crate) fn transform_by_sparse<const RA: usize, const A: usize, Src: Frame, Dst: Frame>(
         &self,
         x: &Pose<Src, Dst, T>,
     ) -> Inertia<Of, Dst::Origin, Dst::Axes, T>

@@ -129,10 +129,11 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
 
     /// [`transform_by`](Self::transform_by) by a pose whose rotation has the known
     /// zeros of `(RA, A)` (debug-checked): the same rule, the products of those zeros
-    /// skipped, the same coordinates up to the sign of a zero
+    /// skipped, the same coordinates up to the sign of a zero (crate-internal: the
+    /// premise is the caller's)
     /// ([`ForceCoords::transform_sparse`](crate::semantics::ForceCoords::transform_sparse)).
     #[inline(always)]
-    pub fn transform_by_sparse<const RA: usize, const A: usize, Src: Frame, Dst: Frame>(
+    pub(crate) fn transform_by_sparse<const RA: usize, const A: usize, Src: Frame, Dst: Frame>(
         &self,
         x: &Pose<Src, Dst, T>,
     ) -> Wrench<Dst::Origin, On, By, Dst::Axes, T>
