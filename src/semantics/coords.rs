@@ -755,10 +755,8 @@ mod tests {
         };
         let bits = |m: &[f64]| m.iter().map(|x| (x + 0.0).to_bits()).collect::<Vec<_>>();
         for seed in [0.3, 1.7, -2.9] {
-            for (ra, a) in (0..4).flat_map(|ra| (0..4).map(move |a| (ra, a))) {
-                if (ra == DENSE) != (a == DENSE) {
-                    continue;
-                }
+            // Every pattern (the dense one is the dense kernel itself, nothing to compare).
+            for (ra, a) in (0..3).flat_map(|ra| (0..3).map(move |a| (ra, a))) {
                 let r = rotation_with_known_zeros(ra, a, seed);
                 assert!(has_known_zeros(&r, ra, a));
                 let x = PoseCoords {
@@ -777,7 +775,7 @@ mod tests {
                     };
                 }
                 let (i_sparse, f_sparse) =
-                    each!(0, 0; 0, 1; 0, 2; 1, 0; 1, 1; 1, 2; 2, 0; 2, 1; 2, 2; 3, 3);
+                    each!(0, 0; 0, 1; 0, 2; 1, 0; 1, 1; 1, 2; 2, 0; 2, 1; 2, 2);
                 let (i_dense, f_dense) = (inertia.transform(&x), force.transform(&x));
                 assert_eq!(
                     bits(i_sparse.rotational.as_slice()),
