@@ -20,7 +20,7 @@ use semdyn::conventions::featherstone::FeatherstoneEngine;
 use semdyn::dynamics::{DynamicsEngine, StateError};
 use semdyn::formats::{self, FormatError, featherstone};
 use semdyn::model::roles::LinkInertia;
-use semdyn::model::rotation::{from_rpy, pose};
+use semdyn::model::rotation::{from_rpy, assume_pose};
 use semdyn::model::statics::{body_poses, gravity_torques};
 use semdyn::model::{
     DynamicsView, Inertial, JointKind, JointSpec, LinkSource, Mimic, Model, ModelBuilder,
@@ -104,7 +104,7 @@ fn pendulum(m: f64, c: f64, iyy: f64) -> Model {
     link(&mut b, "arm", inertial(m, [c, 0.0, 0.0], tensor));
     b.joint(
         JointSpec::new("hinge", JointKind::Revolute, "base", "arm")
-            .origin(pose(Vector3::new(0.0, 0.0, 0.5), from_rpy([0.0; 3])))
+            .origin(assume_pose(Vector3::new(0.0, 0.0, 0.5), from_rpy([0.0; 3])))
             .axis(Vector3::y()),
     );
     b.build().unwrap()
@@ -190,12 +190,12 @@ fn pr_chain() -> Model {
     );
     b.joint(
         JointSpec::new("lift", JointKind::Prismatic, "base", "carriage")
-            .origin(pose(Vector3::new(0.0, 0.0, 0.2), from_rpy([0.0; 3])))
+            .origin(assume_pose(Vector3::new(0.0, 0.0, 0.2), from_rpy([0.0; 3])))
             .axis(Vector3::z()),
     );
     b.joint(
         JointSpec::new("shoulder", JointKind::Revolute, "carriage", "arm")
-            .origin(pose(Vector3::new(0.15, 0.0, 0.3), from_rpy([0.0; 3])))
+            .origin(assume_pose(Vector3::new(0.15, 0.0, 0.3), from_rpy([0.0; 3])))
             .axis(Vector3::y()),
     );
     b.build().unwrap()

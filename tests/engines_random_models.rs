@@ -9,7 +9,7 @@ use semdyn::conventions::kdl::KdlEngine;
 use semdyn::dynamics::check::{StateBounds, cross_check};
 use semdyn::dynamics::{DynamicsEngine, TypedEngine};
 use semdyn::formats::common::link_inertia;
-use semdyn::model::rotation::pose;
+use semdyn::model::rotation::assume_pose;
 use semdyn::model::{Inertial, JointKind, JointSpec, LinkSource, Model, ModelBuilder};
 
 #[derive(Debug, Clone)]

@@ -470,7 +470,7 @@ fn write_refuses_what_no_dh_row_reproduces() {
     // A URDF-style joint: y translation plus rpy.
     let m = dh::read(&planar_modified(1.0, 0.3, 0.5, 0.2)).unwrap();
     let mut urdf_like = m.clone();
-    *urdf_like.joint_mut(1).origin = semdyn::model::rotation::pose(
+    *urdf_like.joint_mut(1).origin = semdyn::model::rotation::assume_pose(
         Vector3::new(0.3, 0.1, 0.05),
         semdyn::model::rotation::from_rpy([0.1, 0.2, 0.3]),
     );
@@ -484,7 +484,7 @@ fn write_refuses_what_no_dh_row_reproduces() {
     // A y offset alone (no rotation).
     let mut offset = m.clone();
     *offset.joint_mut(0).origin =
-        semdyn::model::rotation::pose(Vector3::new(0.0, 0.2, 0.0), nalgebra::Rotation3::identity());
+        semdyn::model::rotation::assume_pose(Vector3::new(0.0, 0.2, 0.0), nalgebra::Rotation3::identity());
     let reason = dh::write(&offset).unwrap_err().to_string();
     assert!(
         reason.contains("joint `j1`") && reason.contains("off the plane"),

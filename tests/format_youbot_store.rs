@@ -7,7 +7,7 @@ use semdyn::formats::common::mass_com_tensor;
 use semdyn::formats::{Format, FormatError, read_str, youbot_store};
 use semdyn::model::compare::{CompareOptions, compare};
 use semdyn::model::roles::{JointOrigin, LinkInertia};
-use semdyn::model::rotation::{from_store_zyx, pose, rot_x, rot_y};
+use semdyn::model::rotation::{from_store_zyx, assume_pose, rot_x, rot_y};
 use semdyn::model::statics::{body_poses, gravity_torques};
 use semdyn::model::{
     DynamicsView, Inertial, JointKind, JointSpec, Limits, LinkSource, Model, ModelBuilder,
@@ -326,7 +326,7 @@ fn code_model() -> Model {
             &t,
         )))
     };
-    let origin = |t: [f64; 3], r| -> JointOrigin { pose(Vector3::from(t), r) };
+    let origin = |t: [f64; 3], r| -> JointOrigin { assume_pose(Vector3::from(t), r) };
     let mut b = ModelBuilder::new("code");
     b.link("base");
     let links = [
@@ -389,7 +389,7 @@ fn code_model() -> Model {
         JointSpec::new("j4", JointKind::Fixed, "a", "d")
             .origin(origin([0.0; 3], from_store_zyx(0.0, -half_pi, 0.0))),
     );
-    b.frame("tool", "c", pose(Vector3::new(0.0, 0.0, 0.1), rot_x(0.5)));
+    b.frame("tool", "c", assume_pose(Vector3::new(0.0, 0.0, 0.1), rot_x(0.5)));
     b.build().expect("builds")
 }
 

@@ -120,7 +120,7 @@ impl<T: Real> DynAcceleration<T> {
 
     /// [`change_point`](Self::change_point) without the checks (spatial only).
     #[inline]
-    pub fn change_point_unchecked(&self, q: &DynPosition<T>) -> DynAcceleration<T> {
+    fn change_point_unchecked(&self, q: &DynPosition<T>) -> DynAcceleration<T> {
         self.with_motion(
             MotionTags {
                 at: q.tags().of,
@@ -156,7 +156,7 @@ impl<T: Real> DynAcceleration<T> {
 
     /// [`transform_by`](Self::transform_by) without the checks (spatial only).
     #[inline]
-    pub fn transform_by_unchecked(&self, x: &DynPose<T>) -> DynAcceleration<T> {
+    fn transform_by_unchecked(&self, x: &DynPose<T>) -> DynAcceleration<T> {
         let dst = x.tags().wrt;
         self.with_motion(
             MotionTags {
@@ -216,7 +216,7 @@ impl<T: Real> DynAcceleration<T> {
 
     /// [`compose_moving`](Self::compose_moving) without the checks.
     #[inline]
-    pub fn compose_moving_unchecked(
+    fn compose_moving_unchecked(
         &self,
         v_ed: &DynTwist<T>,
         a_dc: &DynAcceleration<T>,

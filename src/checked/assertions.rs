@@ -4,12 +4,9 @@
 //! nothing in it touches memory.
 #![allow(unsafe_code)]
 
-use core::any::TypeId;
-
-use super::error::SemanticError;
 use super::names::{Names, NamesError};
 use super::rigid::DynRigid;
-use crate::semantics::{Body, BodyId, Relation, Rigid, RigidTags, TagKind};
+use crate::semantics::{Body, BodyId, Rigid, RigidTags, TagKind};
 
 impl Names {
     /// Interns a body asserted to be an inertial reference.
@@ -37,28 +34,13 @@ impl DynRigid {
         }
     }
 
-    /// G3: the typed proof, if the bodies are `A` and `B`.
-    ///
-    /// A proof of one body to itself (`a == b`) only types as `Rigid<A, A>`: two marker
-    /// types that share a runtime name are not thereby rigidly attached.
-    pub fn try_typed<A: Body, B: Body>(&self) -> Result<Rigid<A, B>, SemanticError> {
-        let expected = RigidTags {
-            a: A::TAG,
-            b: B::TAG,
-        };
-        let aliased = self.tags.a == self.tags.b && TypeId::of::<A>() != TypeId::of::<B>();
-        if self.tags == expected && !aliased {
-            // SAFETY: a DynRigid is itself a proof (from a fixed joint, `same_body`, a
-            // checked chain, or an `unsafe` assertion) about the bodies its tags name;
-            // only the labels are re-typed, after checking them, and a proof of one body
-            // to itself never relabels one marker type as another.
-            Ok(unsafe { Rigid::assume() })
-        } else {
-            Err(SemanticError::Boundary {
-                rule: crate::semantics::RuleId::G3,
-                expected: Relation::Rigid(expected),
-                found: Relation::Rigid(self.tags),
-            })
-        }
+    /// The typed proof about the bodies this proof names, once
+    /// [`try_typed`](DynRigid::try_typed) has checked the labels.
+    pub(crate) fn retyped<A: Body, B: Body>(&self) -> Rigid<A, B> {
+        // SAFETY: a DynRigid is itself a proof (from a fixed joint, `same_body`, a
+        // checked chain, or an `unsafe` assertion) about the bodies its tags name; only
+        // the labels are re-typed, after `try_typed` has checked them, and a proof of one
+        // body to itself never relabels one marker type as another.
+        unsafe { Rigid::assume() }
     }
 }

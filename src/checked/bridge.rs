@@ -2,7 +2,13 @@
 //!
 //! `erase()` attaches the markers' runtime tags (their `const TAG`s) and cannot fail.
 //! `try_typed::<…>()` compares the value's tags with the requested type's once, at the
-//! boundary (G3); after that the compiler carries the semantics.
+//! boundary (G3); after that the compiler carries the semantics. It also keeps one
+//! marker type per runtime name (G4): the first marker type to cross with a name owns
+//! it (`"world"` is [`World`]'s from the start), and a value erased from one marker
+//! type never types as another of the same name.
+
+use std::collections::HashMap;
+use std::sync::Mutex;
 
 use super::error::SemanticError;
 use super::{
@@ -10,10 +16,125 @@ use super::{
     DynOrientation, DynPointVelocity, DynPose, DynPosition, DynRigid, DynTwist, DynWrench,
 };
 use crate::semantics::{
-    AccelKind, Acceleration, AngularVelocity, Basis, Body, Force, Frame, Inertia, Moment, Momentum,
-    Orientation, Point, PointVelocity, Pose, Position, Real, Rigid, RigidTags, RuleId, Source,
-    Term, Twist, Wrench,
+    AccelKind, Acceleration, AngularVelocity, Basis, Body, Force, Frame, Inertia, Marker,
+    MarkerType, Moment, Momentum, Orientation, Point, PointVelocity, Pose, Position, Real,
+    Relation, Rigid, RigidTags, RuleId, Source, TagKind, Term, Twist, World, Wrench,
 };
+
+/// The marker type that owns each (kind, runtime name), claimed at the boundary.
+static OWNERS: Mutex<Option<HashMap<(TagKind, &'static str), MarkerType>>> = Mutex::new(None);
+
+/// G4: claims `name` of `kind` for marker `M`, or names the marker type that owns it.
+fn claim<M: Marker>(kind: TagKind) -> Result<(), SemanticError> {
+    let requested = MarkerType::of::<M>();
+    let mut guard = OWNERS
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let owners = guard.get_or_insert_with(|| {
+        [TagKind::Point, TagKind::Basis, TagKind::Body, TagKind::Frame]
+            .into_iter()
+            .map(|k| ((k, <World as Marker>::NAME), MarkerType::of::<World>()))
+            .collect()
+    });
+    let owner = *owners.entry((kind, M::NAME)).or_insert(requested);
+    if owner == requested {
+        Ok(())
+    } else {
+        Err(SemanticError::NameTaken {
+            rule: RuleId::G4,
+            kind,
+            name: M::NAME,
+            owner: owner.type_name(),
+            requested: requested.type_name(),
+        })
+    }
+}
+
+/// A claim for each marker parameter of a typed relation, by its kind.
+trait Claim {
+    fn claim() -> Result<(), SemanticError>;
+}
+
+macro_rules! kind_claims {
+    ($($kind:ident => $marker:ident;)*) => {$(
+        struct $marker<M>(core::marker::PhantomData<M>);
+        impl<M: $kind> Claim for $marker<M> {
+            fn claim() -> Result<(), SemanticError> {
+                claim::<M>(TagKind::$kind)
+            }
+        }
+    )*};
+}
+
+kind_claims! {
+    Point => PointClaim;
+    Basis => BasisClaim;
+    Body => BodyClaim;
+    Frame => FrameClaim;
+}
+
+/// A frame's parts cross with it.
+struct FrameParts<F>(core::marker::PhantomData<F>);
+impl<F: Frame> Claim for FrameParts<F> {
+    fn claim() -> Result<(), SemanticError> {
+        FrameClaim::<F>::claim()?;
+        PointClaim::<F::Origin>::claim()?;
+        BasisClaim::<F::Axes>::claim()?;
+        BodyClaim::<F::Body>::claim()
+    }
+}
+
+/// A source that is a body crosses as one; `Net` and `Partial` are semdyn's own.
+struct SourceClaim<S>(core::marker::PhantomData<S>);
+impl<S: Source> Claim for SourceClaim<S> {
+    fn claim() -> Result<(), SemanticError> {
+        match S::SOURCE.as_body() {
+            Some(_) => claim::<S>(TagKind::Body),
+            None => Ok(()),
+        }
+    }
+}
+
+/// An acceleration kind is no tag.
+struct NoClaim<K>(core::marker::PhantomData<K>);
+impl<K> Claim for NoClaim<K> {
+    fn claim() -> Result<(), SemanticError> {
+        Ok(())
+    }
+}
+
+macro_rules! claim_of {
+    (Point, $g:ident) => { PointClaim::<$g> };
+    (Basis, $g:ident) => { BasisClaim::<$g> };
+    (Body, $g:ident) => { BodyClaim::<$g> };
+    (Frame, $g:ident) => { FrameParts::<$g> };
+    (Source, $g:ident) => { SourceClaim::<$g> };
+    (AccelKind, $g:ident) => { NoClaim::<$g> };
+}
+
+/// G3 with the G4 diagnosis: when a requested tag and the value's have one name but
+/// come from two marker types, the refusal names both types.
+fn boundary_error(expected: Relation, found: Relation) -> SemanticError {
+    for (e, f) in expected.tags().into_iter().zip(found.tags()) {
+        if let (Some(want), Some(have)) = (e.marker(), f.marker())
+            && e.id() == f.id()
+            && want != have
+        {
+            return SemanticError::NameTaken {
+                rule: RuleId::G4,
+                kind: e.kind(),
+                name: e.name(),
+                owner: have.type_name(),
+                requested: want.type_name(),
+            };
+        }
+    }
+    SemanticError::Boundary {
+        rule: RuleId::G3,
+        expected,
+        found,
+    }
+}
 
 macro_rules! bridge {
     ($($typed:ident [$($g:ident: $gb:ident),*] => $dynamic:ident;)*) => {$(
@@ -26,17 +147,16 @@ macro_rules! bridge {
         }
 
         impl<T: Real> $dynamic<T> {
-            /// G3: the typed relation, if this value's tags are exactly the requested ones.
+            /// G3: the typed relation, if this value's tags are exactly the requested
+            /// ones; G4: refused if a requested marker's runtime name belongs to
+            /// another marker type.
             #[inline]
             pub fn try_typed<$($g: $gb),*>(&self) -> Result<$typed<$($g,)* T>, SemanticError> {
+                $(<claim_of!($gb, $g) as Claim>::claim()?;)*
                 if self.tags() == <$typed<$($g,)* T>>::TAGS {
                     Ok($typed::assume_from_raw(*self.as_coords()))
                 } else {
-                    Err(SemanticError::Boundary {
-                        rule: RuleId::G3,
-                        expected: <$typed<$($g,)* T>>::RELATION,
-                        found: self.relation(),
-                    })
+                    Err(boundary_error(<$typed<$($g,)* T>>::RELATION, self.relation()))
                 }
             }
         }
@@ -93,6 +213,29 @@ impl<A: Body, B: Body> Rigid<A, B> {
                 a: A::TAG,
                 b: B::TAG,
             },
+        }
+    }
+}
+
+impl DynRigid {
+    /// G3: the typed proof, if the bodies are `A` and `B` (G4: and their names are
+    /// theirs).
+    ///
+    /// A proof of one body to itself (`a == b`) only types as `Rigid<A, A>`: two marker
+    /// types that share a runtime name are not thereby rigidly attached.
+    pub fn try_typed<A: Body, B: Body>(&self) -> Result<Rigid<A, B>, SemanticError> {
+        BodyClaim::<A>::claim()?;
+        BodyClaim::<B>::claim()?;
+        let expected = RigidTags {
+            a: A::TAG,
+            b: B::TAG,
+        };
+        let aliased = self.tags.a == self.tags.b
+            && core::any::TypeId::of::<A>() != core::any::TypeId::of::<B>();
+        if self.tags == expected && !aliased {
+            Ok(self.retyped())
+        } else {
+            Err(boundary_error(Relation::Rigid(expected), Relation::Rigid(self.tags)))
         }
     }
 }

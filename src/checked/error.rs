@@ -3,7 +3,7 @@
 use core::fmt;
 
 use crate::semantics::rules::{Check, RuleId, runtime_checks};
-use crate::semantics::{AccelKindId, BodyId, Relation, Tag};
+use crate::semantics::{AccelKindId, BodyId, Relation, SourceId, Tag, TagKind};
 
 /// The operation that found the violation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -41,6 +41,8 @@ pub enum Op {
     Power,
     /// `reaction`.
     Reaction,
+    /// `into_partial`.
+    IntoPartial,
     /// `rebase_rigid`.
     RebaseRigid,
     /// `rebody_rigid`.
@@ -81,6 +83,7 @@ impl Op {
             Op::Dot => "pair",
             Op::Power => "take the power of",
             Op::Reaction => "take the reaction of",
+            Op::IntoPartial => "collect into a partial sum",
             Op::RebaseRigid => "rebase",
             Op::RebodyRigid => "relabel the body of",
             Op::LumpInto => "lump",
@@ -137,6 +140,20 @@ pub enum SemanticError {
         /// The reference body that is not inertial.
         body: BodyId,
     },
+    /// A resultant wrench (by `net`) where a contribution is needed: summed, or
+    /// collected into a partial sum (F1).
+    Resultant {
+        /// The violated rule.
+        rule: RuleId,
+        /// The failed check.
+        check: &'static Check,
+        /// The operation.
+        op: Op,
+        /// The relation the operation was called on.
+        lhs: Relation,
+        /// The other operand (the same relation for `into_partial`).
+        rhs: Relation,
+    },
     /// A resultant wrench has no reaction (F5).
     NoReaction {
         /// The violated rule.
@@ -175,6 +192,21 @@ pub enum SemanticError {
         /// The operand passed.
         found: Relation,
     },
+    /// A marker type crossing into the typed world under a runtime name that another
+    /// marker type owns (G4): two marker types share the name, or a marker other than
+    /// `World` is named `"world"`.
+    NameTaken {
+        /// The violated rule (G4).
+        rule: RuleId,
+        /// The kind of tag.
+        kind: TagKind,
+        /// The shared runtime name.
+        name: &'static str,
+        /// The marker type that owns the name.
+        owner: &'static str,
+        /// The marker type requested.
+        requested: &'static str,
+    },
     /// A checked value crossing into the typed world has other tags than requested (G3).
     Boundary {
         /// The violated rule (G3).
@@ -192,9 +224,11 @@ impl SemanticError {
         match self {
             SemanticError::Mismatch { rule, .. }
             | SemanticError::NotInertial { rule, .. }
+            | SemanticError::Resultant { rule, .. }
             | SemanticError::NoReaction { rule, .. }
             | SemanticError::WrongKind { rule, .. }
             | SemanticError::WrongOperand { rule, .. }
+            | SemanticError::NameTaken { rule, .. }
             | SemanticError::Boundary { rule, .. } => *rule,
         }
     }
@@ -204,9 +238,11 @@ impl SemanticError {
         match self {
             SemanticError::Mismatch { check, .. }
             | SemanticError::NotInertial { check, .. }
+            | SemanticError::Resultant { check, .. }
             | SemanticError::NoReaction { check, .. }
             | SemanticError::WrongKind { check, .. }
             | SemanticError::WrongOperand { check, .. } => check,
+            SemanticError::NameTaken { .. } => &runtime_checks::G4Name,
             SemanticError::Boundary { .. } => &runtime_checks::G3Tags,
         }
     }
@@ -239,6 +275,18 @@ impl fmt::Display for SemanticError {
             } => write!(
                 f,
                 "{rule}: cannot {} {lhs} with {rhs}: {} ({body} is not inertial)",
+                op.verb(),
+                check.reason
+            ),
+            SemanticError::Resultant {
+                rule,
+                check,
+                op,
+                lhs,
+                rhs,
+            } => write!(
+                f,
+                "{rule}: cannot {} {lhs} with {rhs}: {}",
                 op.verb(),
                 check.reason
             ),
@@ -275,6 +323,18 @@ impl fmt::Display for SemanticError {
                 "{rule}: cannot {} with {found}: {} (needs {expected})",
                 op.verb(),
                 check.reason
+            ),
+            SemanticError::NameTaken {
+                rule,
+                kind,
+                name,
+                owner,
+                requested,
+            } => write!(
+                f,
+                "{rule}: cannot type with marker `{requested}`: the {} name {name:?} belongs to marker `{owner}`; {}",
+                kind.name(),
+                runtime_checks::G4Name.fix
             ),
             SemanticError::Boundary {
                 rule,
@@ -374,6 +434,33 @@ where
             lhs: lhs.relation(),
             rhs: rhs.relation(),
             body,
+        })
+    }
+}
+
+/// Requires a wrench source that contributes to a sum: a body or a partial sum, not
+/// the resultant (F1).
+#[inline(always)]
+pub(crate) fn ensure_contribution<A, B>(
+    check: &'static Check,
+    op: Op,
+    source: SourceId,
+    lhs: &A,
+    rhs: &B,
+) -> Result<(), SemanticError>
+where
+    A: Describe + ?Sized,
+    B: Describe + ?Sized,
+{
+    if source != SourceId::NET {
+        Ok(())
+    } else {
+        Err(SemanticError::Resultant {
+            rule: check.rule,
+            check,
+            op,
+            lhs: lhs.relation(),
+            rhs: rhs.relation(),
         })
     }
 }

@@ -111,7 +111,7 @@ impl<T: Real> DynInertia<T> {
 
     /// [`newton_euler`](Self::newton_euler) without the checks.
     #[inline]
-    pub fn newton_euler_unchecked(&self, v: &DynTwist<T>, a: &DynAcceleration<T>) -> DynWrench<T> {
+    fn newton_euler_unchecked(&self, v: &DynTwist<T>, a: &DynAcceleration<T>) -> DynWrench<T> {
         let inertial = self.coords.apply(a.as_coords());
         let gyroscopic = v.as_coords().cross_force(&self.coords.apply(v.as_coords()));
         DynWrench::assume_from_raw(

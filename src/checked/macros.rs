@@ -52,56 +52,26 @@ macro_rules! dyn_relation {
     };
 }
 
-/// Checked superposition (`try_add`, `try_sub`, with `*_unchecked` twins) comparing the
-/// listed tag fields with the listed checks, and scalar multiplication.
+/// Checked superposition (`try_add`) comparing the listed tag fields with the listed
+/// checks (and, for accelerations, the kind, A3; for wrenches, that the source is a
+/// contribution, F1). There is no checked `-` and no scaling: as in the typed world
+/// they would reach a negation with the operand's tags
+/// ([`refusal`](crate::semantics::refusal)).
 macro_rules! dyn_superposition {
-    ($name:ident { $($check:ident: $($f:ident).+),* $(,)? } $(, kind $kf:ident)?) => {
+    ($name:ident { $($check:ident: $($f:ident).+),* $(,)? } $(, kind $kf:ident)? $(, contribution $cf:ident)?) => {
         impl<T: $crate::semantics::Real> $name<T> {
             /// Superposition with a relation of identical tags (the checked `+`).
             #[inline]
             pub fn try_add(&self, rhs: &Self) -> Result<Self, $crate::checked::SemanticError> {
-                self.check_superpose(rhs)?;
-                Ok(self.add_unchecked(rhs))
-            }
-
-            /// Superposition without the checks, for pre-validated hot loops.
-            #[inline]
-            pub fn add_unchecked(&self, rhs: &Self) -> Self {
-                use $crate::semantics::macros::VectorSpace as _;
-                Self::assume_from_raw(self.tags, self.coords.vs_add(&rhs.coords))
-            }
-
-            /// Difference with a relation of identical tags (the checked `-`).
-            #[inline]
-            pub fn try_sub(&self, rhs: &Self) -> Result<Self, $crate::checked::SemanticError> {
-                self.check_superpose(rhs)?;
-                Ok(self.sub_unchecked(rhs))
-            }
-
-            /// Difference without the checks.
-            #[inline]
-            pub fn sub_unchecked(&self, rhs: &Self) -> Self {
-                use $crate::semantics::macros::VectorSpace as _;
-                Self::assume_from_raw(self.tags, self.coords.vs_sub(&rhs.coords))
-            }
-
-            #[inline]
-            fn check_superpose(&self, rhs: &Self) -> Result<(), $crate::checked::SemanticError> {
                 use $crate::checked::error::{ensure, Op};
+                use $crate::semantics::macros::VectorSpace as _;
                 use $crate::semantics::rules::checks;
                 $(ensure(&checks::$check, Op::Superpose, self.tags.$($f).+, rhs.tags.$($f).+, self, rhs)?;)*
                 $($crate::checked::error::ensure_kind(
                     &checks::A3Kind, Op::Superpose, self.tags.$kf, rhs.tags.$kf, rhs)?;)?
-                Ok(())
-            }
-        }
-
-        impl<T: $crate::semantics::Real> core::ops::Mul<T> for $name<T> {
-            type Output = Self;
-            #[inline]
-            fn mul(self, k: T) -> Self {
-                use $crate::semantics::macros::VectorSpace as _;
-                Self::assume_from_raw(self.tags, self.coords.vs_scale(k))
+                $($crate::checked::error::ensure_contribution(
+                    &checks::F1Contribution, Op::Superpose, self.tags.$cf, self, rhs)?;)?
+                Ok(Self::assume_from_raw(self.tags, self.coords.vs_add(&rhs.coords)))
             }
         }
     };
@@ -147,7 +117,7 @@ macro_rules! dyn_point_and_basis_changes {
 
             /// [`change_point`](Self::change_point) without the checks.
             #[inline]
-            pub fn change_point_unchecked(&self, q: &$crate::checked::DynPosition<T>) -> Self {
+            fn change_point_unchecked(&self, q: &$crate::checked::DynPosition<T>) -> Self {
                 Self::assume_from_raw(
                     $tags {
                         $pf: q.tags().of,
@@ -178,7 +148,7 @@ macro_rules! dyn_point_and_basis_changes {
 
             /// [`express_in`](Self::express_in) without the checks.
             #[inline]
-            pub fn express_in_unchecked(&self, r: &$crate::checked::DynOrientation<T>) -> Self {
+            fn express_in_unchecked(&self, r: &$crate::checked::DynOrientation<T>) -> Self {
                 Self::assume_from_raw(
                     $tags {
                         $bf: r.tags().wrt,
@@ -218,7 +188,7 @@ macro_rules! dyn_point_and_basis_changes {
 
             /// [`transform_by`](Self::transform_by) without the checks.
             #[inline]
-            pub fn transform_by_unchecked(&self, x: &$crate::checked::DynPose<T>) -> Self {
+            fn transform_by_unchecked(&self, x: &$crate::checked::DynPose<T>) -> Self {
                 let dst = x.tags().wrt;
                 Self::assume_from_raw(
                     $tags {

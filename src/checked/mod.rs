@@ -36,7 +36,7 @@ mod bridge;
 pub(crate) mod error;
 mod inertia;
 mod macros;
-mod names;
+pub(crate) mod names;
 mod orientation;
 mod pose;
 mod position;

@@ -54,7 +54,7 @@ impl<T: Real> DynOrientation<T> {
 
     /// [`compose`](Self::compose) without the checks.
     #[inline]
-    pub fn compose_unchecked(&self, rhs: &DynOrientation<T>) -> DynOrientation<T> {
+    fn compose_unchecked(&self, rhs: &DynOrientation<T>) -> DynOrientation<T> {
         DynOrientation::assume_from_raw(
             OrientationTags {
                 of: rhs.tags.of,
@@ -83,7 +83,7 @@ impl<T: Real> DynOrientation<T> {
 
     /// [`change_orientation_frame`](Self::change_orientation_frame) without the checks.
     #[inline]
-    pub fn change_orientation_frame_unchecked(&self, q: &DynOrientation<T>) -> DynOrientation<T> {
+    fn change_orientation_frame_unchecked(&self, q: &DynOrientation<T>) -> DynOrientation<T> {
         DynOrientation::assume_from_raw(
             OrientationTags {
                 of: q.tags.of,
@@ -112,7 +112,7 @@ impl<T: Real> DynOrientation<T> {
 
     /// [`change_ref_orientation_frame`](Self::change_ref_orientation_frame) without the checks.
     #[inline]
-    pub fn change_ref_orientation_frame_unchecked(
+    fn change_ref_orientation_frame_unchecked(
         &self,
         q: &DynOrientation<T>,
     ) -> DynOrientation<T> {

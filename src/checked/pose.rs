@@ -137,7 +137,7 @@ impl<T: Real> DynPose<T> {
 
     /// [`compose`](Self::compose) without the checks.
     #[inline]
-    pub fn compose_unchecked(&self, rhs: &DynPose<T>) -> DynPose<T> {
+    fn compose_unchecked(&self, rhs: &DynPose<T>) -> DynPose<T> {
         DynPose::assume_from_raw(
             PoseTags {
                 of: rhs.tags.of,

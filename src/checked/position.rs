@@ -47,7 +47,7 @@ impl<T: Real> DynPosition<T> {
 
     /// [`compose`](Self::compose) without the checks.
     #[inline]
-    pub fn compose_unchecked(&self, rhs: &DynPosition<T>) -> DynPosition<T> {
+    fn compose_unchecked(&self, rhs: &DynPosition<T>) -> DynPosition<T> {
         DynPosition::assume_from_raw(
             PositionTags {
                 of: rhs.tags.of,
@@ -82,7 +82,7 @@ impl<T: Real> DynPosition<T> {
 
     /// [`change_point`](Self::change_point) without the checks.
     #[inline]
-    pub fn change_point_unchecked(&self, q: &DynPosition<T>) -> DynPosition<T> {
+    fn change_point_unchecked(&self, q: &DynPosition<T>) -> DynPosition<T> {
         DynPosition::assume_from_raw(
             PositionTags {
                 of: q.tags.of,
@@ -116,7 +116,7 @@ impl<T: Real> DynPosition<T> {
 
     /// [`change_ref_point`](Self::change_ref_point) without the checks.
     #[inline]
-    pub fn change_ref_point_unchecked(&self, q: &DynPosition<T>) -> DynPosition<T> {
+    fn change_ref_point_unchecked(&self, q: &DynPosition<T>) -> DynPosition<T> {
         DynPosition::assume_from_raw(
             PositionTags {
                 wrt: q.tags.wrt,
@@ -142,7 +142,7 @@ impl<T: Real> DynPosition<T> {
 
     /// [`express_in`](Self::express_in) without the checks.
     #[inline]
-    pub fn express_in_unchecked(&self, r: &DynOrientation<T>) -> DynPosition<T> {
+    fn express_in_unchecked(&self, r: &DynOrientation<T>) -> DynPosition<T> {
         DynPosition::assume_from_raw(
             PositionTags {
                 basis: r.tags().wrt,
@@ -177,7 +177,7 @@ impl<T: Real> DynPosition<T> {
 
     /// [`transform_by`](Self::transform_by) without the checks.
     #[inline]
-    pub fn transform_by_unchecked(&self, x: &DynPose<T>) -> DynPosition<T> {
+    fn transform_by_unchecked(&self, x: &DynPose<T>) -> DynPosition<T> {
         let dst = x.tags().wrt;
         DynPosition::assume_from_raw(
             PositionTags {

@@ -1,4 +1,5 @@
-//! The checked twin of [`Term`]: terms of checked accelerations and wrenches.
+//! The checked twin of [`Term`]: terms of checked accelerations and wrenches, which add
+//! only to terms.
 
 use super::error::SemanticError;
 use super::{DynAcceleration, DynWrench};
@@ -20,17 +21,12 @@ macro_rules! dyn_term {
             }
         }
 
-        impl<T: Real> $name<T> {
-            /// Superposes a term with identical tags (the checked `relation + term`).
+        impl<T: Real> Term<$name<T>> {
+            /// Superposes a term with identical tags (the checked `term + term`); a term
+            /// never adds to a relation.
             #[inline]
-            pub fn try_add_term(&self, term: &Term<$name<T>>) -> Result<Self, SemanticError> {
-                self.try_add(&term.relation)
-            }
-
-            /// Removes a term with identical tags (the checked `relation - term`).
-            #[inline]
-            pub fn try_sub_term(&self, term: &Term<$name<T>>) -> Result<Self, SemanticError> {
-                self.try_sub(&term.relation)
+            pub fn try_add(&self, term: &Term<$name<T>>) -> Result<Self, SemanticError> {
+                self.relation.try_add(&term.relation).map(Term::new)
             }
         }
     };

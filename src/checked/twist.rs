@@ -137,7 +137,7 @@ impl<T: Real> DynTwist<T> {
 
     /// [`compose`](Self::compose) without the checks.
     #[inline]
-    pub fn compose_unchecked(&self, rhs: &DynTwist<T>) -> DynTwist<T> {
+    fn compose_unchecked(&self, rhs: &DynTwist<T>) -> DynTwist<T> {
         DynTwist::assume_from_raw(
             MotionTags {
                 of: rhs.tags.of,
@@ -210,7 +210,7 @@ impl<T: Real> DynTwist<T> {
 
     /// [`cross_motion`](Self::cross_motion) without the checks.
     #[inline]
-    pub fn cross_motion_unchecked(&self, rhs: &DynTwist<T>) -> Term<DynAcceleration<T>> {
+    fn cross_motion_unchecked(&self, rhs: &DynTwist<T>) -> Term<DynAcceleration<T>> {
         Term::new(DynAcceleration::assume_from_raw(
             AccelerationTags {
                 motion: MotionTags {
@@ -237,7 +237,7 @@ impl<T: Real> DynTwist<T> {
 
     /// [`cross_force`](Self::cross_force) without the checks.
     #[inline]
-    pub fn cross_force_unchecked(&self, h: &DynMomentum<T>) -> Term<DynWrench<T>> {
+    fn cross_force_unchecked(&self, h: &DynMomentum<T>) -> Term<DynWrench<T>> {
         let t = self.tags;
         Term::new(DynWrench::assume_from_raw(
             WrenchTags {
@@ -263,12 +263,6 @@ impl<T: Real> DynTwist<T> {
         self.check_pairing(Op::Power, w)?;
         ensure_inertial(&checks::F4Inertial, Op::Power, self.tags.wrt, self, w)?;
         Ok(self.coords.dot(w.as_coords()))
-    }
-
-    /// [`dot`](Self::dot) without the checks.
-    #[inline]
-    pub fn dot_unchecked(&self, w: &DynWrench<T>) -> T {
-        self.coords.dot(w.as_coords())
     }
 
     fn check_pairing(&self, op: Op, w: &DynWrench<T>) -> Result<(), SemanticError> {

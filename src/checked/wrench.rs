@@ -27,7 +27,7 @@ dyn_superposition!(DynWrench {
     F1Body: on,
     F1Source: by,
     F1Basis: basis
-});
+}, contribution by);
 
 impl<T: Real> DynWrench<T> {
     /// F1: assembles a wrench from its moment and force.
@@ -96,16 +96,24 @@ impl<T: Real> DynWrench<T> {
         }
     }
 
-    /// F1: this wrench as a contribution to the resultant.
+    /// F1: this wrench as a contribution to a partial sum (the source becomes
+    /// `partial`); a resultant (by `net`) is no contribution.
     #[inline]
-    pub fn into_net(&self) -> DynWrench<T> {
-        DynWrench::assume_from_raw(
+    pub fn into_partial(&self) -> Result<DynWrench<T>, SemanticError> {
+        super::error::ensure_contribution(
+            &checks::F1Contribution,
+            Op::IntoPartial,
+            self.tags.by,
+            self,
+            self,
+        )?;
+        Ok(DynWrench::assume_from_raw(
             WrenchTags {
-                by: SourceId::NET,
+                by: SourceId::PARTIAL,
                 ..self.tags
             },
             self.coords,
-        )
+        ))
     }
 }
 
@@ -127,9 +135,8 @@ dyn_superposition!(DynMoment {
     F1Body: on,
     F1Source: by,
     F1Basis: basis
-});
+}, contribution by);
 
-impl<T: Real> DynMoment<T> {}
 
 dyn_relation! {
     /// `Force(on by by, [basis])` with runtime tags; see [`Force`](crate::semantics::Force).
@@ -147,6 +154,5 @@ dyn_superposition!(DynForce {
     F1Body: on,
     F1Source: by,
     F1Basis: basis
-});
+}, contribution by);
 
-impl<T: Real> DynForce<T> {}

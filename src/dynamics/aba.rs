@@ -33,12 +33,18 @@ use core::marker::PhantomData;
 
 use nalgebra::{DVector, Matrix6, Vector6};
 
-use super::joints::{JointTwist, LinkAcceleration, LinkTwist, Relabel, at_rest, joints, relabel};
-use super::rnea::{forward_step, gravity_as_base_acceleration};
+use super::joints::{
+    JointTwist, LinkAcceleration, LinkTwist, Relabel, at_rest, joints, relabel, root_fixed,
+    root_gravity,
+};
+use super::rnea::{forward_step_of, gravity_as_base_acceleration};
 use crate::model::DynamicsView;
 use crate::model::merge::LinkRole;
 use crate::model::roles::{ParentLink, ThisLink};
-use crate::semantics::{ForceCoords, Inertia, MotionCoords, Net, Pose, PoseCoords, Twist, Wrench};
+use crate::semantics::{
+    ForceCoords, Inertia, MotionCoords, MotionSubspace, NetWrench, PartialWrench, Pose,
+    PoseCoords, Term, Wrench,
+};
 
 /// `[angular; linear]`, the order of [`MotionCoords`].
 fn motion6(m: &MotionCoords) -> Vector6<f64> {
@@ -151,13 +157,13 @@ struct JointSolve {
 /// to its parent `P`, the articulated inertia `Xᵀ·I^a·X` and the reaction of the bias
 /// force `p^a` about `P`'s origin.
 ///
-/// `gyroscopic` is `v ×* I·v` of `C` alone, `children` the sum of its children's
-/// reactions on it, `c` its bias acceleration.
+/// `gyroscopic` is the term `v ×* I·v` of `C`'s resultant, `children` the partial sum
+/// of its children's reactions on it, `c` its bias acceleration.
 fn backward_step<P: LinkRole, C: LinkRole>(
     inertia: &ArticulatedInertia<C>,
-    gyroscopic: &Wrench<C, C, Net, C>,
-    children: &Wrench<C, C, Net, C>,
-    s: &Twist<C, C, P, C>,
+    gyroscopic: &Term<NetWrench<C, C, C>>,
+    children: &PartialWrench<C, C, C>,
+    s: &MotionSubspace<C, C, P, C>,
     c: &LinkAcceleration<C>,
     tau: f64,
     child_in_parent: &Pose<C, P>,
@@ -165,7 +171,7 @@ fn backward_step<P: LinkRole, C: LinkRole>(
     // p^A: the balance of C's bias (its gyroscopic term, less its children's
     // reactions) is what the parent must exert on the articulated body through the
     // joint when nothing accelerates.
-    let bias: Wrench<C, C, P, C> = exerted_by::<P, C>(&(*gyroscopic - *children));
+    let bias: Wrench<C, C, P, C> = exerted_by::<P, C>(gyroscopic, children);
     let u_vec = inertia.apply(s.as_coords());
     let d = motion6(s.as_coords()).dot(&u_vec);
     let u = tau - s.dot(&bias);
@@ -184,10 +190,15 @@ fn backward_step<P: LinkRole, C: LinkRole>(
     )
 }
 
-/// Names the source of the bias balance: the parent, the only other body touching
-/// `C` (no external wrenches here).
-fn exerted_by<P: LinkRole, C: LinkRole>(balance: &Wrench<C, C, Net, C>) -> Wrench<C, C, P, C> {
-    Wrench::assume_from_raw(*balance.as_coords())
+/// The bias balance, `C`'s gyroscopic term less the other wrenches on it (its children's
+/// reactions): what the parent, the only other body touching `C` (no external wrenches
+/// here), must exert on the articulated body through the joint when nothing
+/// accelerates. The one place the balance is named as the parent's.
+fn exerted_by<P: LinkRole, C: LinkRole>(
+    gyroscopic: &Term<NetWrench<C, C, C>>,
+    others: &PartialWrench<C, C, C>,
+) -> Wrench<C, C, P, C> {
+    Wrench::assume_from_raw(gyroscopic.as_coords().sub(others.as_coords()))
 }
 
 /// One forward step of the last pass: `q̈` of the joint from the parent's
@@ -196,14 +207,14 @@ fn forward_solve<P: LinkRole, C: LinkRole>(
     child_in_parent: &Pose<C, P>,
     v_p: &LinkTwist<P>,
     a_p: &LinkAcceleration<P>,
-    s: &Twist<C, C, P, C>,
+    s: &MotionSubspace<C, C, P, C>,
     qd: f64,
     joint: &JointSolve,
 ) -> (f64, LinkAcceleration<C>) {
     // a' = Xup·a_p + c: the child's acceleration with its joint not accelerating.
-    let (_, a_free) = forward_step(child_in_parent, v_p, a_p, s, qd, 0.0);
+    let (_, a_free) = forward_step_of::<false, P, C>(child_in_parent, v_p, a_p, s, qd, 0.0);
     let qdd = (joint.u - joint.u_vec.dot(&motion6(a_free.as_coords()))) / joint.d;
-    let (_, a) = forward_step(child_in_parent, v_p, a_p, s, qd, qdd);
+    let (_, a) = forward_step_of::<false, P, C>(child_in_parent, v_p, a_p, s, qd, qdd);
     (qdd, a)
 }
 
@@ -255,7 +266,7 @@ pub fn forward_dynamics(view: &DynamicsView, q: &[f64], qd: &[f64], tau: &[f64])
         // c_i = v_i × S·q̇: the child's acceleration were its parent held still and
         // its joint not accelerating.
         let (_, still) = at_rest::<ParentLink>();
-        let (vi, ci) = forward_step(
+        let (vi, ci) = forward_step_of::<false, _, _>(
             &x_cp[i],
             &relabel(&v[parent(i)]),
             &still,
@@ -266,20 +277,17 @@ pub fn forward_dynamics(view: &DynamicsView, q: &[f64], qd: &[f64], tau: &[f64])
         v.push(vi);
         c.push(ci);
     }
-    let gyroscopic: Vec<Wrench<ThisLink, ThisLink, Net, ThisLink>> = bodies
+    let gyroscopic: Vec<Term<NetWrench<ThisLink, ThisLink, ThisLink>>> = bodies
         .iter()
         .zip(&v)
-        .map(|(b, vi)| {
-            let inertia: Inertia<ThisLink, ThisLink, ThisLink> = b.inertia;
-            Wrench::zero() + vi.cross_force(&inertia.momentum(vi))
-        })
+        .map(|(b, vi)| vi.cross_force(&b.inertia.momentum(vi)))
         .collect();
     // Pass 2, leaves to root: articulated inertias and bias forces.
     let mut articulated: Vec<ArticulatedInertia<ThisLink>> = bodies
         .iter()
         .map(|b| ArticulatedInertia::from_rigid(&b.inertia))
         .collect();
-    let mut children: Vec<Wrench<ThisLink, ThisLink, Net, ThisLink>> = vec![Wrench::zero(); n];
+    let mut children: Vec<PartialWrench<ThisLink, ThisLink, ThisLink>> = vec![Wrench::zero(); n];
     let mut solve: Vec<Option<JointSolve>> = (0..n).map(|_| None).collect();
     for i in (1..n).rev() {
         let (joint, inertia_up, on_parent) = backward_step(
@@ -294,11 +302,14 @@ pub fn forward_dynamics(view: &DynamicsView, q: &[f64], qd: &[f64], tau: &[f64])
         let p = parent(i);
         articulated[p].matrix += relabel(&inertia_up).matrix;
         // The parent sums its children's reactions as contributions (F1).
-        children[p] += relabel(&on_parent).into_net();
+        children[p] += relabel(&on_parent).into_partial();
         solve[i] = Some(joint);
     }
     // Pass 3, root to leaves: accelerations.
-    let mut a: Vec<LinkAcceleration<ThisLink>> = vec![gravity_as_base_acceleration(&view.gravity)];
+    let mut a: Vec<LinkAcceleration<ThisLink>> = vec![gravity_as_base_acceleration(
+        &root_gravity(&view.gravity),
+        &root_fixed(),
+    )];
     let mut qdd = DVector::zeros(n - 1);
     for i in 1..n {
         let p = parent(i);

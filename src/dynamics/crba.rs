@@ -25,12 +25,12 @@
 use nalgebra::{DMatrix, Vector3};
 
 use super::joints::{ChildLink, JointTwist, LinkAcceleration, joints, relabel};
-use super::rnea::{axis_dot, backward_step_of, is_revolute, joint_acceleration};
+use super::rnea::{axis_dot, backward_step_of, is_revolute};
 use crate::model::DynamicsView;
 use crate::model::merge::lump_sparse;
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
 use crate::semantics::coords::DENSE;
-use crate::semantics::{ForceCoords, Net, Pose, Rigid, World, Wrench};
+use crate::semantics::{AtRest, ForceCoords, NetWrench, PartialWrench, Pose, Rigid, World, Wrench};
 
 #[allow(unsafe_code)]
 fn frozen_subtree_rigidity() -> Rigid<ThisLink, ParentLink> {
@@ -103,6 +103,13 @@ fn parent_held() -> Rigid<ParentLink, World> {
     unsafe { Rigid::assume() }
 }
 
+#[allow(unsafe_code)]
+fn composite_from_rest(a: LinkAcceleration<ThisLink>) -> AtRest<LinkAcceleration<ThisLink>> {
+    // SAFETY: the CRBA premise for column i: q̈ = e_i from rest, so every twist is zero
+    // at this instant, the composite's included.
+    unsafe { AtRest::assume(a) }
+}
+
 /// The reaction a column's joint passes to its parent.
 pub(crate) type Reaction = Wrench<ParentLink, ParentLink, ThisLink, ParentLink>;
 
@@ -152,15 +159,21 @@ pub(crate) fn column_head<const REVOLUTE: bool, const RA: usize, const A: usize>
             h_cross_a[c] = -(h[b] * axis[A]);
             (i.rotational.column(A) * axis[A], -h_cross_a)
         };
-        let f: Wrench<ThisLink, ThisLink, Net, ThisLink> =
+        let f: NetWrench<ThisLink, ThisLink, ThisLink> =
             Wrench::assume_from_raw(ForceCoords { moment, force });
-        return backward_step_of::<true, RA, A, _, _>(&f, &Wrench::zero(), s, child_in_parent);
+        return backward_step_of::<true, RA, A, _, _>(
+            &f,
+            &PartialWrench::zero(),
+            s,
+            child_in_parent,
+        );
     }
     // From rest, with the parent held: the composite's acceleration relative to the
     // world is its joint's, S·1, and its resultant I·S.
-    let a: LinkAcceleration<ThisLink> = joint_acceleration(s, 1.0).rebase_rigid(&parent_held());
-    let f: Wrench<ThisLink, ThisLink, Net, ThisLink> = composite.newton_euler_at_rest(&a);
-    backward_step_of::<false, RA, A, _, _>(&f, &Wrench::zero(), s, child_in_parent)
+    let a: LinkAcceleration<ThisLink> = s.acceleration(1.0).rebase_rigid(&parent_held());
+    let f: NetWrench<ThisLink, ThisLink, ThisLink> =
+        composite.newton_euler_at_rest(&composite_from_rest(a));
+    backward_step_of::<false, RA, A, _, _>(&f, &PartialWrench::zero(), s, child_in_parent)
 }
 
 /// An entry above the diagonal, `H_ji`, at an ancestor `j` of the column's body, and
@@ -180,7 +193,7 @@ pub(crate) fn carry_up<const REVOLUTE: bool, const RA: usize, const A: usize>(
     let from_child: Wrench<ThisLink, ThisLink, ChildLink, ThisLink> = relabel(up);
     (
         ancestor_entry::<REVOLUTE, RA, A>(up, s),
-        passed_on(&from_child).transform_by_sparse::<RA, A, _, _>(child_in_parent),
+        passed_on(&from_child).transform_by_sparse::<RA, A, _>(child_in_parent),
     )
 }
 

@@ -66,16 +66,17 @@ use super::crba::{Reaction, ancestor_entry, carry_up, column_head, grow_composit
 use super::engine::{StateError, check_state};
 use super::joints::{
     JointZero, LinkAcceleration, LinkTwist, TypedJoint, at_rest, link_inertia, relabel,
+    root_fixed, root_gravity,
 };
 use super::rnea::{
-    backward_step, backward_step_of, forward_step_at_rest, forward_step_of,
-    gravity_as_base_acceleration, is_revolute, root_joint_torque,
+    backward_step_of, forward_step_at_rest, forward_step_of, gravity_as_base_acceleration,
+    gravity_as_base_acceleration_at_rest, is_revolute, root_joint_torque,
 };
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
 use crate::model::{BodyId, DynamicsView, Model};
 use crate::semantics::coords::DENSE;
 use crate::semantics::trig::sin_cos_each;
-use crate::semantics::{ForceCoords, Net, Pose, Wrench};
+use crate::semantics::{AtRest, ForceCoords, NetWrench, PartialWrench, Pose, Wrench};
 
 /// `$body` compiled for the known zeros `$zeros` (a joint's `(RA, A)`,
 /// [`TypedJoint::rotation_zeros`]), with `$ra` and `$a` the constants: one arm per
@@ -283,8 +284,9 @@ impl<const N: usize> FixedChain<N> {
     pub fn gravity(&self, q: &[f64; N]) -> Result<[f64; N], StateError> {
         check_state(N, &[q])?;
         let x_cp = self.poses(q);
-        let mut a_p: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(&self.gravity);
-        let mut a: [LinkAcceleration<ThisLink>; N] = [a_p; N];
+        let mut a_p: AtRest<LinkAcceleration<ThisLink>> =
+            gravity_as_base_acceleration_at_rest(&root_gravity(&self.gravity), &root_fixed());
+        let mut a: [AtRest<LinkAcceleration<ThisLink>>; N] = [a_p; N];
         for i in 0..N {
             a_p = forward_step_at_rest(&x_cp[i], &relabel(&a_p));
             a[i] = a_p;
@@ -299,15 +301,20 @@ impl<const N: usize> FixedChain<N> {
     fn backward(
         &self,
         x_cp: &[Pose<ThisLink, ParentLink>; N],
-        net: impl Fn(usize) -> Wrench<ThisLink, ThisLink, Net, ThisLink>,
+        net: impl Fn(usize) -> NetWrench<ThisLink, ThisLink, ThisLink>,
     ) -> [f64; N] {
-        let mut children: Wrench<ThisLink, ThisLink, Net, ThisLink> = Wrench::zero();
+        let mut children: PartialWrench<ThisLink, ThisLink, ThisLink> = Wrench::zero();
         let mut tau = [0.0; N];
         for i in (0..N).rev() {
-            let (t, on_parent) = backward_step(&net(i), &children, &self.joints[i].s, &x_cp[i]);
+            let (t, on_parent) = backward_step_of::<false, DENSE, DENSE, _, _>(
+                &net(i),
+                &children,
+                &self.joints[i].s,
+                &x_cp[i],
+            );
             tau[i] = t;
             // The parent's only child (F1 with one term).
-            children = relabel(&on_parent).into_net();
+            children = relabel(&on_parent).into_partial();
         }
         tau
     }
@@ -535,7 +542,8 @@ impl<const N: usize> FixedChain<N> {
         mut beside: impl FnMut(usize),
     ) -> [[f64; N]; L] {
         let (v0, _) = at_rest::<ThisLink>();
-        let a0: LinkAcceleration<ThisLink> = gravity_as_base_acceleration(g);
+        let a0: LinkAcceleration<ThisLink> =
+            gravity_as_base_acceleration(&root_gravity(g), &root_fixed());
         let (mut v_p, mut a_p) = ([v0; L], [a0; L]);
         let mut v: [[LinkTwist<ThisLink>; N]; L] = [[v0; N]; L];
         let mut a: [[LinkAcceleration<ThisLink>; N]; L] = [[a0; N]; L];
@@ -554,7 +562,7 @@ impl<const N: usize> FixedChain<N> {
             }
             beside(i);
         }
-        let mut children: [Wrench<ThisLink, ThisLink, Net, ThisLink>; L] = [Wrench::zero(); L];
+        let mut children: [PartialWrench<ThisLink, ThisLink, ThisLink>; L] = [Wrench::zero(); L];
         let mut tau = [[0.0; N]; L];
         for i in (1..N).rev() {
             for l in 0..L {
@@ -567,7 +575,7 @@ impl<const N: usize> FixedChain<N> {
                 );
                 tau[l][i] = t;
                 // The parent's only child (F1 with one term).
-                children[l] = relabel(&on_parent).into_net();
+                children[l] = relabel(&on_parent).into_partial();
             }
         }
         // Joint 0's reaction on the fixed root is not read: only its torque. (Peeling

@@ -15,7 +15,8 @@ use crate::model::{DynamicsView, JointKind};
 use crate::semantics::coords::{DENSE, has_known_zeros};
 use crate::semantics::trig::sin_cos_f64;
 use crate::semantics::{
-    Acceleration, Frame, Inertia, MotionCoords, Pose, PoseCoords, Twist, World, Wrench,
+    Acceleration, AtRest, Frame, Gravity, Inertia, MotionCoords, MotionSubspace, Pose,
+    PoseCoords, Rigid, Twist, World, Wrench,
 };
 
 crate::tags! {
@@ -32,20 +33,34 @@ pub(crate) type LinkTwist<L> = Twist<L, L, World, L>;
 pub(crate) type LinkAcceleration<L> = Acceleration<L, L, World, L>;
 /// A joint's motion subspace: the twist of [`ThisLink`] relative to [`ParentLink`]
 /// for a unit rate, at this link's origin in its axes.
-pub(crate) type JointTwist = Twist<ThisLink, ThisLink, ParentLink, ThisLink>;
+pub(crate) type JointTwist = MotionSubspace<ThisLink, ThisLink, ParentLink, ThisLink>;
 
 /// The joint's motion subspace `S`: the twist of the child relative to the parent
 /// for a unit joint rate, at the child origin in child axes (the axis is fixed there).
 pub(crate) fn unit_joint_twist<P: LinkRole, C: LinkRole>(
     kind: JointKind,
     axis: &Vector3<f64>,
-) -> Twist<C, C, P, C> {
+) -> MotionSubspace<C, C, P, C> {
     let (angular, linear) = if kind.is_rotational() {
         (*axis, Vector3::zeros())
     } else {
         (Vector3::zeros(), *axis)
     };
-    Twist::assume_from_raw(MotionCoords { angular, linear })
+    MotionSubspace::assume_from_raw(MotionCoords { angular, linear })
+}
+
+/// The model's fixed base: the root link, attached to the world.
+#[allow(unsafe_code)]
+pub(crate) fn root_fixed() -> Rigid<ThisLink, World> {
+    // SAFETY: every model semdyn reads has a fixed base: its root link is rigidly
+    // attached to the world (floating joints are refused when a model is built), and
+    // the runtime loops hold the root's values in the ThisLink role of body 0 only.
+    unsafe { Rigid::assume() }
+}
+
+/// The view's gravity, in the root link's axes (where the model states it).
+pub(crate) fn root_gravity(g: &Vector3<f64>) -> Gravity<ThisLink> {
+    Gravity::assume_from_raw(*g)
 }
 
 /// The pose of the child frame in the parent at joint value `q`: `Xtree · Xj(q)`, a
@@ -99,7 +114,7 @@ pub(crate) struct TypedJoint<Z: Frame, P: LinkRole, C: LinkRole> {
     kind: JointKind,
     axis: Unit<Vector3<f64>>,
     /// The motion subspace `S`, constant in the child frame.
-    pub(crate) s: Twist<C, C, P, C>,
+    pub(crate) s: MotionSubspace<C, C, P, C>,
 }
 
 impl<Z: Frame, P: LinkRole, C: LinkRole> TypedJoint<Z, P, C> {
@@ -191,7 +206,7 @@ pub(crate) fn joints(
     let mut x_cp = Vec::with_capacity(bodies.len());
     let mut s = Vec::with_capacity(bodies.len());
     x_cp.push(Pose::assume_from_raw(PoseCoords::identity()));
-    s.push(Twist::assume_from_raw(MotionCoords::zero()));
+    s.push(MotionSubspace::assume_from_raw(MotionCoords::zero()));
     for (b, qk) in bodies.iter().skip(1).zip(q) {
         let zero: Pose<JointZero, ParentLink> = relabel_pose(&b.x_tree);
         x_cp.push(child_in_parent(&zero, b.kind, &b.axis, *qk));
@@ -236,6 +251,14 @@ impl Relabel for LinkAcceleration<ThisLink> {
     type Relabelled = LinkAcceleration<ParentLink>;
     fn relabel(&self) -> LinkAcceleration<ParentLink> {
         Acceleration::assume_from_raw(*self.as_coords())
+    }
+}
+
+/// A link's acceleration at rest, read by its children as their parent's.
+impl Relabel for AtRest<LinkAcceleration<ThisLink>> {
+    type Relabelled = AtRest<LinkAcceleration<ParentLink>>;
+    fn relabel(&self) -> AtRest<LinkAcceleration<ParentLink>> {
+        AtRest::derived(Acceleration::assume_from_raw(*self.as_coords()))
     }
 }
 

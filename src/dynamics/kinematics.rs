@@ -5,11 +5,14 @@
 //! - The root body is fixed, and its frame is taken as [`World`]: every pose here is
 //!   relative to the root frame, every "world" axis is a root-frame axis. Gravity
 //!   ([`DynamicsView::gravity`]) is given in the same axes.
-//! - Body `i` (index into [`DynamicsView::bodies`], `0` the root) carries its frame
-//!   in the [`ThisLink`] role; [`body_poses`] gives `Pose<ThisLink, World>` for each.
-//! - A source link folded into a body by a fixed joint is a [`SourceLink`] placed in
-//!   the body ([`DynamicsView::placement`]); a named frame is an [`AttachedFrame`]
-//!   ([`DynamicsView::frame_placement`]).
+//! - Every pose is given as a checked pose ([`DynPose`]) tagged with the frame it is
+//!   the pose of, relative to the world frame: body `i` (index into
+//!   [`DynamicsView::bodies`], `0` the root) and every link carry their link's frame,
+//!   a named frame its own ([`body_poses`], [`link_pose`], [`frame_pose`]); a link
+//!   merged by a fixed joint is placed in its body ([`DynamicsView::placement`]), a
+//!   named frame likewise ([`DynamicsView::frame_placement`]). Two links' poses are two
+//!   relations, and type only as theirs (`try_typed::<Hand, World>()`, G3). The runtime
+//!   loops carry the same poses in the [`ThisLink`] role.
 //!
 //! # Jacobians
 //!
@@ -29,8 +32,8 @@
 //! not provided.
 //!
 //! Each column is typed: the joint's motion subspace `S_k`, the twist of body `k`
-//! relative to its parent at body `k`'s origin in its axes
-//! (`Twist<ThisLink, ThisLink, ParentLink, ThisLink>`), moved to the target body's
+//! relative to its parent per unit rate at body `k`'s origin in its axes
+//! (`MotionSubspace<ThisLink, ThisLink, ParentLink, ThisLink>`), moved to the target body's
 //! origin and axes by the pose of body `k` in the target ([`Twist::transform_by`],
 //! rule T5, giving a [`BodyColumn`]); the world Jacobian then re-expresses it in the
 //! world axes ([`Twist::express_in`], T5, giving a [`WorldColumn`]). `J·q̇` is the sum of the joint twists along
@@ -40,25 +43,44 @@ use nalgebra::DMatrix;
 
 use super::engine::{StateError, check_state};
 use super::joints::{JointTwist, Relabel, joints, relabel};
-use crate::model::roles::{AttachedFrame, ParentLink, SourceLink, ThisLink};
+use crate::checked::DynPose;
+use crate::model::roles::{AttachedFrame, ParentLink, ThisLink};
 use crate::model::{BodyId, DynamicsView, Model};
-use crate::semantics::{MotionCoords, Pose, PoseCoords, Twist, World};
+use crate::semantics::{
+    Frame, FrameId, MotionCoords, MotionSubspace, Pose, PoseCoords, PoseTags, World,
+};
 
-crate::tags! {
-    /// The body a Jacobian is taken for: its origin is the reference point, its axes
-    /// the basis of [`body_jacobian`].
-    pub link Target = "Jacobian target body";
+mod markers {
+    #![allow(unsafe_code)]
+    crate::tags! {
+        /// The body a Jacobian is taken for: its origin is the reference point, its axes
+        /// the basis of [`body_jacobian`](super::body_jacobian).
+        pub link Target = "Jacobian target body";
+    }
 }
+pub use markers::Target;
 
 /// The pose of link `L` relative to the world (the fixed root frame).
 pub type WorldPose<L> = Pose<L, World>;
 
-/// One typed Jacobian column in the target body's axes: the twist of a body on the
-/// path relative to its parent, for a unit rate of its joint, at the target origin.
-pub type BodyColumn = Twist<Target, ThisLink, ParentLink, Target>;
+/// One typed Jacobian column in the target body's axes: the motion subspace of a body
+/// on the path relative to its parent (its twist per unit rate of its joint), at the
+/// target origin.
+pub type BodyColumn = MotionSubspace<Target, ThisLink, ParentLink, Target>;
 
 /// One typed Jacobian column in the world axes, at the target origin.
-pub type WorldColumn = Twist<Target, ThisLink, ParentLink, World>;
+pub type WorldColumn = MotionSubspace<Target, ThisLink, ParentLink, World>;
+
+/// A checked pose of `of` relative to the world frame, with coordinates `x`.
+fn world_pose(of: FrameId, x: &PoseCoords) -> DynPose {
+    DynPose::assume_from_raw(
+        PoseTags {
+            of,
+            wrt: <World as Frame>::TAG,
+        },
+        *x,
+    )
+}
 
 /// Why a kinematic query was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -103,21 +125,38 @@ pub enum JacobianAxes {
 /// The pose of every body frame relative to the world at `q` (index = body, the root
 /// first, its pose the identity since its frame is taken as [`World`]): each body's
 /// pose is its parent's composed with the joint's, `X_W,i = X_W,p · X_p,i(q)` (X2, matrix
-/// order).
+/// order). Each is a checked pose of the body's frame relative to the world frame.
 ///
 /// ```
 /// use semdyn::dynamics::kinematics::body_poses;
 /// use semdyn::model::DynamicsView;
+/// use semdyn::semantics::{Pose, World};
+/// semdyn::tags! { link Arm = "arm"; }
 /// let model = semdyn::formats::urdf::read(r#"<robot name="p">
 ///   <link name="base"/><link name="arm"/>
 ///   <joint name="j" type="prismatic"><parent link="base"/><child link="arm"/>
 ///     <origin xyz="0 0 1"/><axis xyz="1 0 0"/></joint></robot>"#)?;
 /// let view = DynamicsView::new(&model);
 /// let poses = body_poses(&view, &[0.25])?;
-/// assert_eq!(poses[1].as_coords().translation, nalgebra::Vector3::new(0.25, 0.0, 1.0));
+/// let arm: Pose<Arm, World> = poses[1].try_typed()?;
+/// assert_eq!(arm.as_coords().translation, nalgebra::Vector3::new(0.25, 0.0, 1.0));
+/// // The base's pose is another relation.
+/// assert!(poses[0].try_typed::<Arm, World>().is_err());
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn body_poses(view: &DynamicsView, q: &[f64]) -> Result<Vec<WorldPose<ThisLink>>, StateError> {
+pub fn body_poses(view: &DynamicsView, q: &[f64]) -> Result<Vec<DynPose>, StateError> {
+    Ok(body_poses_role(view, q)?
+        .iter()
+        .zip(view.bodies())
+        .map(|(x, b)| world_pose(b.tags.frame, x.as_coords()))
+        .collect())
+}
+
+/// [`body_poses`] in the role the runtime loops use.
+pub(crate) fn body_poses_role(
+    view: &DynamicsView,
+    q: &[f64],
+) -> Result<Vec<WorldPose<ThisLink>>, StateError> {
     check_state(view.dof(), &[q])?;
     let (x_pc, _) = joints(view, q);
     let mut poses: Vec<WorldPose<ThisLink>> = Vec::with_capacity(x_pc.len());
@@ -132,37 +171,38 @@ pub fn body_poses(view: &DynamicsView, q: &[f64]) -> Result<Vec<WorldPose<ThisLi
 
 /// The pose of the source link named `link` relative to the world at `q`: its body's
 /// world pose composed with its placement in the body (a link merged by a fixed
-/// joint sits at a fixed pose in its body).
+/// joint sits at a fixed pose in its body), as a checked pose of the link's frame.
 pub fn link_pose(
     model: &Model,
     view: &DynamicsView,
     q: &[f64],
     link: &str,
-) -> Result<WorldPose<SourceLink>, KinematicsError> {
+) -> Result<DynPose, KinematicsError> {
     let id = model
         .link_id(link)
         .ok_or_else(|| KinematicsError::UnknownLink(link.to_owned()))?;
-    let poses = body_poses(view, q)?;
+    let poses = body_poses_role(view, q)?;
     let placement = view.placement(id);
-    Ok(poses[placement.body].compose(&placement.pose))
+    let x = poses[placement.body].compose(&placement.pose);
+    Ok(world_pose(model.link(id).tags.frame, x.as_coords()))
 }
 
 /// The pose of the named frame `frame` (a tool point, a sensor, a KDL tip) relative
-/// to the world at `q`.
+/// to the world at `q`, as a checked pose of that frame.
 pub fn frame_pose(
     model: &Model,
     view: &DynamicsView,
     q: &[f64],
     frame: &str,
-) -> Result<WorldPose<AttachedFrame>, KinematicsError> {
+) -> Result<DynPose, KinematicsError> {
     let named = model
         .frames()
         .iter()
         .find(|f| f.name == frame)
         .ok_or_else(|| KinematicsError::UnknownFrame(frame.to_owned()))?;
-    let poses = body_poses(view, q)?;
-    let (body, in_body) = view.frame_placement(named);
-    Ok(poses[body].compose(&in_body))
+    let poses = body_poses_role(view, q)?;
+    let (body, in_body): (_, Pose<AttachedFrame, ThisLink>) = view.frame_placement_role(named);
+    Ok(world_pose(named.tag(), poses[body].compose(&in_body).as_coords()))
 }
 
 /// The typed columns of the Jacobian of a target frame fixed to `body` at
@@ -180,7 +220,7 @@ fn target_columns(
         body < n,
         "body {body} out of range: the view has {n} bodies"
     );
-    let poses = body_poses(view, q)?;
+    let poses = body_poses_role(view, q)?;
     let (_, s): (_, Vec<JointTwist>) = joints(view, q);
     let target = poses[body].compose(target_in_body);
     let world_in_target: Pose<World, Target> = target.inverse();
@@ -315,7 +355,7 @@ pub fn frame_jacobian(
                 .iter()
                 .find(|f| f.name == name)
                 .ok_or_else(|| KinematicsError::UnknownFrame(name.to_owned()))?;
-            let (body, in_body) = view.frame_placement(named);
+            let (body, in_body) = view.frame_placement_role(named);
             (body, as_target(&in_body))
         }
     };

@@ -11,31 +11,49 @@
 //! | `τ = Sᵀ·f_joint` | `Twist::dot` of the joint twist with the joint wrench | F4 |
 //! | `f_p ← X_cp*·reaction(f_joint)` | `Wrench::reaction`, `transform_by` | F5, F3 |
 //!
-//! The per-joint steps ([`forward_step`], [`backward_step`]) are generic over the
-//! (parent, child) role markers and fully type-checked; the loop over a tree known
-//! only at runtime relabels a body's stored values from the child role to the parent
-//! role at one place (`as_parent`). Gravity enters through the one named
-//! constructor [`gravity_as_base_acceleration`].
+//! The per-joint steps ([`forward_step`], [`forward_step_at_rest`], [`backward_step`])
+//! take their arguments as operands of the parent/child pair their pose names, each
+//! tied to the pose by a rule witness, so a step handed another link's values, or the
+//! resultant and the partial sum swapped, is refused by a rule; the loop over a tree
+//! known only at runtime relabels a body's stored values from the child role to the
+//! parent role at one place (`relabel`). Gravity enters through the one named
+//! constructor [`gravity_as_base_acceleration`], which takes the proof that the base
+//! is fixed to the world.
 
 use nalgebra::{DMatrix, DVector, Vector3};
 
 use super::engine::{
     DynamicsEngine, ExternalWrench, StateError, WrenchError, check_state, check_wrenches,
 };
-use super::joints::{JointTwist, LinkAcceleration, LinkTwist, at_rest, joints, relabel};
+use super::joints::{
+    JointTwist, LinkAcceleration, LinkTwist, at_rest, joints, relabel, root_fixed, root_gravity,
+};
 use crate::model::merge::LinkRole;
 use crate::model::roles::{ParentLink, SourceLink, ThisLink};
 use crate::model::{DynamicsView, Model};
 use crate::semantics::coords::DENSE;
+use crate::semantics::operand::{
+    AccelerationOperand, AtRestOperand, MotionSubspaceOperand, PoseOperand, TwistOperand,
+    WrenchOperand,
+};
+use crate::semantics::rules::{
+    A1Chain, A1MotionRefBody, A3Kind, F1Basis, F1Body, F1Point, F1Source, F4Basis, F4Body, F4Point,
+    I1RefBody, T2Chain, T5Basis, T5Point,
+};
 use crate::semantics::{
-    Acceleration, ForceCoords, Inertia, MotionCoords, Net, Pose, Rigid, Twist, World, Wrench,
+    Acceleration, AtRest, ForceCoords, Gravity, MotionCoords, MotionSubspace, Net, NetWrench,
+    Partial, PartialWrench, Pose, Rigid, Spatial, Twist, World, Wrench,
 };
 
-crate::tags! {
-    /// Whatever outside the model pushes on a link: the source of an
-    /// [`ExternalWrench`].
-    pub(crate) body Environment = "environment";
+mod markers {
+    #![allow(unsafe_code)]
+    crate::tags! {
+        /// Whatever outside the model pushes on a link: the source of an
+        /// [`ExternalWrench`](crate::dynamics::ExternalWrench).
+        pub(crate) body Environment = "environment";
+    }
 }
+pub(crate) use markers::Environment;
 
 /// An external wrench moved to the body its link was merged into: on the body, at
 /// the body origin, in the body axes.
@@ -44,35 +62,104 @@ type ExternalOnBody = Wrench<ThisLink, ThisLink, Environment, ThisLink>;
 /// The base acceleration that puts gravity into the recursion: the fixed base
 /// accelerates at `−g` relative to a frame falling freely with gravity, so every
 /// body's inertial force then includes its weight (Featherstone's `a₀ = −a_g`, KDL's
-/// `ag = −Twist(grav, 0)`). This is the only place the trick is made.
-pub fn gravity_as_base_acceleration<L: LinkRole>(g: &Vector3<f64>) -> LinkAcceleration<L> {
+/// `ag = −Twist(grav, 0)`). This is the only place the trick is made; it needs gravity
+/// in the base's own axes and the proof that the base is fixed to the world.
+///
+/// ```
+/// use semdyn::dynamics::gravity_as_base_acceleration;
+/// use semdyn::semantics::{Gravity, Rigid, World};
+/// use nalgebra::Vector3;
+/// semdyn::tags! { link Base; }
+/// // SAFETY: the base is bolted to the floor.
+/// let fixed: Rigid<Base, World> = unsafe { Rigid::assume() };
+/// let g = Gravity::<Base>::assume_from_raw(Vector3::new(0.0, 0.0, -9.81));
+/// let a0 = gravity_as_base_acceleration(&g, &fixed);
+/// assert_eq!(a0.as_coords().linear, Vector3::new(0.0, 0.0, 9.81));
+/// ```
+pub fn gravity_as_base_acceleration<L: LinkRole>(
+    g: &Gravity<L>,
+    _fixed: &Rigid<L, World>,
+) -> LinkAcceleration<L> {
     Acceleration::assume_from_raw(MotionCoords {
         angular: Vector3::zeros(),
-        linear: -g,
+        linear: -g.as_coords(),
     })
 }
 
-/// The joint acceleration `S·q̈`: `S` is constant in the child frame, so the joint
-/// adds no `Ṡ·q̇` term.
-pub(crate) fn joint_acceleration<P: LinkRole, C: LinkRole>(
-    s: &Twist<C, C, P, C>,
-    qdd: f64,
-) -> Acceleration<C, C, P, C> {
-    Acceleration::assume_from_raw(s.as_coords().scale(qdd))
+/// [`gravity_as_base_acceleration`] at rest: the fixed base has no twist, so its
+/// acceleration starts the at-rest recursion ([`forward_step_at_rest`]) of `g(q)`.
+pub fn gravity_as_base_acceleration_at_rest<L: LinkRole>(
+    g: &Gravity<L>,
+    fixed: &Rigid<L, World>,
+) -> AtRest<LinkAcceleration<L>> {
+    // A body rigidly attached to the world has no twist relative to it.
+    AtRest::derived(gravity_as_base_acceleration(g, fixed))
 }
 
 /// One forward step: the child's twist and acceleration from its parent's, through
-/// the joint (typed for any parent/child pair).
+/// the joint. The pose `child_in_parent` names the pair `(P, C)`; the parent's twist
+/// and acceleration are `P`'s relative to the world at `P`'s origin in its axes (T5,
+/// T2, A1), and `s` is the joint's subspace, `C` relative to `P` at `C`'s origin in
+/// its axes.
 #[inline(always)]
-pub fn forward_step<P: LinkRole, C: LinkRole>(
-    child_in_parent: &Pose<C, P>,
-    v_p: &LinkTwist<P>,
-    a_p: &LinkAcceleration<P>,
-    s: &Twist<C, C, P, C>,
+pub fn forward_step<X, V, A, S>(
+    child_in_parent: &X,
+    v_p: &V,
+    a_p: &A,
+    s: &S,
     qd: f64,
     qdd: f64,
-) -> (LinkTwist<C>, LinkAcceleration<C>) {
-    forward_step_of::<false, P, C>(child_in_parent, v_p, a_p, s, qd, qdd)
+) -> (LinkTwist<X::Of>, LinkAcceleration<X::Of>)
+where
+    X: PoseOperand<Scalar = f64>,
+    X::Of: LinkRole,
+    X::Wrt: LinkRole,
+    V: TwistOperand<Scalar = f64>,
+    V::At: T5Point<X::Wrt>,
+    V::In: T5Basis<X::Wrt>,
+    V::Of: T2Chain<X::Wrt>,
+    V::Wrt: I1RefBody<World>,
+    A: AccelerationOperand<Scalar = f64>,
+    A::At: T5Point<X::Wrt>,
+    A::In: T5Basis<X::Wrt>,
+    A::Of: A1Chain<X::Wrt>,
+    A::Wrt: A1MotionRefBody<World>,
+    A::K: A3Kind<Spatial>,
+    S: MotionSubspaceOperand<Scalar = f64>,
+    S::At: T5Point<X::Of>,
+    S::In: T5Basis<X::Of>,
+    S::Of: T2Chain<X::Of>,
+    S::Wrt: T2Chain<X::Wrt>,
+{
+    // The witnesses above state that the operands are these relations.
+    let (x, v_p, a_p, s) = step_operands::<X::Wrt, X::Of>(
+        child_in_parent.operand_coords(),
+        v_p.operand_coords(),
+        a_p.operand_coords(),
+        s.operand_coords(),
+    );
+    forward_step_of::<false, X::Wrt, X::Of>(&x, &v_p, &a_p, &s, qd, qdd)
+}
+
+/// The operands of a step, read as the relations their witnesses proved them to be.
+#[inline(always)]
+fn step_operands<P: LinkRole, C: LinkRole>(
+    x: &crate::semantics::PoseCoords,
+    v: &MotionCoords,
+    a: &MotionCoords,
+    s: &MotionCoords,
+) -> (
+    Pose<C, P>,
+    LinkTwist<P>,
+    LinkAcceleration<P>,
+    MotionSubspace<C, C, P, C>,
+) {
+    (
+        Pose::assume_from_raw(*x),
+        Twist::assume_from_raw(*v),
+        Acceleration::assume_from_raw(*a),
+        MotionSubspace::assume_from_raw(*s),
+    )
 }
 
 /// [`forward_step`], its arithmetic chosen at compile time. `REVOLUTE` is for a joint
@@ -88,7 +175,7 @@ pub(crate) fn forward_step_of<const REVOLUTE: bool, P: LinkRole, C: LinkRole>(
     child_in_parent: &Pose<C, P>,
     v_p: &LinkTwist<P>,
     a_p: &LinkAcceleration<P>,
-    s: &Twist<C, C, P, C>,
+    s: &MotionSubspace<C, C, P, C>,
     qd: f64,
     qdd: f64,
 ) -> (LinkTwist<C>, LinkAcceleration<C>) {
@@ -96,7 +183,7 @@ pub(crate) fn forward_step_of<const REVOLUTE: bool, P: LinkRole, C: LinkRole>(
     let a_pc: Acceleration<C, P, World, C> = a_p.transform_by_inverse(child_in_parent);
     if !REVOLUTE {
         let v_joint: Twist<C, C, P, C> = *s * qd;
-        let a_joint = joint_acceleration(s, qdd);
+        let a_joint = s.acceleration(qdd);
         let v_c = v_pc.compose(&v_joint);
         let a_c = a_pc.compose_moving(&v_pc, &a_joint, &v_joint);
         return (v_c, a_c);
@@ -115,43 +202,73 @@ pub(crate) fn forward_step_of<const REVOLUTE: bool, P: LinkRole, C: LinkRole>(
 
 /// Whether a joint's motion subspace has no linear part (`S = (a, 0)`), the premise of
 /// the revolute steps (`REVOLUTE` in [`forward_step_of`], [`backward_step_of`]).
-pub(crate) fn is_revolute<P: LinkRole, C: LinkRole>(s: &Twist<C, C, P, C>) -> bool {
+pub(crate) fn is_revolute<P: LinkRole, C: LinkRole>(s: &MotionSubspace<C, C, P, C>) -> bool {
     s.as_coords().linear == Vector3::zeros()
 }
 
-/// One forward step at rest (`q̇ = q̈ = 0` on every joint up to here, the base
-/// accelerating at `−g`): the child's acceleration is its parent's carried across the
-/// joint, and no twist enters (every body's is zero). What [`forward_step`] computes
-/// with zero rates, without its products of zeros.
+/// One forward step at rest: the child's acceleration from its parent's, the parent at
+/// rest ([`AtRest`]) and the joint too (`q̇ = q̈ = 0`): the child moves with its parent
+/// at this instant, so its acceleration is its parent's carried across the joint, and
+/// it is at rest as well. What [`forward_step`] computes with zero rates, without its
+/// products of zeros; the result is an acceleration *of that state*, which only the
+/// at-rest operations take (`g(q)`: [`Inertia::newton_euler_at_rest`]).
+///
+/// [`Inertia::newton_euler_at_rest`]: crate::semantics::Inertia::newton_euler_at_rest
 #[inline(always)]
-pub fn forward_step_at_rest<P: LinkRole, C: LinkRole>(
-    child_in_parent: &Pose<C, P>,
-    a_p: &LinkAcceleration<P>,
-) -> LinkAcceleration<C> {
-    let a_pc: Acceleration<C, P, World, C> = a_p.transform_by_inverse(child_in_parent);
-    a_pc.rebody_rigid(&joint_at_rest::<P, C>())
-}
-
-#[allow(unsafe_code)]
-fn joint_at_rest<P: LinkRole, C: LinkRole>() -> Rigid<P, C> {
-    // SAFETY: used only by `forward_step_at_rest`, whose callers pass a state where this
-    // joint has zero rate and zero acceleration (g(q): q̇ = q̈ = 0): at that instant the
-    // child moves with its parent, to second order, as one rigid body.
-    unsafe { Rigid::assume() }
+pub fn forward_step_at_rest<X, A>(child_in_parent: &X, a_p: &A) -> AtRest<LinkAcceleration<X::Of>>
+where
+    X: PoseOperand<Scalar = f64>,
+    X::Of: LinkRole,
+    X::Wrt: LinkRole,
+    A: AtRestOperand<Scalar = f64>,
+    A::At: T5Point<X::Wrt>,
+    A::In: T5Basis<X::Wrt>,
+    A::Of: A1Chain<X::Wrt>,
+    A::Wrt: A1MotionRefBody<World>,
+    A::K: A3Kind<Spatial>,
+{
+    let x: Pose<X::Of, X::Wrt> = Pose::assume_from_raw(*child_in_parent.operand_coords());
+    let a_p: LinkAcceleration<X::Wrt> = Acceleration::assume_from_raw(*a_p.operand_coords());
+    let a_pc: Acceleration<X::Of, X::Wrt, World, X::Of> = a_p.transform_by_inverse(&x);
+    // The joint at rest: the child has its parent's acceleration, and no twist.
+    AtRest::derived(Acceleration::assume_from_raw(*a_pc.as_coords()))
 }
 
 /// One backward step at the child: its joint wrench (exerted by the parent through
-/// the joint) from its Newton-Euler resultant and every other wrench on it (its
-/// children's reactions and the environment's pushes, `children`), the joint torque,
-/// and the reaction it passes to its parent about the parent's origin.
+/// the joint) from its Newton-Euler resultant `net` and the partial sum of every other
+/// wrench on it (its children's reactions and the environment's pushes, `others`),
+/// the joint torque, and the reaction it passes to its parent about the parent's
+/// origin. The resultant and the partial sum are different types (F1): swapping them
+/// is refused.
 #[inline(always)]
-pub fn backward_step<P: LinkRole, C: LinkRole>(
-    net: &Wrench<C, C, Net, C>,
-    children: &Wrench<C, C, Net, C>,
-    s: &Twist<C, C, P, C>,
-    child_in_parent: &Pose<C, P>,
-) -> (f64, Wrench<P, P, C, P>) {
-    backward_step_of::<false, DENSE, DENSE, P, C>(net, children, s, child_in_parent)
+pub fn backward_step<N, O, S, X>(net: &N, others: &O, s: &S, child_in_parent: &X) -> (f64, Wrench<X::Wrt, X::Wrt, X::Of, X::Wrt>)
+where
+    X: PoseOperand<Scalar = f64>,
+    X::Of: LinkRole,
+    X::Wrt: LinkRole,
+    N: WrenchOperand<Scalar = f64>,
+    N::At: F1Point<X::Of>,
+    N::On: F1Body<X::Of>,
+    N::By: F1Source<Net>,
+    N::In: F1Basis<X::Of>,
+    O: WrenchOperand<Scalar = f64>,
+    O::At: F1Point<X::Of>,
+    O::On: F1Body<X::Of>,
+    O::By: F1Source<Partial>,
+    O::In: F1Basis<X::Of>,
+    S: MotionSubspaceOperand<Scalar = f64>,
+    S::At: F4Point<X::Of>,
+    S::In: F4Basis<X::Of>,
+    S::Of: F4Body<X::Of>,
+    S::Wrt: T2Chain<X::Wrt>,
+{
+    let net: NetWrench<X::Of, X::Of, X::Of> = Wrench::assume_from_raw(*net.operand_coords());
+    let others: PartialWrench<X::Of, X::Of, X::Of> =
+        Wrench::assume_from_raw(*others.operand_coords());
+    let s: MotionSubspace<X::Of, X::Of, X::Wrt, X::Of> =
+        MotionSubspace::assume_from_raw(*s.operand_coords());
+    let x: Pose<X::Of, X::Wrt> = Pose::assume_from_raw(*child_in_parent.operand_coords());
+    backward_step_of::<false, DENSE, DENSE, X::Wrt, X::Of>(&net, &others, &s, &x)
 }
 
 /// [`backward_step`], its pairing chosen at compile time: `REVOLUTE`
@@ -167,16 +284,16 @@ pub(crate) fn backward_step_of<
     P: LinkRole,
     C: LinkRole,
 >(
-    net: &Wrench<C, C, Net, C>,
-    children: &Wrench<C, C, Net, C>,
-    s: &Twist<C, C, P, C>,
+    net: &NetWrench<C, C, C>,
+    others: &PartialWrench<C, C, C>,
+    s: &MotionSubspace<C, C, P, C>,
     child_in_parent: &Pose<C, P>,
 ) -> (f64, Wrench<P, P, C, P>) {
-    let joint = joint_wrench::<P, C>(net, children);
+    let joint = joint_wrench::<P, C>(net, others);
     let tau = joint_torque::<REVOLUTE, RA, A, P, C>(s, &joint);
     let on_parent: Wrench<P, P, C, P> = joint
         .reaction()
-        .transform_by_sparse::<RA, A, _, _>(child_in_parent);
+        .transform_by_sparse::<RA, A, _>(child_in_parent);
     (tau, on_parent)
 }
 
@@ -184,7 +301,7 @@ pub(crate) fn backward_step_of<
 /// `REVOLUTE` (`S = (a, 0)`, the pairing without the zero half's term).
 #[inline(always)]
 fn joint_torque<const REVOLUTE: bool, const RA: usize, const A: usize, P: LinkRole, C: LinkRole>(
-    s: &Twist<C, C, P, C>,
+    s: &MotionSubspace<C, C, P, C>,
     joint: &Wrench<C, C, P, C>,
 ) -> f64 {
     if REVOLUTE {
@@ -214,27 +331,23 @@ pub(crate) fn axis_dot<const RA: usize, const A: usize>(a: &Vector3<f64>, n: &Ve
 /// the fixed base nothing reads) needs.
 #[inline(always)]
 pub(crate) fn root_joint_torque<const REVOLUTE: bool, P: LinkRole, C: LinkRole>(
-    net: &Wrench<C, C, Net, C>,
-    children: &Wrench<C, C, Net, C>,
-    s: &Twist<C, C, P, C>,
+    net: &NetWrench<C, C, C>,
+    others: &PartialWrench<C, C, C>,
+    s: &MotionSubspace<C, C, P, C>,
 ) -> f64 {
-    joint_torque::<REVOLUTE, DENSE, DENSE, P, C>(s, &joint_wrench::<P, C>(net, children))
+    joint_torque::<REVOLUTE, DENSE, DENSE, P, C>(s, &joint_wrench::<P, C>(net, others))
 }
 
 /// Newton-Euler of the child: joint wrench + Σ every other wrench on it = net, so the
-/// joint wrench is the rest; it is the one wrench the parent exerts on C.
+/// joint wrench is the rest, `net − others`; it is the one wrench the parent exerts on
+/// C (the one source `others` does not count): the only place the remainder of a
+/// resultant is named.
 #[inline(always)]
 fn joint_wrench<P: LinkRole, C: LinkRole>(
-    net: &Wrench<C, C, Net, C>,
-    children: &Wrench<C, C, Net, C>,
+    net: &NetWrench<C, C, C>,
+    others: &PartialWrench<C, C, C>,
 ) -> Wrench<C, C, P, C> {
-    exerted_by::<P, C>(&(*net - *children))
-}
-
-/// Names the source of the balance `net − Σ others`: the parent, the only wrench on
-/// `C` not counted in the others.
-fn exerted_by<P: LinkRole, C: LinkRole>(balance: &Wrench<C, C, Net, C>) -> Wrench<C, C, P, C> {
-    Wrench::assume_from_raw(*balance.as_coords())
+    Wrench::assume_from_raw(net.as_coords().sub(others.as_coords()))
 }
 
 /// The forward recursion's results, per body (index = body, the fixed root first):
@@ -262,10 +375,10 @@ pub(crate) fn forward_pass(
     let mut v: Vec<LinkTwist<ThisLink>> = Vec::with_capacity(n);
     let mut a: Vec<LinkAcceleration<ThisLink>> = Vec::with_capacity(n);
     v.push(v0);
-    a.push(gravity_as_base_acceleration(g));
+    a.push(gravity_as_base_acceleration(&root_gravity(g), &root_fixed()));
     for (i, b) in view.bodies().iter().enumerate().skip(1) {
         let p = b.parent.unwrap_or(0);
-        let (vi, ai) = forward_step(
+        let (vi, ai) = forward_step_of::<false, _, _>(
             &x_cp[i],
             &relabel(&v[p]),
             &relabel(&a[p]),
@@ -357,28 +470,26 @@ impl TypedEngine {
         let bodies = self.view.bodies();
         let n = bodies.len();
         let ForwardPass { v, a, x_cp, s } = forward_pass(&self.view, q, qd, qdd, g);
-        let net: Vec<Wrench<ThisLink, ThisLink, Net, ThisLink>> = bodies
+        let net: Vec<NetWrench<ThisLink, ThisLink, ThisLink>> = bodies
             .iter()
             .zip(v.iter().zip(&a))
-            .map(|(b, (vi, ai))| {
-                let inertia: Inertia<ThisLink, ThisLink, ThisLink> = b.inertia;
-                inertia.newton_euler(vi, ai)
-            })
+            .map(|(b, (vi, ai))| b.inertia.newton_euler(vi, ai))
             .collect();
-        // Every wrench on a body but its parent's: the environment's now, the
-        // children's reactions as the backward pass reaches them (F1).
-        let mut children: Vec<Wrench<ThisLink, ThisLink, Net, ThisLink>> = vec![Wrench::zero(); n];
+        // Every wrench on a body but its parent's, a partial sum: the environment's
+        // now, the children's reactions as the backward pass reaches them (F1).
+        let mut others: Vec<PartialWrench<ThisLink, ThisLink, ThisLink>> =
+            vec![Wrench::zero(); n];
         for (b, w) in external {
-            children[*b] += w.into_net();
+            others[*b] += w.into_partial();
         }
         let mut tau = DVector::zeros(n - 1);
         for i in (1..n).rev() {
-            let (t, on_parent) = backward_step(&net[i], &children[i], &s[i], &x_cp[i]);
+            let (t, on_parent) =
+                backward_step_of::<false, DENSE, DENSE, _, _>(&net[i], &others[i], &s[i], &x_cp[i]);
             tau[i - 1] = t;
             let p = bodies[i].parent.unwrap_or(0);
             // The parent sums its children's reactions as contributions (F1).
-            let r = relabel(&on_parent).into_net();
-            children[p] += r;
+            others[p] += relabel(&on_parent).into_partial();
         }
         tau
     }

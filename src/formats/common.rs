@@ -390,7 +390,7 @@ pub fn inertia_spec(i: &LinkInertia) -> InertiaSpec {
 /// The [`InertiaSpec`] of an inertial, `None` when absent (the TOML key is left out).
 pub fn authored_spec(inertial: &crate::model::Inertial) -> Option<InertiaSpec> {
     match inertial {
-        crate::model::Inertial::Authored(i) => Some(inertia_spec(i)),
+        crate::model::Inertial::Authored(_) => inertial.authored_role().map(|i| inertia_spec(&i)),
         crate::model::Inertial::Absent => None,
     }
 }
@@ -513,7 +513,7 @@ pub(crate) fn optional_inertial(
     match spec {
         Some(spec) => {
             check_inertia(element, key, spec)?;
-            Ok(crate::model::Inertial::Authored(spec_inertia(spec)))
+            Ok(crate::model::Inertial::authored(spec_inertia(spec)))
         }
         None => Ok(crate::model::Inertial::Absent),
     }

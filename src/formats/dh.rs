@@ -142,7 +142,7 @@ use super::common::{
     parse_toml, to_toml,
 };
 use crate::model::roles::{AttachedFrame, Com, FramePlacement, JointOrigin, ParentLink, ThisLink};
-use crate::model::rotation::{pose, rot_x, rot_z};
+use crate::model::rotation::{assume_pose, rot_x, rot_z};
 use crate::model::{
     Inertial, JointDynamics, JointKind, JointSpec, LinkSource, Model, ModelBuilder, ModelError,
     SourceFormat,
@@ -284,12 +284,12 @@ struct Row {
 
 /// The x-part `Tx(a)·Rx(α)` (the two commute).
 fn x_part<Of: Frame, Wrt: Frame>(a: f64, alpha: f64) -> Pose<Of, Wrt> {
-    pose(Vector3::new(a, 0.0, 0.0), rot_x(alpha))
+    assume_pose(Vector3::new(a, 0.0, 0.0), rot_x(alpha))
 }
 
 /// The z-part `Rz(θ)·Tz(d)` (the two commute).
 fn z_part<Of: Frame, Wrt: Frame>(theta: f64, d: f64) -> Pose<Of, Wrt> {
-    pose(Vector3::new(0.0, 0.0, d), rot_z(theta))
+    assume_pose(Vector3::new(0.0, 0.0, d), rot_z(theta))
 }
 
 fn parse_kind(element: &str, kind: Option<&str>) -> Result<JointKind, FormatError> {
@@ -371,7 +371,7 @@ fn dh_inertia(spec: &InertiaSpec, own_dh: &Pose<OwnDh, ThisLink>) -> Inertial {
     let com: Position<Com, OwnDh, OwnDh> = Position::assume_from_raw(Vector3::from(spec.com));
     let com_in_link = com.transform_by(own_dh);
     let axes = own_dh.orientation();
-    Inertial::Authored(link_inertia(
+    Inertial::authored(link_inertia(
         spec.mass,
         com_in_link.as_coords(),
         axes.as_coords(),
@@ -488,7 +488,7 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
                 frame: f.name.clone(),
                 link: f.link.clone(),
             })?;
-        let in_dh: Pose<AttachedFrame, OwnDh> = pose(t, r);
+        let in_dh: Pose<AttachedFrame, OwnDh> = assume_pose(t, r);
         let placement: FramePlacement = dh.compose(&in_dh);
         b.frame(&f.name, &f.link, placement);
     }
@@ -651,13 +651,13 @@ mod tests {
 
     #[test]
     fn fit_refuses_a_y_offset_and_a_tilted_axis() {
-        let y_offset: JointOrigin = pose(Vector3::new(0.1, 0.2, 0.0), rot_z(0.3));
+        let y_offset: JointOrigin = assume_pose(Vector3::new(0.1, 0.2, 0.0), rot_z(0.3));
         assert!(
             fit(y_offset.as_coords())
                 .unwrap_err()
                 .contains("off the plane")
         );
-        let tilted: JointOrigin = pose(Vector3::zeros(), crate::model::rotation::rot_y(0.3));
+        let tilted: JointOrigin = assume_pose(Vector3::zeros(), crate::model::rotation::rot_y(0.3));
         assert!(
             fit(tilted.as_coords())
                 .unwrap_err()

@@ -109,7 +109,7 @@ use super::common::{
     spec_inertia, to_toml,
 };
 use crate::model::roles::{AttachedFrame, FramePlacement, JointOrigin, LinkInertia, ThisLink};
-use crate::model::rotation::{from_rpy, pose};
+use crate::model::rotation::{from_rpy, assume_pose};
 use crate::model::{
     Inertial, JointKind, JointSource, JointSpec, LinkSource, Model, ModelBuilder, ModelError,
     SourceFormat,
@@ -242,7 +242,7 @@ impl XSpec {
                 &format!("{key}.xyz"),
                 &self.xyz.unwrap_or([0.0; 3]),
             )?;
-            return Ok((pose(xyz, from_rpy(rpy)), self.rpy));
+            return Ok((assume_pose(xyz, from_rpy(rpy)), self.rpy));
         }
         let e = match &self.e {
             None => Rotation3::identity(),
@@ -515,9 +515,9 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
             }
             (Some(spec), None) => {
                 check_inertia(&element, "inertia", spec)?;
-                Inertial::Authored(spec_inertia(spec))
+                Inertial::authored(spec_inertia(spec))
             }
-            (None, Some(rows)) => Inertial::Authored(spatial_inertia(&element, rows)?),
+            (None, Some(rows)) => Inertial::authored(spatial_inertia(&element, rows)?),
             (None, None) => Inertial::Absent,
         };
         if let Some(l) = &body.limits {

@@ -234,12 +234,12 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
             );
         }
         let (p, m) = seg.f_tip.parts(&format!("{element} f_tip"))?;
-        let f_tip: Pose<KdlTip, KdlRoot> = rotation::pose(p, m);
+        let f_tip: Pose<KdlTip, KdlRoot> = rotation::assume_pose(p, m);
         // The canonical link frame, chosen (so defined, not derived): the tip's axes at
         // the joint origin for a rotation (the axis must pass through the link
         // origin), at the tip for a translation or a fixed joint.
         let at = if kind.is_rotational() { o } else { p };
-        let link_in_root: Pose<ThisLink, KdlRoot> = rotation::pose(at, m);
+        let link_in_root: Pose<ThisLink, KdlRoot> = rotation::assume_pose(at, m);
         // Everything else follows, typed: the tip in the link, the link in the parent.
         let tip: Pose<KdlTip, ThisLink> = link_in_root.inverse().compose(&f_tip);
         let origin: JointOrigin = root_in_parent.compose(&link_in_root);
@@ -247,7 +247,7 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
         let inertial = match &seg.inertia {
             Some(spec) => {
                 check_inertia(&element, "inertia", spec)?;
-                Inertial::Authored(tip_inertia_in_link(spec, &tip))
+                Inertial::authored(tip_inertia_in_link(spec, &tip))
             }
             None => Inertial::Absent,
         };

@@ -285,7 +285,7 @@ fn read_link(
                 source.inertial_axes = Some(axes);
             }
             source.authored_tensor = Some(tensor);
-            Inertial::Authored(link_inertia(mass, &Vector3::from(xyz), &axes, &tensor))
+            Inertial::authored(link_inertia(mass, &Vector3::from(xyz), &axes, &tensor))
         }
     };
     let mut aabb: Option<Aabb> = None;
@@ -407,7 +407,7 @@ fn read_joint(
         None => [1.0, 0.0, 0.0],
     };
     ours.joints.push((name.clone(), xyz, rpy, axis));
-    let origin: JointOrigin = rotation::pose(Vector3::from(xyz), rotation::from_rpy(rpy));
+    let origin: JointOrigin = rotation::assume_pose(Vector3::from(xyz), rotation::from_rpy(rpy));
     let mut spec = JointSpec::new(&name, kind, &parent, &child)
         .origin(origin)
         .axis(Vector3::from(axis))
@@ -624,11 +624,11 @@ pub fn write(model: &Model) -> String {
 }
 
 fn write_link(s: &mut String, name: &str, inertial: &Inertial) {
-    let Inertial::Authored(i) = inertial else {
+    let Some(i) = inertial.authored_role() else {
         let _ = writeln!(s, "  <link name=\"{}\"/>", escape(name));
         return;
     };
-    let (m, c, t) = mass_com_tensor(i);
+    let (m, c, t) = mass_com_tensor(&i);
     let _ = writeln!(s, "  <link name=\"{}\">", escape(name));
     let _ = writeln!(s, "    <inertial>");
     write_origin(s, "      ", &c, &Rotation3::identity());

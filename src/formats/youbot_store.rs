@@ -91,7 +91,7 @@ use super::common::{
     check_format, finite_all, finite3, link_inertia, mass_com_tensor, missing, parse_toml, to_toml,
 };
 use crate::model::roles::LinkInertia;
-use crate::model::rotation::{from_store_zyx, pose, to_store_zyx};
+use crate::model::rotation::{from_store_zyx, assume_pose, to_store_zyx};
 use crate::model::{
     Inertial, JointDynamics, JointKind, JointSpec, Limits, LinkSource, Model, ModelBuilder,
     SourceFormat,
@@ -321,7 +321,7 @@ pub fn read(text: &str) -> Result<Model, FormatError> {
         let r = require(row.angles_zyx_deg, &element, "angles_zyx_deg", "deg")?;
         let t = finite3(&element, "translation_m", &t)?;
         let r = angles(&element, "angles_zyx_deg", r)?;
-        b.frame(frame, link, pose(t, r));
+        b.frame(frame, link, assume_pose(t, r));
     }
 
     Ok(b.build()?)
@@ -353,7 +353,7 @@ fn segment(
     };
     let t = require(row.translation_m, element, "translation_m", "m")?;
     let r = require(row.angles_zyx_deg, element, "angles_zyx_deg", "deg")?;
-    let origin = pose(
+    let origin = assume_pose(
         finite3(element, "translation_m", &t)?,
         angles(element, "angles_zyx_deg", r)?,
     );
@@ -440,7 +440,7 @@ fn body(element: &str, row: &BodyRow) -> Result<(Inertial, LinkSource), FormatEr
         authored_tensor: Some(diag),
         ..LinkSource::default()
     };
-    Ok((Inertial::Authored(inertia), source))
+    Ok((Inertial::authored(inertia), source))
 }
 
 // ---------------------------------------------------------------------------------
@@ -671,10 +671,10 @@ pub fn write(model: &Model) -> Result<String, FormatError> {
         previous = link;
     }
     for l in model.links() {
-        let Inertial::Authored(i) = &l.inertial else {
+        let Some(i) = l.inertial.authored_role() else {
             continue;
         };
-        let (mass, com, about_com) = mass_properties(model, &l.name, i)?;
+        let (mass, com, about_com) = mass_properties(model, &l.name, &i)?;
         // The authored moments are written as read; eigenvalues carry the round-off
         // of the decomposition and of the parallel-axis shift and back (a few tens of
         // ulps of the largest moment), which is dropped.

@@ -73,8 +73,7 @@ pub fn compare(a: &Model, b: &Model, opt: CompareOptions) -> Vec<Difference> {
                 ),
             );
         }
-        let (ia, ib) = (la.inertial.effective(), lb.inertial.effective());
-        let (ca, cb) = (ia.as_coords(), ib.as_coords());
+        let (ca, cb) = (&la.inertial.effective(), &lb.inertial.effective());
         if !close(&[ca.mass], &[cb.mass], opt.tolerance) {
             push(&s, format!("mass {} vs {}", ca.mass, cb.mass));
         }

@@ -54,6 +54,15 @@ pub enum ModelError {
         /// A neighbouring element, to find it by.
         near: Option<String>,
     },
+    /// A link other than the root, or a named frame, is named `"world"`: the name of
+    /// the fixed world frame, which only the root link may take (rule G4).
+    #[error("G4: {kind} `{name}` is not the root link: the name \"world\" is the fixed world frame's, which only the root link may take; rename it")]
+    ReservedName {
+        /// `link` or `frame`.
+        kind: &'static str,
+        /// The name.
+        name: String,
+    },
     /// More than one link has no parent.
     #[error("more than one root link: {}", .0.join(", "))]
     MultipleRoots(Vec<String>),

@@ -3,6 +3,8 @@
 use nalgebra::{Unit, Vector3};
 
 use super::roles::JointOrigin;
+use crate::checked::DynPose;
+use crate::semantics::{PoseCoords, PoseTags};
 
 /// Index of a link in [`Model::links`](super::Model::links) (topological order, the
 /// root is 0).
@@ -125,8 +127,11 @@ pub struct Joint {
     pub parent: LinkId,
     /// The child link (always `index + 1`).
     pub child: LinkId,
-    /// The child link's frame relative to the parent link's frame at `q = 0`.
-    pub origin: JointOrigin,
+    /// The child link's frame relative to the parent link's frame at `q = 0`
+    /// ([`origin`](Self::origin) names both links).
+    pub(crate) origin: JointOrigin,
+    /// The tags of the origin: the child link's frame, the parent link's frame.
+    pub(crate) origin_tags: PoseTags,
     /// The unit axis in the child frame (x for fixed joints, as URDF's default).
     pub axis: Unit<Vector3<f64>>,
     /// Limits, when authored.
@@ -137,4 +142,18 @@ pub struct Joint {
     pub dynamics: Option<JointDynamics>,
     /// What the source said, for the lint.
     pub source: JointSource,
+}
+
+impl Joint {
+    /// The child link's frame relative to the parent link's frame at `q = 0`, as a
+    /// checked pose tagged with both links: another joint's origin does not chain with
+    /// it (X2), and it types only as this joint's (`try_typed`, G3).
+    pub fn origin(&self) -> DynPose {
+        DynPose::assume_from_raw(self.origin_tags, *self.origin.as_coords())
+    }
+
+    /// The raw coordinates of [`origin`](Self::origin) (escape hatch).
+    pub fn origin_coords(&self) -> &PoseCoords {
+        self.origin.as_coords()
+    }
 }

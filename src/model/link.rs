@@ -4,26 +4,52 @@ use nalgebra::{Matrix3, Rotation3, Vector3};
 
 use super::joint::JointId;
 use super::roles::LinkInertia;
-use crate::semantics::InertiaCoords;
+use crate::checked::DynInertia;
+use crate::semantics::{BodyId, FrameId, InertiaCoords, InertiaTags};
 
-/// The inertial data of a link, keeping *absent* apart from an authored zero
-/// (FIELD-REPORTS D1: consumers fill an absent inertial differently).
+/// The inertial data of a link, keeping *absent* apart from an authored zero (an
+/// absent inertial is filled differently by each consumer: KDL, Pinocchio and MuJoCo
+/// each assume something else).
+///
+/// The numbers are the link's spatial inertia about its own origin in its own axes, as
+/// raw coordinates: the model states them for its link, and they carry no tags here.
+/// The checked value that names the link is [`Link::inertia`].
 #[derive(Clone, Debug, PartialEq)]
 pub enum Inertial {
     /// The source has no inertial for this link. semdyn treats it as massless and
     /// the lint reports what each other consumer will assume.
     Absent,
     /// The authored inertia (possibly all zero), about the link origin in link axes.
-    Authored(LinkInertia),
+    Authored(InertiaCoords),
 }
 
 impl Inertial {
     /// The inertia semdyn's dynamics uses: zero when absent.
-    pub fn effective(&self) -> LinkInertia {
+    pub fn effective(&self) -> InertiaCoords {
         match self {
-            Inertial::Absent => LinkInertia::assume_from_raw(InertiaCoords::zero()),
+            Inertial::Absent => InertiaCoords::zero(),
             Inertial::Authored(i) => *i,
         }
+    }
+
+    /// [`effective`](Self::effective) in the role the model stores it in
+    /// (crate-internal: every link's inertia has this one type).
+    pub(crate) fn effective_role(&self) -> LinkInertia {
+        LinkInertia::assume_from_raw(self.effective())
+    }
+
+    /// The authored inertia in the role the model stores it in (crate-internal).
+    pub(crate) fn authored_role(&self) -> Option<LinkInertia> {
+        match self {
+            Inertial::Absent => None,
+            Inertial::Authored(i) => Some(LinkInertia::assume_from_raw(*i)),
+        }
+    }
+
+    /// The inertial of an authored inertia computed in the model's role
+    /// (crate-internal: the adapters' typed conversions end here).
+    pub(crate) fn authored(i: LinkInertia) -> Inertial {
+        Inertial::Authored(i.into_coords())
     }
 
     /// Whether the source authored an inertial.
@@ -33,7 +59,39 @@ impl Inertial {
 
     /// The mass, zero when absent.
     pub fn mass(&self) -> f64 {
-        self.effective().mass()
+        self.effective().mass
+    }
+}
+
+/// The runtime tags of a link: its body and its frame (origin and axes of the link's
+/// name; a root link named `"world"` is the world).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct LinkTags {
+    /// The link's body.
+    pub body: BodyId,
+    /// The link's frame.
+    pub frame: FrameId,
+}
+
+impl LinkTags {
+    /// The tags of the link named `name` (`root`: the model's root link).
+    pub(crate) fn of(name: &str, root: bool) -> LinkTags {
+        let (body, frame) = crate::checked::names::model_link_tags(name, root);
+        LinkTags { body, frame }
+    }
+
+    /// The tags of an inertia of this link about its origin in its axes.
+    pub(crate) fn inertia(&self) -> InertiaTags {
+        InertiaTags {
+            of: self.body,
+            about: self.frame.origin(),
+            basis: self.frame.axes(),
+        }
+    }
+
+    /// The checked inertia of this link with coordinates `i`.
+    pub(crate) fn checked_inertia(&self, i: &InertiaCoords) -> DynInertia {
+        DynInertia::assume_from_raw(self.inertia(), *i)
     }
 }
 
@@ -92,9 +150,34 @@ pub struct Link {
     /// The link's name.
     pub name: String,
     /// Inertial data about the link origin, in link axes.
-    pub inertial: Inertial,
+    pub(crate) inertial: Inertial,
     /// The joint whose child this link is; `None` for the root.
     pub parent_joint: Option<JointId>,
     /// What the source said, for the lint.
     pub source: LinkSource,
+    /// The link's runtime tags.
+    pub(crate) tags: LinkTags,
+}
+
+impl Link {
+    /// The inertial data as authored (raw coordinates about the link origin in link
+    /// axes; [`inertia`](Self::inertia) names the link).
+    pub fn inertial(&self) -> &Inertial {
+        &self.inertial
+    }
+
+    /// The link's spatial inertia about its origin in its axes, as a checked value
+    /// tagged with this link (`None` when the source has no inertial): inertias of two
+    /// links do not add (I2), and it types only as this link's (`try_typed`, G3).
+    pub fn inertia(&self) -> Option<DynInertia> {
+        match &self.inertial {
+            Inertial::Absent => None,
+            Inertial::Authored(i) => Some(self.tags.checked_inertia(i)),
+        }
+    }
+
+    /// The link's runtime tags (body and frame).
+    pub fn tags(&self) -> LinkTags {
+        self.tags
+    }
 }

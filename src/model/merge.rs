@@ -10,11 +10,15 @@
 use nalgebra::{Unit, Vector3};
 
 use super::joint::{JointId, JointKind, LinkId};
+use super::link::LinkTags;
 use super::roles::AttachedFrame;
 use super::roles::{JointOrigin, LinkInertia, MergedLink, SourceLink, ThisLink};
 use super::tree::{Model, NamedFrame};
+use crate::checked::{DynInertia, DynPose};
 use crate::semantics::coords::DENSE;
-use crate::semantics::{Basis, Body, Frame, Inertia, Point, Pose, PoseCoords, Rigid};
+use crate::semantics::{
+    Basis, Body, Frame, Inertia, InertiaCoords, Point, Pose, PoseCoords, PoseTags, Rigid,
+};
 
 /// Index of a body in a [`DynamicsView`] (0 is the fixed root body).
 pub type BodyId = usize;
@@ -35,15 +39,57 @@ pub struct MergedBody {
     pub kind: JointKind,
     /// The unit joint axis in the body frame.
     pub axis: Unit<Vector3<f64>>,
-    /// The body frame in the parent body's frame at `q = 0`. A rotation within
-    /// rounding of quarter turns is stored as the exact signed permutation
-    /// ([`snap_quarter_turns`](super::rotation::snap_quarter_turns)), so that a
-    /// quarter-turn tree rotation's zeros are exact zeros.
-    pub x_tree: JointOrigin,
-    /// The body's inertia about its origin in its axes, merged links included.
-    pub inertia: LinkInertia,
+    /// The body frame in the parent body's frame at `q = 0` ([`x_tree`](Self::x_tree)
+    /// names both).
+    pub(crate) x_tree: JointOrigin,
+    /// The body's inertia about its origin in its axes, merged links included
+    /// ([`inertia`](Self::inertia) names the body).
+    pub(crate) inertia: LinkInertia,
     /// The source links this body is made of (itself first).
     pub links: Vec<LinkId>,
+    /// The tags of the body's link (its body and frame).
+    pub(crate) tags: LinkTags,
+    /// The parent body's frame (the body's own for the root).
+    pub(crate) parent_frame: crate::semantics::FrameId,
+}
+
+impl MergedBody {
+    /// The body frame in the parent body's frame at `q = 0`, as a checked pose tagged
+    /// with both bodies' frames: another body's `x_tree` does not chain with it (X2),
+    /// and it types only as this body's (G3). A rotation within rounding of quarter
+    /// turns is stored as the exact signed permutation
+    /// ([`snap_quarter_turns`](super::rotation::snap_quarter_turns)), so that a
+    /// quarter-turn tree rotation's zeros are exact zeros.
+    pub fn x_tree(&self) -> DynPose {
+        DynPose::assume_from_raw(
+            PoseTags {
+                of: self.tags.frame,
+                wrt: self.parent_frame,
+            },
+            *self.x_tree.as_coords(),
+        )
+    }
+
+    /// The raw coordinates of [`x_tree`](Self::x_tree) (escape hatch).
+    pub fn x_tree_coords(&self) -> &PoseCoords {
+        self.x_tree.as_coords()
+    }
+
+    /// The body's inertia about its origin in its axes, merged links included, as a
+    /// checked inertia tagged with the body: inertias of two bodies do not add (I2).
+    pub fn inertia(&self) -> DynInertia {
+        self.tags.checked_inertia(self.inertia.as_coords())
+    }
+
+    /// The raw coordinates of [`inertia`](Self::inertia) (escape hatch).
+    pub fn inertia_coords(&self) -> &InertiaCoords {
+        self.inertia.as_coords()
+    }
+
+    /// The tags of the body (those of its link).
+    pub fn tags(&self) -> LinkTags {
+        self.tags
+    }
 }
 
 /// Where a source link ended up: in which body, at which pose.
@@ -51,8 +97,22 @@ pub struct MergedBody {
 pub struct Placement {
     /// The body.
     pub body: BodyId,
-    /// The link's frame in the body frame.
-    pub pose: Pose<SourceLink, ThisLink>,
+    /// The link's frame in the body frame ([`pose`](Self::pose) names both).
+    pub(crate) pose: Pose<SourceLink, ThisLink>,
+    /// The tags of the pose: the source link's frame, the body's frame.
+    pub(crate) tags: PoseTags,
+}
+
+impl Placement {
+    /// The source link's frame in its body's frame, as a checked pose tagged with both.
+    pub fn pose(&self) -> DynPose {
+        DynPose::assume_from_raw(self.tags, *self.pose.as_coords())
+    }
+
+    /// The raw coordinates of [`pose`](Self::pose) (escape hatch).
+    pub fn pose_coords(&self) -> &PoseCoords {
+        self.pose.as_coords()
+    }
 }
 
 /// A model with fixed joints merged: bodies `1..` each have one degree of freedom,
@@ -78,16 +138,22 @@ impl DynamicsView {
             kind: JointKind::Fixed,
             axis: Vector3::x_axis(),
             x_tree: JointOrigin::identity_relabelled(),
-            inertia: root.inertial.effective(),
+            inertia: root.inertial.effective_role(),
             links: vec![0],
+            tags: root.tags,
+            parent_frame: root.tags.frame,
         }];
-        let mut placements = vec![
-            Placement {
+        let own = |link: usize| PoseTags {
+            of: model.link(link).tags.frame,
+            wrt: model.link(link).tags.frame,
+        };
+        let mut placements: Vec<Placement> = (0..model.links().len())
+            .map(|link| Placement {
                 body: 0,
                 pose: identity,
-            };
-            model.links().len()
-        ];
+                tags: own(link),
+            })
+            .collect();
         for joint in model.joints() {
             let parent = placements[joint.parent];
             // The child frame in the parent *body* frame.
@@ -104,17 +170,20 @@ impl DynamicsView {
                     kind: joint.kind,
                     axis: joint.axis,
                     x_tree: relabel(&snapped(&in_body)),
-                    inertia: child.inertial.effective(),
+                    inertia: child.inertial.effective_role(),
                     links: vec![joint.child],
+                    tags: child.tags,
+                    parent_frame: bodies[parent.body].tags.frame,
                 });
                 placements[joint.child] = Placement {
                     body: id,
                     pose: identity,
+                    tags: own(joint.child),
                 };
             } else {
                 let body = &mut bodies[parent.body];
                 let child_inertia: Inertia<MergedLink, MergedLink, MergedLink> =
-                    relabel_inertia(&child.inertial.effective());
+                    relabel_inertia(&child.inertial.effective_role());
                 // SAFETY: a fixed joint is the definition of rigid attachment.
                 let rigid = fixed_joint_rigidity();
                 body.inertia = lump(&body.inertia, &child_inertia, &in_body, rigid);
@@ -122,6 +191,10 @@ impl DynamicsView {
                 placements[joint.child] = Placement {
                     body: parent.body,
                     pose: relabel(&in_body),
+                    tags: PoseTags {
+                        of: child.tags.frame,
+                        wrt: body.tags.frame,
+                    },
                 };
             }
         }
@@ -148,8 +221,21 @@ impl DynamicsView {
     }
 
     /// Where the named frame `frame` of `model` ended up: its body and its pose in
-    /// the body frame.
-    pub fn frame_placement(&self, frame: &NamedFrame) -> (BodyId, Pose<AttachedFrame, ThisLink>) {
+    /// the body frame, checked (tagged with the frame and the body's frame).
+    pub fn frame_placement(&self, frame: &NamedFrame) -> (BodyId, DynPose) {
+        let (body, pose) = self.frame_placement_role(frame);
+        let tags = PoseTags {
+            of: frame.tags.of,
+            wrt: self.bodies[body].tags.frame,
+        };
+        (body, DynPose::assume_from_raw(tags, *pose.as_coords()))
+    }
+
+    /// [`frame_placement`](Self::frame_placement) in the roles the runtime loops use.
+    pub(crate) fn frame_placement_role(
+        &self,
+        frame: &NamedFrame,
+    ) -> (BodyId, Pose<AttachedFrame, ThisLink>) {
         let link = self.placements[frame.link];
         let in_link: Pose<AttachedFrame, SourceLink> = relabel(&frame.pose);
         (link.body, link.pose.compose(&in_link))
@@ -178,7 +264,7 @@ pub(crate) fn lump_sparse<const RA: usize, const A: usize, P: LinkRole, C: LinkR
     child_in_parent: &Pose<C, P>,
     rigid: Rigid<C, P>,
 ) -> Inertia<P, P, P> {
-    let moved: Inertia<C, P, P> = child.transform_by_sparse::<RA, A, _, _>(child_in_parent);
+    let moved: Inertia<C, P, P> = child.transform_by_sparse::<RA, A, _>(child_in_parent);
     *parent + moved.lump_into(&rigid)
 }
 
@@ -216,7 +302,6 @@ fn relabel_inertia<A: Body, B: Point, C: Basis>(i: &LinkInertia) -> Inertia<A, B
 mod tests {
     use super::*;
     use crate::model::{Inertial, JointSpec, LinkSource, ModelBuilder, rotation};
-    use crate::semantics::InertiaCoords;
     use nalgebra::Matrix3;
 
     #[test]
@@ -225,14 +310,15 @@ mod tests {
         let p = Vector3::new(0.1, -0.2, 0.3);
         let (m, c) = (0.7, Vector3::new(0.01, 0.02, 0.047));
         let ic = Matrix3::new(1e-3, 1e-4, 0.0, 1e-4, 2e-3, 0.0, 0.0, 0.0, 2.5e-3);
-        let child = LinkInertia::assume_from_raw(InertiaCoords::from_com(m, &c, &ic));
+        let child = InertiaCoords::from_com(m, &c, &ic);
         let mut b = ModelBuilder::new("merge");
         b.link("base");
         b.link("arm");
         b.link_with("tool", Inertial::Authored(child), LinkSource::default());
         b.joint(JointSpec::new("j", JointKind::Revolute, "base", "arm").axis(Vector3::z()));
         b.joint(
-            JointSpec::new("fix", JointKind::Fixed, "arm", "tool").origin(rotation::pose(p, r)),
+            JointSpec::new("fix", JointKind::Fixed, "arm", "tool")
+                .origin(rotation::assume_pose(p, r)),
         );
         let view = DynamicsView::new(&b.build().unwrap());
         assert_eq!(view.dof(), 1);
@@ -241,7 +327,7 @@ mod tests {
         let c_arm = p + r * c;
         let i_arm = r.matrix() * ic * r.matrix().transpose()
             + (Matrix3::identity() * c_arm.norm_squared() - c_arm * c_arm.transpose()) * m;
-        let got = view.bodies()[1].inertia.as_coords();
+        let got = view.bodies()[1].inertia_coords();
         assert!((got.mass - m).abs() < 1e-15);
         assert!((got.first_moment - c_arm * m).norm() < 1e-15);
         assert!(
@@ -251,6 +337,6 @@ mod tests {
         );
         let tool = view.placement(2);
         assert_eq!(tool.body, 1);
-        assert!((tool.pose.as_coords().translation - p).norm() < 1e-15);
+        assert!((tool.pose_coords().translation - p).norm() < 1e-15);
     }
 }

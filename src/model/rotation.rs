@@ -116,8 +116,10 @@ pub fn to_store_zyx(r: &Rotation3<f64>) -> [f64; 3] {
     [z, y, x]
 }
 
-/// A pose from a translation and a rotation in `Wrt`'s axes.
-pub fn pose<Of: Frame, Wrt: Frame>(
+/// Asserts that `translation` and `rotation` (in `Wrt`'s axes) are the pose of `Of`
+/// relative to `Wrt` (escape hatch, as [`Pose::assume_from_raw`]: nothing checks that
+/// the numbers are that pose; adapters call it once per value they read).
+pub fn assume_pose<Of: Frame, Wrt: Frame>(
     translation: Vector3<f64>,
     rotation: Rotation3<f64>,
 ) -> Pose<Of, Wrt> {

@@ -6,8 +6,10 @@ use nalgebra::{Unit, Vector3};
 
 use super::error::ModelError;
 use super::joint::{Joint, JointDynamics, JointId, JointKind, JointSource, Limits, LinkId, Mimic};
-use super::link::{Inertial, Link, LinkSource};
+use super::link::{Inertial, Link, LinkSource, LinkTags};
 use super::roles::{FramePlacement, JointOrigin};
+use crate::checked::{DynInertia, DynPose, SemanticError};
+use crate::semantics::{FrameId, PoseCoords, PoseTags, Relation, RuleId};
 
 /// Standard gravity (m/s²), as URDF consumers assume it along −z of the root.
 pub const STANDARD_GRAVITY: f64 = 9.81;
@@ -19,8 +21,28 @@ pub struct NamedFrame {
     pub name: String,
     /// The link it is fixed to.
     pub link: LinkId,
-    /// Its pose in the link frame.
-    pub pose: FramePlacement,
+    /// Its pose in the link frame ([`pose`](Self::pose) names both).
+    pub(crate) pose: FramePlacement,
+    /// The tags of the pose: this frame, its link's frame.
+    pub(crate) tags: PoseTags,
+}
+
+impl NamedFrame {
+    /// The frame's pose in its link's frame, as a checked pose tagged with both (X2,
+    /// G3: it types only as this frame's).
+    pub fn pose(&self) -> DynPose {
+        DynPose::assume_from_raw(self.tags, *self.pose.as_coords())
+    }
+
+    /// The raw coordinates of [`pose`](Self::pose) (escape hatch).
+    pub fn pose_coords(&self) -> &PoseCoords {
+        self.pose.as_coords()
+    }
+
+    /// The frame's runtime tag.
+    pub fn tag(&self) -> FrameId {
+        self.tags.of
+    }
 }
 
 /// Where a model came from.
@@ -263,10 +285,28 @@ impl Model {
         b
     }
 
-    /// Mutable access to a link's inertial (for equivalence tests and payloads);
-    /// the topology stays fixed.
-    pub fn inertial_mut(&mut self, i: LinkId) -> &mut Inertial {
-        &mut self.links[i].inertial
+    /// Sets link `i`'s inertia from a checked inertia that names it: `inertia` must be
+    /// the inertia of link `i`'s body about its origin in its axes (G3; another link's
+    /// inertia is refused).
+    pub fn set_inertia(&mut self, i: LinkId, inertia: &DynInertia) -> Result<(), SemanticError> {
+        let link = &mut self.links[i];
+        let expected = link.tags.inertia();
+        if inertia.tags() != expected {
+            return Err(SemanticError::Boundary {
+                rule: RuleId::G3,
+                expected: Relation::Inertia(expected),
+                found: inertia.relation(),
+            });
+        }
+        link.inertial = Inertial::Authored(*inertia.as_coords());
+        Ok(())
+    }
+
+    /// Replaces link `i`'s inertial data by `inertial` (raw coordinates about the link
+    /// origin in link axes, or [`Inertial::Absent`]): asserts that the numbers are this
+    /// link's (escape hatch, as `assume_from_raw`).
+    pub fn assume_inertial(&mut self, i: LinkId, inertial: Inertial) {
+        self.links[i].inertial = inertial;
     }
 
     /// The same model with every link `factor` times as dense: mass, first moment
@@ -294,12 +334,11 @@ impl Model {
         let mut m = self.clone();
         for link in &mut m.links {
             if let Inertial::Authored(i) = &link.inertial {
-                let mut c = *i.as_coords();
+                let mut c = *i;
                 c.mass *= factor;
                 c.first_moment *= factor;
                 c.rotational *= factor;
-                link.inertial =
-                    Inertial::Authored(crate::model::roles::LinkInertia::assume_from_raw(c));
+                link.inertial = Inertial::Authored(c);
             }
         }
         Ok(m)
@@ -310,6 +349,7 @@ impl Model {
         let joint = &mut self.joints[j];
         JointMut {
             origin: &mut joint.origin,
+            origin_tags: joint.origin_tags,
             axis: &mut joint.axis,
             limits: &mut joint.limits,
         }
@@ -319,12 +359,41 @@ impl Model {
 /// The editable geometry of a joint ([`Model::joint_mut`]).
 #[derive(Debug)]
 pub struct JointMut<'a> {
-    /// The child frame at `q = 0` in the parent frame.
-    pub origin: &'a mut JointOrigin,
+    origin: &'a mut JointOrigin,
+    origin_tags: PoseTags,
     /// The unit axis in the child frame.
     pub axis: &'a mut Unit<Vector3<f64>>,
     /// The limits.
     pub limits: &'a mut Option<Limits>,
+}
+
+impl JointMut<'_> {
+    /// Sets the origin from a checked pose that names this joint's links: the child
+    /// link's frame relative to the parent link's frame (G3; another joint's origin is
+    /// refused).
+    pub fn set_origin(&mut self, origin: &DynPose) -> Result<(), SemanticError> {
+        if origin.tags() != self.origin_tags {
+            return Err(SemanticError::Boundary {
+                rule: RuleId::G3,
+                expected: Relation::Pose(self.origin_tags),
+                found: origin.relation(),
+            });
+        }
+        *self.origin = JointOrigin::assume_from_raw(*origin.as_coords());
+        Ok(())
+    }
+
+    /// Sets the origin from raw coordinates (the child frame in the parent frame at
+    /// `q = 0`): asserts that the numbers are this joint's (escape hatch, as
+    /// `assume_from_raw`).
+    pub fn assume_origin(&mut self, origin: PoseCoords) {
+        *self.origin = JointOrigin::assume_from_raw(origin);
+    }
+
+    /// The current origin, checked ([`Joint::origin`]).
+    pub fn origin(&self) -> DynPose {
+        DynPose::assume_from_raw(self.origin_tags, *self.origin.as_coords())
+    }
 }
 
 /// A joint as an adapter describes it, with links named, before the tree is checked.
@@ -631,6 +700,11 @@ impl ModelBuilder {
                 parent: new_index[joint_parent[k]],
                 child: j_new + 1,
                 origin: spec.origin,
+                // Set below, once the links have their tags.
+                origin_tags: PoseTags {
+                    of: <crate::semantics::World as crate::semantics::Frame>::TAG,
+                    wrt: <crate::semantics::World as crate::semantics::Frame>::TAG,
+                },
                 axis,
                 limits: spec.limits,
                 mimic: spec.mimic.clone(),
@@ -646,11 +720,30 @@ impl ModelBuilder {
                 inertial: self.links[old].inertial.clone(),
                 parent_joint: (i > 0).then(|| i - 1),
                 source: self.links[old].source.clone(),
+                tags: LinkTags::of(&self.links[old].name, i == 0),
             })
             .collect();
+        if let Some(world) = links.iter().skip(1).find(|l| l.name == crate::semantics::tags::decl::RESERVED) {
+            return Err(ModelError::ReservedName {
+                kind: "link",
+                name: world.name.clone(),
+            });
+        }
+        for j in &mut joints {
+            j.origin_tags = PoseTags {
+                of: links[j.child].tags.frame,
+                wrt: links[j.parent].tags.frame,
+            };
+        }
         let mut frames = Vec::with_capacity(self.frames.len());
         let mut frame_names: HashMap<&str, ()> = HashMap::new();
         for f in &self.frames {
+            if f.name == crate::semantics::tags::decl::RESERVED {
+                return Err(ModelError::ReservedName {
+                    kind: "frame",
+                    name: f.name.clone(),
+                });
+            }
             if index.contains_key(f.name.as_str()) || frame_names.insert(&f.name, ()).is_some() {
                 return Err(ModelError::DuplicateFrame(f.name.clone()));
             }
@@ -668,10 +761,15 @@ impl ModelBuilder {
             for v in pc.rotation.matrix().iter() {
                 ModelError::check_finite(&element, "rotation", *v)?;
             }
+            let on = &links[new_index[*link]].tags;
             frames.push(NamedFrame {
                 name: f.name.clone(),
                 link: new_index[*link],
                 pose: f.pose,
+                tags: PoseTags {
+                    of: crate::checked::names::model_frame_tag(&f.name, on.body),
+                    wrt: on.frame,
+                },
             });
         }
         for (i, v) in self.gravity.iter().enumerate() {
@@ -734,7 +832,7 @@ fn check_names(b: &ModelBuilder) -> Result<(), ModelError> {
 
 fn check_inertial_finite(link: &str, inertial: &Inertial) -> Result<(), ModelError> {
     if let Inertial::Authored(i) = inertial {
-        let c = i.as_coords();
+        let c = i;
         let element = format!("link `{link}`");
         ModelError::check_finite(&element, "mass", c.mass)?;
         for (k, v) in c.first_moment.iter().enumerate() {

@@ -413,7 +413,7 @@ fn predicted_link(
         let id = model
             .link_id(&entry.link)
             .ok_or_else(|| format!("segment `{}` is not a link of the model", entry.link))?;
-        return Ok(com_form(model.link(id).inertial.effective().as_coords()));
+        return Ok(com_form(&model.link(id).inertial.effective()));
     }
     // Pinocchio's universe holds the root body; every other body is a merged one.
     let body = if entry.joint.as_deref() == Some("universe") {
@@ -666,12 +666,12 @@ pub fn check_case(golden: &Golden, root: &Path) -> Result<CaseReport, Conformanc
         ));
     }
     if let Some(root) = model.links().first()
-        && root.inertial.effective().mass() > 0.0
+        && root.inertial.effective().mass > 0.0
     {
         findings.push(format!(
             "the root link `{}` has {} kg: kdl_parser drops it (K1), Pinocchio keeps it on the universe (P6), MuJoCo fuses it into the world; no joint torque depends on it",
             root.name,
-            root.inertial.effective().mass()
+            root.inertial.effective().mass
         ));
     }
     Ok(CaseReport {

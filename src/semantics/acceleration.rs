@@ -1,19 +1,20 @@
 //! `Acceleration(e|C, D, [r])`, spatial or classical (A3).
 
 use super::Real;
-use super::assertions::Rigid;
 use super::coords::MotionCoords;
 use super::macros::{relation, superposition};
-use super::orientation::Orientation;
-use super::pose::Pose;
-use super::position::Position;
+use super::operand::{
+    AccelerationOperand, AngularVelocityOperand, OrientationOperand, PoseOperand,
+    PositionOperand, RigidOperand, TwistOperand,
+};
+use super::refusal::AccelerationComposition;
 use super::relation::{AccelKindId, AccelerationTags, MotionTags};
 use super::rules::{
-    A1Basis, A1Chain, A1Point, A3Kind, T4Basis, T4Point, T5Basis, T5Point, T6Of, T6Wrt, T7Basis,
-    T7Body, T7Point, T7RefBody,
+    A1Basis, A1Chain, A1MotionBasis, A1MotionBody, A1MotionPoint, A1MotionRefBody, A1Point,
+    A3Kind, A3MotionBasis, A3MotionBody, A3MotionPoint, A3MotionRefBody, T4Basis, T4Point,
+    T5Basis, T5Point, T6Of, T6Wrt, T7Basis, T7Body, T7Point, T7RefBody,
 };
 use super::tags::{Basis, Body, Frame, Marker, Point};
-use super::twist::{AngularVelocity, Twist};
 
 mod sealed {
     pub trait Sealed {}
@@ -69,7 +70,61 @@ relation! {
     })
 }
 
-superposition!(Acceleration [At: Point => At2: T7Point, Of: Body => Of2: T7Body, Wrt: Body => Wrt2: T7RefBody, In: Basis => In2: T7Basis, K: AccelKind => K2: A3Kind]);
+superposition!(Acceleration: AccelerationOperand [At: Point => T7Point, Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis, K: AccelKind => A3Kind]);
+
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> core::ops::Neg
+    for Acceleration<At, Of, Wrt, In, K, T>
+where
+    Self: super::refusal::Negation,
+{
+    type Output = Self;
+    fn neg(self) -> Self {
+        self
+    }
+}
+
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, R, T: Real> core::ops::Sub<R>
+    for Acceleration<At, Of, Wrt, In, K, T>
+where
+    Self: super::refusal::Difference,
+{
+    type Output = Self;
+    fn sub(self, _rhs: R) -> Self {
+        self
+    }
+}
+
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> core::ops::Mul<T>
+    for Acceleration<At, Of, Wrt, In, K, T>
+where
+    Self: super::refusal::Scaling,
+{
+    type Output = Self;
+    fn mul(self, _k: T) -> Self {
+        self
+    }
+}
+
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind>
+    core::ops::Mul<Acceleration<At, Of, Wrt, In, K, f64>> for f64
+where
+    Acceleration<At, Of, Wrt, In, K, f64>: super::refusal::Scaling,
+{
+    type Output = Acceleration<At, Of, Wrt, In, K, f64>;
+    fn mul(self, a: Acceleration<At, Of, Wrt, In, K, f64>) -> Self::Output {
+        a
+    }
+}
+
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> core::iter::Sum
+    for Acceleration<At, Of, Wrt, In, K, T>
+where
+    Self: super::refusal::EmptySum,
+{
+    fn sum<I: Iterator<Item = Self>>(_iter: I) -> Self {
+        <Self as super::refusal::EmptySum>::empty()
+    }
+}
 
 impl<At: Point, B: Body, In: Basis, K: AccelKind, T: Real> Acceleration<At, B, B, In, K, T> {
     /// The acceleration of a body relative to itself: zero.
@@ -82,85 +137,79 @@ impl<At: Point, B: Body, In: Basis, K: AccelKind, T: Real> Acceleration<At, B, B
 impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
     Acceleration<At, Of, Wrt, In, K, T>
 {
-    /// T5: the same acceleration in basis `To` (a change of coordinates at one instant;
-    /// the observer `Wrt` is unchanged, A2).
+    /// T5: the same acceleration in basis `R::Wrt` (a change of coordinates at one
+    /// instant; the observer `Wrt` is unchanged, A2).
     #[inline]
-    pub fn express_in<From: Basis, To: Basis>(
-        &self,
-        r: &Orientation<From, To, T>,
-    ) -> Acceleration<At, Of, Wrt, To, K, T>
+    pub fn express_in<R>(&self, r: &R) -> Acceleration<At, Of, Wrt, R::Wrt, K, T>
     where
-        From: T5Basis<In>,
+        R: OrientationOperand<Scalar = T>,
+        R::Of: T5Basis<In>,
     {
-        Acceleration::assume_from_raw(self.coords.rotate(r.as_coords()))
+        Acceleration::assume_from_raw(self.coords.rotate(r.operand_coords()))
     }
 
-    /// T6: relabels the reference body `Wrt` as `New`, rigidly attached to it.
+    /// T6: relabels the reference body `Wrt` as `P::B`, rigidly attached to it.
     #[inline]
-    pub fn rebase_rigid<W0: Body, New: Body>(
-        &self,
-        _r: &Rigid<W0, New>,
-    ) -> Acceleration<At, Of, New, In, K, T>
+    pub fn rebase_rigid<P>(&self, _r: &P) -> Acceleration<At, Of, P::B, In, K, T>
     where
-        W0: T6Wrt<Wrt>,
+        P: RigidOperand,
+        P::A: T6Wrt<Wrt>,
     {
         Acceleration::assume_from_raw(self.coords)
     }
 
-    /// T6: relabels the body `Of` as `New`, rigidly attached to it.
+    /// T6: relabels the body `Of` as `P::B`, rigidly attached to it.
     #[inline]
-    pub fn rebody_rigid<B0: Body, New: Body>(
-        &self,
-        _r: &Rigid<B0, New>,
-    ) -> Acceleration<At, New, Wrt, In, K, T>
+    pub fn rebody_rigid<P>(&self, _r: &P) -> Acceleration<At, P::B, Wrt, In, K, T>
     where
-        B0: T6Of<Of>,
+        P: RigidOperand,
+        P::A: T6Of<Of>,
     {
         Acceleration::assume_from_raw(self.coords)
     }
 
-    /// T4 (spatial only, A3): the same spatial acceleration at point `New`, given the
-    /// position of `New` relative to `At` in the acceleration's basis.
+    /// T4 (spatial only, A3): the same spatial acceleration at point `Q::Of`, given the
+    /// position of that point relative to `At` in the acceleration's basis.
     #[inline]
-    pub fn change_point<New: Point, Old: Point, In2: Basis>(
-        &self,
-        q: &Position<New, Old, In2, T>,
-    ) -> Acceleration<New, Of, Wrt, In, Spatial, T>
+    pub fn change_point<Q>(&self, q: &Q) -> Acceleration<Q::Of, Of, Wrt, In, Spatial, T>
     where
         K: A3Kind<Spatial>,
-        Old: T4Point<At>,
-        In2: T4Basis<In>,
+        Q: PositionOperand<Scalar = T>,
+        Q::Wrt: T4Point<At>,
+        Q::In: T4Basis<In>,
     {
-        Acceleration::assume_from_raw(self.coords.shift(q.as_coords()))
+        Acceleration::assume_from_raw(self.coords.shift(q.operand_coords()))
     }
 
     /// T5 (spatial only, A3): the Plücker motion transform, as for twists.
     #[inline]
-    pub fn transform_by<Src: Frame, Dst: Frame>(
+    pub fn transform_by<X>(
         &self,
-        x: &Pose<Src, Dst, T>,
-    ) -> Acceleration<Dst::Origin, Of, Wrt, Dst::Axes, Spatial, T>
+        x: &X,
+    ) -> Acceleration<<X::Wrt as Frame>::Origin, Of, Wrt, <X::Wrt as Frame>::Axes, Spatial, T>
     where
         K: A3Kind<Spatial>,
-        Src::Origin: T5Point<At>,
-        Src::Axes: T5Basis<In>,
+        X: PoseOperand<Scalar = T>,
+        <X::Of as Frame>::Origin: T5Point<At>,
+        <X::Of as Frame>::Axes: T5Basis<In>,
     {
-        Acceleration::assume_from_raw(self.coords.transform(x.as_coords()))
+        Acceleration::assume_from_raw(self.coords.transform(x.operand_coords()))
     }
 
     /// T5 by the inverse of a pose, as for twists
     /// ([`Twist::transform_by_inverse`](crate::semantics::Twist::transform_by_inverse)).
     #[inline]
-    pub fn transform_by_inverse<Src: Frame, Dst: Frame>(
+    pub fn transform_by_inverse<X>(
         &self,
-        x: &Pose<Dst, Src, T>,
-    ) -> Acceleration<Dst::Origin, Of, Wrt, Dst::Axes, Spatial, T>
+        x: &X,
+    ) -> Acceleration<<X::Of as Frame>::Origin, Of, Wrt, <X::Of as Frame>::Axes, Spatial, T>
     where
         K: A3Kind<Spatial>,
-        Src::Origin: T5Point<At>,
-        Src::Axes: T5Basis<In>,
+        X: PoseOperand<Scalar = T>,
+        <X::Wrt as Frame>::Origin: T5Point<At>,
+        <X::Wrt as Frame>::Axes: T5Basis<In>,
     {
-        Acceleration::assume_from_raw(self.coords.transform_inverse(x.as_coords()))
+        Acceleration::assume_from_raw(self.coords.transform_inverse(x.operand_coords()))
     }
 
     /// A1: `a_EC = a_ED + a_DC + v_ED ×ₘ v_DC`, from this acceleration `a_ED`, its twist
@@ -186,61 +235,98 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
     /// assert_eq!(a_wb.to_classical(&v_wb).as_coords().linear, Vector3::new(0.0, 4.0, 0.0));
     /// ```
     #[inline]
-    pub fn compose_moving<P2: Point, C: Body, D2: Body, In2: Basis, K2: AccelKind>(
+    pub fn compose_moving<V, A, W>(
         &self,
-        v_ed: &Twist<At, Of, Wrt, In, T>,
-        a_dc: &Acceleration<P2, C, D2, In2, K2, T>,
-        v_dc: &Twist<At, C, Of, In, T>,
-    ) -> Acceleration<At, C, Wrt, In, Spatial, T>
+        v_ed: &V,
+        a_dc: &A,
+        v_dc: &W,
+    ) -> Acceleration<At, A::Of, Wrt, In, Spatial, T>
     where
         K: A3Kind<Spatial>,
-        K2: A3Kind<Spatial>,
-        P2: A1Point<At>,
-        D2: A1Chain<Of>,
-        In2: A1Basis<In>,
+        A: AccelerationOperand<Scalar = T>,
+        A::K: A3Kind<Spatial>,
+        A::At: A1Point<At>,
+        A::Wrt: A1Chain<Of>,
+        A::In: A1Basis<In>,
+        V: TwistOperand<Scalar = T>,
+        V::At: A1MotionPoint<At>,
+        V::Of: A1MotionBody<Of>,
+        V::Wrt: A1MotionRefBody<Wrt>,
+        V::In: A1MotionBasis<In>,
+        W: TwistOperand<Scalar = T>,
+        W::At: A1MotionPoint<At>,
+        W::Of: A1MotionBody<A::Of>,
+        W::Wrt: A1MotionRefBody<A::Wrt>,
+        W::In: A1MotionBasis<In>,
     {
-        let coupling = v_ed.cross_motion(v_dc);
-        Acceleration::assume_from_raw(self.coords.add(&a_dc.coords).add(coupling.as_coords()))
+        let coupling = v_ed.operand_coords().cross_motion(v_dc.operand_coords());
+        Acceleration::assume_from_raw(
+            self.coords
+                .add(a_dc.operand_coords())
+                .add(&coupling),
+        )
     }
 
     /// A3: the classical acceleration of the same motion, given its twist
     /// (`a_point = a_spatial + ω × v`).
     #[inline]
-    pub fn to_classical(
-        &self,
-        v: &Twist<At, Of, Wrt, In, T>,
-    ) -> Acceleration<At, Of, Wrt, In, Classical, T>
+    pub fn to_classical<V>(&self, v: &V) -> Acceleration<At, Of, Wrt, In, Classical, T>
     where
         K: A3Kind<Spatial>,
+        V: TwistOperand<Scalar = T>,
+        V::At: A3MotionPoint<At>,
+        V::Of: A3MotionBody<Of>,
+        V::Wrt: A3MotionRefBody<Wrt>,
+        V::In: A3MotionBasis<In>,
     {
-        Acceleration::assume_from_raw(self.coords.spatial_to_classical(v.as_coords()))
+        Acceleration::assume_from_raw(self.coords.spatial_to_classical(v.operand_coords()))
     }
 
     /// A3: the spatial acceleration of the same motion, given its twist.
     #[inline]
-    pub fn to_spatial(
-        &self,
-        v: &Twist<At, Of, Wrt, In, T>,
-    ) -> Acceleration<At, Of, Wrt, In, Spatial, T>
+    pub fn to_spatial<V>(&self, v: &V) -> Acceleration<At, Of, Wrt, In, Spatial, T>
     where
         K: A3Kind<Classical>,
+        V: TwistOperand<Scalar = T>,
+        V::At: A3MotionPoint<At>,
+        V::Of: A3MotionBody<Of>,
+        V::Wrt: A3MotionRefBody<Wrt>,
+        V::In: A3MotionBasis<In>,
     {
-        Acceleration::assume_from_raw(self.coords.classical_to_spatial(v.as_coords()))
+        Acceleration::assume_from_raw(self.coords.classical_to_spatial(v.operand_coords()))
     }
 
     /// T4 + A3: moves the point of a *classical* acceleration, which needs the angular
-    /// velocity (`a' = a + α × p + ω × (ω × p)`).
+    /// velocity of the same motion (`a' = a + α × p + ω × (ω × p)`).
     #[inline]
-    pub fn change_point_with<New: Point, Old: Point, In2: Basis>(
+    pub fn change_point_with<Q, W>(
         &self,
-        q: &Position<New, Old, In2, T>,
-        w: &AngularVelocity<Of, Wrt, In, T>,
-    ) -> Acceleration<New, Of, Wrt, In, Classical, T>
+        q: &Q,
+        w: &W,
+    ) -> Acceleration<Q::Of, Of, Wrt, In, Classical, T>
     where
         K: A3Kind<Classical>,
-        Old: T4Point<At>,
-        In2: T4Basis<In>,
+        Q: PositionOperand<Scalar = T>,
+        Q::Wrt: T4Point<At>,
+        Q::In: T4Basis<In>,
+        W: AngularVelocityOperand<Scalar = T>,
+        W::Of: A3MotionBody<Of>,
+        W::Wrt: A3MotionRefBody<Wrt>,
+        W::In: A3MotionBasis<In>,
     {
-        Acceleration::assume_from_raw(self.coords.shift_classical(q.as_coords(), w.as_coords()))
+        Acceleration::assume_from_raw(
+            self.coords
+                .shift_classical(q.operand_coords(), w.operand_coords()),
+        )
+    }
+
+    /// Refused (A1): accelerations do not compose like twists; see
+    /// [`compose_moving`](Self::compose_moving).
+    #[doc(hidden)]
+    pub fn compose<R>(&self, _rhs: &R) -> Self
+    where
+        Self: AccelerationComposition,
+    {
+        *self
     }
 }

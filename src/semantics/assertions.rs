@@ -1,8 +1,9 @@
 //! The two physical facts the compiler cannot check, asserted with `unsafe`:
-//! a body is an inertial reference ([`Inertial`]), and two bodies are rigidly attached
-//! ([`Rigid`]). This is the crate's only module that allows `unsafe` code; nothing in
-//! it touches memory. `unsafe` marks these as the places where a frame-of-reference
-//! bug would be asserted away, so they are easy to find and review.
+//! a body is an inertial reference ([`Inertial`], declared `unsafe inertial body`), and
+//! two bodies are rigidly attached ([`Rigid`]). This module allows `unsafe` code for
+//! them and for the declaration of [`World`]; nothing in it touches memory. `unsafe`
+//! marks these as the places where a frame-of-reference bug would be asserted away,
+//! so they are easy to find and review.
 #![allow(unsafe_code)]
 
 use core::fmt;
@@ -11,71 +12,53 @@ use core::marker::PhantomData;
 use super::rules::T6Chain;
 use super::tags::{Body, BodyId, Marker, decl};
 
-/// Whether a body is asserted to be an inertial reference: the value of
-/// `BodyDecl::INERTIAL` (the body's declaration). Only `unsafe` code can make the assertion.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct InertialFlag(bool);
+mod seal {
+    use crate::semantics::tags::decl::{BodyDecl, InertialReference};
 
-impl InertialFlag {
-    /// The body moves (the default of every body).
-    pub const MOVING: InertialFlag = InertialFlag(false);
-
-    /// Asserts that the body is an inertial reference.
-    ///
-    /// # Safety
-    ///
-    /// As [`Inertial`]: the caller asserts that the body
-    /// neither accelerates nor rotates. Not a memory-safety contract. Pair it with
-    /// `unsafe impl Inertial` (the `unsafe inertial body` form of [`tags!`](crate::tags)
-    /// writes both), so that the typed and the checked worlds agree.
-    pub const unsafe fn asserted() -> InertialFlag {
-        InertialFlag(true)
-    }
-
-    /// Whether the assertion was made.
-    pub const fn is_inertial(self) -> bool {
-        self.0
-    }
+    #[diagnostic::on_unimplemented(
+        message = "I1/F4: `{Self}` is not an inertial body: only a body declared `unsafe inertial body` (and World) is",
+        label = "not declared inertial",
+        note = "Newton–Euler and power need motion relative to World (or a body declared `semdyn::tags! {{ unsafe inertial body X; }}`)"
+    )]
+    pub trait InertialSeal {}
+    impl<T: BodyDecl<Motion = InertialReference>> InertialSeal for T {}
 }
 
 /// A body whose frame is an inertial reference (no acceleration, no rotation).
 ///
 /// Newton–Euler (I1) and power (F4) are only valid relative to an inertial body.
-/// [`World`] is inertial; declare others with `tags! { unsafe inertial body X; }`,
-/// which also makes the `unsafe` [`InertialFlag`] assertion of the body's declaration,
-/// so that the checked twin agrees.
-///
-/// # Safety
-///
-/// Implementing this trait asserts that the body does not accelerate or rotate in
-/// the problem being modelled. It is not a memory-safety contract, but dynamics
-/// computed relative to a non-inertial body are silently wrong.
-pub unsafe trait Inertial: Body {}
+/// [`World`] is inertial; declare others with `tags! { unsafe inertial body X; }`. The
+/// trait follows from that declaration (sealed): the typed and the checked worlds read
+/// the one flag, so they always agree.
+pub trait Inertial: Body + seal::InertialSeal {}
+
+impl<T: Body + seal::InertialSeal> Inertial for T {}
 
 /// The world: an inertial body, and the frame (origin, axes) fixed to it.
 ///
 /// `World` is at once a [`Point`](super::Point) (the world origin), a
 /// [`Basis`](super::Basis) (the world axes), a [`Body`] and a [`Frame`](super::Frame), so `Twist<Tcp, Link7, World, World>` reads "the twist
-/// of Link7 relative to the world, at the TCP, in world coordinates".
+/// of Link7 relative to the world, at the TCP, in world coordinates". Its runtime name
+/// `"world"` is reserved for it (G4).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct World;
 
 impl Marker for World {
-    const NAME: &'static str = "world";
+    const NAME: &'static str = decl::RESERVED;
 }
+// SAFETY: the world's declaration: the reserved name is its own.
+unsafe impl decl::Declared for World {}
 impl decl::PointDecl for World {}
 impl decl::BasisDecl for World {}
 impl decl::BodyDecl for World {
-    // SAFETY: the world is the inertial reference by definition.
-    const INERTIAL: InertialFlag = unsafe { InertialFlag::asserted() };
+    // The world is the inertial reference by definition.
+    type Motion = decl::InertialReference;
 }
 impl decl::FrameDecl for World {
     type Origin = World;
     type Axes = World;
     type Body = World;
 }
-// SAFETY: the world is the inertial reference by definition.
-unsafe impl Inertial for World {}
 
 /// A proof that body `A` is rigidly attached to body `B` (no relative motion).
 ///

@@ -2,21 +2,21 @@
 //! momentum it gives a twist.
 
 use super::Real;
-use super::acceleration::{AccelKind, Acceleration, Spatial};
-use super::assertions::Rigid;
+use super::acceleration::Spatial;
 use super::coords::{ForceCoords, InertiaCoords};
 use super::macros::{relation, superposition};
-use super::orientation::Orientation;
-use super::pose::Pose;
-use super::position::Position;
+use super::operand::{
+    AccelerationOperand, AtRestOperand, OrientationOperand, PoseOperand,
+    PositionOperand, RigidOperand, TwistOperand,
+};
+use super::refusal::refuse_vector_ops;
 use super::relation::{InertiaTags, MotionTags};
 use super::rules::{
     A3Kind, I1Basis, I1Body, I1Inertial, I1Point, I1RefBody, I2Basis, I2Point, I2Rigid, I2SumBasis,
     I2SumBody, I2SumPoint,
 };
-use super::tags::{Basis, Body, Frame, Net, Point};
-use super::twist::Twist;
-use super::wrench::Wrench;
+use super::tags::{Basis, Body, Frame, Point};
+use super::wrench::NetWrench;
 
 relation! {
     /// The spatial inertia of body `Of` about point `About`, in `In`.
@@ -43,7 +43,8 @@ relation! {
     Inertia(InertiaTags { of: Of::TAG, about: About::TAG, basis: In::TAG })
 }
 
-superposition!(Inertia [Of: Body => Of2: I2SumBody, About: Point => About2: I2SumPoint, In: Basis => In2: I2SumBasis]);
+superposition!(Inertia: InertiaOperand [Of: Body => I2SumBody, About: Point => I2SumPoint, In: Basis => I2SumBasis]);
+refuse_vector_ops!(Inertia [Of: Body, About: Point, In: Basis], scale, sum);
 
 impl<Of: Body, About: Point, In: Basis, T: Real> Inertia<Of, About, In, T> {
     /// The mass.
@@ -52,44 +53,41 @@ impl<Of: Body, About: Point, In: Basis, T: Real> Inertia<Of, About, In, T> {
         self.coords.mass
     }
 
-    /// I2: the parallel-axis shift to point `New`, given the position of `New` relative
-    /// to `About` in the inertia's basis.
+    /// I2: the parallel-axis shift to point `Q::Of`, given the position of that point
+    /// relative to `About` in the inertia's basis.
     #[inline]
-    pub fn change_point<New: Point, Old: Point, In2: Basis>(
-        &self,
-        q: &Position<New, Old, In2, T>,
-    ) -> Inertia<Of, New, In, T>
+    pub fn change_point<Q>(&self, q: &Q) -> Inertia<Of, Q::Of, In, T>
     where
-        Old: I2Point<About>,
-        In2: I2Basis<In>,
+        Q: PositionOperand<Scalar = T>,
+        Q::Wrt: I2Point<About>,
+        Q::In: I2Basis<In>,
     {
-        Inertia::assume_from_raw(self.coords.shift(q.as_coords()))
+        Inertia::assume_from_raw(self.coords.shift(q.operand_coords()))
     }
 
-    /// I2: the same inertia in basis `To` (`R·I·Rᵀ`).
+    /// I2: the same inertia in basis `R::Wrt` (`R·I·Rᵀ`).
     #[inline]
-    pub fn express_in<From: Basis, To: Basis>(
-        &self,
-        r: &Orientation<From, To, T>,
-    ) -> Inertia<Of, About, To, T>
+    pub fn express_in<R>(&self, r: &R) -> Inertia<Of, About, R::Wrt, T>
     where
-        From: I2Basis<In>,
+        R: OrientationOperand<Scalar = T>,
+        R::Of: I2Basis<In>,
     {
-        Inertia::assume_from_raw(self.coords.rotate(r.as_coords()))
+        Inertia::assume_from_raw(self.coords.rotate(r.operand_coords()))
     }
 
-    /// I2: re-expresses in `Dst`'s axes and shifts to `Dst`'s origin, with the pose of
-    /// a frame whose origin is `About` and whose axes are `In`.
+    /// I2: re-expresses in the other frame's axes and shifts to its origin, with the
+    /// pose of a frame whose origin is `About` and whose axes are `In`.
     #[inline]
-    pub fn transform_by<Src: Frame, Dst: Frame>(
+    pub fn transform_by<X>(
         &self,
-        x: &Pose<Src, Dst, T>,
-    ) -> Inertia<Of, Dst::Origin, Dst::Axes, T>
+        x: &X,
+    ) -> Inertia<Of, <X::Wrt as Frame>::Origin, <X::Wrt as Frame>::Axes, T>
     where
-        Src::Origin: I2Point<About>,
-        Src::Axes: I2Basis<In>,
+        X: PoseOperand<Scalar = T>,
+        <X::Of as Frame>::Origin: I2Point<About>,
+        <X::Of as Frame>::Axes: I2Basis<In>,
     {
-        Inertia::assume_from_raw(self.coords.transform(x.as_coords()))
+        Inertia::assume_from_raw(self.coords.transform(x.operand_coords()))
     }
 
     /// [`transform_by`](Self::transform_by) by a pose whose rotation has the known
@@ -98,26 +96,25 @@ impl<Of: Body, About: Point, In: Basis, T: Real> Inertia<Of, About, In, T> {
     /// premise is the caller's)
     /// ([`InertiaCoords::transform_sparse`](crate::semantics::InertiaCoords::transform_sparse)).
     #[inline(always)]
-    pub(crate) fn transform_by_sparse<const RA: usize, const A: usize, Src: Frame, Dst: Frame>(
+    pub(crate) fn transform_by_sparse<const RA: usize, const A: usize, X>(
         &self,
-        x: &Pose<Src, Dst, T>,
-    ) -> Inertia<Of, Dst::Origin, Dst::Axes, T>
+        x: &X,
+    ) -> Inertia<Of, <X::Wrt as Frame>::Origin, <X::Wrt as Frame>::Axes, T>
     where
-        Src::Origin: I2Point<About>,
-        Src::Axes: I2Basis<In>,
+        X: PoseOperand<Scalar = T>,
+        <X::Of as Frame>::Origin: I2Point<About>,
+        <X::Of as Frame>::Axes: I2Basis<In>,
     {
-        Inertia::assume_from_raw(self.coords.transform_sparse::<RA, A>(x.as_coords()))
+        Inertia::assume_from_raw(self.coords.transform_sparse::<RA, A>(x.operand_coords()))
     }
 
-    /// I2: counts this inertia as part of body `Parent`, to which `Of` is rigidly
-    /// attached (fixed-joint lumping), so that it can be added to `Parent`'s inertia.
+    /// I2: counts this inertia as part of body `P::B`, to which `Of` is rigidly
+    /// attached (fixed-joint lumping), so that it can be added to that body's inertia.
     #[inline]
-    pub fn lump_into<B0: Body, Parent: Body>(
-        &self,
-        _r: &Rigid<B0, Parent>,
-    ) -> Inertia<Parent, About, In, T>
+    pub fn lump_into<P>(&self, _r: &P) -> Inertia<P::B, About, In, T>
     where
-        B0: I2Rigid<Of>,
+        P: RigidOperand,
+        P::A: I2Rigid<Of>,
     {
         Inertia::assume_from_raw(self.coords)
     }
@@ -125,51 +122,48 @@ impl<Of: Body, About: Point, In: Basis, T: Real> Inertia<Of, About, In, T> {
     /// I1 (no inertial requirement): the spatial momentum `I·v` of `Of` moving with
     /// twist `v` at `About` in `In`.
     #[inline]
-    pub fn momentum<P2: Point, B2: Body, W: Body, In2: Basis>(
-        &self,
-        v: &Twist<P2, B2, W, In2, T>,
-    ) -> Momentum<About, Of, W, In, T>
+    pub fn momentum<V>(&self, v: &V) -> Momentum<About, Of, V::Wrt, In, T>
     where
-        P2: I1Point<About>,
-        B2: I1Body<Of>,
-        In2: I1Basis<In>,
+        V: TwistOperand<Scalar = T>,
+        V::At: I1Point<About>,
+        V::Of: I1Body<Of>,
+        V::In: I1Basis<In>,
     {
-        Momentum::assume_from_raw(self.coords.apply(v.as_coords()))
+        Momentum::assume_from_raw(self.coords.apply(v.operand_coords()))
     }
 
     /// I1: Newton–Euler, `f = I·a + v ×* (I·v)`: the net wrench on `Of` at `About` in
-    /// `In`, from its twist and spatial acceleration relative to an inertial body `W`.
+    /// `In`, from its twist and spatial acceleration relative to an inertial body.
     #[inline]
-    pub fn newton_euler<P2, B2, W, In2, P3, B3, W3, In3, K>(
-        &self,
-        v: &Twist<P2, B2, W, In2, T>,
-        a: &Acceleration<P3, B3, W3, In3, K, T>,
-    ) -> Wrench<About, Of, Net, In, T>
+    pub fn newton_euler<V, A>(&self, v: &V, a: &A) -> NetWrench<About, Of, In, T>
     where
-        P2: Point + I1Point<About>,
-        B2: Body + I1Body<Of>,
-        W: Body + I1Inertial,
-        In2: Basis + I1Basis<In>,
-        P3: Point + I1Point<About>,
-        B3: Body + I1Body<Of>,
-        W3: Body + I1RefBody<W>,
-        In3: Basis + I1Basis<In>,
-        K: AccelKind + A3Kind<Spatial>,
+        V: TwistOperand<Scalar = T>,
+        V::At: I1Point<About>,
+        V::Of: I1Body<Of>,
+        V::Wrt: I1Inertial,
+        V::In: I1Basis<In>,
+        A: AccelerationOperand<Scalar = T>,
+        A::At: I1Point<About>,
+        A::Of: I1Body<Of>,
+        A::Wrt: I1RefBody<V::Wrt>,
+        A::In: I1Basis<In>,
+        A::K: A3Kind<Spatial>,
     {
-        let inertial = self.coords.apply(a.as_coords());
-        let gyroscopic = v.as_coords().cross_force(&self.coords.apply(v.as_coords()));
-        Wrench::assume_from_raw(inertial.add(&gyroscopic))
+        let v = v.operand_coords();
+        let inertial = self.coords.apply(a.operand_coords());
+        let gyroscopic = v.cross_force(&self.coords.apply(v));
+        NetWrench::assume_from_raw(inertial.add(&gyroscopic))
     }
 
-    /// I1 for a body momentarily at rest (zero twist relative to the inertial body
-    /// `W`): Newton–Euler without its gyroscopic term, `f = I·a`. The caller states
-    /// that the body is at rest: gravity at `q̇ = 0` (the body accelerating only by
-    /// the `−g` of the base) and the mass-matrix columns (a composite accelerated
-    /// from rest) need no twist, and [`newton_euler`](Self::newton_euler) with a zero
-    /// twist computes the same wrench with a product of zeros more.
+    /// I1 for a body at rest (zero twist relative to the inertial body, proven by
+    /// [`AtRest`](crate::semantics::AtRest)): Newton–Euler without its gyroscopic term,
+    /// `f = I·a`. Gravity at `q̇ = 0` (the body accelerating only by the `−g` of the
+    /// base) and the mass-matrix columns (a composite accelerated from rest) need no
+    /// twist; [`newton_euler`](Self::newton_euler) with a zero twist computes the same
+    /// wrench with a product of zeros more.
     ///
     /// ```
-    /// use semdyn::semantics::{Acceleration, Inertia, InertiaCoords, MotionCoords, Twist, World};
+    /// use semdyn::semantics::{Acceleration, AtRest, Inertia, InertiaCoords, MotionCoords, Twist, World};
     /// use nalgebra::{Matrix3, Vector3};
     /// semdyn::tags! { link Link; }
     /// let i = Inertia::<Link, Link, Link>::assume_from_raw(InertiaCoords::from_com(
@@ -178,38 +172,36 @@ impl<Of: Body, About: Point, In: Basis, T: Real> Inertia<Of, About, In, T> {
     ///     angular: Vector3::new(0.0, 0.0, 1.0),
     ///     linear: Vector3::new(0.0, 0.0, 9.81),
     /// });
-    /// let at_rest = Twist::<Link, Link, World, Link>::assume_from_raw(MotionCoords::zero());
-    /// assert_eq!(i.newton_euler_at_rest(&a), i.newton_euler(&at_rest, &a));
+    /// let still = Twist::<Link, Link, World, Link>::assume_from_raw(MotionCoords::zero());
+    /// let at_rest = AtRest::new(&a, &still).expect("the twist is zero");
+    /// assert_eq!(i.newton_euler_at_rest(&at_rest), i.newton_euler(&still, &a));
     /// ```
     #[inline]
-    pub fn newton_euler_at_rest<P3, B3, W3, In3, K>(
-        &self,
-        a: &Acceleration<P3, B3, W3, In3, K, T>,
-    ) -> Wrench<About, Of, Net, In, T>
+    pub fn newton_euler_at_rest<A>(&self, a: &A) -> NetWrench<About, Of, In, T>
     where
-        P3: Point + I1Point<About>,
-        B3: Body + I1Body<Of>,
-        W3: Body + I1Inertial,
-        In3: Basis + I1Basis<In>,
-        K: AccelKind + A3Kind<Spatial>,
+        A: AtRestOperand<Scalar = T>,
+        A::At: I1Point<About>,
+        A::Of: I1Body<Of>,
+        A::Wrt: I1Inertial,
+        A::In: I1Basis<In>,
+        A::K: A3Kind<Spatial>,
     {
-        Wrench::assume_from_raw(self.coords.apply(a.as_coords()))
+        NetWrench::assume_from_raw(self.coords.apply(a.operand_coords()))
     }
 
     /// I1 (no inertial requirement): the kinetic energy `½ v·(I·v)` of `Of` moving with
     /// twist `v`.
     #[inline]
-    pub fn kinetic_energy<P2: Point, B2: Body, W: Body, In2: Basis>(
-        &self,
-        v: &Twist<P2, B2, W, In2, T>,
-    ) -> T
+    pub fn kinetic_energy<V>(&self, v: &V) -> T
     where
-        P2: I1Point<About>,
-        B2: I1Body<Of>,
-        In2: I1Basis<In>,
+        V: TwistOperand<Scalar = T>,
+        V::At: I1Point<About>,
+        V::Of: I1Body<Of>,
+        V::In: I1Basis<In>,
     {
         let half = T::one() / (T::one() + T::one());
-        v.as_coords().dot(&self.coords.apply(v.as_coords())) * half
+        let v = v.operand_coords();
+        v.dot(&self.coords.apply(v)) * half
     }
 }
 
@@ -221,7 +213,10 @@ relation! {
     /// |---|---|---|
     /// | `Inertia(Of, At, [In])·Twist(At\|Of, Wrt, [In])` | `L_WrtOf_In` (about `At`) | [`ForceCoords`]: `moment` = angular momentum, `force` = linear momentum |
     ///
-    /// Produced by [`Inertia::momentum`], consumed by [`Twist::cross_force`].
+    /// Produced by [`Inertia::momentum`], consumed by
+    /// [`Twist::cross_force`](super::Twist::cross_force).
     Momentum [At: Point, Of: Body, Wrt: Body, In: Basis] ForceCoords,
     Momentum(MotionTags { at: At::TAG, of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })
 }
+
+refuse_vector_ops!(Momentum [At: Point, Of: Body, Wrt: Body, In: Basis], scale, sum);

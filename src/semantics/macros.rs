@@ -7,12 +7,9 @@ use nalgebra::Vector3;
 
 use super::coords::{ForceCoords, InertiaCoords, MotionCoords, Real};
 
-/// The vector-space operations superposition needs, on every coordinate kind.
+/// The vector-space sum superposition needs, on every coordinate kind.
 pub(crate) trait VectorSpace<T: Real>: Copy {
     fn vs_add(&self, o: &Self) -> Self;
-    fn vs_sub(&self, o: &Self) -> Self;
-    fn vs_scale(&self, k: T) -> Self;
-    fn vs_zero() -> Self;
 }
 
 macro_rules! vector_space_by_methods {
@@ -21,18 +18,6 @@ macro_rules! vector_space_by_methods {
             #[inline]
             fn vs_add(&self, o: &Self) -> Self {
                 self.add(o)
-            }
-            #[inline]
-            fn vs_sub(&self, o: &Self) -> Self {
-                self.sub(o)
-            }
-            #[inline]
-            fn vs_scale(&self, k: T) -> Self {
-                self.scale(k)
-            }
-            #[inline]
-            fn vs_zero() -> Self {
-                Self::zero()
             }
         }
     )*};
@@ -44,18 +29,6 @@ impl<T: Real> VectorSpace<T> for Vector3<T> {
     #[inline]
     fn vs_add(&self, o: &Self) -> Self {
         self + o
-    }
-    #[inline]
-    fn vs_sub(&self, o: &Self) -> Self {
-        self - o
-    }
-    #[inline]
-    fn vs_scale(&self, k: T) -> Self {
-        self * k
-    }
-    #[inline]
-    fn vs_zero() -> Self {
-        Vector3::zeros()
     }
 }
 
@@ -133,96 +106,39 @@ macro_rules! relation {
     };
 }
 
-/// Superposition (`+`, `-`, `+=`, `-=`, `Sum`) between relations with identical tags,
-/// each tag compared by a rule witness so that a mismatch names the rule, and scalar
-/// multiplication (which keeps the tags).
+/// Superposition (`+`, `+=`) between relations with identical tags, each tag compared
+/// by a rule witness so that a mismatch names the rule; the right operand is any
+/// `$operand` (another kind, or a [`Term`](crate::semantics::Term), is refused by the
+/// operand trait, naming its rule). The vector-space operations that would reach a
+/// negation or a mislabelled scale (`-`, `-x`, `k·x`, an empty `Sum`) are refused
+/// ([`refusal`](crate::semantics::refusal)). `where` adds bounds on the left operand's
+/// tags (a wrench's source must be a contribution, F1).
 macro_rules! superposition {
-    ($ty:ident [$($g:ident: $gb:path => $g2:ident: $w:ident),*]) => {
-        impl<$($g: $gb, $g2: $gb,)* T: $crate::semantics::Real> core::ops::Add<$ty<$($g2,)* T>>
-            for $ty<$($g,)* T>
+    ($ty:ident: $operand:ident [$($g:ident: $gb:path => $w:ident),*] $(where $($bound:tt)*)?) => {
+        impl<$($g: $gb,)* R, T: $crate::semantics::Real> core::ops::Add<R> for $ty<$($g,)* T>
         where
-            $($g2: $w<$g>,)*
+            R: $crate::semantics::operand::$operand<Scalar = T>,
+            $(R::$g: $w<$g>,)*
+            $($($bound)*)?
         {
             type Output = Self;
             #[inline]
-            fn add(self, rhs: $ty<$($g2,)* T>) -> Self {
+            fn add(self, rhs: R) -> Self {
                 use $crate::semantics::macros::VectorSpace as _;
-                Self::assume_from_raw(self.coords.vs_add(&rhs.coords))
+                Self::assume_from_raw(self.coords.vs_add(rhs.operand_coords()))
             }
         }
 
-        impl<$($g: $gb, $g2: $gb,)* T: $crate::semantics::Real> core::ops::Sub<$ty<$($g2,)* T>>
-            for $ty<$($g,)* T>
+        impl<$($g: $gb,)* R, T: $crate::semantics::Real> core::ops::AddAssign<R> for $ty<$($g,)* T>
         where
-            $($g2: $w<$g>,)*
-        {
-            type Output = Self;
-            #[inline]
-            fn sub(self, rhs: $ty<$($g2,)* T>) -> Self {
-                use $crate::semantics::macros::VectorSpace as _;
-                Self::assume_from_raw(self.coords.vs_sub(&rhs.coords))
-            }
-        }
-
-        impl<$($g: $gb, $g2: $gb,)* T: $crate::semantics::Real> core::ops::AddAssign<$ty<$($g2,)* T>>
-            for $ty<$($g,)* T>
-        where
-            $($g2: $w<$g>,)*
+            R: $crate::semantics::operand::$operand<Scalar = T>,
+            $(R::$g: $w<$g>,)*
+            $($($bound)*)?
         {
             #[inline]
-            fn add_assign(&mut self, rhs: $ty<$($g2,)* T>) {
+            fn add_assign(&mut self, rhs: R) {
                 use $crate::semantics::macros::VectorSpace as _;
-                self.coords = self.coords.vs_add(&rhs.coords);
-            }
-        }
-
-        impl<$($g: $gb, $g2: $gb,)* T: $crate::semantics::Real> core::ops::SubAssign<$ty<$($g2,)* T>>
-            for $ty<$($g,)* T>
-        where
-            $($g2: $w<$g>,)*
-        {
-            #[inline]
-            fn sub_assign(&mut self, rhs: $ty<$($g2,)* T>) {
-                use $crate::semantics::macros::VectorSpace as _;
-                self.coords = self.coords.vs_sub(&rhs.coords);
-            }
-        }
-
-        impl<$($g: $gb,)* T: $crate::semantics::Real> core::ops::Mul<T> for $ty<$($g,)* T> {
-            type Output = Self;
-            #[inline]
-            fn mul(self, k: T) -> Self {
-                use $crate::semantics::macros::VectorSpace as _;
-                Self::assume_from_raw(self.coords.vs_scale(k))
-            }
-        }
-
-        impl<$($g: $gb,)*> core::ops::Mul<$ty<$($g,)* f64>> for f64 {
-            type Output = $ty<$($g,)* f64>;
-            #[inline]
-            fn mul(self, x: $ty<$($g,)* f64>) -> $ty<$($g,)* f64> {
-                x * self
-            }
-        }
-
-        impl<$($g: $gb,)*> core::ops::Mul<$ty<$($g,)* f32>> for f32 {
-            type Output = $ty<$($g,)* f32>;
-            #[inline]
-            fn mul(self, x: $ty<$($g,)* f32>) -> $ty<$($g,)* f32> {
-                x * self
-            }
-        }
-
-        impl<$($g: $gb,)* T: $crate::semantics::Real> core::iter::Sum for $ty<$($g,)* T> {
-            fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
-                use $crate::semantics::macros::VectorSpace as _;
-                let mut iter = iter;
-                match iter.next() {
-                    Some(first) => iter.fold(first, |acc, x| {
-                        Self::assume_from_raw(acc.coords.vs_add(&x.coords))
-                    }),
-                    None => Self::assume_from_raw($crate::semantics::macros::VectorSpace::vs_zero()),
-                }
+                self.coords = self.coords.vs_add(rhs.operand_coords());
             }
         }
     };

@@ -16,21 +16,33 @@
 //! | [`Moment`], [`Force`] | `<At, On, By, In>`, `<On, By, In>` | parts of a wrench | `τ_OnAt_In`, `f_On_In` |
 //! | [`Inertia`] | `<Of: Body, About: Point, In: Basis>` | `Inertia(Of, About, [In])` | `M_OfAbout_In` |
 //! | [`Momentum`] | `<At, Of, Wrt, In>` | `I·Twist(At\|Of, Wrt, [In])` | `L_WrtOf_In` |
+//! | [`MotionSubspace`] | `<At, Of, Wrt, In>` | a joint's twist per unit rate | `S` (Featherstone) |
+//! | [`Gravity`] | `<In>` | the free-fall acceleration | `g_In` |
 //!
 //! Each operation names its rule in [`rules`]; a violation is a compile error naming
-//! the rule (see `docs/NOTATION.md`, rendered as [`crate::notation`]).
+//! the rule (see `docs/NOTATION.md`, rendered as [`crate::notation`]). Operations take
+//! their arguments as [`operand`]s, so a wrong argument is refused by a rule even when
+//! the result is annotated; the plausible operations that have no meaning are refused
+//! by rule too ([`refusal`]). Two wrappers carry a premise: a [`Term`] is a part of a
+//! relation, never the whole; an [`AtRest`] acceleration is that of a body with zero
+//! twist.
 
 pub(crate) mod macros;
 
 pub mod acceleration;
 pub mod assertions;
 pub mod coords;
+pub mod gravity;
 pub mod inertia;
+pub mod operand;
 pub mod orientation;
 pub mod pose;
 pub mod position;
+pub mod refusal;
 pub mod relation;
+pub mod rest;
 pub mod rules;
+pub mod subspace;
 pub mod tags;
 pub mod term;
 pub mod trig;
@@ -40,22 +52,25 @@ pub mod wrench;
 pub use acceleration::{AccelKind, Acceleration, Classical, Spatial};
 pub use assertions::{Inertial, Rigid, World};
 pub use coords::{ForceCoords, InertiaCoords, MotionCoords, PoseCoords, Real};
+pub use gravity::Gravity;
 pub use inertia::{Inertia, Momentum};
 pub use orientation::Orientation;
 pub use pose::Pose;
 pub use position::Position;
 pub use relation::{
-    AccelKindId, AccelerationTags, AngularTags, ForceTags, InertiaTags, MotionTags,
+    AccelKindId, AccelerationTags, AngularTags, ForceTags, GravityTags, InertiaTags, MotionTags,
     OrientationTags, PoseTags, PositionTags, Relation, RigidTags, WrenchTags,
 };
+pub use rest::AtRest;
 pub use rules::{Check, Enforcement, RULES, Rule, RuleId};
+pub use subspace::MotionSubspace;
 pub use tags::{
-    Basis, BasisId, Body, BodyId, Frame, FrameId, FrameInfo, InertialFlag, Marker, Net, Point,
-    PointId, Source, SourceId, Tag, TagId, TagInfo, TagKind,
+    Basis, BasisId, Body, BodyId, Contribution, Frame, FrameId, FrameInfo, Marker, MarkerType, Net,
+    Partial, Point, PointId, Source, SourceId, Tag, TagId, TagInfo, TagKind,
 };
 pub use term::Term;
 pub use twist::{AngularVelocity, PointVelocity, Twist};
-pub use wrench::{Force, Moment, NetWrench, Wrench};
+pub use wrench::{Force, Moment, NetWrench, PartialWrench, Wrench};
 
 /// Zero cost, part one: every typed relation has exactly the size and alignment of its
 /// raw storage (the tags are zero-sized). Checked at compile time.
@@ -94,6 +109,9 @@ mod layout {
         Inertia<W, W, W> => InertiaCoords<f64>;
         Inertia<W, W, W> => [f64; 13];
         Momentum<W, W, W, W> => ForceCoords<f64>;
+        MotionSubspace<W, W, W, W> => MotionCoords<f64>;
+        Gravity<W> => Vector3<f64>;
+        AtRest<Acceleration<W, W, W, W>> => MotionCoords<f64>;
         Rigid<W, W> => ();
     }
 }

@@ -6,6 +6,8 @@ use nalgebra::{Rotation3, Unit, Vector3};
 
 use super::Real;
 use super::macros::relation;
+use super::operand::OrientationOperand;
+use super::refusal::refuse_vector_ops;
 use super::relation::OrientationTags;
 use super::rules::{O2Chain, O4Frame, O4RefFrame};
 use super::tags::Basis;
@@ -25,8 +27,8 @@ relation! {
     /// use semdyn::semantics::{Orientation, World};
     /// use nalgebra::{Vector3, Unit};
     /// semdyn::tags! { basis Upper; basis Lower; }
-    /// let r_world_upper = Orientation::<Upper, World>::from_axis_angle(&Vector3::z_axis(), 0.5);
-    /// let r_upper_lower = Orientation::<Lower, Upper>::from_axis_angle(&Vector3::z_axis(), 0.25);
+    /// let r_world_upper = Orientation::<Upper, World>::assume_from_axis_angle(&Vector3::z_axis(), 0.5);
+    /// let r_upper_lower = Orientation::<Lower, Upper>::assume_from_axis_angle(&Vector3::z_axis(), 0.25);
     /// let r_world_lower: Orientation<Lower, World> = r_world_upper * r_upper_lower;
     /// assert!((r_world_lower.angle() - 0.75).abs() < 1e-15);
     /// ```
@@ -42,10 +44,14 @@ impl<B: Basis, T: Real> Orientation<B, B, T> {
     }
 }
 
+refuse_vector_ops!(Orientation [Of: Basis, Wrt: Basis], sum, add);
+
 impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {
-    /// `Of` is `Wrt` rotated by `angle` (right hand) about `axis`, given in `Wrt`.
+    /// Asserts that `Of` is `Wrt` rotated by `angle` (right hand) about `axis`, given in
+    /// `Wrt` (escape hatch, as [`assume_from_raw`](Self::assume_from_raw): nothing
+    /// checks that the two frames are so related; `Orientation<B, B>` is the identity).
     #[inline]
-    pub fn from_axis_angle(axis: &Unit<Vector3<T>>, angle: T) -> Self {
+    pub fn assume_from_axis_angle(axis: &Unit<Vector3<T>>, angle: T) -> Self {
         Self::assume_from_raw(Rotation3::from_axis_angle(axis, angle))
     }
 
@@ -57,39 +63,33 @@ impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {
 
     /// O2: `R_AB.compose(R_BC) = R_AC` (matrix order).
     #[inline]
-    pub fn compose<C: Basis, B2: Basis>(
-        &self,
-        rhs: &Orientation<C, B2, T>,
-    ) -> Orientation<C, Wrt, T>
+    pub fn compose<R>(&self, rhs: &R) -> Orientation<R::Of, Wrt, T>
     where
-        B2: O2Chain<Of>,
+        R: OrientationOperand<Scalar = T>,
+        R::Wrt: O2Chain<Of>,
     {
-        Orientation::assume_from_raw(self.coords * rhs.coords)
+        Orientation::assume_from_raw(self.coords * rhs.operand_coords())
     }
 
     /// O4: replaces the frame `Of` by `New`, given the orientation of `New` relative to `Of`.
     #[inline]
-    pub fn change_orientation_frame<New: Basis, Old: Basis>(
-        &self,
-        q: &Orientation<New, Old, T>,
-    ) -> Orientation<New, Wrt, T>
+    pub fn change_orientation_frame<Q>(&self, q: &Q) -> Orientation<Q::Of, Wrt, T>
     where
-        Old: O4Frame<Of>,
+        Q: OrientationOperand<Scalar = T>,
+        Q::Wrt: O4Frame<Of>,
     {
-        Orientation::assume_from_raw(self.coords * q.coords)
+        Orientation::assume_from_raw(self.coords * q.operand_coords())
     }
 
     /// O4: replaces the reference frame `Wrt` by `New`, given the orientation of `Wrt`
     /// relative to `New`.
     #[inline]
-    pub fn change_ref_orientation_frame<Old: Basis, New: Basis>(
-        &self,
-        q: &Orientation<Old, New, T>,
-    ) -> Orientation<Of, New, T>
+    pub fn change_ref_orientation_frame<Q>(&self, q: &Q) -> Orientation<Of, Q::Wrt, T>
     where
-        Old: O4RefFrame<Wrt>,
+        Q: OrientationOperand<Scalar = T>,
+        Q::Of: O4RefFrame<Wrt>,
     {
-        Orientation::assume_from_raw(q.coords * self.coords)
+        Orientation::assume_from_raw(q.operand_coords() * self.coords)
     }
 
     /// The rotation angle in `[0, π]` (independent of the frames' order).
@@ -99,16 +99,16 @@ impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {
     }
 }
 
-impl<A: Basis, B: Basis, B2: Basis, C: Basis, T: Real> Mul<Orientation<C, B2, T>>
-    for Orientation<B, A, T>
+impl<A: Basis, B: Basis, R, T: Real> Mul<R> for Orientation<B, A, T>
 where
-    B2: O2Chain<B>,
+    R: OrientationOperand<Scalar = T>,
+    R::Wrt: O2Chain<B>,
 {
-    type Output = Orientation<C, A, T>;
+    type Output = Orientation<R::Of, A, T>;
 
     /// O2: `R_AB * R_BC = R_AC`.
     #[inline]
-    fn mul(self, rhs: Orientation<C, B2, T>) -> Orientation<C, A, T> {
+    fn mul(self, rhs: R) -> Orientation<R::Of, A, T> {
         self.compose(&rhs)
     }
 }

@@ -5,11 +5,13 @@ use core::ops::Mul;
 use super::Real;
 use super::coords::PoseCoords;
 use super::macros::relation;
+use super::operand::{OrientationOperand, PoseOperand, PositionOperand};
 use super::orientation::Orientation;
 use super::position::Position;
+use super::refusal::refuse_vector_ops;
 use super::relation::PoseTags;
 use super::rules::{X1Axes, X1Basis, X1Origin, X1RefAxes, X1RefOrigin, X2Chain};
-use super::tags::{Basis, Frame, Point};
+use super::tags::Frame;
 
 relation! {
     /// The pose of frame `Of` relative to frame `Wrt`, with coordinates in `Wrt`'s axes.
@@ -49,24 +51,25 @@ impl<F: Frame, T: Real> Pose<F, F, T> {
     }
 }
 
+refuse_vector_ops!(Pose [Of: Frame, Wrt: Frame], sum, add);
+
 impl<Of: Frame, Wrt: Frame, T: Real> Pose<Of, Wrt, T> {
     /// X1: assembles a pose from the orientation of `Of`'s axes relative to `Wrt`'s axes
     /// and the position of `Of`'s origin relative to `Wrt`'s origin in `Wrt`'s axes.
     #[inline]
-    pub fn from_parts<A: Basis, B: Basis, P: Point, Q: Point, C: Basis>(
-        orientation: &Orientation<A, B, T>,
-        position: &Position<P, Q, C, T>,
-    ) -> Self
+    pub fn from_parts<R, P>(orientation: &R, position: &P) -> Self
     where
-        A: X1Axes<Of::Axes>,
-        B: X1RefAxes<Wrt::Axes>,
-        P: X1Origin<Of::Origin>,
-        Q: X1RefOrigin<Wrt::Origin>,
-        C: X1Basis<Wrt::Axes>,
+        R: OrientationOperand<Scalar = T>,
+        P: PositionOperand<Scalar = T>,
+        R::Of: X1Axes<Of::Axes>,
+        R::Wrt: X1RefAxes<Wrt::Axes>,
+        P::Of: X1Origin<Of::Origin>,
+        P::Wrt: X1RefOrigin<Wrt::Origin>,
+        P::In: X1Basis<Wrt::Axes>,
     {
         Self::assume_from_raw(PoseCoords {
-            rotation: *orientation.as_coords(),
-            translation: *position.as_coords(),
+            rotation: *orientation.operand_coords(),
+            translation: *position.operand_coords(),
         })
     }
 
@@ -90,23 +93,25 @@ impl<Of: Frame, Wrt: Frame, T: Real> Pose<Of, Wrt, T> {
 
     /// X2: `X_AB.compose(X_BC) = X_AC` (matrix order).
     #[inline]
-    pub fn compose<C: Frame, B2: Frame>(&self, rhs: &Pose<C, B2, T>) -> Pose<C, Wrt, T>
+    pub fn compose<X>(&self, rhs: &X) -> Pose<X::Of, Wrt, T>
     where
-        B2: X2Chain<Of>,
+        X: PoseOperand<Scalar = T>,
+        X::Wrt: X2Chain<Of>,
     {
-        Pose::assume_from_raw(self.coords.compose(&rhs.coords))
+        Pose::assume_from_raw(self.coords.compose(rhs.operand_coords()))
     }
 }
 
-impl<A: Frame, B: Frame, B2: Frame, C: Frame, T: Real> Mul<Pose<C, B2, T>> for Pose<B, A, T>
+impl<A: Frame, B: Frame, X, T: Real> Mul<X> for Pose<B, A, T>
 where
-    B2: X2Chain<B>,
+    X: PoseOperand<Scalar = T>,
+    X::Wrt: X2Chain<B>,
 {
-    type Output = Pose<C, A, T>;
+    type Output = Pose<X::Of, A, T>;
 
     /// X2: `X_AB * X_BC = X_AC`.
     #[inline]
-    fn mul(self, rhs: Pose<C, B2, T>) -> Pose<C, A, T> {
+    fn mul(self, rhs: X) -> Pose<X::Of, A, T> {
         self.compose(&rhs)
     }
 }

@@ -4,8 +4,8 @@ use nalgebra::Vector3;
 
 use super::Real;
 use super::macros::relation;
-use super::orientation::Orientation;
-use super::pose::Pose;
+use super::operand::{OrientationOperand, PoseOperand, PositionOperand};
+use super::refusal::refuse_vector_ops;
 use super::relation::PositionTags;
 use super::rules::{P2Chain, P3Basis, P5Basis, P5Point, P6Basis, P6RefPoint, P7Basis};
 use super::tags::{Basis, Frame, Point};
@@ -43,6 +43,8 @@ impl<P: Point, In: Basis, T: Real> Position<P, P, In, T> {
     }
 }
 
+refuse_vector_ops!(Position [Of: Point, Wrt: Point, In: Basis], scale, sum, add);
+
 impl<Of: Point, Wrt: Point, In: Basis, T: Real> Position<Of, Wrt, In, T> {
     /// P1: the position of `Wrt` relative to `Of` (coordinates negated, basis kept).
     #[inline]
@@ -53,70 +55,64 @@ impl<Of: Point, Wrt: Point, In: Basis, T: Real> Position<Of, Wrt, In, T> {
     /// P2, P3, P4: `p_GF.compose(p_FE) = p_GE` (matrix order: this position's point
     /// is the right operand's reference point), both in one basis.
     #[inline]
-    pub fn compose<E: Point, F2: Point, In2: Basis>(
-        &self,
-        rhs: &Position<E, F2, In2, T>,
-    ) -> Position<E, Wrt, In, T>
+    pub fn compose<R>(&self, rhs: &R) -> Position<R::Of, Wrt, In, T>
     where
-        F2: P2Chain<Of>,
-        In2: P3Basis<In>,
+        R: PositionOperand<Scalar = T>,
+        R::Wrt: P2Chain<Of>,
+        R::In: P3Basis<In>,
     {
-        Position::assume_from_raw(self.coords + rhs.coords)
+        Position::assume_from_raw(self.coords + rhs.operand_coords())
     }
 
     /// P5: moves the target point: given the position of `New` relative to `Of`, the
     /// position of `New` relative to `Wrt`.
     #[inline]
-    pub fn change_point<New: Point, Old: Point, In2: Basis>(
-        &self,
-        q: &Position<New, Old, In2, T>,
-    ) -> Position<New, Wrt, In, T>
+    pub fn change_point<Q>(&self, q: &Q) -> Position<Q::Of, Wrt, In, T>
     where
-        Old: P5Point<Of>,
-        In2: P5Basis<In>,
+        Q: PositionOperand<Scalar = T>,
+        Q::Wrt: P5Point<Of>,
+        Q::In: P5Basis<In>,
     {
-        Position::assume_from_raw(self.coords + q.coords)
+        Position::assume_from_raw(self.coords + q.operand_coords())
     }
 
     /// P6: moves the reference point: given the position of `Wrt` relative to `New`,
     /// the position of `Of` relative to `New`.
     #[inline]
-    pub fn change_ref_point<Old: Point, New: Point, In2: Basis>(
-        &self,
-        q: &Position<Old, New, In2, T>,
-    ) -> Position<Of, New, In, T>
+    pub fn change_ref_point<Q>(&self, q: &Q) -> Position<Of, Q::Wrt, In, T>
     where
-        Old: P6RefPoint<Wrt>,
-        In2: P6Basis<In>,
+        Q: PositionOperand<Scalar = T>,
+        Q::Of: P6RefPoint<Wrt>,
+        Q::In: P6Basis<In>,
     {
-        Position::assume_from_raw(q.coords + self.coords)
+        Position::assume_from_raw(q.operand_coords() + self.coords)
     }
 
-    /// P7: the same position in basis `To`, given the orientation of `In` relative to `To`.
+    /// P7: the same position in basis `R::Wrt`, given the orientation of `In` relative
+    /// to it.
     #[inline]
-    pub fn express_in<From: Basis, To: Basis>(
-        &self,
-        r: &Orientation<From, To, T>,
-    ) -> Position<Of, Wrt, To, T>
+    pub fn express_in<R>(&self, r: &R) -> Position<Of, Wrt, R::Wrt, T>
     where
-        From: P7Basis<In>,
+        R: OrientationOperand<Scalar = T>,
+        R::Of: P7Basis<In>,
     {
-        Position::assume_from_raw(r.as_coords() * self.coords)
+        Position::assume_from_raw(r.operand_coords() * self.coords)
     }
 
     /// P6 + P7: re-references and re-expresses in one step with the pose of a frame
     /// whose origin is `Wrt` and whose axes are `In`: the position of `Of` relative to
-    /// `Dst`'s origin, in `Dst`'s axes (`R·p + t`).
+    /// the other frame's origin, in its axes (`R·p + t`).
     #[inline]
-    pub fn transform_by<Src: Frame, Dst: Frame>(
+    pub fn transform_by<X>(
         &self,
-        x: &Pose<Src, Dst, T>,
-    ) -> Position<Of, Dst::Origin, Dst::Axes, T>
+        x: &X,
+    ) -> Position<Of, <X::Wrt as Frame>::Origin, <X::Wrt as Frame>::Axes, T>
     where
-        Src::Origin: P6RefPoint<Wrt>,
-        Src::Axes: P7Basis<In>,
+        X: PoseOperand<Scalar = T>,
+        <X::Of as Frame>::Origin: P6RefPoint<Wrt>,
+        <X::Of as Frame>::Axes: P7Basis<In>,
     {
-        Position::assume_from_raw(x.as_coords().transform_point(&self.coords))
+        Position::assume_from_raw(x.operand_coords().transform_point(&self.coords))
     }
 
     /// The distance between the two points (independent of the basis).

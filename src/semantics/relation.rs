@@ -6,7 +6,7 @@
 
 use core::fmt;
 
-use super::tags::{BasisId, BodyId, FrameId, PointId, SourceId};
+use super::tags::{BasisId, BodyId, FrameId, PointId, SourceId, Tag};
 
 /// The kind of an acceleration (A3), as a runtime value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -130,6 +130,13 @@ pub struct InertiaTags {
     pub basis: BasisId,
 }
 
+/// Tags of `Gravity([basis])`: the field has only a basis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct GravityTags {
+    /// The coordinate basis.
+    pub basis: BasisId,
+}
+
 /// Tags of `Rigid(a, b)`: body `a` is rigidly attached to body `b`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct RigidTags {
@@ -168,6 +175,42 @@ pub enum Relation {
     Inertia(InertiaTags),
     /// A rigid-attachment proof.
     Rigid(RigidTags),
+    /// A joint's motion subspace (twist per unit rate).
+    MotionSubspace(MotionTags),
+    /// The gravitational field.
+    Gravity(GravityTags),
+}
+
+impl Relation {
+    /// Every tag of the relation, in the order of its tags record (crate-internal: the
+    /// boundary compares them one by one to name an aliased marker, G4).
+    pub(crate) fn tags(&self) -> Vec<Tag> {
+        let motion = |t: &MotionTags| vec![t.at.tag(), t.of.tag(), t.wrt.tag(), t.basis.tag()];
+        match self {
+            Relation::Position(t) => vec![t.of.tag(), t.wrt.tag(), t.basis.tag()],
+            Relation::Orientation(t) => vec![t.of.tag(), t.wrt.tag()],
+            Relation::Pose(t) => {
+                let mut all = Vec::with_capacity(8);
+                for f in [t.of, t.wrt] {
+                    all.extend([f.tag(), f.origin().tag(), f.axes().tag(), f.body().tag()]);
+                }
+                all
+            }
+            Relation::Twist(t)
+            | Relation::PointVelocity(t)
+            | Relation::Momentum(t)
+            | Relation::MotionSubspace(t) => motion(t),
+            Relation::AngularVelocity(t) => vec![t.of.tag(), t.wrt.tag(), t.basis.tag()],
+            Relation::Acceleration(t) => motion(&t.motion),
+            Relation::Wrench(t) | Relation::Moment(t) => {
+                vec![t.at.tag(), t.on.tag(), t.by.tag(), t.basis.tag()]
+            }
+            Relation::Force(t) => vec![t.on.tag(), t.by.tag(), t.basis.tag()],
+            Relation::Inertia(t) => vec![t.of.tag(), t.about.tag(), t.basis.tag()],
+            Relation::Rigid(t) => vec![t.a.tag(), t.b.tag()],
+            Relation::Gravity(t) => vec![t.basis.tag()],
+        }
+    }
 }
 
 impl fmt::Display for Relation {
@@ -202,6 +245,12 @@ impl fmt::Display for Relation {
             }
             Relation::Inertia(t) => write!(f, "Inertia({}, {}, [{}])", t.of, t.about, t.basis),
             Relation::Rigid(t) => write!(f, "Rigid({}, {})", t.a, t.b),
+            Relation::MotionSubspace(t) => write!(
+                f,
+                "MotionSubspace({}|{}, {}, [{}])",
+                t.at, t.of, t.wrt, t.basis
+            ),
+            Relation::Gravity(t) => write!(f, "Gravity([{}])", t.basis),
         }
     }
 }

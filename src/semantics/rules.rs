@@ -18,9 +18,13 @@
 use core::fmt;
 
 mod sealed {
-    /// Supertrait of the identity witnesses: implemented only for `T: Sealed<T>`.
+    use super::Unmatched;
+
+    /// Supertrait of the identity witnesses: implemented only for `T: Sealed<T>` (and
+    /// for the [`Unmatched`] stand-in, see there).
     pub trait Sealed<T> {}
-    impl<T> Sealed<T> for T {}
+    impl<T: crate::semantics::Marker> Sealed<T> for T {}
+    impl<U> Sealed<Unmatched> for U {}
 
     /// Supertrait of the property witnesses; `S` names the property.
     pub trait SealedProperty<S> {}
@@ -28,13 +32,27 @@ mod sealed {
     /// Property: the body is an inertial reference.
     #[derive(Debug)]
     pub struct IsInertial;
-    /// Property: the wrench source is a body (not `Net`).
+    /// Property: the wrench source is a body (not `Net`, not `Partial`).
     #[derive(Debug)]
     pub struct IsBody;
+    /// Property: the wrench source contributes to a sum (a body or `Partial`, not `Net`).
+    #[derive(Debug)]
+    pub struct IsContribution;
 
     impl<T: crate::semantics::Inertial> SealedProperty<IsInertial> for T {}
     impl<T: crate::semantics::Body> SealedProperty<IsBody> for T {}
+    impl<T: crate::semantics::tags::Contribution> SealedProperty<IsContribution> for T {}
 }
+
+/// The second implementation of every identity witness: `U: T2Point<Unmatched>` for
+/// every `U`. Uninhabited, and no tag can be `Unmatched` (it is no marker), so it never
+/// lets a composition through. It exists so that a witness has two implementations:
+/// with only the blanket `T: T2Point<T>`, the compiler would use the witness to *infer*
+/// a tag it cannot see yet (a frame taken from a `let` annotation, say) and then
+/// report a plain type mismatch instead of the rule.
+#[doc(hidden)]
+#[derive(Debug)]
+pub enum Unmatched {}
 
 /// How a rule is enforced.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -192,7 +210,9 @@ macro_rules! rule_table {
             "Sealed: it cannot be implemented outside semdyn.\n\nFix when violated: ", $fix)]
         #[diagnostic::on_unimplemented(message = $message, label = $label, note = $fix)]
         pub trait $w<Expected>: sealed::Sealed<Expected> {}
-        impl<T> $w<T> for T {}
+        impl<T: crate::semantics::Marker> $w<T> for T {}
+        #[diagnostic::do_not_recommend]
+        impl<U> $w<Unmatched> for U {}
     };
     (@witness $id:ident $w:ident [$prop:ident: $bound:path] $compares:literal, $message:literal, $label:literal, $fix:literal) => {
         #[doc = concat!("Witness of rule ", stringify!($id), ": ", $compares, ".\n\n",
@@ -725,6 +745,34 @@ rule_table! {
                 label: "expressed in `{Self}`",
                 fix: "express both in one basis first: express_in(&orientation)",
             },
+            A1MotionPoint {
+                compares: "each twist's point equals the composed accelerations' point",
+                reason: "a twist is at another point than the accelerations",
+                message: "A1: compose_moving needs the twists at the accelerations' point `{Expected}`, found one at `{Self}`",
+                label: "twist at `{Self}`",
+                fix: "pass v_ED and v_DC at the point of a_ED (change_point() them first)",
+            },
+            A1MotionBody {
+                compares: "each twist's body equals its acceleration's body",
+                reason: "a twist is of another body than its acceleration",
+                message: "A1: compose_moving needs the twist of `{Expected}`, found the twist of `{Self}`",
+                label: "twist of `{Self}`",
+                fix: "a_ED.compose_moving(&v_ED, &a_DC, &v_DC): v_ED goes with a_ED, v_DC with a_DC",
+            },
+            A1MotionRefBody {
+                compares: "each twist's reference body equals its acceleration's reference body",
+                reason: "a twist is relative to another body than its acceleration",
+                message: "A1: compose_moving needs a twist relative to `{Expected}`, found one relative to `{Self}`",
+                label: "relative to `{Self}`",
+                fix: "a_ED.compose_moving(&v_ED, &a_DC, &v_DC): v_ED goes with a_ED, v_DC with a_DC",
+            },
+            A1MotionBasis {
+                compares: "each twist's basis equals the accelerations' basis",
+                reason: "a twist is expressed in another basis than the accelerations",
+                message: "A1: compose_moving needs the twists in `{Expected}`, found one in `{Self}`",
+                label: "expressed in `{Self}`",
+                fix: "express the twists in the accelerations' basis first: express_in(&orientation)",
+            },
         ],
     }
     A2 {
@@ -747,11 +795,39 @@ rule_table! {
                 label: "a `{Self}` acceleration",
                 fix: "convert with to_spatial(&twist) or to_classical(&twist) first; a classical acceleration shifts its point with change_point_with(&position, &angular_velocity)",
             },
+            A3MotionPoint {
+                compares: "the twist's point equals the acceleration's point",
+                reason: "the twist is at another point than the acceleration",
+                message: "A3: converting an acceleration at `{Expected}` needs its twist at `{Expected}`, found one at `{Self}`",
+                label: "twist at `{Self}`",
+                fix: "pass the twist of the same motion, at the same point (change_point() it first)",
+            },
+            A3MotionBody {
+                compares: "the velocity's body equals the acceleration's body",
+                reason: "the velocity is of another body than the acceleration",
+                message: "A3: the acceleration of `{Expected}` needs the velocity of `{Expected}`, found that of `{Self}`",
+                label: "velocity of `{Self}`",
+                fix: "pass the twist (or angular velocity) of the same body",
+            },
+            A3MotionRefBody {
+                compares: "the velocity's reference body equals the acceleration's reference body",
+                reason: "the velocity is relative to another body than the acceleration",
+                message: "A3: an acceleration relative to `{Expected}` needs a velocity relative to `{Expected}`, found one relative to `{Self}`",
+                label: "relative to `{Self}`",
+                fix: "pass the twist (or angular velocity) relative to the same body",
+            },
+            A3MotionBasis {
+                compares: "the velocity's basis equals the acceleration's basis",
+                reason: "the velocity is expressed in another basis than the acceleration",
+                message: "A3: an acceleration in `{Expected}` needs its velocity in `{Expected}`, found one in `{Self}`",
+                label: "expressed in `{Self}`",
+                fix: "express the velocity in the acceleration's basis first: express_in(&orientation)",
+            },
         ],
     }
     F1 {
         title: "Superposition of force vectors",
-        statement: "Only wrenches acting on the same body, exerted by the same source, at the same reference point, in the same basis are summed (also for the force and moment parts of one wrench).",
+        statement: "Only wrenches acting on the same body, exerted by the same source, at the same reference point, in the same basis are summed (also for the force and moment parts of one wrench). Contributions of several sources are summed as a partial sum (by Partial), which is not the resultant: the resultant (by Net) comes only from Newton–Euler, and resultants do not superpose.",
         source: "kindyngen",
         enforcement: Checked,
         checks: [
@@ -782,6 +858,13 @@ rule_table! {
                 message: "F1: wrenches expressed in different bases: `{Expected}` vs `{Self}`",
                 label: "expressed in `{Self}`",
                 fix: "express both in one basis first: express_in(&orientation)",
+            },
+            F1Contribution [IsContribution: super::tags::Contribution] {
+                compares: "the wrenches are contributions (exerted by a body, or partial sums), not resultants",
+                reason: "a resultant (by Net) does not superpose",
+                message: "F1: a wrench exerted by `{Self}` does not superpose: a resultant comes only from Newton–Euler, and a sum of resultants is none",
+                label: "exerted by `{Self}`",
+                fix: "sum contributions: wrenches by a body, or partial sums (into_partial()); the resultant is inertia.newton_euler(&twist, &acceleration)",
             },
         ],
     }
@@ -994,6 +1077,13 @@ rule_table! {
         enforcement: Checked,
         checks: [],
     }
+    G4 {
+        title: "Tags are declared once, each under a name of its own",
+        statement: "A marker is a tag only through its declaration (semdyn::tags!): its kind traits, runtime identity (kind and name) and inertial flag derive from it, and writing one by hand is an unsafe assertion. A runtime name belongs to one marker type: \"world\" is World's, and try_typed refuses a marker whose name another marker type already crossed the boundary with.",
+        source: "semdyn",
+        enforcement: Checked,
+        checks: [],
+    }
 }
 
 impl fmt::Display for RuleId {
@@ -1005,7 +1095,7 @@ impl fmt::Display for RuleId {
 /// The runtime check for a rule that has no compile-time witness of its own.
 ///
 /// P4 is enforced by the chain checks of every `compose` (the checked twin reports P4
-/// when the reversed order would have chained); G3 by `try_typed`. `A1Motion` and
+/// when the reversed order would have chained); G3 and G4 by `try_typed`. `A1Motion` and
 /// `A3Motion` are the runtime form of what the typed API states in a parameter type
 /// (a twist that must be the one of the acceleration's motion).
 #[allow(non_upper_case_globals)]
@@ -1038,6 +1128,16 @@ pub mod runtime_checks {
         compares: "the twist has the acceleration's tags",
         reason: "the velocity is not that of the acceleration's motion",
         fix: "pass the twist (or angular velocity) of the same body, reference, point and basis",
+    };
+
+    /// A marker type crossing the boundary under a name another marker type already
+    /// crossed it with, or a marker other than `World` named `"world"`.
+    pub const G4Name: Check = Check {
+        rule: RuleId::G4,
+        witness: "G4Name",
+        compares: "the marker type is the only one that crossed the boundary with its name",
+        reason: "another marker type uses this runtime name",
+        fix: "give every marker a name of its own (tags! { point Tcp = \"tcp\"; }); \"world\" is World's",
     };
 
     /// A checked value whose tags are not the requested typed tags.
@@ -1082,9 +1182,10 @@ mod tests {
         for rule in RULES {
             let has_witness = !rule.checks.is_empty();
             match rule.enforcement {
-                // P4 and G3 are checked through other rules' witnesses / try_typed.
+                // P4, G3 and G4 are checked through other rules' witnesses, try_typed
+                // and the declarations.
                 Enforcement::Checked => assert!(
-                    has_witness || matches!(rule.id, RuleId::P4 | RuleId::G3),
+                    has_witness || matches!(rule.id, RuleId::P4 | RuleId::G3 | RuleId::G4),
                     "{} is checked but has no check",
                     rule.id
                 ),

@@ -17,14 +17,15 @@
 //! which is what lets a model loaded at runtime cross into the typed world
 //! (`try_typed`). Give markers of different robots different names.
 //!
-//! Declare markers with [`tags!`](crate::tags). The kind traits are sealed and
+//! Declare markers with [`tags!`](crate::tags) (rule G4). The kind traits are sealed and
 //! implemented by semdyn for every declaration, so `ID` and `TAG` always derive from the
-//! name; a body is inertial only by an `unsafe` assertion.
+//! name; a declaration is itself an `unsafe` assertion (the macro writes it), a body is
+//! inertial only when declared so with `unsafe inertial body`, and the runtime name
+//! `"world"` belongs to [`World`](crate::semantics::World) alone.
 
+use core::any::TypeId;
 use core::fmt;
 use core::hash::{Hash, Hasher};
-
-pub use super::assertions::InertialFlag;
 
 /// The kind of a semantic tag.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -94,23 +95,85 @@ impl TagId {
     }
 }
 
-/// Everything known about one tag: identity, kind, name, and for bodies whether the
-/// body is an inertial reference.
+/// The marker type a typed tag was declared by: its `TypeId` and its Rust name, as
+/// functions (a `TypeId` cannot be computed in a constant).
+#[derive(Clone, Copy)]
+pub struct MarkerType {
+    type_id: fn() -> TypeId,
+    type_name: fn() -> &'static str,
+}
+
+impl MarkerType {
+    /// The marker type `M`.
+    pub const fn of<M: 'static>() -> MarkerType {
+        MarkerType {
+            type_id: TypeId::of::<M>,
+            type_name: core::any::type_name::<M>,
+        }
+    }
+
+    /// The type's identity.
+    pub fn type_id(self) -> TypeId {
+        (self.type_id)()
+    }
+
+    /// The type's Rust name (for messages).
+    pub fn type_name(self) -> &'static str {
+        (self.type_name)()
+    }
+}
+
+impl PartialEq for MarkerType {
+    fn eq(&self, other: &MarkerType) -> bool {
+        self.type_id() == other.type_id()
+    }
+}
+
+impl Eq for MarkerType {}
+
+impl Hash for MarkerType {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        self.type_id().hash(state);
+    }
+}
+
+impl fmt::Debug for MarkerType {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.type_name())
+    }
+}
+
+/// Everything known about one tag: identity, kind, name, for bodies whether the body
+/// is an inertial reference, and for a typed marker's tag the marker type.
 #[derive(Debug, PartialEq, Eq, Hash)]
 pub struct TagInfo {
     id: TagId,
     kind: TagKind,
     name: &'static str,
     inertial: bool,
+    marker: Option<MarkerType>,
 }
 
 impl TagInfo {
+    /// A runtime tag (interned by [`Names`](crate::checked::Names)): no marker type.
     pub(crate) const fn new(kind: TagKind, name: &'static str, inertial: bool) -> TagInfo {
         TagInfo {
             id: TagId::of(kind, name),
             kind,
             name,
             inertial,
+            marker: None,
+        }
+    }
+
+    /// The tag of the typed marker `M`.
+    pub(crate) const fn typed<M: 'static>(kind: TagKind, name: &'static str, inertial: bool) -> TagInfo {
+        TagInfo {
+            id: TagId::of(kind, name),
+            kind,
+            name,
+            inertial,
+            marker: Some(MarkerType::of::<M>()),
         }
     }
 }
@@ -151,15 +214,28 @@ impl Tag {
     pub const fn is_inertial(self) -> bool {
         self.0.inertial
     }
+
+    /// The marker type that declared this tag, for a tag that came from the typed world
+    /// (`erase()`, a marker's `TAG`); `None` for a name interned at runtime.
+    pub const fn marker(self) -> Option<MarkerType> {
+        self.0.marker
+    }
 }
 
 impl PartialEq for Tag {
-    /// Same kind and name (the ID), and for bodies the same inertial assertion: a
-    /// moving body named like an inertial one is another tag.
+    /// Same kind and name (the ID), for bodies the same inertial assertion (a moving
+    /// body named like an inertial one is another tag), and, when both came from typed
+    /// markers, the same marker type: two marker types that share a name (which
+    /// `try_typed` refuses, G4) are never taken for one another.
     #[inline]
     fn eq(&self, other: &Tag) -> bool {
         core::ptr::eq(self.0, other.0)
-            || (self.0.id == other.0.id && self.0.inertial == other.0.inertial)
+            || (self.0.id == other.0.id
+                && self.0.inertial == other.0.inertial
+                && match (self.0.marker, other.0.marker) {
+                    (Some(a), Some(b)) => a == b,
+                    _ => true,
+                })
     }
 }
 
@@ -252,15 +328,25 @@ pub struct SourceId(Tag);
 
 impl SourceId {
     /// The source "net": the resultant wrench of every source.
-    pub const NET: SourceId =
-        SourceId(Tag::from_info(&TagInfo::new(TagKind::Source, "net", false)));
+    pub const NET: SourceId = SourceId(Tag::from_info(&TagInfo::typed::<Net>(
+        TagKind::Source,
+        "net",
+        false,
+    )));
+
+    /// The source "partial": a sum of some of the wrenches on a body, not the resultant.
+    pub const PARTIAL: SourceId = SourceId(Tag::from_info(&TagInfo::typed::<Partial>(
+        TagKind::Source,
+        "partial",
+        false,
+    )));
 
     /// The source that is this body.
     pub const fn body(body: BodyId) -> SourceId {
         SourceId(body.0)
     }
 
-    /// The body, unless this is [`SourceId::NET`].
+    /// The body, unless this is [`SourceId::NET`] or [`SourceId::PARTIAL`].
     pub fn as_body(self) -> Option<BodyId> {
         (self.0.kind() == TagKind::Body).then_some(BodyId(self.0))
     }
@@ -270,7 +356,7 @@ impl SourceId {
         self.0
     }
 
-    /// The source's name (`"net"` for [`SourceId::NET`]).
+    /// The source's name (`"net"`, `"partial"` for [`SourceId::NET`], [`SourceId::PARTIAL`]).
     pub const fn name(self) -> &'static str {
         self.0.name()
     }
@@ -396,6 +482,9 @@ impl From<FrameId> for Tag {
 }
 
 /// What every marker has: a name. Implemented by [`tags!`](crate::tags).
+///
+/// A `Marker` alone is no tag: the kind traits ([`Point`], [`Basis`], [`Body`],
+/// [`Frame`]) need the declaration `tags!` writes (rule G4).
 pub trait Marker:
     Copy + Default + fmt::Debug + PartialEq + Eq + Hash + Send + Sync + 'static
 {
@@ -403,54 +492,162 @@ pub trait Marker:
     const NAME: &'static str;
 }
 
-/// The declarations behind the kind traits, implemented by [`tags!`](crate::tags).
+/// The declarations behind the kind traits, written by [`tags!`](crate::tags) (rule G4).
 ///
 /// A marker declares what it is here; the kind traits ([`Point`], [`Basis`], [`Body`],
 /// [`Frame`]) are implemented for every declaration by semdyn itself, with their `ID`
-/// and `TAG` derived from the name. They cannot be implemented, or their constants
-/// overridden, in any other way, so a marker's runtime tag always is its kind, name
-/// and (for bodies) `unsafe`-asserted inertial flag.
+/// and `TAG` derived from the name. Every declaration rests on [`Declared`], an
+/// `unsafe` trait: writing one by hand asserts what the macro would have checked (a
+/// name of its own, not `"world"`; a body inertial only if it truly is one).
 #[doc(hidden)]
+#[allow(unsafe_code)]
 pub mod decl {
-    use super::{Basis, Body, InertialFlag, Marker, Point};
+    use super::Marker;
+
+    /// The assertion every declaration rests on: this marker was declared as
+    /// [`tags!`](crate::tags) declares one.
+    ///
+    /// # Safety
+    ///
+    /// Not a memory-safety contract. Implementing it by hand asserts that the marker's
+    /// name is its own (no other marker type uses it, and it is not `"world"`), and that
+    /// its kind declarations ([`PointDecl`], [`BodyDecl`]…) say what the marker is. A
+    /// false assertion lets wrong relations through every check.
+    #[diagnostic::on_unimplemented(
+        message = "G4: `{Self}` is not a declared tag: markers are declared with semdyn::tags!",
+        label = "not declared with semdyn::tags!",
+        note = "declare it with `semdyn::tags! {{ point {Self}; }}` (or basis, body, frame, link); hand-written declarations are unsafe assertions"
+    )]
+    pub unsafe trait Declared: Marker {}
 
     /// Declares a point.
-    pub trait PointDecl: Marker {}
+    pub trait PointDecl: Declared {}
 
     /// Declares a basis.
-    pub trait BasisDecl: Marker {}
+    pub trait BasisDecl: Declared {}
 
-    /// Declares a body.
-    pub trait BodyDecl: Marker {
-        /// Whether the body is an inertial reference (only `unsafe` can say yes).
-        const INERTIAL: InertialFlag;
+    /// Declares a body: moving ([`Moving`]) or an inertial reference
+    /// ([`InertialReference`], only `unsafe inertial body`).
+    pub trait BodyDecl: Declared {
+        /// Whether the body moves or is an inertial reference.
+        type Motion: BodyMotion;
     }
 
     /// Declares a frame: its origin, axes and body.
-    pub trait FrameDecl: Marker {
+    pub trait FrameDecl: Declared {
         /// The frame's origin.
-        type Origin: Point;
+        type Origin: super::Point;
         /// The frame's axes.
-        type Axes: Basis;
+        type Axes: super::Basis;
         /// The body the frame is fixed to.
-        type Body: Body;
+        type Body: super::Body;
+    }
+
+    mod seal {
+        pub trait Seal {}
+        impl Seal for super::Moving {}
+        impl Seal for super::InertialReference {}
+    }
+
+    /// How a declared body moves (sealed: [`Moving`] or [`InertialReference`]).
+    pub trait BodyMotion: seal::Seal {
+        /// Whether the body is an inertial reference.
+        const INERTIAL: bool;
+    }
+
+    /// A body that moves: every body but one declared `unsafe inertial body`.
+    #[derive(Debug)]
+    pub enum Moving {}
+
+    /// A body that is an inertial reference (`unsafe inertial body`, and `World`).
+    #[derive(Debug)]
+    pub enum InertialReference {}
+
+    impl BodyMotion for Moving {
+        const INERTIAL: bool = false;
+    }
+
+    impl BodyMotion for InertialReference {
+        const INERTIAL: bool = true;
+    }
+
+    /// The name every marker but [`World`](crate::semantics::World) is refused (G4);
+    /// `tags!` checks it at compile time.
+    pub const RESERVED: &str = "world";
+
+    /// Fails compilation (as a constant) when `name` is [`RESERVED`].
+    pub const fn refuse_reserved(name: &str) {
+        let (a, b) = (name.as_bytes(), RESERVED.as_bytes());
+        let mut same = a.len() == b.len();
+        let mut i = 0;
+        while same && i < a.len() {
+            same = a[i] == b[i];
+            i += 1;
+        }
+        if same {
+            panic!(
+                "G4: the runtime name \"world\" is semdyn's World (point, basis, inertial body and frame); give the marker a name of its own, or use World"
+            );
+        }
     }
 }
 
 mod seal {
     use super::decl::{BasisDecl, BodyDecl, FrameDecl, PointDecl};
 
+    #[diagnostic::on_unimplemented(
+        message = "G4: `{Self}` is not declared as a point: the kind traits come only from semdyn::tags!",
+        label = "not a declared point",
+        note = "declare it with `semdyn::tags! {{ point {Self}; }}` (or frame, link)"
+    )]
     pub trait PointSeal {}
     impl<T: PointDecl> PointSeal for T {}
+
+    #[diagnostic::on_unimplemented(
+        message = "G4: `{Self}` is not declared as a basis: the kind traits come only from semdyn::tags!",
+        label = "not a declared basis",
+        note = "declare it with `semdyn::tags! {{ basis {Self}; }}` (or frame, link)"
+    )]
     pub trait BasisSeal {}
     impl<T: BasisDecl> BasisSeal for T {}
+
+    #[diagnostic::on_unimplemented(
+        message = "G4: `{Self}` is not declared as a body: the kind traits come only from semdyn::tags!",
+        label = "not a declared body",
+        note = "declare it with `semdyn::tags! {{ body {Self}; }}` (or link; `unsafe inertial body` for an inertial reference)"
+    )]
     pub trait BodySeal {}
     impl<T: BodyDecl> BodySeal for T {}
+
+    #[diagnostic::on_unimplemented(
+        message = "G4: `{Self}` is not declared as a frame: the kind traits come only from semdyn::tags!",
+        label = "not a declared frame",
+        note = "declare it with `semdyn::tags! {{ frame {Self} on SomeBody; }}` (or link)"
+    )]
     pub trait FrameSeal {}
     impl<T: FrameDecl> FrameSeal for T {}
+
+    #[diagnostic::on_unimplemented(
+        message = "G4: `{Self}` is not a wrench source: a source is a declared body, `Net` (the resultant) or `Partial` (a partial sum)",
+        label = "not a wrench source",
+        note = "declare the body with semdyn::tags!; sources cannot be declared by hand"
+    )]
+    pub trait SourceSeal {}
+    impl<T: super::Body> SourceSeal for T {}
+    impl SourceSeal for super::Net {}
+    impl SourceSeal for super::Partial {}
+
+    #[diagnostic::on_unimplemented(
+        message = "F1: a wrench exerted by `{Self}` is no contribution to a sum: only wrenches by a body or partial sums are superposed",
+        label = "exerted by `{Self}`",
+        note = "a resultant (by Net) comes only from Newton–Euler; collect contributions with into_partial()"
+    )]
+    pub trait ContributionSeal {}
+    impl<T: super::Body> ContributionSeal for T {}
+    impl ContributionSeal for super::Partial {}
 }
 
-/// A geometric point `e`. Declared with [`tags!`](crate::tags); sealed.
+/// A geometric point `e`. Declared with [`tags!`](crate::tags); sealed (G4).
 pub trait Point: Marker + seal::PointSeal {
     /// The point's identity.
     const ID: TagId;
@@ -460,11 +657,12 @@ pub trait Point: Marker + seal::PointSeal {
 
 impl<T: decl::PointDecl> Point for T {
     const ID: TagId = TagId::of(TagKind::Point, T::NAME);
-    const TAG: PointId = PointId::from_info(&TagInfo::new(TagKind::Point, T::NAME, false));
+    const TAG: PointId =
+        PointId::from_info(&TagInfo::typed::<T>(TagKind::Point, T::NAME, false));
 }
 
 /// An orientation frame `[e]`; as a coordinate basis, De Laet's `[r]`. Declared with
-/// [`tags!`](crate::tags); sealed.
+/// [`tags!`](crate::tags); sealed (G4).
 pub trait Basis: Marker + seal::BasisSeal {
     /// The basis's identity.
     const ID: TagId;
@@ -474,12 +672,13 @@ pub trait Basis: Marker + seal::BasisSeal {
 
 impl<T: decl::BasisDecl> Basis for T {
     const ID: TagId = TagId::of(TagKind::Basis, T::NAME);
-    const TAG: BasisId = BasisId::from_info(&TagInfo::new(TagKind::Basis, T::NAME, false));
+    const TAG: BasisId =
+        BasisId::from_info(&TagInfo::typed::<T>(TagKind::Basis, T::NAME, false));
 }
 
-/// A rigid body `C`. Declared with [`tags!`](crate::tags); sealed.
+/// A rigid body `C`. Declared with [`tags!`](crate::tags); sealed (G4).
 pub trait Body: Marker + seal::BodySeal {
-    /// Whether the body is asserted to be an inertial reference (see
+    /// Whether the body is declared an inertial reference (see
     /// [`Inertial`](crate::semantics::Inertial)); part of its runtime tag.
     const INERTIAL: bool;
     /// The body's identity.
@@ -489,17 +688,17 @@ pub trait Body: Marker + seal::BodySeal {
 }
 
 impl<T: decl::BodyDecl> Body for T {
-    const INERTIAL: bool = T::INERTIAL.is_inertial();
+    const INERTIAL: bool = <T::Motion as decl::BodyMotion>::INERTIAL;
     const ID: TagId = TagId::of(TagKind::Body, T::NAME);
-    const TAG: BodyId = BodyId::from_info(&TagInfo::new(
+    const TAG: BodyId = BodyId::from_info(&TagInfo::typed::<T>(
         TagKind::Body,
         T::NAME,
-        <T as decl::BodyDecl>::INERTIAL.is_inertial(),
+        <T::Motion as decl::BodyMotion>::INERTIAL,
     ));
 }
 
 /// A frame `{e}`: an origin point, axes, and the body they are fixed to. Declared with
-/// [`tags!`](crate::tags); sealed.
+/// [`tags!`](crate::tags); sealed (G4).
 ///
 /// A frame declared with `frame X on B` is its own origin point and its own axes,
 /// which reads like De Laet's `{e}` (origin `e`, axes `[e]`).
@@ -522,15 +721,16 @@ impl<T: decl::FrameDecl> Frame for T {
     type Body = <T as decl::FrameDecl>::Body;
     const ID: TagId = TagId::of(TagKind::Frame, T::NAME);
     const TAG: FrameId = FrameId::from_info(&FrameInfo::new(
-        Tag::from_info(&TagInfo::new(TagKind::Frame, T::NAME, false)),
+        Tag::from_info(&TagInfo::typed::<T>(TagKind::Frame, T::NAME, false)),
         <<T as decl::FrameDecl>::Origin as Point>::TAG,
         <<T as decl::FrameDecl>::Axes as Basis>::TAG,
         <<T as decl::FrameDecl>::Body as Body>::TAG,
     ));
 }
 
-/// Who exerts a wrench: any [`Body`], or [`Net`].
-pub trait Source: Marker {
+/// Who exerts a wrench: any [`Body`], [`Net`] (the resultant) or [`Partial`] (a
+/// partial sum). Sealed (G4).
+pub trait Source: Marker + seal::SourceSeal {
     /// The source's runtime tag.
     const SOURCE: SourceId;
 }
@@ -539,10 +739,20 @@ impl<B: Body> Source for B {
     const SOURCE: SourceId = SourceId::body(B::TAG);
 }
 
+/// A source whose wrenches superpose: a body (its wrenches on one body, at one point,
+/// in one basis, add up) or [`Partial`] (partial sums add up). Not [`Net`]: a resultant
+/// comes only from Newton–Euler, and the sum of two resultants is no resultant (F1).
+/// Sealed.
+pub trait Contribution: Source + seal::ContributionSeal {}
+
+impl<S: Source + seal::ContributionSeal> Contribution for S {}
+
 /// The source of a resultant wrench: the sum over every source acting on the body.
 ///
-/// A `Wrench<At, On, Net, In>` has no reaction (F5): only a wrench exerted by a named
-/// body has an equal and opposite one.
+/// A `Wrench<At, On, Net, In>` comes from Newton–Euler
+/// ([`Inertia::newton_euler`](crate::semantics::Inertia::newton_euler)). It has no
+/// reaction (F5), no zero, and does not superpose (F1): a sum of some wrenches on a
+/// body is a [`Partial`] one.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct Net;
 
@@ -552,6 +762,24 @@ impl Marker for Net {
 
 impl Source for Net {
     const SOURCE: SourceId = SourceId::NET;
+}
+
+/// The source of a partial sum: some of the wrenches on a body, gathered
+/// ([`Wrench::into_partial`](crate::semantics::Wrench::into_partial)), which is not
+/// the resultant (F1).
+///
+/// The RNEA's backward pass sums every wrench on a body but its parent's (its
+/// children's reactions, the environment's pushes) as a `Partial` one, and only the
+/// resultant minus that sum is its joint's wrench.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Partial;
+
+impl Marker for Partial {
+    const NAME: &'static str = "partial";
+}
+
+impl Source for Partial {
+    const SOURCE: SourceId = SourceId::PARTIAL;
 }
 
 /// Declares semantic tag markers: zero-sized types implementing the kind traits.
@@ -577,7 +805,17 @@ impl Source for Net {
 /// The forms are `point`, `basis`, `body`, `unsafe inertial body` (asserts that the
 /// body is an inertial reference, see [`Inertial`](crate::semantics::Inertial)),
 /// `frame X on Body`, `frame X: origin P, axes B, body C`, and `link`. A name string
-/// (`= "link7"`) sets the runtime name; the default is the identifier.
+/// (`= "link7"`) sets the runtime name; the default is the identifier. Give every marker
+/// a name of its own: `"world"` is refused at compile time, and `try_typed` refuses a
+/// marker whose name another marker type already crossed the boundary with (G4):
+///
+/// ```compile_fail
+/// semdyn::tags! { frame Camera = "world" on semdyn::semantics::World; }
+/// ```
+///
+/// Each declaration is an `unsafe impl` of
+/// [`decl::Declared`](crate::semantics::tags::decl::Declared), written by the macro:
+/// writing one by hand is the assertion the macro would have checked.
 #[macro_export]
 macro_rules! tags {
     () => {};
@@ -594,20 +832,16 @@ macro_rules! tags {
     ($(#[$m:meta])* $v:vis body $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "body" $(, $s)?);
         impl $crate::semantics::tags::decl::BodyDecl for $name {
-            const INERTIAL: $crate::semantics::tags::InertialFlag =
-                $crate::semantics::tags::InertialFlag::MOVING;
+            type Motion = $crate::semantics::tags::decl::Moving;
         }
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis unsafe inertial body $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "inertial body" $(, $s)?);
+        // The `unsafe` in the declaration asserts it: the body is an inertial reference.
         impl $crate::semantics::tags::decl::BodyDecl for $name {
-            // SAFETY: asserted by the `unsafe inertial body` declaration.
-            const INERTIAL: $crate::semantics::tags::InertialFlag =
-                unsafe { $crate::semantics::tags::InertialFlag::asserted() };
+            type Motion = $crate::semantics::tags::decl::InertialReference;
         }
-        // SAFETY: asserted by the `unsafe inertial body` declaration.
-        unsafe impl $crate::semantics::Inertial for $name {}
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis frame $name:ident $(= $s:literal)? on $body:ty; $($rest:tt)*) => {
@@ -633,8 +867,7 @@ macro_rules! tags {
     ($(#[$m:meta])* $v:vis link $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "link (body with its own frame)" $(, $s)?);
         impl $crate::semantics::tags::decl::BodyDecl for $name {
-            const INERTIAL: $crate::semantics::tags::InertialFlag =
-                $crate::semantics::tags::InertialFlag::MOVING;
+            type Motion = $crate::semantics::tags::decl::Moving;
         }
         impl $crate::semantics::tags::decl::PointDecl for $name {}
         impl $crate::semantics::tags::decl::BasisDecl for $name {}
@@ -647,7 +880,8 @@ macro_rules! tags {
     };
 }
 
-/// Implementation detail of [`tags!`](crate::tags): the marker struct and its name.
+/// Implementation detail of [`tags!`](crate::tags): the marker struct, its name, the
+/// reserved-name check and the declaration's assertion.
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __tag_marker {
@@ -662,5 +896,10 @@ macro_rules! __tag_marker {
         impl $crate::semantics::Marker for $name {
             const NAME: &'static str = $s;
         }
+        const _: () = $crate::semantics::tags::decl::refuse_reserved($s);
+        // SAFETY: declared by `semdyn::tags!`: the name is checked above, and the kind
+        // declarations below are the macro's own.
+        #[allow(unsafe_code)]
+        unsafe impl $crate::semantics::tags::decl::Declared for $name {}
     };
 }

@@ -5,6 +5,8 @@ use core::fmt;
 use super::Real;
 use super::acceleration::{AccelKind, Acceleration};
 use super::coords::{ForceCoords, MotionCoords};
+use super::operand::{AccelerationOperand, Unmatched, WrenchOperand};
+use super::refusal::{Difference, Negation, Scaling};
 use super::rules::{
     A3Kind, F1Basis, F1Body, F1Point, F1Source, T7Basis, T7Body, T7Point, T7RefBody,
 };
@@ -16,9 +18,12 @@ use super::wrench::Wrench;
 /// The cross products return terms: [`Twist::cross_motion`](super::Twist::cross_motion)
 /// gives the coupling term `v_ED × v_DC` of an acceleration `A(C wrt E)` (A1), and
 /// [`Twist::cross_force`](super::Twist::cross_force) the gyroscopic term `v ×* (I·v)` of
-/// a net wrench (I1). A term can be superposed onto a relation with identical tags
-/// (`a + term`, `a - term`, T7/F1) or onto another term, and nothing else: it cannot be
-/// passed where the whole acceleration or wrench is needed (to Newton–Euler, say).
+/// a net wrench (I1). A term superposes only onto another term with identical tags
+/// (`term + term`, T7/F1): it is never added to a relation (which would then count it
+/// once more, or pass a part for the whole) nor passed where the whole acceleration or
+/// wrench is needed (to Newton–Euler, say); the operations that need the coupling and
+/// gyroscopic terms ([`compose_moving`](super::Acceleration::compose_moving),
+/// [`newton_euler`](super::Inertia::newton_euler)) add them themselves.
 ///
 /// ```
 /// use semdyn::semantics::{Acceleration, MotionCoords, Term, Twist, World};
@@ -67,10 +72,46 @@ impl<R: fmt::Debug> fmt::Debug for Term<R> {
     }
 }
 
-/// `R + Term<R>`, `R - Term<R>`, `Term<R> + Term<R>`, with the rule witnesses of R's
-/// superposition, and `as_coords` on the term.
+/// A term as an argument: what a term adds to.
+#[diagnostic::on_unimplemented(
+    message = "A1/I1: `{Self}` is not a term: a term (the coupling or the gyroscopic term) adds only to a term of the same relation",
+    label = "not a Term",
+    note = "add terms to terms; the whole acceleration (compose_moving) and the resultant (newton_euler) add their terms themselves"
+)]
+pub trait TermOperand: sealed::Sealed {
+    /// The relation this is a term of.
+    type Relation;
+    /// The term's relation, holding its coordinates.
+    #[doc(hidden)]
+    fn term_relation(&self) -> &Self::Relation;
+}
+
+mod sealed {
+    pub trait Sealed {}
+}
+
+impl<R> sealed::Sealed for Term<R> {}
+impl sealed::Sealed for Unmatched {}
+
+impl<R> TermOperand for Term<R> {
+    type Relation = R;
+    #[inline(always)]
+    fn term_relation(&self) -> &R {
+        &self.relation
+    }
+}
+
+#[diagnostic::do_not_recommend]
+impl TermOperand for Unmatched {
+    type Relation = Unmatched;
+    fn term_relation(&self) -> &Unmatched {
+        self
+    }
+}
+
+/// `Term<R> + Term<R>` with the witnesses of R's superposition, and `as_coords`.
 macro_rules! term_superposition {
-    ($ty:ident, $coords:ident [$($g:ident: $gb:path => $g2:ident: $w:ident),*]) => {
+    ($ty:ident: $operand:ident, $coords:ident [$($g:ident: $gb:path => $w:ident),*]) => {
         impl<$($g: $gb,)* T: Real> Term<$ty<$($g,)* T>> {
             /// The raw coordinates of the term.
             #[inline]
@@ -79,41 +120,62 @@ macro_rules! term_superposition {
             }
         }
 
-        impl<$($g: $gb, $g2: $gb,)* T: Real> core::ops::Add<Term<$ty<$($g2,)* T>>> for $ty<$($g,)* T>
+        impl<$($g: $gb,)* X, T: Real> core::ops::Add<X> for Term<$ty<$($g,)* T>>
         where
-            $($g2: $w<$g>,)*
+            X: TermOperand,
+            X::Relation: $operand<Scalar = T>,
+            $(<X::Relation as $operand>::$g: $w<$g>,)*
         {
             type Output = Self;
             #[inline]
-            fn add(self, term: Term<$ty<$($g2,)* T>>) -> Self {
-                Self::assume_from_raw(self.as_coords().add(term.as_coords()))
-            }
-        }
-
-        impl<$($g: $gb, $g2: $gb,)* T: Real> core::ops::Sub<Term<$ty<$($g2,)* T>>> for $ty<$($g,)* T>
-        where
-            $($g2: $w<$g>,)*
-        {
-            type Output = Self;
-            #[inline]
-            fn sub(self, term: Term<$ty<$($g2,)* T>>) -> Self {
-                Self::assume_from_raw(self.as_coords().sub(term.as_coords()))
-            }
-        }
-
-        impl<$($g: $gb, $g2: $gb,)* T: Real> core::ops::Add<Term<$ty<$($g2,)* T>>>
-            for Term<$ty<$($g,)* T>>
-        where
-            $($g2: $w<$g>,)*
-        {
-            type Output = Self;
-            #[inline]
-            fn add(self, term: Term<$ty<$($g2,)* T>>) -> Self {
-                Term::new($ty::assume_from_raw(self.as_coords().add(term.as_coords())))
+            fn add(self, term: X) -> Self {
+                Term::new($ty::assume_from_raw(
+                    self.as_coords().add(term.term_relation().operand_coords()),
+                ))
             }
         }
     };
 }
 
-term_superposition!(Acceleration, MotionCoords [At: Point => At2: T7Point, Of: Body => Of2: T7Body, Wrt: Body => Wrt2: T7RefBody, In: Basis => In2: T7Basis, K: AccelKind => K2: A3Kind]);
-term_superposition!(Wrench, ForceCoords [At: Point => At2: F1Point, On: Body => On2: F1Body, By: Source => By2: F1Source, In: Basis => In2: F1Basis]);
+term_superposition!(Acceleration: AccelerationOperand, MotionCoords [At: Point => T7Point, Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis, K: AccelKind => A3Kind]);
+term_superposition!(Wrench: WrenchOperand, ForceCoords [At: Point => F1Point, On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis]);
+
+impl<R> core::ops::Neg for Term<R>
+where
+    Self: Negation,
+{
+    type Output = Self;
+    fn neg(self) -> Self {
+        self
+    }
+}
+
+impl<R, X> core::ops::Sub<X> for Term<R>
+where
+    Self: Difference,
+{
+    type Output = Self;
+    fn sub(self, _rhs: X) -> Self {
+        self
+    }
+}
+
+impl<R, K> core::ops::Mul<K> for Term<R>
+where
+    Self: Scaling,
+{
+    type Output = Self;
+    fn mul(self, _k: K) -> Self {
+        self
+    }
+}
+
+impl<R> core::ops::Mul<Term<R>> for f64
+where
+    Term<R>: Scaling,
+{
+    type Output = Term<R>;
+    fn mul(self, term: Term<R>) -> Term<R> {
+        term
+    }
+}

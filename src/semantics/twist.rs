@@ -5,20 +5,20 @@ use nalgebra::Vector3;
 
 use super::Real;
 use super::acceleration::{Acceleration, Spatial};
-use super::assertions::Rigid;
 use super::coords::MotionCoords;
-use super::inertia::Momentum;
 use super::macros::{relation, superposition};
-use super::orientation::Orientation;
-use super::pose::Pose;
-use super::position::Position;
+use super::operand::{
+    AngularVelocityOperand, MomentumOperand, OrientationOperand, PointVelocityOperand,
+    PoseOperand, PositionOperand, RigidOperand, TwistOperand, WrenchOperand,
+};
+use super::refusal::refuse_vector_ops;
 use super::relation::{AngularTags, MotionTags};
 use super::rules::{
     A1Chain, F4Basis, F4Body, F4Inertial, F4Point, T2Basis, T2Chain, T2Point, T3Basis, T3Body,
     T3RefBody, T4Basis, T4Point, T5Basis, T5Point, T6Of, T6Wrt, T7Basis, T7Body, T7Point,
     T7RefBody, T8Basis, T8Body, T8Point, T8RefBody, V2Basis, V2Chain, V2Point, W2Basis, W2Chain,
 };
-use super::tags::{Basis, Body, Frame, Net, Point, Source};
+use super::tags::{Basis, Body, Frame, Net, Point};
 use super::term::Term;
 use super::wrench::Wrench;
 
@@ -53,7 +53,8 @@ relation! {
     Twist(MotionTags { at: At::TAG, of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })
 }
 
-superposition!(Twist [At: Point => At2: T7Point, Of: Body => Of2: T7Body, Wrt: Body => Wrt2: T7RefBody, In: Basis => In2: T7Basis]);
+superposition!(Twist: TwistOperand [At: Point => T7Point, Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis]);
+refuse_vector_ops!(Twist [At: Point, Of: Body, Wrt: Body, In: Basis], scale, sum);
 
 impl<At: Point, B: Body, In: Basis, T: Real> Twist<At, B, B, In, T> {
     /// The twist of a body relative to itself: zero.
@@ -68,17 +69,15 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Twist<At, Of, Wrt, In, 
     /// body relative to one reference, in one basis. The point velocity (which carries
     /// every tag) comes first, as in KDL's `Twist(vel, rot)`.
     #[inline]
-    pub fn from_parts<Of2: Body, Wrt2: Body, In2: Basis>(
-        linear: &PointVelocity<At, Of, Wrt, In, T>,
-        angular: &AngularVelocity<Of2, Wrt2, In2, T>,
-    ) -> Self
+    pub fn from_parts<A>(linear: &PointVelocity<At, Of, Wrt, In, T>, angular: &A) -> Self
     where
-        Of2: T3Body<Of>,
-        Wrt2: T3RefBody<Wrt>,
-        In2: T3Basis<In>,
+        A: AngularVelocityOperand<Scalar = T>,
+        A::Of: T3Body<Of>,
+        A::Wrt: T3RefBody<Wrt>,
+        A::In: T3Basis<In>,
     {
         Self::assume_from_raw(MotionCoords {
-            angular: *angular.as_coords(),
+            angular: *angular.operand_coords(),
             linear: *linear.as_coords(),
         })
     }
@@ -103,93 +102,86 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Twist<At, Of, Wrt, In, 
 
     /// T2: `V_ED.compose(V_DC) = V_EC`: same point, body chain, same basis.
     #[inline]
-    pub fn compose<P2: Point, C: Body, D2: Body, In2: Basis>(
-        &self,
-        rhs: &Twist<P2, C, D2, In2, T>,
-    ) -> Twist<At, C, Wrt, In, T>
+    pub fn compose<R>(&self, rhs: &R) -> Twist<At, R::Of, Wrt, In, T>
     where
-        P2: T2Point<At>,
-        D2: T2Chain<Of>,
-        In2: T2Basis<In>,
+        R: TwistOperand<Scalar = T>,
+        R::At: T2Point<At>,
+        R::Wrt: T2Chain<Of>,
+        R::In: T2Basis<In>,
     {
-        Twist::assume_from_raw(self.coords.add(&rhs.coords))
+        Twist::assume_from_raw(self.coords.add(rhs.operand_coords()))
     }
 
-    /// T4: the same motion seen at point `New`, given the position of `New` relative to
-    /// `At` in the twist's basis (`v' = v + ω × p`).
+    /// T4: the same motion seen at point `Q::Of`, given the position of that point
+    /// relative to `At` in the twist's basis (`v' = v + ω × p`).
     #[inline]
-    pub fn change_point<New: Point, Old: Point, In2: Basis>(
-        &self,
-        q: &Position<New, Old, In2, T>,
-    ) -> Twist<New, Of, Wrt, In, T>
+    pub fn change_point<Q>(&self, q: &Q) -> Twist<Q::Of, Of, Wrt, In, T>
     where
-        Old: T4Point<At>,
-        In2: T4Basis<In>,
+        Q: PositionOperand<Scalar = T>,
+        Q::Wrt: T4Point<At>,
+        Q::In: T4Basis<In>,
     {
-        Twist::assume_from_raw(self.coords.shift(q.as_coords()))
+        Twist::assume_from_raw(self.coords.shift(q.operand_coords()))
     }
 
-    /// T5: the same twist in basis `To`, given the orientation of `In` relative to `To`.
+    /// T5: the same twist in basis `R::Wrt`, given the orientation of `In` relative to it.
     #[inline]
-    pub fn express_in<From: Basis, To: Basis>(
-        &self,
-        r: &Orientation<From, To, T>,
-    ) -> Twist<At, Of, Wrt, To, T>
+    pub fn express_in<R>(&self, r: &R) -> Twist<At, Of, Wrt, R::Wrt, T>
     where
-        From: T5Basis<In>,
+        R: OrientationOperand<Scalar = T>,
+        R::Of: T5Basis<In>,
     {
-        Twist::assume_from_raw(self.coords.rotate(r.as_coords()))
+        Twist::assume_from_raw(self.coords.rotate(r.operand_coords()))
     }
 
     /// T5: the Plücker motion transform (KDL `Frame*Twist`, Featherstone `X`): with the
-    /// pose of a frame whose origin is `At` and whose axes are `In`, the twist at
-    /// `Dst`'s origin in `Dst`'s axes. Point and basis change together.
+    /// pose of a frame whose origin is `At` and whose axes are `In`, the twist at the
+    /// other frame's origin in its axes. Point and basis change together.
     #[inline]
-    pub fn transform_by<Src: Frame, Dst: Frame>(
+    pub fn transform_by<X>(
         &self,
-        x: &Pose<Src, Dst, T>,
-    ) -> Twist<Dst::Origin, Of, Wrt, Dst::Axes, T>
+        x: &X,
+    ) -> Twist<<X::Wrt as Frame>::Origin, Of, Wrt, <X::Wrt as Frame>::Axes, T>
     where
-        Src::Origin: T5Point<At>,
-        Src::Axes: T5Basis<In>,
+        X: PoseOperand<Scalar = T>,
+        <X::Of as Frame>::Origin: T5Point<At>,
+        <X::Of as Frame>::Axes: T5Basis<In>,
     {
-        Twist::assume_from_raw(self.coords.transform(x.as_coords()))
+        Twist::assume_from_raw(self.coords.transform(x.operand_coords()))
     }
 
     /// T5 by the inverse of a pose: what [`transform_by`](Self::transform_by) gives for
-    /// `x.inverse()`, for `x` the pose of `Dst` in `Src`, without forming the inverse.
+    /// `x.inverse()`, for `x` the pose of `Dst` in `Src` (`Src`'s origin at `At`, its
+    /// axes `In`), without forming the inverse.
     #[inline]
-    pub fn transform_by_inverse<Src: Frame, Dst: Frame>(
+    pub fn transform_by_inverse<X>(
         &self,
-        x: &Pose<Dst, Src, T>,
-    ) -> Twist<Dst::Origin, Of, Wrt, Dst::Axes, T>
+        x: &X,
+    ) -> Twist<<X::Of as Frame>::Origin, Of, Wrt, <X::Of as Frame>::Axes, T>
     where
-        Src::Origin: T5Point<At>,
-        Src::Axes: T5Basis<In>,
+        X: PoseOperand<Scalar = T>,
+        <X::Wrt as Frame>::Origin: T5Point<At>,
+        <X::Wrt as Frame>::Axes: T5Basis<In>,
     {
-        Twist::assume_from_raw(self.coords.transform_inverse(x.as_coords()))
+        Twist::assume_from_raw(self.coords.transform_inverse(x.operand_coords()))
     }
 
-    /// T6: relabels the reference body `Wrt` as `New`, rigidly attached to it.
+    /// T6: relabels the reference body `Wrt` as `P::B`, rigidly attached to it.
     #[inline]
-    pub fn rebase_rigid<W0: Body, New: Body>(
-        &self,
-        _r: &Rigid<W0, New>,
-    ) -> Twist<At, Of, New, In, T>
+    pub fn rebase_rigid<P>(&self, _r: &P) -> Twist<At, Of, P::B, In, T>
     where
-        W0: T6Wrt<Wrt>,
+        P: RigidOperand,
+        P::A: T6Wrt<Wrt>,
     {
         Twist::assume_from_raw(self.coords)
     }
 
-    /// T6: relabels the body `Of` as `New`, rigidly attached to it.
+    /// T6: relabels the body `Of` as `P::B`, rigidly attached to it.
     #[inline]
-    pub fn rebody_rigid<B0: Body, New: Body>(
-        &self,
-        _r: &Rigid<B0, New>,
-    ) -> Twist<At, New, Wrt, In, T>
+    pub fn rebody_rigid<P>(&self, _r: &P) -> Twist<At, P::B, Wrt, In, T>
     where
-        B0: T6Of<Of>,
+        P: RigidOperand,
+        P::A: T6Of<Of>,
     {
         Twist::assume_from_raw(self.coords)
     }
@@ -200,17 +192,15 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Twist<At, Of, Wrt, In, 
     /// Chain form only. Featherstone's `v_i × v_J` (with `v_i = V_EC`, `v_J = V_DC`) is
     /// the same number: `v_i × v_J = v_p × v_J` because `v_J × v_J = 0`.
     #[inline]
-    pub fn cross_motion<P2: Point, C: Body, D2: Body, In2: Basis>(
-        &self,
-        rhs: &Twist<P2, C, D2, In2, T>,
-    ) -> Term<Acceleration<At, C, Wrt, In, Spatial, T>>
+    pub fn cross_motion<R>(&self, rhs: &R) -> Term<Acceleration<At, R::Of, Wrt, In, Spatial, T>>
     where
-        P2: T8Point<At>,
-        In2: T8Basis<In>,
-        D2: A1Chain<Of>,
+        R: TwistOperand<Scalar = T>,
+        R::At: T8Point<At>,
+        R::In: T8Basis<In>,
+        R::Wrt: A1Chain<Of>,
     {
         Term::new(Acceleration::assume_from_raw(
-            self.coords.cross_motion(&rhs.coords),
+            self.coords.cross_motion(rhs.operand_coords()),
         ))
     }
 
@@ -218,50 +208,44 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Twist<At, Of, Wrt, In, 
     /// motion: the gyroscopic term of Newton–Euler, a [`Term`] of the net wrench on `Of`
     /// at `At`.
     #[inline]
-    pub fn cross_force<P2: Point, B2: Body, W2: Body, In2: Basis>(
-        &self,
-        h: &Momentum<P2, B2, W2, In2, T>,
-    ) -> Term<Wrench<At, Of, Net, In, T>>
+    pub fn cross_force<H>(&self, h: &H) -> Term<Wrench<At, Of, Net, In, T>>
     where
-        P2: T8Point<At>,
-        In2: T8Basis<In>,
-        B2: T8Body<Of>,
-        W2: T8RefBody<Wrt>,
+        H: MomentumOperand<Scalar = T>,
+        H::At: T8Point<At>,
+        H::In: T8Basis<In>,
+        H::Of: T8Body<Of>,
+        H::Wrt: T8RefBody<Wrt>,
     {
         Term::new(Wrench::assume_from_raw(
-            self.coords.cross_force(h.as_coords()),
+            self.coords.cross_force(h.operand_coords()),
         ))
     }
 
     /// F4: the duality pairing `twist · wrench` with a wrench on the same body, at the
-    /// same point, in the same basis (e.g. the joint torque `Sᵀf`). Frame-independent.
+    /// same point, in the same basis. Frame-independent.
     #[inline]
-    pub fn dot<P2: Point, B2: Body, S: Source, In2: Basis>(
-        &self,
-        w: &Wrench<P2, B2, S, In2, T>,
-    ) -> T
+    pub fn dot<W>(&self, w: &W) -> T
     where
-        P2: F4Point<At>,
-        In2: F4Basis<In>,
-        B2: F4Body<Of>,
+        W: WrenchOperand<Scalar = T>,
+        W::At: F4Point<At>,
+        W::In: F4Basis<In>,
+        W::On: F4Body<Of>,
     {
-        self.coords.dot(w.as_coords())
+        self.coords.dot(w.operand_coords())
     }
 
     /// F4: the power of a wrench on `Of` moving with this twist, which must be relative
     /// to an inertial body.
     #[inline]
-    pub fn power<P2: Point, B2: Body, S: Source, In2: Basis>(
-        &self,
-        w: &Wrench<P2, B2, S, In2, T>,
-    ) -> T
+    pub fn power<W>(&self, w: &W) -> T
     where
-        P2: F4Point<At>,
-        In2: F4Basis<In>,
-        B2: F4Body<Of>,
+        W: WrenchOperand<Scalar = T>,
+        W::At: F4Point<At>,
+        W::In: F4Basis<In>,
+        W::On: F4Body<Of>,
         Wrt: F4Inertial,
     {
-        self.coords.dot(w.as_coords())
+        self.coords.dot(w.operand_coords())
     }
 }
 
@@ -278,7 +262,8 @@ relation! {
     PointVelocity(MotionTags { at: At::TAG, of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })
 }
 
-superposition!(PointVelocity [At: Point => At2: T7Point, Of: Body => Of2: T7Body, Wrt: Body => Wrt2: T7RefBody, In: Basis => In2: T7Basis]);
+superposition!(PointVelocity: PointVelocityOperand [At: Point => T7Point, Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis]);
+refuse_vector_ops!(PointVelocity [At: Point, Of: Body, Wrt: Body, In: Basis], scale, sum);
 
 impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> PointVelocity<At, Of, Wrt, In, T> {
     /// V1: the velocity of the same point, now taken as fixed on `Wrt`, relative to `Of`.
@@ -289,28 +274,24 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> PointVelocity<At, Of, W
 
     /// V2: `v_ED.compose(v_DC) = v_EC` for one point, in one basis.
     #[inline]
-    pub fn compose<P2: Point, C: Body, D2: Body, In2: Basis>(
-        &self,
-        rhs: &PointVelocity<P2, C, D2, In2, T>,
-    ) -> PointVelocity<At, C, Wrt, In, T>
+    pub fn compose<R>(&self, rhs: &R) -> PointVelocity<At, R::Of, Wrt, In, T>
     where
-        P2: V2Point<At>,
-        D2: V2Chain<Of>,
-        In2: V2Basis<In>,
+        R: PointVelocityOperand<Scalar = T>,
+        R::At: V2Point<At>,
+        R::Wrt: V2Chain<Of>,
+        R::In: V2Basis<In>,
     {
-        PointVelocity::assume_from_raw(self.coords + rhs.coords)
+        PointVelocity::assume_from_raw(self.coords + rhs.operand_coords())
     }
 
-    /// T5: the same velocity in basis `To`.
+    /// T5: the same velocity in basis `R::Wrt`.
     #[inline]
-    pub fn express_in<From: Basis, To: Basis>(
-        &self,
-        r: &Orientation<From, To, T>,
-    ) -> PointVelocity<At, Of, Wrt, To, T>
+    pub fn express_in<R>(&self, r: &R) -> PointVelocity<At, Of, Wrt, R::Wrt, T>
     where
-        From: T5Basis<In>,
+        R: OrientationOperand<Scalar = T>,
+        R::Of: T5Basis<In>,
     {
-        PointVelocity::assume_from_raw(r.as_coords() * self.coords)
+        PointVelocity::assume_from_raw(r.operand_coords() * self.coords)
     }
 }
 
@@ -325,7 +306,8 @@ relation! {
     AngularVelocity(AngularTags { of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })
 }
 
-superposition!(AngularVelocity [Of: Body => Of2: T7Body, Wrt: Body => Wrt2: T7RefBody, In: Basis => In2: T7Basis]);
+superposition!(AngularVelocity: AngularVelocityOperand [Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis]);
+refuse_vector_ops!(AngularVelocity [Of: Body, Wrt: Body, In: Basis], scale, sum);
 
 impl<Of: Body, Wrt: Body, In: Basis, T: Real> AngularVelocity<Of, Wrt, In, T> {
     /// W1: the angular velocity of `Wrt` relative to `Of`.
@@ -336,26 +318,22 @@ impl<Of: Body, Wrt: Body, In: Basis, T: Real> AngularVelocity<Of, Wrt, In, T> {
 
     /// W2: `w_ED.compose(w_DC) = w_EC`, in one basis.
     #[inline]
-    pub fn compose<C: Body, D2: Body, In2: Basis>(
-        &self,
-        rhs: &AngularVelocity<C, D2, In2, T>,
-    ) -> AngularVelocity<C, Wrt, In, T>
+    pub fn compose<R>(&self, rhs: &R) -> AngularVelocity<R::Of, Wrt, In, T>
     where
-        D2: W2Chain<Of>,
-        In2: W2Basis<In>,
+        R: AngularVelocityOperand<Scalar = T>,
+        R::Wrt: W2Chain<Of>,
+        R::In: W2Basis<In>,
     {
-        AngularVelocity::assume_from_raw(self.coords + rhs.coords)
+        AngularVelocity::assume_from_raw(self.coords + rhs.operand_coords())
     }
 
-    /// T5: the same angular velocity in basis `To`.
+    /// T5: the same angular velocity in basis `R::Wrt`.
     #[inline]
-    pub fn express_in<From: Basis, To: Basis>(
-        &self,
-        r: &Orientation<From, To, T>,
-    ) -> AngularVelocity<Of, Wrt, To, T>
+    pub fn express_in<R>(&self, r: &R) -> AngularVelocity<Of, Wrt, R::Wrt, T>
     where
-        From: T5Basis<In>,
+        R: OrientationOperand<Scalar = T>,
+        R::Of: T5Basis<In>,
     {
-        AngularVelocity::assume_from_raw(r.as_coords() * self.coords)
+        AngularVelocity::assume_from_raw(r.operand_coords() * self.coords)
     }
 }

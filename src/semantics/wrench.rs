@@ -5,14 +5,16 @@ use nalgebra::Vector3;
 use super::Real;
 use super::coords::ForceCoords;
 use super::macros::{relation, superposition};
-use super::orientation::Orientation;
-use super::pose::Pose;
-use super::position::Position;
+use super::operand::{
+    ForceOperand, OrientationOperand, PoseOperand, PositionOperand,
+};
+use super::refusal::{WrenchComposition, WrenchInverse, refuse_vector_ops};
 use super::relation::{ForceTags, WrenchTags};
 use super::rules::{
-    F1Basis, F1Body, F1Point, F1Source, F2Basis, F2Point, F3Basis, F3Point, F5Body,
+    F1Basis, F1Body, F1Contribution, F1Point, F1Source, F2Basis, F2Point, F3Basis, F3Point,
+    F5Body,
 };
-use super::tags::{Basis, Body, Frame, Net, Point, Source};
+use super::tags::{Basis, Body, Frame, Net, Partial, Point, Source};
 
 relation! {
     /// The wrench exerted by `By` on body `On`, with moments about point `At`, in `In`.
@@ -21,17 +23,19 @@ relation! {
     /// |---|---|---|
     /// | `Wrench(At\|On by By, [In])` (acts-on, reference-point, as-seen-by) | `F_OnAt_In` | [`ForceCoords`]: `moment` about `At`, `force` |
     ///
-    /// `By` is a [`Body`] or [`Net`] (the resultant); [`NetWrench`] is the common case.
-    /// Forces transform as the dual of motions (F3): `transform_by` with the same pose
-    /// as for twists, and power is invariant. `+` only adds identical tags (F1); there
-    /// is no `Neg`: the equal and opposite wrench is [`reaction`](Self::reaction) (F5).
+    /// `By` is a [`Body`], [`Net`] (the resultant, from Newton–Euler) or [`Partial`] (a
+    /// partial sum of contributions). Forces transform as the dual of motions (F3):
+    /// `transform_by` with the same pose as for twists, and power is invariant. `+`
+    /// only adds identical tags of contributions (F1: a resultant does not superpose);
+    /// there is no `Neg`: the equal and opposite wrench is [`reaction`](Self::reaction)
+    /// (F5).
     ///
     /// ```
-    /// use semdyn::semantics::{ForceCoords, NetWrench, Position, World};
+    /// use semdyn::semantics::{ForceCoords, Position, World, Wrench};
     /// use nalgebra::Vector3;
-    /// semdyn::tags! { point Com; point Joint; body Link; }
+    /// semdyn::tags! { point Com; point Joint; body Link; body Earth; }
     /// // Gravity on a 1 kg link at its centre of mass ...
-    /// let w_com = NetWrench::<Com, Link, World>::assume_from_raw(ForceCoords {
+    /// let w_com = Wrench::<Com, Link, Earth, World>::assume_from_raw(ForceCoords {
     ///     moment: Vector3::zeros(),
     ///     force: Vector3::new(0.0, 0.0, -9.81),
     /// });
@@ -47,30 +51,47 @@ relation! {
 /// The resultant wrench on `On` at `At` in `In`: `Wrench<At, On, Net, In>`.
 pub type NetWrench<At, On, In, T = f64> = Wrench<At, On, Net, In, T>;
 
-superposition!(Wrench [At: Point => At2: F1Point, On: Body => On2: F1Body, By: Source => By2: F1Source, In: Basis => In2: F1Basis]);
+/// A partial sum of wrenches on `On` at `At` in `In`: `Wrench<At, On, Partial, In>`.
+pub type PartialWrench<At, On, In, T = f64> = Wrench<At, On, Partial, In, T>;
+
+superposition!(Wrench: WrenchOperand [At: Point => F1Point, On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis] where By: F1Contribution);
+refuse_vector_ops!(Wrench [At: Point, On: Body, By: Source, In: Basis], scale);
+
+impl<At: Point, On: Body, By: Source, In: Basis, T: Real> core::iter::Sum
+    for Wrench<At, On, By, In, T>
+where
+    By: F1Contribution,
+{
+    /// The sum of contributions; no contribution is no push (zero).
+    fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
+        iter.fold(Self::assume_from_raw(ForceCoords::zero()), |acc, w| acc + w)
+    }
+}
 
 impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In, T> {
-    /// No force, no moment.
+    /// No force, no moment: `By` does not push (a body), or nothing is summed yet
+    /// (`Partial`). A resultant has no zero: it comes from Newton–Euler (F1).
     #[inline]
-    pub fn zero() -> Self {
+    pub fn zero() -> Self
+    where
+        By: F1Contribution,
+    {
         Self::assume_from_raw(ForceCoords::zero())
     }
 
     /// F1: assembles a wrench from its moment and its force, which act on the same body,
     /// by the same source, in the same basis.
     #[inline]
-    pub fn from_parts<On2: Body, By2: Source, In2: Basis>(
-        moment: &Moment<At, On, By, In, T>,
-        force: &Force<On2, By2, In2, T>,
-    ) -> Self
+    pub fn from_parts<F>(moment: &Moment<At, On, By, In, T>, force: &F) -> Self
     where
-        On2: F1Body<On>,
-        By2: F1Source<By>,
-        In2: F1Basis<In>,
+        F: ForceOperand<Scalar = T>,
+        F::On: F1Body<On>,
+        F::By: F1Source<By>,
+        F::In: F1Basis<In>,
     {
         Self::assume_from_raw(ForceCoords {
             moment: *moment.as_coords(),
-            force: *force.as_coords(),
+            force: *force.operand_coords(),
         })
     }
 
@@ -86,45 +107,43 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
         Force::assume_from_raw(self.coords.force)
     }
 
-    /// F2: the same wrench about point `New`, given the position of `New` relative to
-    /// `At` in the wrench's basis (`n' = n − p × f`).
+    /// F2: the same wrench about point `Q::Of`, given the position of that point
+    /// relative to `At` in the wrench's basis (`n' = n − p × f`).
     #[inline]
-    pub fn change_point<New: Point, Old: Point, In2: Basis>(
-        &self,
-        q: &Position<New, Old, In2, T>,
-    ) -> Wrench<New, On, By, In, T>
+    pub fn change_point<Q>(&self, q: &Q) -> Wrench<Q::Of, On, By, In, T>
     where
-        Old: F2Point<At>,
-        In2: F2Basis<In>,
+        Q: PositionOperand<Scalar = T>,
+        Q::Wrt: F2Point<At>,
+        Q::In: F2Basis<In>,
     {
-        Wrench::assume_from_raw(self.coords.shift(q.as_coords()))
+        Wrench::assume_from_raw(self.coords.shift(q.operand_coords()))
     }
 
-    /// F3: the same wrench in basis `To`, given the orientation of `In` relative to `To`.
+    /// F3: the same wrench in basis `R::Wrt`, given the orientation of `In` relative to
+    /// it.
     #[inline]
-    pub fn express_in<From: Basis, To: Basis>(
-        &self,
-        r: &Orientation<From, To, T>,
-    ) -> Wrench<At, On, By, To, T>
+    pub fn express_in<R>(&self, r: &R) -> Wrench<At, On, By, R::Wrt, T>
     where
-        From: F3Basis<In>,
+        R: OrientationOperand<Scalar = T>,
+        R::Of: F3Basis<In>,
     {
-        Wrench::assume_from_raw(self.coords.rotate(r.as_coords()))
+        Wrench::assume_from_raw(self.coords.rotate(r.operand_coords()))
     }
 
     /// F3: the dual (force) Plücker transform: with the pose of a frame whose origin is
-    /// `At` and whose axes are `In`, the wrench about `Dst`'s origin in `Dst`'s axes
-    /// (`f' = Rf`, `n' = Rn + p × f'`; Featherstone's `Xᵀ` in the backward pass).
+    /// `At` and whose axes are `In`, the wrench about the other frame's origin in its
+    /// axes (`f' = Rf`, `n' = Rn + p × f'`; Featherstone's `Xᵀ` in the backward pass).
     #[inline]
-    pub fn transform_by<Src: Frame, Dst: Frame>(
+    pub fn transform_by<X>(
         &self,
-        x: &Pose<Src, Dst, T>,
-    ) -> Wrench<Dst::Origin, On, By, Dst::Axes, T>
+        x: &X,
+    ) -> Wrench<<X::Wrt as Frame>::Origin, On, By, <X::Wrt as Frame>::Axes, T>
     where
-        Src::Origin: F3Point<At>,
-        Src::Axes: F3Basis<In>,
+        X: PoseOperand<Scalar = T>,
+        <X::Of as Frame>::Origin: F3Point<At>,
+        <X::Of as Frame>::Axes: F3Basis<In>,
     {
-        Wrench::assume_from_raw(self.coords.transform(x.as_coords()))
+        Wrench::assume_from_raw(self.coords.transform(x.operand_coords()))
     }
 
     /// [`transform_by`](Self::transform_by) by a pose whose rotation has the known
@@ -133,15 +152,16 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
     /// premise is the caller's)
     /// ([`ForceCoords::transform_sparse`](crate::semantics::ForceCoords::transform_sparse)).
     #[inline(always)]
-    pub(crate) fn transform_by_sparse<const RA: usize, const A: usize, Src: Frame, Dst: Frame>(
+    pub(crate) fn transform_by_sparse<const RA: usize, const A: usize, X>(
         &self,
-        x: &Pose<Src, Dst, T>,
-    ) -> Wrench<Dst::Origin, On, By, Dst::Axes, T>
+        x: &X,
+    ) -> Wrench<<X::Wrt as Frame>::Origin, On, By, <X::Wrt as Frame>::Axes, T>
     where
-        Src::Origin: F3Point<At>,
-        Src::Axes: F3Basis<In>,
+        X: PoseOperand<Scalar = T>,
+        <X::Of as Frame>::Origin: F3Point<At>,
+        <X::Of as Frame>::Axes: F3Basis<In>,
     {
-        Wrench::assume_from_raw(self.coords.transform_sparse::<RA, A>(x.as_coords()))
+        Wrench::assume_from_raw(self.coords.transform_sparse::<RA, A>(x.operand_coords()))
     }
 
     /// F5: the equal and opposite wrench, exerted by `On` on `By`. Only a wrench
@@ -154,11 +174,33 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
         Wrench::assume_from_raw(self.coords.neg())
     }
 
-    /// F1: this wrench as a contribution to the resultant on `On` (relabels the source
-    /// as [`Net`]); the sum of all contributions is the resultant.
+    /// F1: this wrench as a contribution to a partial sum on `On` (relabels the source
+    /// as [`Partial`]), so that contributions of several sources add up. A partial sum
+    /// is not the resultant.
     #[inline]
-    pub fn into_net(&self) -> Wrench<At, On, Net, In, T> {
+    pub fn into_partial(&self) -> PartialWrench<At, On, In, T>
+    where
+        By: F1Contribution,
+    {
         Wrench::assume_from_raw(self.coords)
+    }
+
+    /// Refused (F5): the opposite wrench is [`reaction`](Self::reaction).
+    #[doc(hidden)]
+    pub fn inverse(&self) -> Self
+    where
+        Self: WrenchInverse,
+    {
+        *self
+    }
+
+    /// Refused (F1): wrenches superpose, they do not compose.
+    #[doc(hidden)]
+    pub fn compose<R>(&self, _rhs: &R) -> Self
+    where
+        Self: WrenchComposition,
+    {
+        *self
     }
 }
 
@@ -172,19 +214,18 @@ relation! {
     Moment(WrenchTags { at: At::TAG, on: On::TAG, by: By::SOURCE, basis: In::TAG })
 }
 
-superposition!(Moment [At: Point => At2: F1Point, On: Body => On2: F1Body, By: Source => By2: F1Source, In: Basis => In2: F1Basis]);
+superposition!(Moment: MomentOperand [At: Point => F1Point, On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis] where By: F1Contribution);
+refuse_vector_ops!(Moment [At: Point, On: Body, By: Source, In: Basis], scale, sum);
 
 impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Moment<At, On, By, In, T> {
-    /// F3: the same moment in basis `To`.
+    /// F3: the same moment in basis `R::Wrt`.
     #[inline]
-    pub fn express_in<From: Basis, To: Basis>(
-        &self,
-        r: &Orientation<From, To, T>,
-    ) -> Moment<At, On, By, To, T>
+    pub fn express_in<R>(&self, r: &R) -> Moment<At, On, By, R::Wrt, T>
     where
-        From: F3Basis<In>,
+        R: OrientationOperand<Scalar = T>,
+        R::Of: F3Basis<In>,
     {
-        Moment::assume_from_raw(r.as_coords() * self.coords)
+        Moment::assume_from_raw(r.operand_coords() * self.coords)
     }
 }
 
@@ -198,18 +239,17 @@ relation! {
     Force(ForceTags { on: On::TAG, by: By::SOURCE, basis: In::TAG })
 }
 
-superposition!(Force [On: Body => On2: F1Body, By: Source => By2: F1Source, In: Basis => In2: F1Basis]);
+superposition!(Force: ForceOperand [On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis] where By: F1Contribution);
+refuse_vector_ops!(Force [On: Body, By: Source, In: Basis], scale, sum);
 
 impl<On: Body, By: Source, In: Basis, T: Real> Force<On, By, In, T> {
-    /// F3: the same force in basis `To`.
+    /// F3: the same force in basis `R::Wrt`.
     #[inline]
-    pub fn express_in<From: Basis, To: Basis>(
-        &self,
-        r: &Orientation<From, To, T>,
-    ) -> Force<On, By, To, T>
+    pub fn express_in<R>(&self, r: &R) -> Force<On, By, R::Wrt, T>
     where
-        From: F3Basis<In>,
+        R: OrientationOperand<Scalar = T>,
+        R::Of: F3Basis<In>,
     {
-        Force::assume_from_raw(r.as_coords() * self.coords)
+        Force::assume_from_raw(r.operand_coords() * self.coords)
     }
 }

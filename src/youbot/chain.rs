@@ -61,35 +61,40 @@ use crate::dynamics::fixed::{ChainError, check_serial};
 use crate::dynamics::joints::{TypedJoint, at_rest, link_inertia};
 use crate::dynamics::rnea::{backward_step, forward_step, gravity_as_base_acceleration};
 use crate::model::{DynamicsView, Model};
-use crate::semantics::{Inertia, Wrench};
+use crate::semantics::{Gravity, Inertia, PartialWrench, Rigid, World};
 
-crate::tags! {
-    /// `arm_link_0`, the arm's base: fixed (to the platform), the root of the arm
-    /// chain; the model's gravity is given in its axes.
-    pub link ArmLink0 = "arm_link_0";
-    /// `arm_link_1`, turned by joint 1 about the vertical axis of the base.
-    pub link ArmLink1 = "arm_link_1";
-    /// `arm_link_2`, the lower arm, turned by joint 2 (shoulder).
-    pub link ArmLink2 = "arm_link_2";
-    /// `arm_link_3`, the upper arm, turned by joint 3 (elbow).
-    pub link ArmLink3 = "arm_link_3";
-    /// `arm_link_4`, the wrist, turned by joint 4.
-    pub link ArmLink4 = "arm_link_4";
-    /// `arm_link_5`, the flange (and the gripper, when the model has one merged into
-    /// it), turned by joint 5 about the wrist's axis.
-    pub link ArmLink5 = "arm_link_5";
+mod markers {
+    #![allow(unsafe_code)]
+    crate::tags! {
+        /// `arm_link_0`, the arm's base: fixed (to the platform), the root of the arm
+        /// chain; the model's gravity is given in its axes.
+        pub link ArmLink0 = "arm_link_0";
+        /// `arm_link_1`, turned by joint 1 about the vertical axis of the base.
+        pub link ArmLink1 = "arm_link_1";
+        /// `arm_link_2`, the lower arm, turned by joint 2 (shoulder).
+        pub link ArmLink2 = "arm_link_2";
+        /// `arm_link_3`, the upper arm, turned by joint 3 (elbow).
+        pub link ArmLink3 = "arm_link_3";
+        /// `arm_link_4`, the wrist, turned by joint 4.
+        pub link ArmLink4 = "arm_link_4";
+        /// `arm_link_5`, the flange (and the gripper, when the model has one merged into
+        /// it), turned by joint 5 about the wrist's axis.
+        pub link ArmLink5 = "arm_link_5";
 
-    /// Joint 1's zero: where [`ArmLink1`]'s frame is at `q1 = 0`, fixed to [`ArmLink0`].
-    frame ArmJoint1Zero = "arm_joint_1 zero" on ArmLink0;
-    /// Joint 2's zero, fixed to [`ArmLink1`].
-    frame ArmJoint2Zero = "arm_joint_2 zero" on ArmLink1;
-    /// Joint 3's zero, fixed to [`ArmLink2`].
-    frame ArmJoint3Zero = "arm_joint_3 zero" on ArmLink2;
-    /// Joint 4's zero, fixed to [`ArmLink3`].
-    frame ArmJoint4Zero = "arm_joint_4 zero" on ArmLink3;
-    /// Joint 5's zero, fixed to [`ArmLink4`].
-    frame ArmJoint5Zero = "arm_joint_5 zero" on ArmLink4;
+        /// Joint 1's zero: where [`ArmLink1`]'s frame is at `q1 = 0`, fixed to [`ArmLink0`].
+        pub(super) frame ArmJoint1Zero = "arm_joint_1 zero" on ArmLink0;
+        /// Joint 2's zero, fixed to [`ArmLink1`].
+        pub(super) frame ArmJoint2Zero = "arm_joint_2 zero" on ArmLink1;
+        /// Joint 3's zero, fixed to [`ArmLink2`].
+        pub(super) frame ArmJoint3Zero = "arm_joint_3 zero" on ArmLink2;
+        /// Joint 4's zero, fixed to [`ArmLink3`].
+        pub(super) frame ArmJoint4Zero = "arm_joint_4 zero" on ArmLink3;
+        /// Joint 5's zero, fixed to [`ArmLink4`].
+        pub(super) frame ArmJoint5Zero = "arm_joint_5 zero" on ArmLink4;
+    }
 }
+pub use markers::{ArmLink0, ArmLink1, ArmLink2, ArmLink3, ArmLink4, ArmLink5};
+use markers::{ArmJoint1Zero, ArmJoint2Zero, ArmJoint3Zero, ArmJoint4Zero, ArmJoint5Zero};
 
 /// The model links of the chain's bodies, root first.
 const LINKS: [&str; 6] = [
@@ -250,7 +255,7 @@ impl ArmChain {
 
         // Out: the base at rest, accelerating at −g; each link from its parent.
         let (v0, _) = at_rest::<ArmLink0>();
-        let a0 = gravity_as_base_acceleration::<ArmLink0>(g);
+        let a0 = gravity_as_base_acceleration(&Gravity::<ArmLink0>::assume_from_raw(*g), &base_fixed());
         let (s1, s2, s3, s4, s5) = (
             &self.joint1.s,
             &self.joint2.s,
@@ -258,24 +263,33 @@ impl ArmChain {
             &self.joint4.s,
             &self.joint5.s,
         );
-        let (v1, a1) = forward_step::<ArmLink0, ArmLink1>(&x_01, &v0, &a0, s1, qd[0], qdd[0]);
-        let (v2, a2) = forward_step::<ArmLink1, ArmLink2>(&x_12, &v1, &a1, s2, qd[1], qdd[1]);
-        let (v3, a3) = forward_step::<ArmLink2, ArmLink3>(&x_23, &v2, &a2, s3, qd[2], qdd[2]);
-        let (v4, a4) = forward_step::<ArmLink3, ArmLink4>(&x_34, &v3, &a3, s4, qd[3], qdd[3]);
-        let (v5, a5) = forward_step::<ArmLink4, ArmLink5>(&x_45, &v4, &a4, s5, qd[4], qdd[4]);
+        let (v1, a1) = forward_step(&x_01, &v0, &a0, s1, qd[0], qdd[0]);
+        let (v2, a2) = forward_step(&x_12, &v1, &a1, s2, qd[1], qdd[1]);
+        let (v3, a3) = forward_step(&x_23, &v2, &a2, s3, qd[2], qdd[2]);
+        let (v4, a4) = forward_step(&x_34, &v3, &a3, s4, qd[3], qdd[3]);
+        let (v5, a5) = forward_step(&x_45, &v4, &a4, s5, qd[4], qdd[4]);
 
         // In: each link's Newton-Euler resultant, its joint torque, and the reaction
         // it passes to its parent (the parent's only child, F1 with one term).
+        let none = PartialWrench::<ArmLink5, ArmLink5, ArmLink5>::zero();
         let f5 = self.link5.newton_euler(&v5, &a5);
-        let (t5, r5) = backward_step::<ArmLink4, ArmLink5>(&f5, &Wrench::zero(), s5, &x_45);
+        let (t5, r5) = backward_step(&f5, &none, s5, &x_45);
         let f4 = self.link4.newton_euler(&v4, &a4);
-        let (t4, r4) = backward_step::<ArmLink3, ArmLink4>(&f4, &r5.into_net(), s4, &x_34);
+        let (t4, r4) = backward_step(&f4, &r5.into_partial(), s4, &x_34);
         let f3 = self.link3.newton_euler(&v3, &a3);
-        let (t3, r3) = backward_step::<ArmLink2, ArmLink3>(&f3, &r4.into_net(), s3, &x_23);
+        let (t3, r3) = backward_step(&f3, &r4.into_partial(), s3, &x_23);
         let f2 = self.link2.newton_euler(&v2, &a2);
-        let (t2, r2) = backward_step::<ArmLink1, ArmLink2>(&f2, &r3.into_net(), s2, &x_12);
+        let (t2, r2) = backward_step(&f2, &r3.into_partial(), s2, &x_12);
         let f1 = self.link1.newton_euler(&v1, &a1);
-        let (t1, _on_base) = backward_step::<ArmLink0, ArmLink1>(&f1, &r2.into_net(), s1, &x_01);
+        let (t1, _on_base) = backward_step(&f1, &r2.into_partial(), s1, &x_01);
         [t1, t2, t3, t4, t5]
     }
+}
+
+/// The arm's base on the platform.
+#[allow(unsafe_code)]
+fn base_fixed() -> Rigid<ArmLink0, World> {
+    // SAFETY: the chain is the arm on a standing platform: `arm_link_0` is fixed, and
+    // the model's gravity is given in its axes (a moving platform is not modelled).
+    unsafe { Rigid::assume() }
 }

@@ -282,7 +282,7 @@ fn inertials(model: &Model, out: &mut Out) {
             }
             continue;
         };
-        let c = inertia.as_coords();
+        let c = inertia;
         let m = c.mass;
         let about_com = c.about_com();
         let lambda = principal(&about_com);
@@ -515,7 +515,7 @@ fn extents(model: &Model, out: &mut Out) {
         let Inertial::Authored(inertia) = &link.inertial else {
             continue;
         };
-        let c = inertia.as_coords();
+        let c = inertia;
         if c.mass <= 0.0 {
             continue;
         }
@@ -637,7 +637,7 @@ fn twins(model: &Model, out: &mut Out) {
             let Some(t) = model.link_id(&twin).map(|t| model.link(t)) else {
                 continue;
             };
-            let (a, b) = (link.inertial.effective(), t.inertial.effective());
+            let (a, b) = (link.inertial.effective_role(), t.inertial.effective_role());
             let (ma, mb) = (a.mass(), b.mass());
             let (pa, pb) = (
                 principal(&a.as_coords().about_com()),
@@ -799,7 +799,7 @@ fn reference(model: &Model, r: &Reference, out: &mut Out) {
             .link_id(link)
             .ok_or_else(|| format!("`{}` has no link `{link}`", m.name))?;
         let placement = view.placement(id);
-        let inertia = m.link(id).inertial.effective();
+        let inertia = m.link(id).inertial.effective_role();
         let c = inertia.as_coords();
         let x = poses[placement.body].compose(placement.pose.as_coords());
         Ok((c.mass, c.com().map(|com| x.transform_point(&com))))

@@ -132,7 +132,7 @@ impl ConsumerTable {
                 .map(|j| model.link(model.joint(j).parent).name.clone());
             let (authored, m, c, t) = match &link.inertial {
                 Inertial::Authored(inertia) => {
-                    let co = inertia.as_coords();
+                    let co = inertia;
                     (true, co.mass, co.com().unwrap_or(origin), co.about_com())
                 }
                 Inertial::Absent => (false, 0.0, origin, zero),

@@ -1,0 +1,108 @@
+//! [`MotionSubspace`]: a joint's twist per unit rate (Featherstone's `S`).
+
+use core::ops::Mul;
+
+use super::Real;
+use super::acceleration::{Acceleration, Spatial};
+use super::coords::MotionCoords;
+use super::macros::relation;
+use super::operand::{OrientationOperand, PoseOperand, WrenchOperand};
+use super::relation::MotionTags;
+use super::rules::{F4Basis, F4Body, F4Point, T5Basis, T5Point};
+use super::tags::{Basis, Body, Frame, Point};
+use super::twist::Twist;
+
+relation! {
+    /// The motion subspace of a joint: the twist of body `Of` relative to body `Wrt`
+    /// per unit joint rate, at point `At`, in `In` (Featherstone's `S`).
+    ///
+    /// | Featherstone | coordinates |
+    /// |---|---|
+    /// | `S` (`v_J = S·q̇`) | [`MotionCoords`]: the angular and linear parts per unit rate |
+    ///
+    /// It is not a twist: scaling a twist gives no twist (`-1.0 * v` would be `v`
+    /// negated with `v`'s tags), but a subspace times a rate is the joint's twist. A
+    /// Jacobian column is a subspace moved to the target
+    /// ([`transform_by`](Self::transform_by), T5), and `Sᵀ·f` is the joint's share of a
+    /// wrench ([`dot`](Self::dot), F4).
+    ///
+    /// ```
+    /// use semdyn::semantics::{MotionCoords, MotionSubspace, Twist};
+    /// use nalgebra::Vector3;
+    /// semdyn::tags! { link Upper; link Lower; }
+    /// // A revolute joint about the lower link's z axis.
+    /// let s = MotionSubspace::<Lower, Lower, Upper, Lower>::assume_from_raw(MotionCoords {
+    ///     angular: Vector3::z(), linear: Vector3::zeros() });
+    /// let v: Twist<Lower, Lower, Upper, Lower> = s * -2.0;
+    /// assert_eq!(v.as_coords().angular.z, -2.0);
+    /// ```
+    MotionSubspace [At: Point, Of: Body, Wrt: Body, In: Basis] MotionCoords,
+    MotionSubspace(MotionTags { at: At::TAG, of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })
+}
+
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Mul<T> for MotionSubspace<At, Of, Wrt, In, T> {
+    type Output = Twist<At, Of, Wrt, In, T>;
+
+    /// The joint's twist at rate `rate`: `S·q̇`.
+    #[inline]
+    fn mul(self, rate: T) -> Twist<At, Of, Wrt, In, T> {
+        self.twist(rate)
+    }
+}
+
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> MotionSubspace<At, Of, Wrt, In, T> {
+    /// The joint's twist at rate `rate`: `S·q̇`.
+    #[inline]
+    pub fn twist(&self, rate: T) -> Twist<At, Of, Wrt, In, T> {
+        Twist::assume_from_raw(self.coords.scale(rate))
+    }
+
+    /// T5: the same subspace in the rotation's reference basis.
+    #[inline]
+    pub fn express_in<R>(&self, r: &R) -> MotionSubspace<At, Of, Wrt, R::Wrt, T>
+    where
+        R: OrientationOperand<Scalar = T>,
+        R::Of: T5Basis<In>,
+    {
+        MotionSubspace::assume_from_raw(self.coords.rotate(r.operand_coords()))
+    }
+
+    /// T5: the Plücker motion transform, as for twists: with the pose of a frame whose
+    /// origin is `At` and whose axes are `In`, the subspace at the other frame's origin
+    /// in its axes (a Jacobian column moved to the target).
+    #[inline]
+    pub fn transform_by<X>(
+        &self,
+        x: &X,
+    ) -> MotionSubspace<<X::Wrt as Frame>::Origin, Of, Wrt, <X::Wrt as Frame>::Axes, T>
+    where
+        X: PoseOperand<Scalar = T>,
+        <X::Of as Frame>::Origin: T5Point<At>,
+        <X::Of as Frame>::Axes: T5Basis<In>,
+    {
+        MotionSubspace::assume_from_raw(self.coords.transform(x.operand_coords()))
+    }
+
+    /// F4: the pairing `Sᵀ·f` with a wrench on the same body, at the same point, in the
+    /// same basis: the joint's generalised force.
+    #[inline]
+    pub fn dot<W>(&self, w: &W) -> T
+    where
+        W: WrenchOperand<Scalar = T>,
+        W::At: F4Point<At>,
+        W::In: F4Basis<In>,
+        W::On: F4Body<Of>,
+    {
+        self.coords.dot(w.operand_coords())
+    }
+}
+
+impl<L: Point + Body + Basis, P: Body, T: Real> MotionSubspace<L, L, P, L, T> {
+    /// The joint's acceleration at `q̈`, `S·q̈`: a joint's subspace is constant in its
+    /// child's own frame (at the child's origin, in its axes), so the joint adds no
+    /// `Ṡ·q̇` there.
+    #[inline]
+    pub fn acceleration(&self, qdd: T) -> Acceleration<L, L, P, L, Spatial, T> {
+        Acceleration::assume_from_raw(self.coords.scale(qdd))
+    }
+}
