@@ -180,7 +180,7 @@ fn base_and_arm(m: &Model) -> Result<(), String> {
 
 fn nbsp_origin(m: &Model) -> Result<(), String> {
     base_and_arm(m)?;
-    let t = m.joint(0).origin.as_coords().translation;
+    let t = m.joint(0).origin_coords().translation;
     if t != nalgebra::Vector3::new(0.0, 0.0, 0.1) {
         return Err(format!("origin {t:?}, expected (0, 0, 0.1)"));
     }

@@ -19,7 +19,6 @@ use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use semdyn::conventions::featherstone::FeatherstoneEngine;
 use semdyn::dynamics::{DynamicsEngine, StateError};
 use semdyn::formats::{self, FormatError, featherstone};
-use semdyn::model::roles::LinkInertia;
 use semdyn::model::rotation::{from_rpy, assume_pose};
 use semdyn::model::statics::{body_poses, gravity_torques};
 use semdyn::model::{
@@ -45,11 +44,11 @@ fn engine(m: &Model) -> FeatherstoneEngine {
 }
 
 fn inertial(mass: f64, com: [f64; 3], about_com: Matrix3<f64>) -> Inertial {
-    Inertial::Authored(LinkInertia::assume_from_raw(InertiaCoords::from_com(
+    Inertial::Authored(InertiaCoords::from_com(
         mass,
         &Vector3::from(com),
         &about_com,
-    )))
+    ))
 }
 
 fn link(b: &mut ModelBuilder, name: &str, i: Inertial) {
@@ -555,7 +554,7 @@ fn potential(view: &DynamicsView, q: &[f64]) -> f64 {
         .iter()
         .zip(&poses)
         .map(|(b, p)| {
-            let i = b.inertia.as_coords();
+            let i = b.inertia_coords();
             // m·c in root coordinates: R·h + m·p.
             -view
                 .gravity
@@ -572,7 +571,7 @@ fn gravity_by_com_jacobians(view: &DynamicsView, q: &[f64]) -> DVector<f64> {
     let bodies = view.bodies();
     let mut tau = DVector::zeros(view.dof());
     for (i, b) in bodies.iter().enumerate().skip(1) {
-        let inertia = b.inertia.as_coords();
+        let inertia = b.inertia_coords();
         if inertia.mass == 0.0 {
             continue;
         }

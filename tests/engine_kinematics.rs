@@ -90,7 +90,7 @@ fn fk_matches_the_untyped_statics_fk_on_every_model() {
             // Every source link is its body's pose composed with its placement.
             for (id, link) in model.links().iter().enumerate() {
                 let p = view.placement(id);
-                let expected = raw[p.body].compose(p.pose.as_coords());
+                let expected = raw[p.body].compose(p.pose_coords());
                 let got = link_pose(&model, &view, &q, &link.name).unwrap();
                 let got = got.as_coords();
                 let err = (got.rotation.matrix() - expected.rotation.matrix()).norm()

@@ -171,10 +171,9 @@ fn the_mass_column_is_the_exact_sensitivity_to_a_body_mass() {
         for body in 1..=n {
             let mut heavier = model.clone();
             let link = view.bodies()[body].link;
-            let mut coords = *heavier.link(link).inertial.effective().as_coords();
+            let mut coords = heavier.link(link).inertial().effective();
             coords.mass += dm;
-            *heavier.inertial_mut(link) =
-                Inertial::Authored(semdyn::model::roles::LinkInertia::assume_from_raw(coords));
+            heavier.assume_inertial(link, Inertial::Authored(coords));
             let heavier_view = DynamicsView::new(&heavier);
             let dpi = parameters(&heavier_view) - parameters(&view);
             let col = PARAMETERS_PER_BODY * (body - 1);

@@ -81,7 +81,7 @@ fn build(links: &[LinkGen], chain: bool) -> Option<Model> {
             &semdyn::model::rotation::from_rpy(l.axes_rpy),
             &tensor,
         );
-        b.link_with(&name, Inertial::Authored(inertia), LinkSource::default());
+        b.link_with(&name, Inertial::Authored(*inertia.as_coords()), LinkSource::default());
         let kind = match l.kind {
             0 => JointKind::Revolute,
             1 => JointKind::Continuous,
@@ -94,7 +94,7 @@ fn build(links: &[LinkGen], chain: bool) -> Option<Model> {
         }
         b.joint(
             JointSpec::new(&format!("j{}", k + 1), kind, &parent, &name)
-                .origin(pose(
+                .origin(assume_pose(
                     Vector3::from(l.xyz),
                     Rotation3::from_euler_angles(l.rpy[0], l.rpy[1], l.rpy[2]),
                 ))

@@ -26,7 +26,7 @@ fn tip(model: &Model, frame: &str, q: &[f64]) -> Vector3<f64> {
     let poses = body_poses(&DynamicsView::new(model), q).unwrap();
     let f = model.frames().iter().find(|f| f.name == frame).unwrap();
     poses[f.link]
-        .compose(f.pose.as_coords())
+        .compose(f.pose_coords())
         .transform_point(&Vector3::zeros())
 }
 
@@ -252,7 +252,7 @@ fn a_spatial_arm_gives_one_canonical_model_in_both_conventions() {
             });
     }
     let f = &a.frames()[0];
-    let last = poses[f.link].compose(f.pose.as_coords());
+    let last = poses[f.link].compose(f.pose_coords());
     assert!((last.translation - x.translation).norm() < 1e-12);
     assert!((last.rotation.matrix() - x.rotation.matrix()).norm() < 1e-12);
 }
@@ -470,10 +470,10 @@ fn write_refuses_what_no_dh_row_reproduces() {
     // A URDF-style joint: y translation plus rpy.
     let m = dh::read(&planar_modified(1.0, 0.3, 0.5, 0.2)).unwrap();
     let mut urdf_like = m.clone();
-    *urdf_like.joint_mut(1).origin = semdyn::model::rotation::assume_pose(
-        Vector3::new(0.3, 0.1, 0.05),
-        semdyn::model::rotation::from_rpy([0.1, 0.2, 0.3]),
-    );
+    urdf_like.joint_mut(1).assume_origin(PoseCoords {
+        translation: Vector3::new(0.3, 0.1, 0.05),
+        rotation: semdyn::model::rotation::from_rpy([0.1, 0.2, 0.3]),
+    });
     match dh::write(&urdf_like).unwrap_err() {
         FormatError::Unrepresentable { format, reason, .. } => {
             assert_eq!(format, "dh");
@@ -483,8 +483,10 @@ fn write_refuses_what_no_dh_row_reproduces() {
     }
     // A y offset alone (no rotation).
     let mut offset = m.clone();
-    *offset.joint_mut(0).origin =
-        semdyn::model::rotation::assume_pose(Vector3::new(0.0, 0.2, 0.0), nalgebra::Rotation3::identity());
+    offset.joint_mut(0).assume_origin(PoseCoords {
+        translation: Vector3::new(0.0, 0.2, 0.0),
+        rotation: nalgebra::Rotation3::identity(),
+    });
     let reason = dh::write(&offset).unwrap_err().to_string();
     assert!(
         reason.contains("joint `j1`") && reason.contains("off the plane"),

@@ -59,7 +59,7 @@ fn link_poses(m: &Model, q: &[f64]) -> Vec<(String, PoseCoords<f64>)> {
         .enumerate()
         .map(|(i, l)| {
             let p = view.placement(i);
-            (l.name.clone(), bodies[p.body].compose(p.pose.as_coords()))
+            (l.name.clone(), bodies[p.body].compose(p.pose_coords()))
         })
         .collect()
 }
@@ -146,9 +146,9 @@ fn arm3_has_the_same_structure_in_every_format() {
             "{fmt}"
         );
         assert!(m.movable_joints().all(|j| j.limits.is_some()), "{fmt}");
-        assert!(!m.root().inertial.is_authored(), "{fmt}: the base has none");
+        assert!(!m.root().inertial().is_authored(), "{fmt}: the base has none");
         assert!(
-            m.links()[1..].iter().all(|l| l.inertial.is_authored()),
+            m.links()[1..].iter().all(|l| l.inertial().is_authored()),
             "{fmt}: every other link has an inertial"
         );
         assert!(
@@ -203,7 +203,7 @@ fn the_two_urdf_readers_agree_on_arm3() {
 fn arm3_inertias_are_physical() {
     for (fmt, m) in &arm3() {
         for l in &m.links()[1..] {
-            let (mass, _, ic) = mass_com_tensor(&l.inertial.effective());
+            let (mass, _, ic) = mass_com_tensor(&l.inertial().effective());
             assert!(mass > 0.0, "{fmt} {}", l.name);
             let e = SymmetricEigen::new(ic).eigenvalues;
             assert!(
@@ -217,7 +217,7 @@ fn arm3_inertias_are_physical() {
             }
             // Anisotropic with products of inertia, CoM off every axis.
             assert!(ic[(0, 1)] != 0.0 && ic[(0, 2)] != 0.0 && ic[(1, 2)] != 0.0);
-            let (_, c, _) = mass_com_tensor(&l.inertial.effective());
+            let (_, c, _) = mass_com_tensor(&l.inertial().effective());
             assert!(c.iter().all(|v| v.abs() > 1e-3), "{fmt} {}: {c:?}", l.name);
         }
     }
@@ -318,7 +318,7 @@ fn arm3_gravity_torques_are_the_gradient_of_the_potential() {
         m.links()
             .iter()
             .map(|l| {
-                let (mass, c, _) = mass_com_tensor(&l.inertial.effective());
+                let (mass, c, _) = mass_com_tensor(&l.inertial().effective());
                 let p = pose_of(&poses, &l.name);
                 -mass * m.gravity.dot(&p.transform_point(&c))
             })
@@ -466,7 +466,7 @@ fn the_kdl_chain_has_other_link_frames_than_the_store_table() {
     );
     assert_eq!(k.dof(), 5);
     let tip = &k.links()[7];
-    assert!(!tip.inertial.is_authored() && tip.inertial.mass() == 0.0);
+    assert!(!tip.inertial().is_authored() && tip.inertial().mass() == 0.0);
 
     let (ps, pk) = (link_poses(&s, &[0.0; 5]), link_poses(&k, &[0.0; 5]));
     // (link, same origin, same axes) at the candle.
@@ -504,7 +504,7 @@ fn body_in_base(
     name: &str,
 ) -> (f64, Vector3<f64>, Matrix3<f64>) {
     let link = m.link(m.link_id(name).expect(name));
-    let (mass, c, ic) = mass_com_tensor(&link.inertial.effective());
+    let (mass, c, ic) = mass_com_tensor(&link.inertial().effective());
     let p = pose_of(poses, name);
     let r = p.rotation.matrix();
     (mass, p.transform_point(&c), r * ic * r.transpose())

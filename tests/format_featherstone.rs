@@ -136,8 +136,8 @@ fn a_branching_tree_round_trips_exactly() {
 fn the_spatial_form_is_the_mci_form_about_the_origin() {
     // head: m = 3 and the upper-right block of its 6×6 is [m·c]×.
     let m = featherstone::read(TREE).unwrap();
-    let head = m.link(m.link_id("head").unwrap()).inertial.effective();
-    let c = head.as_coords();
+    let head = m.link(m.link_id("head").unwrap()).inertial().effective();
+    let c = &head;
     assert_eq!(c.mass, 3.0);
     // [h]× = [[0, −hz, hy], [hz, 0, −hx], [−hy, hx, 0]]: rows 0 and 1 give hz = 0.3.
     assert!((c.first_moment - Vector3::new(0.0, 0.0, 0.3)).norm() < 1e-15);
@@ -200,7 +200,7 @@ fn plucker_and_urdf_forms_of_xtree_give_one_canonical_model() {
     assert!(!compare(&urdf, &wrong, CompareOptions::default()).is_empty());
     // The canonical origin's rotation is Eᵀ.
     let e = from_rpy([0.1, 0.2, 0.3]).inverse();
-    let r = plucker.joint(0).origin.as_coords().rotation;
+    let r = plucker.joint(0).origin_coords().rotation;
     assert!((r.matrix() - e.matrix().transpose()).norm() < 1e-15);
 }
 

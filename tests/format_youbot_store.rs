@@ -6,7 +6,7 @@ use nalgebra::{Matrix3, Vector3};
 use semdyn::formats::common::mass_com_tensor;
 use semdyn::formats::{Format, FormatError, read_str, youbot_store};
 use semdyn::model::compare::{CompareOptions, compare};
-use semdyn::model::roles::{JointOrigin, LinkInertia};
+use semdyn::model::roles::{JointOrigin};
 use semdyn::model::rotation::{from_store_zyx, assume_pose, rot_x, rot_y};
 use semdyn::model::statics::{body_poses, gravity_torques};
 use semdyn::model::{
@@ -37,7 +37,7 @@ fn link_poses(m: &Model, q: &[f64]) -> Vec<(String, PoseCoords<f64>)> {
         .enumerate()
         .map(|(i, l)| {
             let p = view.placement(i);
-            (l.name.clone(), bodies[p.body].compose(p.pose.as_coords()))
+            (l.name.clone(), bodies[p.body].compose(p.pose_coords()))
         })
         .collect()
 }
@@ -202,7 +202,7 @@ fn the_j5_sign_is_the_raw_direction() {
 }
 
 fn central_tensor(m: &Model, link: &str) -> Matrix3<f64> {
-    let i = m.link(m.link_id(link).expect(link)).inertial.effective();
+    let i = m.link(m.link_id(link).expect(link)).inertial().effective();
     mass_com_tensor(&i).2
 }
 
@@ -264,7 +264,7 @@ fn central_tensors_in_store_axes_match_facts() {
     // The CoM stays where the table puts it, in the link frame.
     let (mass, com, _) = mass_com_tensor(
         &m.link(m.link_id("arm_link_2").expect("l2"))
-            .inertial
+            .inertial()
             .effective(),
     );
     assert!((mass - 1.318).abs() < 1e-15);
@@ -320,11 +320,11 @@ fn code_model() -> Model {
     let general = |m: f64, c: [f64; 3], angles: (f64, f64, f64), d: [f64; 3]| {
         let r = from_store_zyx(angles.0, angles.1, angles.2);
         let t = r.matrix() * Matrix3::from_diagonal(&Vector3::from(d)) * r.matrix().transpose();
-        Inertial::Authored(LinkInertia::assume_from_raw(InertiaCoords::from_com(
+        Inertial::Authored(InertiaCoords::from_com(
             m,
             &Vector3::from(c),
             &t,
-        )))
+        ))
     };
     let origin = |t: [f64; 3], r| -> JointOrigin { assume_pose(Vector3::from(t), r) };
     let mut b = ModelBuilder::new("code");
@@ -357,7 +357,7 @@ fn code_model() -> Model {
     }
     b.link_with(
         "d",
-        Inertial::Authored(LinkInertia::assume_from_raw(InertiaCoords::zero())),
+        Inertial::Authored(InertiaCoords::zero()),
         LinkSource::default(),
     );
     let half_pi = std::f64::consts::FRAC_PI_2;
@@ -401,8 +401,8 @@ fn a_model_without_principal_data_round_trips_through_the_eigen_decomposition() 
     // Report the actual error of the eigen path, then hold it to the default 1e-12.
     let mut worst: f64 = 0.0;
     for (a, b) in m.links().iter().zip(back.links()) {
-        let (ca, cb) = (a.inertial.effective(), b.inertial.effective());
-        let (ca, cb) = (ca.as_coords(), cb.as_coords());
+        let (ca, cb) = (a.inertial().effective(), b.inertial().effective());
+        let (ca, cb) = (&ca, &cb);
         worst = worst
             .max((ca.rotational - cb.rotational).amax())
             .max((ca.first_moment - cb.first_moment).amax())
@@ -553,6 +553,6 @@ fn a_negative_mass_loads_for_the_lint_to_judge() {
     let text = STORE.replace("mass_kg = 0.687", "mass_kg = -0.687");
     let m = youbot_store::read(&text).expect("a negative mass is not a format error");
     let l5 = m.link(m.link_id("arm_link_5").expect("l5"));
-    assert!((l5.inertial.mass() + 0.687).abs() < 1e-15);
+    assert!((l5.inertial().mass() + 0.687).abs() < 1e-15);
     let _ = assert_round_trip(&m);
 }

@@ -5,13 +5,13 @@
 
 use semdyn::checked::{DynRigid, Names, NamesError};
 use semdyn::semantics::{
-    Acceleration, Body, Inertia, InertiaCoords, MotionCoords, RuleId, Twist, World,
+    Acceleration, Body, Inertia, InertiaCoords, MotionCoords, Rigid, RuleId, Twist, World,
 };
 
 semdyn::tags! {
     point P = "p";
-    /// A moving cart that is (unwisely) named like the world.
-    body Cart = "world";
+    /// A moving cart.
+    body Cart = "cart";
     body Pendulum = "pendulum";
     body Link = "link";
     /// A second marker type with the same runtime name as `Link`.
@@ -21,7 +21,7 @@ semdyn::tags! {
 }
 
 #[test]
-fn a_moving_body_named_world_is_not_the_world() {
+fn a_twist_relative_to_a_moving_body_is_not_one_relative_to_the_world() {
     assert_ne!(<Cart as Body>::TAG, <World as Body>::TAG);
     assert!(!<Cart as Body>::TAG.is_inertial());
     // So a twist relative to the cart cannot be retyped as one relative to the world.
@@ -88,16 +88,39 @@ fn an_unsafe_inertial_body_is_inertial_in_both_worlds() {
 }
 
 #[test]
-fn a_proof_of_one_body_to_itself_does_not_alias_two_marker_types() {
-    // Link and LinkAlias share the runtime name "link": the same runtime tag.
-    assert_eq!(<Link as Body>::TAG, <LinkAlias as Body>::TAG);
-    let same = DynRigid::same_body(<Link as Body>::TAG);
-    assert!(same.try_typed::<Link, Link>().is_ok());
-    let err = same.try_typed::<Link, LinkAlias>().unwrap_err();
-    assert_eq!(err.rule(), RuleId::G3);
+fn two_marker_types_with_one_name_never_take_each_others_values() {
+    // Link and LinkAlias share the runtime name "link": one ID, but two marker types,
+    // and their typed tags never compare equal (G4).
+    assert_eq!(<Link as Body>::ID, <LinkAlias as Body>::ID);
+    assert_ne!(<Link as Body>::TAG, <LinkAlias as Body>::TAG);
+    // A proof erased from one does not type as the other.
+    let same = Rigid::<Link, Link>::same_body().erase();
+    let err = same.try_typed::<LinkAlias, LinkAlias>().unwrap_err();
+    assert_eq!(err.rule(), RuleId::G4);
+    // Once Link has crossed the boundary with the name, the runtime name "link" is
+    // Link's: LinkAlias is refused, naming both types.
+    let mut names = Names::new();
+    let link = names.body("link").expect("a valid name");
+    let runtime = DynRigid::same_body(link);
+    assert!(runtime.try_typed::<Link, Link>().is_ok());
+    let err = runtime.try_typed::<LinkAlias, LinkAlias>().unwrap_err();
+    assert_eq!(err.rule(), RuleId::G4);
+    let message = err.to_string();
+    assert!(message.contains("LinkAlias") && message.contains("Link`"), "{message}");
+}
+
+#[test]
+fn a_proof_of_one_body_to_itself_does_not_alias_two_bodies() {
+    let same = DynRigid::same_body(<Pendulum as Body>::TAG);
+    assert!(same.try_typed::<Pendulum, Pendulum>().is_ok());
+    assert_eq!(
+        same.try_typed::<Pendulum, Cart>().unwrap_err().rule(),
+        RuleId::G3
+    );
     // A chain that comes back to the same body is reflexive too.
-    // SAFETY: asserted for the test: the pendulum is fixed to the link.
-    let there = unsafe { DynRigid::assume(<Pendulum as Body>::TAG, <Link as Body>::TAG) };
+    // SAFETY: asserted for the test: the pendulum is fixed to the cart.
+    let there = unsafe { DynRigid::assume(<Pendulum as Body>::TAG, <Cart as Body>::TAG) };
     let back = there.flip().then(&there).expect("the proofs chain");
-    assert!(back.try_typed::<LinkAlias, Link>().is_err());
+    assert!(back.try_typed::<Cart, Pendulum>().is_err());
+    assert!(back.try_typed::<Cart, Cart>().is_ok());
 }

@@ -237,8 +237,6 @@ struct Env {
     w_ha: Wrench<Pa, Arm, Hand, Ba>,
     /// The tool's inertia about `Pb`, in `Bb`.
     i_tool: Inertia<Tool, Pb, Bb>,
-    /// A scalar.
-    k: f64,
 }
 
 /// The checked twin of [`Env`].
@@ -254,7 +252,6 @@ struct DynEnv {
     a_ha: DynAcceleration,
     w_ha: DynWrench,
     i_tool: DynInertia,
-    k: f64,
     tool_on_arm: DynRigid,
     world_on_ground: DynRigid,
 }
@@ -272,7 +269,6 @@ impl Env {
             a_ha: self.a_ha.erase(),
             w_ha: self.w_ha.erase(),
             i_tool: self.i_tool.erase(),
-            k: self.k,
             tool_on_arm: tool_on_arm().erase(),
             world_on_ground: world_on_ground().erase(),
         }
@@ -293,9 +289,9 @@ prop_compose! {
         q in position(), s in position(), r_ab in orientation(),
         x_ah in pose(), x_hc in pose(),
         v_ah in twist(), a_ah in accel(), a_ha in accel(),
-        w_ha in wrench(), i_tool in inertia(), k in -2.0..2.0f64,
+        w_ha in wrench(), i_tool in inertia(),
     ) -> Env {
-        Env { q, s, r_ab, x_ah, x_hc, v_ah, a_ah, a_ha, w_ha, i_tool, k }
+        Env { q, s, r_ab, x_ah, x_hc, v_ah, a_ah, a_ha, w_ha, i_tool }
     }
 }
 
@@ -369,6 +365,40 @@ fn ok<T>(r: Result<T, SemanticError>) -> T {
 /// How many pipelines there are.
 const PIPELINES: usize = 8;
 
+/// The pipelines keep their values bounded by halving the means they take, outside the
+/// types (scaling is no operation on a relation: k·x is not x).
+fn half(v: Twist<Pa, Arm, World, Ba>) -> Twist<Pa, Arm, World, Ba> {
+    Twist::assume_from_raw(v.as_coords().scale(0.5))
+}
+
+fn half_a(a: Acceleration<Pa, Arm, World, Ba>) -> Acceleration<Pa, Arm, World, Ba> {
+    Acceleration::assume_from_raw(a.as_coords().scale(0.5))
+}
+
+fn half_w(w: NetWrench<Pa, Arm, Ba>) -> NetWrench<Pa, Arm, Ba> {
+    NetWrench::assume_from_raw(w.as_coords().scale(0.5))
+}
+
+fn half_i(i: Inertia<Arm, Pa, Ba>) -> Inertia<Arm, Pa, Ba> {
+    Inertia::assume_from_raw(i.as_coords().scale(0.5))
+}
+
+fn dyn_half(v: DynTwist) -> DynTwist {
+    DynTwist::assume_from_raw(v.tags(), v.as_coords().scale(0.5))
+}
+
+fn dyn_half_a(a: DynAcceleration) -> DynAcceleration {
+    DynAcceleration::assume_from_raw(a.tags(), a.as_coords().scale(0.5))
+}
+
+fn dyn_half_w(w: DynWrench) -> DynWrench {
+    DynWrench::assume_from_raw(w.tags(), w.as_coords().scale(0.5))
+}
+
+fn dyn_half_i(i: DynInertia) -> DynInertia {
+    DynInertia::assume_from_raw(i.tags(), i.as_coords().scale(0.5))
+}
+
 /// Runs pipeline `n` on typed values, recording intermediates (erased) in `log`.
 fn step_typed(n: usize, s: &State, e: &Env, log: &mut Vec<Obs>) -> State {
     match n {
@@ -384,11 +414,11 @@ fn step_typed(n: usize, s: &State, e: &Env, log: &mut Vec<Obs>) -> State {
             log.push(v_hand.erase().into());
             let v2 = v_hand.transform_by(&e.x_ah.inverse());
             State {
-                v: (v1 + v2) * 0.5,
+                v: half(v1 + v2),
                 ..*s
             }
         }
-        // Twist composition and inverse, superposition and scaling.
+        // Twist composition and inverse, superposition.
         1 => {
             let v_wh = s.v.compose(&e.v_ah);
             log.push(v_wh.erase().into());
@@ -396,7 +426,7 @@ fn step_typed(n: usize, s: &State, e: &Env, log: &mut Vec<Obs>) -> State {
             log.push(v_hw.erase().into());
             let back = v_hw.inverse().compose(&e.v_ah.inverse());
             State {
-                v: back - s.v * e.k + e.k * s.v,
+                v: half(back + s.v),
                 ..*s
             }
         }
@@ -408,10 +438,11 @@ fn step_typed(n: usize, s: &State, e: &Env, log: &mut Vec<Obs>) -> State {
             let a0 = classical.to_spatial(&s.v);
             let coupling = s.v.cross_motion(&e.v_ah);
             log.push(coupling.erase().into());
+            log.push((coupling + coupling).erase().into());
             let a_wh = a0.compose_moving(&s.v, &e.a_ah, &e.v_ah);
             log.push(a_wh.erase().into());
             let v_wh = s.v.compose(&e.v_ah);
-            let a_wa = (a_wh - coupling).compose_moving(&v_wh, &e.a_ha, &e.v_ah.inverse());
+            let a_wa = a_wh.compose_moving(&v_wh, &e.a_ha, &e.v_ah.inverse());
             log.push(a_wa.erase().into());
             let a_out = a_wa.change_point(&e.q).express_in(&e.r_ab);
             log.push(a_out.erase().into());
@@ -419,7 +450,7 @@ fn step_typed(n: usize, s: &State, e: &Env, log: &mut Vec<Obs>) -> State {
                 .express_in(&e.r_ab.inverse())
                 .change_point(&e.q.inverse());
             let a_x = a_back.transform_by(&e.x_ah).transform_by(&e.x_ah.inverse());
-            State { a: a_x * 0.5, ..*s }
+            State { a: half_a(a_x), ..*s }
         }
         // Dynamics: momentum, gyroscopic term, Newton–Euler, energy, power, pairing.
         3 => {
@@ -433,7 +464,7 @@ fn step_typed(n: usize, s: &State, e: &Env, log: &mut Vec<Obs>) -> State {
             log.push(s.v.power(&f).into());
             log.push(s.v.dot(&s.w).into());
             State {
-                w: (s.w * e.k + f - g) * 0.5,
+                w: half_w(f),
                 ..*s
             }
         }
@@ -451,8 +482,10 @@ fn step_typed(n: usize, s: &State, e: &Env, log: &mut Vec<Obs>) -> State {
             let on_hand = e.w_ha.reaction();
             log.push(on_hand.erase().into());
             let by_hand = on_hand.reaction();
+            log.push((by_hand.into_partial() + by_hand.into_partial()).erase().into());
+            log.push(w2.erase().into());
             State {
-                w: (w1 + w2) * 0.5 + by_hand.into_net() * 0.25,
+                w: w1,
                 ..*s
             }
         }
@@ -470,7 +503,7 @@ fn step_typed(n: usize, s: &State, e: &Env, log: &mut Vec<Obs>) -> State {
             log.push(i_hand.erase().into());
             let i_back = i_hand.transform_by(&e.x_ah.inverse());
             State {
-                i: (i_back + lumped) * 0.5,
+                i: half_i(i_back + lumped),
                 ..*s
             }
         }
@@ -527,7 +560,7 @@ fn step_checked(n: usize, s: &DynState, e: &DynEnv, log: &mut Vec<Obs>) -> DynSt
             log.push(v_hand.into());
             let v2 = ok(v_hand.transform_by(&e.x_ah.inverse()));
             DynState {
-                v: ok(v1.try_add(&v2)) * 0.5,
+                v: dyn_half(ok(v1.try_add(&v2))),
                 ..*s
             }
         }
@@ -538,7 +571,7 @@ fn step_checked(n: usize, s: &DynState, e: &DynEnv, log: &mut Vec<Obs>) -> DynSt
             log.push(v_hw.into());
             let back = ok(v_hw.inverse().compose(&e.v_ah.inverse()));
             DynState {
-                v: ok(ok(back.try_sub(&(s.v * e.k))).try_add(&(s.v * e.k))),
+                v: dyn_half(ok(back.try_add(&s.v))),
                 ..*s
             }
         }
@@ -548,20 +581,20 @@ fn step_checked(n: usize, s: &DynState, e: &DynEnv, log: &mut Vec<Obs>) -> DynSt
             let a0 = ok(classical.to_spatial(&s.v));
             let coupling = ok(s.v.cross_motion(&e.v_ah));
             log.push(coupling.into());
+            log.push(ok(coupling.try_add(&coupling)).into());
             let a_wh = ok(a0.compose_moving(&s.v, &e.a_ah, &e.v_ah));
             log.push(a_wh.into());
             let v_wh = ok(s.v.compose(&e.v_ah));
-            let a_wa = ok(ok(a_wh.try_sub_term(&coupling)).compose_moving(
-                &v_wh,
-                &e.a_ha,
-                &e.v_ah.inverse(),
-            ));
+            let a_wa = ok(a_wh.compose_moving(&v_wh, &e.a_ha, &e.v_ah.inverse()));
             log.push(a_wa.into());
             let a_out = ok(ok(a_wa.change_point(&e.q)).express_in(&e.r_ab));
             log.push(a_out.into());
             let a_back = ok(ok(a_out.express_in(&e.r_ab.inverse())).change_point(&e.q.inverse()));
             let a_x = ok(ok(a_back.transform_by(&e.x_ah)).transform_by(&e.x_ah.inverse()));
-            DynState { a: a_x * 0.5, ..*s }
+            DynState {
+                a: dyn_half_a(a_x),
+                ..*s
+            }
         }
         3 => {
             let h = ok(s.i.momentum(&s.v));
@@ -574,7 +607,7 @@ fn step_checked(n: usize, s: &DynState, e: &DynEnv, log: &mut Vec<Obs>) -> DynSt
             log.push(ok(s.v.power(&f)).into());
             log.push(ok(s.v.dot(&s.w)).into());
             DynState {
-                w: ok(ok((s.w * e.k).try_add(&f)).try_sub_term(&g)) * 0.5,
+                w: dyn_half_w(f),
                 ..*s
             }
         }
@@ -588,10 +621,10 @@ fn step_checked(n: usize, s: &DynState, e: &DynEnv, log: &mut Vec<Obs>) -> DynSt
             let on_hand = ok(e.w_ha.reaction());
             log.push(on_hand.into());
             let by_hand = ok(on_hand.reaction());
-            DynState {
-                w: ok((ok(w1.try_add(&w2)) * 0.5).try_add(&(by_hand.into_net() * 0.25))),
-                ..*s
-            }
+            let part = ok(by_hand.into_partial());
+            log.push(ok(part.try_add(&part)).into());
+            log.push(w2.into());
+            DynState { w: w1, ..*s }
         }
         5 => {
             let tool = ok(ok(e.i_tool.express_in(&e.r_ab.inverse())).change_point(&e.q.inverse()));
@@ -602,7 +635,7 @@ fn step_checked(n: usize, s: &DynState, e: &DynEnv, log: &mut Vec<Obs>) -> DynSt
             log.push(i_hand.into());
             let i_back = ok(i_hand.transform_by(&e.x_ah.inverse()));
             DynState {
-                i: ok(i_back.try_add(&lumped)) * 0.5,
+                i: dyn_half_i(ok(i_back.try_add(&lumped))),
                 ..*s
             }
         }
@@ -949,8 +982,8 @@ proptest! {
         let (nv, ni) = (norm_m(v.as_coords()), norm_i(i.as_coords()));
         let scale = nv * ni * (norm_m(a.as_coords()) + nv * nv);
         close("v·f", &[power], &[rate], scale)?;
-        // The term alone, superposed on a zero wrench of the same tags.
-        let gyro = v.dot(&(Wrench::zero() + v.cross_force(&i.momentum(&v))));
+        // The term alone (its coordinates: a term is no wrench).
+        let gyro = v.as_coords().dot(v.cross_force(&i.momentum(&v)).as_coords());
         close("v·(v ×* Iv)", &[gyro], &[0.0], nv * nv * nv * ni)?;
         prop_assert_eq!(v.power(&f).to_bits(), power.to_bits());
     }

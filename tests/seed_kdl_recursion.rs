@@ -48,10 +48,11 @@ fn acceleration_step<Jp: Point, Ji: Point, Bp: Body, Bi: Body, Bw: Body, Rp: Bas
     // A(Body_i wrt Body_w) at joint_i in [root_i] (T8, A1): a contribution, not the
     // acceleration itself ...
     let bias: Term<Acceleration<Ji, Bi, Bw, Ri>> = v_cc.cross_motion(v_joint);
-    // ... so it superposes on a_i (identical tags, T7), and what remains is the plain
-    // sum of a_cc and a_J: the composition is a sum only once the bias is accounted for.
-    // (Equal up to rounding: (a + b + c) - c is not bit-equal to a + b.)
-    let without_bias = (a_i - bias).into_coords();
+    // ... so taken off a_i (outside the types: a term never adds to a relation), what
+    // remains is the plain sum of a_cc and a_J: the composition is a sum only once the
+    // bias is accounted for. (Equal up to rounding: (a + b + c) - c is not bit-equal to
+    // a + b.)
+    let without_bias = a_i.as_coords().sub(bias.as_coords());
     let plain_sum = a_cc.as_coords().add(a_joint.as_coords());
     let scale = 1.0 + plain_sum.angular.norm() + plain_sum.linear.norm();
     assert!((without_bias.angular - plain_sum.angular).norm() < 1e-15 * scale);
@@ -77,7 +78,7 @@ fn planar_two_link_arm_matches_the_closed_form() {
     let v_world = Twist::<World, World, World, World>::zero();
     let a_world = Acceleration::<World, World, World, World>::zero();
     let p_w_j1 = Position::<Joint1, World, World>::assume_from_raw(Vector3::zeros());
-    let r_w_root1 = Orientation::<World, Root1>::from_axis_angle(&Vector3::z_axis(), -0.25);
+    let r_w_root1 = Orientation::<World, Root1>::assume_from_axis_angle(&Vector3::z_axis(), -0.25);
     let vj1 = Twist::<Joint1, Body1, World, Root1>::assume_from_raw(revolute_z(qd1));
     let aj1 = Acceleration::<Joint1, Body1, World, Root1>::assume_from_raw(revolute_z(qdd1));
     let (v_cc1, v1) = velocity_step(&v_world, &p_w_j1, &r_w_root1, &vj1);
@@ -87,7 +88,7 @@ fn planar_two_link_arm_matches_the_closed_form() {
 
     // Step 2: from body 1 to body 2.
     let p_j1_j2 = Position::<Joint2, Joint1, Root1>::assume_from_raw(Vector3::new(l1, 0.0, 0.0));
-    let r_root1_root2 = Orientation::<Root1, Root2>::from_axis_angle(&Vector3::z_axis(), -q2);
+    let r_root1_root2 = Orientation::<Root1, Root2>::assume_from_axis_angle(&Vector3::z_axis(), -q2);
     let vj2 = Twist::<Joint2, Body2, Body1, Root2>::assume_from_raw(revolute_z(qd2));
     let aj2 = Acceleration::<Joint2, Body2, Body1, Root2>::assume_from_raw(revolute_z(qdd2));
     let (v_cc2, v2) = velocity_step(&v1, &p_j1_j2, &r_root1_root2, &vj2);
@@ -154,7 +155,7 @@ fn spatial_chain_matches_featherstone_in_plucker_matrices() {
         linear: axes[(k + 1) % 3].normalize() * slide,
     };
     let rot = |k: usize| {
-        Orientation::<World, World>::from_axis_angle(
+        Orientation::<World, World>::assume_from_axis_angle(
             &nalgebra::Unit::new_normalize(axes[(k + 2) % 3]),
             0.3 + 0.2 * k as f64,
         )
@@ -222,7 +223,7 @@ fn checked_twin_of_the_recursion_agrees() {
     let (l1, q2, qd1, qd2) = (0.7, 0.4, 1.3, -0.6);
     let v1 = Twist::<Joint1, Body1, World, Root1>::assume_from_raw(revolute_z(qd1));
     let p = Position::<Joint2, Joint1, Root1>::assume_from_raw(Vector3::new(l1, 0.0, 0.0));
-    let r = Orientation::<Root1, Root2>::from_axis_angle(&Vector3::z_axis(), -q2);
+    let r = Orientation::<Root1, Root2>::assume_from_axis_angle(&Vector3::z_axis(), -q2);
     let vj = Twist::<Joint2, Body2, Body1, Root2>::assume_from_raw(revolute_z(qd2));
     let (_, typed) = velocity_step(&v1, &p, &r, &vj);
     let checked = v1

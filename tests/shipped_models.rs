@@ -148,10 +148,9 @@ fn every_authored_inertia_is_physically_valid() {
     for file in all_urdfs() {
         let model = load(&file);
         for link in model.links() {
-            let Inertial::Authored(i) = &link.inertial else {
+            let Inertial::Authored(c) = link.inertial() else {
                 continue;
             };
-            let c = i.as_coords();
             if c.mass == 0.0 && c.rotational == nalgebra::Matrix3::zeros() {
                 // An authored zero (UR5's frame links): massless as authored.
                 continue;
@@ -302,11 +301,11 @@ fn youbot_description_has_the_shipped_joints_and_masses() {
         ("gripper_finger_link_r", 0.01),
     ] {
         let id = model.link_id(link).unwrap();
-        assert_eq!(model.link(id).inertial.mass(), mass, "{link}");
+        assert_eq!(model.link(id).inertial().mass(), mass, "{link}");
     }
     assert_eq!(model.root().name, "arm_link_0");
     assert!(
-        model.root().inertial.is_authored(),
+        model.root().inertial().is_authored(),
         "the root inertia is kept"
     );
     // The known defects are there: link 3's CoM 96.7 mm sideways, link 1's z 2.13 mm.
@@ -314,9 +313,8 @@ fn youbot_description_has_the_shipped_joints_and_masses() {
         let id = model.link_id(link).unwrap();
         model
             .link(id)
-            .inertial
+            .inertial()
             .effective()
-            .as_coords()
             .com()
             .unwrap()
     };
@@ -332,7 +330,7 @@ fn youbot_description_has_the_shipped_joints_and_masses() {
         j("arm_joint_5").axis.into_inner(),
         Vector3::new(0.0, 0.0, -1.0)
     );
-    assert_eq!(j("arm_joint_5").origin.as_coords().translation.x, -0.002);
+    assert_eq!(j("arm_joint_5").origin_coords().translation.x, -0.002);
     assert_eq!(
         j("arm_joint_1").source.origin_rpy,
         Some([0.0, 0.0, 2.9670597283903604])
@@ -401,7 +399,7 @@ fn youbot_description_matches_facts_2_5_without_the_gripper() {
         "gripper_finger_link_r",
     ] {
         let id = massless.link_id(name).unwrap();
-        *massless.inertial_mut(id) = Inertial::Absent;
+        massless.assume_inertial(id, Inertial::Absent);
     }
     assert!((facts_2_5_deviation(&massless) - arm_only).abs() < 1e-12);
 }
@@ -449,8 +447,8 @@ fn inertial_rpy_equals_its_prerotated_twin() {
     }
     // mujoco#3559: diag(1, 2, 2.5)e-3 turned 90° about z is diag(2, 1, 2.5)e-3 in
     // link axes; the CoM is not rotated with the tensor.
-    let i = a.link(a.link_id("link_a").unwrap()).inertial.effective();
-    let c = i.as_coords();
+    let i = a.link(a.link_id("link_a").unwrap()).inertial().effective();
+    let c = &i;
     let expected = nalgebra::Matrix3::from_diagonal(&Vector3::new(2e-3, 1e-3, 2.5e-3));
     assert!(
         (c.about_com() - expected).norm() < 1e-15,
@@ -459,7 +457,7 @@ fn inertial_rpy_equals_its_prerotated_twin() {
     );
     assert!((c.com().unwrap() - Vector3::new(0.02, 0.01, 0.08)).norm() < 1e-15);
     let lb = a.link(a.link_id("link_b").unwrap());
-    let com_b = lb.inertial.effective().as_coords().com().unwrap();
+    let com_b = lb.inertial().effective().com().unwrap();
     assert!((com_b - Vector3::new(0.15, -0.01, 0.02)).norm() < 1e-15);
     assert!(
         lb.source.inertial_axes.is_some(),
@@ -478,7 +476,7 @@ fn fixed_rotated_merges_like_its_premerged_twin() {
     for (x, y) in va.bodies().iter().zip(vb.bodies()) {
         assert_eq!(x.name, y.name);
         assert_eq!(x.parent, y.parent);
-        let (cx, cy) = (x.inertia.as_coords(), y.inertia.as_coords());
+        let (cx, cy) = (x.inertia_coords(), y.inertia_coords());
         assert!((cx.mass - cy.mass).abs() < 1e-12, "{}: mass", x.name);
         assert!(
             (cx.first_moment - cy.first_moment).norm() < 1e-12,
@@ -494,7 +492,7 @@ fn fixed_rotated_merges_like_its_premerged_twin() {
             cx.rotational,
             cy.rotational
         );
-        let (px, py) = (x.x_tree.as_coords(), y.x_tree.as_coords());
+        let (px, py) = (x.x_tree_coords(), y.x_tree_coords());
         assert!(
             (px.translation - py.translation).norm() < 1e-12,
             "{}",
@@ -605,18 +603,18 @@ fn single_link_probe_holds_minus_m_g_c_cos_q() {
 fn massless_tip_stays_absent_and_massless() {
     let model = synthetic("massless_tip.urdf");
     let tip = model.link_id("tool_tip").unwrap();
-    assert_eq!(model.link(tip).inertial, Inertial::Absent);
+    assert_eq!(*model.link(tip).inertial(), Inertial::Absent);
     assert!(!model.link(tip).source.has_geometry);
     let again = urdf::read(&urdf::write(&model)).unwrap();
-    assert_eq!(again.link(tip).inertial, Inertial::Absent);
+    assert_eq!(*again.link(tip).inertial(), Inertial::Absent);
     let via_kdl = kdl::read(&kdl::write(&model).unwrap()).unwrap();
-    assert_eq!(via_kdl.link(tip).inertial, Inertial::Absent);
+    assert_eq!(*via_kdl.link(tip).inertial(), Inertial::Absent);
     let view = DynamicsView::new(&model);
     assert_eq!(view.dof(), 2);
     let placed = view.placement(tip);
     assert_eq!(placed.body, 2);
     assert_eq!(
-        placed.pose.as_coords().translation,
+        placed.pose_coords().translation,
         Vector3::new(0.3, 0.0, 0.0)
     );
     assert!((model.total_mass() - 1.5).abs() < 1e-15);
@@ -629,19 +627,19 @@ fn massless_tip_stays_absent_and_massless() {
 #[test]
 fn root_inertia_is_kept_and_does_not_load_the_joints() {
     let model = synthetic("root_inertia.urdf");
-    assert!(model.root().inertial.is_authored());
-    assert!((model.root().inertial.mass() - 4.0).abs() < 1e-15);
+    assert!(model.root().inertial().is_authored());
+    assert!((model.root().inertial().mass() - 4.0).abs() < 1e-15);
     assert!((model.total_mass() - 6.5).abs() < 1e-12);
     let view = DynamicsView::new(&model);
-    assert!((view.bodies()[0].inertia.as_coords().mass - 4.0).abs() < 1e-15);
+    assert!((view.bodies()[0].inertia_coords().mass - 4.0).abs() < 1e-15);
     let mut dropped = model.clone();
-    *dropped.inertial_mut(0) = Inertial::Absent;
+    dropped.assume_inertial(0, Inertial::Absent);
     for q in samples(model.dof()) {
         assert!(max_abs_diff(&torques(&model, &q), &torques(&dropped, &q)) < 1e-15);
     }
     let toml = kdl::write(&model).unwrap();
     assert!(toml.contains("base_inertia"), "{toml}");
-    assert!(kdl::read(&toml).unwrap().root().inertial.is_authored());
+    assert!(kdl::read(&toml).unwrap().root().inertial().is_authored());
 }
 
 #[test]
@@ -725,9 +723,9 @@ fn youbot5_has_the_oracle_layout() {
     let model = synthetic("youbot5.urdf");
     assert_eq!(model.dof(), 5);
     assert!(model.is_chain());
-    assert!(model.root().inertial.is_authored());
+    assert!(model.root().inertial().is_authored());
     let tip = model.link_id("arm_tip").unwrap();
-    assert_eq!(model.link(tip).inertial, Inertial::Absent);
+    assert_eq!(*model.link(tip).inertial(), Inertial::Absent);
     let with_rpy = model
         .links()
         .iter()
@@ -751,6 +749,6 @@ fn youbot5_has_the_oracle_layout() {
     assert_eq!(view.placement(palm).body, 5);
     assert_eq!(view.placement(tip).body, 5);
     let body5 = &view.bodies()[5];
-    assert!((body5.inertia.as_coords().mass - (0.687 + 0.199)).abs() < 1e-12);
+    assert!((body5.inertia_coords().mass - (0.687 + 0.199)).abs() < 1e-12);
     assert!((model.total_mass() - 6.145).abs() < 1e-12);
 }

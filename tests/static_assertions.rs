@@ -3,7 +3,7 @@
 #![allow(dead_code)]
 
 use core::mem::{align_of, size_of};
-use core::ops::{Add, AddAssign, Mul, Neg, Sub};
+use core::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
 
 use nalgebra::{Rotation3, Vector3};
 use semdyn::checked::{DynPose, DynTwist, SemanticError};
@@ -49,10 +49,17 @@ assert_not_impl_any!(AngularVelocity<B, World, F>: Neg);
 assert_not_impl_any!(Acceleration<P, B, World, F>: Neg);
 assert_not_impl_any!(Wrench<P, B, Net, F>: Neg);
 assert_not_impl_any!(Inertia<B, P, F>: Neg);
-// Superposition exists between identical types (T7, F1, I2), and scalar multiplication.
-assert_impl_all!(Twist<P, B, World, F>: Add, Sub, AddAssign, Mul<f64>, Copy, Send, Sync);
-assert_impl_all!(Wrench<P, B, Net, F>: Add, Sub, Mul<f64>);
-assert_impl_all!(Inertia<B, P, F>: Add, Sub, Mul<f64>);
+// Superposition exists between identical types (T7, F1, I2); differences and scaling do
+// not (a difference or a multiple of a relation is not that relation; `0 - x` and
+// `-1.0 * x` would be negations).
+assert_impl_all!(Twist<P, B, World, F>: Add, AddAssign, Copy, Send, Sync);
+assert_not_impl_any!(Twist<P, B, World, F>: Sub, SubAssign, Mul<f64>);
+assert_impl_all!(Wrench<P, B, Partial, F>: Add, AddAssign);
+assert_not_impl_any!(Wrench<P, B, Partial, F>: Sub, Mul<f64>);
+assert_impl_all!(Inertia<B, P, F>: Add);
+assert_not_impl_any!(Inertia<B, P, F>: Sub, Mul<f64>);
+// A resultant does not superpose (F1): it comes only from Newton–Euler.
+assert_not_impl_any!(Wrench<P, B, Net, F>: Add, AddAssign);
 // Errors are small, Copy values.
 assert_impl_all!(SemanticError: Copy, Send, Sync, std::error::Error);
 

@@ -284,7 +284,6 @@ fn t7_superpose_chain() {
     ];
     for (rhs, check) in cases {
         assert_eq!(fails(v_link1_tool.try_add(&rhs)), (RuleId::T7, check));
-        assert_eq!(fails(v_link1_tool.try_sub(&rhs)), (RuleId::T7, check));
     }
 }
 

@@ -421,7 +421,7 @@ mod with_models {
             .enumerate()
             .map(|(i, l)| {
                 let p = view.placement(i);
-                (l.name.clone(), poses[p.body].compose(p.pose.as_coords()))
+                (l.name.clone(), poses[p.body].compose(p.pose_coords()))
             })
             .collect()
     }

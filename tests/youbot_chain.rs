@@ -142,8 +142,8 @@ fn the_typed_inertias_are_the_models() {
     let arm = ArmChain::new(&m).expect("arm");
     let view = semdyn::model::DynamicsView::new(&m);
     let b = view.bodies();
-    assert_eq!(arm.inertia1().as_coords(), b[1].inertia.as_coords());
-    assert_eq!(arm.inertia3().as_coords(), b[3].inertia.as_coords());
-    assert_eq!(arm.inertia5().as_coords(), b[5].inertia.as_coords());
+    assert_eq!(arm.inertia1().as_coords(), b[1].inertia_coords());
+    assert_eq!(arm.inertia3().as_coords(), b[3].inertia_coords());
+    assert_eq!(arm.inertia5().as_coords(), b[5].inertia_coords());
     assert_eq!(arm.gravity_vector(), &view.gravity);
 }

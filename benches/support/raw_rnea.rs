@@ -37,7 +37,7 @@ pub fn raw_rnea(view: &DynamicsView, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVec
     s.push(MotionCoords::zero());
     for (b, qk) in bodies.iter().skip(1).zip(q) {
         x_cp.push(joint_pose(
-            b.x_tree.as_coords(),
+            b.x_tree_coords(),
             b.kind.is_rotational(),
             &b.axis,
             *qk,
@@ -76,7 +76,7 @@ pub fn raw_rnea(view: &DynamicsView, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVec
         .iter()
         .zip(v.iter().zip(&a))
         .map(|(b, (vi, ai))| {
-            let i = b.inertia.as_coords();
+            let i = b.inertia_coords();
             i.apply(ai).add(&vi.cross_force(&i.apply(vi)))
         })
         .collect();
@@ -127,11 +127,11 @@ impl<const N: usize> RawChain<N> {
         // The typed chain's premise, checked on S itself.
         let revolute = s.iter().all(|s| s.linear == Vector3::zeros());
         RawChain {
-            x_tree: core::array::from_fn(|i| *b[i].x_tree.as_coords()),
+            x_tree: core::array::from_fn(|i| *b[i].x_tree_coords()),
             axis: core::array::from_fn(|i| b[i].axis),
             rotational: core::array::from_fn(|i| b[i].kind.is_rotational()),
             s,
-            inertia: core::array::from_fn(|i| *b[i].inertia.as_coords()),
+            inertia: core::array::from_fn(|i| *b[i].inertia_coords()),
             gravity: view.gravity,
             revolute,
         }

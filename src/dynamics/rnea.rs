@@ -593,7 +593,7 @@ mod tests {
         let mut rng = Sampler::new(11);
         for _ in 0..1000 {
             let axis = Unit::new_normalize(vector(&mut rng, 1.0));
-            let s: JointTwist = Twist::assume_from_raw(MotionCoords {
+            let s: JointTwist = MotionSubspace::assume_from_raw(MotionCoords {
                 angular: axis.into_inner(),
                 linear: Vector3::zeros(),
             });
@@ -615,9 +615,9 @@ mod tests {
                 moment: vector(rng, 5.0),
                 force: vector(rng, 5.0),
             };
-            let net: Wrench<ThisLink, ThisLink, Net, ThisLink> =
+            let net: NetWrench<ThisLink, ThisLink, ThisLink> =
                 Wrench::assume_from_raw(wrench(&mut rng));
-            let children: Wrench<ThisLink, ThisLink, Net, ThisLink> =
+            let children: PartialWrench<ThisLink, ThisLink, ThisLink> =
                 Wrench::assume_from_raw(wrench(&mut rng));
             let (tau, up) = backward_step(&net, &children, &s, &x);
             let (tau_r, up_r) =
@@ -633,7 +633,7 @@ mod tests {
 
     #[test]
     fn a_prismatic_subspace_is_not_revolute() {
-        let s: JointTwist = Twist::assume_from_raw(MotionCoords {
+        let s: JointTwist = MotionSubspace::assume_from_raw(MotionCoords {
             angular: Vector3::zeros(),
             linear: Vector3::z(),
         });

@@ -360,9 +360,9 @@ pub fn link_inertia(
 }
 
 /// Mass, centre of mass (link frame) and rotational inertia about the CoM in link
-/// axes of a canonical link inertia; the CoM is the origin when massless.
-pub fn mass_com_tensor(i: &LinkInertia) -> (f64, Vector3<f64>, Matrix3<f64>) {
-    let c = i.as_coords();
+/// axes of a link inertia's coordinates (about the link origin in link axes); the CoM
+/// is the origin when massless.
+pub fn mass_com_tensor(c: &InertiaCoords) -> (f64, Vector3<f64>, Matrix3<f64>) {
     (
         c.mass,
         c.com().unwrap_or_else(Vector3::zeros),
@@ -383,7 +383,7 @@ pub fn spec_inertia(spec: &InertiaSpec) -> LinkInertia {
 
 /// The [`InertiaSpec`] of a canonical link inertia (CoM and tensor in link axes).
 pub fn inertia_spec(i: &LinkInertia) -> InertiaSpec {
-    let (m, c, t) = mass_com_tensor(i);
+    let (m, c, t) = mass_com_tensor(i.as_coords());
     InertiaSpec::from_parts(m, &c, &t)
 }
 

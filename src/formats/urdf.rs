@@ -628,7 +628,7 @@ fn write_link(s: &mut String, name: &str, inertial: &Inertial) {
         let _ = writeln!(s, "  <link name=\"{}\"/>", escape(name));
         return;
     };
-    let (m, c, t) = mass_com_tensor(&i);
+    let (m, c, t) = mass_com_tensor(i.as_coords());
     let _ = writeln!(s, "  <link name=\"{}\">", escape(name));
     let _ = writeln!(s, "    <inertial>");
     write_origin(s, "      ", &c, &Rotation3::identity());

@@ -536,7 +536,7 @@ fn mass_properties(
             ),
         ));
     }
-    Ok(mass_com_tensor(i))
+    Ok(mass_com_tensor(i.as_coords()))
 }
 
 /// The principal axes (a rotation, columns in link axes) and the moments of `t`.

@@ -124,7 +124,7 @@ mod tests {
             &Matrix3::zeros(),
         ));
         b.link("base");
-        b.link_with("arm", Inertial::Authored(inertia), LinkSource::default());
+        b.link_with("arm", Inertial::authored(inertia), LinkSource::default());
         b.joint(JointSpec::new("j", JointKind::Revolute, "base", "arm").axis(Vector3::y()));
         DynamicsView::new(&b.build().unwrap())
     }

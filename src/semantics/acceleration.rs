@@ -7,7 +7,7 @@ use super::operand::{
     AccelerationOperand, AngularVelocityOperand, OrientationOperand, PoseOperand,
     PositionOperand, RigidOperand, TwistOperand,
 };
-use super::refusal::AccelerationComposition;
+use super::refusal::{A1Composition, T1Negation, T7Difference, T7EmptySum, T7Scaling};
 use super::relation::{AccelKindId, AccelerationTags, MotionTags};
 use super::rules::{
     A1Basis, A1Chain, A1MotionBasis, A1MotionBody, A1MotionPoint, A1MotionRefBody, A1Point,
@@ -75,7 +75,7 @@ superposition!(Acceleration: AccelerationOperand [At: Point => T7Point, Of: Body
 impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> core::ops::Neg
     for Acceleration<At, Of, Wrt, In, K, T>
 where
-    Self: super::refusal::Negation,
+    Self: T1Negation,
 {
     type Output = Self;
     fn neg(self) -> Self {
@@ -86,7 +86,7 @@ where
 impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, R, T: Real> core::ops::Sub<R>
     for Acceleration<At, Of, Wrt, In, K, T>
 where
-    Self: super::refusal::Difference,
+    R: T7Difference<Self>,
 {
     type Output = Self;
     fn sub(self, _rhs: R) -> Self {
@@ -94,13 +94,13 @@ where
     }
 }
 
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> core::ops::Mul<T>
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, X, T: Real> core::ops::Mul<X>
     for Acceleration<At, Of, Wrt, In, K, T>
 where
-    Self: super::refusal::Scaling,
+    X: T7Scaling<Self>,
 {
     type Output = Self;
-    fn mul(self, _k: T) -> Self {
+    fn mul(self, _k: X) -> Self {
         self
     }
 }
@@ -108,7 +108,7 @@ where
 impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind>
     core::ops::Mul<Acceleration<At, Of, Wrt, In, K, f64>> for f64
 where
-    Acceleration<At, Of, Wrt, In, K, f64>: super::refusal::Scaling,
+    Acceleration<At, Of, Wrt, In, K, f64>: T7Scaling<f64>,
 {
     type Output = Acceleration<At, Of, Wrt, In, K, f64>;
     fn mul(self, a: Acceleration<At, Of, Wrt, In, K, f64>) -> Self::Output {
@@ -116,13 +116,13 @@ where
     }
 }
 
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> core::iter::Sum
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, A, T: Real> core::iter::Sum<A>
     for Acceleration<At, Of, Wrt, In, K, T>
 where
-    Self: super::refusal::EmptySum,
+    A: T7EmptySum<Self>,
 {
-    fn sum<I: Iterator<Item = Self>>(_iter: I) -> Self {
-        <Self as super::refusal::EmptySum>::empty()
+    fn sum<I: Iterator<Item = A>>(_iter: I) -> Self {
+        A::empty()
     }
 }
 
@@ -325,7 +325,7 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
     #[doc(hidden)]
     pub fn compose<R>(&self, _rhs: &R) -> Self
     where
-        Self: AccelerationComposition,
+        R: A1Composition<Self>,
     {
         *self
     }

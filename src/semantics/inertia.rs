@@ -44,7 +44,7 @@ relation! {
 }
 
 superposition!(Inertia: InertiaOperand [Of: Body => I2SumBody, About: Point => I2SumPoint, In: Basis => I2SumBasis]);
-refuse_vector_ops!(Inertia [Of: Body, About: Point, In: Basis], scale, sum);
+refuse_vector_ops!(Inertia [Of: Body, About: Point, In: Basis], I2Negation, scale, sum);
 
 impl<Of: Body, About: Point, In: Basis, T: Real> Inertia<Of, About, In, T> {
     /// The mass.
@@ -219,4 +219,4 @@ relation! {
     Momentum(MotionTags { at: At::TAG, of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })
 }
 
-refuse_vector_ops!(Momentum [At: Point, Of: Body, Wrt: Body, In: Basis], scale, sum);
+refuse_vector_ops!(Momentum [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);

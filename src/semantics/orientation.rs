@@ -44,7 +44,7 @@ impl<B: Basis, T: Real> Orientation<B, B, T> {
     }
 }
 
-refuse_vector_ops!(Orientation [Of: Basis, Wrt: Basis], sum, add);
+refuse_vector_ops!(Orientation [Of: Basis, Wrt: Basis], O1Negation, sum, add);
 
 impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {
     /// Asserts that `Of` is `Wrt` rotated by `angle` (right hand) about `axis`, given in

@@ -51,7 +51,7 @@ impl<F: Frame, T: Real> Pose<F, F, T> {
     }
 }
 
-refuse_vector_ops!(Pose [Of: Frame, Wrt: Frame], sum, add);
+refuse_vector_ops!(Pose [Of: Frame, Wrt: Frame], X2Negation, sum, add);
 
 impl<Of: Frame, Wrt: Frame, T: Real> Pose<Of, Wrt, T> {
     /// X1: assembles a pose from the orientation of `Of`'s axes relative to `Wrt`'s axes

@@ -43,7 +43,7 @@ impl<P: Point, In: Basis, T: Real> Position<P, P, In, T> {
     }
 }
 
-refuse_vector_ops!(Position [Of: Point, Wrt: Point, In: Basis], scale, sum, add);
+refuse_vector_ops!(Position [Of: Point, Wrt: Point, In: Basis], P1Negation, scale, sum, add);
 
 impl<Of: Point, Wrt: Point, In: Basis, T: Real> Position<Of, Wrt, In, T> {
     /// P1: the position of `Wrt` relative to `Of` (coordinates negated, basis kept).

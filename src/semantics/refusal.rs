@@ -2,70 +2,96 @@
 //!
 //! A relation offers only the operations its rules allow; a plausible mistake that is
 //! not one of them (`-v`, `a - b`, `2.0 * v`, an empty `Sum`, adding two positions,
-//! composing accelerations like twists) is implemented with a bound that never holds,
-//! so that the compiler refuses it with the rule and the fix instead of "no method" or
-//! "cannot apply unary operator". The traits below are those bounds: sealed, and
-//! implemented for nothing.
+//! composing accelerations like twists, the inverse of a wrench) is implemented with a
+//! bound that never holds, so that the compiler refuses it naming the rule (in its
+//! message, or, for `-x` and methods without arguments, in the name of the bound it
+//! reports: `T1Negation`, `F5Inverse`) instead of "no method" or "cannot apply unary
+//! operator". The traits below are those bounds: sealed, and implemented for nothing.
+//! Where the bound can be put on the right operand, the compiler shows its message.
 
 mod sealed {
     /// Implemented for nothing: no refusal can be lifted from outside.
     pub trait Never {}
 }
 
-/// `-x`: negating a relation changes what it is about (T1, P1, O1, V1, W1, F5).
-#[diagnostic::on_unimplemented(
-    message = "T1/P1/F5: `{Self}` has no unary minus: negating a relation changes what it is about",
-    label = "no unary minus",
-    note = "-V(Of wrt Wrt) is V(Wrt wrt Of), another relation: use inverse(); the equal and opposite wrench is reaction()"
-)]
-pub trait Negation: sealed::Never {}
+macro_rules! negations {
+    ($($(#[$m:meta])* $name:ident: $message:literal, $fix:literal;)*) => {$(
+        $(#[$m])*
+        #[diagnostic::on_unimplemented(message = $message, label = "no unary minus", note = $fix)]
+        pub trait $name: sealed::Never {}
+    )*};
+}
 
-/// `a - b`: a difference of two relations is not that relation (T7, F1, I2).
+negations! {
+    /// `-x` on a motion vector: `-V(Of wrt Wrt)` is `V(Wrt wrt Of)`, another relation (T1,
+    /// V1, W1).
+    T1Negation: "T1: `{Self}` has no unary minus: negating a motion vector changes what it is about",
+        "-V(Of wrt Wrt) is V(Wrt wrt Of): use inverse(), which changes the type";
+    /// `-p` on a position: `-p(Of, Wrt)` is `p(Wrt, Of)` (P1).
+    P1Negation: "P1: `{Self}` has no unary minus: negating a position changes what it is about",
+        "-p(Of, Wrt) is p(Wrt, Of): use inverse(), which changes the type";
+    /// `-R` on an orientation (O1).
+    O1Negation: "O1: `{Self}` has no unary minus",
+        "the orientation of Wrt relative to Of is inverse()";
+    /// `-X` on a pose (X2).
+    X2Negation: "X2: `{Self}` has no unary minus",
+        "the pose of Wrt relative to Of is inverse()";
+    /// `-w` on a force vector: the opposite wrench is exerted by the other body (F5).
+    F5Negation: "F5: `{Self}` has no unary minus: negating a wrench changes who exerts it",
+        "the equal and opposite wrench is reaction() (exerted by the other body); a resultant has none";
+    /// `-I` on an inertia (I2).
+    I2Negation: "I2: `{Self}` has no unary minus",
+        "an inertia has no negative: inertias add only as parts of one body";
+}
+
+/// `a - b`: a difference of two relations is not that relation (T7, F1, I2). The bound
+/// is on the right operand `Self`, `L` is the left operand.
 #[diagnostic::on_unimplemented(
-    message = "T7/F1/I2: `{Self}` has no `-`: the difference of two relations is not that relation, and `zero - x` would be x negated with x's tags",
+    message = "T7/F1/I2: no `-` between relations (`{L}` - `{Self}`): the difference of two relations is not that relation, and `zero - x` would be x negated with x's tags",
     label = "no difference of relations",
     note = "compare coordinates outside the types (a.as_coords().sub(b.as_coords())); reverse a relation with inverse(), take a reaction with reaction()"
 )]
-pub trait Difference: sealed::Never {}
+pub trait T7Difference<L>: sealed::Never {}
 
-/// `k * x`, `x / k`: a scaled relation is not that relation (T7, F1, I2).
+/// `k * x`, `x * k`, `x / k`: a scaled relation is not that relation (T7, F1, I2). One
+/// operand is `Self`, the other `X`.
 #[diagnostic::on_unimplemented(
-    message = "T7/F1/I2: `{Self}` cannot be scaled: k·x keeps x's tags but is not x (and k = -1 is a negation in disguise)",
+    message = "T7/F1/I2: a relation cannot be scaled (`{Self}` with `{X}`): k·x keeps x's tags but is not x, and k = -1 is a negation in disguise",
     label = "no scaling of a relation",
     note = "a joint's MotionSubspace times its rate is the joint's twist; scale coordinates outside the types (as_coords())"
 )]
-pub trait Scaling: sealed::Never {}
+pub trait T7Scaling<X>: sealed::Never {}
 
-/// `iter.sum()`: an empty sum would be a zero relation with any tags (T7, I2).
+/// `iter.sum()`: an empty sum would be a zero relation with any tags (T7, I2). The bound
+/// is on the items `Self`; `S` is the sum.
 #[diagnostic::on_unimplemented(
-    message = "T7/I2: `{Self}` has no Sum: an empty sum would be a zero `{Self}`, a claim about its bodies that nothing checks",
+    message = "T7/I2: `{S}` has no Sum: an empty sum would be a zero `{S}`, a claim about its bodies that nothing checks",
     label = "no Sum",
     note = "fold with reduce() and handle the empty case; wrenches exerted by a body, and partial sums, do sum (zero is no push)"
 )]
-pub trait EmptySum: sealed::Never {
+pub trait T7EmptySum<S>: sealed::Never {
     /// Never called: the trait has no implementation.
     #[doc(hidden)]
-    fn empty() -> Self
-    where
-        Self: Sized;
+    fn empty() -> S;
 }
 
 /// `p + q` on positions, orientations and poses: they chain, they do not add (P2, O2,
-/// X2).
+/// X2). The bound is on the right operand `Self`.
 #[diagnostic::on_unimplemented(
-    message = "P2/O2/X2: `{Self}` does not add: positions, orientations and poses chain with compose()",
+    message = "P2/O2/X2: `{L}` does not add: positions, orientations and poses chain with compose()",
     label = "chained with compose(), not added",
     note = "p_AB.compose(&p_BC) = p_AC, R_AB * R_BC = R_AC, X_AB * X_BC = X_AC (matrix order, P4)"
 )]
-pub trait Chained: sealed::Never {}
+pub trait P2Chained<L>: sealed::Never {}
 
-/// `a.compose(&b)` on accelerations: the coupling term is missing (A1).
+/// `a.compose(&b)` on accelerations: the coupling term is missing (A1). The bound is on
+/// the argument `Self`.
 #[diagnostic::on_unimplemented(
     message = "A1: accelerations do not compose like twists: A(C wrt E) = A(D wrt E) + A(C wrt D) + V(D wrt E) × V(C wrt D)",
     label = "no plain composition",
     note = "a_ED.compose_moving(&v_ED, &a_DC, &v_DC) adds the coupling term; the term alone is v_ED.cross_motion(&v_DC)"
 )]
-pub trait AccelerationComposition: sealed::Never {}
+pub trait A1Composition<L>: sealed::Never {}
 
 /// `w.inverse()` on a wrench: the opposite wrench is the reaction (F5).
 #[diagnostic::on_unimplemented(
@@ -73,27 +99,29 @@ pub trait AccelerationComposition: sealed::Never {}
     label = "no inverse",
     note = "w.reaction() turns Wrench(on B by A) into Wrench(on A by B); a resultant (by Net) has none"
 )]
-pub trait WrenchInverse: sealed::Never {}
+pub trait F5Inverse: sealed::Never {}
 
-/// `w.compose(&v)` on wrenches: wrenches on one body superpose (F1).
+/// `w.compose(&v)` on wrenches: wrenches on one body superpose (F1). The bound is on the
+/// argument `Self`.
 #[diagnostic::on_unimplemented(
     message = "F1: wrenches do not compose: wrenches acting on one body, at one point, in one basis superpose with +",
     label = "no composition of wrenches",
     note = "move wrenches to one point (change_point, transform_by) and add them; collect several sources with into_partial()"
 )]
-pub trait WrenchComposition: sealed::Never {}
+pub trait F1Composition<L>: sealed::Never {}
 
-/// Implements the refused vector-space operators (`-x`, `a - b`, `a -= b`, `k * x`,
-/// `x * k`, `x / k`, `Sum`) on a relation type, each with its refusal bound.
+/// Implements the refused vector-space operators (`-x` with the negation bound `$neg`,
+/// `a - b`, `a -= b`, `x / k`, `k * x`; `scale`: `x * k`; `sum`: `Sum`; `add`: `a + b`
+/// for relations that chain) on a relation type.
 macro_rules! refuse_vector_ops {
-    ($ty:ident $gens:tt $(, $extra:ident)*) => {
-        $crate::semantics::refusal::refuse_vector_ops!(@base $ty $gens);
+    ($ty:ident $gens:tt, $neg:ident $(, $extra:ident)*) => {
+        $crate::semantics::refusal::refuse_vector_ops!(@base $ty $gens $neg);
         $($crate::semantics::refusal::refuse_vector_ops!(@$extra $ty $gens);)*
     };
-    (@base $ty:ident [$($g:ident: $gb:path),*]) => {
+    (@base $ty:ident [$($g:ident: $gb:path),*] $neg:ident) => {
         impl<$($g: $gb,)* T: $crate::semantics::Real> core::ops::Neg for $ty<$($g,)* T>
         where
-            Self: $crate::semantics::refusal::Negation,
+            Self: $crate::semantics::refusal::$neg,
         {
             type Output = Self;
             fn neg(self) -> Self {
@@ -103,7 +131,7 @@ macro_rules! refuse_vector_ops {
 
         impl<$($g: $gb,)* R, T: $crate::semantics::Real> core::ops::Sub<R> for $ty<$($g,)* T>
         where
-            Self: $crate::semantics::refusal::Difference,
+            R: $crate::semantics::refusal::T7Difference<Self>,
         {
             type Output = Self;
             fn sub(self, _rhs: R) -> Self {
@@ -113,24 +141,24 @@ macro_rules! refuse_vector_ops {
 
         impl<$($g: $gb,)* R, T: $crate::semantics::Real> core::ops::SubAssign<R> for $ty<$($g,)* T>
         where
-            Self: $crate::semantics::refusal::Difference,
+            R: $crate::semantics::refusal::T7Difference<Self>,
         {
             fn sub_assign(&mut self, _rhs: R) {}
         }
 
-        impl<$($g: $gb,)* T: $crate::semantics::Real> core::ops::Div<T> for $ty<$($g,)* T>
+        impl<$($g: $gb,)* K, T: $crate::semantics::Real> core::ops::Div<K> for $ty<$($g,)* T>
         where
-            Self: $crate::semantics::refusal::Scaling,
+            K: $crate::semantics::refusal::T7Scaling<Self>,
         {
             type Output = Self;
-            fn div(self, _k: T) -> Self {
+            fn div(self, _k: K) -> Self {
                 self
             }
         }
 
         impl<$($g: $gb,)*> core::ops::Mul<$ty<$($g,)* f64>> for f64
         where
-            $ty<$($g,)* f64>: $crate::semantics::refusal::Scaling,
+            $ty<$($g,)* f64>: $crate::semantics::refusal::T7Scaling<f64>,
         {
             type Output = $ty<$($g,)* f64>;
             fn mul(self, x: $ty<$($g,)* f64>) -> $ty<$($g,)* f64> {
@@ -140,7 +168,7 @@ macro_rules! refuse_vector_ops {
 
         impl<$($g: $gb,)*> core::ops::Mul<$ty<$($g,)* f32>> for f32
         where
-            $ty<$($g,)* f32>: $crate::semantics::refusal::Scaling,
+            $ty<$($g,)* f32>: $crate::semantics::refusal::T7Scaling<f32>,
         {
             type Output = $ty<$($g,)* f32>;
             fn mul(self, x: $ty<$($g,)* f32>) -> $ty<$($g,)* f32> {
@@ -149,30 +177,30 @@ macro_rules! refuse_vector_ops {
         }
     };
     (@scale $ty:ident [$($g:ident: $gb:path),*]) => {
-        impl<$($g: $gb,)* T: $crate::semantics::Real> core::ops::Mul<T> for $ty<$($g,)* T>
+        impl<$($g: $gb,)* K, T: $crate::semantics::Real> core::ops::Mul<K> for $ty<$($g,)* T>
         where
-            Self: $crate::semantics::refusal::Scaling,
+            K: $crate::semantics::refusal::T7Scaling<Self>,
         {
             type Output = Self;
-            fn mul(self, _k: T) -> Self {
+            fn mul(self, _k: K) -> Self {
                 self
             }
         }
     };
     (@sum $ty:ident [$($g:ident: $gb:path),*]) => {
-        impl<$($g: $gb,)* T: $crate::semantics::Real> core::iter::Sum for $ty<$($g,)* T>
+        impl<$($g: $gb,)* A, T: $crate::semantics::Real> core::iter::Sum<A> for $ty<$($g,)* T>
         where
-            Self: $crate::semantics::refusal::EmptySum,
+            A: $crate::semantics::refusal::T7EmptySum<Self>,
         {
-            fn sum<I: Iterator<Item = Self>>(_iter: I) -> Self {
-                <Self as $crate::semantics::refusal::EmptySum>::empty()
+            fn sum<I: Iterator<Item = A>>(_iter: I) -> Self {
+                A::empty()
             }
         }
     };
     (@add $ty:ident [$($g:ident: $gb:path),*]) => {
         impl<$($g: $gb,)* R, T: $crate::semantics::Real> core::ops::Add<R> for $ty<$($g,)* T>
         where
-            Self: $crate::semantics::refusal::Chained,
+            R: $crate::semantics::refusal::P2Chained<Self>,
         {
             type Output = Self;
             fn add(self, _rhs: R) -> Self {

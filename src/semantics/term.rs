@@ -6,7 +6,7 @@ use super::Real;
 use super::acceleration::{AccelKind, Acceleration};
 use super::coords::{ForceCoords, MotionCoords};
 use super::operand::{AccelerationOperand, Unmatched, WrenchOperand};
-use super::refusal::{Difference, Negation, Scaling};
+use super::refusal::{T1Negation, T7Difference, T7Scaling};
 use super::rules::{
     A3Kind, F1Basis, F1Body, F1Point, F1Source, T7Basis, T7Body, T7Point, T7RefBody,
 };
@@ -142,7 +142,7 @@ term_superposition!(Wrench: WrenchOperand, ForceCoords [At: Point => F1Point, On
 
 impl<R> core::ops::Neg for Term<R>
 where
-    Self: Negation,
+    Self: T1Negation,
 {
     type Output = Self;
     fn neg(self) -> Self {
@@ -152,7 +152,7 @@ where
 
 impl<R, X> core::ops::Sub<X> for Term<R>
 where
-    Self: Difference,
+    X: T7Difference<Self>,
 {
     type Output = Self;
     fn sub(self, _rhs: X) -> Self {
@@ -162,7 +162,7 @@ where
 
 impl<R, K> core::ops::Mul<K> for Term<R>
 where
-    Self: Scaling,
+    K: T7Scaling<Self>,
 {
     type Output = Self;
     fn mul(self, _k: K) -> Self {
@@ -172,7 +172,7 @@ where
 
 impl<R> core::ops::Mul<Term<R>> for f64
 where
-    Term<R>: Scaling,
+    Term<R>: T7Scaling<f64>,
 {
     type Output = Term<R>;
     fn mul(self, term: Term<R>) -> Term<R> {

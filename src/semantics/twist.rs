@@ -54,7 +54,7 @@ relation! {
 }
 
 superposition!(Twist: TwistOperand [At: Point => T7Point, Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis]);
-refuse_vector_ops!(Twist [At: Point, Of: Body, Wrt: Body, In: Basis], scale, sum);
+refuse_vector_ops!(Twist [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);
 
 impl<At: Point, B: Body, In: Basis, T: Real> Twist<At, B, B, In, T> {
     /// The twist of a body relative to itself: zero.
@@ -263,7 +263,7 @@ relation! {
 }
 
 superposition!(PointVelocity: PointVelocityOperand [At: Point => T7Point, Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis]);
-refuse_vector_ops!(PointVelocity [At: Point, Of: Body, Wrt: Body, In: Basis], scale, sum);
+refuse_vector_ops!(PointVelocity [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);
 
 impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> PointVelocity<At, Of, Wrt, In, T> {
     /// V1: the velocity of the same point, now taken as fixed on `Wrt`, relative to `Of`.
@@ -307,7 +307,7 @@ relation! {
 }
 
 superposition!(AngularVelocity: AngularVelocityOperand [Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis]);
-refuse_vector_ops!(AngularVelocity [Of: Body, Wrt: Body, In: Basis], scale, sum);
+refuse_vector_ops!(AngularVelocity [Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);
 
 impl<Of: Body, Wrt: Body, In: Basis, T: Real> AngularVelocity<Of, Wrt, In, T> {
     /// W1: the angular velocity of `Wrt` relative to `Of`.

@@ -8,7 +8,7 @@ use super::macros::{relation, superposition};
 use super::operand::{
     ForceOperand, OrientationOperand, PoseOperand, PositionOperand,
 };
-use super::refusal::{WrenchComposition, WrenchInverse, refuse_vector_ops};
+use super::refusal::{F1Composition, F5Inverse, refuse_vector_ops};
 use super::relation::{ForceTags, WrenchTags};
 use super::rules::{
     F1Basis, F1Body, F1Contribution, F1Point, F1Source, F2Basis, F2Point, F3Basis, F3Point,
@@ -54,8 +54,8 @@ pub type NetWrench<At, On, In, T = f64> = Wrench<At, On, Net, In, T>;
 /// A partial sum of wrenches on `On` at `At` in `In`: `Wrench<At, On, Partial, In>`.
 pub type PartialWrench<At, On, In, T = f64> = Wrench<At, On, Partial, In, T>;
 
-superposition!(Wrench: WrenchOperand [At: Point => F1Point, On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis] where By: F1Contribution);
-refuse_vector_ops!(Wrench [At: Point, On: Body, By: Source, In: Basis], scale);
+superposition!(Wrench: WrenchOperand [At: Point => F1Point, On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis] where R::By: F1Contribution);
+refuse_vector_ops!(Wrench [At: Point, On: Body, By: Source, In: Basis], F5Negation, scale);
 
 impl<At: Point, On: Body, By: Source, In: Basis, T: Real> core::iter::Sum
     for Wrench<At, On, By, In, T>
@@ -189,7 +189,7 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
     #[doc(hidden)]
     pub fn inverse(&self) -> Self
     where
-        Self: WrenchInverse,
+        Self: F5Inverse,
     {
         *self
     }
@@ -198,7 +198,7 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
     #[doc(hidden)]
     pub fn compose<R>(&self, _rhs: &R) -> Self
     where
-        Self: WrenchComposition,
+        R: F1Composition<Self>,
     {
         *self
     }
@@ -214,8 +214,8 @@ relation! {
     Moment(WrenchTags { at: At::TAG, on: On::TAG, by: By::SOURCE, basis: In::TAG })
 }
 
-superposition!(Moment: MomentOperand [At: Point => F1Point, On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis] where By: F1Contribution);
-refuse_vector_ops!(Moment [At: Point, On: Body, By: Source, In: Basis], scale, sum);
+superposition!(Moment: MomentOperand [At: Point => F1Point, On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis] where R::By: F1Contribution);
+refuse_vector_ops!(Moment [At: Point, On: Body, By: Source, In: Basis], F5Negation, scale, sum);
 
 impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Moment<At, On, By, In, T> {
     /// F3: the same moment in basis `R::Wrt`.
@@ -239,8 +239,8 @@ relation! {
     Force(ForceTags { on: On::TAG, by: By::SOURCE, basis: In::TAG })
 }
 
-superposition!(Force: ForceOperand [On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis] where By: F1Contribution);
-refuse_vector_ops!(Force [On: Body, By: Source, In: Basis], scale, sum);
+superposition!(Force: ForceOperand [On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis] where R::By: F1Contribution);
+refuse_vector_ops!(Force [On: Body, By: Source, In: Basis], F5Negation, scale, sum);
 
 impl<On: Body, By: Source, In: Basis, T: Real> Force<On, By, In, T> {
     /// F3: the same force in basis `R::Wrt`.

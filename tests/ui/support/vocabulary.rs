@@ -37,7 +37,7 @@ pub fn pos<Of: Point, Wrt: Point, In: Basis>() -> Position<Of, Wrt, In> {
 
 /// An orientation: 0.4 rad about z.
 pub fn orient<Of: Basis, Wrt: Basis>() -> Orientation<Of, Wrt> {
-    Orientation::from_axis_angle(&Vector3::z_axis(), 0.4)
+    Orientation::assume_from_axis_angle(&Vector3::z_axis(), 0.4)
 }
 
 /// A pose: 0.4 rad about z, offset (0.5, 0, 0.1).
