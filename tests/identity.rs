@@ -93,18 +93,17 @@ fn two_marker_types_with_one_name_never_take_each_others_values() {
     // and their typed tags never compare equal (G4).
     assert_eq!(<Link as Body>::ID, <LinkAlias as Body>::ID);
     assert_ne!(<Link as Body>::TAG, <LinkAlias as Body>::TAG);
-    // A proof erased from one does not type as the other.
-    let same = Rigid::<Link, Link>::same_body().erase();
-    let err = same.try_typed::<LinkAlias, LinkAlias>().unwrap_err();
-    assert_eq!(err.rule(), RuleId::G4);
-    // Once Link has crossed the boundary with the name, the runtime name "link" is
-    // Link's: LinkAlias is refused, naming both types.
+    // The first marker type to cross the boundary with the runtime name "link" owns
+    // it: LinkAlias is refused, naming both types ...
     let mut names = Names::new();
     let link = names.body("link").expect("a valid name");
     let runtime = DynRigid::same_body(link);
     assert!(runtime.try_typed::<Link, Link>().is_ok());
     let err = runtime.try_typed::<LinkAlias, LinkAlias>().unwrap_err();
     assert_eq!(err.rule(), RuleId::G4);
+    // ... and a proof erased from LinkAlias does not type as Link's either.
+    let alias = Rigid::<LinkAlias, LinkAlias>::same_body().erase();
+    assert_eq!(alias.try_typed::<Link, Link>().unwrap_err().rule(), RuleId::G4);
     let message = err.to_string();
     assert!(message.contains("LinkAlias") && message.contains("Link`"), "{message}");
 }

@@ -11,7 +11,7 @@ use crate::semantics::{
 dyn_relation! {
     /// `Acceleration(at|of, wrt, [basis], kind)` with runtime tags; see
     /// [`Acceleration`](crate::semantics::Acceleration).
-    DynAcceleration, AccelerationTags, MotionCoords, Acceleration
+    DynAcceleration, AccelerationTags, MotionCoords, Acceleration, T1Negation
 }
 
 dyn_superposition!(DynAcceleration {

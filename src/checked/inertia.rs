@@ -11,7 +11,7 @@ use crate::semantics::{
 dyn_relation! {
     /// `Inertia(of, about, [basis])` with runtime tags; see
     /// [`Inertia`](crate::semantics::Inertia).
-    DynInertia, InertiaTags, InertiaCoords, Inertia
+    DynInertia, InertiaTags, InertiaCoords, Inertia, I2Negation
 }
 
 dyn_point_and_basis_changes!(
@@ -137,5 +137,5 @@ impl<T: Real> DynInertia<T> {
 dyn_relation! {
     /// `Momentum(at|of, wrt, [basis])` with runtime tags; see
     /// [`Momentum`](crate::semantics::Momentum).
-    DynMomentum, MotionTags, ForceCoords, Momentum
+    DynMomentum, MotionTags, ForceCoords, Momentum, T1Negation
 }

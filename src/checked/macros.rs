@@ -2,7 +2,7 @@
 
 /// Defines a checked relation: tags record plus raw coordinates.
 macro_rules! dyn_relation {
-    ($(#[$m:meta])* $name:ident, $tags:ident, $coords:ident, $variant:ident) => {
+    ($(#[$m:meta])* $name:ident, $tags:ident, $coords:ident, $variant:ident, $neg:ident) => {
         $(#[$m])*
         #[derive(Clone, Copy, PartialEq)]
         pub struct $name<T: $crate::semantics::Real = f64> {
@@ -47,6 +47,48 @@ macro_rules! dyn_relation {
         impl<T: $crate::semantics::Real> core::fmt::Debug for $name<T> {
             fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
                 write!(f, "{} {:?}", self.relation(), self.coords)
+            }
+        }
+
+        // The typed world's refusals (negation, difference, scaling), for the same
+        // reasons: each would keep the operand's tags on another relation.
+        impl<T: $crate::semantics::Real> core::ops::Neg for $name<T>
+        where
+            Self: $crate::semantics::refusal::$neg,
+        {
+            type Output = Self;
+            fn neg(self) -> Self {
+                self
+            }
+        }
+
+        impl<R, T: $crate::semantics::Real> core::ops::Sub<R> for $name<T>
+        where
+            R: $crate::semantics::refusal::T7Difference<Self>,
+        {
+            type Output = Self;
+            fn sub(self, _rhs: R) -> Self {
+                self
+            }
+        }
+
+        impl<K, T: $crate::semantics::Real> core::ops::Mul<K> for $name<T>
+        where
+            K: $crate::semantics::refusal::T7Scaling<Self>,
+        {
+            type Output = Self;
+            fn mul(self, _k: K) -> Self {
+                self
+            }
+        }
+
+        impl<T: $crate::semantics::Real> core::ops::Mul<$name<T>> for f64
+        where
+            $name<T>: $crate::semantics::refusal::T7Scaling<f64>,
+        {
+            type Output = $name<T>;
+            fn mul(self, x: $name<T>) -> $name<T> {
+                x
             }
         }
     };

@@ -10,7 +10,7 @@ use crate::semantics::{OrientationTags, Real};
 dyn_relation! {
     /// `Orientation([of], [wrt])` with runtime tags; see
     /// [`Orientation`](crate::semantics::Orientation).
-    DynOrientation, OrientationTags, Rotation3, Orientation
+    DynOrientation, OrientationTags, Rotation3, Orientation, O1Negation
 }
 
 impl<T: Real> DynOrientation<T> {

@@ -8,7 +8,7 @@ use crate::semantics::{FrameId, OrientationTags, PoseCoords, PoseTags, PositionT
 
 dyn_relation! {
     /// `Pose({of}, {wrt})` with runtime tags; see [`Pose`](crate::semantics::Pose).
-    DynPose, PoseTags, PoseCoords, Pose
+    DynPose, PoseTags, PoseCoords, Pose, X2Negation
 }
 
 impl<T: Real> DynPose<T> {

@@ -11,7 +11,7 @@ use crate::semantics::{PositionTags, Real};
 dyn_relation! {
     /// `Position(of, wrt, [basis])` with runtime tags; see
     /// [`Position`](crate::semantics::Position) for the semantics of each operation.
-    DynPosition, PositionTags, Vector3, Position
+    DynPosition, PositionTags, Vector3, Position, P1Negation
 }
 
 impl<T: Real> DynPosition<T> {

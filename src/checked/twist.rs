@@ -35,7 +35,7 @@ dyn_relation! {
     ///     Twist(ee|tool, link1, [world]): velocity reference points differ (wrist != ee)");
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
-    DynTwist, MotionTags, MotionCoords, Twist
+    DynTwist, MotionTags, MotionCoords, Twist, T1Negation
 }
 
 dyn_point_and_basis_changes!(
@@ -276,7 +276,7 @@ impl<T: Real> DynTwist<T> {
 dyn_relation! {
     /// `PointVelocity(at|of, wrt, [basis])` with runtime tags; see
     /// [`PointVelocity`](crate::semantics::PointVelocity).
-    DynPointVelocity, MotionTags, Vector3, PointVelocity
+    DynPointVelocity, MotionTags, Vector3, PointVelocity, T1Negation
 }
 
 dyn_vector_express_in!(
@@ -331,7 +331,7 @@ impl<T: Real> DynPointVelocity<T> {
 dyn_relation! {
     /// `AngularVelocity(of, wrt, [basis])` with runtime tags; see
     /// [`AngularVelocity`](crate::semantics::AngularVelocity).
-    DynAngularVelocity, AngularTags, Vector3, AngularVelocity
+    DynAngularVelocity, AngularTags, Vector3, AngularVelocity, T1Negation
 }
 
 dyn_vector_express_in!(

@@ -12,7 +12,7 @@ use crate::semantics::{ForceCoords, ForceTags, Real, SourceId, WrenchTags};
 dyn_relation! {
     /// `Wrench(at|on by by, [basis])` with runtime tags; see
     /// [`Wrench`](crate::semantics::Wrench).
-    DynWrench, WrenchTags, ForceCoords, Wrench
+    DynWrench, WrenchTags, ForceCoords, Wrench, F5Negation
 }
 
 dyn_point_and_basis_changes!(
@@ -120,7 +120,7 @@ impl<T: Real> DynWrench<T> {
 dyn_relation! {
     /// `Moment(at|on by by, [basis])` with runtime tags; see
     /// [`Moment`](crate::semantics::Moment).
-    DynMoment, WrenchTags, Vector3, Moment
+    DynMoment, WrenchTags, Vector3, Moment, F5Negation
 }
 
 dyn_vector_express_in!(
@@ -140,7 +140,7 @@ dyn_superposition!(DynMoment {
 
 dyn_relation! {
     /// `Force(on by by, [basis])` with runtime tags; see [`Force`](crate::semantics::Force).
-    DynForce, ForceTags, Vector3, Force
+    DynForce, ForceTags, Vector3, Force, F5Negation
 }
 
 dyn_vector_express_in!(

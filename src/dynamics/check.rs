@@ -408,37 +408,18 @@ fn condition_number(m: &DMatrix<f64>) -> f64 {
     if lo > 0.0 { hi / lo } else { f64::INFINITY }
 }
 
-/// The runtime semantic check of a loaded model, with the checked twin: every link
-/// becomes a named frame, every joint origin a `DynPose` of the child's frame
-/// relative to the parent's, and the poses are composed from the root down with the
-/// checked `compose` (X2: the frames must chain). A root named `world` is the world
-/// frame. Returns the number of link frames placed, or the first error, naming it.
+/// The runtime semantic check of a loaded model, with the checked twin: every joint
+/// origin is the model's checked pose of the child link's frame relative to the
+/// parent's ([`Joint::origin`](crate::model::Joint::origin)), and the poses are composed
+/// from the root down with the checked `compose` (X2: the frames must chain). A root
+/// named `world` is the world frame. Returns the number of link frames placed, or the
+/// first error, naming it.
 pub fn tag_check(model: &Model) -> Result<usize, String> {
-    use crate::checked::{DynPose, Names};
-    let mut names = Names::new();
-    let mut frames = Vec::with_capacity(model.links().len());
-    for (i, link) in model.links().iter().enumerate() {
-        let frame = if i == 0 && link.name == "world" {
-            names.world_frame()
-        } else {
-            names
-                .link(&link.name)
-                .map_err(|e| format!("link `{}`: {e}", link.name))?
-                .1
-        };
-        frames.push(frame);
-    }
-    let mut in_root: Vec<DynPose<f64>> = vec![DynPose::identity(frames[0])];
+    use crate::checked::DynPose;
+    let mut in_root: Vec<DynPose<f64>> = vec![DynPose::identity(model.root().tags().frame)];
     for j in model.joints() {
-        let origin = DynPose::assume_from_raw(
-            crate::semantics::PoseTags {
-                of: frames[j.child],
-                wrt: frames[j.parent],
-            },
-            *j.origin.as_coords(),
-        );
         let placed = in_root[j.parent]
-            .compose(&origin)
+            .compose(&j.origin())
             .map_err(|e| format!("joint `{}`: {e}", j.name))?;
         in_root.push(placed);
     }
@@ -462,9 +443,14 @@ mod tests {
         assert_eq!(tag_check(&model("base", "arm")), Ok(2));
         // A root named `world` is the world frame ...
         assert_eq!(tag_check(&model("world", "arm")), Ok(2));
-        // ... but a moving link cannot be the (inertial) world.
-        let e = tag_check(&model("base", "world")).unwrap_err();
-        assert!(e.starts_with("link `world`"), "{e}");
+        // ... but a moving link cannot be the (inertial) world: such a model is refused
+        // when it is built (G4).
+        let e = crate::formats::urdf::read(
+            r#"<robot name="r"><link name="base"/><link name="world"/>
+               <joint name="j" type="continuous"><parent link="base"/><child link="world"/></joint></robot>"#,
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("G4"), "{e}");
     }
 
     #[test]

@@ -123,7 +123,7 @@
 //! // the named frame `link2_dh`.
 //! let poses = body_poses(&DynamicsView::new(&model), &[0.0, 0.0]).unwrap();
 //! assert!((poses[2].translation.x - 0.5).abs() < 1e-12);
-//! let tip = model.frames()[0].pose.as_coords().translation;
+//! let tip = model.frames()[0].pose_coords().translation;
 //! assert!((tip.x - 0.3).abs() < 1e-12);
 //! // A table must say which convention it uses.
 //! let err = dh::read(&table.replace("convention = \"standard\"", "")).unwrap_err();

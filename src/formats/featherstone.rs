@@ -92,7 +92,7 @@
 //! let model = featherstone::read(text)?;
 //! // E maps parent to body coordinates, so the canonical rotation is Eᵀ = Rz(90°):
 //! // the body's x axis is the parent's y axis.
-//! let r = model.joint(0).origin.as_coords().rotation;
+//! let r = model.joint(0).origin_coords().rotation;
 //! assert!((r * nalgebra::Vector3::x() - nalgebra::Vector3::y()).norm() < 1e-15);
 //! let tau = gravity_torques(&DynamicsView::new(&model), &[0.0]).unwrap();
 //! // The CoM is level at q = 0, so the holding torque is its full lever arm.

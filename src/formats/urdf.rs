@@ -36,7 +36,7 @@
 //!   </robot>"#)?;
 //! assert_eq!(model.dof(), 1);
 //! // The CoM 0.5 m along x: first moment m·c = 1 kg·m.
-//! assert_eq!(model.link(1).inertial.effective().as_coords().first_moment.x, 1.0);
+//! assert_eq!(model.link(1).inertial().effective().first_moment.x, 1.0);
 //! # Ok::<(), semdyn::formats::FormatError>(())
 //! ```
 

@@ -318,7 +318,7 @@ impl Model {
     /// # let model = semdyn::youbot::reference::store_model()?;
     /// let heavier = model.with_inertia_scaled(1.1)?;
     /// let mass = |m: &semdyn::model::Model| -> f64 {
-    ///     m.links().iter().map(|l| l.inertial.effective().as_coords().mass).sum()
+    ///     m.links().iter().map(|l| l.inertial().mass()).sum()
     /// };
     /// assert!((mass(&heavier) - 1.1 * mass(&model)).abs() < 1e-12);
     /// assert!(model.with_inertia_scaled(-1.0).is_err());

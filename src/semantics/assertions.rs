@@ -13,7 +13,7 @@ use super::rules::T6Chain;
 use super::tags::{Body, BodyId, Marker, decl};
 
 mod seal {
-    use crate::semantics::tags::decl::{BodyDecl, InertialReference};
+    use crate::semantics::tags::decl::{BodyDecl, InertialReference, Moving};
 
     #[diagnostic::on_unimplemented(
         message = "I1/F4: `{Self}` is not an inertial body: only a body declared `unsafe inertial body` (and World) is",
@@ -21,7 +21,18 @@ mod seal {
         note = "Newton–Euler and power need motion relative to World (or a body declared `semdyn::tags! {{ unsafe inertial body X; }}`)"
     )]
     pub trait InertialSeal {}
-    impl<T: BodyDecl<Motion = InertialReference>> InertialSeal for T {}
+    impl<T: BodyDecl> InertialSeal for T where T::Motion: InertialMotion {}
+
+    /// The motion of a body declared inertial.
+    #[diagnostic::on_unimplemented(
+        message = "I1/F4: a moving body is not an inertial reference: only a body declared `unsafe inertial body` (and World) is",
+        label = "a moving body",
+        note = "Newton–Euler and power need motion relative to World (or a body declared `semdyn::tags! {{ unsafe inertial body X; }}`)"
+    )]
+    pub trait InertialMotion {}
+    impl InertialMotion for InertialReference {}
+    // The moving declaration is named here only to say it is not inertial.
+    const _: fn(Moving) = |m| match m {};
 }
 
 /// A body whose frame is an inertial reference (no acceleration, no rotation).

@@ -119,13 +119,27 @@ macro_rules! superposition {
         where
             R: $crate::semantics::operand::$operand<Scalar = T>,
             $(R::$g: $w<$g>,)*
-            $($($bound)*)?
+            $($($bound)*,)?
+            R: $crate::semantics::macros::Superposes<Self>,
+        {
+            // A projection, not `Self`: it normalises only for identical tags, so a sum
+            // written with a type annotation is refused by the rule, not by the
+            // annotation.
+            type Output = <R as $crate::semantics::macros::Superposes<Self>>::Output;
+            #[inline]
+            fn add(self, rhs: R) -> Self::Output {
+                rhs.superposed_on(&self)
+            }
+        }
+
+        impl<$($g: $gb,)* T: $crate::semantics::Real> $crate::semantics::macros::Superposes<$ty<$($g,)* T>>
+            for $ty<$($g,)* T>
         {
             type Output = Self;
-            #[inline]
-            fn add(self, rhs: R) -> Self {
+            #[inline(always)]
+            fn superposed_on(&self, left: &Self) -> Self {
                 use $crate::semantics::macros::VectorSpace as _;
-                Self::assume_from_raw(self.coords.vs_add(rhs.operand_coords()))
+                Self::assume_from_raw(left.coords.vs_add(&self.coords))
             }
         }
 
@@ -142,6 +156,29 @@ macro_rules! superposition {
             }
         }
     };
+}
+
+/// Superposition's result: `L + Self` for identical tags (the one implementation per
+/// relation; the witnesses on `+` name the tag that differs).
+#[doc(hidden)]
+#[diagnostic::on_unimplemented(
+    message = "T7/F1/I2: `{L}` + `{Self}`: superposition adds only relations with identical tags",
+    label = "not the same relation",
+    note = "`+` adds contributions with identical tags; chaining is compose(), moving to one point change_point()"
+)]
+pub trait Superposes<L> {
+    /// The sum's type: `L`.
+    type Output;
+    /// `left + self`.
+    fn superposed_on(&self, left: &L) -> Self::Output;
+}
+
+#[diagnostic::do_not_recommend]
+impl<L> Superposes<L> for crate::semantics::rules::Unmatched {
+    type Output = crate::semantics::rules::Unmatched;
+    fn superposed_on(&self, _left: &L) -> Self::Output {
+        match *self {}
+    }
 }
 
 pub(crate) use relation;

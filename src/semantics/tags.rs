@@ -547,7 +547,37 @@ pub mod decl {
         pub trait Seal {}
         impl Seal for super::Moving {}
         impl Seal for super::InertialReference {}
+        impl Seal for super::ByBody {}
+        impl Seal for super::ByNet {}
+        impl Seal for super::ByPartial {}
     }
+
+    /// Who a wrench source is (sealed): a body, the resultant, or a partial sum.
+    pub trait SourceRole: seal::Seal {}
+
+    /// A source that is a body.
+    #[derive(Debug)]
+    pub enum ByBody {}
+    /// The resultant ([`Net`](crate::semantics::Net)).
+    #[derive(Debug)]
+    pub enum ByNet {}
+    /// A partial sum ([`Partial`](crate::semantics::Partial)).
+    #[derive(Debug)]
+    pub enum ByPartial {}
+
+    impl SourceRole for ByBody {}
+    impl SourceRole for ByNet {}
+    impl SourceRole for ByPartial {}
+
+    /// The roles whose wrenches superpose: a body's, and partial sums (F1).
+    #[diagnostic::on_unimplemented(
+        message = "F1: a resultant (a wrench by Net) does not superpose: it comes only from Newton–Euler, and a sum of resultants is none",
+        label = "a resultant",
+        note = "sum contributions: wrenches by a body, or partial sums (into_partial()); the resultant is inertia.newton_euler(&twist, &acceleration)"
+    )]
+    pub trait ContributionRole: SourceRole {}
+    impl ContributionRole for ByBody {}
+    impl ContributionRole for ByPartial {}
 
     /// How a declared body moves (sealed: [`Moving`] or [`InertialReference`]).
     pub trait BodyMotion: seal::Seal {
@@ -643,8 +673,7 @@ mod seal {
         note = "a resultant (by Net) comes only from Newton–Euler; collect contributions with into_partial()"
     )]
     pub trait ContributionSeal {}
-    impl<T: super::Body> ContributionSeal for T {}
-    impl ContributionSeal for super::Partial {}
+    impl<T: super::Source> ContributionSeal for T where T::Role: super::decl::ContributionRole {}
 }
 
 /// A geometric point `e`. Declared with [`tags!`](crate::tags); sealed (G4).
@@ -733,10 +762,14 @@ impl<T: decl::FrameDecl> Frame for T {
 pub trait Source: Marker + seal::SourceSeal {
     /// The source's runtime tag.
     const SOURCE: SourceId;
+    /// Who the source is: a body, the resultant or a partial sum.
+    #[doc(hidden)]
+    type Role: decl::SourceRole;
 }
 
 impl<B: Body> Source for B {
     const SOURCE: SourceId = SourceId::body(B::TAG);
+    type Role = decl::ByBody;
 }
 
 /// A source whose wrenches superpose: a body (its wrenches on one body, at one point,
@@ -762,6 +795,7 @@ impl Marker for Net {
 
 impl Source for Net {
     const SOURCE: SourceId = SourceId::NET;
+    type Role = decl::ByNet;
 }
 
 /// The source of a partial sum: some of the wrenches on a body, gathered
@@ -780,6 +814,7 @@ impl Marker for Partial {
 
 impl Source for Partial {
     const SOURCE: SourceId = SourceId::PARTIAL;
+    type Role = decl::ByPartial;
 }
 
 /// Declares semantic tag markers: zero-sized types implementing the kind traits.

@@ -14,6 +14,7 @@ use super::rules::{
     F1Basis, F1Body, F1Contribution, F1Point, F1Source, F2Basis, F2Point, F3Basis, F3Point,
     F5Body,
 };
+use super::tags::decl::ContributionRole;
 use super::tags::{Basis, Body, Frame, Net, Partial, Point, Source};
 
 relation! {
@@ -60,7 +61,7 @@ refuse_vector_ops!(Wrench [At: Point, On: Body, By: Source, In: Basis], F5Negati
 impl<At: Point, On: Body, By: Source, In: Basis, T: Real> core::iter::Sum
     for Wrench<At, On, By, In, T>
 where
-    By: F1Contribution,
+    By::Role: ContributionRole,
 {
     /// The sum of contributions; no contribution is no push (zero).
     fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
@@ -74,7 +75,7 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
     #[inline]
     pub fn zero() -> Self
     where
-        By: F1Contribution,
+        By::Role: ContributionRole,
     {
         Self::assume_from_raw(ForceCoords::zero())
     }
@@ -171,6 +172,13 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
     where
         By: F5Body,
     {
+        // A body exerts no wrench on itself (caught when the call is compiled to code).
+        const {
+            assert!(
+                <By as Body>::ID.get() != <On as Body>::ID.get(),
+                "F5: a wrench exerted by a body on itself has no reaction: an internal force is no wrench between two bodies"
+            )
+        };
         Wrench::assume_from_raw(self.coords.neg())
     }
 
@@ -180,7 +188,7 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
     #[inline]
     pub fn into_partial(&self) -> PartialWrench<At, On, In, T>
     where
-        By: F1Contribution,
+        By::Role: ContributionRole,
     {
         Wrench::assume_from_raw(self.coords)
     }
