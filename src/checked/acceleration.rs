@@ -115,12 +115,12 @@ impl<T: Real> DynAcceleration<T> {
             self,
             q,
         )?;
-        Ok(self.change_point_unchecked(q))
+        Ok(self.change_point_kernel(q))
     }
 
     /// [`change_point`](Self::change_point) without the checks (spatial only).
     #[inline]
-    fn change_point_unchecked(&self, q: &DynPosition<T>) -> DynAcceleration<T> {
+    fn change_point_kernel(&self, q: &DynPosition<T>) -> DynAcceleration<T> {
         self.with_motion(
             MotionTags {
                 at: q.tags().of,
@@ -151,12 +151,12 @@ impl<T: Real> DynAcceleration<T> {
             self,
             x,
         )?;
-        Ok(self.transform_by_unchecked(x))
+        Ok(self.transform_by_kernel(x))
     }
 
     /// [`transform_by`](Self::transform_by) without the checks (spatial only).
     #[inline]
-    fn transform_by_unchecked(&self, x: &DynPose<T>) -> DynAcceleration<T> {
+    fn transform_by_kernel(&self, x: &DynPose<T>) -> DynAcceleration<T> {
         let dst = x.tags().wrt;
         self.with_motion(
             MotionTags {
@@ -211,12 +211,12 @@ impl<T: Real> DynAcceleration<T> {
             }),
             v_dc.relation(),
         )?;
-        Ok(self.compose_moving_unchecked(v_ed, a_dc, v_dc))
+        Ok(self.compose_moving_kernel(v_ed, a_dc, v_dc))
     }
 
     /// [`compose_moving`](Self::compose_moving) without the checks.
     #[inline]
-    fn compose_moving_unchecked(
+    fn compose_moving_kernel(
         &self,
         v_ed: &DynTwist<T>,
         a_dc: &DynAcceleration<T>,

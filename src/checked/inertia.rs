@@ -106,12 +106,12 @@ impl<T: Real> DynInertia<T> {
             at.kind,
             a,
         )?;
-        Ok(self.newton_euler_unchecked(v, a))
+        Ok(self.newton_euler_kernel(v, a))
     }
 
     /// [`newton_euler`](Self::newton_euler) without the checks.
     #[inline]
-    fn newton_euler_unchecked(&self, v: &DynTwist<T>, a: &DynAcceleration<T>) -> DynWrench<T> {
+    fn newton_euler_kernel(&self, v: &DynTwist<T>, a: &DynAcceleration<T>) -> DynWrench<T> {
         let inertial = self.coords.apply(a.as_coords());
         let gyroscopic = v.as_coords().cross_force(&self.coords.apply(v.as_coords()));
         DynWrench::assume_from_raw(

@@ -50,6 +50,8 @@ macro_rules! dyn_relation {
             }
         }
 
+        $crate::checked::macros::dyn_removed!($name);
+
         // The typed world's refusals (negation, difference, scaling), for the same
         // reasons: each would keep the operand's tags on another relation.
         impl<T: $crate::semantics::Real> core::ops::Neg for $name<T>
@@ -119,7 +121,7 @@ macro_rules! dyn_superposition {
     };
 }
 
-/// `change_point`, `express_in` and `transform_by` (each with its `*_unchecked` twin) for
+/// `change_point`, `express_in` and `transform_by` for
 /// a checked relation whose tags have one reference point and one basis, with the rule
 /// checks of its family (T4/T5 motion, F2/F3 force, I2 inertia).
 macro_rules! dyn_point_and_basis_changes {
@@ -154,12 +156,12 @@ macro_rules! dyn_point_and_basis_changes {
                     self,
                     q,
                 )?;
-                Ok(self.change_point_unchecked(q))
+                Ok(self.change_point_kernel(q))
             }
 
             /// [`change_point`](Self::change_point) without the checks.
             #[inline]
-            fn change_point_unchecked(&self, q: &$crate::checked::DynPosition<T>) -> Self {
+            fn change_point_kernel(&self, q: &$crate::checked::DynPosition<T>) -> Self {
                 Self::assume_from_raw(
                     $tags {
                         $pf: q.tags().of,
@@ -185,12 +187,12 @@ macro_rules! dyn_point_and_basis_changes {
                     self,
                     r,
                 )?;
-                Ok(self.express_in_unchecked(r))
+                Ok(self.express_in_kernel(r))
             }
 
             /// [`express_in`](Self::express_in) without the checks.
             #[inline]
-            fn express_in_unchecked(&self, r: &$crate::checked::DynOrientation<T>) -> Self {
+            fn express_in_kernel(&self, r: &$crate::checked::DynOrientation<T>) -> Self {
                 Self::assume_from_raw(
                     $tags {
                         $bf: r.tags().wrt,
@@ -225,12 +227,12 @@ macro_rules! dyn_point_and_basis_changes {
                     self,
                     x,
                 )?;
-                Ok(self.transform_by_unchecked(x))
+                Ok(self.transform_by_kernel(x))
             }
 
             /// [`transform_by`](Self::transform_by) without the checks.
             #[inline]
-            fn transform_by_unchecked(&self, x: &$crate::checked::DynPose<T>) -> Self {
+            fn transform_by_kernel(&self, x: &$crate::checked::DynPose<T>) -> Self {
                 let dst = x.tags().wrt;
                 Self::assume_from_raw(
                     $tags {
@@ -278,7 +280,53 @@ macro_rules! dyn_vector_express_in {
     };
 }
 
+/// The operations the checked twin had and removed, kept so that a call names the rule
+/// ([`G2Removed`](crate::semantics::refusal::G2Removed)): the `*_unchecked` forms, and
+/// the difference and term superposition of relations.
+macro_rules! dyn_removed {
+    ($name:ident) => {
+        impl<T: $crate::semantics::Real> $name<T> {
+            $crate::checked::macros::dyn_removed!(@one $name, Unchecked:
+                add_unchecked, sub_unchecked, compose_unchecked, change_point_unchecked,
+                change_ref_point_unchecked, express_in_unchecked, transform_by_unchecked,
+                cross_motion_unchecked, cross_force_unchecked, dot_unchecked,
+                change_orientation_frame_unchecked, change_ref_orientation_frame_unchecked);
+            $crate::checked::macros::dyn_removed!(@one $name, TermOrDifference:
+                try_sub, try_add_term, try_sub_term);
+
+            /// Removed (G3): the checked `newton_euler` checks its operands.
+            #[doc(hidden)]
+            pub fn newton_euler_unchecked<A, B>(&self, a: &A, _b: &B) -> Self
+            where
+                A: $crate::semantics::refusal::G2Removed<$crate::semantics::refusal::removed::Unchecked>,
+            {
+                $crate::semantics::refusal::G2Removed::refused(a)
+            }
+
+            /// Removed (G3): the checked `compose_moving` checks its operands.
+            #[doc(hidden)]
+            pub fn compose_moving_unchecked<A, B, C>(&self, a: &A, _b: &B, _c: &C) -> Self
+            where
+                A: $crate::semantics::refusal::G2Removed<$crate::semantics::refusal::removed::Unchecked>,
+            {
+                $crate::semantics::refusal::G2Removed::refused(a)
+            }
+        }
+    };
+    (@one $name:ident, $what:ident: $($method:ident),*) => {$(
+        /// Removed: see [`G2Removed`](crate::semantics::refusal::G2Removed).
+        #[doc(hidden)]
+        pub fn $method<A>(&self, a: &A) -> Self
+        where
+            A: $crate::semantics::refusal::G2Removed<$crate::semantics::refusal::removed::$what>,
+        {
+            $crate::semantics::refusal::G2Removed::refused(a)
+        }
+    )*};
+}
+
 pub(crate) use dyn_point_and_basis_changes;
+pub(crate) use dyn_removed;
 pub(crate) use dyn_relation;
 pub(crate) use dyn_superposition;
 pub(crate) use dyn_vector_express_in;

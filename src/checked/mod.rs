@@ -5,9 +5,8 @@
 //! (interned in a [`Names`] registry or taken from typed markers) next to the same
 //! coordinate storage. Every typed operation has a twin of the same name; those that
 //! can violate a rule return `Result<_, SemanticError>`. The checks are integer
-//! compares and are always on, including in release builds. The operations of
-//! kinematic and dynamic recursions also have a `*_unchecked` form for values
-//! validated once beforehand.
+//! compares and are always on, including in release builds, and there is no unchecked
+//! form: an operation that skipped them would write plausible tags on any operands.
 //!
 //! Both layers call the same arithmetic kernels ([`semantics::coords`](crate::semantics::coords)),
 //! so a typed and a checked computation give bit-identical coordinates.

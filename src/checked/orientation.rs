@@ -49,12 +49,12 @@ impl<T: Real> DynOrientation<T> {
             self,
             rhs,
         )?;
-        Ok(self.compose_unchecked(rhs))
+        Ok(self.compose_kernel(rhs))
     }
 
     /// [`compose`](Self::compose) without the checks.
     #[inline]
-    fn compose_unchecked(&self, rhs: &DynOrientation<T>) -> DynOrientation<T> {
+    fn compose_kernel(&self, rhs: &DynOrientation<T>) -> DynOrientation<T> {
         DynOrientation::assume_from_raw(
             OrientationTags {
                 of: rhs.tags.of,
@@ -78,12 +78,12 @@ impl<T: Real> DynOrientation<T> {
             self,
             q,
         )?;
-        Ok(self.change_orientation_frame_unchecked(q))
+        Ok(self.change_orientation_frame_kernel(q))
     }
 
     /// [`change_orientation_frame`](Self::change_orientation_frame) without the checks.
     #[inline]
-    fn change_orientation_frame_unchecked(&self, q: &DynOrientation<T>) -> DynOrientation<T> {
+    fn change_orientation_frame_kernel(&self, q: &DynOrientation<T>) -> DynOrientation<T> {
         DynOrientation::assume_from_raw(
             OrientationTags {
                 of: q.tags.of,
@@ -107,12 +107,12 @@ impl<T: Real> DynOrientation<T> {
             self,
             q,
         )?;
-        Ok(self.change_ref_orientation_frame_unchecked(q))
+        Ok(self.change_ref_orientation_frame_kernel(q))
     }
 
     /// [`change_ref_orientation_frame`](Self::change_ref_orientation_frame) without the checks.
     #[inline]
-    fn change_ref_orientation_frame_unchecked(
+    fn change_ref_orientation_frame_kernel(
         &self,
         q: &DynOrientation<T>,
     ) -> DynOrientation<T> {

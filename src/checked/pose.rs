@@ -132,12 +132,12 @@ impl<T: Real> DynPose<T> {
             self,
             rhs,
         )?;
-        Ok(self.compose_unchecked(rhs))
+        Ok(self.compose_kernel(rhs))
     }
 
     /// [`compose`](Self::compose) without the checks.
     #[inline]
-    fn compose_unchecked(&self, rhs: &DynPose<T>) -> DynPose<T> {
+    fn compose_kernel(&self, rhs: &DynPose<T>) -> DynPose<T> {
         DynPose::assume_from_raw(
             PoseTags {
                 of: rhs.tags.of,

@@ -42,12 +42,12 @@ impl<T: Real> DynPosition<T> {
             rhs,
         )?;
         ensure(&checks::P3Basis, Op::Compose, l.basis, r.basis, self, rhs)?;
-        Ok(self.compose_unchecked(rhs))
+        Ok(self.compose_kernel(rhs))
     }
 
     /// [`compose`](Self::compose) without the checks.
     #[inline]
-    fn compose_unchecked(&self, rhs: &DynPosition<T>) -> DynPosition<T> {
+    fn compose_kernel(&self, rhs: &DynPosition<T>) -> DynPosition<T> {
         DynPosition::assume_from_raw(
             PositionTags {
                 of: rhs.tags.of,
@@ -77,12 +77,12 @@ impl<T: Real> DynPosition<T> {
             self,
             q,
         )?;
-        Ok(self.change_point_unchecked(q))
+        Ok(self.change_point_kernel(q))
     }
 
     /// [`change_point`](Self::change_point) without the checks.
     #[inline]
-    fn change_point_unchecked(&self, q: &DynPosition<T>) -> DynPosition<T> {
+    fn change_point_kernel(&self, q: &DynPosition<T>) -> DynPosition<T> {
         DynPosition::assume_from_raw(
             PositionTags {
                 of: q.tags.of,
@@ -111,12 +111,12 @@ impl<T: Real> DynPosition<T> {
             self,
             q,
         )?;
-        Ok(self.change_ref_point_unchecked(q))
+        Ok(self.change_ref_point_kernel(q))
     }
 
     /// [`change_ref_point`](Self::change_ref_point) without the checks.
     #[inline]
-    fn change_ref_point_unchecked(&self, q: &DynPosition<T>) -> DynPosition<T> {
+    fn change_ref_point_kernel(&self, q: &DynPosition<T>) -> DynPosition<T> {
         DynPosition::assume_from_raw(
             PositionTags {
                 wrt: q.tags.wrt,
@@ -137,12 +137,12 @@ impl<T: Real> DynPosition<T> {
             self,
             r,
         )?;
-        Ok(self.express_in_unchecked(r))
+        Ok(self.express_in_kernel(r))
     }
 
     /// [`express_in`](Self::express_in) without the checks.
     #[inline]
-    fn express_in_unchecked(&self, r: &DynOrientation<T>) -> DynPosition<T> {
+    fn express_in_kernel(&self, r: &DynOrientation<T>) -> DynPosition<T> {
         DynPosition::assume_from_raw(
             PositionTags {
                 basis: r.tags().wrt,
@@ -172,12 +172,12 @@ impl<T: Real> DynPosition<T> {
             self,
             x,
         )?;
-        Ok(self.transform_by_unchecked(x))
+        Ok(self.transform_by_kernel(x))
     }
 
     /// [`transform_by`](Self::transform_by) without the checks.
     #[inline]
-    fn transform_by_unchecked(&self, x: &DynPose<T>) -> DynPosition<T> {
+    fn transform_by_kernel(&self, x: &DynPose<T>) -> DynPosition<T> {
         let dst = x.tags().wrt;
         DynPosition::assume_from_raw(
             PositionTags {

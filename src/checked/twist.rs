@@ -132,12 +132,12 @@ impl<T: Real> DynTwist<T> {
             rhs,
         )?;
         ensure(&checks::T2Basis, Op::Compose, l.basis, r.basis, self, rhs)?;
-        Ok(self.compose_unchecked(rhs))
+        Ok(self.compose_kernel(rhs))
     }
 
     /// [`compose`](Self::compose) without the checks.
     #[inline]
-    fn compose_unchecked(&self, rhs: &DynTwist<T>) -> DynTwist<T> {
+    fn compose_kernel(&self, rhs: &DynTwist<T>) -> DynTwist<T> {
         DynTwist::assume_from_raw(
             MotionTags {
                 of: rhs.tags.of,
@@ -205,12 +205,12 @@ impl<T: Real> DynTwist<T> {
         )?;
         // Not a composition: a failed chain is A1's, never the order rule P4.
         ensure(&checks::A1Chain, Op::CrossMotion, l.of, r.wrt, self, rhs)?;
-        Ok(self.cross_motion_unchecked(rhs))
+        Ok(self.cross_motion_kernel(rhs))
     }
 
     /// [`cross_motion`](Self::cross_motion) without the checks.
     #[inline]
-    fn cross_motion_unchecked(&self, rhs: &DynTwist<T>) -> Term<DynAcceleration<T>> {
+    fn cross_motion_kernel(&self, rhs: &DynTwist<T>) -> Term<DynAcceleration<T>> {
         Term::new(DynAcceleration::assume_from_raw(
             AccelerationTags {
                 motion: MotionTags {
@@ -232,12 +232,12 @@ impl<T: Real> DynTwist<T> {
         ensure(&checks::T8Basis, Op::CrossForce, l.basis, r.basis, self, h)?;
         ensure(&checks::T8Body, Op::CrossForce, l.of, r.of, self, h)?;
         ensure(&checks::T8RefBody, Op::CrossForce, l.wrt, r.wrt, self, h)?;
-        Ok(self.cross_force_unchecked(h))
+        Ok(self.cross_force_kernel(h))
     }
 
     /// [`cross_force`](Self::cross_force) without the checks.
     #[inline]
-    fn cross_force_unchecked(&self, h: &DynMomentum<T>) -> Term<DynWrench<T>> {
+    fn cross_force_kernel(&self, h: &DynMomentum<T>) -> Term<DynWrench<T>> {
         let t = self.tags;
         Term::new(DynWrench::assume_from_raw(
             WrenchTags {

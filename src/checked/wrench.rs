@@ -96,6 +96,16 @@ impl<T: Real> DynWrench<T> {
         }
     }
 
+    /// Removed (F1): made one contribution pass for the resultant; see
+    /// [`into_partial`](Self::into_partial).
+    #[doc(hidden)]
+    pub fn into_net<A>(&self, a: &A) -> DynWrench<T>
+    where
+        A: crate::semantics::refusal::G2Removed<crate::semantics::refusal::removed::IntoNet>,
+    {
+        crate::semantics::refusal::G2Removed::refused(a)
+    }
+
     /// F1: this wrench as a contribution to a partial sum (the source becomes
     /// `partial`); a resultant (by `net`) is no contribution.
     #[inline]

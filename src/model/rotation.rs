@@ -129,6 +129,15 @@ pub fn assume_pose<Of: Frame, Wrt: Frame>(
     })
 }
 
+/// Removed (G2): `assume_from_raw` under another name; see [`assume_pose`].
+#[doc(hidden)]
+pub fn pose<Of: Frame, Wrt: Frame, V>(translation: V, _rotation: Rotation3<f64>) -> Pose<Of, Wrt>
+where
+    V: crate::semantics::refusal::G2Removed<crate::semantics::refusal::removed::Pose>,
+{
+    crate::semantics::refusal::G2Removed::refused(&translation)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

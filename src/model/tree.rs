@@ -302,6 +302,16 @@ impl Model {
         Ok(())
     }
 
+    /// Removed (G3): see [`set_inertia`](Self::set_inertia) and
+    /// [`assume_inertial`](Self::assume_inertial).
+    #[doc(hidden)]
+    pub fn inertial_mut<I>(&mut self, i: I) -> &mut Inertial
+    where
+        I: crate::semantics::refusal::G2Removed<crate::semantics::refusal::removed::InertialMut>,
+    {
+        crate::semantics::refusal::G2Removed::refused(&i)
+    }
+
     /// Replaces link `i`'s inertial data by `inertial` (raw coordinates about the link
     /// origin in link axes, or [`Inertial::Absent`]): asserts that the numbers are this
     /// link's (escape hatch, as `assume_from_raw`).

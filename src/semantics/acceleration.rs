@@ -17,6 +17,11 @@ use super::rules::{
 use super::tags::{Basis, Body, Frame, Marker, Point};
 
 mod sealed {
+    #[diagnostic::on_unimplemented(
+        message = "A3/G4: `{Self}` is not an acceleration kind: Spatial and Classical are the only two",
+        label = "not an acceleration kind",
+        note = "use Spatial (the RNEA's) or Classical (a point's); convert with to_classical()/to_spatial()"
+    )]
     pub trait Sealed {}
 }
 
@@ -318,6 +323,16 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
             self.coords
                 .shift_classical(q.operand_coords(), w.operand_coords()),
         )
+    }
+
+    /// Refused (A2): an acceleration has no inverse; seen from the other body it needs
+    /// the twists.
+    #[doc(hidden)]
+    pub fn inverse(&self) -> Self
+    where
+        Self: super::refusal::A2Inverse<Self>,
+    {
+        *self
     }
 
     /// Refused (A1): accelerations do not compose like twists; see

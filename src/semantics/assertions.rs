@@ -40,10 +40,11 @@ mod seal {
 /// Newton–Euler (I1) and power (F4) are only valid relative to an inertial body.
 /// [`World`] is inertial; declare others with `tags! { unsafe inertial body X; }`. The
 /// trait follows from that declaration (sealed): the typed and the checked worlds read
-/// the one flag, so they always agree.
+/// the one flag, so they always agree (the macro writes `impl Inertial`, which compiles
+/// only for a body so declared).
 pub trait Inertial: Body + seal::InertialSeal {}
 
-impl<T: Body + seal::InertialSeal> Inertial for T {}
+impl Inertial for World {}
 
 /// The world: an inertial body, and the frame (origin, axes) fixed to it.
 ///

@@ -55,6 +55,15 @@ impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {
         Self::assume_from_raw(Rotation3::from_axis_angle(axis, angle))
     }
 
+    /// Removed (G2, O1): see [`assume_from_axis_angle`](Self::assume_from_axis_angle).
+    #[doc(hidden)]
+    pub fn from_axis_angle<A>(axis: &A, _angle: T) -> Self
+    where
+        A: super::refusal::G2Removed<super::refusal::removed::FromAxisAngle>,
+    {
+        super::refusal::G2Removed::refused(axis)
+    }
+
     /// O1: the orientation of `Wrt` relative to `Of` (the transpose).
     #[inline]
     pub fn inverse(&self) -> Orientation<Wrt, Of, T> {

@@ -110,6 +110,80 @@ pub trait F5Inverse: sealed::Never {}
 )]
 pub trait F1Composition<L>: sealed::Never {}
 
+/// An operation semdyn had and removed because it broke a rule, kept so that a call
+/// names the rule and the replacement. `O` names the operation (see each use).
+#[diagnostic::on_unimplemented(
+    message = "G2: `{O}` is gone: it let a value through without the check its rule needs",
+    label = "removed",
+    note = "the refusal's docs name the replacement: assume_from_axis_angle / assume_pose (named assertions), into_partial (F1), try_add (checked), set_inertia / assume_inertial (G3)"
+)]
+pub trait G2Removed<O>: sealed::Never {
+    /// Never called: the trait has no implementation.
+    #[doc(hidden)]
+    fn refused<R>(&self) -> R;
+}
+
+/// The operations [`G2Removed`] names.
+pub mod removed {
+    /// `Orientation::from_axis_angle`: asserted how two frames are related without the
+    /// name saying so (and built `Orientation<B, B>` other than the identity, O1); now
+    /// `assume_from_axis_angle`.
+    #[derive(Debug)]
+    pub enum FromAxisAngle {}
+    /// `model::rotation::pose`: `assume_from_raw` under another name; now `assume_pose`.
+    #[derive(Debug)]
+    pub enum Pose {}
+    /// `Wrench::into_net`: made one contribution pass for the resultant (F1); now
+    /// `into_partial`, a partial sum.
+    #[derive(Debug)]
+    pub enum IntoNet {}
+    /// The checked twin's `*_unchecked` operations: wrote plausible tags on any operands
+    /// (G3); now only the checked ones.
+    #[derive(Debug)]
+    pub enum Unchecked {}
+    /// `try_sub`, `try_add_term`, `try_sub_term`: a difference of relations is none, a
+    /// term adds only to terms (T7, A1).
+    #[derive(Debug)]
+    pub enum TermOrDifference {}
+    /// `Model::inertial_mut`: wrote any link's inertia into another (G3); now
+    /// `set_inertia` (checked) or `assume_inertial`.
+    #[derive(Debug)]
+    pub enum InertialMut {}
+}
+
+/// `a.inverse()` on an acceleration: relative to the other body it needs the twists
+/// (A2).
+#[diagnostic::on_unimplemented(
+    message = "A2: an acceleration has no inverse: seen from the other body it needs the twists",
+    label = "no inverse",
+    note = "compose_moving(&v, &a, &v) with the twists, or express_in()/transform_by() for a change of coordinates only"
+)]
+pub trait A2Inverse<L>: sealed::Never {}
+
+/// An operation of a relation called on a [`Term`](crate::semantics::Term) of it (A1,
+/// I1): a term is a part of the relation, not the relation.
+#[diagnostic::on_unimplemented(
+    message = "A1/I1: `{L}` is a Term, not the relation: it has only its coordinates and the sum with other terms",
+    label = "a term",
+    note = "the operations that need the term (compose_moving, newton_euler) add it themselves"
+)]
+pub trait A1TermOperation<L>: sealed::Never {}
+
+/// `Default::default()` for a relation: a default would be a zero claim with any tags
+/// (G2).
+#[diagnostic::on_unimplemented(
+    message = "G2: `{Self}` has no default: a default relation would be a wildcard, zero with any tags",
+    label = "no default",
+    note = "derive relations from others; the zeros that mean something are Twist<_, B, B, _>::zero(), Position<P, P, _>::zero() and the identities"
+)]
+pub trait G2Default: sealed::Never {
+    /// Never called: the trait has no implementation.
+    #[doc(hidden)]
+    fn refused() -> Self
+    where
+        Self: Sized;
+}
+
 /// Implements the refused vector-space operators (`-x` with the negation bound `$neg`,
 /// `a - b`, `a -= b`, `x / k`, `k * x`; `scale`: `x * k`; `sum`: `Sum`; `add`: `a + b`
 /// for relations that chain) on a relation type.
@@ -119,6 +193,15 @@ macro_rules! refuse_vector_ops {
         $($crate::semantics::refusal::refuse_vector_ops!(@$extra $ty $gens);)*
     };
     (@base $ty:ident [$($g:ident: $gb:path),*] $neg:ident) => {
+        impl<$($g: $gb,)* T: $crate::semantics::Real> Default for $ty<$($g,)* T>
+        where
+            Self: $crate::semantics::refusal::G2Default,
+        {
+            fn default() -> Self {
+                <Self as $crate::semantics::refusal::G2Default>::refused()
+            }
+        }
+
         impl<$($g: $gb,)* T: $crate::semantics::Real> core::ops::Neg for $ty<$($g,)* T>
         where
             Self: $crate::semantics::refusal::$neg,

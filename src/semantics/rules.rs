@@ -22,11 +22,21 @@ mod sealed {
 
     /// Supertrait of the identity witnesses: implemented only for `T: Sealed<T>` (and
     /// for the [`Unmatched`] stand-in, see there).
+    #[diagnostic::on_unimplemented(
+        message = "G4: the rule witnesses are semdyn's own: `{Self}` cannot be made to stand for `{T}`",
+        label = "a witness holds only for identical tags",
+        note = "a witness is implemented for identical tags only; fix the operands instead (the rule's message says how)"
+    )]
     pub trait Sealed<T> {}
     impl<T: crate::semantics::Marker> Sealed<T> for T {}
     impl<U> Sealed<Unmatched> for U {}
 
     /// Supertrait of the property witnesses; `S` names the property.
+    #[diagnostic::on_unimplemented(
+        message = "G4: the rule witnesses are semdyn's own: `{Self}` does not have the property `{S}`",
+        label = "a property witness follows from the declaration",
+        note = "declare the tag with semdyn::tags! (`unsafe inertial body` for an inertial reference)"
+    )]
     pub trait SealedProperty<S> {}
 
     /// Property: the body is an inertial reference.

@@ -555,6 +555,17 @@ pub mod decl {
     /// Who a wrench source is (sealed): a body, the resultant, or a partial sum.
     pub trait SourceRole: seal::Seal {}
 
+    /// A wrench source's role (implemented by semdyn for bodies, `Net` and `Partial`).
+    #[diagnostic::on_unimplemented(
+        message = "G4: `{Self}` is not a wrench source: a source is a declared body, `Net` (the resultant) or `Partial` (a partial sum)",
+        label = "not a wrench source",
+        note = "declare the body with semdyn::tags!; sources cannot be declared by hand"
+    )]
+    pub trait Sourced {
+        /// The role.
+        type Role: SourceRole;
+    }
+
     /// A source that is a body.
     #[derive(Debug)]
     pub enum ByBody {}
@@ -673,7 +684,10 @@ mod seal {
         note = "a resultant (by Net) comes only from Newton–Euler; collect contributions with into_partial()"
     )]
     pub trait ContributionSeal {}
-    impl<T: super::Source> ContributionSeal for T where T::Role: super::decl::ContributionRole {}
+    impl<T: super::Source> ContributionSeal for T where
+        <T as super::decl::Sourced>::Role: super::decl::ContributionRole
+    {
+    }
 }
 
 /// A geometric point `e`. Declared with [`tags!`](crate::tags); sealed (G4).
@@ -759,16 +773,16 @@ impl<T: decl::FrameDecl> Frame for T {
 
 /// Who exerts a wrench: any [`Body`], [`Net`] (the resultant) or [`Partial`] (a
 /// partial sum). Sealed (G4).
-pub trait Source: Marker + seal::SourceSeal {
+pub trait Source: Marker + seal::SourceSeal + decl::Sourced {
     /// The source's runtime tag.
     const SOURCE: SourceId;
-    /// Who the source is: a body, the resultant or a partial sum.
-    #[doc(hidden)]
-    type Role: decl::SourceRole;
 }
 
 impl<B: Body> Source for B {
     const SOURCE: SourceId = SourceId::body(B::TAG);
+}
+
+impl<B: Body> decl::Sourced for B {
     type Role = decl::ByBody;
 }
 
@@ -795,6 +809,9 @@ impl Marker for Net {
 
 impl Source for Net {
     const SOURCE: SourceId = SourceId::NET;
+}
+
+impl decl::Sourced for Net {
     type Role = decl::ByNet;
 }
 
@@ -814,6 +831,9 @@ impl Marker for Partial {
 
 impl Source for Partial {
     const SOURCE: SourceId = SourceId::PARTIAL;
+}
+
+impl decl::Sourced for Partial {
     type Role = decl::ByPartial;
 }
 
@@ -877,6 +897,7 @@ macro_rules! tags {
         impl $crate::semantics::tags::decl::BodyDecl for $name {
             type Motion = $crate::semantics::tags::decl::InertialReference;
         }
+        impl $crate::semantics::Inertial for $name {}
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis frame $name:ident $(= $s:literal)? on $body:ty; $($rest:tt)*) => {

@@ -6,7 +6,7 @@ use super::Real;
 use super::acceleration::{AccelKind, Acceleration};
 use super::coords::{ForceCoords, MotionCoords};
 use super::operand::{AccelerationOperand, Unmatched, WrenchOperand};
-use super::refusal::{T1Negation, T7Difference, T7Scaling};
+use super::refusal::{A1TermOperation, T1Negation, T7Difference, T7Scaling};
 use super::rules::{
     A3Kind, F1Basis, F1Body, F1Point, F1Source, T7Basis, T7Body, T7Point, T7RefBody,
 };
@@ -139,6 +139,67 @@ macro_rules! term_superposition {
 
 term_superposition!(Acceleration: AccelerationOperand, MotionCoords [At: Point => T7Point, Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis, K: AccelKind => A3Kind]);
 term_superposition!(Wrench: WrenchOperand, ForceCoords [At: Point => F1Point, On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis]);
+
+impl<R: Copy, X> core::iter::Sum<X> for Term<R>
+where
+    Term<R>: core::ops::Add<X, Output = Term<R>>,
+    R: TermZero,
+{
+    /// The sum of terms (no term is a zero term, which adds nothing to a term).
+    fn sum<I: Iterator<Item = X>>(iter: I) -> Self {
+        iter.fold(Term::new(R::zero_coords()), |acc, t| acc + t)
+    }
+}
+
+/// The zero term of a relation (crate-internal: for `Sum` of terms).
+pub trait TermZero: Sized + sealed::Sealed {
+    /// The relation with zero coordinates, to be wrapped in a term.
+    #[doc(hidden)]
+    fn zero_coords() -> Self;
+}
+
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> sealed::Sealed
+    for Acceleration<At, Of, Wrt, In, K, T>
+{
+}
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> TermZero
+    for Acceleration<At, Of, Wrt, In, K, T>
+{
+    fn zero_coords() -> Self {
+        Acceleration::assume_from_raw(MotionCoords::zero())
+    }
+}
+impl<At: Point, On: Body, By: Source, In: Basis, T: Real> sealed::Sealed for Wrench<At, On, By, In, T> {}
+impl<At: Point, On: Body, By: Source, In: Basis, T: Real> TermZero for Wrench<At, On, By, In, T> {
+    fn zero_coords() -> Self {
+        Wrench::assume_from_raw(ForceCoords::zero())
+    }
+}
+
+/// The operations of a relation, refused on a term of it (A1, I1): a term is a part of
+/// the relation, not the relation.
+macro_rules! term_refusals {
+    ($($method:ident),*) => {
+        impl<R> Term<R> {
+            $(
+                /// Refused (A1, I1): a term is not the relation.
+                #[doc(hidden)]
+                pub fn $method<A>(&self, _a: &A) -> Self
+                where
+                    A: A1TermOperation<Self>,
+                    R: Copy,
+                {
+                    *self
+                }
+            )*
+        }
+    };
+}
+
+term_refusals!(
+    to_classical, to_spatial, change_point, change_point_with, express_in, transform_by,
+    transform_by_inverse, compose, rebase_rigid, rebody_rigid, dot, power
+);
 
 impl<R> core::ops::Neg for Term<R>
 where

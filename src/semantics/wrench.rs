@@ -14,7 +14,7 @@ use super::rules::{
     F1Basis, F1Body, F1Contribution, F1Point, F1Source, F2Basis, F2Point, F3Basis, F3Point,
     F5Body,
 };
-use super::tags::decl::ContributionRole;
+use super::tags::decl::{ContributionRole, Sourced};
 use super::tags::{Basis, Body, Frame, Net, Partial, Point, Source};
 
 relation! {
@@ -61,7 +61,7 @@ refuse_vector_ops!(Wrench [At: Point, On: Body, By: Source, In: Basis], F5Negati
 impl<At: Point, On: Body, By: Source, In: Basis, T: Real> core::iter::Sum
     for Wrench<At, On, By, In, T>
 where
-    By::Role: ContributionRole,
+    <By as Sourced>::Role: ContributionRole,
 {
     /// The sum of contributions; no contribution is no push (zero).
     fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
@@ -75,7 +75,7 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
     #[inline]
     pub fn zero() -> Self
     where
-        By::Role: ContributionRole,
+        <By as Sourced>::Role: ContributionRole,
     {
         Self::assume_from_raw(ForceCoords::zero())
     }
@@ -188,9 +188,19 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
     #[inline]
     pub fn into_partial(&self) -> PartialWrench<At, On, In, T>
     where
-        By::Role: ContributionRole,
+        <By as Sourced>::Role: ContributionRole,
     {
         Wrench::assume_from_raw(self.coords)
+    }
+
+    /// Removed (F1): made one contribution pass for the resultant; see
+    /// [`into_partial`](Self::into_partial).
+    #[doc(hidden)]
+    pub fn into_net(&self) -> Self
+    where
+        Self: super::refusal::G2Removed<super::refusal::removed::IntoNet>,
+    {
+        super::refusal::G2Removed::refused(self)
     }
 
     /// Refused (F5): the opposite wrench is [`reaction`](Self::reaction).
