@@ -573,3 +573,101 @@ fn t2_seed_missing_change_coordinates() {
         (RuleId::A1, "A1Basis")
     );
 }
+
+#[test]
+fn a1_compose_moving_wrong_twists() {
+    let a_base_link1 = accel::<Ee, Link1, Base, World, Spatial>().erase();
+    let a_link1_tool = accel::<Ee, Tool, Link1, World, Spatial>().erase();
+    let v_base_link1 = twist::<Ee, Link1, Base, World>().erase();
+    let v_link1_tool = twist::<Ee, Tool, Link1, World>().erase();
+    assert_eq!(
+        fails(a_base_link1.compose_moving(&v_link1_tool, &a_link1_tool, &v_base_link1)),
+        (RuleId::A1, "A1Motion")
+    );
+    assert_eq!(
+        fails(a_base_link1.compose_moving(
+            &twist::<Wrist, Link1, Base, World>().erase(),
+            &a_link1_tool,
+            &v_link1_tool,
+        )),
+        (RuleId::A1, "A1Motion")
+    );
+}
+
+#[test]
+fn a3_conversion_wrong_velocity() {
+    let a = accel::<Ee, Tool, Base, World, Spatial>().erase();
+    assert_eq!(
+        fails(a.to_classical(&twist::<Ee, Link1, Base, World>().erase())),
+        (RuleId::A3, "A3Motion")
+    );
+    let classical = accel::<Ee, Tool, Base, World, Classical>().erase();
+    assert_eq!(
+        fails(classical.to_spatial(&twist::<Ee, Tool, Cart, World>().erase())),
+        (RuleId::A3, "A3Motion")
+    );
+    assert_eq!(
+        fails(classical.change_point_with(
+            &pos::<Wrist, Ee, World>().erase(),
+            &angular_velocity::<Link1, Base, World>().erase(),
+        )),
+        (RuleId::A3, "A3Motion")
+    );
+}
+
+#[test]
+fn f1_resultants_do_not_superpose() {
+    let net = wrench::<Ee, Tool, Net, World>().erase();
+    assert_eq!(fails(net.try_add(&net)), (RuleId::F1, "F1Contribution"));
+    assert_eq!(fails(net.into_partial()), (RuleId::F1, "F1Contribution"));
+    let partial = wrench::<Ee, Tool, Base, World>()
+        .erase()
+        .into_partial()
+        .expect("a body's wrench is a contribution");
+    assert_eq!(fails(net.try_add(&partial)), (RuleId::F1, "F1Source"));
+    assert!(partial.try_add(&partial).is_ok());
+}
+
+#[test]
+fn g4_world_name() {
+    // At runtime "world" is World: a body of that name is refused, the point and the
+    // basis are World's own.
+    let mut names = semdyn::checked::Names::new();
+    assert!(names.body("world").is_err());
+    assert_eq!(names.point("world"), Ok(names.world_point()));
+    assert_eq!(names.basis("world"), Ok(names.world_basis()));
+    // A model whose moving link is named "world" is refused when it is built.
+    let err = semdyn::formats::urdf::read(
+        r#"<robot name="r"><link name="base"/><link name="world"/>
+           <joint name="j" type="continuous"><parent link="base"/><child link="world"/></joint></robot>"#,
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("G4"), "{err}");
+}
+
+#[test]
+fn g4_declared_by_hand() {
+    // The checked twin's assertion of an inertial body is `unsafe`, and a name already
+    // moving cannot be asserted inertial after the fact.
+    let mut names = semdyn::checked::Names::new();
+    let _ = names.body("cart").expect("a valid name");
+    #[allow(unsafe_code)]
+    // SAFETY: refused, so nothing is asserted.
+    let refused = unsafe { names.assume_inertial_body("cart") };
+    assert!(refused.is_err());
+}
+
+#[test]
+fn g2_zero_of_two_bodies() {
+    // The checked twin's one constructor from nothing is the identity pose of a frame
+    // relative to itself; its tags say so.
+    let frame = <ToolFrame as Frame>::TAG;
+    let identity: semdyn::checked::DynPose = semdyn::checked::DynPose::identity(frame);
+    assert_eq!(identity.tags().of, identity.tags().wrt);
+    assert_eq!(*identity.as_coords(), PoseCoords::identity());
+    // The typed zeros exist only for a thing relative to itself.
+    assert_eq!(
+        Twist::<Ee, Tool, Tool, World>::zero().erase().tags().of,
+        <Tool as Body>::TAG
+    );
+}

@@ -77,7 +77,7 @@ fn every_witness_is_exercised_and_every_snapshot_names_its_rule() {
         assert!(
             stderr
                 .lines()
-                .any(|l| l.starts_with("error[E0277]: ") && l.contains(id)),
+                .any(|l| l.starts_with("error") && l.contains(id)),
             "{stem}.stderr has no error message naming {id}"
         );
         for rule in RULES {

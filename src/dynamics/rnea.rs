@@ -33,16 +33,16 @@ use crate::model::roles::{ParentLink, SourceLink, ThisLink};
 use crate::model::{DynamicsView, Model};
 use crate::semantics::coords::DENSE;
 use crate::semantics::operand::{
-    AccelerationOperand, AtRestOperand, MotionSubspaceOperand, PoseOperand, TwistOperand,
-    WrenchOperand,
+    AccelerationOperand, AtRestOperand, MotionSubspaceOperand, PoseOperand, RigidOperand,
+    TwistOperand, WrenchOperand,
 };
 use crate::semantics::rules::{
-    A1Chain, A1MotionRefBody, A3Kind, F1Basis, F1Body, F1Point, F1Source, F4Basis, F4Body, F4Point,
-    I1RefBody, T2Chain, T5Basis, T5Point,
+    A1Chain, A1MotionBody, A1MotionRefBody, A3Kind, F1Basis, F1Body, F1Point, F1Source, F4Basis, F4Body, F4Point,
+    T2Basis, T2Chain, T2Point, T5Basis, T5Point, T6Of, T6Wrt,
 };
 use crate::semantics::{
     Acceleration, AtRest, ForceCoords, Gravity, MotionCoords, MotionSubspace, Net, NetWrench,
-    Partial, PartialWrench, Pose, Rigid, Spatial, Twist, World, Wrench,
+    Partial, PartialWrench, Pose, Spatial, Twist, World, Wrench,
 };
 
 mod markers {
@@ -76,10 +76,12 @@ type ExternalOnBody = Wrench<ThisLink, ThisLink, Environment, ThisLink>;
 /// let a0 = gravity_as_base_acceleration(&g, &fixed);
 /// assert_eq!(a0.as_coords().linear, Vector3::new(0.0, 0.0, 9.81));
 /// ```
-pub fn gravity_as_base_acceleration<L: LinkRole>(
-    g: &Gravity<L>,
-    _fixed: &Rigid<L, World>,
-) -> LinkAcceleration<L> {
+pub fn gravity_as_base_acceleration<L: LinkRole, P>(g: &Gravity<L>, _fixed: &P) -> LinkAcceleration<L>
+where
+    P: RigidOperand,
+    P::A: T6Of<L>,
+    P::B: T6Wrt<World>,
+{
     Acceleration::assume_from_raw(MotionCoords {
         angular: Vector3::zeros(),
         linear: -g.as_coords(),
@@ -88,10 +90,15 @@ pub fn gravity_as_base_acceleration<L: LinkRole>(
 
 /// [`gravity_as_base_acceleration`] at rest: the fixed base has no twist, so its
 /// acceleration starts the at-rest recursion ([`forward_step_at_rest`]) of `g(q)`.
-pub fn gravity_as_base_acceleration_at_rest<L: LinkRole>(
+pub fn gravity_as_base_acceleration_at_rest<L: LinkRole, P>(
     g: &Gravity<L>,
-    fixed: &Rigid<L, World>,
-) -> AtRest<LinkAcceleration<L>> {
+    fixed: &P,
+) -> AtRest<LinkAcceleration<L>>
+where
+    P: RigidOperand,
+    P::A: T6Of<L>,
+    P::B: T6Wrt<World>,
+{
     // A body rigidly attached to the world has no twist relative to it.
     AtRest::derived(gravity_as_base_acceleration(g, fixed))
 }
@@ -114,22 +121,20 @@ where
     X: PoseOperand<Scalar = f64>,
     X::Of: LinkRole,
     X::Wrt: LinkRole,
+    // The parent's twist and acceleration, carried across the joint by X⁻¹ (T5) ...
     V: TwistOperand<Scalar = f64>,
-    V::At: T5Point<X::Wrt>,
-    V::In: T5Basis<X::Wrt>,
-    V::Of: T2Chain<X::Wrt>,
-    V::Wrt: I1RefBody<World>,
+    X::Wrt: T5Point<V::At> + T5Basis<V::In> + T5Point<A::At> + T5Basis<A::In>,
+    V::Wrt: A1MotionRefBody<World>,
     A: AccelerationOperand<Scalar = f64>,
-    A::At: T5Point<X::Wrt>,
-    A::In: T5Basis<X::Wrt>,
-    A::Of: A1Chain<X::Wrt>,
+    A::Of: A1MotionBody<V::Of>,
     A::Wrt: A1MotionRefBody<World>,
     A::K: A3Kind<Spatial>,
+    // ... then composed with the joint's motion (T2, A1): S is C's relative to P.
     S: MotionSubspaceOperand<Scalar = f64>,
-    S::At: T5Point<X::Of>,
-    S::In: T5Basis<X::Of>,
-    S::Of: T2Chain<X::Of>,
-    S::Wrt: T2Chain<X::Wrt>,
+    S::Wrt: T2Chain<V::Of> + T2Chain<X::Wrt> + A1Chain<A::Of>,
+    S::At: T2Point<X::Of>,
+    S::In: T2Basis<X::Of>,
+    S::Of: A1MotionBody<X::Of>,
 {
     // The witnesses above state that the operands are these relations.
     let (x, v_p, a_p, s) = step_operands::<X::Wrt, X::Of>(
@@ -221,9 +226,7 @@ where
     X::Of: LinkRole,
     X::Wrt: LinkRole,
     A: AtRestOperand<Scalar = f64>,
-    A::At: T5Point<X::Wrt>,
-    A::In: T5Basis<X::Wrt>,
-    A::Of: A1Chain<X::Wrt>,
+    X::Wrt: T5Point<A::At> + T5Basis<A::In> + A1Chain<A::Of>,
     A::Wrt: A1MotionRefBody<World>,
     A::K: A3Kind<Spatial>,
 {
@@ -257,9 +260,7 @@ where
     O::By: F1Source<Partial>,
     O::In: F1Basis<X::Of>,
     S: MotionSubspaceOperand<Scalar = f64>,
-    S::At: F4Point<X::Of>,
-    S::In: F4Basis<X::Of>,
-    S::Of: F4Body<X::Of>,
+    X::Of: F4Point<S::At> + F4Basis<S::In> + F4Body<S::Of>,
     S::Wrt: T2Chain<X::Wrt>,
 {
     let net: NetWrench<X::Of, X::Of, X::Of> = Wrench::assume_from_raw(*net.operand_coords());

@@ -11,7 +11,7 @@ use super::refusal::{A1Composition, T1Negation, T7Difference, T7EmptySum, T7Scal
 use super::relation::{AccelKindId, AccelerationTags, MotionTags};
 use super::rules::{
     A1Basis, A1Chain, A1MotionBasis, A1MotionBody, A1MotionPoint, A1MotionRefBody, A1Point,
-    A3Kind, A3MotionBasis, A3MotionBody, A3MotionPoint, A3MotionRefBody, T4Basis, T4Point,
+    A3Kind, A3MotionBasis, A3MotionBody, A3MotionPoint, A3MotionRefBody, G2Zero, T4Basis, T4Point,
     T5Basis, T5Point, T6Of, T6Wrt, T7Basis, T7Body, T7Point, T7RefBody,
 };
 use super::tags::{Basis, Body, Frame, Marker, Point};
@@ -131,10 +131,16 @@ where
     }
 }
 
-impl<At: Point, B: Body, In: Basis, K: AccelKind, T: Real> Acceleration<At, B, B, In, K, T> {
-    /// The acceleration of a body relative to itself: zero.
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
+    Acceleration<At, Of, Wrt, In, K, T>
+{
+    /// The acceleration of a body relative to itself: zero (G2: only of a body relative
+    /// to itself).
     #[inline]
-    pub fn zero() -> Self {
+    pub fn zero() -> Self
+    where
+        Wrt: G2Zero<Of>,
+    {
         Self::assume_from_raw(MotionCoords::zero())
     }
 }

@@ -9,7 +9,7 @@ use super::macros::relation;
 use super::operand::OrientationOperand;
 use super::refusal::refuse_vector_ops;
 use super::relation::OrientationTags;
-use super::rules::{O2Chain, O4Frame, O4RefFrame};
+use super::rules::{G2Zero, O2Chain, O4Frame, O4RefFrame};
 use super::tags::Basis;
 
 relation! {
@@ -36,10 +36,14 @@ relation! {
     Orientation(OrientationTags { of: Of::TAG, wrt: Wrt::TAG })
 }
 
-impl<B: Basis, T: Real> Orientation<B, B, T> {
-    /// The orientation of a frame relative to itself.
+impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {
+    /// The orientation of a frame relative to itself (G2: only of a frame relative to
+    /// itself).
     #[inline]
-    pub fn identity() -> Self {
+    pub fn identity() -> Self
+    where
+        Wrt: G2Zero<Of>,
+    {
         Self::assume_from_raw(Rotation3::identity())
     }
 }

@@ -10,7 +10,7 @@ use super::orientation::Orientation;
 use super::position::Position;
 use super::refusal::refuse_vector_ops;
 use super::relation::PoseTags;
-use super::rules::{X1Axes, X1Basis, X1Origin, X1RefAxes, X1RefOrigin, X2Chain};
+use super::rules::{G2Zero, X1Axes, X1Basis, X1Origin, X1RefAxes, X1RefOrigin, X2Chain};
 use super::tags::Frame;
 
 relation! {
@@ -43,10 +43,13 @@ relation! {
     Pose(PoseTags { of: Of::TAG, wrt: Wrt::TAG })
 }
 
-impl<F: Frame, T: Real> Pose<F, F, T> {
-    /// The pose of a frame relative to itself.
+impl<Of: Frame, Wrt: Frame, T: Real> Pose<Of, Wrt, T> {
+    /// The pose of a frame relative to itself (G2: only of a frame relative to itself).
     #[inline]
-    pub fn identity() -> Self {
+    pub fn identity() -> Self
+    where
+        Wrt: G2Zero<Of>,
+    {
         Self::assume_from_raw(PoseCoords::identity())
     }
 }

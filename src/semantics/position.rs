@@ -7,7 +7,7 @@ use super::macros::relation;
 use super::operand::{OrientationOperand, PoseOperand, PositionOperand};
 use super::refusal::refuse_vector_ops;
 use super::relation::PositionTags;
-use super::rules::{P2Chain, P3Basis, P5Basis, P5Point, P6Basis, P6RefPoint, P7Basis};
+use super::rules::{G2Zero, P2Chain, P3Basis, P5Basis, P5Point, P6Basis, P6RefPoint, P7Basis};
 use super::tags::{Basis, Frame, Point};
 
 relation! {
@@ -35,10 +35,14 @@ relation! {
     Position(PositionTags { of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })
 }
 
-impl<P: Point, In: Basis, T: Real> Position<P, P, In, T> {
-    /// The position of a point relative to itself: zero.
+impl<Of: Point, Wrt: Point, In: Basis, T: Real> Position<Of, Wrt, In, T> {
+    /// The position of a point relative to itself: zero (G2: only of a point relative to
+    /// itself).
     #[inline]
-    pub fn zero() -> Self {
+    pub fn zero() -> Self
+    where
+        Wrt: G2Zero<Of>,
+    {
         Self::assume_from_raw(Vector3::zeros())
     }
 }

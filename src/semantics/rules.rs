@@ -1075,10 +1075,18 @@ rule_table! {
     }
     G2 {
         title: "No wildcard tags",
-        statement: "There is no wildcard tag that passes every check; stepping outside the types is explicit (as_coords, assume_from_raw, erase).",
+        statement: "There is no wildcard tag that passes every check, and no relation made from nothing with any tags: the zeros and identities relate a thing to itself only; stepping outside the types is explicit (as_coords, assume_*, erase).",
         source: "iDynTree",
-        enforcement: ByConstruction,
-        checks: [],
+        enforcement: Checked,
+        checks: [
+            G2Zero {
+                compares: "the relation's two ends (its point or frame or body and its reference)",
+                reason: "only a relation of a thing to itself is zero (or the identity) by construction",
+                message: "G2: a zero (or identity) relates a thing to itself: `{Self}` is not `{Expected}`",
+                label: "not the same as `{Expected}`",
+                fix: "Twist<At, B, B, In>::zero(), Position<P, P, In>::zero(), Pose<F, F>::identity(); a relation between two things is derived, or asserted with assume_from_raw",
+            },
+        ],
     }
     G3 {
         title: "The typed/checked boundary",

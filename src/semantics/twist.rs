@@ -14,7 +14,7 @@ use super::operand::{
 use super::refusal::refuse_vector_ops;
 use super::relation::{AngularTags, MotionTags};
 use super::rules::{
-    A1Chain, F4Basis, F4Body, F4Inertial, F4Point, T2Basis, T2Chain, T2Point, T3Basis, T3Body,
+    A1Chain, F4Basis, F4Body, F4Inertial, F4Point, G2Zero, T2Basis, T2Chain, T2Point, T3Basis, T3Body,
     T3RefBody, T4Basis, T4Point, T5Basis, T5Point, T6Of, T6Wrt, T7Basis, T7Body, T7Point,
     T7RefBody, T8Basis, T8Body, T8Point, T8RefBody, V2Basis, V2Chain, V2Point, W2Basis, W2Chain,
 };
@@ -56,10 +56,14 @@ relation! {
 superposition!(Twist: TwistOperand [At: Point => T7Point, Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis]);
 refuse_vector_ops!(Twist [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);
 
-impl<At: Point, B: Body, In: Basis, T: Real> Twist<At, B, B, In, T> {
-    /// The twist of a body relative to itself: zero.
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Twist<At, Of, Wrt, In, T> {
+    /// The twist of a body relative to itself: zero (G2: only of a body relative to
+    /// itself).
     #[inline]
-    pub fn zero() -> Self {
+    pub fn zero() -> Self
+    where
+        Wrt: G2Zero<Of>,
+    {
         Self::assume_from_raw(MotionCoords::zero())
     }
 }

@@ -147,6 +147,22 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
         Wrench::assume_from_raw(self.coords.transform(x.operand_coords()))
     }
 
+    /// F3 by the inverse of a pose: what [`transform_by`](Self::transform_by) gives for
+    /// `x.inverse()`, for `x` the pose of the other frame in the one whose origin is
+    /// `At` and whose axes are `In`.
+    #[inline]
+    pub fn transform_by_inverse<X>(
+        &self,
+        x: &X,
+    ) -> Wrench<<X::Of as Frame>::Origin, On, By, <X::Of as Frame>::Axes, T>
+    where
+        X: PoseOperand<Scalar = T>,
+        <X::Wrt as Frame>::Origin: F3Point<At>,
+        <X::Wrt as Frame>::Axes: F3Basis<In>,
+    {
+        Wrench::assume_from_raw(self.coords.transform(&x.operand_coords().inverse()))
+    }
+
     /// [`transform_by`](Self::transform_by) by a pose whose rotation has the known
     /// zeros of `(RA, A)` (debug-checked): the same rule, the products of those zeros
     /// skipped, the same coordinates up to the sign of a zero (crate-internal: the

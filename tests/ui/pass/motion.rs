@@ -16,10 +16,20 @@ fn main() {
     let _: Twist<Ee, Tool, Cart, World> = v_base_tool.rebase_rigid(&rigid::<Base, Cart>());
     let _: Twist<Ee, Cart, Base, World> = v_base_tool.rebody_rigid(&rigid::<Tool, Cart>());
     let _ = rigid::<Tool, Link1>().then(rigid::<Link1, Base>());
-    let sum: Twist<Ee, Tool, Base, World> = v_base_tool + v_base_tool * 2.0 - 0.5 * v_base_tool;
-    let _: Twist<Ee, Tool, Base, World> = [sum, sum].into_iter().sum();
+    // Superposition of identical tags, also annotated, and with `+=`.
+    let mut sum: Twist<Ee, Tool, Base, World> = v_base_tool + v_base_tool;
+    sum += v_base_tool;
+    let _ = sum;
+    // A joint's subspace times its rate is its twist; zeros relate a body to itself.
+    let s = MotionSubspace::<L2, L2, L1, L2>::assume_from_raw(MotionCoords::zero());
+    let _: Twist<L2, L2, L1, L2> = s * -2.0;
+    let _: Acceleration<L2, L2, L1, L2> = s.acceleration(0.5);
+    let _: Twist<L2, L2, L1, L2> = s.transform_by(&pose::<L2, L2>()) * 1.0;
+    let _ = Twist::<Ee, Tool, Tool, World>::zero();
+    let _ = Acceleration::<Ee, Tool, Tool, World>::zero();
     let coupling: Term<Acceleration<Ee, Tool, Base, World>> = v_base_link1.cross_motion(&v_link1_tool);
     let _ = coupling + coupling;
+    let _: Term<Acceleration<Ee, Tool, Base, World>> = [coupling, coupling].into_iter().sum();
     let h = inertia::<Tool, Ee, World>().momentum(&twist::<Ee, Tool, World, World>());
     let _ = twist::<Ee, Tool, World, World>().cross_force(&h);
     // V1, V2, W1, W2.
@@ -41,5 +51,9 @@ fn main() {
         classical.change_point_with(&pos::<Wrist, Ee, World>(), &v_base_tool.angular());
     let _: Acceleration<Ee, Tool, Base, World> = classical.to_spatial(&v_base_tool);
     let _ = a_base_tool.change_point(&pos::<Wrist, Ee, World>());
-    let _ = a_base_tool + a_base_tool - coupling;
+    let _ = a_base_tool + a_base_tool;
+    // At rest: a zero twist proves it, and Newton–Euler drops the gyroscopic term.
+    let still = Twist::<Ee, Tool, Base, World>::assume_from_raw(MotionCoords::zero());
+    let at_rest = AtRest::new(&a_base_tool, &still).expect("the twist is zero");
+    let _ = at_rest.as_coords();
 }
