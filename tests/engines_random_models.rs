@@ -8,9 +8,9 @@ use semdyn::conventions::featherstone::FeatherstoneEngine;
 use semdyn::conventions::kdl::KdlEngine;
 use semdyn::dynamics::check::{StateBounds, cross_check};
 use semdyn::dynamics::{DynamicsEngine, TypedEngine};
-use semdyn::formats::common::link_inertia;
+use semdyn::formats::common::authored_inertial;
 use semdyn::model::rotation::assume_pose;
-use semdyn::model::{Inertial, JointKind, JointSpec, LinkSource, Model, ModelBuilder};
+use semdyn::model::{JointKind, JointSpec, LinkSource, Model, ModelBuilder};
 
 #[derive(Debug, Clone)]
 struct LinkGen {
@@ -75,13 +75,13 @@ fn build(links: &[LinkGen], chain: bool) -> Option<Model> {
         // Principal moments made to satisfy the triangle inequality.
         let [a, bb, c] = l.principal;
         let tensor = Matrix3::from_diagonal(&Vector3::new(a + bb, bb + c, a + c)) * (l.mass * 0.01);
-        let inertia = link_inertia(
+        let inertia = authored_inertial(
             l.mass,
             &Vector3::from(l.com),
             &semdyn::model::rotation::from_rpy(l.axes_rpy),
             &tensor,
         );
-        b.link_with(&name, Inertial::Authored(*inertia.as_coords()), LinkSource::default());
+        b.link_with(&name, inertia, LinkSource::default());
         let kind = match l.kind {
             0 => JointKind::Revolute,
             1 => JointKind::Continuous,

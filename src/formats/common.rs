@@ -336,11 +336,32 @@ impl From<Limits> for LimitSpec {
 use crate::model::roles::{InertialFrame, LinkInertia};
 use crate::semantics::{Inertia, InertiaCoords, Pose, PoseCoords};
 
+/// The inertial of a link with `mass`, centre of mass `com` (link frame), and
+/// rotational inertia `about_com` about the CoM in the authored axes, which sit at
+/// `axes` relative to the link axes: the link's spatial inertia about its origin in its
+/// axes, as the model stores it ([`link_inertia`]'s coordinates).
+///
+/// ```
+/// use nalgebra::{Matrix3, Rotation3, Vector3};
+/// let i = semdyn::formats::common::authored_inertial(
+///     2.0, &Vector3::new(0.5, 0.0, 0.0), &Rotation3::identity(), &Matrix3::zeros());
+/// assert_eq!(i.effective().first_moment, Vector3::new(1.0, 0.0, 0.0));
+/// ```
+pub fn authored_inertial(
+    mass: f64,
+    com: &Vector3<f64>,
+    axes: &Rotation3<f64>,
+    about_com: &Matrix3<f64>,
+) -> crate::model::Inertial {
+    crate::model::Inertial::authored(link_inertia(mass, com, axes, about_com))
+}
+
 /// The canonical link inertia of a body with `mass`, centre of mass `com` (link
 /// frame), and rotational inertia `about_com` about the CoM in the authored axes,
 /// which sit at `axes` relative to the link axes: rotate into the link axes, then the
-/// parallel-axis shift to the link origin, as one typed `transform_by`.
-pub fn link_inertia(
+/// parallel-axis shift to the link origin, as one typed `transform_by`
+/// (crate-internal: the role type is every link's).
+pub(crate) fn link_inertia(
     mass: f64,
     com: &Vector3<f64>,
     axes: &Rotation3<f64>,
@@ -372,7 +393,7 @@ pub fn mass_com_tensor(c: &InertiaCoords) -> (f64, Vector3<f64>, Matrix3<f64>) {
 
 /// The canonical inertia of an [`InertiaSpec`] whose CoM and tensor are in the link
 /// frame's axes.
-pub fn spec_inertia(spec: &InertiaSpec) -> LinkInertia {
+pub(crate) fn spec_inertia(spec: &InertiaSpec) -> LinkInertia {
     link_inertia(
         spec.mass,
         &Vector3::from(spec.com),
@@ -382,7 +403,7 @@ pub fn spec_inertia(spec: &InertiaSpec) -> LinkInertia {
 }
 
 /// The [`InertiaSpec`] of a canonical link inertia (CoM and tensor in link axes).
-pub fn inertia_spec(i: &LinkInertia) -> InertiaSpec {
+pub(crate) fn inertia_spec(i: &LinkInertia) -> InertiaSpec {
     let (m, c, t) = mass_com_tensor(i.as_coords());
     InertiaSpec::from_parts(m, &c, &t)
 }

@@ -246,7 +246,7 @@ impl DynamicsView {
 /// is re-expressed in the parent's axes and shifted to the parent's origin by the
 /// child's pose, counted as part of the parent by the rigidity proof, and added.
 #[inline]
-pub fn lump<P: LinkRole, C: LinkRole>(
+pub(crate) fn lump<P: LinkRole, C: LinkRole>(
     parent: &Inertia<P, P, P>,
     child: &Inertia<C, C, C>,
     child_in_parent: &Pose<C, P>,
