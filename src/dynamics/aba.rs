@@ -3,13 +3,13 @@
 //!
 //! | line | typed operation | rules |
 //! |---|---|---|
-//! | `v_i = Xup·v_p + S·q̇`, `c_i = v_i × S·q̇` | [`forward_step`] from a parent held still, `q̈_i = 0` | T5, T2, A1 |
+//! | `v_i = Xup·v_p + S·q̇`, `c_i = v_i × S·q̇` | [`forward_step`](super::rnea::forward_step) from a parent held still, `q̈_i = 0` | T5, T2, A1 |
 //! | `p_i = v_i ×* I_i·v_i` | `Twist::cross_force` of `Inertia::momentum` (the gyroscopic term) | I1, T8 |
 //! | `p^A_i = p_i + Σ Xupᵀ·p^a_c` | the rest of the balance on `i` after its children's reactions | F1, F5, F3 |
 //! | `U = I^A·S`, `D = Sᵀ·U`, `u = τ − Sᵀ·p^A` | 6×6 articulated inertia (below); `Twist::dot` | F4 |
 //! | `I^a = I^A − U·D⁻¹·Uᵀ`, `I^A_λ += Xupᵀ·I^a·Xup` | 6×6 (below) | |
 //! | `p^a = p^A + I^a·c + U·D⁻¹·u`, to the parent as a reaction | `Wrench::reaction`, `transform_by` | F5, F3 |
-//! | `a' = Xup·a_p + c`, `q̈ = (u − Uᵀ·a')/D`, `a = a' + S·q̈` | [`forward_step`] with `q̈_i = 0`, then with `q̈_i` | T5, A1 |
+//! | `a' = Xup·a_p + c`, `q̈ = (u − Uᵀ·a')/D`, `a = a' + S·q̈` | [`forward_step`](super::rnea::forward_step) with `q̈_i = 0`, then with `q̈_i` | T5, A1 |
 //!
 //! Gravity enters as the root's acceleration, [`gravity_as_base_acceleration`].
 //!

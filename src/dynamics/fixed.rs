@@ -9,7 +9,7 @@
 //! works on `[f64; N]` and allocates nothing per call.
 //!
 //! It is the same algorithm, not a second one: every joint is one
-//! [`forward_step`](super::rnea::forward_step) and one [`backward_step`], the per-joint
+//! [`forward_step`](super::rnea::forward_step) and one [`backward_step`](super::rnea::backward_step), the per-joint
 //! steps the runtime engine uses, and gravity enters through
 //! [`gravity_as_base_acceleration`]. When
 //! every joint's motion subspace has no linear part (`S = (a, 0)`: revolute joints,

@@ -34,9 +34,9 @@
 //! Each column is typed: the joint's motion subspace `S_k`, the twist of body `k`
 //! relative to its parent per unit rate at body `k`'s origin in its axes
 //! (`MotionSubspace<ThisLink, ThisLink, ParentLink, ThisLink>`), moved to the target body's
-//! origin and axes by the pose of body `k` in the target ([`Twist::transform_by`],
+//! origin and axes by the pose of body `k` in the target ([`MotionSubspace::transform_by`](crate::semantics::MotionSubspace::transform_by),
 //! rule T5, giving a [`BodyColumn`]); the world Jacobian then re-expresses it in the
-//! world axes ([`Twist::express_in`], T5, giving a [`WorldColumn`]). `J·q̇` is the sum of the joint twists along
+//! world axes ([`MotionSubspace::express_in`](crate::semantics::MotionSubspace::express_in), T5, giving a [`WorldColumn`]). `J·q̇` is the sum of the joint twists along
 //! the chain (T2), the twist of the target body relative to the world.
 
 use nalgebra::DMatrix;

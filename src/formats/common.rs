@@ -339,7 +339,7 @@ use crate::semantics::{Inertia, InertiaCoords, Pose, PoseCoords};
 /// The inertial of a link with `mass`, centre of mass `com` (link frame), and
 /// rotational inertia `about_com` about the CoM in the authored axes, which sit at
 /// `axes` relative to the link axes: the link's spatial inertia about its origin in its
-/// axes, as the model stores it ([`link_inertia`]'s coordinates).
+/// axes, as the model stores it (raw coordinates: the link's inertia names no link here).
 ///
 /// ```
 /// use nalgebra::{Matrix3, Rotation3, Vector3};

@@ -58,7 +58,7 @@
 //!   principal-axes frame relative to the link frame (same angle rule) and the central
 //!   principal moments about those axes (kg·m²). On import the tensor is rotated into
 //!   the link axes (`R·diag·Rᵀ`) and shifted to the link origin
-//!   ([`link_inertia`]). Physically odd values (negative mass or moments) load; judging
+//!   (`link_inertia`). Physically odd values (negative mass or moments) load; judging
 //!   them is the lint's job.
 //!
 //! # Writing
@@ -79,7 +79,6 @@
 //! under the 1e-12 of [`compare`](crate::model::compare())).
 //!
 //! [`from_store_zyx`]: crate::model::rotation::from_store_zyx
-//! [`link_inertia`]: super::common::link_inertia
 
 use std::collections::{HashMap, HashSet};
 

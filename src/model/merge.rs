@@ -4,7 +4,7 @@
 //! A fixed child's inertia is first re-expressed in the parent's axes, then shifted
 //! to the parent's origin (rotate, then parallel axis: the order MuJoCo got wrong in
 //! FIELD-REPORTS C1), then added. Both steps are the typed operations of
-//! [`Inertia`]: the merge of one fixed joint is [`lump`], generic over the two role
+//! [`Inertia`]: the merge of one fixed joint is `lump`, generic over the two role
 //! markers; the loop relabels the stored role values at one place (`relabel`).
 
 use nalgebra::{Unit, Vector3};

@@ -42,6 +42,11 @@ mod seal {
 /// trait follows from that declaration (sealed): the typed and the checked worlds read
 /// the one flag, so they always agree (the macro writes `impl Inertial`, which compiles
 /// only for a body so declared).
+#[diagnostic::on_unimplemented(
+    message = "I1/F4: `{Self}` is not an inertial body: only a body declared `unsafe inertial body` (and World) is",
+    label = "not declared inertial",
+    note = "Newton–Euler and power need motion relative to World (or a body declared `semdyn::tags! {{ unsafe inertial body X; }}`)"
+)]
 pub trait Inertial: Body + seal::InertialSeal {}
 
 impl Inertial for World {}

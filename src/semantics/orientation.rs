@@ -105,6 +105,15 @@ impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {
         Orientation::assume_from_raw(q.operand_coords() * self.coords)
     }
 
+    /// Refused (O3): an orientation is always expressed in its reference frame.
+    #[doc(hidden)]
+    pub fn express_in<R>(&self, _r: &R) -> Self
+    where
+        R: super::refusal::O3ExpressIn<Self>,
+    {
+        *self
+    }
+
     /// The rotation angle in `[0, π]` (independent of the frames' order).
     #[inline]
     pub fn angle(&self) -> T {

@@ -93,6 +93,15 @@ pub trait P2Chained<L>: sealed::Never {}
 )]
 pub trait A1Composition<L>: sealed::Never {}
 
+/// `r.express_in(&q)` on an orientation: its coordinates are always in its reference
+/// frame (O3).
+#[diagnostic::on_unimplemented(
+    message = "O3: an orientation is always expressed in its reference frame: it has no express_in",
+    label = "no change of basis",
+    note = "change the reference frame with change_ref_orientation_frame(&Orientation<CurrentRef, NewRef>) or compose"
+)]
+pub trait O3ExpressIn<L>: sealed::Never {}
+
 /// `w.inverse()` on a wrench: the opposite wrench is the reaction (F5).
 #[diagnostic::on_unimplemented(
     message = "F5: a wrench has no inverse: the equal and opposite wrench is exerted by the other body, reaction()",

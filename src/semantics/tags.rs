@@ -496,7 +496,7 @@ pub trait Marker:
 ///
 /// A marker declares what it is here; the kind traits ([`Point`], [`Basis`], [`Body`],
 /// [`Frame`]) are implemented for every declaration by semdyn itself, with their `ID`
-/// and `TAG` derived from the name. Every declaration rests on [`Declared`], an
+/// and `TAG` derived from the name. Every declaration rests on [`Declared`](decl::Declared), an
 /// `unsafe` trait: writing one by hand asserts what the macro would have checked (a
 /// name of its own, not `"world"`; a body inertial only if it truly is one).
 #[doc(hidden)]

@@ -1,0 +1,12 @@
+// A1: an empty Sum minus the coupling Term: the negated term as a whole acceleration.
+#![allow(unused_imports, unused_variables, dead_code)]
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use semdyn::semantics::*;
+semdyn::tags! { point P; body Disc; body Bead; }
+fn main() {
+    let v_wd = Twist::<P, Disc, World, World>::assume_from_raw(MotionCoords::zero());
+    let v_db = Twist::<P, Bead, Disc, World>::assume_from_raw(MotionCoords::zero());
+    let zero: Acceleration<P, Bead, World, World> = std::iter::empty().sum();
+    let a = zero - v_wd.cross_motion(&v_db);
+    let _ = a;
+}

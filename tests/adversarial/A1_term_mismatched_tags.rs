@@ -1,0 +1,11 @@
+// A1: superposes a coupling term onto an acceleration of another body.
+#![allow(unused_imports, unused_variables, dead_code)]
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use semdyn::semantics::*;
+semdyn::tags! { point P; body Disc; body Bead; }
+fn main() {
+    let v_wd = Twist::<P, Disc, World, World>::assume_from_raw(MotionCoords::zero());
+    let v_db = Twist::<P, Bead, Disc, World>::assume_from_raw(MotionCoords::zero());
+    let a_wd = Acceleration::<P, Disc, World, World>::assume_from_raw(MotionCoords::zero());
+    let _ = a_wd + v_wd.cross_motion(&v_db);
+}

@@ -1,0 +1,10 @@
+// F4: power of a wrench with a twist relative to a moving body.
+#![allow(unused_imports, unused_variables, dead_code)]
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use semdyn::semantics::*;
+semdyn::tags! { point P; body Arm; body Cart; }
+fn main() {
+    let v = Twist::<P, Arm, Cart, World>::assume_from_raw(MotionCoords::zero());
+    let w = Wrench::<P, Arm, World, World>::assume_from_raw(ForceCoords { moment: Vector3::zeros(), force: Vector3::new(0.0, 0.0, -9.81) });
+    let _ = v.power(&w);
+}

@@ -1,0 +1,10 @@
+// T8: motion cross product of twists in different bases.
+#![allow(unused_imports, unused_variables, dead_code)]
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use semdyn::semantics::*;
+semdyn::tags! { point P; body Disc; body Bead; basis DiscAxes; }
+fn main() {
+    let v_wd = Twist::<P, Disc, World, World>::assume_from_raw(MotionCoords::zero());
+    let v_db = Twist::<P, Bead, Disc, DiscAxes>::assume_from_raw(MotionCoords::zero());
+    let _ = v_wd.cross_motion(&v_db);
+}

@@ -1,0 +1,11 @@
+// V1: v - v - v as a negation: same tags, opposite motion.
+#![allow(unused_imports, unused_variables, dead_code)]
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use semdyn::semantics::*;
+semdyn::tags! { point Ee; body Tool; }
+fn main() {
+    let v = Twist::<Ee, Tool, World, World>::assume_from_raw(MotionCoords {
+        angular: Vector3::zeros(), linear: Vector3::new(1.0, 0.0, 0.0) }).linear();
+    let reversed = v - v - v;
+    let _ = reversed;
+}

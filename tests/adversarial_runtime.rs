@@ -1,0 +1,203 @@
+//! The adversarial programs the checked twin refuses at runtime: a model's stored
+//! values are checked values tagged with their links, so mixing two links' values
+//! compiles (the tags are runtime values) and is refused with the rule when it runs.
+//! Each test is one such mistake, written as a user would; it asserts the refusal and
+//! the rule it names.
+
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use semdyn::checked::SemanticError;
+use semdyn::dynamics::kinematics::{body_poses, link_pose};
+use semdyn::model::roles::{AuthoredAxes, Com};
+use semdyn::model::{DynamicsView, Inertial, JointKind, JointSpec, LinkSource, Model, ModelBuilder, rotation};
+use semdyn::semantics::*;
+
+/// A three-link arm: base, upper and lower arm on revolute joints, a tool fixed to the
+/// lower arm (merged into its body).
+fn arm_model() -> Model {
+    let inertia = |m: f64, cx: f64| {
+        Inertial::Authored(InertiaCoords::from_com(
+            m,
+            &Vector3::new(cx, 0.0, 0.0),
+            &(Matrix3::identity() * 0.01),
+        ))
+    };
+    let mut b = ModelBuilder::new("arm3");
+    b.link("base");
+    b.link_with("upper", inertia(2.0, 0.2), LinkSource::default());
+    b.link_with("lower", inertia(1.0, 0.15), LinkSource::default());
+    b.link_with("tool", inertia(0.3, 0.05), LinkSource::default());
+    b.joint(JointSpec::new("j1", JointKind::Revolute, "base", "upper").axis(Vector3::z()));
+    b.joint(
+        JointSpec::new("j2", JointKind::Revolute, "upper", "lower")
+            .axis(Vector3::y())
+            .origin(rotation::assume_pose(Vector3::new(0.4, 0.0, 0.0), Rotation3::identity())),
+    );
+    b.joint(
+        JointSpec::new("fix", JointKind::Fixed, "lower", "tool")
+            .origin(rotation::assume_pose(Vector3::new(0.3, 0.0, 0.0), Rotation3::identity())),
+    );
+    b.build().expect("a valid model")
+}
+
+// One declaration per runtime name for the whole test program: two marker types of
+// one name would be refused at the boundary (G4), which is one of the tests below.
+semdyn::tags! {
+    link Base = "base";
+    link Upper = "upper";
+    link Tool = "tool";
+}
+
+#[track_caller]
+fn refused<T: core::fmt::Debug>(result: Result<T, SemanticError>, rule: RuleId) {
+    let err = result.expect_err("the mistake must be refused");
+    assert_eq!(err.rule(), rule, "{err}");
+    assert!(err.to_string().starts_with(rule.as_str()), "{err}");
+}
+
+#[test]
+fn i2_one_links_inertia_written_into_another() {
+    let mut model = semdyn::youbot::reference::store_model().expect("the store model");
+    let l2 = model.link_id("arm_link_2").expect("link 2");
+    let l3 = model.link_id("arm_link_3").expect("link 3");
+    let of_link2 = model.link(l2).inertia().expect("authored");
+    refused(model.set_inertia(l3, &of_link2), RuleId::G3);
+    // Its own inertia is accepted.
+    let of_link3 = model.link(l3).inertia().expect("authored");
+    assert!(model.set_inertia(l3, &of_link3).is_ok());
+}
+
+#[test]
+fn i2_an_inertia_about_the_com_stored_as_the_links() {
+    semdyn::tags! { link Arm = "arm"; }
+    let about_com = Inertia::<Arm, Com, AuthoredAxes>::assume_from_raw(InertiaCoords::from_com(
+        1.0,
+        &Vector3::zeros(),
+        &(Matrix3::identity() * 0.01),
+    ));
+    let mut b = ModelBuilder::new("m");
+    b.link("base");
+    b.link("arm");
+    b.joint(JointSpec::new("j", JointKind::Revolute, "base", "arm").axis(Vector3::z()));
+    let mut model = b.build().expect("a valid model");
+    let arm = model.link_id("arm").expect("arm");
+    refused(model.set_inertia(arm, &about_com.erase()), RuleId::G3);
+}
+
+#[test]
+fn i2_two_bodies_inertias_added() {
+    let model = arm_model();
+    let view = DynamicsView::new(&model);
+    let b = view.bodies();
+    refused(b[1].inertia().try_add(&b[2].inertia()), RuleId::I2);
+}
+
+#[test]
+fn g3_two_bodies_inertias_typed_as_one() {
+    let model = arm_model();
+    let view = DynamicsView::new(&model);
+    let b = view.bodies();
+    let upper: Result<Inertia<Upper, Upper, Upper>, _> = b[1].inertia().try_typed();
+    assert!(upper.is_ok());
+    // The lower arm's inertia does not type as the upper arm's.
+    refused(b[2].inertia().try_typed::<Upper, Upper, Upper>(), RuleId::G3);
+}
+
+#[test]
+fn x2_another_joints_origin_written_into_a_joint() {
+    let mut model = arm_model();
+    let j1 = model.joint_id("j1").expect("j1");
+    let j2 = model.joint_id("j2").expect("j2");
+    let origin_of_j1 = model.joint(j1).origin();
+    refused(model.joint_mut(j2).set_origin(&origin_of_j1), RuleId::G3);
+}
+
+#[test]
+fn g3_two_links_poses_composed_in_the_wrong_order() {
+    let model = arm_model();
+    let view = DynamicsView::new(&model);
+    let q = [0.3, -0.4];
+    let x_world_upper = link_pose(&model, &view, &q, "upper").expect("a link");
+    let x_world_tool = link_pose(&model, &view, &q, "tool").expect("a link");
+    // Wanted X_upper_tool = X_world_upper⁻¹ · X_world_tool; written the other way round,
+    // the result is X_tool_upper, the upper arm's pose in the tool: typed as the tool's
+    // pose in the upper arm, it is refused.
+    let reversed = x_world_tool
+        .inverse()
+        .compose(&x_world_upper)
+        .expect("the poses chain");
+    refused(reversed.try_typed::<Tool, Upper>(), RuleId::G3);
+    // Two world poses do not chain at all.
+    refused(x_world_upper.compose(&x_world_tool), RuleId::X2);
+    // The right order types as the tool's pose in the upper arm.
+    let x_upper_tool: Pose<Tool, Upper> = x_world_upper
+        .inverse()
+        .compose(&x_world_tool)
+        .expect("the poses chain")
+        .try_typed()
+        .expect("the tags are the tool's and the upper arm's");
+    assert!(x_upper_tool.as_coords().translation.norm() > 0.0);
+}
+
+#[test]
+fn x2_a_links_placement_composed_onto_another_body() {
+    let model = arm_model();
+    let view = DynamicsView::new(&model);
+    let poses = body_poses(&view, &[0.1, 0.2]).expect("a state");
+    let tool = view.placement(model.link_id("tool").expect("tool"));
+    // The tool is merged into body 2 (the lower arm); composed onto body 1.
+    refused(poses[1].compose(&tool.pose()), RuleId::X2);
+    assert!(poses[tool.body].compose(&tool.pose()).is_ok());
+}
+
+#[test]
+fn g3_another_bodys_x_tree_typed_as_a_joints() {
+    let model = arm_model();
+    let view = DynamicsView::new(&model);
+    let bodies = view.bodies();
+    refused(bodies[2].x_tree().try_typed::<Upper, Base>(), RuleId::G3);
+    assert!(bodies[1].x_tree().try_typed::<Upper, Base>().is_ok());
+}
+
+#[test]
+fn a3_checked_change_point_of_a_classical_acceleration() {
+    semdyn::tags! { point P; point Q; body Disc; }
+    let a = Acceleration::<P, Disc, World, World, Classical>::assume_from_raw(MotionCoords::zero())
+        .erase();
+    let p = Position::<Q, P, World>::assume_from_raw(Vector3::x()).erase();
+    refused(a.change_point(&p), RuleId::A3);
+}
+
+#[test]
+fn t7_checked_sum_of_twists_relative_to_different_bodies() {
+    semdyn::tags! { point Ee; body Tool; body Arm; }
+    let a = Twist::<Ee, Tool, World, World>::assume_from_raw(MotionCoords::zero()).erase();
+    let b = Twist::<Ee, Tool, Arm, World>::assume_from_raw(MotionCoords::zero()).erase();
+    refused(a.try_add(&b), RuleId::T7);
+}
+
+#[test]
+fn g3_a_twist_typed_relative_to_another_body() {
+    semdyn::tags! { point Ee; body Tool; body Arm; }
+    let v = Twist::<Ee, Tool, Arm, World>::assume_from_raw(MotionCoords::zero()).erase();
+    refused(v.try_typed::<Ee, Tool, World, World>(), RuleId::G3);
+}
+
+#[test]
+fn g4_two_markers_of_one_name_retag_through_the_boundary() {
+    semdyn::tags! { point Tcp = "tcp"; point Flange = "tcp"; body Tool; }
+    let v_tcp = Twist::<Tcp, Tool, World, World>::assume_from_raw(MotionCoords {
+        angular: Vector3::z(),
+        linear: Vector3::x(),
+    });
+    refused(
+        v_tcp.erase().try_typed::<Flange, Tool, World, World>(),
+        RuleId::G4,
+    );
+}
+
+#[test]
+fn g4_a_proof_of_one_body_typed_between_two_markers_of_its_name() {
+    semdyn::tags! { body Gripper = "gripper"; body GripperCopy = "gripper"; }
+    let proof = semdyn::checked::DynRigid::same_body(<Gripper as Body>::TAG);
+    refused(proof.try_typed::<Gripper, GripperCopy>(), RuleId::G4);
+}
