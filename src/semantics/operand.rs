@@ -37,6 +37,11 @@ use super::wrench::{Force, Moment, Wrench};
 pub use super::rules::Unmatched;
 
 mod sealed {
+    #[diagnostic::on_unimplemented(
+        message = "G4: `{Self}` is not one of semdyn's relations: operands are sealed",
+        label = "not a relation",
+        note = "build relations with the operations (or assume_from_raw); operand traits cannot be implemented outside semdyn"
+    )]
     pub trait Sealed {}
 }
 

@@ -87,6 +87,11 @@ pub trait TermOperand: sealed::Sealed {
 }
 
 mod sealed {
+    #[diagnostic::on_unimplemented(
+        message = "G4: `{Self}` is not one of semdyn's terms: the term traits are sealed",
+        label = "not a term",
+        note = "terms come from cross_motion() and cross_force()"
+    )]
     pub trait Sealed {}
 }
 
