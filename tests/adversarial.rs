@@ -66,11 +66,18 @@ fn every_refusal_names_its_rule() {
         }
     }
     stems.sort();
-    assert!(stems.len() >= 100, "only {} adversarial programs", stems.len());
+    assert!(
+        stems.len() >= 100,
+        "only {} adversarial programs",
+        stems.len()
+    );
     for stem in &stems {
         let stderr = fs::read_to_string(dir.join(format!("{stem}.stderr")))
             .unwrap_or_else(|_| panic!("tests/adversarial/{stem}.stderr is missing"));
-        assert!(names_a_rule(&stderr), "tests/adversarial/{stem}.stderr names no rule");
+        assert!(
+            names_a_rule(&stderr),
+            "tests/adversarial/{stem}.stderr names no rule"
+        );
     }
 }
 
@@ -91,8 +98,14 @@ fn the_mismatches_name_no_rule_and_the_detector_tells_them_apart() {
         }
     }
     assert!(n > 0);
-    assert!(names_a_rule("error[E0277]: T2: velocity reference points differ"));
-    assert!(names_a_rule("error[E0080]: evaluation panicked: G4: the runtime name"));
-    assert!(names_a_rule("note: `Twist<P>` does not implement `T1Negation`"));
+    assert!(names_a_rule(
+        "error[E0277]: T2: velocity reference points differ"
+    ));
+    assert!(names_a_rule(
+        "error[E0080]: evaluation panicked: G4: the runtime name"
+    ));
+    assert!(names_a_rule(
+        "note: `Twist<P>` does not implement `T1Negation`"
+    ));
     assert!(!names_a_rule("error[E0308]: mismatched types"));
 }

@@ -8,7 +8,9 @@ use nalgebra::{Matrix3, Rotation3, Vector3};
 use semdyn::checked::SemanticError;
 use semdyn::dynamics::kinematics::{body_poses, link_pose};
 use semdyn::model::roles::{AuthoredAxes, Com};
-use semdyn::model::{DynamicsView, Inertial, JointKind, JointSpec, LinkSource, Model, ModelBuilder, rotation};
+use semdyn::model::{
+    DynamicsView, Inertial, JointKind, JointSpec, LinkSource, Model, ModelBuilder, rotation,
+};
 use semdyn::semantics::*;
 
 /// A three-link arm: base, upper and lower arm on revolute joints, a tool fixed to the
@@ -30,11 +32,16 @@ fn arm_model() -> Model {
     b.joint(
         JointSpec::new("j2", JointKind::Revolute, "upper", "lower")
             .axis(Vector3::y())
-            .origin(rotation::assume_pose(Vector3::new(0.4, 0.0, 0.0), Rotation3::identity())),
+            .origin(rotation::assume_pose(
+                Vector3::new(0.4, 0.0, 0.0),
+                Rotation3::identity(),
+            )),
     );
     b.joint(
-        JointSpec::new("fix", JointKind::Fixed, "lower", "tool")
-            .origin(rotation::assume_pose(Vector3::new(0.3, 0.0, 0.0), Rotation3::identity())),
+        JointSpec::new("fix", JointKind::Fixed, "lower", "tool").origin(rotation::assume_pose(
+            Vector3::new(0.3, 0.0, 0.0),
+            Rotation3::identity(),
+        )),
     );
     b.build().expect("a valid model")
 }
@@ -99,7 +106,10 @@ fn g3_two_bodies_inertias_typed_as_one() {
     let upper: Result<Inertia<Upper, Upper, Upper>, _> = b[1].inertia().try_typed();
     assert!(upper.is_ok());
     // The lower arm's inertia does not type as the upper arm's.
-    refused(b[2].inertia().try_typed::<Upper, Upper, Upper>(), RuleId::G3);
+    refused(
+        b[2].inertia().try_typed::<Upper, Upper, Upper>(),
+        RuleId::G3,
+    );
 }
 
 #[test]

@@ -19,7 +19,7 @@ use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use semdyn::conventions::featherstone::FeatherstoneEngine;
 use semdyn::dynamics::{DynamicsEngine, StateError};
 use semdyn::formats::{self, FormatError, featherstone};
-use semdyn::model::rotation::{from_rpy, assume_pose};
+use semdyn::model::rotation::{assume_pose, from_rpy};
 use semdyn::model::statics::{body_poses, gravity_torques};
 use semdyn::model::{
     DynamicsView, Inertial, JointKind, JointSpec, LinkSource, Mimic, Model, ModelBuilder,
@@ -194,7 +194,10 @@ fn pr_chain() -> Model {
     );
     b.joint(
         JointSpec::new("shoulder", JointKind::Revolute, "carriage", "arm")
-            .origin(assume_pose(Vector3::new(0.15, 0.0, 0.3), from_rpy([0.0; 3])))
+            .origin(assume_pose(
+                Vector3::new(0.15, 0.0, 0.3),
+                from_rpy([0.0; 3]),
+            ))
             .axis(Vector3::y()),
     );
     b.build().unwrap()

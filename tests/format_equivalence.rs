@@ -146,7 +146,10 @@ fn arm3_has_the_same_structure_in_every_format() {
             "{fmt}"
         );
         assert!(m.movable_joints().all(|j| j.limits.is_some()), "{fmt}");
-        assert!(!m.root().inertial().is_authored(), "{fmt}: the base has none");
+        assert!(
+            !m.root().inertial().is_authored(),
+            "{fmt}: the base has none"
+        );
         assert!(
             m.links()[1..].iter().all(|l| l.inertial().is_authored()),
             "{fmt}: every other link has an inertial"

@@ -6,8 +6,8 @@ use nalgebra::{Matrix3, Vector3};
 use semdyn::formats::common::mass_com_tensor;
 use semdyn::formats::{Format, FormatError, read_str, youbot_store};
 use semdyn::model::compare::{CompareOptions, compare};
-use semdyn::model::roles::{JointOrigin};
-use semdyn::model::rotation::{from_store_zyx, assume_pose, rot_x, rot_y};
+use semdyn::model::roles::JointOrigin;
+use semdyn::model::rotation::{assume_pose, from_store_zyx, rot_x, rot_y};
 use semdyn::model::statics::{body_poses, gravity_torques};
 use semdyn::model::{
     DynamicsView, Inertial, JointKind, JointSpec, Limits, LinkSource, Model, ModelBuilder,
@@ -320,11 +320,7 @@ fn code_model() -> Model {
     let general = |m: f64, c: [f64; 3], angles: (f64, f64, f64), d: [f64; 3]| {
         let r = from_store_zyx(angles.0, angles.1, angles.2);
         let t = r.matrix() * Matrix3::from_diagonal(&Vector3::from(d)) * r.matrix().transpose();
-        Inertial::Authored(InertiaCoords::from_com(
-            m,
-            &Vector3::from(c),
-            &t,
-        ))
+        Inertial::Authored(InertiaCoords::from_com(m, &Vector3::from(c), &t))
     };
     let origin = |t: [f64; 3], r| -> JointOrigin { assume_pose(Vector3::from(t), r) };
     let mut b = ModelBuilder::new("code");
@@ -389,7 +385,11 @@ fn code_model() -> Model {
         JointSpec::new("j4", JointKind::Fixed, "a", "d")
             .origin(origin([0.0; 3], from_store_zyx(0.0, -half_pi, 0.0))),
     );
-    b.frame("tool", "c", assume_pose(Vector3::new(0.0, 0.0, 0.1), rot_x(0.5)));
+    b.frame(
+        "tool",
+        "c",
+        assume_pose(Vector3::new(0.0, 0.0, 0.1), rot_x(0.5)),
+    );
     b.build().expect("builds")
 }
 

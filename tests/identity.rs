@@ -103,9 +103,15 @@ fn two_marker_types_with_one_name_never_take_each_others_values() {
     assert_eq!(err.rule(), RuleId::G4);
     // ... and a proof erased from LinkAlias does not type as Link's either.
     let alias = Rigid::<LinkAlias, LinkAlias>::same_body().erase();
-    assert_eq!(alias.try_typed::<Link, Link>().unwrap_err().rule(), RuleId::G4);
+    assert_eq!(
+        alias.try_typed::<Link, Link>().unwrap_err().rule(),
+        RuleId::G4
+    );
     let message = err.to_string();
-    assert!(message.contains("LinkAlias") && message.contains("Link`"), "{message}");
+    assert!(
+        message.contains("LinkAlias") && message.contains("Link`"),
+        "{message}"
+    );
 }
 
 #[test]

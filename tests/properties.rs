@@ -450,7 +450,10 @@ fn step_typed(n: usize, s: &State, e: &Env, log: &mut Vec<Obs>) -> State {
                 .express_in(&e.r_ab.inverse())
                 .change_point(&e.q.inverse());
             let a_x = a_back.transform_by(&e.x_ah).transform_by(&e.x_ah.inverse());
-            State { a: half_a(a_x), ..*s }
+            State {
+                a: half_a(a_x),
+                ..*s
+            }
         }
         // Dynamics: momentum, gyroscopic term, Newton–Euler, energy, power, pairing.
         3 => {
@@ -463,10 +466,7 @@ fn step_typed(n: usize, s: &State, e: &Env, log: &mut Vec<Obs>) -> State {
             log.push(s.i.kinetic_energy(&s.v).into());
             log.push(s.v.power(&f).into());
             log.push(s.v.dot(&s.w).into());
-            State {
-                w: half_w(f),
-                ..*s
-            }
+            State { w: half_w(f), ..*s }
         }
         // Wrenches: out and back by point and basis, by Plücker transform, and the
         // reaction of a wrench exerted by a body.
@@ -482,12 +482,13 @@ fn step_typed(n: usize, s: &State, e: &Env, log: &mut Vec<Obs>) -> State {
             let on_hand = e.w_ha.reaction();
             log.push(on_hand.erase().into());
             let by_hand = on_hand.reaction();
-            log.push((by_hand.into_partial() + by_hand.into_partial()).erase().into());
+            log.push(
+                (by_hand.into_partial() + by_hand.into_partial())
+                    .erase()
+                    .into(),
+            );
             log.push(w2.erase().into());
-            State {
-                w: w1,
-                ..*s
-            }
+            State { w: w1, ..*s }
         }
         // Inertias: a rigidly attached tool brought to the arm's point and basis and
         // lumped in; the arm's inertia through a Plücker transform and back.

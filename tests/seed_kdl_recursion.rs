@@ -88,7 +88,8 @@ fn planar_two_link_arm_matches_the_closed_form() {
 
     // Step 2: from body 1 to body 2.
     let p_j1_j2 = Position::<Joint2, Joint1, Root1>::assume_from_raw(Vector3::new(l1, 0.0, 0.0));
-    let r_root1_root2 = Orientation::<Root1, Root2>::assume_from_axis_angle(&Vector3::z_axis(), -q2);
+    let r_root1_root2 =
+        Orientation::<Root1, Root2>::assume_from_axis_angle(&Vector3::z_axis(), -q2);
     let vj2 = Twist::<Joint2, Body2, Body1, Root2>::assume_from_raw(revolute_z(qd2));
     let aj2 = Acceleration::<Joint2, Body2, Body1, Root2>::assume_from_raw(revolute_z(qdd2));
     let (v_cc2, v2) = velocity_step(&v1, &p_j1_j2, &r_root1_root2, &vj2);

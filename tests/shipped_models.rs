@@ -311,12 +311,7 @@ fn youbot_description_has_the_shipped_joints_and_masses() {
     // The known defects are there: link 3's CoM 96.7 mm sideways, link 1's z 2.13 mm.
     let com = |link: &str| {
         let id = model.link_id(link).unwrap();
-        model
-            .link(id)
-            .inertial()
-            .effective()
-            .com()
-            .unwrap()
+        model.link(id).inertial().effective().com().unwrap()
     };
     assert!((com("arm_link_3") - Vector3::new(0.0001, 0.0967, 0.02107)).norm() < 1e-15);
     assert!((com("arm_link_1").z - 0.00213).abs() < 1e-15);

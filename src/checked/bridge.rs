@@ -31,10 +31,15 @@ fn claim<M: Marker>(kind: TagKind) -> Result<(), SemanticError> {
         .lock()
         .unwrap_or_else(std::sync::PoisonError::into_inner);
     let owners = guard.get_or_insert_with(|| {
-        [TagKind::Point, TagKind::Basis, TagKind::Body, TagKind::Frame]
-            .into_iter()
-            .map(|k| ((k, <World as Marker>::NAME), MarkerType::of::<World>()))
-            .collect()
+        [
+            TagKind::Point,
+            TagKind::Basis,
+            TagKind::Body,
+            TagKind::Frame,
+        ]
+        .into_iter()
+        .map(|k| ((k, <World as Marker>::NAME), MarkerType::of::<World>()))
+        .collect()
     });
     let owner = *owners.entry((kind, M::NAME)).or_insert(requested);
     if owner == requested {
@@ -104,12 +109,24 @@ impl<K> Claim for NoClaim<K> {
 }
 
 macro_rules! claim_of {
-    (Point, $g:ident) => { PointClaim::<$g> };
-    (Basis, $g:ident) => { BasisClaim::<$g> };
-    (Body, $g:ident) => { BodyClaim::<$g> };
-    (Frame, $g:ident) => { FrameParts::<$g> };
-    (Source, $g:ident) => { SourceClaim::<$g> };
-    (AccelKind, $g:ident) => { NoClaim::<$g> };
+    (Point, $g:ident) => {
+        PointClaim::<$g>
+    };
+    (Basis, $g:ident) => {
+        BasisClaim::<$g>
+    };
+    (Body, $g:ident) => {
+        BodyClaim::<$g>
+    };
+    (Frame, $g:ident) => {
+        FrameParts::<$g>
+    };
+    (Source, $g:ident) => {
+        SourceClaim::<$g>
+    };
+    (AccelKind, $g:ident) => {
+        NoClaim::<$g>
+    };
 }
 
 /// G3 with the G4 diagnosis: when a requested tag and the value's have one name but
@@ -235,7 +252,10 @@ impl DynRigid {
         if self.tags == expected && !aliased {
             Ok(self.retyped())
         } else {
-            Err(boundary_error(Relation::Rigid(expected), Relation::Rigid(self.tags)))
+            Err(boundary_error(
+                Relation::Rigid(expected),
+                Relation::Rigid(self.tags),
+            ))
         }
     }
 }

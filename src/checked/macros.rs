@@ -326,7 +326,7 @@ macro_rules! dyn_removed {
 }
 
 pub(crate) use dyn_point_and_basis_changes;
-pub(crate) use dyn_removed;
 pub(crate) use dyn_relation;
+pub(crate) use dyn_removed;
 pub(crate) use dyn_superposition;
 pub(crate) use dyn_vector_express_in;

@@ -345,7 +345,8 @@ impl ModelTags {
             return *frame;
         }
         let tag = Tag::from_info(self.tag(TagKind::Frame, name));
-        let frame = FrameId::from_info(Box::leak(Box::new(FrameInfo::new(tag, origin, axes, body))));
+        let frame =
+            FrameId::from_info(Box::leak(Box::new(FrameInfo::new(tag, origin, axes, body))));
         let _ = self.frames.insert(key, frame);
         frame
     }

@@ -112,10 +112,7 @@ impl<T: Real> DynOrientation<T> {
 
     /// [`change_ref_orientation_frame`](Self::change_ref_orientation_frame) without the checks.
     #[inline]
-    fn change_ref_orientation_frame_kernel(
-        &self,
-        q: &DynOrientation<T>,
-    ) -> DynOrientation<T> {
+    fn change_ref_orientation_frame_kernel(&self, q: &DynOrientation<T>) -> DynOrientation<T> {
         DynOrientation::assume_from_raw(
             OrientationTags {
                 of: self.tags.of,

@@ -147,7 +147,6 @@ dyn_superposition!(DynMoment {
     F1Basis: basis
 }, contribution by);
 
-
 dyn_relation! {
     /// `Force(on by by, [basis])` with runtime tags; see [`Force`](crate::semantics::Force).
     DynForce, ForceTags, Vector3, Force, F5Negation
@@ -165,4 +164,3 @@ dyn_superposition!(DynForce {
     F1Source: by,
     F1Basis: basis
 }, contribution by);
-

@@ -42,8 +42,8 @@ use crate::model::DynamicsView;
 use crate::model::merge::LinkRole;
 use crate::model::roles::{ParentLink, ThisLink};
 use crate::semantics::{
-    ForceCoords, Inertia, MotionCoords, MotionSubspace, NetWrench, PartialWrench, Pose,
-    PoseCoords, Term, Wrench,
+    ForceCoords, Inertia, MotionCoords, MotionSubspace, NetWrench, PartialWrench, Pose, PoseCoords,
+    Term, Wrench,
 };
 
 /// `[angular; linear]`, the order of [`MotionCoords`].

@@ -65,8 +65,8 @@ use nalgebra::Vector3;
 use super::crba::{Reaction, ancestor_entry, carry_up, column_head, grow_composite};
 use super::engine::{StateError, check_state};
 use super::joints::{
-    JointZero, LinkAcceleration, LinkTwist, TypedJoint, at_rest, link_inertia, relabel,
-    root_fixed, root_gravity,
+    JointZero, LinkAcceleration, LinkTwist, TypedJoint, at_rest, link_inertia, relabel, root_fixed,
+    root_gravity,
 };
 use super::rnea::{
     backward_step_of, forward_step_at_rest, forward_step_of, gravity_as_base_acceleration,

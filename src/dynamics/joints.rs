@@ -15,8 +15,8 @@ use crate::model::{DynamicsView, JointKind};
 use crate::semantics::coords::{DENSE, has_known_zeros};
 use crate::semantics::trig::sin_cos_f64;
 use crate::semantics::{
-    Acceleration, AtRest, Frame, Gravity, Inertia, MotionCoords, MotionSubspace, Pose,
-    PoseCoords, Rigid, Twist, World, Wrench,
+    Acceleration, AtRest, Frame, Gravity, Inertia, MotionCoords, MotionSubspace, Pose, PoseCoords,
+    Rigid, Twist, World, Wrench,
 };
 
 crate::tags! {

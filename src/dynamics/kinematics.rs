@@ -202,7 +202,10 @@ pub fn frame_pose(
         .ok_or_else(|| KinematicsError::UnknownFrame(frame.to_owned()))?;
     let poses = body_poses_role(view, q)?;
     let (body, in_body): (_, Pose<AttachedFrame, ThisLink>) = view.frame_placement_role(named);
-    Ok(world_pose(named.tag(), poses[body].compose(&in_body).as_coords()))
+    Ok(world_pose(
+        named.tag(),
+        poses[body].compose(&in_body).as_coords(),
+    ))
 }
 
 /// The typed columns of the Jacobian of a target frame fixed to `body` at

@@ -37,8 +37,8 @@ use crate::semantics::operand::{
     TwistOperand, WrenchOperand,
 };
 use crate::semantics::rules::{
-    A1Chain, A1MotionBody, A1MotionRefBody, A3Kind, F1Basis, F1Body, F1Point, F1Source, F4Basis, F4Body, F4Point,
-    T2Basis, T2Chain, T2Point, T5Basis, T5Point, T6Of, T6Wrt,
+    A1Chain, A1MotionBody, A1MotionRefBody, A3Kind, F1Basis, F1Body, F1Point, F1Source, F4Basis,
+    F4Body, F4Point, T2Basis, T2Chain, T2Point, T5Basis, T5Point, T6Of, T6Wrt,
 };
 use crate::semantics::{
     Acceleration, AtRest, ForceCoords, Gravity, MotionCoords, MotionSubspace, Net, NetWrench,
@@ -76,7 +76,10 @@ type ExternalOnBody = Wrench<ThisLink, ThisLink, Environment, ThisLink>;
 /// let a0 = gravity_as_base_acceleration(&g, &fixed);
 /// assert_eq!(a0.as_coords().linear, Vector3::new(0.0, 0.0, 9.81));
 /// ```
-pub fn gravity_as_base_acceleration<L: LinkRole, P>(g: &Gravity<L>, _fixed: &P) -> LinkAcceleration<L>
+pub fn gravity_as_base_acceleration<L: LinkRole, P>(
+    g: &Gravity<L>,
+    _fixed: &P,
+) -> LinkAcceleration<L>
 where
     P: RigidOperand,
     P::A: T6Of<L>,
@@ -244,7 +247,12 @@ where
 /// origin. The resultant and the partial sum are different types (F1): swapping them
 /// is refused.
 #[inline(always)]
-pub fn backward_step<N, O, S, X>(net: &N, others: &O, s: &S, child_in_parent: &X) -> (f64, Wrench<X::Wrt, X::Wrt, X::Of, X::Wrt>)
+pub fn backward_step<N, O, S, X>(
+    net: &N,
+    others: &O,
+    s: &S,
+    child_in_parent: &X,
+) -> (f64, Wrench<X::Wrt, X::Wrt, X::Of, X::Wrt>)
 where
     X: PoseOperand<Scalar = f64>,
     X::Of: LinkRole,
@@ -376,7 +384,10 @@ pub(crate) fn forward_pass(
     let mut v: Vec<LinkTwist<ThisLink>> = Vec::with_capacity(n);
     let mut a: Vec<LinkAcceleration<ThisLink>> = Vec::with_capacity(n);
     v.push(v0);
-    a.push(gravity_as_base_acceleration(&root_gravity(g), &root_fixed()));
+    a.push(gravity_as_base_acceleration(
+        &root_gravity(g),
+        &root_fixed(),
+    ));
     for (i, b) in view.bodies().iter().enumerate().skip(1) {
         let p = b.parent.unwrap_or(0);
         let (vi, ai) = forward_step_of::<false, _, _>(
@@ -478,8 +489,7 @@ impl TypedEngine {
             .collect();
         // Every wrench on a body but its parent's, a partial sum: the environment's
         // now, the children's reactions as the backward pass reaches them (F1).
-        let mut others: Vec<PartialWrench<ThisLink, ThisLink, ThisLink>> =
-            vec![Wrench::zero(); n];
+        let mut others: Vec<PartialWrench<ThisLink, ThisLink, ThisLink>> = vec![Wrench::zero(); n];
         for (b, w) in external {
             others[*b] += w.into_partial();
         }

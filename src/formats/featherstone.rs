@@ -109,7 +109,7 @@ use super::common::{
     spec_inertia, to_toml,
 };
 use crate::model::roles::{AttachedFrame, FramePlacement, JointOrigin, LinkInertia, ThisLink};
-use crate::model::rotation::{from_rpy, assume_pose};
+use crate::model::rotation::{assume_pose, from_rpy};
 use crate::model::{
     Inertial, JointKind, JointSource, JointSpec, LinkSource, Model, ModelBuilder, ModelError,
     SourceFormat,

@@ -398,12 +398,15 @@ inertia = { mass = 1.0, com = [0.5, 0.0, 0.0] }
         // The root-frame reading (CoM from the joint) would hold half of that: the
         // probe tells the two readings apart.
         let mut root_reading = model.clone();
-        root_reading.assume_inertial(1, Inertial::authored(super::super::common::link_inertia(
-            1.0,
-            &Vector3::new(0.5, 0.0, 0.0),
-            &nalgebra::Rotation3::identity(),
-            &nalgebra::Matrix3::zeros(),
-        )));
+        root_reading.assume_inertial(
+            1,
+            Inertial::authored(super::super::common::link_inertia(
+                1.0,
+                &Vector3::new(0.5, 0.0, 0.0),
+                &nalgebra::Rotation3::identity(),
+                &nalgebra::Matrix3::zeros(),
+            )),
+        );
         let tau = gravity_torques(&DynamicsView::new(&root_reading), &[0.0]).unwrap();
         assert!((tau[0] + 4.905).abs() < 1e-12, "{}", tau[0]);
     }

@@ -90,7 +90,7 @@ use super::common::{
     check_format, finite_all, finite3, link_inertia, mass_com_tensor, missing, parse_toml, to_toml,
 };
 use crate::model::roles::LinkInertia;
-use crate::model::rotation::{from_store_zyx, assume_pose, to_store_zyx};
+use crate::model::rotation::{assume_pose, from_store_zyx, to_store_zyx};
 use crate::model::{
     Inertial, JointDynamics, JointKind, JointSpec, Limits, LinkSource, Model, ModelBuilder,
     SourceFormat,

@@ -56,7 +56,9 @@ pub enum ModelError {
     },
     /// A link other than the root, or a named frame, is named `"world"`: the name of
     /// the fixed world frame, which only the root link may take (rule G4).
-    #[error("G4: {kind} `{name}` is not the root link: the name \"world\" is the fixed world frame's, which only the root link may take; rename it")]
+    #[error(
+        "G4: {kind} `{name}` is not the root link: the name \"world\" is the fixed world frame's, which only the root link may take; rename it"
+    )]
     ReservedName {
         /// `link` or `frame`.
         kind: &'static str,

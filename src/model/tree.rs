@@ -733,7 +733,11 @@ impl ModelBuilder {
                 tags: LinkTags::of(&self.links[old].name, i == 0),
             })
             .collect();
-        if let Some(world) = links.iter().skip(1).find(|l| l.name == crate::semantics::tags::decl::RESERVED) {
+        if let Some(world) = links
+            .iter()
+            .skip(1)
+            .find(|l| l.name == crate::semantics::tags::decl::RESERVED)
+        {
             return Err(ModelError::ReservedName {
                 kind: "link",
                 name: world.name.clone(),

@@ -4,58 +4,19 @@ use super::Real;
 use super::coords::MotionCoords;
 use super::macros::{relation, superposition};
 use super::operand::{
-    AccelerationOperand, AngularVelocityOperand, OrientationOperand, PoseOperand,
-    PositionOperand, RigidOperand, TwistOperand,
+    AccelerationOperand, AngularVelocityOperand, OrientationOperand, PoseOperand, PositionOperand,
+    RigidOperand, TwistOperand, impl_operand,
 };
-use super::refusal::{A1Composition, T1Negation, T7Difference, T7EmptySum, T7Scaling};
-use super::relation::{AccelKindId, AccelerationTags, MotionTags};
+use super::refusal::{A1Composition, refuse_vector_ops};
+use super::relation::{AccelerationTags, MotionTags};
 use super::rules::{
-    A1Basis, A1Chain, A1MotionBasis, A1MotionBody, A1MotionPoint, A1MotionRefBody, A1Point,
-    A3Kind, A3MotionBasis, A3MotionBody, A3MotionPoint, A3MotionRefBody, G2Zero, T4Basis, T4Point,
-    T5Basis, T5Point, T6Of, T6Wrt, T7Basis, T7Body, T7Point, T7RefBody,
+    A1Basis, A1Chain, A1MotionBasis, A1MotionBody, A1MotionPoint, A1MotionRefBody, A1Point, A3Kind,
+    A3MotionBasis, A3MotionBody, A3MotionPoint, A3MotionRefBody, G2Zero, T4Basis, T4Point, T5Basis,
+    T5Point, T6Of, T6Wrt, T7Basis, T7Body, T7Point, T7RefBody,
 };
-use super::tags::{Basis, Body, Frame, Marker, Point};
+use super::tags::{Basis, Body, Frame, Point};
 
-mod sealed {
-    #[diagnostic::on_unimplemented(
-        message = "A3/G4: `{Self}` is not an acceleration kind: Spatial and Classical are the only two",
-        label = "not an acceleration kind",
-        note = "use Spatial (the RNEA's) or Classical (a point's); convert with to_classical()/to_spatial()"
-    )]
-    pub trait Sealed {}
-}
-
-/// The kind of an acceleration: [`Spatial`] or [`Classical`] (sealed).
-pub trait AccelKind: Marker + sealed::Sealed {
-    /// The kind as a runtime value.
-    const KIND: AccelKindId;
-}
-
-/// Spatial acceleration (Featherstone): the time derivative of the twist field, taken
-/// at a point fixed in the reference body. Shifts point like a twist; composes with the
-/// coupling term `v × vJ` (A1). The kind the RNEA uses.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct Spatial;
-
-/// Classical acceleration: the angular acceleration and the acceleration of the
-/// material point at the reference point. Differs from spatial by `ω × v` (A3).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct Classical;
-
-impl Marker for Spatial {
-    const NAME: &'static str = "spatial";
-}
-impl Marker for Classical {
-    const NAME: &'static str = "classical";
-}
-impl sealed::Sealed for Spatial {}
-impl sealed::Sealed for Classical {}
-impl AccelKind for Spatial {
-    const KIND: AccelKindId = AccelKindId::Spatial;
-}
-impl AccelKind for Classical {
-    const KIND: AccelKindId = AccelKindId::Classical;
-}
+pub use super::kind::{AccelKind, Classical, Spatial};
 
 relation! {
     /// The acceleration of body `Of` relative to body `Wrt`, at point `At`, in `In`, of
@@ -75,61 +36,10 @@ relation! {
     })
 }
 
+impl_operand!(AccelerationOperand for Acceleration [At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind] MotionCoords<T>);
 superposition!(Acceleration: AccelerationOperand [At: Point => T7Point, Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis, K: AccelKind => A3Kind]);
 
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> core::ops::Neg
-    for Acceleration<At, Of, Wrt, In, K, T>
-where
-    Self: T1Negation,
-{
-    type Output = Self;
-    fn neg(self) -> Self {
-        self
-    }
-}
-
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, R, T: Real> core::ops::Sub<R>
-    for Acceleration<At, Of, Wrt, In, K, T>
-where
-    R: T7Difference<Self>,
-{
-    type Output = Self;
-    fn sub(self, _rhs: R) -> Self {
-        self
-    }
-}
-
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, X, T: Real> core::ops::Mul<X>
-    for Acceleration<At, Of, Wrt, In, K, T>
-where
-    X: T7Scaling<Self>,
-{
-    type Output = Self;
-    fn mul(self, _k: X) -> Self {
-        self
-    }
-}
-
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind>
-    core::ops::Mul<Acceleration<At, Of, Wrt, In, K, f64>> for f64
-where
-    Acceleration<At, Of, Wrt, In, K, f64>: T7Scaling<f64>,
-{
-    type Output = Acceleration<At, Of, Wrt, In, K, f64>;
-    fn mul(self, a: Acceleration<At, Of, Wrt, In, K, f64>) -> Self::Output {
-        a
-    }
-}
-
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, A, T: Real> core::iter::Sum<A>
-    for Acceleration<At, Of, Wrt, In, K, T>
-where
-    A: T7EmptySum<Self>,
-{
-    fn sum<I: Iterator<Item = A>>(_iter: I) -> Self {
-        A::empty()
-    }
-}
+refuse_vector_ops!(Acceleration [At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind], T1Negation, scale, sum);
 
 impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
     Acceleration<At, Of, Wrt, In, K, T>
@@ -271,11 +181,7 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
         W::In: A1MotionBasis<In>,
     {
         let coupling = v_ed.operand_coords().cross_motion(v_dc.operand_coords());
-        Acceleration::assume_from_raw(
-            self.coords
-                .add(a_dc.operand_coords())
-                .add(&coupling),
-        )
+        Acceleration::assume_from_raw(self.coords.add(a_dc.operand_coords()).add(&coupling))
     }
 
     /// A3: the classical acceleration of the same motion, given its twist

@@ -1,6 +1,6 @@
 //! The two physical facts the compiler cannot check, asserted with `unsafe`:
-//! a body is an inertial reference ([`Inertial`], declared `unsafe inertial body`), and
-//! two bodies are rigidly attached ([`Rigid`]). This module allows `unsafe` code for
+//! a body is an inertial reference ([`Inertial`](super::Inertial), declared `unsafe
+//! inertial body`), and two bodies are rigidly attached ([`Rigid`]). This module allows `unsafe` code for
 //! them and for the declaration of [`World`]; nothing in it touches memory. `unsafe`
 //! marks these as the places where a frame-of-reference bug would be asserted away,
 //! so they are easy to find and review.
@@ -11,45 +11,6 @@ use core::marker::PhantomData;
 
 use super::rules::T6Chain;
 use super::tags::{Body, BodyId, Marker, decl};
-
-mod seal {
-    use crate::semantics::tags::decl::{BodyDecl, InertialReference, Moving};
-
-    #[diagnostic::on_unimplemented(
-        message = "I1/F4: `{Self}` is not an inertial body: only a body declared `unsafe inertial body` (and World) is",
-        label = "not declared inertial",
-        note = "Newton–Euler and power need motion relative to World (or a body declared `semdyn::tags! {{ unsafe inertial body X; }}`)"
-    )]
-    pub trait InertialSeal {}
-    impl<T: BodyDecl> InertialSeal for T where T::Motion: InertialMotion {}
-
-    /// The motion of a body declared inertial.
-    #[diagnostic::on_unimplemented(
-        message = "I1/F4: a moving body is not an inertial reference: only a body declared `unsafe inertial body` (and World) is",
-        label = "a moving body",
-        note = "Newton–Euler and power need motion relative to World (or a body declared `semdyn::tags! {{ unsafe inertial body X; }}`)"
-    )]
-    pub trait InertialMotion {}
-    impl InertialMotion for InertialReference {}
-    // The moving declaration is named here only to say it is not inertial.
-    const _: fn(Moving) = |m| match m {};
-}
-
-/// A body whose frame is an inertial reference (no acceleration, no rotation).
-///
-/// Newton–Euler (I1) and power (F4) are only valid relative to an inertial body.
-/// [`World`] is inertial; declare others with `tags! { unsafe inertial body X; }`. The
-/// trait follows from that declaration (sealed): the typed and the checked worlds read
-/// the one flag, so they always agree (the macro writes `impl Inertial`, which compiles
-/// only for a body so declared).
-#[diagnostic::on_unimplemented(
-    message = "I1/F4: `{Self}` is not an inertial body: only a body declared `unsafe inertial body` (and World) is",
-    label = "not declared inertial",
-    note = "Newton–Euler and power need motion relative to World (or a body declared `semdyn::tags! {{ unsafe inertial body X; }}`)"
-)]
-pub trait Inertial: Body + seal::InertialSeal {}
-
-impl Inertial for World {}
 
 /// The world: an inertial body, and the frame (origin, axes) fixed to it.
 ///
@@ -71,6 +32,7 @@ impl decl::BodyDecl for World {
     // The world is the inertial reference by definition.
     type Motion = decl::InertialReference;
 }
+impl super::tags::Inertial for World {}
 impl decl::FrameDecl for World {
     type Origin = World;
     type Axes = World;

@@ -6,8 +6,8 @@ use super::acceleration::Spatial;
 use super::coords::{ForceCoords, InertiaCoords};
 use super::macros::{relation, superposition};
 use super::operand::{
-    AccelerationOperand, AtRestOperand, OrientationOperand, PoseOperand,
-    PositionOperand, RigidOperand, TwistOperand,
+    AccelerationOperand, AtRestOperand, OrientationOperand, PoseOperand, PositionOperand,
+    RigidOperand, TwistOperand, impl_operand,
 };
 use super::refusal::refuse_vector_ops;
 use super::relation::{InertiaTags, MotionTags};
@@ -43,6 +43,7 @@ relation! {
     Inertia(InertiaTags { of: Of::TAG, about: About::TAG, basis: In::TAG })
 }
 
+impl_operand!(InertiaOperand for Inertia [Of: Body, About: Point, In: Basis] InertiaCoords<T>);
 superposition!(Inertia: InertiaOperand [Of: Body => I2SumBody, About: Point => I2SumPoint, In: Basis => I2SumBasis]);
 refuse_vector_ops!(Inertia [Of: Body, About: Point, In: Basis], I2Negation, scale, sum);
 
@@ -219,4 +220,5 @@ relation! {
     Momentum(MotionTags { at: At::TAG, of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })
 }
 
+impl_operand!(MomentumOperand for Momentum [At: Point, Of: Body, Wrt: Body, In: Basis] ForceCoords<T>);
 refuse_vector_ops!(Momentum [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);

@@ -34,6 +34,7 @@ pub mod assertions;
 pub mod coords;
 pub mod gravity;
 pub mod inertia;
+pub mod kind;
 pub mod operand;
 pub mod orientation;
 pub mod pose;
@@ -50,7 +51,7 @@ pub mod twist;
 pub mod wrench;
 
 pub use acceleration::{AccelKind, Acceleration, Classical, Spatial};
-pub use assertions::{Inertial, Rigid, World};
+pub use assertions::{Rigid, World};
 pub use coords::{ForceCoords, InertiaCoords, MotionCoords, PoseCoords, Real};
 pub use gravity::Gravity;
 pub use inertia::{Inertia, Momentum};
@@ -65,8 +66,8 @@ pub use rest::AtRest;
 pub use rules::{Check, Enforcement, RULES, Rule, RuleId};
 pub use subspace::MotionSubspace;
 pub use tags::{
-    Basis, BasisId, Body, BodyId, Contribution, Frame, FrameId, FrameInfo, Marker, MarkerType, Net,
-    Partial, Point, PointId, Source, SourceId, Tag, TagId, TagInfo, TagKind,
+    Basis, BasisId, Body, BodyId, Contribution, Frame, FrameId, FrameInfo, Inertial, Marker,
+    MarkerType, Net, Partial, Point, PointId, Source, SourceId, Tag, TagId, TagInfo, TagKind,
 };
 pub use term::Term;
 pub use twist::{AngularVelocity, PointVelocity, Twist};

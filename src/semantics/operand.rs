@@ -21,22 +21,14 @@
 
 use nalgebra::{Rotation3, Vector3};
 
-use super::acceleration::{AccelKind, Acceleration, Spatial};
 use super::assertions::{Rigid, World};
 use super::coords::{ForceCoords, InertiaCoords, MotionCoords, PoseCoords, Real};
-use super::inertia::{Inertia, Momentum};
-use super::orientation::Orientation;
-use super::pose::Pose;
-use super::position::Position;
-use super::rest::AtRest;
-use super::subspace::MotionSubspace;
+use super::kind::{AccelKind, Spatial};
 use super::tags::{Basis, Body, Frame, Net, Point, Source};
-use super::twist::{AngularVelocity, PointVelocity, Twist};
-use super::wrench::{Force, Moment, Wrench};
 
 pub use super::rules::Unmatched;
 
-mod sealed {
+pub(crate) mod sealed {
     #[diagnostic::on_unimplemented(
         message = "G4: `{Self}` is not one of semdyn's relations: operands are sealed",
         label = "not a relation",
@@ -52,6 +44,7 @@ macro_rules! operand {
         message: $message:literal, label: $label:literal, note: $note:literal $(,)?
     ) => {
         $(#[$m])*
+        #[doc = concat!("\n\nImplemented by [`", stringify!($ty), "`](crate::semantics::", stringify!($ty), ") (beside it).")]
         #[diagnostic::on_unimplemented(message = $message, label = $label, note = $note)]
         pub trait $trait: sealed::Sealed {
             $(
@@ -65,17 +58,6 @@ macro_rules! operand {
             fn operand_coords(&self) -> &$coords<Self::Scalar>;
         }
 
-        impl<$($g: $gb,)* T: Real> sealed::Sealed for $ty<$($g,)* T> {}
-
-        impl<$($g: $gb,)* T: Real> $trait for $ty<$($g,)* T> {
-            $(type $g = $g;)*
-            type Scalar = T;
-            #[inline(always)]
-            fn operand_coords(&self) -> &$coords<T> {
-                self.as_coords()
-            }
-        }
-
         #[diagnostic::do_not_recommend]
         impl $trait for Unmatched {
             $(type $g = $dummy;)*
@@ -87,6 +69,29 @@ macro_rules! operand {
     };
 }
 
+/// Implements relation `$ty`'s operand trait, written beside the relation.
+macro_rules! impl_operand {
+    ($trait:ident for $ty:ident [$($g:ident: $gb:path),*] $coords:ty) => {
+        impl<$($g: $gb,)* T: $crate::semantics::Real> $crate::semantics::operand::sealed::Sealed
+            for $ty<$($g,)* T>
+        {
+        }
+
+        impl<$($g: $gb,)* T: $crate::semantics::Real> $crate::semantics::operand::$trait
+            for $ty<$($g,)* T>
+        {
+            $(type $g = $g;)*
+            type Scalar = T;
+            #[inline(always)]
+            fn operand_coords(&self) -> &$coords {
+                self.as_coords()
+            }
+        }
+    };
+}
+
+pub(crate) use impl_operand;
+
 impl sealed::Sealed for Unmatched {}
 
 /// `Vector3` as a coordinate kind of its own name, for the macro.
@@ -95,7 +100,7 @@ type Vector<T> = Vector3<T>;
 type Rotation<T> = Rotation3<T>;
 
 operand! {
-    /// A [`Position`] as an argument (`change_point`, `change_ref_point`, `compose`,
+    /// A [`Position`](super::Position) as an argument (`change_point`, `change_ref_point`, `compose`,
     /// `from_parts`).
     PositionOperand for Position [Of: Point = World, Wrt: Point = World, In: Basis = World] Vector,
     message: "P5/T4/F2/I2: `{Self}` is not a Position: this operation takes the position between two points",
@@ -104,7 +109,7 @@ operand! {
 }
 
 operand! {
-    /// An [`Orientation`] as an argument (`express_in`, `compose`, `from_parts`).
+    /// An [`Orientation`](super::Orientation) as an argument (`express_in`, `compose`, `from_parts`).
     OrientationOperand for Orientation [Of: Basis = World, Wrt: Basis = World] Rotation,
     message: "P7/T5/F3/I2: `{Self}` is not an Orientation: express_in takes the orientation of the current basis relative to the new one",
     label: "not an Orientation",
@@ -112,7 +117,7 @@ operand! {
 }
 
 operand! {
-    /// A [`Pose`] as an argument (`transform_by`, `compose`).
+    /// A [`Pose`](super::Pose) as an argument (`transform_by`, `compose`).
     PoseOperand for Pose [Of: Frame = World, Wrt: Frame = World] PoseCoords,
     message: "X2/T5/F3: `{Self}` is not a Pose: transform_by and compose take the pose of one frame relative to another",
     label: "not a Pose",
@@ -120,7 +125,7 @@ operand! {
 }
 
 operand! {
-    /// A [`Twist`] as an argument (`compose`, `cross_motion`, `newton_euler`,
+    /// A [`Twist`](super::Twist) as an argument (`compose`, `cross_motion`, `newton_euler`,
     /// `compose_moving`, `to_classical`, `momentum`).
     TwistOperand for Twist [At: Point = World, Of: Body = World, Wrt: Body = World, In: Basis = World] MotionCoords,
     message: "T2/A1/I1: `{Self}` is not a Twist: this operation takes the twist of a body",
@@ -129,7 +134,7 @@ operand! {
 }
 
 operand! {
-    /// A [`PointVelocity`] as an argument (`compose`, `Twist::from_parts`).
+    /// A [`PointVelocity`](super::PointVelocity) as an argument (`compose`, `Twist::from_parts`).
     PointVelocityOperand for PointVelocity [At: Point = World, Of: Body = World, Wrt: Body = World, In: Basis = World] Vector,
     message: "V2/T3: `{Self}` is not a PointVelocity",
     label: "not a PointVelocity",
@@ -137,7 +142,7 @@ operand! {
 }
 
 operand! {
-    /// An [`AngularVelocity`] as an argument (`compose`, `Twist::from_parts`,
+    /// An [`AngularVelocity`](super::AngularVelocity) as an argument (`compose`, `Twist::from_parts`,
     /// `change_point_with`).
     AngularVelocityOperand for AngularVelocity [Of: Body = World, Wrt: Body = World, In: Basis = World] Vector,
     message: "W2/T3/A3: `{Self}` is not an AngularVelocity",
@@ -146,7 +151,7 @@ operand! {
 }
 
 operand! {
-    /// An [`Acceleration`] as an argument (`compose_moving`, `newton_euler`).
+    /// An [`Acceleration`](super::Acceleration) as an argument (`compose_moving`, `newton_euler`).
     AccelerationOperand for Acceleration [At: Point = World, Of: Body = World, Wrt: Body = World, In: Basis = World, K: AccelKind = Spatial] MotionCoords,
     message: "A1/I1: `{Self}` is not an acceleration: a Term (the coupling term v × vJ alone) or a twist cannot stand for one",
     label: "not an Acceleration",
@@ -154,7 +159,7 @@ operand! {
 }
 
 operand! {
-    /// A [`Wrench`] as an argument (`+`, `dot`, `power`, `backward_step`).
+    /// A [`Wrench`](super::Wrench) as an argument (`+`, `dot`, `power`, `backward_step`).
     WrenchOperand for Wrench [At: Point = World, On: Body = World, By: Source = Net, In: Basis = World] ForceCoords,
     message: "F1/F4: `{Self}` is not a Wrench: a Term (the gyroscopic term alone) or a momentum cannot stand for one",
     label: "not a Wrench",
@@ -162,7 +167,7 @@ operand! {
 }
 
 operand! {
-    /// A [`Moment`] as an argument (`Wrench::from_parts`).
+    /// A [`Moment`](super::Moment) as an argument (`Wrench::from_parts`).
     MomentOperand for Moment [At: Point = World, On: Body = World, By: Source = Net, In: Basis = World] Vector,
     message: "F1: `{Self}` is not a Moment",
     label: "not a Moment",
@@ -170,7 +175,7 @@ operand! {
 }
 
 operand! {
-    /// A [`Force`] as an argument (`Wrench::from_parts`).
+    /// A [`Force`](super::Force) as an argument (`Wrench::from_parts`).
     ForceOperand for Force [On: Body = World, By: Source = Net, In: Basis = World] Vector,
     message: "F1: `{Self}` is not a Force",
     label: "not a Force",
@@ -178,7 +183,7 @@ operand! {
 }
 
 operand! {
-    /// An [`Inertia`] as an argument (`+`).
+    /// An [`Inertia`](super::Inertia) as an argument (`+`).
     InertiaOperand for Inertia [Of: Body = World, About: Point = World, In: Basis = World] InertiaCoords,
     message: "I2: `{Self}` is not an Inertia",
     label: "not an Inertia",
@@ -186,7 +191,7 @@ operand! {
 }
 
 operand! {
-    /// A [`Momentum`] as an argument (`cross_force`).
+    /// A [`Momentum`](super::Momentum) as an argument (`cross_force`).
     MomentumOperand for Momentum [At: Point = World, Of: Body = World, Wrt: Body = World, In: Basis = World] ForceCoords,
     message: "T8: `{Self}` is not a Momentum: cross_force takes the momentum of the same motion",
     label: "not a Momentum",
@@ -194,7 +199,7 @@ operand! {
 }
 
 operand! {
-    /// A [`MotionSubspace`] as an argument.
+    /// A [`MotionSubspace`](super::MotionSubspace) as an argument.
     MotionSubspaceOperand for MotionSubspace [At: Point = World, Of: Body = World, Wrt: Body = World, In: Basis = World] MotionCoords,
     message: "T2/F4: `{Self}` is not a MotionSubspace (the twist of a joint per unit rate)",
     label: "not a MotionSubspace",
@@ -228,7 +233,7 @@ impl RigidOperand for Unmatched {
     type B = World;
 }
 
-/// An acceleration of a body at rest ([`AtRest`]) as an argument
+/// An acceleration of a body at rest ([`AtRest`](super::AtRest)) as an argument
 /// (`newton_euler_at_rest`).
 #[diagnostic::on_unimplemented(
     message = "I1: `{Self}` is not an acceleration at rest: Newton–Euler drops its gyroscopic term only for a body whose twist is zero",
@@ -251,26 +256,6 @@ pub trait AtRestOperand: sealed::Sealed {
     /// The acceleration's coordinates.
     #[doc(hidden)]
     fn operand_coords(&self) -> &MotionCoords<Self::Scalar>;
-}
-
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> sealed::Sealed
-    for AtRest<Acceleration<At, Of, Wrt, In, K, T>>
-{
-}
-
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> AtRestOperand
-    for AtRest<Acceleration<At, Of, Wrt, In, K, T>>
-{
-    type At = At;
-    type Of = Of;
-    type Wrt = Wrt;
-    type In = In;
-    type K = K;
-    type Scalar = T;
-    #[inline(always)]
-    fn operand_coords(&self) -> &MotionCoords<T> {
-        self.as_coords()
-    }
 }
 
 #[diagnostic::do_not_recommend]

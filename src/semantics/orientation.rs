@@ -7,6 +7,7 @@ use nalgebra::{Rotation3, Unit, Vector3};
 use super::Real;
 use super::macros::relation;
 use super::operand::OrientationOperand;
+use super::operand::impl_operand;
 use super::refusal::refuse_vector_ops;
 use super::relation::OrientationTags;
 use super::rules::{G2Zero, O2Chain, O4Frame, O4RefFrame};
@@ -48,6 +49,7 @@ impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {
     }
 }
 
+impl_operand!(OrientationOperand for Orientation [Of: Basis, Wrt: Basis] Rotation3<T>);
 refuse_vector_ops!(Orientation [Of: Basis, Wrt: Basis], O1Negation, sum, add);
 
 impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {

@@ -5,7 +5,7 @@ use core::ops::Mul;
 use super::Real;
 use super::coords::PoseCoords;
 use super::macros::relation;
-use super::operand::{OrientationOperand, PoseOperand, PositionOperand};
+use super::operand::{OrientationOperand, PoseOperand, PositionOperand, impl_operand};
 use super::orientation::Orientation;
 use super::position::Position;
 use super::refusal::refuse_vector_ops;
@@ -54,6 +54,7 @@ impl<Of: Frame, Wrt: Frame, T: Real> Pose<Of, Wrt, T> {
     }
 }
 
+impl_operand!(PoseOperand for Pose [Of: Frame, Wrt: Frame] PoseCoords<T>);
 refuse_vector_ops!(Pose [Of: Frame, Wrt: Frame], X2Negation, sum, add);
 
 impl<Of: Frame, Wrt: Frame, T: Real> Pose<Of, Wrt, T> {

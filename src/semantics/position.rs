@@ -4,7 +4,7 @@ use nalgebra::Vector3;
 
 use super::Real;
 use super::macros::relation;
-use super::operand::{OrientationOperand, PoseOperand, PositionOperand};
+use super::operand::{OrientationOperand, PoseOperand, PositionOperand, impl_operand};
 use super::refusal::refuse_vector_ops;
 use super::relation::PositionTags;
 use super::rules::{G2Zero, P2Chain, P3Basis, P5Basis, P5Point, P6Basis, P6RefPoint, P7Basis};
@@ -47,6 +47,7 @@ impl<Of: Point, Wrt: Point, In: Basis, T: Real> Position<Of, Wrt, In, T> {
     }
 }
 
+impl_operand!(PositionOperand for Position [Of: Point, Wrt: Point, In: Basis] Vector3<T>);
 refuse_vector_ops!(Position [Of: Point, Wrt: Point, In: Basis], P1Negation, scale, sum, add);
 
 impl<Of: Point, Wrt: Point, In: Basis, T: Real> Position<Of, Wrt, In, T> {

@@ -238,12 +238,12 @@ macro_rules! refuse_vector_ops {
             fn sub_assign(&mut self, _rhs: R) {}
         }
 
-        impl<$($g: $gb,)* K, T: $crate::semantics::Real> core::ops::Div<K> for $ty<$($g,)* T>
+        impl<$($g: $gb,)* Factor, T: $crate::semantics::Real> core::ops::Div<Factor> for $ty<$($g,)* T>
         where
-            K: $crate::semantics::refusal::T7Scaling<Self>,
+            Factor: $crate::semantics::refusal::T7Scaling<Self>,
         {
             type Output = Self;
-            fn div(self, _k: K) -> Self {
+            fn div(self, _k: Factor) -> Self {
                 self
             }
         }
@@ -269,12 +269,12 @@ macro_rules! refuse_vector_ops {
         }
     };
     (@scale $ty:ident [$($g:ident: $gb:path),*]) => {
-        impl<$($g: $gb,)* K, T: $crate::semantics::Real> core::ops::Mul<K> for $ty<$($g,)* T>
+        impl<$($g: $gb,)* Factor, T: $crate::semantics::Real> core::ops::Mul<Factor> for $ty<$($g,)* T>
         where
-            K: $crate::semantics::refusal::T7Scaling<Self>,
+            Factor: $crate::semantics::refusal::T7Scaling<Self>,
         {
             type Output = Self;
-            fn mul(self, _k: K) -> Self {
+            fn mul(self, _k: Factor) -> Self {
                 self
             }
         }

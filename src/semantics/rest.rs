@@ -81,6 +81,26 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
     }
 }
 
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
+    super::operand::sealed::Sealed for AtRest<Acceleration<At, Of, Wrt, In, K, T>>
+{
+}
+
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> super::operand::AtRestOperand
+    for AtRest<Acceleration<At, Of, Wrt, In, K, T>>
+{
+    type At = At;
+    type Of = Of;
+    type Wrt = Wrt;
+    type In = In;
+    type K = K;
+    type Scalar = T;
+    #[inline(always)]
+    fn operand_coords(&self) -> &MotionCoords<T> {
+        self.as_coords()
+    }
+}
+
 impl<R: Copy> Clone for AtRest<R> {
     #[inline]
     fn clone(&self) -> Self {

@@ -49,7 +49,7 @@ mod sealed {
     #[derive(Debug)]
     pub struct IsContribution;
 
-    impl<T: crate::semantics::Inertial> SealedProperty<IsInertial> for T {}
+    impl<T: crate::semantics::tags::Inertial> SealedProperty<IsInertial> for T {}
     impl<T: crate::semantics::Body> SealedProperty<IsBody> for T {}
     impl<T: crate::semantics::tags::Contribution> SealedProperty<IsContribution> for T {}
 }
@@ -949,7 +949,7 @@ rule_table! {
                 label: "acts on `{Self}`",
                 fix: "pair a body's twist with a wrench acting on that body",
             },
-            F4Inertial [IsInertial: super::assertions::Inertial] {
+            F4Inertial [IsInertial: super::tags::Inertial] {
                 compares: "the twist's reference body is inertial",
                 reason: "power needs a twist relative to an inertial body",
                 message: "F4: power of a twist relative to `{Self}`, which is not an inertial body",
@@ -1007,7 +1007,7 @@ rule_table! {
                 label: "relative to `{Self}`",
                 fix: "take both relative to the same inertial body",
             },
-            I1Inertial [IsInertial: super::assertions::Inertial] {
+            I1Inertial [IsInertial: super::tags::Inertial] {
                 compares: "the motion's reference body is inertial",
                 reason: "Newton–Euler needs motion relative to an inertial body",
                 message: "I1: Newton–Euler relative to `{Self}`, which is not an inertial body",

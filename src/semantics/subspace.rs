@@ -6,7 +6,7 @@ use super::Real;
 use super::acceleration::{Acceleration, Spatial};
 use super::coords::MotionCoords;
 use super::macros::relation;
-use super::operand::{OrientationOperand, PoseOperand, WrenchOperand};
+use super::operand::{OrientationOperand, PoseOperand, WrenchOperand, impl_operand};
 use super::relation::MotionTags;
 use super::rules::{F4Basis, F4Body, F4Point, T5Basis, T5Point};
 use super::tags::{Basis, Body, Frame, Point};
@@ -40,7 +40,11 @@ relation! {
     MotionSubspace(MotionTags { at: At::TAG, of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })
 }
 
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Mul<T> for MotionSubspace<At, Of, Wrt, In, T> {
+impl_operand!(MotionSubspaceOperand for MotionSubspace [At: Point, Of: Body, Wrt: Body, In: Basis] MotionCoords<T>);
+
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Mul<T>
+    for MotionSubspace<At, Of, Wrt, In, T>
+{
     type Output = Twist<At, Of, Wrt, In, T>;
 
     /// The joint's twist at rate `rate`: `S·q̇`.

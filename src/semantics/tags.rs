@@ -167,7 +167,11 @@ impl TagInfo {
     }
 
     /// The tag of the typed marker `M`.
-    pub(crate) const fn typed<M: 'static>(kind: TagKind, name: &'static str, inertial: bool) -> TagInfo {
+    pub(crate) const fn typed<M: 'static>(
+        kind: TagKind,
+        name: &'static str,
+        inertial: bool,
+    ) -> TagInfo {
         TagInfo {
             id: TagId::of(kind, name),
             kind,
@@ -316,7 +320,7 @@ kind_ids! {
 }
 
 impl BodyId {
-    /// Whether the body is asserted to be an inertial reference (see [`Inertial`](crate::semantics::Inertial)).
+    /// Whether the body is asserted to be an inertial reference (see [`Inertial`]).
     pub const fn is_inertial(self) -> bool {
         self.0.is_inertial()
     }
@@ -700,8 +704,7 @@ pub trait Point: Marker + seal::PointSeal {
 
 impl<T: decl::PointDecl> Point for T {
     const ID: TagId = TagId::of(TagKind::Point, T::NAME);
-    const TAG: PointId =
-        PointId::from_info(&TagInfo::typed::<T>(TagKind::Point, T::NAME, false));
+    const TAG: PointId = PointId::from_info(&TagInfo::typed::<T>(TagKind::Point, T::NAME, false));
 }
 
 /// An orientation frame `[e]`; as a coordinate basis, De Laet's `[r]`. Declared with
@@ -715,14 +718,13 @@ pub trait Basis: Marker + seal::BasisSeal {
 
 impl<T: decl::BasisDecl> Basis for T {
     const ID: TagId = TagId::of(TagKind::Basis, T::NAME);
-    const TAG: BasisId =
-        BasisId::from_info(&TagInfo::typed::<T>(TagKind::Basis, T::NAME, false));
+    const TAG: BasisId = BasisId::from_info(&TagInfo::typed::<T>(TagKind::Basis, T::NAME, false));
 }
 
 /// A rigid body `C`. Declared with [`tags!`](crate::tags); sealed (G4).
 pub trait Body: Marker + seal::BodySeal {
     /// Whether the body is declared an inertial reference (see
-    /// [`Inertial`](crate::semantics::Inertial)); part of its runtime tag.
+    /// [`Inertial`]); part of its runtime tag.
     const INERTIAL: bool;
     /// The body's identity.
     const ID: TagId;
@@ -739,6 +741,43 @@ impl<T: decl::BodyDecl> Body for T {
         <T::Motion as decl::BodyMotion>::INERTIAL,
     ));
 }
+
+mod inertial_seal {
+    use crate::semantics::tags::decl::{BodyDecl, InertialReference, Moving};
+
+    #[diagnostic::on_unimplemented(
+        message = "I1/F4: `{Self}` is not an inertial body: only a body declared `unsafe inertial body` (and World) is",
+        label = "not declared inertial",
+        note = "Newton–Euler and power need motion relative to World (or a body declared `semdyn::tags! {{ unsafe inertial body X; }}`)"
+    )]
+    pub trait InertialSeal {}
+    impl<T: BodyDecl> InertialSeal for T where T::Motion: InertialMotion {}
+
+    /// The motion of a body declared inertial.
+    #[diagnostic::on_unimplemented(
+        message = "I1/F4: a moving body is not an inertial reference: only a body declared `unsafe inertial body` (and World) is",
+        label = "a moving body",
+        note = "Newton–Euler and power need motion relative to World (or a body declared `semdyn::tags! {{ unsafe inertial body X; }}`)"
+    )]
+    pub trait InertialMotion {}
+    impl InertialMotion for InertialReference {}
+    // The moving declaration is named here only to say it is not inertial.
+    const _: fn(Moving) = |m| match m {};
+}
+
+/// A body whose frame is an inertial reference (no acceleration, no rotation).
+///
+/// Newton–Euler (I1) and power (F4) are only valid relative to an inertial body.
+/// [`World`](crate::semantics::World) is inertial; declare others with `tags! { unsafe inertial body X; }`. The
+/// trait follows from that declaration (sealed): the typed and the checked worlds read
+/// the one flag, so they always agree (the macro writes `impl Inertial`, which compiles
+/// only for a body so declared).
+#[diagnostic::on_unimplemented(
+    message = "I1/F4: `{Self}` is not an inertial body: only a body declared `unsafe inertial body` (and World) is",
+    label = "not declared inertial",
+    note = "Newton–Euler and power need motion relative to World (or a body declared `semdyn::tags! {{ unsafe inertial body X; }}`)"
+)]
+pub trait Inertial: Body + inertial_seal::InertialSeal {}
 
 /// A frame `{e}`: an origin point, axes, and the body they are fixed to. Declared with
 /// [`tags!`](crate::tags); sealed (G4).

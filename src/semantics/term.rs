@@ -174,7 +174,10 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> TermZero
         Acceleration::assume_from_raw(MotionCoords::zero())
     }
 }
-impl<At: Point, On: Body, By: Source, In: Basis, T: Real> sealed::Sealed for Wrench<At, On, By, In, T> {}
+impl<At: Point, On: Body, By: Source, In: Basis, T: Real> sealed::Sealed
+    for Wrench<At, On, By, In, T>
+{
+}
 impl<At: Point, On: Body, By: Source, In: Basis, T: Real> TermZero for Wrench<At, On, By, In, T> {
     fn zero_coords() -> Self {
         Wrench::assume_from_raw(ForceCoords::zero())
@@ -202,8 +205,18 @@ macro_rules! term_refusals {
 }
 
 term_refusals!(
-    to_classical, to_spatial, change_point, change_point_with, express_in, transform_by,
-    transform_by_inverse, compose, rebase_rigid, rebody_rigid, dot, power
+    to_classical,
+    to_spatial,
+    change_point,
+    change_point_with,
+    express_in,
+    transform_by,
+    transform_by_inverse,
+    compose,
+    rebase_rigid,
+    rebody_rigid,
+    dot,
+    power
 );
 
 impl<R> core::ops::Neg for Term<R>

@@ -8,14 +8,14 @@ use super::acceleration::{Acceleration, Spatial};
 use super::coords::MotionCoords;
 use super::macros::{relation, superposition};
 use super::operand::{
-    AngularVelocityOperand, MomentumOperand, OrientationOperand, PointVelocityOperand,
-    PoseOperand, PositionOperand, RigidOperand, TwistOperand, WrenchOperand,
+    AngularVelocityOperand, MomentumOperand, OrientationOperand, PointVelocityOperand, PoseOperand,
+    PositionOperand, RigidOperand, TwistOperand, WrenchOperand, impl_operand,
 };
 use super::refusal::refuse_vector_ops;
 use super::relation::{AngularTags, MotionTags};
 use super::rules::{
-    A1Chain, F4Basis, F4Body, F4Inertial, F4Point, G2Zero, T2Basis, T2Chain, T2Point, T3Basis, T3Body,
-    T3RefBody, T4Basis, T4Point, T5Basis, T5Point, T6Of, T6Wrt, T7Basis, T7Body, T7Point,
+    A1Chain, F4Basis, F4Body, F4Inertial, F4Point, G2Zero, T2Basis, T2Chain, T2Point, T3Basis,
+    T3Body, T3RefBody, T4Basis, T4Point, T5Basis, T5Point, T6Of, T6Wrt, T7Basis, T7Body, T7Point,
     T7RefBody, T8Basis, T8Body, T8Point, T8RefBody, V2Basis, V2Chain, V2Point, W2Basis, W2Chain,
 };
 use super::tags::{Basis, Body, Frame, Net, Point};
@@ -53,6 +53,7 @@ relation! {
     Twist(MotionTags { at: At::TAG, of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })
 }
 
+impl_operand!(TwistOperand for Twist [At: Point, Of: Body, Wrt: Body, In: Basis] MotionCoords<T>);
 superposition!(Twist: TwistOperand [At: Point => T7Point, Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis]);
 refuse_vector_ops!(Twist [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);
 
@@ -266,6 +267,7 @@ relation! {
     PointVelocity(MotionTags { at: At::TAG, of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })
 }
 
+impl_operand!(PointVelocityOperand for PointVelocity [At: Point, Of: Body, Wrt: Body, In: Basis] Vector3<T>);
 superposition!(PointVelocity: PointVelocityOperand [At: Point => T7Point, Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis]);
 refuse_vector_ops!(PointVelocity [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);
 
@@ -310,6 +312,7 @@ relation! {
     AngularVelocity(AngularTags { of: Of::TAG, wrt: Wrt::TAG, basis: In::TAG })
 }
 
+impl_operand!(AngularVelocityOperand for AngularVelocity [Of: Body, Wrt: Body, In: Basis] Vector3<T>);
 superposition!(AngularVelocity: AngularVelocityOperand [Of: Body => T7Body, Wrt: Body => T7RefBody, In: Basis => T7Basis]);
 refuse_vector_ops!(AngularVelocity [Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);
 

@@ -6,13 +6,12 @@ use super::Real;
 use super::coords::ForceCoords;
 use super::macros::{relation, superposition};
 use super::operand::{
-    ForceOperand, OrientationOperand, PoseOperand, PositionOperand,
+    ForceOperand, OrientationOperand, PoseOperand, PositionOperand, impl_operand,
 };
 use super::refusal::{F1Composition, F5Inverse, refuse_vector_ops};
 use super::relation::{ForceTags, WrenchTags};
 use super::rules::{
-    F1Basis, F1Body, F1Contribution, F1Point, F1Source, F2Basis, F2Point, F3Basis, F3Point,
-    F5Body,
+    F1Basis, F1Body, F1Contribution, F1Point, F1Source, F2Basis, F2Point, F3Basis, F3Point, F5Body,
 };
 use super::tags::decl::{ContributionRole, Sourced};
 use super::tags::{Basis, Body, Frame, Net, Partial, Point, Source};
@@ -55,6 +54,7 @@ pub type NetWrench<At, On, In, T = f64> = Wrench<At, On, Net, In, T>;
 /// A partial sum of wrenches on `On` at `At` in `In`: `Wrench<At, On, Partial, In>`.
 pub type PartialWrench<At, On, In, T = f64> = Wrench<At, On, Partial, In, T>;
 
+impl_operand!(WrenchOperand for Wrench [At: Point, On: Body, By: Source, In: Basis] ForceCoords<T>);
 superposition!(Wrench: WrenchOperand [At: Point => F1Point, On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis] where R::By: F1Contribution);
 refuse_vector_ops!(Wrench [At: Point, On: Body, By: Source, In: Basis], F5Negation, scale);
 
@@ -248,6 +248,7 @@ relation! {
     Moment(WrenchTags { at: At::TAG, on: On::TAG, by: By::SOURCE, basis: In::TAG })
 }
 
+impl_operand!(MomentOperand for Moment [At: Point, On: Body, By: Source, In: Basis] Vector3<T>);
 superposition!(Moment: MomentOperand [At: Point => F1Point, On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis] where R::By: F1Contribution);
 refuse_vector_ops!(Moment [At: Point, On: Body, By: Source, In: Basis], F5Negation, scale, sum);
 
@@ -273,6 +274,7 @@ relation! {
     Force(ForceTags { on: On::TAG, by: By::SOURCE, basis: In::TAG })
 }
 
+impl_operand!(ForceOperand for Force [On: Body, By: Source, In: Basis] Vector3<T>);
 superposition!(Force: ForceOperand [On: Body => F1Body, By: Source => F1Source, In: Basis => F1Basis] where R::By: F1Contribution);
 refuse_vector_ops!(Force [On: Body, By: Source, In: Basis], F5Negation, scale, sum);
 

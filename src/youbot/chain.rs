@@ -93,8 +93,8 @@ mod markers {
         pub(super) frame ArmJoint5Zero = "arm_joint_5 zero" on ArmLink4;
     }
 }
-pub use markers::{ArmLink0, ArmLink1, ArmLink2, ArmLink3, ArmLink4, ArmLink5};
 use markers::{ArmJoint1Zero, ArmJoint2Zero, ArmJoint3Zero, ArmJoint4Zero, ArmJoint5Zero};
+pub use markers::{ArmLink0, ArmLink1, ArmLink2, ArmLink3, ArmLink4, ArmLink5};
 
 /// The model links of the chain's bodies, root first.
 const LINKS: [&str; 6] = [
@@ -255,7 +255,8 @@ impl ArmChain {
 
         // Out: the base at rest, accelerating at −g; each link from its parent.
         let (v0, _) = at_rest::<ArmLink0>();
-        let a0 = gravity_as_base_acceleration(&Gravity::<ArmLink0>::assume_from_raw(*g), &base_fixed());
+        let a0 =
+            gravity_as_base_acceleration(&Gravity::<ArmLink0>::assume_from_raw(*g), &base_fixed());
         let (s1, s2, s3, s4, s5) = (
             &self.joint1.s,
             &self.joint2.s,
