@@ -336,6 +336,17 @@ impl<T: Real> ForceCoords<T> {
         }
     }
 
+    /// The dual transform by the inverse of `x`: what [`transform`](Self::transform)
+    /// gives for `x.inverse()` (`f' = Rᵀf`, `n' = Rᵀ(n − p × f)`), without forming it.
+    #[inline]
+    pub fn transform_inverse(&self, x: &PoseCoords<T>) -> Self {
+        let moment = self.moment - x.translation.cross(&self.force);
+        ForceCoords {
+            moment: x.rotation.transpose() * moment,
+            force: x.rotation.transpose() * self.force,
+        }
+    }
+
     /// [`transform`](Self::transform) for a pose whose rotation has the known zeros
     /// of `(RA, A)` ([`known_zero`]): their products skipped (`R·f` in 7 flops instead
     /// of 15), the result the same up to the sign of a zero. `RA = A =` [`DENSE`] is
@@ -831,5 +842,32 @@ mod tests {
             translation: v(1.0, 0.0, 0.0),
         };
         assert_eq!(spin.transform_inverse(&x_t).linear, v(0.0, 1.0, 0.0));
+    }
+
+    #[test]
+    fn wrench_transform_inverse_is_the_transform_by_the_inverse_pose() {
+        let x = PoseCoords {
+            rotation: Rotation3::from_euler_angles(0.3, -0.8, 1.9),
+            translation: v(0.4, -1.1, 0.25),
+        };
+        let f = ForceCoords {
+            moment: v(0.7, -0.2, 1.3),
+            force: v(-2.0, 0.5, 9.81),
+        };
+        let direct = f.transform_inverse(&x);
+        let via_inverse = f.transform(&x.inverse());
+        assert!((direct.moment - via_inverse.moment).norm() < 1e-14);
+        assert!((direct.force - via_inverse.force).norm() < 1e-14);
+        // 10 N along -z through {b}'s origin, {a}'s origin 0.5 m along +x of {b}, same
+        // axes: about {a}'s origin the lever is r = -0.5 x, so n = r × f = -5 y.
+        let shift = PoseCoords {
+            rotation: Rotation3::identity(),
+            translation: v(0.5, 0.0, 0.0),
+        };
+        let push = ForceCoords {
+            moment: v(0.0, 0.0, 0.0),
+            force: v(0.0, 0.0, -10.0),
+        };
+        assert_eq!(push.transform_inverse(&shift).moment, v(0.0, -5.0, 0.0));
     }
 }

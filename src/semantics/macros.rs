@@ -181,5 +181,60 @@ impl<L> Superposes<L> for crate::semantics::rules::Unmatched {
     }
 }
 
+/// The change of basis and the Plücker transforms of a spatial relation
+/// `$ty<At, _, _, In>` (its point first, its basis last: twist, motion subspace,
+/// wrench), each tag compared by the rule's witnesses (`$point`, `$basis`: T5 for
+/// motion, F3 for force). The coordinate kind brings the arithmetic (`rotate`,
+/// `transform`, `transform_inverse`); the doc comments are the caller's.
+macro_rules! frame_changes {
+    (
+        $ty:ident [$m1:ident: $mb1:path, $m2:ident: $mb2:path] $point:ident, $basis:ident;
+        $(#[$express:meta])* express_in;
+        $(#[$transform:meta])* transform_by;
+        $(#[$inverse:meta])* transform_by_inverse;
+    ) => {
+        impl<At: Point, $m1: $mb1, $m2: $mb2, In: Basis, T: Real> $ty<At, $m1, $m2, In, T> {
+            $(#[$express])*
+            #[inline]
+            pub fn express_in<R>(&self, r: &R) -> $ty<At, $m1, $m2, R::Wrt, T>
+            where
+                R: OrientationOperand<Scalar = T>,
+                R::Of: $basis<In>,
+            {
+                $ty::assume_from_raw(self.coords.rotate(r.operand_coords()))
+            }
+
+            $(#[$transform])*
+            #[inline]
+            pub fn transform_by<X>(
+                &self,
+                x: &X,
+            ) -> $ty<<X::Wrt as Frame>::Origin, $m1, $m2, <X::Wrt as Frame>::Axes, T>
+            where
+                X: PoseOperand<Scalar = T>,
+                <X::Of as Frame>::Origin: $point<At>,
+                <X::Of as Frame>::Axes: $basis<In>,
+            {
+                $ty::assume_from_raw(self.coords.transform(x.operand_coords()))
+            }
+
+            $(#[$inverse])*
+            #[inline]
+            pub fn transform_by_inverse<X>(
+                &self,
+                x: &X,
+            ) -> $ty<<X::Of as Frame>::Origin, $m1, $m2, <X::Of as Frame>::Axes, T>
+            where
+                X: PoseOperand<Scalar = T>,
+                <X::Wrt as Frame>::Origin: $point<At>,
+                <X::Wrt as Frame>::Axes: $basis<In>,
+            {
+                $ty::assume_from_raw(self.coords.transform_inverse(x.operand_coords()))
+            }
+        }
+    };
+}
+
+pub(crate) use frame_changes;
 pub(crate) use relation;
 pub(crate) use superposition;

@@ -5,7 +5,7 @@ use core::ops::Mul;
 use super::Real;
 use super::acceleration::{Acceleration, Spatial};
 use super::coords::MotionCoords;
-use super::macros::relation;
+use super::macros::{frame_changes, relation};
 use super::operand::{OrientationOperand, PoseOperand, WrenchOperand, impl_operand};
 use super::relation::MotionTags;
 use super::rules::{F4Basis, F4Body, F4Point, T5Basis, T5Point};
@@ -61,32 +61,6 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> MotionSubspace<At, Of, 
         Twist::assume_from_raw(self.coords.scale(rate))
     }
 
-    /// T5: the same subspace in the rotation's reference basis.
-    #[inline]
-    pub fn express_in<R>(&self, r: &R) -> MotionSubspace<At, Of, Wrt, R::Wrt, T>
-    where
-        R: OrientationOperand<Scalar = T>,
-        R::Of: T5Basis<In>,
-    {
-        MotionSubspace::assume_from_raw(self.coords.rotate(r.operand_coords()))
-    }
-
-    /// T5: the Plücker motion transform, as for twists: with the pose of a frame whose
-    /// origin is `At` and whose axes are `In`, the subspace at the other frame's origin
-    /// in its axes (a Jacobian column moved to the target).
-    #[inline]
-    pub fn transform_by<X>(
-        &self,
-        x: &X,
-    ) -> MotionSubspace<<X::Wrt as Frame>::Origin, Of, Wrt, <X::Wrt as Frame>::Axes, T>
-    where
-        X: PoseOperand<Scalar = T>,
-        <X::Of as Frame>::Origin: T5Point<At>,
-        <X::Of as Frame>::Axes: T5Basis<In>,
-    {
-        MotionSubspace::assume_from_raw(self.coords.transform(x.operand_coords()))
-    }
-
     /// F4: the pairing `Sᵀ·f` with a wrench on the same body, at the same point, in the
     /// same basis: the joint's generalised force.
     #[inline]
@@ -99,6 +73,20 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> MotionSubspace<At, Of, 
     {
         self.coords.dot(w.operand_coords())
     }
+}
+
+frame_changes! {
+    MotionSubspace [Of: Body, Wrt: Body] T5Point, T5Basis;
+    /// T5: the same subspace in the rotation's reference basis.
+    express_in;
+    /// T5: the Plücker motion transform, as for twists: with the pose of a frame whose
+    /// origin is `At` and whose axes are `In`, the subspace at the other frame's origin
+    /// in its axes (a Jacobian column moved to the target).
+    transform_by;
+    /// T5 by the inverse of a pose: what [`transform_by`](Self::transform_by) gives for
+    /// `x.inverse()`, for `x` the pose of the other frame in the one whose origin is
+    /// `At` and whose axes are `In`, without forming the inverse.
+    transform_by_inverse;
 }
 
 impl<L: Point + Body + Basis, P: Body, T: Real> MotionSubspace<L, L, P, L, T> {

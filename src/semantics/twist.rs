@@ -6,7 +6,7 @@ use nalgebra::Vector3;
 use super::Real;
 use super::acceleration::{Acceleration, Spatial};
 use super::coords::MotionCoords;
-use super::macros::{relation, superposition};
+use super::macros::{frame_changes, relation, superposition};
 use super::operand::{
     AngularVelocityOperand, MomentumOperand, OrientationOperand, PointVelocityOperand, PoseOperand,
     PositionOperand, RigidOperand, TwistOperand, WrenchOperand, impl_operand,
@@ -129,48 +129,6 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Twist<At, Of, Wrt, In, 
         Twist::assume_from_raw(self.coords.shift(q.operand_coords()))
     }
 
-    /// T5: the same twist in basis `R::Wrt`, given the orientation of `In` relative to it.
-    #[inline]
-    pub fn express_in<R>(&self, r: &R) -> Twist<At, Of, Wrt, R::Wrt, T>
-    where
-        R: OrientationOperand<Scalar = T>,
-        R::Of: T5Basis<In>,
-    {
-        Twist::assume_from_raw(self.coords.rotate(r.operand_coords()))
-    }
-
-    /// T5: the Plücker motion transform (KDL `Frame*Twist`, Featherstone `X`): with the
-    /// pose of a frame whose origin is `At` and whose axes are `In`, the twist at the
-    /// other frame's origin in its axes. Point and basis change together.
-    #[inline]
-    pub fn transform_by<X>(
-        &self,
-        x: &X,
-    ) -> Twist<<X::Wrt as Frame>::Origin, Of, Wrt, <X::Wrt as Frame>::Axes, T>
-    where
-        X: PoseOperand<Scalar = T>,
-        <X::Of as Frame>::Origin: T5Point<At>,
-        <X::Of as Frame>::Axes: T5Basis<In>,
-    {
-        Twist::assume_from_raw(self.coords.transform(x.operand_coords()))
-    }
-
-    /// T5 by the inverse of a pose: what [`transform_by`](Self::transform_by) gives for
-    /// `x.inverse()`, for `x` the pose of `Dst` in `Src` (`Src`'s origin at `At`, its
-    /// axes `In`), without forming the inverse.
-    #[inline]
-    pub fn transform_by_inverse<X>(
-        &self,
-        x: &X,
-    ) -> Twist<<X::Of as Frame>::Origin, Of, Wrt, <X::Of as Frame>::Axes, T>
-    where
-        X: PoseOperand<Scalar = T>,
-        <X::Wrt as Frame>::Origin: T5Point<At>,
-        <X::Wrt as Frame>::Axes: T5Basis<In>,
-    {
-        Twist::assume_from_raw(self.coords.transform_inverse(x.operand_coords()))
-    }
-
     /// T6: relabels the reference body `Wrt` as `P::B`, rigidly attached to it.
     #[inline]
     pub fn rebase_rigid<P>(&self, _r: &P) -> Twist<At, Of, P::B, In, T>
@@ -252,6 +210,20 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Twist<At, Of, Wrt, In, 
     {
         self.coords.dot(w.operand_coords())
     }
+}
+
+frame_changes! {
+    Twist [Of: Body, Wrt: Body] T5Point, T5Basis;
+    /// T5: the same twist in basis `R::Wrt`, given the orientation of `In` relative to it.
+    express_in;
+    /// T5: the Plücker motion transform (KDL `Frame*Twist`, Featherstone `X`): with the
+    /// pose of a frame whose origin is `At` and whose axes are `In`, the twist at the
+    /// other frame's origin in its axes. Point and basis change together.
+    transform_by;
+    /// T5 by the inverse of a pose: what [`transform_by`](Self::transform_by) gives for
+    /// `x.inverse()`, for `x` the pose of `Dst` in `Src` (`Src`'s origin at `At`, its
+    /// axes `In`), without forming the inverse.
+    transform_by_inverse;
 }
 
 relation! {

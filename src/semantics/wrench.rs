@@ -4,7 +4,7 @@ use nalgebra::Vector3;
 
 use super::Real;
 use super::coords::ForceCoords;
-use super::macros::{relation, superposition};
+use super::macros::{frame_changes, relation, superposition};
 use super::operand::{
     ForceOperand, OrientationOperand, PoseOperand, PositionOperand, impl_operand,
 };
@@ -120,49 +120,6 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
         Wrench::assume_from_raw(self.coords.shift(q.operand_coords()))
     }
 
-    /// F3: the same wrench in basis `R::Wrt`, given the orientation of `In` relative to
-    /// it.
-    #[inline]
-    pub fn express_in<R>(&self, r: &R) -> Wrench<At, On, By, R::Wrt, T>
-    where
-        R: OrientationOperand<Scalar = T>,
-        R::Of: F3Basis<In>,
-    {
-        Wrench::assume_from_raw(self.coords.rotate(r.operand_coords()))
-    }
-
-    /// F3: the dual (force) Plücker transform: with the pose of a frame whose origin is
-    /// `At` and whose axes are `In`, the wrench about the other frame's origin in its
-    /// axes (`f' = Rf`, `n' = Rn + p × f'`; Featherstone's `Xᵀ` in the backward pass).
-    #[inline]
-    pub fn transform_by<X>(
-        &self,
-        x: &X,
-    ) -> Wrench<<X::Wrt as Frame>::Origin, On, By, <X::Wrt as Frame>::Axes, T>
-    where
-        X: PoseOperand<Scalar = T>,
-        <X::Of as Frame>::Origin: F3Point<At>,
-        <X::Of as Frame>::Axes: F3Basis<In>,
-    {
-        Wrench::assume_from_raw(self.coords.transform(x.operand_coords()))
-    }
-
-    /// F3 by the inverse of a pose: what [`transform_by`](Self::transform_by) gives for
-    /// `x.inverse()`, for `x` the pose of the other frame in the one whose origin is
-    /// `At` and whose axes are `In`.
-    #[inline]
-    pub fn transform_by_inverse<X>(
-        &self,
-        x: &X,
-    ) -> Wrench<<X::Of as Frame>::Origin, On, By, <X::Of as Frame>::Axes, T>
-    where
-        X: PoseOperand<Scalar = T>,
-        <X::Wrt as Frame>::Origin: F3Point<At>,
-        <X::Wrt as Frame>::Axes: F3Basis<In>,
-    {
-        Wrench::assume_from_raw(self.coords.transform(&x.operand_coords().inverse()))
-    }
-
     /// [`transform_by`](Self::transform_by) by a pose whose rotation has the known
     /// zeros of `(RA, A)` (debug-checked): the same rule, the products of those zeros
     /// skipped, the same coordinates up to the sign of a zero (crate-internal: the
@@ -236,6 +193,21 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
     {
         *self
     }
+}
+
+frame_changes! {
+    Wrench [On: Body, By: Source] F3Point, F3Basis;
+    /// F3: the same wrench in basis `R::Wrt`, given the orientation of `In` relative to
+    /// it.
+    express_in;
+    /// F3: the dual (force) Plücker transform: with the pose of a frame whose origin is
+    /// `At` and whose axes are `In`, the wrench about the other frame's origin in its
+    /// axes (`f' = Rf`, `n' = Rn + p × f'`; Featherstone's `Xᵀ` in the backward pass).
+    transform_by;
+    /// F3 by the inverse of a pose: what [`transform_by`](Self::transform_by) gives for
+    /// `x.inverse()`, for `x` the pose of the other frame in the one whose origin is
+    /// `At` and whose axes are `In`.
+    transform_by_inverse;
 }
 
 relation! {
