@@ -211,3 +211,64 @@ fn g4_a_proof_of_one_body_typed_between_two_markers_of_its_name() {
     let proof = semdyn::checked::DynRigid::same_body(<Gripper as Body>::TAG);
     refused(proof.try_typed::<Gripper, GripperCopy>(), RuleId::G4);
 }
+
+#[test]
+fn f5_checked_reaction_of_a_wrench_a_body_exerts_on_itself() {
+    semdyn::tags! { point Elbow; body Forearm; }
+    // Built from runtime tags, as a program reading them from a file would.
+    let w = semdyn::checked::DynWrench::assume_from_raw(
+        WrenchTags {
+            at: <Elbow as Point>::TAG,
+            on: <Forearm as Body>::TAG,
+            by: SourceId::body(<Forearm as Body>::TAG),
+            basis: <World as Basis>::TAG,
+        },
+        ForceCoords {
+            moment: Vector3::zeros(),
+            force: Vector3::new(0.0, 0.0, 3.0),
+        },
+    );
+    refused(w.reaction(), RuleId::F5);
+}
+
+#[test]
+fn g4_a_value_erased_from_one_marker_laundered_into_another_through_a_runtime_name() {
+    mod a {
+        semdyn::tags! { pub point P = "laundered point"; }
+    }
+    mod b {
+        semdyn::tags! { pub point P = "laundered point"; }
+    }
+    let p_a = Position::<a::P, World, World>::assume_from_raw(Vector3::new(1.0, 2.0, 3.0));
+    let mut names = semdyn::checked::Names::new();
+    let p = names.point("laundered point").expect("a valid name");
+    let frame = names
+        .frame("laundered frame", p, names.world_basis(), names.world_body())
+        .expect("a new frame");
+    // A legitimate runtime zero (the point relative to itself), then back to b::P.
+    let zero = semdyn::checked::DynPose::<f64>::identity(frame).position();
+    let moved = p_a.erase().change_point(&zero).expect("a::P's own name");
+    refused(moved.try_typed::<b::P, World, World>(), RuleId::G4);
+}
+
+#[test]
+fn g4_a_runtime_name_owned_by_one_marker_is_not_another_markers_tag() {
+    mod a {
+        semdyn::tags! { pub point P = "claimed point"; }
+    }
+    mod b {
+        semdyn::tags! { pub point P = "claimed point"; }
+    }
+    let mut names = semdyn::checked::Names::new();
+    let p = names.point("claimed point").expect("a valid name");
+    let frame = names
+        .frame("claimed frame", p, names.world_basis(), names.world_body())
+        .expect("a new frame");
+    let zero = semdyn::checked::DynPose::<f64>::identity(frame).position();
+    // b::P crosses first and owns the name ...
+    let _b: Position<b::P, b::P, World> = zero.try_typed().expect("the first owner");
+    // ... so a::P's value does not meet the runtime name: the change of point is refused.
+    let p_a = Position::<a::P, World, World>::assume_from_raw(Vector3::new(1.0, 2.0, 3.0));
+    let moved = p_a.erase().change_point(&zero);
+    assert!(moved.is_err(), "{moved:?}");
+}

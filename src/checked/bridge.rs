@@ -4,55 +4,31 @@
 //! `try_typed::<…>()` compares the value's tags with the requested type's once, at the
 //! boundary (G3); after that the compiler carries the semantics. It also keeps one
 //! marker type per runtime name (G4): the first marker type to cross with a name owns
-//! it (`"world"` is [`World`]'s from the start), and a value erased from one marker
+//! it (`"world"` is [`World`](crate::semantics::World)'s from the start), and a value erased from one marker
 //! type never types as another of the same name.
-
-use std::collections::HashMap;
-use std::sync::Mutex;
 
 use super::error::SemanticError;
 use super::{
     DynAcceleration, DynAngularVelocity, DynForce, DynInertia, DynMoment, DynMomentum,
     DynOrientation, DynPointVelocity, DynPose, DynPosition, DynRigid, DynTwist, DynWrench,
 };
+use crate::semantics::tags::owners;
 use crate::semantics::{
     AccelKind, Acceleration, AngularVelocity, Basis, Body, Force, Frame, Inertia, Marker,
     MarkerType, Moment, Momentum, Orientation, Point, PointVelocity, Pose, Position, Real,
-    Relation, Rigid, RigidTags, RuleId, Source, TagKind, Term, Twist, World, Wrench,
+    Relation, Rigid, RigidTags, RuleId, Source, TagKind, Term, Twist, Wrench,
 };
-
-/// The marker type that owns each (kind, runtime name), claimed at the boundary.
-static OWNERS: Mutex<Option<HashMap<(TagKind, &'static str), MarkerType>>> = Mutex::new(None);
 
 /// G4: claims `name` of `kind` for marker `M`, or names the marker type that owns it.
 fn claim<M: Marker>(kind: TagKind) -> Result<(), SemanticError> {
     let requested = MarkerType::of::<M>();
-    let mut guard = OWNERS
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner);
-    let owners = guard.get_or_insert_with(|| {
-        [
-            TagKind::Point,
-            TagKind::Basis,
-            TagKind::Body,
-            TagKind::Frame,
-        ]
-        .into_iter()
-        .map(|k| ((k, <World as Marker>::NAME), MarkerType::of::<World>()))
-        .collect()
-    });
-    let owner = *owners.entry((kind, M::NAME)).or_insert(requested);
-    if owner == requested {
-        Ok(())
-    } else {
-        Err(SemanticError::NameTaken {
-            rule: RuleId::G4,
-            kind,
-            name: M::NAME,
-            owner: owner.type_name(),
-            requested: requested.type_name(),
-        })
-    }
+    owners::claim(kind, M::NAME, requested).map_err(|owner| SemanticError::NameTaken {
+        rule: RuleId::G4,
+        kind,
+        name: M::NAME,
+        owner: owner.type_name(),
+        requested: requested.type_name(),
+    })
 }
 
 /// A claim for each marker parameter of a typed relation, by its kind.
@@ -159,6 +135,10 @@ macro_rules! bridge {
             /// Erases the tags to runtime values: the checked twin of this relation.
             #[inline]
             pub fn erase(&self) -> $dynamic<T> {
+                // The markers claim their names (G4): a name another marker type owns
+                // stays that type's, and this value's tags then match no runtime tag
+                // of it.
+                $(let _ = <claim_of!($gb, $g) as Claim>::claim();)*
                 $dynamic::assume_from_raw(Self::TAGS, *self.as_coords())
             }
         }

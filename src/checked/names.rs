@@ -75,7 +75,7 @@ impl fmt::Display for NamesError {
                 existing_inertial: true,
             } => write!(
                 f,
-                "body {name:?} is an inertial body; a moving body cannot share its name \
+                "G4: body {name:?} is an inertial body; a moving body cannot share its name \
                  (use world_body() for the world)"
             ),
             NamesError::InertialConflict {
@@ -83,11 +83,12 @@ impl fmt::Display for NamesError {
                 existing_inertial: false,
             } => write!(
                 f,
-                "body {name:?} is already a moving body; it cannot also be asserted inertial"
+                "G4: body {name:?} is already a moving body; it cannot also be asserted inertial"
             ),
             NamesError::FrameConflict { name, existing } => write!(
                 f,
-                "frame {name:?} is already declared with origin {}, axes {}, on body {}",
+                "G4: frame {name:?} is already declared with origin {}, axes {}, on body {} \
+                 (one name, one frame)",
                 existing.origin(),
                 existing.axes(),
                 existing.body()

@@ -6,7 +6,7 @@ use super::error::{Op, SemanticError, ensure};
 use super::macros::{
     dyn_point_and_basis_changes, dyn_relation, dyn_superposition, dyn_vector_express_in,
 };
-use crate::semantics::rules::checks;
+use crate::semantics::rules::{checks, runtime_checks};
 use crate::semantics::{ForceCoords, ForceTags, Real, SourceId, WrenchTags};
 
 dyn_relation! {
@@ -80,6 +80,11 @@ impl<T: Real> DynWrench<T> {
     pub fn reaction(&self) -> Result<DynWrench<T>, SemanticError> {
         let t = self.tags;
         match t.by.as_body() {
+            Some(by) if by == t.on => Err(SemanticError::NoReaction {
+                rule: runtime_checks::F5Distinct.rule,
+                check: &runtime_checks::F5Distinct,
+                wrench: self.relation(),
+            }),
             Some(by) => Ok(DynWrench::assume_from_raw(
                 WrenchTags {
                     on: by,

@@ -69,7 +69,7 @@ use super::joints::{
     root_gravity,
 };
 use super::rnea::{
-    backward_step_of, forward_step_at_rest, forward_step_of, gravity_as_base_acceleration,
+    backward_step_of, forward_step_at_rest_of, forward_step_of, gravity_as_base_acceleration,
     gravity_as_base_acceleration_at_rest, is_revolute, root_joint_torque,
 };
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
@@ -288,7 +288,7 @@ impl<const N: usize> FixedChain<N> {
             gravity_as_base_acceleration_at_rest(&root_gravity(&self.gravity), &root_fixed());
         let mut a: [AtRest<LinkAcceleration<ThisLink>>; N] = [a_p; N];
         for i in 0..N {
-            a_p = forward_step_at_rest(&x_cp[i], &relabel(&a_p));
+            a_p = forward_step_at_rest_of(&x_cp[i], &relabel(&a_p));
             a[i] = a_p;
         }
         Ok(self.backward(&x_cp, |i| self.inertia[i].newton_euler_at_rest(&a[i])))

@@ -19,13 +19,20 @@ use crate::semantics::{
     Rigid, Twist, World, Wrench,
 };
 
-crate::tags! {
-    /// A child of [`ThisLink`] in a backward pass (the source of the reaction it
-    /// exerts on its parent).
-    pub(crate) link ChildLink = "child link";
-    /// The child link's frame at `q = 0`, fixed to the parent: the joint's zero.
-    pub(crate) frame JointZero on ParentLink;
+/// The markers declared here (`tags!` writes `unsafe impl`s of the declarations).
+mod markers {
+    #![allow(unsafe_code)]
+    use crate::model::roles::ParentLink;
+
+    crate::tags! {
+        /// A child of [`ThisLink`] in a backward pass (the source of the reaction it
+        /// exerts on its parent).
+        pub(crate) link ChildLink = "child link";
+        /// The child link's frame at `q = 0`, fixed to the parent: the joint's zero.
+        pub(crate) frame JointZero on ParentLink;
+    }
 }
+pub(crate) use markers::{ChildLink, JointZero};
 
 /// The twist of link `L` relative to the world, at its origin, in its axes.
 pub(crate) type LinkTwist<L> = Twist<L, L, World, L>;

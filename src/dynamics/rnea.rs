@@ -215,15 +215,23 @@ pub(crate) fn is_revolute<P: LinkRole, C: LinkRole>(s: &MotionSubspace<C, C, P, 
 }
 
 /// One forward step at rest: the child's acceleration from its parent's, the parent at
-/// rest ([`AtRest`]) and the joint too (`q̇ = q̈ = 0`): the child moves with its parent
-/// at this instant, so its acceleration is its parent's carried across the joint, and
-/// it is at rest as well. What [`forward_step`] computes with zero rates, without its
-/// products of zeros; the result is an acceleration *of that state*, which only the
-/// at-rest operations take (`g(q)`: [`Inertia::newton_euler_at_rest`]).
+/// rest ([`AtRest`]) and the joint `s` too (`q̇ = q̈ = 0`, else `None`): the child moves
+/// with its parent at this instant, so its acceleration is its parent's carried across
+/// the joint, and it is at rest as well. What [`forward_step`] computes with zero
+/// rates, without its products of zeros; the result is an acceleration *of that
+/// state*, which only the at-rest operations take (`g(q)`:
+/// [`Inertia::newton_euler_at_rest`]). `s` names the joint whose rates are zero: the
+/// child's motion relative to the parent, at the child's origin in its axes.
 ///
 /// [`Inertia::newton_euler_at_rest`]: crate::semantics::Inertia::newton_euler_at_rest
 #[inline(always)]
-pub fn forward_step_at_rest<X, A>(child_in_parent: &X, a_p: &A) -> AtRest<LinkAcceleration<X::Of>>
+pub fn forward_step_at_rest<X, A, S>(
+    child_in_parent: &X,
+    a_p: &A,
+    s: &S,
+    qd: f64,
+    qdd: f64,
+) -> Option<AtRest<LinkAcceleration<X::Of>>>
 where
     X: PoseOperand<Scalar = f64>,
     X::Of: LinkRole,
@@ -232,10 +240,32 @@ where
     X::Wrt: T5Point<A::At> + T5Basis<A::In> + A1Chain<A::Of>,
     A::Wrt: A1MotionRefBody<World>,
     A::K: A3Kind<Spatial>,
+    S: MotionSubspaceOperand<Scalar = f64>,
+    S::Wrt: T2Chain<X::Wrt>,
+    S::At: T2Point<X::Of>,
+    S::In: T2Basis<X::Of>,
+    S::Of: A1MotionBody<X::Of>,
 {
+    // Only the subspace's tags matter here: they name the joint whose rates are zero.
+    let _joint = s;
+    if qd != 0.0 || qdd != 0.0 {
+        return None;
+    }
     let x: Pose<X::Of, X::Wrt> = Pose::assume_from_raw(*child_in_parent.operand_coords());
-    let a_p: LinkAcceleration<X::Wrt> = Acceleration::assume_from_raw(*a_p.operand_coords());
-    let a_pc: Acceleration<X::Of, X::Wrt, World, X::Of> = a_p.transform_by_inverse(&x);
+    let a_p: AtRest<LinkAcceleration<X::Wrt>> =
+        AtRest::derived(Acceleration::assume_from_raw(*a_p.operand_coords()));
+    Some(forward_step_at_rest_of(&x, &a_p))
+}
+
+/// [`forward_step_at_rest`] for a caller whose joint rates are zero by construction
+/// (`g(q)`, a mass-matrix column): no rates to check.
+#[inline(always)]
+pub(crate) fn forward_step_at_rest_of<P: LinkRole, C: LinkRole>(
+    child_in_parent: &Pose<C, P>,
+    a_p: &AtRest<LinkAcceleration<P>>,
+) -> AtRest<LinkAcceleration<C>> {
+    let a_pc: Acceleration<C, P, World, C> =
+        a_p.as_relation().transform_by_inverse(child_in_parent);
     // The joint at rest: the child has its parent's acceleration, and no twist.
     AtRest::derived(Acceleration::assume_from_raw(*a_pc.as_coords()))
 }

@@ -149,16 +149,23 @@ use crate::model::{
 };
 use crate::semantics::{Frame, Pose, PoseCoords, Position};
 
-crate::tags! {
-    /// The frame where the x-part of a joint's DH transform ends, fixed to the parent
-    /// link: the standard DH frame `i−1`, or Craig's `Rx(α_{i−1})·Tx(a_{i−1})` from
-    /// frame `i−1` (the same frame).
-    frame ParentDh = "dh frame of the parent link" on ParentLink;
-    /// The DH frame of a link under the table's convention, where its inertia and
-    /// named frames are given (standard: frame `i` at the distal end; modified: the
-    /// link frame itself).
-    frame OwnDh = "dh frame of this link" on ThisLink;
+/// The markers declared here (`tags!` writes `unsafe impl`s of the declarations).
+mod markers {
+    #![allow(unsafe_code)]
+    use crate::model::roles::{ParentLink, ThisLink};
+
+    crate::tags! {
+        /// The frame where the x-part of a joint's DH transform ends, fixed to the parent
+        /// link: the standard DH frame `i−1`, or Craig's `Rx(α_{i−1})·Tx(a_{i−1})` from
+        /// frame `i−1` (the same frame).
+        pub(super) frame ParentDh = "dh frame of the parent link" on ParentLink;
+        /// The DH frame of a link under the table's convention, where its inertia and
+        /// named frames are given (standard: frame `i` at the distal end; modified: the
+        /// link frame itself).
+        pub(super) frame OwnDh = "dh frame of this link" on ThisLink;
+    }
 }
+use markers::{OwnDh, ParentDh};
 
 const FORMAT: &str = "dh";
 const TABLE: &str = "dh table";

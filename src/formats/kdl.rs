@@ -57,12 +57,19 @@ use crate::model::{
 };
 use crate::semantics::{Inertia, InertiaCoords, Pose, PoseCoords};
 
-crate::tags! {
-    /// A KDL segment's tip frame, fixed to the segment's link.
-    frame KdlTip on ThisLink;
-    /// A KDL segment's root frame: the previous segment's tip, fixed to the parent.
-    frame KdlRoot on ParentLink;
+/// The markers declared here (`tags!` writes `unsafe impl`s of the declarations).
+mod markers {
+    #![allow(unsafe_code)]
+    use crate::model::roles::{ParentLink, ThisLink};
+
+    crate::tags! {
+        /// A KDL segment's tip frame, fixed to the segment's link.
+        pub(super) frame KdlTip on ThisLink;
+        /// A KDL segment's root frame: the previous segment's tip, fixed to the parent.
+        pub(super) frame KdlRoot on ParentLink;
+    }
 }
+use markers::{KdlRoot, KdlTip};
 
 /// The TOML document.
 #[derive(Clone, Debug, Serialize, Deserialize)]

@@ -6,6 +6,8 @@
 //! origin in its own axes. Code that walks the tree relabels a stored value from one
 //! role to another at one audited place ([`relabel`](super::merge)), so every
 //! conversion between the roles is type-checked.
+// `tags!` writes the `unsafe impl`s of the declarations; nothing else here is unsafe.
+#![allow(unsafe_code)]
 
 crate::tags! {
     /// The link a stored value belongs to: its body, its frame (origin and axes).

@@ -477,8 +477,9 @@ impl JointSpec {
 }
 
 impl JointOrigin {
-    /// The identity origin (the child frame coincides with the parent frame at zero).
-    pub fn identity_relabelled() -> JointOrigin {
+    /// The identity origin (the child frame coincides with the parent frame at zero):
+    /// a model's default, which the file asserts by giving no origin.
+    pub(crate) fn identity_relabelled() -> JointOrigin {
         JointOrigin::assume_from_raw(crate::semantics::PoseCoords::identity())
     }
 }

@@ -5,6 +5,7 @@ use nalgebra::Vector3;
 use super::Real;
 use super::macros::relation;
 use super::operand::OrientationOperand;
+use super::refusal::refuse_vector_ops;
 use super::relation::GravityTags;
 use super::rules::T5Basis;
 use super::tags::Basis;
@@ -30,6 +31,8 @@ relation! {
     Gravity [In: Basis] Vector3,
     Gravity(GravityTags { basis: In::TAG })
 }
+
+refuse_vector_ops!(Gravity [In: Basis], A1GravityNegation, scale, sum, not_superposed);
 
 impl<In: Basis, T: Real> Gravity<In, T> {
     /// T5: the same field in the rotation's reference basis.

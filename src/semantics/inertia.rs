@@ -48,6 +48,24 @@ superposition!(Inertia: InertiaOperand [Of: Body => I2SumBody, About: Point => I
 refuse_vector_ops!(Inertia [Of: Body, About: Point, In: Basis], I2Negation, scale, sum);
 
 impl<Of: Body, About: Point, In: Basis, T: Real> Inertia<Of, About, In, T> {
+    /// Refused (I2): an inertia has no zero (a link without mass has none: `Option`).
+    #[doc(hidden)]
+    pub fn zero() -> Self
+    where
+        Self: super::refusal::I2ZeroOrInverse,
+    {
+        <Self as super::refusal::I2ZeroOrInverse>::refused()
+    }
+
+    /// Refused (I2): an inertia has no inverse relation.
+    #[doc(hidden)]
+    pub fn inverse(&self) -> Self
+    where
+        Self: super::refusal::I2ZeroOrInverse,
+    {
+        <Self as super::refusal::I2ZeroOrInverse>::refused()
+    }
+
     /// The mass.
     #[inline]
     pub fn mass(&self) -> T {
@@ -221,4 +239,4 @@ relation! {
 }
 
 impl_operand!(MomentumOperand for Momentum [At: Point, Of: Body, Wrt: Body, In: Basis] ForceCoords<T>);
-refuse_vector_ops!(Momentum [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);
+refuse_vector_ops!(Momentum [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum, not_superposed);

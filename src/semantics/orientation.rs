@@ -50,7 +50,7 @@ impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {
 }
 
 impl_operand!(OrientationOperand for Orientation [Of: Basis, Wrt: Basis] Rotation3<T>);
-refuse_vector_ops!(Orientation [Of: Basis, Wrt: Basis], O1Negation, sum, add);
+refuse_vector_ops!(Orientation [Of: Basis, Wrt: Basis], O1Negation, sum, add, mul_assign);
 
 impl<Of: Basis, Wrt: Basis, T: Real> Orientation<Of, Wrt, T> {
     /// Asserts that `Of` is `Wrt` rotated by `angle` (right hand) about `axis`, given in

@@ -55,7 +55,7 @@ impl<Of: Frame, Wrt: Frame, T: Real> Pose<Of, Wrt, T> {
 }
 
 impl_operand!(PoseOperand for Pose [Of: Frame, Wrt: Frame] PoseCoords<T>);
-refuse_vector_ops!(Pose [Of: Frame, Wrt: Frame], X2Negation, sum, add);
+refuse_vector_ops!(Pose [Of: Frame, Wrt: Frame], X2Negation, sum, add, mul_assign);
 
 impl<Of: Frame, Wrt: Frame, T: Real> Pose<Of, Wrt, T> {
     /// X1: assembles a pose from the orientation of `Of`'s axes relative to `Wrt`'s axes

@@ -42,6 +42,9 @@ negations! {
     /// `-I` on an inertia (I2).
     I2Negation: "I2: `{Self}` has no unary minus",
         "an inertia has no negative: inertias add only as parts of one body";
+    /// `-g` on gravity: `−g` is the fixed base's acceleration, made once (A1).
+    A1GravityNegation: "A1: `{Self}` has no unary minus: `-g` is the acceleration of the fixed base relative to a free-falling frame",
+        "gravity_as_base_acceleration(&g, &fixed) makes it, with the proof that the base is fixed to the world";
 }
 
 /// `a - b`: a difference of two relations is not that relation (T7, F1, I2). The bound
@@ -83,6 +86,55 @@ pub trait T7EmptySum<S>: sealed::Never {
     note = "p_AB.compose(&p_BC) = p_AC, R_AB * R_BC = R_AC, X_AB * X_BC = X_AC (matrix order, P4)"
 )]
 pub trait P2Chained<L>: sealed::Never {}
+
+/// `a + b` on a relation that does not superpose: gravity fields, motion subspaces,
+/// momenta, accelerations at rest (T7). The bound is on the right operand `Self`.
+#[diagnostic::on_unimplemented(
+    message = "T7: `{L}` does not superpose: only contributions (twists, accelerations, wrenches, inertias of parts of one body) add",
+    label = "not a contribution",
+    note = "add what the value is made from (the inertias of the parts, then momentum(); the subspaces' twists s * qd); gravity is one field"
+)]
+pub trait T7NotSuperposed<L>: sealed::Never {}
+
+/// `x *= y` on an orientation or pose: a composition relates other frames than its left
+/// operand (O2, X2). The bound is on the right operand `Self`.
+#[diagnostic::on_unimplemented(
+    message = "O2/X2: no `*=` on `{L}`: X_AB * X_BC is X_AC, another relation than X_AB",
+    label = "composition in place",
+    note = "bind the composition to a name of its own: let x_ac = x_ab * x_bc (or x_ab.compose(&x_bc))"
+)]
+pub trait X2ComposeInPlace<L>: sealed::Never {}
+
+/// `v.linear().change_point(&p)` or `w.moment().change_point(&p)`: half of a spatial
+/// vector cannot move to another point alone (T4, F2). The bound is on the argument.
+#[diagnostic::on_unimplemented(
+    message = "T4/F2: `{L}` alone cannot change point: the velocity of another point needs the angular velocity, the moment about another point needs the force",
+    label = "half of a spatial vector",
+    note = "change_point the whole Twist or Wrench, then take its linear() or moment()"
+)]
+pub trait T4HalfChangePoint<L>: sealed::Never {}
+
+/// A change of coordinates of an [`AtRest`](crate::semantics::AtRest) value: the
+/// at-rest proof is for the value it was made from (I1). The bound is on the argument.
+#[diagnostic::on_unimplemented(
+    message = "I1: `{L}` is a proof about one acceleration: it has no change of point or coordinates",
+    label = "an at-rest proof",
+    note = "move the acceleration and its twist first, then AtRest::new(&a, &v) on the moved pair"
+)]
+pub trait I1AtRestFrames<L>: sealed::Never {}
+
+/// `Inertia::zero()` and `inertia.inverse()`: an inertia is of a body; it has neither
+/// a zero nor an inverse relation (I2). The bound is on the inertia `Self`.
+#[diagnostic::on_unimplemented(
+    message = "I2: `{Self}` has no zero and no inverse: an inertia is of a body, and adds only with the inertias of its parts",
+    label = "no zero or inverse inertia",
+    note = "a link without mass has no inertia (Option); sum the parts of one body with lump_into() and +; solve with as_coords() outside the types"
+)]
+pub trait I2ZeroOrInverse: sealed::Never {
+    /// Never called: the trait has no implementation.
+    #[doc(hidden)]
+    fn refused<R>() -> R;
+}
 
 /// `a.compose(&b)` on accelerations: the coupling term is missing (A1). The bound is on
 /// the argument `Self`.
@@ -195,13 +247,22 @@ pub trait G2Default: sealed::Never {
 
 /// Implements the refused vector-space operators (`-x` with the negation bound `$neg`,
 /// `a - b`, `a -= b`, `x / k`, `k * x`; `scale`: `x * k`; `sum`: `Sum`; `add`: `a + b`
-/// for relations that chain) on a relation type.
+/// and `a += b` for relations that chain; `mul_assign`: `x *= y` for those that compose
+/// with `*`; `not_superposed`: `a + b` for relations that are not contributions) on a
+/// relation type. `rated` leaves out `x / k` and `k * x`, for a relation a rate
+/// multiplies into another one (`qd * s`, a motion subspace).
 macro_rules! refuse_vector_ops {
-    ($ty:ident $gens:tt, $neg:ident $(, $extra:ident)*) => {
-        $crate::semantics::refusal::refuse_vector_ops!(@base $ty $gens $neg);
+    // A relation that a number multiplies into another one (a subspace, `qd * s`).
+    ($ty:ident $gens:tt, $neg:ident, rated $(, $extra:ident)*) => {
+        $crate::semantics::refusal::refuse_vector_ops!(@core $ty $gens $neg);
         $($crate::semantics::refusal::refuse_vector_ops!(@$extra $ty $gens);)*
     };
-    (@base $ty:ident [$($g:ident: $gb:path),*] $neg:ident) => {
+    ($ty:ident $gens:tt, $neg:ident $(, $extra:ident)*) => {
+        $crate::semantics::refusal::refuse_vector_ops!(@core $ty $gens $neg);
+        $crate::semantics::refusal::refuse_vector_ops!(@left_scale $ty $gens);
+        $($crate::semantics::refusal::refuse_vector_ops!(@$extra $ty $gens);)*
+    };
+    (@core $ty:ident [$($g:ident: $gb:path),*] $neg:ident) => {
         impl<$($g: $gb,)* T: $crate::semantics::Real> Default for $ty<$($g,)* T>
         where
             Self: $crate::semantics::refusal::G2Default,
@@ -237,7 +298,8 @@ macro_rules! refuse_vector_ops {
         {
             fn sub_assign(&mut self, _rhs: R) {}
         }
-
+    };
+    (@left_scale $ty:ident [$($g:ident: $gb:path),*]) => {
         impl<$($g: $gb,)* Factor, T: $crate::semantics::Real> core::ops::Div<Factor> for $ty<$($g,)* T>
         where
             Factor: $crate::semantics::refusal::T7Scaling<Self>,
@@ -298,6 +360,39 @@ macro_rules! refuse_vector_ops {
             fn add(self, _rhs: R) -> Self {
                 self
             }
+        }
+
+        impl<$($g: $gb,)* R, T: $crate::semantics::Real> core::ops::AddAssign<R> for $ty<$($g,)* T>
+        where
+            R: $crate::semantics::refusal::P2Chained<Self>,
+        {
+            fn add_assign(&mut self, _rhs: R) {}
+        }
+    };
+    (@mul_assign $ty:ident [$($g:ident: $gb:path),*]) => {
+        impl<$($g: $gb,)* R, T: $crate::semantics::Real> core::ops::MulAssign<R> for $ty<$($g,)* T>
+        where
+            R: $crate::semantics::refusal::X2ComposeInPlace<Self>,
+        {
+            fn mul_assign(&mut self, _rhs: R) {}
+        }
+    };
+    (@not_superposed $ty:ident [$($g:ident: $gb:path),*]) => {
+        impl<$($g: $gb,)* R, T: $crate::semantics::Real> core::ops::Add<R> for $ty<$($g,)* T>
+        where
+            R: $crate::semantics::refusal::T7NotSuperposed<Self>,
+        {
+            type Output = Self;
+            fn add(self, _rhs: R) -> Self {
+                self
+            }
+        }
+
+        impl<$($g: $gb,)* R, T: $crate::semantics::Real> core::ops::AddAssign<R> for $ty<$($g,)* T>
+        where
+            R: $crate::semantics::refusal::T7NotSuperposed<Self>,
+        {
+            fn add_assign(&mut self, _rhs: R) {}
         }
     };
 }

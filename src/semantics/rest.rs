@@ -9,6 +9,7 @@ use super::Real;
 use super::acceleration::{AccelKind, Acceleration};
 use super::coords::MotionCoords;
 use super::operand::TwistOperand;
+use super::refusal::{I1AtRestFrames, T1Negation, T7NotSuperposed};
 use super::rules::{T7Basis, T7Body, T7Point, T7RefBody};
 use super::tags::{Basis, Body, Point};
 
@@ -73,11 +74,74 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
         self.relation.as_coords()
     }
 
+    /// The acceleration, for the crate's at-rest arithmetic (which keeps it at rest).
+    #[inline(always)]
+    pub(crate) const fn as_relation(&self) -> &Acceleration<At, Of, Wrt, In, K, T> {
+        &self.relation
+    }
+
     /// Marks an acceleration derived from one at rest by an operation that keeps the
     /// body at rest (crate-internal: the RNEA's at-rest step).
     #[inline(always)]
     pub(crate) const fn derived(a: Acceleration<At, Of, Wrt, In, K, T>) -> Self {
         AtRest { relation: a }
+    }
+}
+
+/// The changes of point and coordinates an at-rest proof refuses (I1): it is about
+/// the acceleration it was made from.
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real>
+    AtRest<Acceleration<At, Of, Wrt, In, K, T>>
+{
+    /// Refused (I1): move the acceleration and its twist, then [`AtRest::new`].
+    #[doc(hidden)]
+    pub fn express_in<R>(&self, _r: &R) -> Self
+    where
+        R: I1AtRestFrames<Self>,
+    {
+        *self
+    }
+
+    /// Refused (I1): move the acceleration and its twist, then [`AtRest::new`].
+    #[doc(hidden)]
+    pub fn transform_by<X>(&self, _x: &X) -> Self
+    where
+        X: I1AtRestFrames<Self>,
+    {
+        *self
+    }
+
+    /// Refused (I1): move the acceleration and its twist, then [`AtRest::new`].
+    #[doc(hidden)]
+    pub fn change_point<Q>(&self, _q: &Q) -> Self
+    where
+        Q: I1AtRestFrames<Self>,
+    {
+        *self
+    }
+}
+
+/// `a + b` (T7): at-rest accelerations are not contributions.
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, R, T: Real> core::ops::Add<R>
+    for AtRest<Acceleration<At, Of, Wrt, In, K, T>>
+where
+    R: T7NotSuperposed<Self>,
+{
+    type Output = Self;
+    fn add(self, _rhs: R) -> Self {
+        self
+    }
+}
+
+/// `-a` (T1): the negated acceleration is of another motion.
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> core::ops::Neg
+    for AtRest<Acceleration<At, Of, Wrt, In, K, T>>
+where
+    Self: T1Negation,
+{
+    type Output = Self;
+    fn neg(self) -> Self {
+        self
     }
 }
 

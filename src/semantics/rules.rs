@@ -1148,6 +1148,16 @@ pub mod runtime_checks {
         fix: "pass the twist (or angular velocity) of the same body, reference, point and basis",
     };
 
+    /// A wrench a body exerts on itself: an internal force, with no reaction (the typed
+    /// `reaction()` refuses it when compiled to code; `zero()` likewise).
+    pub const F5Distinct: Check = Check {
+        rule: RuleId::F5,
+        witness: "F5Distinct",
+        compares: "the wrench's source is another body than the one it acts on",
+        reason: "a body exerts no wrench on itself: an internal force has no reaction",
+        fix: "name the two bodies the wrench is between (on B by A, A ≠ B)",
+    };
+
     /// A marker type crossing the boundary under a name another marker type already
     /// crossed it with, or a marker other than `World` named `"world"`.
     pub const G4Name: Check = Check {

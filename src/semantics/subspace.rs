@@ -7,6 +7,7 @@ use super::acceleration::{Acceleration, Spatial};
 use super::coords::MotionCoords;
 use super::macros::{frame_changes, relation};
 use super::operand::{OrientationOperand, PoseOperand, WrenchOperand, impl_operand};
+use super::refusal::refuse_vector_ops;
 use super::relation::MotionTags;
 use super::rules::{F4Basis, F4Body, F4Point, T5Basis, T5Point};
 use super::tags::{Basis, Body, Frame, Point};
@@ -54,6 +55,18 @@ impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Mul<T>
     }
 }
 
+/// `q̇·S`, the same twist as `S·q̇`.
+impl<At: Point, Of: Body, Wrt: Body, In: Basis> Mul<MotionSubspace<At, Of, Wrt, In, f64>> for f64 {
+    type Output = Twist<At, Of, Wrt, In, f64>;
+
+    #[inline]
+    fn mul(self, s: MotionSubspace<At, Of, Wrt, In, f64>) -> Twist<At, Of, Wrt, In, f64> {
+        s.twist(self)
+    }
+}
+
+refuse_vector_ops!(MotionSubspace [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, rated, not_superposed);
+
 impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> MotionSubspace<At, Of, Wrt, In, T> {
     /// The joint's twist at rate `rate`: `S·q̇`.
     #[inline]
@@ -89,12 +102,14 @@ frame_changes! {
     transform_by_inverse;
 }
 
-impl<L: Point + Body + Basis, P: Body, T: Real> MotionSubspace<L, L, P, L, T> {
-    /// The joint's acceleration at `q̈`, `S·q̈`: a joint's subspace is constant in its
-    /// child's own frame (at the child's origin, in its axes), so the joint adds no
-    /// `Ṡ·q̇` there.
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> MotionSubspace<At, Of, Wrt, In, T> {
+    /// The joint's acceleration at `q̈`, `S·q̈`: the acceleration of `Of` relative to
+    /// `Wrt` from the joint alone. The joints semdyn models (revolute, prismatic) keep
+    /// their axis fixed in both bodies, so `S` is constant relative to `Wrt` and the
+    /// joint adds no `Ṡ·q̇`; at any point and in any basis, the coordinates are those
+    /// of that acceleration at this instant (a change of coordinates is linear).
     #[inline]
-    pub fn acceleration(&self, qdd: T) -> Acceleration<L, L, P, L, Spatial, T> {
+    pub fn acceleration(&self, qdd: T) -> Acceleration<At, Of, Wrt, In, Spatial, T> {
         Acceleration::assume_from_raw(self.coords.scale(qdd))
     }
 }

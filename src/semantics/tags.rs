@@ -228,9 +228,10 @@ impl Tag {
 
 impl PartialEq for Tag {
     /// Same kind and name (the ID), for bodies the same inertial assertion (a moving
-    /// body named like an inertial one is another tag), and, when both came from typed
-    /// markers, the same marker type: two marker types that share a name (which
-    /// `try_typed` refuses, G4) are never taken for one another.
+    /// body named like an inertial one is another tag), and the same marker type: two
+    /// typed tags of one name from two marker types are two tags, and a runtime tag
+    /// (no marker) is the typed tag of its name only if that marker type owns the name
+    /// (or no marker type has claimed it yet, G4).
     #[inline]
     fn eq(&self, other: &Tag) -> bool {
         core::ptr::eq(self.0, other.0)
@@ -238,8 +239,62 @@ impl PartialEq for Tag {
                 && self.0.inertial == other.0.inertial
                 && match (self.0.marker, other.0.marker) {
                     (Some(a), Some(b)) => a == b,
-                    _ => true,
+                    (Some(m), None) | (None, Some(m)) => {
+                        owners::owner(self.kind(), self.name()).is_none_or(|o| o == m)
+                    }
+                    (None, None) => true,
                 })
+    }
+}
+
+/// Which marker type owns each runtime name (G4): the first marker type whose value
+/// crosses to the checked world with a name (`erase()`, `try_typed()`) owns it, and
+/// `"world"` is [`World`](crate::semantics::World)'s from the start. A runtime name is
+/// then the tag of its owner only, so no value changes marker type by way of the
+/// checked world.
+pub(crate) mod owners {
+    use std::collections::HashMap;
+    use std::sync::Mutex;
+
+    use super::{MarkerType, TagKind, decl};
+
+    type Owners = HashMap<(TagKind, &'static str), MarkerType>;
+
+    static OWNERS: Mutex<Option<Owners>> = Mutex::new(None);
+
+    fn with<R>(f: impl FnOnce(&mut Owners) -> R) -> R {
+        let mut guard = OWNERS
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let owners = guard.get_or_insert_with(|| {
+            let world = MarkerType::of::<crate::semantics::World>();
+            [
+                TagKind::Point,
+                TagKind::Basis,
+                TagKind::Body,
+                TagKind::Frame,
+            ]
+            .into_iter()
+            .map(|k| ((k, decl::RESERVED), world))
+            .collect()
+        });
+        f(owners)
+    }
+
+    /// Claims `name` of `kind` for `marker`: `Err(owner)` if another marker type owns
+    /// it.
+    pub(crate) fn claim(
+        kind: TagKind,
+        name: &'static str,
+        marker: MarkerType,
+    ) -> Result<(), MarkerType> {
+        let owner = with(|o| *o.entry((kind, name)).or_insert(marker));
+        if owner == marker { Ok(()) } else { Err(owner) }
+    }
+
+    /// The marker type that owns `name` of `kind`, if one has claimed it.
+    pub(crate) fn owner(kind: TagKind, name: &str) -> Option<MarkerType> {
+        with(|o| o.get(&(kind, name)).copied())
     }
 }
 
@@ -525,20 +580,39 @@ pub mod decl {
     pub unsafe trait Declared: Marker {}
 
     /// Declares a point.
-    pub trait PointDecl: Declared {}
+    ///
+    /// # Safety
+    ///
+    /// As for [`Declared`]: the marker is a point (written by [`tags!`](crate::tags)).
+    pub unsafe trait PointDecl: Declared {}
 
     /// Declares a basis.
-    pub trait BasisDecl: Declared {}
+    ///
+    /// # Safety
+    ///
+    /// As for [`Declared`]: the marker is a basis (written by [`tags!`](crate::tags)).
+    pub unsafe trait BasisDecl: Declared {}
 
     /// Declares a body: moving ([`Moving`]) or an inertial reference
     /// ([`InertialReference`], only `unsafe inertial body`).
-    pub trait BodyDecl: Declared {
+    ///
+    /// # Safety
+    ///
+    /// As for [`Declared`]: the marker is a body, and `Motion` is
+    /// [`InertialReference`] only if it neither accelerates nor rotates (written by
+    /// [`tags!`](crate::tags)).
+    pub unsafe trait BodyDecl: Declared {
         /// Whether the body moves or is an inertial reference.
         type Motion: BodyMotion;
     }
 
     /// Declares a frame: its origin, axes and body.
-    pub trait FrameDecl: Declared {
+    ///
+    /// # Safety
+    ///
+    /// As for [`Declared`]: the frame's origin, axes and body are these (written by
+    /// [`tags!`](crate::tags)).
+    pub unsafe trait FrameDecl: Declared {
         /// The frame's origin.
         type Origin: super::Point;
         /// The frame's axes.
@@ -915,17 +989,17 @@ macro_rules! tags {
     () => {};
     ($(#[$m:meta])* $v:vis point $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "point" $(, $s)?);
-        impl $crate::semantics::tags::decl::PointDecl for $name {}
+        unsafe impl $crate::semantics::tags::decl::PointDecl for $name {}
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis basis $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "basis" $(, $s)?);
-        impl $crate::semantics::tags::decl::BasisDecl for $name {}
+        unsafe impl $crate::semantics::tags::decl::BasisDecl for $name {}
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis body $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "body" $(, $s)?);
-        impl $crate::semantics::tags::decl::BodyDecl for $name {
+        unsafe impl $crate::semantics::tags::decl::BodyDecl for $name {
             type Motion = $crate::semantics::tags::decl::Moving;
         }
         $crate::tags!($($rest)*);
@@ -933,7 +1007,7 @@ macro_rules! tags {
     ($(#[$m:meta])* $v:vis unsafe inertial body $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "inertial body" $(, $s)?);
         // The `unsafe` in the declaration asserts it: the body is an inertial reference.
-        impl $crate::semantics::tags::decl::BodyDecl for $name {
+        unsafe impl $crate::semantics::tags::decl::BodyDecl for $name {
             type Motion = $crate::semantics::tags::decl::InertialReference;
         }
         impl $crate::semantics::Inertial for $name {}
@@ -941,9 +1015,9 @@ macro_rules! tags {
     };
     ($(#[$m:meta])* $v:vis frame $name:ident $(= $s:literal)? on $body:ty; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "frame" $(, $s)?);
-        impl $crate::semantics::tags::decl::PointDecl for $name {}
-        impl $crate::semantics::tags::decl::BasisDecl for $name {}
-        impl $crate::semantics::tags::decl::FrameDecl for $name {
+        unsafe impl $crate::semantics::tags::decl::PointDecl for $name {}
+        unsafe impl $crate::semantics::tags::decl::BasisDecl for $name {}
+        unsafe impl $crate::semantics::tags::decl::FrameDecl for $name {
             type Origin = $name;
             type Axes = $name;
             type Body = $body;
@@ -952,7 +1026,7 @@ macro_rules! tags {
     };
     ($(#[$m:meta])* $v:vis frame $name:ident $(= $s:literal)?: origin $o:ty, axes $a:ty, body $b:ty; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "frame" $(, $s)?);
-        impl $crate::semantics::tags::decl::FrameDecl for $name {
+        unsafe impl $crate::semantics::tags::decl::FrameDecl for $name {
             type Origin = $o;
             type Axes = $a;
             type Body = $b;
@@ -961,12 +1035,12 @@ macro_rules! tags {
     };
     ($(#[$m:meta])* $v:vis link $name:ident $(= $s:literal)?; $($rest:tt)*) => {
         $crate::__tag_marker!($(#[$m])* $v $name, "link (body with its own frame)" $(, $s)?);
-        impl $crate::semantics::tags::decl::BodyDecl for $name {
+        unsafe impl $crate::semantics::tags::decl::BodyDecl for $name {
             type Motion = $crate::semantics::tags::decl::Moving;
         }
-        impl $crate::semantics::tags::decl::PointDecl for $name {}
-        impl $crate::semantics::tags::decl::BasisDecl for $name {}
-        impl $crate::semantics::tags::decl::FrameDecl for $name {
+        unsafe impl $crate::semantics::tags::decl::PointDecl for $name {}
+        unsafe impl $crate::semantics::tags::decl::BasisDecl for $name {}
+        unsafe impl $crate::semantics::tags::decl::FrameDecl for $name {
             type Origin = $name;
             type Axes = $name;
             type Body = $name;
@@ -994,7 +1068,6 @@ macro_rules! __tag_marker {
         const _: () = $crate::semantics::tags::decl::refuse_reserved($s);
         // SAFETY: declared by `semdyn::tags!`: the name is checked above, and the kind
         // declarations below are the macro's own.
-        #[allow(unsafe_code)]
         unsafe impl $crate::semantics::tags::decl::Declared for $name {}
     };
 }

@@ -244,6 +244,16 @@ superposition!(PointVelocity: PointVelocityOperand [At: Point => T7Point, Of: Bo
 refuse_vector_ops!(PointVelocity [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);
 
 impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> PointVelocity<At, Of, Wrt, In, T> {
+    /// Refused (T4): a point velocity alone does not move to another point (it needs
+    /// the angular velocity); change the point of the whole [`Twist`].
+    #[doc(hidden)]
+    pub fn change_point<Q>(&self, _q: &Q) -> Self
+    where
+        Q: super::refusal::T4HalfChangePoint<Self>,
+    {
+        *self
+    }
+
     /// V1: the velocity of the same point, now taken as fixed on `Wrt`, relative to `Of`.
     #[inline]
     pub fn inverse(&self) -> PointVelocity<At, Wrt, Of, In, T> {

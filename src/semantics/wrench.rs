@@ -65,7 +65,7 @@ where
 {
     /// The sum of contributions; no contribution is no push (zero).
     fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
-        iter.fold(Self::assume_from_raw(ForceCoords::zero()), |acc, w| acc + w)
+        iter.fold(Self::zero(), |acc, w| acc + w)
     }
 }
 
@@ -77,6 +77,7 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
     where
         <By as Sourced>::Role: ContributionRole,
     {
+        between_two_bodies::<On, By>();
         Self::assume_from_raw(ForceCoords::zero())
     }
 
@@ -145,13 +146,7 @@ impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In,
     where
         By: F5Body,
     {
-        // A body exerts no wrench on itself (caught when the call is compiled to code).
-        const {
-            assert!(
-                <By as Body>::ID.get() != <On as Body>::ID.get(),
-                "F5: a wrench exerted by a body on itself has no reaction: an internal force is no wrench between two bodies"
-            )
-        };
+        between_two_bodies::<On, By>();
         Wrench::assume_from_raw(self.coords.neg())
     }
 
@@ -225,6 +220,16 @@ superposition!(Moment: MomentOperand [At: Point => F1Point, On: Body => F1Body, 
 refuse_vector_ops!(Moment [At: Point, On: Body, By: Source, In: Basis], F5Negation, scale, sum);
 
 impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Moment<At, On, By, In, T> {
+    /// Refused (F2): a moment alone does not move to another point (it needs the
+    /// force); change the point of the whole [`Wrench`].
+    #[doc(hidden)]
+    pub fn change_point<Q>(&self, _q: &Q) -> Self
+    where
+        Q: super::refusal::T4HalfChangePoint<Self>,
+    {
+        *self
+    }
+
     /// F3: the same moment in basis `R::Wrt`.
     #[inline]
     pub fn express_in<R>(&self, r: &R) -> Moment<At, On, By, R::Wrt, T>
@@ -260,4 +265,17 @@ impl<On: Body, By: Source, In: Basis, T: Real> Force<On, By, In, T> {
     {
         Force::assume_from_raw(r.operand_coords() * self.coords)
     }
+}
+
+/// F5: a body exerts no wrench on itself (an internal force has no reaction, and no
+/// zero of its own). Checked when the calling function is compiled to code (`cargo
+/// build`, not `cargo check`): no trait bound can say that two markers differ.
+#[inline(always)]
+fn between_two_bodies<On: Body, By: Source>() {
+    const {
+        assert!(
+            <By as Source>::SOURCE.tag().id().get() != <On as Body>::ID.get(),
+            "F5: a wrench exerted by a body on itself: an internal force is no wrench between two bodies"
+        )
+    };
 }

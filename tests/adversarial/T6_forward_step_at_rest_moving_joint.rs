@@ -1,5 +1,5 @@
-// T6: rnea::forward_step_at_rest relabels the parent's acceleration as the child's (an internal
-// Rigid<P, C> assumption) with no joint rate: used on a joint that moves, q-dot and q-ddot are dropped.
+// T6: rnea::forward_step_at_rest given the base's moving acceleration (not an AtRest one), as if the
+// at-rest step could start from any state.
 #![allow(unused_imports, unused_variables, dead_code)]
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use semdyn::semantics::*;
@@ -11,7 +11,7 @@ fn main() {
     // SAFETY: the base is bolted to the floor.
     let fixed: Rigid<Base, World> = unsafe { Rigid::assume() };
     let a_base = gravity_as_base_acceleration(&Gravity::<Base>::assume_from_raw(Vector3::new(0.0, 0.0, -9.81)), &fixed);
-    let qd = 2.0; // the joint is turning
-    let a_arm = forward_step_at_rest(&x_base_arm, &a_base);
-    let _ = (a_arm, qd);
+    let s = MotionSubspace::<Arm, Arm, Base, Arm>::assume_from_raw(MotionCoords { angular: Vector3::z(), linear: Vector3::zeros() });
+    let a_arm = forward_step_at_rest(&x_base_arm, &a_base, &s, 0.0, 0.0);
+    let _ = a_arm;
 }
