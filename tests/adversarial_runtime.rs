@@ -52,6 +52,8 @@ semdyn::tags! {
     link Base = "base";
     link Upper = "upper";
     link Tool = "tool";
+    /// Where `upper` is at `q1 = 0`: joint j1's zero frame, fixed to the base.
+    frame J1Zero = "j1 zero" on Base;
 }
 
 #[track_caller]
@@ -165,7 +167,69 @@ fn g3_another_bodys_x_tree_typed_as_a_joints() {
     let view = DynamicsView::new(&model);
     let bodies = view.bodies();
     refused(bodies[2].x_tree().try_typed::<Upper, Base>(), RuleId::G3);
-    assert!(bodies[1].x_tree().try_typed::<Upper, Base>().is_ok());
+    // The tree transform places the joint's zero frame, not the body at some q.
+    refused(bodies[1].x_tree().try_typed::<Upper, Base>(), RuleId::G3);
+    assert!(bodies[1].x_tree().try_typed::<J1Zero, Base>().is_ok());
+}
+
+#[test]
+fn x2_a_joint_origin_taken_for_the_childs_pose_at_q() {
+    // The classic forgotten joint transform: parent pose, then the origin, typed as
+    // the child's pose at q.
+    let model = arm_model();
+    let view = DynamicsView::new(&model);
+    let q = [0.3, -0.4];
+    let x_world_upper = link_pose(&model, &view, &q, "upper").expect("a link");
+    let j2 = model.joint(model.joint_id("j2").expect("j2"));
+    let forgot_motion = x_world_upper.compose(&j2.origin()).expect("the zero frame");
+    semdyn::tags! { link Lower = "lower"; }
+    refused(forgot_motion.try_typed::<Lower, World>(), RuleId::G3);
+    // With the motion it is the child's pose, equal to the one the view computes.
+    let x_world_lower = forgot_motion
+        .compose(&j2.motion(q[1]).expect("a finite value"))
+        .expect("the child frame");
+    let from_view = link_pose(&model, &view, &q, "lower").expect("a link");
+    assert_eq!(x_world_lower.tags(), from_view.tags());
+    let d = x_world_lower.as_coords().translation - from_view.as_coords().translation;
+    assert!(d.norm() < 1e-12);
+    assert!(
+        (x_world_lower.as_coords().rotation.matrix() - from_view.as_coords().rotation.matrix())
+            .norm()
+            < 1e-12
+    );
+}
+
+#[test]
+fn g3_a_childs_pose_at_q_written_as_the_joint_origin() {
+    let mut model = arm_model();
+    let view = DynamicsView::new(&model);
+    let q = [0.3, -0.4];
+    let x_upper_lower = link_pose(&model, &view, &q, "upper")
+        .expect("a link")
+        .inverse()
+        .compose(&link_pose(&model, &view, &q, "lower").expect("a link"))
+        .expect("the two links chain");
+    let j2 = model.joint_id("j2").expect("j2");
+    refused(model.joint_mut(j2).set_origin(&x_upper_lower), RuleId::G3);
+    // Calibrated from the measured pose: the pose at q, the joint's motion undone.
+    let before = model.joint(j2).origin_coords().translation;
+    let motion = model.joint(j2).motion(q[1]).expect("a finite value");
+    let origin = x_upper_lower
+        .compose(&motion.inverse())
+        .expect("the zero frame");
+    model
+        .joint_mut(j2)
+        .set_origin(&origin)
+        .expect("this joint's origin");
+    assert!((model.joint(j2).origin_coords().translation - before).norm() < 1e-12);
+}
+
+#[test]
+fn a_joint_value_that_is_not_a_number_is_refused_naming_the_joint() {
+    let model = arm_model();
+    let j1 = model.joint(model.joint_id("j1").expect("j1"));
+    let err = j1.motion(f64::NAN).expect_err("NaN places no joint");
+    assert!(err.to_string().contains("\"j1\""), "{err}");
 }
 
 #[test]
@@ -243,7 +307,12 @@ fn g4_a_value_erased_from_one_marker_laundered_into_another_through_a_runtime_na
     let mut names = semdyn::checked::Names::new();
     let p = names.point("laundered point").expect("a valid name");
     let frame = names
-        .frame("laundered frame", p, names.world_basis(), names.world_body())
+        .frame(
+            "laundered frame",
+            p,
+            names.world_basis(),
+            names.world_body(),
+        )
         .expect("a new frame");
     // A legitimate runtime zero (the point relative to itself), then back to b::P.
     let zero = semdyn::checked::DynPose::<f64>::identity(frame).position();

@@ -377,3 +377,9 @@ pub(crate) fn model_frame_tag(name: &str, body: BodyId) -> FrameId {
         t.frame(name, origin, axes, body)
     })
 }
+
+/// The tag of the zero frame of a model's joint named `joint`: where its child link's
+/// frame is at `q = 0`, fixed to the parent link's body (`"<joint> zero"`).
+pub(crate) fn model_joint_zero_tag(joint: &str, parent_body: BodyId) -> FrameId {
+    model_frame_tag(&format!("{joint} zero"), parent_body)
+}

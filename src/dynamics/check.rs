@@ -408,18 +408,21 @@ fn condition_number(m: &DMatrix<f64>) -> f64 {
     if lo > 0.0 { hi / lo } else { f64::INFINITY }
 }
 
-/// The runtime semantic check of a loaded model, with the checked twin: every joint
-/// origin is the model's checked pose of the child link's frame relative to the
-/// parent's ([`Joint::origin`](crate::model::Joint::origin)), and the poses are composed
-/// from the root down with the checked `compose` (X2: the frames must chain). A root
+/// The runtime semantic check of a loaded model, with the checked twin: every joint's
+/// origin (its zero frame in the parent link's frame,
+/// [`Joint::origin`](crate::model::Joint::origin)) and its motion at zero (the child
+/// link's frame in the zero frame, [`Joint::motion`](crate::model::Joint::motion)) are
+/// composed from the root down with the checked `compose` (X2: the frames must chain). A root
 /// named `world` is the world frame. Returns the number of link frames placed, or the
 /// first error, naming it.
 pub fn tag_check(model: &Model) -> Result<usize, String> {
     use crate::checked::DynPose;
     let mut in_root: Vec<DynPose<f64>> = vec![DynPose::identity(model.root().tags().frame)];
     for j in model.joints() {
+        let motion = j.motion(0.0).map_err(|e| e.to_string())?;
         let placed = in_root[j.parent]
             .compose(&j.origin())
+            .and_then(|zero| zero.compose(&motion))
             .map_err(|e| format!("joint `{}`: {e}", j.name))?;
         in_root.push(placed);
     }

@@ -27,7 +27,7 @@
 //! rotation in 40 to 44 flops instead of 90, a wrench's in 14 instead of 30, the axis
 //! products in one term: `M` 344 → 288 / 230 → 204). `M(q)` is
 //! the runtime CRBA's steps on arrays ([`crba`](super::crba)'s `grow_composite`,
-//! `column_head`, `carry_up`); `g(q)` is the RNEA at rest ([`forward_step_at_rest`]:
+//! `column_head`, `carry_up`); `g(q)` is the RNEA at rest ([`forward_step_at_rest`](super::rnea::forward_step_at_rest):
 //! no twist, so no velocity products); forward dynamics is `M(q)` and the RNEA's bias
 //! with a Cholesky solve (the runtime engine's is the ABA; the two agree to rounding,
 //! which the tests check). Values
@@ -275,7 +275,7 @@ impl<const N: usize> FixedChain<N> {
     }
 
     /// The gravity torques `g(q)`: the RNEA at rest. With every twist zero the
-    /// forward pass only carries the base's `−g` out ([`forward_step_at_rest`]) and
+    /// forward pass only carries the base's `−g` out ([`forward_step_at_rest`](super::rnea::forward_step_at_rest)) and
     /// each body's resultant is `I·a` ([`Inertia::newton_euler_at_rest`]); the
     /// backward pass is the RNEA's. The same torques as the full recursion with zero
     /// rates, at about half its products.

@@ -17,7 +17,7 @@ pub type JointId = usize;
 ///
 /// Floating, planar and spherical joints are refused with
 /// [`ModelError::UnsupportedJoint`](super::ModelError::UnsupportedJoint), never
-/// turned into fixed joints (the silent KDL and `k` behaviour, FIELD-REPORTS B4).
+/// turned into fixed joints (what KDL's URDF parser does without a word).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum JointKind {
     /// Rotation about the axis, between limits.
@@ -127,11 +127,13 @@ pub struct Joint {
     pub parent: LinkId,
     /// The child link (always `index + 1`).
     pub child: LinkId,
-    /// The child link's frame relative to the parent link's frame at `q = 0`
-    /// ([`origin`](Self::origin) names both links).
+    /// The child link's frame relative to the parent link's frame at `q = 0`: the
+    /// joint's zero frame in the parent's ([`origin`](Self::origin)).
     pub(crate) origin: JointOrigin,
-    /// The tags of the origin: the child link's frame, the parent link's frame.
+    /// The tags of the origin: the joint's zero frame, the parent link's frame.
     pub(crate) origin_tags: PoseTags,
+    /// The tags of the joint's motion: the child link's frame, the joint's zero frame.
+    pub(crate) motion_tags: PoseTags,
     /// The unit axis in the child frame (x for fixed joints, as URDF's default).
     pub axis: Unit<Vector3<f64>>,
     /// Limits, when authored.
@@ -145,15 +147,73 @@ pub struct Joint {
 }
 
 impl Joint {
-    /// The child link's frame relative to the parent link's frame at `q = 0`, as a
-    /// checked pose tagged with both links: another joint's origin does not chain with
-    /// it (X2), and it types only as this joint's (`try_typed`, G3).
+    /// The joint's zero frame relative to the parent link's frame: where the child
+    /// link's frame is at `q = 0` (URDF's `<origin>`, KDL's `f_tip` at zero), as a
+    /// checked pose. The zero frame is named `"<joint> zero"` and is fixed to the
+    /// parent link, so the origin is not the child's pose at any other `q`: the child
+    /// is `x_parent.compose(&origin())?.compose(&motion(q)?)?` (X2 refuses a chain that
+    /// leaves out the motion), and another joint's origin does not chain with it.
+    ///
+    /// ```
+    /// let model = semdyn::formats::urdf::read(r#"<robot name="r">
+    ///   <link name="base"/><link name="arm"/>
+    ///   <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/>
+    ///     <origin xyz="0 0 1"/><axis xyz="0 0 1"/>
+    ///     <limit lower="-3" upper="3" effort="1" velocity="1"/></joint></robot>"#)?;
+    /// let j = model.joint(model.joint_id("shoulder").unwrap());
+    /// let zero = j.origin();
+    /// assert_eq!(zero.tags().of.name(), "shoulder zero");
+    /// // The arm at q = 0.5, relative to the base: origin, then the joint's motion.
+    /// let x_base_arm = zero.compose(&j.motion(0.5)?)?;
+    /// assert_eq!(x_base_arm.tags().of.name(), "arm");
+    /// assert!((x_base_arm.as_coords().rotation.angle() - 0.5).abs() < 1e-12);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn origin(&self) -> DynPose {
         DynPose::assume_from_raw(self.origin_tags, *self.origin.as_coords())
+    }
+
+    /// The child link's frame relative to the joint's zero frame at joint value `q`
+    /// (rad or m): a rotation by `q` about the axis (revolute, continuous), a
+    /// translation by `q` along it (prismatic), the identity (fixed). The axis is in the
+    /// child frame, which is the zero frame at `q = 0` (URDF). A value that is not a
+    /// finite number is refused, naming the joint.
+    pub fn motion(&self, q: f64) -> Result<DynPose, JointValueError> {
+        if !q.is_finite() {
+            return Err(JointValueError::NonFinite {
+                joint: self.name.clone(),
+                value: q,
+            });
+        }
+        let coords = match self.kind {
+            JointKind::Revolute | JointKind::Continuous => PoseCoords {
+                rotation: nalgebra::Rotation3::from_axis_angle(&self.axis, q),
+                translation: Vector3::zeros(),
+            },
+            JointKind::Prismatic => PoseCoords {
+                rotation: nalgebra::Rotation3::identity(),
+                translation: self.axis.into_inner() * q,
+            },
+            JointKind::Fixed => PoseCoords::identity(),
+        };
+        Ok(DynPose::assume_from_raw(self.motion_tags, coords))
     }
 
     /// The raw coordinates of [`origin`](Self::origin) (escape hatch).
     pub fn origin_coords(&self) -> &PoseCoords {
         self.origin.as_coords()
     }
+}
+
+/// A joint value that cannot place the joint.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum JointValueError {
+    /// The value is NaN or infinite.
+    #[error("joint {joint:?}: value {value} is not a finite number")]
+    NonFinite {
+        /// The joint's name.
+        joint: String,
+        /// The value.
+        value: f64,
+    },
 }

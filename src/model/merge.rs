@@ -51,19 +51,24 @@ pub struct MergedBody {
     pub(crate) tags: LinkTags,
     /// The parent body's frame (the body's own for the root).
     pub(crate) parent_frame: crate::semantics::FrameId,
+    /// The frame `x_tree` places: the zero frame of the body's joint (the root's own
+    /// frame for the root).
+    pub(crate) zero_frame: crate::semantics::FrameId,
 }
 
 impl MergedBody {
-    /// The body frame in the parent body's frame at `q = 0`, as a checked pose tagged
-    /// with both bodies' frames: another body's `x_tree` does not chain with it (X2),
-    /// and it types only as this body's (G3). A rotation within rounding of quarter
+    /// The zero frame of the body's joint in the parent body's frame (Featherstone's
+    /// tree transform: where the body frame is at `q = 0`), as a checked pose: it is
+    /// tagged with the joint's zero frame ([`Joint::origin`](super::Joint::origin)), not
+    /// the body frame, so it is not taken for the body's pose at another `q`; another
+    /// body's `x_tree` does not chain with it (X2). A rotation within rounding of quarter
     /// turns is stored as the exact signed permutation
     /// ([`snap_quarter_turns`](super::rotation::snap_quarter_turns)), so that a
     /// quarter-turn tree rotation's zeros are exact zeros.
     pub fn x_tree(&self) -> DynPose {
         DynPose::assume_from_raw(
             PoseTags {
-                of: self.tags.frame,
+                of: self.zero_frame,
                 wrt: self.parent_frame,
             },
             *self.x_tree.as_coords(),
@@ -142,6 +147,7 @@ impl DynamicsView {
             links: vec![0],
             tags: root.tags,
             parent_frame: root.tags.frame,
+            zero_frame: root.tags.frame,
         }];
         let own = |link: usize| PoseTags {
             of: model.link(link).tags.frame,
@@ -174,6 +180,7 @@ impl DynamicsView {
                     links: vec![joint.child],
                     tags: child.tags,
                     parent_frame: bodies[parent.body].tags.frame,
+                    zero_frame: joint.origin_tags.of,
                 });
                 placements[joint.child] = Placement {
                     body: id,

@@ -34,7 +34,9 @@ pub mod tree;
 
 pub use compare::{CompareOptions, Difference, compare};
 pub use error::ModelError;
-pub use joint::{Joint, JointDynamics, JointId, JointKind, JointSource, Limits, LinkId, Mimic};
+pub use joint::{
+    Joint, JointDynamics, JointId, JointKind, JointSource, JointValueError, Limits, LinkId, Mimic,
+};
 pub use link::{Aabb, Inertial, Link, LinkSource};
 pub use merge::{BodyId, DynamicsView, MergedBody, Placement};
 pub use tree::{

@@ -378,9 +378,10 @@ pub struct JointMut<'a> {
 }
 
 impl JointMut<'_> {
-    /// Sets the origin from a checked pose that names this joint's links: the child
-    /// link's frame relative to the parent link's frame (G3; another joint's origin is
-    /// refused).
+    /// Sets the origin from a checked pose with this joint's tags: its zero frame
+    /// relative to the parent link's frame ([`Joint::origin`]; G3: another joint's
+    /// origin, or the child link's pose at some `q`, is refused). From the child's
+    /// measured pose `x_pc` at `q`: `x_pc.compose(&joint.motion(q)?.inverse())`.
     pub fn set_origin(&mut self, origin: &DynPose) -> Result<(), SemanticError> {
         if origin.tags() != self.origin_tags {
             return Err(SemanticError::Boundary {
@@ -716,6 +717,10 @@ impl ModelBuilder {
                     of: <crate::semantics::World as crate::semantics::Frame>::TAG,
                     wrt: <crate::semantics::World as crate::semantics::Frame>::TAG,
                 },
+                motion_tags: PoseTags {
+                    of: <crate::semantics::World as crate::semantics::Frame>::TAG,
+                    wrt: <crate::semantics::World as crate::semantics::Frame>::TAG,
+                },
                 axis,
                 limits: spec.limits,
                 mimic: spec.mimic.clone(),
@@ -745,9 +750,15 @@ impl ModelBuilder {
             });
         }
         for j in &mut joints {
+            let zero =
+                crate::checked::names::model_joint_zero_tag(&j.name, links[j.parent].tags.body);
             j.origin_tags = PoseTags {
-                of: links[j.child].tags.frame,
+                of: zero,
                 wrt: links[j.parent].tags.frame,
+            };
+            j.motion_tags = PoseTags {
+                of: links[j.child].tags.frame,
+                wrt: zero,
             };
         }
         let mut frames = Vec::with_capacity(self.frames.len());

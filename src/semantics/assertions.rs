@@ -25,15 +25,17 @@ impl Marker for World {
     const NAME: &'static str = decl::RESERVED;
 }
 // SAFETY: the world's declaration: the reserved name is its own.
-unsafe impl decl::Declared for World {}
-unsafe impl decl::PointDecl for World {}
-unsafe impl decl::BasisDecl for World {}
-unsafe impl decl::BodyDecl for World {
+unsafe impl decl::Declared for World {
+    type Kind = decl::WorldDeclaration;
+}
+impl decl::PointDecl for World {}
+impl decl::BasisDecl for World {}
+impl decl::BodyDecl for World {
     // The world is the inertial reference by definition.
     type Motion = decl::InertialReference;
 }
 impl super::tags::Inertial for World {}
-unsafe impl decl::FrameDecl for World {
+impl decl::FrameDecl for World {
     type Origin = World;
     type Axes = World;
     type Body = World;

@@ -577,42 +577,44 @@ pub mod decl {
         label = "not declared with semdyn::tags!",
         note = "declare it with `semdyn::tags! {{ point {Self}; }}` (or basis, body, frame, link); hand-written declarations are unsafe assertions"
     )]
-    pub unsafe trait Declared: Marker {}
+    pub unsafe trait Declared: Marker {
+        /// What the declaration makes the marker, once: a point, a basis, a body
+        /// (moving or inertial), a frame or a link. The kind declarations below must
+        /// agree with it.
+        type Kind: Kind;
+    }
 
-    /// Declares a point.
-    ///
-    /// # Safety
-    ///
-    /// As for [`Declared`]: the marker is a point (written by [`tags!`](crate::tags)).
-    pub unsafe trait PointDecl: Declared {}
+    /// Declares a point (only for a marker [`Declared`] one: a point, a frame with its
+    /// own origin, a link).
+    pub trait PointDecl: Declared
+    where
+        <Self as Declared>::Kind: MakesPoint,
+    {
+    }
 
-    /// Declares a basis.
-    ///
-    /// # Safety
-    ///
-    /// As for [`Declared`]: the marker is a basis (written by [`tags!`](crate::tags)).
-    pub unsafe trait BasisDecl: Declared {}
+    /// Declares a basis (only for a marker [`Declared`] one).
+    pub trait BasisDecl: Declared
+    where
+        <Self as Declared>::Kind: MakesBasis,
+    {
+    }
 
     /// Declares a body: moving ([`Moving`]) or an inertial reference
-    /// ([`InertialReference`], only `unsafe inertial body`).
-    ///
-    /// # Safety
-    ///
-    /// As for [`Declared`]: the marker is a body, and `Motion` is
-    /// [`InertialReference`] only if it neither accelerates nor rotates (written by
-    /// [`tags!`](crate::tags)).
-    pub unsafe trait BodyDecl: Declared {
+    /// ([`InertialReference`], only for a marker declared `unsafe inertial body`).
+    pub trait BodyDecl: Declared
+    where
+        <Self as Declared>::Kind: MakesBody<Self::Motion>,
+    {
         /// Whether the body moves or is an inertial reference.
         type Motion: BodyMotion;
     }
 
-    /// Declares a frame: its origin, axes and body.
-    ///
-    /// # Safety
-    ///
-    /// As for [`Declared`]: the frame's origin, axes and body are these (written by
-    /// [`tags!`](crate::tags)).
-    pub unsafe trait FrameDecl: Declared {
+    /// Declares a frame: its origin, axes and body (only for a marker [`Declared`]
+    /// one).
+    pub trait FrameDecl: Declared
+    where
+        <Self as Declared>::Kind: MakesFrame,
+    {
         /// The frame's origin.
         type Origin: super::Point;
         /// The frame's axes.
@@ -620,6 +622,77 @@ pub mod decl {
         /// The body the frame is fixed to.
         type Body: super::Body;
     }
+
+    /// What a declaration makes a marker (sealed: the kinds below).
+    pub trait Kind: kind_seal::Seal {}
+
+    mod kind_seal {
+        pub trait Seal {}
+    }
+
+    macro_rules! kinds {
+        ($($(#[$m:meta])* $name:ident: $($makes:ident)*;)*) => {$(
+            $(#[$m])*
+            #[derive(Debug)]
+            pub enum $name {}
+            impl kind_seal::Seal for $name {}
+            impl Kind for $name {}
+            $(kinds!(@makes $makes $name);)*
+        )*};
+        (@makes Point $name:ident) => { impl MakesPoint for $name {} };
+        (@makes Basis $name:ident) => { impl MakesBasis for $name {} };
+        (@makes Frame $name:ident) => { impl MakesFrame for $name {} };
+        (@makes Moving $name:ident) => { impl MakesBody<Moving> for $name {} };
+        (@makes Inertial $name:ident) => { impl MakesBody<InertialReference> for $name {} };
+    }
+
+    kinds! {
+        /// `point P`.
+        PointDeclaration: Point;
+        /// `basis B`.
+        BasisDeclaration: Basis;
+        /// `body B`.
+        BodyDeclaration: Moving;
+        /// `unsafe inertial body B`.
+        InertialBodyDeclaration: Inertial;
+        /// `frame F on B`: its own origin and axes.
+        FrameDeclaration: Point Basis Frame;
+        /// `frame F: origin O, axes A, body B`.
+        FrameOfPartsDeclaration: Frame;
+        /// `link L`: a moving body with its own frame.
+        LinkDeclaration: Moving Point Basis Frame;
+        /// [`World`](crate::semantics::World): the inertial body with its frame.
+        WorldDeclaration: Inertial Point Basis Frame;
+    }
+
+    /// A declaration that makes a point.
+    #[diagnostic::on_unimplemented(
+        message = "G4: a marker declared as `{Self}` is no point: a declaration says once what a marker is",
+        label = "declared otherwise",
+        note = "declare the marker once with everything it is (semdyn::tags! {{ point P; }}, or a frame or link)"
+    )]
+    pub trait MakesPoint: Kind {}
+    /// A declaration that makes a basis.
+    #[diagnostic::on_unimplemented(
+        message = "G4: a marker declared as `{Self}` is no basis: a declaration says once what a marker is",
+        label = "declared otherwise",
+        note = "declare the marker once with everything it is (semdyn::tags! {{ basis B; }}, or a frame or link)"
+    )]
+    pub trait MakesBasis: Kind {}
+    /// A declaration that makes a frame.
+    #[diagnostic::on_unimplemented(
+        message = "G4: a marker declared as `{Self}` is no frame: a declaration says once what a marker is",
+        label = "declared otherwise",
+        note = "declare the marker once with everything it is (semdyn::tags! {{ frame F on B; }}, or a link)"
+    )]
+    pub trait MakesFrame: Kind {}
+    /// A declaration that makes a body moving as `M` says.
+    #[diagnostic::on_unimplemented(
+        message = "I1/G4: a marker declared as `{Self}` is no body that moves as `{M}`: only `unsafe inertial body` (and World) is an inertial reference",
+        label = "declared otherwise",
+        note = "declare the marker once with everything it is: semdyn::tags! {{ body B; }} (moving) or {{ unsafe inertial body B; }} (an asserted inertial reference)"
+    )]
+    pub trait MakesBody<M: BodyMotion>: Kind {}
 
     mod seal {
         pub trait Seal {}
@@ -720,7 +793,7 @@ mod seal {
         note = "declare it with `semdyn::tags! {{ point {Self}; }}` (or frame, link)"
     )]
     pub trait PointSeal {}
-    impl<T: PointDecl> PointSeal for T {}
+    impl<T: PointDecl> PointSeal for T where <T as super::decl::Declared>::Kind: super::decl::MakesPoint {}
 
     #[diagnostic::on_unimplemented(
         message = "G4: `{Self}` is not declared as a basis: the kind traits come only from semdyn::tags!",
@@ -728,7 +801,7 @@ mod seal {
         note = "declare it with `semdyn::tags! {{ basis {Self}; }}` (or frame, link)"
     )]
     pub trait BasisSeal {}
-    impl<T: BasisDecl> BasisSeal for T {}
+    impl<T: BasisDecl> BasisSeal for T where <T as super::decl::Declared>::Kind: super::decl::MakesBasis {}
 
     #[diagnostic::on_unimplemented(
         message = "G4: `{Self}` is not declared as a body: the kind traits come only from semdyn::tags!",
@@ -736,7 +809,10 @@ mod seal {
         note = "declare it with `semdyn::tags! {{ body {Self}; }}` (or link; `unsafe inertial body` for an inertial reference)"
     )]
     pub trait BodySeal {}
-    impl<T: BodyDecl> BodySeal for T {}
+    impl<T: BodyDecl> BodySeal for T where
+        <T as super::decl::Declared>::Kind: super::decl::MakesBody<T::Motion>
+    {
+    }
 
     #[diagnostic::on_unimplemented(
         message = "G4: `{Self}` is not declared as a frame: the kind traits come only from semdyn::tags!",
@@ -744,7 +820,7 @@ mod seal {
         note = "declare it with `semdyn::tags! {{ frame {Self} on SomeBody; }}` (or link)"
     )]
     pub trait FrameSeal {}
-    impl<T: FrameDecl> FrameSeal for T {}
+    impl<T: FrameDecl> FrameSeal for T where <T as super::decl::Declared>::Kind: super::decl::MakesFrame {}
 
     #[diagnostic::on_unimplemented(
         message = "G4: `{Self}` is not a wrench source: a source is a declared body, `Net` (the resultant) or `Partial` (a partial sum)",
@@ -776,7 +852,10 @@ pub trait Point: Marker + seal::PointSeal {
     const TAG: PointId;
 }
 
-impl<T: decl::PointDecl> Point for T {
+impl<T: decl::PointDecl> Point for T
+where
+    <T as decl::Declared>::Kind: decl::MakesPoint,
+{
     const ID: TagId = TagId::of(TagKind::Point, T::NAME);
     const TAG: PointId = PointId::from_info(&TagInfo::typed::<T>(TagKind::Point, T::NAME, false));
 }
@@ -790,7 +869,10 @@ pub trait Basis: Marker + seal::BasisSeal {
     const TAG: BasisId;
 }
 
-impl<T: decl::BasisDecl> Basis for T {
+impl<T: decl::BasisDecl> Basis for T
+where
+    <T as decl::Declared>::Kind: decl::MakesBasis,
+{
     const ID: TagId = TagId::of(TagKind::Basis, T::NAME);
     const TAG: BasisId = BasisId::from_info(&TagInfo::typed::<T>(TagKind::Basis, T::NAME, false));
 }
@@ -806,7 +888,10 @@ pub trait Body: Marker + seal::BodySeal {
     const TAG: BodyId;
 }
 
-impl<T: decl::BodyDecl> Body for T {
+impl<T: decl::BodyDecl> Body for T
+where
+    <T as decl::Declared>::Kind: decl::MakesBody<T::Motion>,
+{
     const INERTIAL: bool = <T::Motion as decl::BodyMotion>::INERTIAL;
     const ID: TagId = TagId::of(TagKind::Body, T::NAME);
     const TAG: BodyId = BodyId::from_info(&TagInfo::typed::<T>(
@@ -825,7 +910,13 @@ mod inertial_seal {
         note = "Newton–Euler and power need motion relative to World (or a body declared `semdyn::tags! {{ unsafe inertial body X; }}`)"
     )]
     pub trait InertialSeal {}
-    impl<T: BodyDecl> InertialSeal for T where T::Motion: InertialMotion {}
+    impl<T: BodyDecl> InertialSeal for T
+    where
+        <T as crate::semantics::tags::decl::Declared>::Kind:
+            crate::semantics::tags::decl::MakesBody<T::Motion>,
+        T::Motion: InertialMotion,
+    {
+    }
 
     /// The motion of a body declared inertial.
     #[diagnostic::on_unimplemented(
@@ -871,7 +962,10 @@ pub trait Frame: Marker + seal::FrameSeal {
     const TAG: FrameId;
 }
 
-impl<T: decl::FrameDecl> Frame for T {
+impl<T: decl::FrameDecl> Frame for T
+where
+    <T as decl::Declared>::Kind: decl::MakesFrame,
+{
     type Origin = <T as decl::FrameDecl>::Origin;
     type Axes = <T as decl::FrameDecl>::Axes;
     type Body = <T as decl::FrameDecl>::Body;
@@ -988,36 +1082,36 @@ impl decl::Sourced for Partial {
 macro_rules! tags {
     () => {};
     ($(#[$m:meta])* $v:vis point $name:ident $(= $s:literal)?; $($rest:tt)*) => {
-        $crate::__tag_marker!($(#[$m])* $v $name, "point" $(, $s)?);
-        unsafe impl $crate::semantics::tags::decl::PointDecl for $name {}
+        $crate::__tag_marker!($(#[$m])* $v $name, "point", PointDeclaration $(, $s)?);
+        impl $crate::semantics::tags::decl::PointDecl for $name {}
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis basis $name:ident $(= $s:literal)?; $($rest:tt)*) => {
-        $crate::__tag_marker!($(#[$m])* $v $name, "basis" $(, $s)?);
-        unsafe impl $crate::semantics::tags::decl::BasisDecl for $name {}
+        $crate::__tag_marker!($(#[$m])* $v $name, "basis", BasisDeclaration $(, $s)?);
+        impl $crate::semantics::tags::decl::BasisDecl for $name {}
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis body $name:ident $(= $s:literal)?; $($rest:tt)*) => {
-        $crate::__tag_marker!($(#[$m])* $v $name, "body" $(, $s)?);
-        unsafe impl $crate::semantics::tags::decl::BodyDecl for $name {
+        $crate::__tag_marker!($(#[$m])* $v $name, "body", BodyDeclaration $(, $s)?);
+        impl $crate::semantics::tags::decl::BodyDecl for $name {
             type Motion = $crate::semantics::tags::decl::Moving;
         }
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis unsafe inertial body $name:ident $(= $s:literal)?; $($rest:tt)*) => {
-        $crate::__tag_marker!($(#[$m])* $v $name, "inertial body" $(, $s)?);
+        $crate::__tag_marker!($(#[$m])* $v $name, "inertial body", InertialBodyDeclaration $(, $s)?);
         // The `unsafe` in the declaration asserts it: the body is an inertial reference.
-        unsafe impl $crate::semantics::tags::decl::BodyDecl for $name {
+        impl $crate::semantics::tags::decl::BodyDecl for $name {
             type Motion = $crate::semantics::tags::decl::InertialReference;
         }
         impl $crate::semantics::Inertial for $name {}
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis frame $name:ident $(= $s:literal)? on $body:ty; $($rest:tt)*) => {
-        $crate::__tag_marker!($(#[$m])* $v $name, "frame" $(, $s)?);
-        unsafe impl $crate::semantics::tags::decl::PointDecl for $name {}
-        unsafe impl $crate::semantics::tags::decl::BasisDecl for $name {}
-        unsafe impl $crate::semantics::tags::decl::FrameDecl for $name {
+        $crate::__tag_marker!($(#[$m])* $v $name, "frame", FrameDeclaration $(, $s)?);
+        impl $crate::semantics::tags::decl::PointDecl for $name {}
+        impl $crate::semantics::tags::decl::BasisDecl for $name {}
+        impl $crate::semantics::tags::decl::FrameDecl for $name {
             type Origin = $name;
             type Axes = $name;
             type Body = $body;
@@ -1025,8 +1119,8 @@ macro_rules! tags {
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis frame $name:ident $(= $s:literal)?: origin $o:ty, axes $a:ty, body $b:ty; $($rest:tt)*) => {
-        $crate::__tag_marker!($(#[$m])* $v $name, "frame" $(, $s)?);
-        unsafe impl $crate::semantics::tags::decl::FrameDecl for $name {
+        $crate::__tag_marker!($(#[$m])* $v $name, "frame", FrameOfPartsDeclaration $(, $s)?);
+        impl $crate::semantics::tags::decl::FrameDecl for $name {
             type Origin = $o;
             type Axes = $a;
             type Body = $b;
@@ -1034,13 +1128,13 @@ macro_rules! tags {
         $crate::tags!($($rest)*);
     };
     ($(#[$m:meta])* $v:vis link $name:ident $(= $s:literal)?; $($rest:tt)*) => {
-        $crate::__tag_marker!($(#[$m])* $v $name, "link (body with its own frame)" $(, $s)?);
-        unsafe impl $crate::semantics::tags::decl::BodyDecl for $name {
+        $crate::__tag_marker!($(#[$m])* $v $name, "link (body with its own frame)", LinkDeclaration $(, $s)?);
+        impl $crate::semantics::tags::decl::BodyDecl for $name {
             type Motion = $crate::semantics::tags::decl::Moving;
         }
-        unsafe impl $crate::semantics::tags::decl::PointDecl for $name {}
-        unsafe impl $crate::semantics::tags::decl::BasisDecl for $name {}
-        unsafe impl $crate::semantics::tags::decl::FrameDecl for $name {
+        impl $crate::semantics::tags::decl::PointDecl for $name {}
+        impl $crate::semantics::tags::decl::BasisDecl for $name {}
+        impl $crate::semantics::tags::decl::FrameDecl for $name {
             type Origin = $name;
             type Axes = $name;
             type Body = $name;
@@ -1054,10 +1148,10 @@ macro_rules! tags {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __tag_marker {
-    ($(#[$m:meta])* $v:vis $name:ident, $kind:literal) => {
-        $crate::__tag_marker!($(#[$m])* $v $name, $kind, stringify!($name));
+    ($(#[$m:meta])* $v:vis $name:ident, $kind:literal, $decl:ident) => {
+        $crate::__tag_marker!($(#[$m])* $v $name, $kind, $decl, stringify!($name));
     };
-    ($(#[$m:meta])* $v:vis $name:ident, $kind:literal, $s:expr) => {
+    ($(#[$m:meta])* $v:vis $name:ident, $kind:literal, $decl:ident, $s:expr) => {
         $(#[$m])*
         #[doc = concat!("\n\nSemantic tag: ", $kind, " `", $s, "` (declared with `semdyn::tags!`).")]
         #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -1068,6 +1162,8 @@ macro_rules! __tag_marker {
         const _: () = $crate::semantics::tags::decl::refuse_reserved($s);
         // SAFETY: declared by `semdyn::tags!`: the name is checked above, and the kind
         // declarations below are the macro's own.
-        unsafe impl $crate::semantics::tags::decl::Declared for $name {}
+        unsafe impl $crate::semantics::tags::decl::Declared for $name {
+            type Kind = $crate::semantics::tags::decl::$decl;
+        }
     };
 }
