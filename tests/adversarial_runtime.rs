@@ -341,3 +341,34 @@ fn g4_a_runtime_name_owned_by_one_marker_is_not_another_markers_tag() {
     let moved = p_a.erase().change_point(&zero);
     assert!(moved.is_err(), "{moved:?}");
 }
+
+#[test]
+fn g3_a_view_of_another_model_gives_no_poses() {
+    let a = arm_model();
+    let mut b = ModelBuilder::new("slider");
+    b.link("floor");
+    b.link("carriage");
+    b.joint(JointSpec::new("s", JointKind::Prismatic, "floor", "carriage").axis(Vector3::x()));
+    let b = b.build().expect("a valid model");
+    let view_of_b = DynamicsView::new(&b);
+    let err = link_pose(&a, &view_of_b, &[0.3], "upper").expect_err("another model's view");
+    assert!(
+        err.to_string().contains("not a view of model `arm3`"),
+        "{err}"
+    );
+}
+
+#[test]
+fn g3_a_view_made_before_the_model_changed_gives_no_poses() {
+    let mut model = arm_model();
+    let view = DynamicsView::new(&model);
+    let j2 = model.joint_id("j2").expect("j2");
+    model.joint_mut(j2).assume_origin(PoseCoords {
+        rotation: Rotation3::identity(),
+        translation: Vector3::new(0.5, 0.0, 0.0),
+    });
+    assert!(!view.is_view_of(&model));
+    assert!(link_pose(&model, &view, &[0.3, -0.4], "lower").is_err());
+    let fresh = DynamicsView::new(&model);
+    assert!(link_pose(&model, &fresh, &[0.3, -0.4], "lower").is_ok());
+}

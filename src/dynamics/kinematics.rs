@@ -95,6 +95,12 @@ pub enum KinematicsError {
     /// No named frame has this name.
     #[error("no frame named `{0}` in the model")]
     UnknownFrame(String),
+    /// The view was not made from this model as it is now (another model, or this one
+    /// before a change): its poses would carry this model's tags on other numbers.
+    #[error(
+        "the dynamics view is not a view of model `{0}` as it is now: make it with DynamicsView::new(&model)"
+    )]
+    NotTheModelsView(String),
 }
 
 /// A body's world pose, read by its children as their parent's.
@@ -181,6 +187,9 @@ pub fn link_pose(
     let id = model
         .link_id(link)
         .ok_or_else(|| KinematicsError::UnknownLink(link.to_owned()))?;
+    if !view.is_view_of(model) {
+        return Err(KinematicsError::NotTheModelsView(model.name.clone()));
+    }
     let poses = body_poses_role(view, q)?;
     let placement = view.placement(id);
     let x = poses[placement.body].compose(&placement.pose);
@@ -200,6 +209,9 @@ pub fn frame_pose(
         .iter()
         .find(|f| f.name == frame)
         .ok_or_else(|| KinematicsError::UnknownFrame(frame.to_owned()))?;
+    if !view.is_view_of(model) {
+        return Err(KinematicsError::NotTheModelsView(model.name.clone()));
+    }
     let poses = body_poses_role(view, q)?;
     let (body, in_body): (_, Pose<AttachedFrame, ThisLink>) = view.frame_placement_role(named);
     Ok(world_pose(

@@ -128,6 +128,8 @@ pub struct DynamicsView {
     placements: Vec<Placement>,
     /// Gravity in the root body's axes.
     pub gravity: Vector3<f64>,
+    /// What the view's kinematics read from its model ([`is_view_of`](Self::is_view_of)).
+    fingerprint: u64,
 }
 
 impl DynamicsView {
@@ -209,7 +211,16 @@ impl DynamicsView {
             bodies,
             placements,
             gravity: model.gravity,
+            fingerprint: kinematic_fingerprint(model),
         }
+    }
+
+    /// Whether this view was made from `model` as it is now: the same links, joints
+    /// and named frames, with the same numbers. A view is a snapshot; the functions
+    /// that take a model and its view ([`link_pose`](crate::dynamics::kinematics::link_pose))
+    /// refuse one made from another model, or from this one before it changed.
+    pub fn is_view_of(&self, model: &Model) -> bool {
+        self.fingerprint == kinematic_fingerprint(model)
     }
 
     /// All bodies, root first.
@@ -303,6 +314,33 @@ pub(crate) fn relabel<A: Frame, B: Frame, C: Frame, D: Frame>(x: &Pose<A, B>) ->
 
 fn relabel_inertia<A: Body, B: Point, C: Basis>(i: &LinkInertia) -> Inertia<A, B, C> {
     Inertia::assume_from_raw(*i.as_coords())
+}
+
+/// A hash of what a view's poses are computed from: link names, the joints (kind,
+/// links, axis, origin) and the named frames (link, pose).
+fn kinematic_fingerprint(model: &Model) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    let pose = |h: &mut std::collections::hash_map::DefaultHasher, x: &PoseCoords| {
+        for v in x.rotation.matrix().iter().chain(x.translation.iter()) {
+            v.to_bits().hash(h);
+        }
+    };
+    for l in model.links() {
+        l.name.hash(&mut h);
+    }
+    for j in model.joints() {
+        (j.name.as_str(), j.kind.name(), j.parent, j.child).hash(&mut h);
+        for v in j.axis.iter() {
+            v.to_bits().hash(&mut h);
+        }
+        pose(&mut h, j.origin_coords());
+    }
+    for f in model.frames() {
+        (f.name.as_str(), f.link).hash(&mut h);
+        pose(&mut h, f.pose_coords());
+    }
+    h.finish()
 }
 
 #[cfg(test)]
