@@ -372,3 +372,74 @@ fn g3_a_view_made_before_the_model_changed_gives_no_poses() {
     let fresh = DynamicsView::new(&model);
     assert!(link_pose(&model, &fresh, &[0.3, -0.4], "lower").is_ok());
 }
+
+#[test]
+fn x2_a_frame_of_another_model_has_no_placement_in_this_view() {
+    // "tool" hangs from "right", link 2 of the full model and link 1 of the chain to
+    // it; the full model's link 1 is "left". The chain's frame is no frame of the
+    // full model's view.
+    let mut b = ModelBuilder::new("two arms");
+    b.link("base");
+    b.link("left");
+    b.link("right");
+    b.joint(JointSpec::new("l", JointKind::Continuous, "base", "left").axis(Vector3::z()));
+    b.joint(
+        JointSpec::new("r", JointKind::Continuous, "base", "right")
+            .axis(Vector3::z())
+            .origin(rotation::assume_pose(
+                Vector3::new(0.0, 5.0, 0.0),
+                Rotation3::identity(),
+            )),
+    );
+    b.frame(
+        "tool",
+        "right",
+        semdyn::model::roles::FramePlacement::assume_from_raw(PoseCoords {
+            rotation: Rotation3::identity(),
+            translation: Vector3::new(1.0, 0.0, 0.0),
+        }),
+    );
+    let model = b.build().expect("a valid model");
+    let view = DynamicsView::new(&model);
+    let own = &model.frames()[0];
+    let (body, in_body) = view.frame_placement(own).expect("the model's own frame");
+    assert_eq!(view.bodies()[body].name, "right");
+    assert_eq!(in_body.as_coords().translation, Vector3::new(1.0, 0.0, 0.0));
+    let chain = model.chain_to("right").expect("a chain to right");
+    assert_eq!(chain.frames()[0].link, 1);
+    assert!(view.frame_placement(&chain.frames()[0]).is_none());
+}
+
+#[test]
+fn g4_no_link_or_frame_takes_a_joint_zero_frame_name() {
+    use semdyn::model::ModelError;
+    let zero_named = |link: &str, frame: Option<&str>| {
+        let mut b = ModelBuilder::new("zero names");
+        b.link(link);
+        b.link("arm");
+        b.joint(JointSpec::new("shoulder", JointKind::Continuous, link, "arm").axis(Vector3::z()));
+        if let Some(f) = frame {
+            b.frame(
+                f,
+                link,
+                semdyn::model::roles::FramePlacement::assume_from_raw(PoseCoords::identity()),
+            );
+        }
+        b.build()
+    };
+    // A sensor frame on the base named like the shoulder's zero frame would carry its
+    // tags: composed with the joint's motion it would type as the arm's pose.
+    assert_eq!(
+        zero_named("base", Some("shoulder zero")).expect_err("frame named like the zero frame"),
+        ModelError::JointZeroName {
+            kind: "frame",
+            name: "shoulder zero".into(),
+            joint: "shoulder".into(),
+        }
+    );
+    // A parent link named like the zero frame would make the joint origin a pose of
+    // that link relative to itself.
+    let err = zero_named("shoulder zero", None).expect_err("link named like the zero frame");
+    assert!(err.to_string().starts_with("G4:"), "{err}");
+    assert!(zero_named("base", Some("shoulder camera")).is_ok());
+}

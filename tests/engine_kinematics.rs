@@ -98,7 +98,9 @@ fn fk_matches_the_untyped_statics_fk_on_every_model() {
                 assert!(err < 1e-12, "{name} link {}: {err}", link.name);
             }
             for frame in model.frames() {
-                let (body, in_body) = view.frame_placement(frame);
+                let (body, in_body) = view
+                    .frame_placement(frame)
+                    .expect("a frame of the view's own model");
                 let expected = raw[body].compose(in_body.as_coords());
                 let got = frame_pose(&model, &view, &q, &frame.name).unwrap();
                 let got = got.as_coords();

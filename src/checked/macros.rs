@@ -93,6 +93,55 @@ macro_rules! dyn_relation {
                 x
             }
         }
+
+        impl<K, T: $crate::semantics::Real> core::ops::Div<K> for $name<T>
+        where
+            K: $crate::semantics::refusal::T7Scaling<Self>,
+        {
+            type Output = Self;
+            fn div(self, _k: K) -> Self {
+                self
+            }
+        }
+
+        impl<K, T: $crate::semantics::Real> core::ops::MulAssign<K> for $name<T>
+        where
+            K: $crate::semantics::refusal::T7Scaling<Self>,
+        {
+            fn mul_assign(&mut self, _k: K) {}
+        }
+
+        impl<K, T: $crate::semantics::Real> core::ops::DivAssign<K> for $name<T>
+        where
+            K: $crate::semantics::refusal::T7Scaling<Self>,
+        {
+            fn div_assign(&mut self, _k: K) {}
+        }
+
+        impl<R, T: $crate::semantics::Real> core::ops::SubAssign<R> for $name<T>
+        where
+            R: $crate::semantics::refusal::T7Difference<Self>,
+        {
+            fn sub_assign(&mut self, _rhs: R) {}
+        }
+
+        // A checked `+` could not refuse without panicking: the checked sum is try_add.
+        impl<R, T: $crate::semantics::Real> core::ops::Add<R> for $name<T>
+        where
+            R: $crate::semantics::refusal::G3CheckedSum<Self>,
+        {
+            type Output = Self;
+            fn add(self, _rhs: R) -> Self {
+                self
+            }
+        }
+
+        impl<R, T: $crate::semantics::Real> core::ops::AddAssign<R> for $name<T>
+        where
+            R: $crate::semantics::refusal::G3CheckedSum<Self>,
+        {
+            fn add_assign(&mut self, _rhs: R) {}
+        }
     };
 }
 

@@ -381,5 +381,10 @@ pub(crate) fn model_frame_tag(name: &str, body: BodyId) -> FrameId {
 /// The tag of the zero frame of a model's joint named `joint`: where its child link's
 /// frame is at `q = 0`, fixed to the parent link's body (`"<joint> zero"`).
 pub(crate) fn model_joint_zero_tag(joint: &str, parent_body: BodyId) -> FrameId {
-    model_frame_tag(&format!("{joint} zero"), parent_body)
+    model_frame_tag(&joint_zero_name(joint), parent_body)
+}
+
+/// The name of joint `joint`'s zero frame, which no link or named frame may take.
+pub(crate) fn joint_zero_name(joint: &str) -> String {
+    format!("{joint} zero")
 }

@@ -21,6 +21,20 @@ pub enum ModelError {
     /// Two attached frames share a name, or a frame shares a link's name.
     #[error("frame `{0}` is defined twice (or shares a link's name)")]
     DuplicateFrame(String),
+    /// A link or a named frame takes the name of a joint's zero frame,
+    /// `"<joint> zero"`: the frame where the joint's child is at `q = 0`, which the
+    /// model names itself (rule G4: one name, one frame).
+    #[error(
+        "G4: {kind} `{name}` takes the name of joint `{joint}`'s zero frame (where its child is at q = 0); rename it"
+    )]
+    JointZeroName {
+        /// `link` or `frame`.
+        kind: &'static str,
+        /// The name.
+        name: String,
+        /// The joint whose zero frame has that name.
+        joint: String,
+    },
     /// A joint names a link that does not exist.
     #[error("joint `{joint}`: {role} link `{link}` does not exist")]
     MissingLink {

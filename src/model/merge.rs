@@ -238,15 +238,21 @@ impl DynamicsView {
         self.placements[link]
     }
 
-    /// Where the named frame `frame` of `model` ended up: its body and its pose in
-    /// the body frame, checked (tagged with the frame and the body's frame).
-    pub fn frame_placement(&self, frame: &NamedFrame) -> (BodyId, DynPose) {
+    /// Where the named frame `frame` of this view's model ended up: its body and its
+    /// pose in the body frame, checked (tagged with the frame and the body's frame).
+    /// `None` for a frame of another model, whose link is not this view's link of
+    /// that index (X2: the pose would be placed on the wrong body).
+    pub fn frame_placement(&self, frame: &NamedFrame) -> Option<(BodyId, DynPose)> {
+        let link = self.placements.get(frame.link)?;
+        if link.tags.of != frame.tags.wrt {
+            return None;
+        }
         let (body, pose) = self.frame_placement_role(frame);
         let tags = PoseTags {
             of: frame.tags.of,
             wrt: self.bodies[body].tags.frame,
         };
-        (body, DynPose::assume_from_raw(tags, *pose.as_coords()))
+        Some((body, DynPose::assume_from_raw(tags, *pose.as_coords())))
     }
 
     /// [`frame_placement`](Self::frame_placement) in the roles the runtime loops use.

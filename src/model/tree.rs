@@ -761,6 +761,30 @@ impl ModelBuilder {
                 wrt: zero,
             };
         }
+        let zero_frames: HashMap<String, &str> = self
+            .joints
+            .iter()
+            .map(|j| {
+                (
+                    crate::checked::names::joint_zero_name(&j.name),
+                    j.name.as_str(),
+                )
+            })
+            .collect();
+        let taken = |kind: &'static str, name: &str| match zero_frames.get(name) {
+            Some(joint) => Err(ModelError::JointZeroName {
+                kind,
+                name: name.to_owned(),
+                joint: (*joint).to_owned(),
+            }),
+            None => Ok(()),
+        };
+        for l in &self.links {
+            taken("link", &l.name)?;
+        }
+        for f in &self.frames {
+            taken("frame", &f.name)?;
+        }
         let mut frames = Vec::with_capacity(self.frames.len());
         let mut frame_names: HashMap<&str, ()> = HashMap::new();
         for f in &self.frames {

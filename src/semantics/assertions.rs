@@ -99,12 +99,42 @@ impl<A: Body, B: Body> Rigid<A, B> {
     }
 }
 
-impl<A: Body> Rigid<A, A> {
-    /// Every body is rigidly attached to itself.
-    pub const fn same_body() -> Self {
+impl<A: Body, B: Body> Rigid<A, B> {
+    /// Every body is rigidly attached to itself (T6: only `Rigid<A, A>`; two bodies
+    /// are proven rigid by the model or asserted with [`assume`](Self::assume)).
+    pub const fn same_body() -> Self
+    where
+        B: T6SameBody<A>,
+    {
         Rigid {
             _bodies: PhantomData,
         }
+    }
+}
+
+/// `B: T6SameBody<A>`: `B` is `A` (T6). One implementation, so that the tags of
+/// `Rigid::same_body()` are inferred from either body.
+#[diagnostic::on_unimplemented(
+    message = "T6: Rigid::same_body is the proof that a body is fixed to itself: `{Self}` is not `{A}`",
+    label = "another body than `{A}`",
+    note = "two bodies are rigid only by a fixed joint of the model (its proof) or by the unsafe assertion Rigid::assume()"
+)]
+pub trait T6SameBody<A>: same_body::Sealed {}
+
+impl<A: Body> T6SameBody<A> for A {}
+
+mod same_body {
+    pub trait Sealed {}
+    impl<A: super::Body> Sealed for A {}
+}
+
+/// `Default` (G2): a rigidity proof is never a default.
+impl<A: Body, B: Body> Default for Rigid<A, B>
+where
+    Self: super::refusal::G2Default,
+{
+    fn default() -> Self {
+        <Self as super::refusal::G2Default>::refused()
     }
 }
 

@@ -35,6 +35,15 @@ relation! {
 refuse_vector_ops!(Gravity [In: Basis], A1GravityNegation, scale, sum, not_superposed);
 
 impl<In: Basis, T: Real> Gravity<In, T> {
+    /// Refused (A1): gravity is one field; it has no inverse.
+    #[doc(hidden)]
+    pub fn inverse(&self) -> Self
+    where
+        Self: super::refusal::A1GravityInverse<Self>,
+    {
+        *self
+    }
+
     /// T5: the same field in the rotation's reference basis.
     #[inline]
     pub fn express_in<R>(&self, r: &R) -> Gravity<R::Wrt, T>

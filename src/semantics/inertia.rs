@@ -240,3 +240,24 @@ relation! {
 
 impl_operand!(MomentumOperand for Momentum [At: Point, Of: Body, Wrt: Body, In: Basis] ForceCoords<T>);
 refuse_vector_ops!(Momentum [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum, not_superposed);
+
+impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> Momentum<At, Of, Wrt, In, T> {
+    /// The momentum of a body relative to itself: zero (G2: only of a body relative to
+    /// itself).
+    #[inline]
+    pub fn zero() -> Self
+    where
+        Wrt: super::rules::G2Zero<Of>,
+    {
+        Self::assume_from_raw(ForceCoords::zero())
+    }
+
+    /// Refused (I1): a momentum is of its body; it has no inverse.
+    #[doc(hidden)]
+    pub fn inverse(&self) -> Self
+    where
+        Self: super::refusal::I1MomentumInverse<Self>,
+    {
+        *self
+    }
+}

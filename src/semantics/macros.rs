@@ -132,6 +132,20 @@ macro_rules! superposition {
             }
         }
 
+        impl<'a, $($g: $gb,)* R, T: $crate::semantics::Real> core::ops::Add<R> for &'a $ty<$($g,)* T>
+        where
+            R: $crate::semantics::operand::$operand<Scalar = T>,
+            $(R::$g: $w<$g>,)*
+            $($($bound)*,)?
+            R: $crate::semantics::macros::Superposes<$ty<$($g,)* T>>,
+        {
+            type Output = <R as $crate::semantics::macros::Superposes<$ty<$($g,)* T>>>::Output;
+            #[inline]
+            fn add(self, rhs: R) -> Self::Output {
+                rhs.superposed_on(self)
+            }
+        }
+
         impl<$($g: $gb,)* T: $crate::semantics::Real> $crate::semantics::macros::Superposes<$ty<$($g,)* T>>
             for $ty<$($g,)* T>
         {
@@ -140,6 +154,16 @@ macro_rules! superposition {
             fn superposed_on(&self, left: &Self) -> Self {
                 use $crate::semantics::macros::VectorSpace as _;
                 Self::assume_from_raw(left.coords.vs_add(&self.coords))
+            }
+        }
+
+        impl<'a, $($g: $gb,)* T: $crate::semantics::Real> $crate::semantics::macros::Superposes<$ty<$($g,)* T>>
+            for &'a $ty<$($g,)* T>
+        {
+            type Output = $ty<$($g,)* T>;
+            #[inline(always)]
+            fn superposed_on(&self, left: &$ty<$($g,)* T>) -> $ty<$($g,)* T> {
+                (**self).superposed_on(left)
             }
         }
 

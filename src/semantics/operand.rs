@@ -66,6 +66,16 @@ macro_rules! operand {
                 match *self {}
             }
         }
+
+        // A borrowed relation is the same operand (`a + &b`, `&a + &b`).
+        impl<'a, X: $trait> $trait for &'a X {
+            $(type $g = X::$g;)*
+            type Scalar = X::Scalar;
+            #[inline(always)]
+            fn operand_coords(&self) -> &$coords<Self::Scalar> {
+                (**self).operand_coords()
+            }
+        }
     };
 }
 
@@ -93,6 +103,7 @@ macro_rules! impl_operand {
 pub(crate) use impl_operand;
 
 impl sealed::Sealed for Unmatched {}
+impl<X: sealed::Sealed> sealed::Sealed for &X {}
 
 /// `Vector3` as a coordinate kind of its own name, for the macro.
 type Vector<T> = Vector3<T>;

@@ -221,6 +221,33 @@ pub mod removed {
 )]
 pub trait A2Inverse<L>: sealed::Never {}
 
+/// `a + b` on checked values: the tags are compared when the program runs, so the sum
+/// returns a `Result` (T7, G3). The bound is on the right operand `Self`.
+#[diagnostic::on_unimplemented(
+    message = "T7/G3: checked values have no `+` (`{L}` + `{Self}`): their tags are compared when the program runs, and a refused sum must be an error",
+    label = "checked superposition is try_add",
+    note = "a.try_add(&b)? adds relations with identical tags (T7) and returns the SemanticError naming the tag that differs; poses, positions and orientations chain with compose()"
+)]
+pub trait G3CheckedSum<L>: sealed::Never {}
+
+/// `g.inverse()` on gravity: a field has no inverse; `-g` is the fixed base's
+/// acceleration (A1).
+#[diagnostic::on_unimplemented(
+    message = "A1: gravity has no inverse: `{L}` is one field, and `-g` is the acceleration of the fixed base relative to a free-falling frame",
+    label = "no inverse",
+    note = "gravity_as_base_acceleration(&g, &fixed) makes the base acceleration, with the proof that the base is fixed to the world"
+)]
+pub trait A1GravityInverse<L>: sealed::Never {}
+
+/// `h.inverse()` on a momentum: `I·V(B wrt W)` is of body B; there is no momentum of W
+/// relative to B made from it (I1).
+#[diagnostic::on_unimplemented(
+    message = "I1: a momentum has no inverse: `{L}` is I·V of its body, and the other body's momentum needs the other body's inertia",
+    label = "no inverse",
+    note = "the momentum of B relative to another observer is inertia.momentum(&v) with that observer's twist of B"
+)]
+pub trait I1MomentumInverse<L>: sealed::Never {}
+
 /// An operation of a relation called on a [`Term`](crate::semantics::Term) of it (A1,
 /// I1): a term is a part of the relation, not the relation.
 #[diagnostic::on_unimplemented(
@@ -255,6 +282,8 @@ macro_rules! refuse_vector_ops {
     // A relation that a number multiplies into another one (a subspace, `qd * s`).
     ($ty:ident $gens:tt, $neg:ident, rated $(, $extra:ident)*) => {
         $crate::semantics::refusal::refuse_vector_ops!(@core $ty $gens $neg);
+        $crate::semantics::refusal::refuse_vector_ops!(@scale_in_place $ty $gens);
+        $crate::semantics::refusal::refuse_vector_ops!(@divide_in_place $ty $gens);
         $($crate::semantics::refusal::refuse_vector_ops!(@$extra $ty $gens);)*
     };
     ($ty:ident $gens:tt, $neg:ident $(, $extra:ident)*) => {
@@ -298,6 +327,26 @@ macro_rules! refuse_vector_ops {
         {
             fn sub_assign(&mut self, _rhs: R) {}
         }
+
+        impl<'a, $($g: $gb,)* T: $crate::semantics::Real> core::ops::Neg for &'a $ty<$($g,)* T>
+        where
+            $ty<$($g,)* T>: $crate::semantics::refusal::$neg,
+        {
+            type Output = Self;
+            fn neg(self) -> Self {
+                self
+            }
+        }
+
+        impl<'a, $($g: $gb,)* R, T: $crate::semantics::Real> core::ops::Sub<R> for &'a $ty<$($g,)* T>
+        where
+            R: $crate::semantics::refusal::T7Difference<$ty<$($g,)* T>>,
+        {
+            type Output = Self;
+            fn sub(self, _rhs: R) -> Self {
+                self
+            }
+        }
     };
     (@left_scale $ty:ident [$($g:ident: $gb:path),*]) => {
         impl<$($g: $gb,)* Factor, T: $crate::semantics::Real> core::ops::Div<Factor> for $ty<$($g,)* T>
@@ -329,6 +378,27 @@ macro_rules! refuse_vector_ops {
                 x
             }
         }
+
+        // An integer literal (`-1 * x`) would otherwise find no `Mul` and name no rule.
+        impl<$($g: $gb,)*> core::ops::Mul<$ty<$($g,)* f64>> for i32
+        where
+            $ty<$($g,)* f64>: $crate::semantics::refusal::T7Scaling<i32>,
+        {
+            type Output = $ty<$($g,)* f64>;
+            fn mul(self, x: $ty<$($g,)* f64>) -> $ty<$($g,)* f64> {
+                x
+            }
+        }
+
+        $crate::semantics::refusal::refuse_vector_ops!(@divide_in_place $ty [$($g: $gb),*]);
+    };
+    (@divide_in_place $ty:ident [$($g:ident: $gb:path),*]) => {
+        impl<$($g: $gb,)* Factor, T: $crate::semantics::Real> core::ops::DivAssign<Factor> for $ty<$($g,)* T>
+        where
+            Factor: $crate::semantics::refusal::T7Scaling<Self>,
+        {
+            fn div_assign(&mut self, _k: Factor) {}
+        }
     };
     (@scale $ty:ident [$($g:ident: $gb:path),*]) => {
         impl<$($g: $gb,)* Factor, T: $crate::semantics::Real> core::ops::Mul<Factor> for $ty<$($g,)* T>
@@ -339,6 +409,16 @@ macro_rules! refuse_vector_ops {
             fn mul(self, _k: Factor) -> Self {
                 self
             }
+        }
+
+        $crate::semantics::refusal::refuse_vector_ops!(@scale_in_place $ty [$($g: $gb),*]);
+    };
+    (@scale_in_place $ty:ident [$($g:ident: $gb:path),*]) => {
+        impl<$($g: $gb,)* Factor, T: $crate::semantics::Real> core::ops::MulAssign<Factor> for $ty<$($g,)* T>
+        where
+            Factor: $crate::semantics::refusal::T7Scaling<Self>,
+        {
+            fn mul_assign(&mut self, _k: Factor) {}
         }
     };
     (@sum $ty:ident [$($g:ident: $gb:path),*]) => {
@@ -368,6 +448,16 @@ macro_rules! refuse_vector_ops {
         {
             fn add_assign(&mut self, _rhs: R) {}
         }
+
+        impl<'a, $($g: $gb,)* R, T: $crate::semantics::Real> core::ops::Add<R> for &'a $ty<$($g,)* T>
+        where
+            R: $crate::semantics::refusal::P2Chained<$ty<$($g,)* T>>,
+        {
+            type Output = Self;
+            fn add(self, _rhs: R) -> Self {
+                self
+            }
+        }
     };
     (@mul_assign $ty:ident [$($g:ident: $gb:path),*]) => {
         impl<$($g: $gb,)* R, T: $crate::semantics::Real> core::ops::MulAssign<R> for $ty<$($g,)* T>
@@ -393,6 +483,16 @@ macro_rules! refuse_vector_ops {
             R: $crate::semantics::refusal::T7NotSuperposed<Self>,
         {
             fn add_assign(&mut self, _rhs: R) {}
+        }
+
+        impl<'a, $($g: $gb,)* R, T: $crate::semantics::Real> core::ops::Add<R> for &'a $ty<$($g,)* T>
+        where
+            R: $crate::semantics::refusal::T7NotSuperposed<$ty<$($g,)* T>>,
+        {
+            type Output = Self;
+            fn add(self, _rhs: R) -> Self {
+                self
+            }
         }
     };
 }

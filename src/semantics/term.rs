@@ -139,6 +139,20 @@ macro_rules! term_superposition {
                 ))
             }
         }
+
+        impl<$($g: $gb,)* X, T: Real> core::ops::AddAssign<X> for Term<$ty<$($g,)* T>>
+        where
+            X: TermOperand,
+            X::Relation: $operand<Scalar = T>,
+            $(<X::Relation as $operand>::$g: $w<$g>,)*
+        {
+            #[inline]
+            fn add_assign(&mut self, term: X) {
+                *self = Term::new($ty::assume_from_raw(
+                    self.as_coords().add(term.term_relation().operand_coords()),
+                ));
+            }
+        }
     };
 }
 
@@ -204,6 +218,35 @@ macro_rules! term_refusals {
     };
 }
 
+impl<R: Copy> Term<R> {
+    /// Refused (A1, I1): a term is not the relation; it has no inverse.
+    #[doc(hidden)]
+    pub fn inverse(&self) -> Self
+    where
+        Self: A1TermOperation<Self>,
+    {
+        *self
+    }
+
+    /// Refused (A1, I1): a term is not a wrench exerted by a body; it has no reaction.
+    #[doc(hidden)]
+    pub fn reaction(&self) -> Self
+    where
+        Self: A1TermOperation<Self>,
+    {
+        *self
+    }
+
+    /// Refused (A1, I1): a term is not a contribution to a partial sum.
+    #[doc(hidden)]
+    pub fn into_partial(&self) -> Self
+    where
+        Self: A1TermOperation<Self>,
+    {
+        *self
+    }
+}
+
 term_refusals!(
     to_classical,
     to_spatial,
@@ -245,6 +288,16 @@ where
 {
     type Output = Self;
     fn mul(self, _k: K) -> Self {
+        self
+    }
+}
+
+impl<R, K> core::ops::Div<K> for Term<R>
+where
+    K: T7Scaling<Self>,
+{
+    type Output = Self;
+    fn div(self, _k: K) -> Self {
         self
     }
 }

@@ -244,6 +244,16 @@ superposition!(PointVelocity: PointVelocityOperand [At: Point => T7Point, Of: Bo
 refuse_vector_ops!(PointVelocity [At: Point, Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);
 
 impl<At: Point, Of: Body, Wrt: Body, In: Basis, T: Real> PointVelocity<At, Of, Wrt, In, T> {
+    /// The velocity of a body relative to itself: zero (G2: only of a body relative to
+    /// itself).
+    #[inline]
+    pub fn zero() -> Self
+    where
+        Wrt: G2Zero<Of>,
+    {
+        Self::assume_from_raw(Vector3::zeros())
+    }
+
     /// Refused (T4): a point velocity alone does not move to another point (it needs
     /// the angular velocity); change the point of the whole [`Twist`].
     #[doc(hidden)]
@@ -299,6 +309,16 @@ superposition!(AngularVelocity: AngularVelocityOperand [Of: Body => T7Body, Wrt:
 refuse_vector_ops!(AngularVelocity [Of: Body, Wrt: Body, In: Basis], T1Negation, scale, sum);
 
 impl<Of: Body, Wrt: Body, In: Basis, T: Real> AngularVelocity<Of, Wrt, In, T> {
+    /// The velocity of a body relative to itself: zero (G2: only of a body relative to
+    /// itself).
+    #[inline]
+    pub fn zero() -> Self
+    where
+        Wrt: G2Zero<Of>,
+    {
+        Self::assume_from_raw(Vector3::zeros())
+    }
+
     /// W1: the angular velocity of `Wrt` relative to `Of`.
     #[inline]
     pub fn inverse(&self) -> AngularVelocity<Wrt, Of, In, T> {

@@ -69,6 +69,17 @@ where
     }
 }
 
+impl<'a, At: Point, On: Body, By: Source, In: Basis, T: Real> core::iter::Sum<&'a Self>
+    for Wrench<At, On, By, In, T>
+where
+    <By as Sourced>::Role: ContributionRole,
+{
+    /// The sum of borrowed contributions, as the sum of owned ones.
+    fn sum<I: Iterator<Item = &'a Self>>(iter: I) -> Self {
+        iter.fold(Self::zero(), |acc, w| acc + w)
+    }
+}
+
 impl<At: Point, On: Body, By: Source, In: Basis, T: Real> Wrench<At, On, By, In, T> {
     /// No force, no moment: `By` does not push (a body), or nothing is summed yet
     /// (`Partial`). A resultant has no zero: it comes from Newton–Euler (F1).

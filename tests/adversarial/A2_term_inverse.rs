@@ -1,0 +1,11 @@
+// A2/A1: inverse() of a coupling term (the term of the reversed motion)
+#![allow(unused_imports, unused_variables, dead_code, unused_mut)]
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use semdyn::semantics::*;
+semdyn::tags! { point P; body Disc; body Bead; }
+fn main() {
+    let v_wd = Twist::<P, Disc, World, World>::assume_from_raw(MotionCoords::zero());
+    let v_db = Twist::<P, Bead, Disc, World>::assume_from_raw(MotionCoords::zero());
+    let t = v_wd.cross_motion(&v_db);
+    let _ = t.inverse();
+}

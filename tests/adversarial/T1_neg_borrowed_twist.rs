@@ -1,0 +1,9 @@
+// T1: unary minus on a borrowed twist (-&v)
+#![allow(unused_imports, unused_variables, dead_code, unused_mut)]
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use semdyn::semantics::*;
+semdyn::tags! { point Ee; body Tool; }
+fn main() {
+    let v = Twist::<Ee, Tool, World, World>::assume_from_raw(MotionCoords::zero());
+    let _ = -&v;
+}
