@@ -443,3 +443,45 @@ fn g4_no_link_or_frame_takes_a_joint_zero_frame_name() {
     assert!(err.to_string().starts_with("G4:"), "{err}");
     assert!(zero_named("base", Some("shoulder camera")).is_ok());
 }
+
+#[test]
+fn g3_a_jacobian_needs_the_models_own_view() {
+    use semdyn::dynamics::kinematics::{JacobianAxes, frame_jacobian};
+    let mut model = arm_model();
+    let mut b = ModelBuilder::new("slider");
+    b.link("floor");
+    b.link("carriage");
+    b.joint(JointSpec::new("s", JointKind::Prismatic, "floor", "carriage").axis(Vector3::x()));
+    let other = b.build().expect("a valid model");
+    // Another model's view (smaller than this model: indexing it would go out of range).
+    let err = frame_jacobian(
+        &model,
+        &DynamicsView::new(&other),
+        &[0.3],
+        "tool",
+        JacobianAxes::Local,
+    )
+    .expect_err("another model's view");
+    assert!(err.to_string().starts_with("G3:"), "{err}");
+    // A view made before the model changed.
+    let view = DynamicsView::new(&model);
+    let q = [0.3, -0.4];
+    let before = frame_jacobian(&model, &view, &q, "tool", JacobianAxes::WorldAligned)
+        .expect("the model's own view");
+    let j2 = model.joint_id("j2").expect("j2");
+    model.joint_mut(j2).assume_origin(PoseCoords {
+        rotation: Rotation3::identity(),
+        translation: Vector3::new(0.9, 0.0, 0.0),
+    });
+    assert!(frame_jacobian(&model, &view, &q, "tool", JacobianAxes::WorldAligned).is_err());
+    let after = frame_jacobian(
+        &model,
+        &DynamicsView::new(&model),
+        &q,
+        "tool",
+        JacobianAxes::WorldAligned,
+    )
+    .expect("a fresh view");
+    // The longer upper arm moves the tool farther per radian of j1.
+    assert!(after.column(0).norm() > before.column(0).norm() + 0.2);
+}

@@ -76,7 +76,7 @@ impl Lcg {
         let q = m
             .movable_joints()
             .map(|j| match j.limits {
-                Some(l) if j.kind != JointKind::Continuous => self.range(l.lower, l.upper),
+                Some(l) if j.kind() != JointKind::Continuous => self.range(l.lower, l.upper),
                 _ => self.range(-std::f64::consts::PI, std::f64::consts::PI),
             })
             .collect();

@@ -501,7 +501,7 @@ fn fixed_joints_are_segments_and_continuous_joints_rotate() {
     let fixed = model
         .joints()
         .iter()
-        .filter(|j| j.kind == JointKind::Fixed)
+        .filter(|j| j.kind() == JointKind::Fixed)
         .count();
     assert_eq!(e.segment_count(), model.joints().len());
     assert_eq!(e.dof() + fixed, e.segment_count());

@@ -229,7 +229,7 @@ fn a_spatial_arm_gives_one_canonical_model_in_both_conventions() {
         },
     );
     assert!(d.is_empty(), "{d:#?}");
-    assert_eq!(a.joint(1).kind, JointKind::Prismatic);
+    assert_eq!(a.joint(1).kind(), JointKind::Prismatic);
 
     // And the standard chain itself: the product of the DH matrices at q.
     let q = [0.4, 0.12, -0.9];
@@ -274,7 +274,7 @@ theta = 0.0
 limits = { lower = 0.0, upper = 0.5, effort = 100.0, velocity = 0.2 }
 "#;
     let m = dh::read(text).unwrap();
-    assert_eq!(m.joint(0).kind, JointKind::Prismatic);
+    assert_eq!(m.joint(0).kind(), JointKind::Prismatic);
     let view = DynamicsView::new(&m);
     for q in [0.0, 0.25, -0.1] {
         // Rx(π/2): z of the carriage frame is −y of the base.

@@ -133,7 +133,7 @@ fn arm3_has_the_same_structure_in_every_format() {
         let joints: Vec<(&str, JointKind)> = m
             .joints()
             .iter()
-            .map(|j| (j.name.as_str(), j.kind))
+            .map(|j| (j.name.as_str(), j.kind()))
             .collect();
         assert_eq!(
             joints,
@@ -490,10 +490,10 @@ fn the_kdl_chain_has_other_link_frames_than_the_store_table() {
     // The joint axes differ in link coordinates but are the same line in the base.
     let axis_in_base = |m: &Model, poses: &[(String, PoseCoords<f64>)], j: usize| {
         let joint = &m.joints()[m.joint_id(&format!("arm_joint_{j}")).expect("joint")];
-        pose_of(poses, &m.link(joint.child).name).rotation * joint.axis.into_inner()
+        pose_of(poses, &m.link(joint.child).name).rotation * joint.axis().into_inner()
     };
     let j1 = &k.joints()[k.joint_id("arm_joint_1").expect("j1")];
-    assert!((j1.axis.into_inner() - Vector3::new(-1.0, 0.0, 0.0)).amax() < TOL);
+    assert!((j1.axis().into_inner() - Vector3::new(-1.0, 0.0, 0.0)).amax() < TOL);
     for j in 1..=5 {
         let (a, b) = (axis_in_base(&s, &ps, j), axis_in_base(&k, &pk, j));
         assert!((a - b).amax() < TOL, "arm_joint_{j}: {a:?} vs {b:?}");

@@ -112,9 +112,9 @@ fn a_branching_tree_round_trips_exactly() {
     let head = m.link_id("head").unwrap();
     assert_eq!(m.link(m.parent(head).unwrap()).name, "neck");
     let hand = m.joint_id("left_hand_joint").unwrap();
-    assert_eq!(m.joint(hand).kind, JointKind::Fixed);
+    assert_eq!(m.joint(hand).kind(), JointKind::Fixed);
     assert_eq!(
-        m.joint(m.joint_id("head_joint").unwrap()).kind,
+        m.joint(m.joint_id("head_joint").unwrap()).kind(),
         JointKind::Continuous
     );
     let written = featherstone::write(&m).unwrap();

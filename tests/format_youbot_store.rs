@@ -63,8 +63,13 @@ fn the_files_load_with_the_store_structure() {
     assert!((g.total_mass() - 6.165).abs() < 1e-12, "{}", g.total_mass());
     // The J5 axis is reversed, every other joint turns about +z.
     for (j, z) in m.joints().iter().zip([1.0, 1.0, 1.0, 1.0, -1.0]) {
-        assert_eq!(j.axis.into_inner(), Vector3::new(0.0, 0.0, z), "{}", j.name);
-        assert_eq!(j.kind, JointKind::Revolute);
+        assert_eq!(
+            j.axis().into_inner(),
+            Vector3::new(0.0, 0.0, z),
+            "{}",
+            j.name
+        );
+        assert_eq!(j.kind(), JointKind::Revolute);
     }
     // Limits: degrees in the file, radians in the model (FACTS §1.2 a2s 2023).
     let d = f64::to_radians;

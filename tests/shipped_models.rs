@@ -282,7 +282,7 @@ fn youbot_description_has_the_shipped_joints_and_masses() {
     assert_eq!(model.dof(), 7, "5 arm joints and 2 fingers");
     let prismatic: Vec<&str> = model
         .movable_joints()
-        .filter(|j| j.kind == JointKind::Prismatic)
+        .filter(|j| j.kind() == JointKind::Prismatic)
         .map(|j| j.name.as_str())
         .collect();
     assert_eq!(
@@ -318,11 +318,11 @@ fn youbot_description_has_the_shipped_joints_and_masses() {
     // J1 and J5 about -z, J5 2 mm off in x, J1 yawed 170°.
     let j = |name: &str| model.joint(model.joint_id(name).unwrap());
     assert_eq!(
-        j("arm_joint_1").axis.into_inner(),
+        j("arm_joint_1").axis().into_inner(),
         Vector3::new(0.0, 0.0, -1.0)
     );
     assert_eq!(
-        j("arm_joint_5").axis.into_inner(),
+        j("arm_joint_5").axis().into_inner(),
         Vector3::new(0.0, 0.0, -1.0)
     );
     assert_eq!(j("arm_joint_5").origin_coords().translation.x, -0.002);
@@ -513,9 +513,14 @@ fn fixed_rotated_merges_like_its_premerged_twin() {
 #[test]
 fn normalised_axes_read_like_the_authored_ones() {
     let model = synthetic("negative_tilted_axes.urdf");
-    let axis = |name: &str| model.joint(model.joint_id(name).unwrap()).axis.into_inner();
+    let axis = |name: &str| {
+        model
+            .joint(model.joint_id(name).unwrap())
+            .axis()
+            .into_inner()
+    };
     for j in model.joints() {
-        assert!((j.axis.norm() - 1.0).abs() < 1e-15, "{}", j.name);
+        assert!((j.axis().norm() - 1.0).abs() < 1e-15, "{}", j.name);
     }
     assert_eq!(axis("j1"), Vector3::new(0.0, 0.0, -1.0));
     assert_eq!(
@@ -640,7 +645,7 @@ fn root_inertia_is_kept_and_does_not_load_the_joints() {
 #[test]
 fn continuous_joints_are_periodic() {
     let model = synthetic("continuous.urdf");
-    let kinds: Vec<JointKind> = model.movable_joints().map(|j| j.kind).collect();
+    let kinds: Vec<JointKind> = model.movable_joints().map(|j| j.kind()).collect();
     assert_eq!(
         kinds,
         [
@@ -735,7 +740,10 @@ fn youbot5_has_the_oracle_layout() {
         ("arm_joint_5", -Vector3::z()),
     ] {
         assert_eq!(
-            model.joint(model.joint_id(name).unwrap()).axis.into_inner(),
+            model
+                .joint(model.joint_id(name).unwrap())
+                .axis()
+                .into_inner(),
             axis
         );
     }

@@ -98,7 +98,7 @@ pub enum KinematicsError {
     /// The view was not made from this model as it is now (another model, or this one
     /// before a change): its poses would carry this model's tags on other numbers.
     #[error(
-        "the dynamics view is not a view of model `{0}` as it is now: make it with DynamicsView::new(&model)"
+        "G3: the dynamics view is not a view of model `{0}` as it is now: make it with DynamicsView::new(&model)"
     )]
     NotTheModelsView(String),
 }
@@ -359,6 +359,9 @@ pub fn frame_jacobian(
     name: &str,
     axes: JacobianAxes,
 ) -> Result<DMatrix<f64>, KinematicsError> {
+    if !view.is_view_of(model) {
+        return Err(KinematicsError::NotTheModelsView(model.name.clone()));
+    }
     let (body, in_body) = match model.link_id(name) {
         Some(id) => {
             let placement = view.placement(id);

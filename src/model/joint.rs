@@ -121,8 +121,8 @@ pub struct JointSource {
 pub struct Joint {
     /// The joint's name.
     pub name: String,
-    /// The type.
-    pub kind: JointKind,
+    /// The type ([`kind`](Self::kind); read-only: [`motion`](Self::motion) follows it).
+    pub(crate) kind: JointKind,
     /// The parent link.
     pub parent: LinkId,
     /// The child link (always `index + 1`).
@@ -134,8 +134,9 @@ pub struct Joint {
     pub(crate) origin_tags: PoseTags,
     /// The tags of the joint's motion: the child link's frame, the joint's zero frame.
     pub(crate) motion_tags: PoseTags,
-    /// The unit axis in the child frame (x for fixed joints, as URDF's default).
-    pub axis: Unit<Vector3<f64>>,
+    /// The unit axis in the child frame (x for fixed joints, as URDF's default;
+    /// [`axis`](Self::axis), read-only: [`motion`](Self::motion) follows it).
+    pub(crate) axis: Unit<Vector3<f64>>,
     /// Limits, when authored.
     pub limits: Option<Limits>,
     /// Mimic relation, when authored (reported; dynamics treats the joint as free).
@@ -147,6 +148,17 @@ pub struct Joint {
 }
 
 impl Joint {
+    /// The joint's type. Read-only, as the axis: the joint's motion and its tags are
+    /// the model's, so a copy of a joint cannot be edited into another joint.
+    pub fn kind(&self) -> JointKind {
+        self.kind
+    }
+
+    /// The unit axis in the child frame (x for fixed joints, as URDF's default).
+    pub fn axis(&self) -> Unit<Vector3<f64>> {
+        self.axis
+    }
+
     /// The joint's zero frame relative to the parent link's frame: where the child
     /// link's frame is at `q = 0` (URDF's `<origin>`, KDL's `f_tip` at zero), as a
     /// checked pose. The zero frame is named `"<joint> zero"` and is fixed to the

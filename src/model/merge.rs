@@ -234,6 +234,11 @@ impl DynamicsView {
     }
 
     /// Where source link `link` ended up.
+    ///
+    /// # Panics
+    ///
+    /// If `link` is not a link of the view's model (check with
+    /// [`is_view_of`](Self::is_view_of)), as slice indexing does.
     pub fn placement(&self, link: LinkId) -> Placement {
         self.placements[link]
     }

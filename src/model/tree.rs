@@ -147,11 +147,19 @@ impl Model {
     }
 
     /// Link `i`.
+    ///
+    /// # Panics
+    ///
+    /// If `i` is not a link of this model, as slice indexing does.
     pub fn link(&self, i: LinkId) -> &Link {
         &self.links[i]
     }
 
     /// Joint `j`.
+    ///
+    /// # Panics
+    ///
+    /// If `j` is not a joint of this model, as slice indexing does.
     pub fn joint(&self, j: JointId) -> &Joint {
         &self.joints[j]
     }
@@ -288,6 +296,11 @@ impl Model {
     /// Sets link `i`'s inertia from a checked inertia that names it: `inertia` must be
     /// the inertia of link `i`'s body about its origin in its axes (G3; another link's
     /// inertia is refused).
+    ///
+    /// # Panics
+    ///
+    /// If `i` is not a link of this model (an index from another model's
+    /// [`link_id`](Self::link_id)), as [`link`](Self::link) and slice indexing do.
     pub fn set_inertia(&mut self, i: LinkId, inertia: &DynInertia) -> Result<(), SemanticError> {
         let link = &mut self.links[i];
         let expected = link.tags.inertia();
