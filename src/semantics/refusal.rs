@@ -498,3 +498,61 @@ macro_rules! refuse_vector_ops {
 }
 
 pub(crate) use refuse_vector_ops;
+
+/// The refused vector-space operators (`-x`, `a - b`, `x * k`, `x / k`, `k * x`) on a
+/// wrapper of a relation that is not the relation itself (`Term<R>`, `AtRest<R>`).
+macro_rules! refuse_wrapper_ops {
+    ($wrapper:ident) => {
+        impl<R> core::ops::Neg for $wrapper<R>
+        where
+            Self: $crate::semantics::refusal::T1Negation,
+        {
+            type Output = Self;
+            fn neg(self) -> Self {
+                self
+            }
+        }
+
+        impl<R, X> core::ops::Sub<X> for $wrapper<R>
+        where
+            X: $crate::semantics::refusal::T7Difference<Self>,
+        {
+            type Output = Self;
+            fn sub(self, _rhs: X) -> Self {
+                self
+            }
+        }
+
+        impl<R, K> core::ops::Mul<K> for $wrapper<R>
+        where
+            K: $crate::semantics::refusal::T7Scaling<Self>,
+        {
+            type Output = Self;
+            fn mul(self, _k: K) -> Self {
+                self
+            }
+        }
+
+        impl<R, K> core::ops::Div<K> for $wrapper<R>
+        where
+            K: $crate::semantics::refusal::T7Scaling<Self>,
+        {
+            type Output = Self;
+            fn div(self, _k: K) -> Self {
+                self
+            }
+        }
+
+        impl<R> core::ops::Mul<$wrapper<R>> for f64
+        where
+            $wrapper<R>: $crate::semantics::refusal::T7Scaling<f64>,
+        {
+            type Output = $wrapper<R>;
+            fn mul(self, x: $wrapper<R>) -> $wrapper<R> {
+                x
+            }
+        }
+    };
+}
+
+pub(crate) use refuse_wrapper_ops;

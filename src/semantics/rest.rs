@@ -9,9 +9,7 @@ use super::Real;
 use super::acceleration::{AccelKind, Acceleration};
 use super::coords::MotionCoords;
 use super::operand::TwistOperand;
-use super::refusal::{
-    G2Default, I1AtRestFrames, T1Negation, T7Difference, T7NotSuperposed, T7Scaling,
-};
+use super::refusal::{G2Default, I1AtRestFrames, T7NotSuperposed};
 use super::rules::{T7Basis, T7Body, T7Point, T7RefBody};
 use super::tags::{Basis, Body, Point};
 
@@ -145,65 +143,8 @@ where
     }
 }
 
-/// `-a` (T1): the negated acceleration is of another motion.
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> core::ops::Neg
-    for AtRest<Acceleration<At, Of, Wrt, In, K, T>>
-where
-    Self: T1Negation,
-{
-    type Output = Self;
-    fn neg(self) -> Self {
-        self
-    }
-}
-
-/// `a - b` (T7): a difference of accelerations at rest is no acceleration at rest.
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, R, T: Real> core::ops::Sub<R>
-    for AtRest<Acceleration<At, Of, Wrt, In, K, T>>
-where
-    R: T7Difference<Self>,
-{
-    type Output = Self;
-    fn sub(self, _rhs: R) -> Self {
-        self
-    }
-}
-
-/// `a * k` (T7): a scaled acceleration is another motion's.
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, F, T: Real> core::ops::Mul<F>
-    for AtRest<Acceleration<At, Of, Wrt, In, K, T>>
-where
-    F: T7Scaling<Self>,
-{
-    type Output = Self;
-    fn mul(self, _k: F) -> Self {
-        self
-    }
-}
-
-/// `a / k` (T7): as `a * k`.
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, F, T: Real> core::ops::Div<F>
-    for AtRest<Acceleration<At, Of, Wrt, In, K, T>>
-where
-    F: T7Scaling<Self>,
-{
-    type Output = Self;
-    fn div(self, _k: F) -> Self {
-        self
-    }
-}
-
-/// `k * a` (T7): as `a * k`.
-impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind>
-    core::ops::Mul<AtRest<Acceleration<At, Of, Wrt, In, K, f64>>> for f64
-where
-    AtRest<Acceleration<At, Of, Wrt, In, K, f64>>: T7Scaling<f64>,
-{
-    type Output = AtRest<Acceleration<At, Of, Wrt, In, K, f64>>;
-    fn mul(self, a: Self::Output) -> Self::Output {
-        a
-    }
-}
+// `-a`, `a - b`, `k * a`, `a * k`, `a / k`: another motion's acceleration (T1, T7).
+super::refusal::refuse_wrapper_ops!(AtRest);
 
 /// `Default` (G2): an acceleration at rest is proven from a zero twist, never assumed.
 impl<At: Point, Of: Body, Wrt: Body, In: Basis, K: AccelKind, T: Real> Default

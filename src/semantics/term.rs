@@ -6,7 +6,7 @@ use super::Real;
 use super::acceleration::{AccelKind, Acceleration};
 use super::coords::{ForceCoords, MotionCoords};
 use super::operand::{AccelerationOperand, Unmatched, WrenchOperand};
-use super::refusal::{A1TermOperation, T1Negation, T7Difference, T7Scaling};
+use super::refusal::A1TermOperation;
 use super::rules::{
     A3Kind, F1Basis, F1Body, F1Point, F1Source, T7Basis, T7Body, T7Point, T7RefBody,
 };
@@ -262,52 +262,4 @@ term_refusals!(
     power
 );
 
-impl<R> core::ops::Neg for Term<R>
-where
-    Self: T1Negation,
-{
-    type Output = Self;
-    fn neg(self) -> Self {
-        self
-    }
-}
-
-impl<R, X> core::ops::Sub<X> for Term<R>
-where
-    X: T7Difference<Self>,
-{
-    type Output = Self;
-    fn sub(self, _rhs: X) -> Self {
-        self
-    }
-}
-
-impl<R, K> core::ops::Mul<K> for Term<R>
-where
-    K: T7Scaling<Self>,
-{
-    type Output = Self;
-    fn mul(self, _k: K) -> Self {
-        self
-    }
-}
-
-impl<R, K> core::ops::Div<K> for Term<R>
-where
-    K: T7Scaling<Self>,
-{
-    type Output = Self;
-    fn div(self, _k: K) -> Self {
-        self
-    }
-}
-
-impl<R> core::ops::Mul<Term<R>> for f64
-where
-    Term<R>: T7Scaling<f64>,
-{
-    type Output = Term<R>;
-    fn mul(self, term: Term<R>) -> Term<R> {
-        term
-    }
-}
+super::refusal::refuse_wrapper_ops!(Term);
