@@ -17,11 +17,11 @@ use std::time::Duration;
 
 use semdyn::bus::arm::{ArmBus, BusError, JointCommand};
 use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
-use semdyn::bus::in_process::InProcess;
 use semdyn::sim::esc::sii::youbot::{self, JointFirmware};
 use semdyn::sim::esc::{
     AlState, AlStatusCode, CycleInfo, Esc, Fault, Firmware, NoFirmware, Segment,
 };
+use semdyn::sim::in_process::InProcess;
 use semdyn::youbot::flags::ErrorFlags;
 use semdyn::youbot::modes::ControllerMode;
 use semdyn::youbot::pdo::{self, Firmware as Layout, JointInputs};

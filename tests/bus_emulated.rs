@@ -8,11 +8,11 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use ethercrab::{MainDevice, MainDeviceConfig, PduStorage, Timeouts};
-use semdyn::bus::in_process::InProcess;
 use semdyn::bus::io_loop::IoLoop;
 use semdyn::sim::esc::Loopback;
 use semdyn::sim::esc::Segment;
 use semdyn::sim::esc::sii::youbot::JointFirmware;
+use semdyn::sim::in_process::InProcess;
 
 fn bring_up(firmware: JointFirmware, input_len: usize) {
     let segment = Arc::new(Mutex::new(

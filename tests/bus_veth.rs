@@ -1,6 +1,6 @@
 //! The bus through the kernel: the emulated youBot arm (joint firmware models over
 //! the plant, on the wall clock) served on one end of a veth pair
-//! (`semdyn::bus::serve`), [`EthercatArm`] (ethercrab on semdyn's I/O loop over an
+//! (`semdyn::sim::serve`), [`EthercatArm`] (ethercrab on semdyn's I/O loop over an
 //! `AF_PACKET` [`RawSocket`]) on the other, in a user + network namespace of their
 //! own (`unshare -Urn`: no root needed, nothing of the machine's network touched).
 //! Bring-up to OP, TMCL, then 2000 cycles at 1 kHz moving joint 4 in position mode
@@ -17,8 +17,8 @@ use std::time::{Duration, Instant};
 use semdyn::bus::arm::{ArmBus, BusError, JointCommand};
 use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
 use semdyn::bus::raw_socket::RawSocket;
-use semdyn::bus::serve::{Clock, ServeStats, serve};
 use semdyn::sim::esc::sii::youbot::JointFirmware;
+use semdyn::sim::serve::{Clock, ServeStats, serve};
 use semdyn::sim::{ArmConfig, YoubotArm};
 
 const INNER: &str = "SEMDYN_VETH_INNER";

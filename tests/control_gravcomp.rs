@@ -10,13 +10,13 @@ use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
 
 #[path = "support/simulated_arm.rs"]
 mod simulated_arm;
-use semdyn::bus::in_process::InProcess;
 use semdyn::control::gravcomp::{
     GravityCompensation, ModelAngles, RunOptions, RunReport, run, run_with,
 };
 use semdyn::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
 use semdyn::model::Model;
 use semdyn::sim::esc::sii::youbot::JointFirmware;
+use semdyn::sim::in_process::InProcess;
 use semdyn::sim::{ArmConfig, ArmFault, YoubotArm};
 use semdyn::youbot::angles::CandleOffsets;
 use semdyn::youbot::reference::store_model;

@@ -25,7 +25,7 @@
 //! use semdyn::bus::arm::{ArmBus, JointCommand};
 //! use semdyn::bus::calibration::{CalibrationOptions, calibrate, is_calibrated};
 //! use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
-//! use semdyn::bus::in_process::InProcess;
+//! use semdyn::sim::in_process::InProcess;
 //! use semdyn::sim::esc::sii::youbot::JointFirmware;
 //! use semdyn::sim::{ArmConfig, YoubotArm};
 //! use semdyn::youbot::RawAngles;

@@ -2,15 +2,14 @@
 //! as typed errors); [`ethercat::EthercatArm`] implements it with ethercrab's
 //! `MainDevice` on semdyn's own I/O loop ([`io_loop`]), over a [`io_loop::Wire`]: a
 //! raw socket on the real arm ([`raw_socket`]) or the emulated segment in process
-//! ([`in_process`]). Calibration against the stops ([`calibration`]) is a separate,
+//! ([`crate::sim::in_process`], which implements the wire: the bus never imports the
+//! emulator). Calibration against the stops ([`calibration`]) is a separate,
 //! explicit command over any [`arm::ArmBus`].
 
 pub mod arm;
 pub mod calibration;
 pub mod ethercat;
-pub mod in_process;
 pub mod io_loop;
 #[cfg(target_os = "linux")]
 pub mod raw_socket;
-pub mod serve;
 pub mod spin;

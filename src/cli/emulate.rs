@@ -8,8 +8,8 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use semdyn::bus::raw_socket::RawSocket;
-use semdyn::bus::serve::{Clock, ServeStats, serve};
 use semdyn::sim::esc::sii::youbot::JointFirmware;
+use semdyn::sim::serve::{Clock, ServeStats, serve};
 use semdyn::sim::{ArmConfig, YoubotArm};
 use semdyn::youbot::RawAngles;
 use semdyn::youbot::angles::CandleOffsets;

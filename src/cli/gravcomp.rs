@@ -12,12 +12,12 @@ use std::time::Duration;
 
 use semdyn::bus::arm::ArmBus;
 use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
-use semdyn::bus::in_process::InProcess;
 use semdyn::control::gravcomp::{
     GravityCompensation, ModelAngles, RunOptions, RunReport, four_places, run_with,
 };
 use semdyn::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
 use semdyn::sim::esc::sii::youbot::JointFirmware;
+use semdyn::sim::in_process::InProcess;
 use semdyn::sim::{ArmConfig, ArmFault, YoubotArm};
 use semdyn::youbot::angles::CandleOffsets;
 use semdyn::youbot::{Joint, RawAngles};

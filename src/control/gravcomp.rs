@@ -11,7 +11,7 @@
 //! use std::sync::{Arc, Mutex};
 //! use std::time::Duration;
 //! use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
-//! use semdyn::bus::in_process::InProcess;
+//! use semdyn::sim::in_process::InProcess;
 //! use semdyn::control::gravcomp::{GravityCompensation, RunOptions, run};
 //! use semdyn::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
 //! use semdyn::sim::esc::sii::youbot::JointFirmware;

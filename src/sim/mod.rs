@@ -3,16 +3,21 @@
 //! - [`arm_fault`]: [`ArmFault`], every fault the emulated arm can show, by name.
 //! - [`esc`]: the EtherCAT slave controller emulator (frames in, frames out) and the
 //!   emulated youBot arm segment.
+//! - [`in_process`]: [`InProcess`](in_process::InProcess), an emulated segment as the
+//!   bus's [`Wire`](crate::bus::io_loop::Wire) in the same process.
 //! - [`joint`]: [`JointModule`], the TMCM-1610 joint firmware model behind an ESC, and
 //!   [`JointPort`], its interface to the mechanics.
 //! - [`plant`]: [`Plant`], the arm's rigid-body dynamics on virtual time.
+//! - [`serve`]: an emulated segment served on a wire to a master in another process.
 //! - [`youbot_segment`]: [`YoubotArm`], the segment of five joint modules over one
 //!   shared plant.
 
 pub mod arm_fault;
 pub mod esc;
+pub mod in_process;
 pub mod joint;
 pub mod plant;
+pub mod serve;
 pub mod youbot_segment;
 
 /// Anything that answers EtherCAT frames in place, as a segment of devices does: the

@@ -6,7 +6,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
-use semdyn::bus::in_process::InProcess;
+use semdyn::sim::in_process::InProcess;
 use semdyn::sim::{ArmConfig, YoubotArm};
 
 /// The arm over the in-process wire, and the simulation behind it (to inject faults

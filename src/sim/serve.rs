@@ -6,7 +6,7 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use super::io_loop::Wire;
+use crate::bus::io_loop::Wire;
 use crate::sim::Emulated;
 use crate::sim::esc::Reply;
 

@@ -11,7 +11,7 @@ use std::io;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
-use super::io_loop::Wire;
+use crate::bus::io_loop::Wire;
 use crate::sim::Emulated;
 use crate::sim::esc::Reply;
 
