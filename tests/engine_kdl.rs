@@ -624,7 +624,7 @@ fn a_massless_moving_segment_has_no_forward_dynamics() {
         "{err}"
     );
     match e.forward_dynamics(&[0.1, 0.2], &[0.0, 0.0], &[0.0, 0.0]) {
-        Err(StateError::NonFinite { index: 1, value }) => assert!(value.is_nan()),
+        Err(StateError::NotPositiveDefinite { joint: 1 }) => {}
         other => panic!("{other:?}"),
     }
 }

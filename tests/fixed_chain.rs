@@ -247,11 +247,17 @@ fn a_massless_moving_link_makes_forward_dynamics_an_error_not_a_number() {
     // As the runtime engine's ABA: an error naming a joint, never a NaN returned.
     assert!(matches!(
         chain.forward_dynamics(&state.0, &state.1, &state.2),
-        Err(StateError::NonFinite { .. })
+        Err(StateError::NotPositiveDefinite { .. })
     ));
     assert!(matches!(
         TypedEngine::new(&m).forward_dynamics(&state.0, &state.1, &state.2),
-        Err(StateError::NonFinite { .. })
+        Err(StateError::NotPositiveDefinite { .. })
+    ));
+    let featherstone = semdyn::conventions::featherstone::FeatherstoneEngine::new(&m)
+        .expect("a Featherstone model");
+    assert!(matches!(
+        featherstone.forward_dynamics(&state.0, &state.1, &state.2),
+        Err(StateError::NotPositiveDefinite { .. })
     ));
 }
 

@@ -127,7 +127,7 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
 struct Summary<'a> {
     lint_errors: usize,
     lint_warnings: usize,
-    tags: &'a Result<usize, String>,
+    tags: &'a Result<usize, semdyn::dynamics::check::TagCheckError>,
     skipped: &'a [String],
     verified: bool,
 }

@@ -1080,7 +1080,12 @@ impl DynamicsEngine for FeatherstoneEngine {
     ) -> Result<DVector<f64>, StateError> {
         check_state(self.dof(), &[q, qd, tau])?;
         let qdd = self.aba(&self.internal(q), &self.internal(qd), &self.internal(tau));
-        Ok(self.external(&qdd))
+        let qdd = self.external(&qdd);
+        // A moving subtree without mass leaves q̈ undefined, as in the other engines.
+        match qdd.iter().position(|x| !x.is_finite()) {
+            None => Ok(qdd),
+            Some(joint) => Err(StateError::NotPositiveDefinite { joint }),
+        }
     }
 }
 

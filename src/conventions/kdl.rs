@@ -1171,10 +1171,9 @@ impl DynamicsEngine for KdlEngine {
     }
 
     /// Forward dynamics through [`KdlEngine::forward_dynamics_checked`]. A mass
-    /// matrix that is not positive definite (no physical `q̈`) is reported as
-    /// `StateError::NonFinite { index: joint, value: NaN }`: the acceleration of the
-    /// joint where the factorisation broke down is not a number. (`StateError` has no
-    /// better variant; call `forward_dynamics_checked` to tell the cases apart.)
+    /// matrix that is not positive definite (no physical `q̈`) is
+    /// `StateError::NotPositiveDefinite`, naming the joint where the factorisation
+    /// broke down.
     fn forward_dynamics(
         &self,
         q: &[f64],
@@ -1184,10 +1183,9 @@ impl DynamicsEngine for KdlEngine {
         match self.forward_dynamics_checked(q, qd, tau) {
             Ok(qdd) => Ok(qdd),
             Err(KdlError::State(e)) => Err(e),
-            Err(KdlError::NotPositiveDefinite { joint, .. }) => Err(StateError::NonFinite {
-                index: joint,
-                value: f64::NAN,
-            }),
+            Err(KdlError::NotPositiveDefinite { joint, .. }) => {
+                Err(StateError::NotPositiveDefinite { joint })
+            }
         }
     }
 }

@@ -414,19 +414,46 @@ fn condition_number(m: &DMatrix<f64>) -> f64 {
 /// link's frame in the zero frame, [`Joint::motion`](crate::model::Joint::motion)) are
 /// composed from the root down with the checked `compose` (X2: the frames must chain). A root
 /// named `world` is the world frame. Returns the number of link frames placed, or the
-/// first error, naming it.
-pub fn tag_check(model: &Model) -> Result<usize, String> {
+/// first error, naming its joint.
+pub fn tag_check(model: &Model) -> Result<usize, TagCheckError> {
     use crate::checked::DynPose;
     let mut in_root: Vec<DynPose<f64>> = vec![DynPose::identity(model.root().tags().frame)];
     for j in model.joints() {
-        let motion = j.motion(0.0).map_err(|e| e.to_string())?;
+        let motion = j.motion(0.0)?;
         let placed = in_root[j.parent]
             .compose(&j.origin())
             .and_then(|zero| zero.compose(&motion))
-            .map_err(|e| format!("joint `{}`: {e}", j.name))?;
+            .map_err(|cause| TagCheckError::Chain {
+                joint: j.name.clone(),
+                cause: Box::new(cause),
+            })?;
         in_root.push(placed);
     }
     Ok(in_root.len())
+}
+
+/// Why a model's frames do not chain from the root ([`tag_check`]).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum TagCheckError {
+    /// A joint cannot be placed at `q = 0`.
+    #[error(transparent)]
+    Motion(#[from] crate::model::JointValueError),
+    /// A joint's origin or motion does not compose with its parent's frame.
+    #[error("joint `{joint}`: {cause}")]
+    Chain {
+        /// The joint.
+        joint: String,
+        /// The refused composition, naming its rule.
+        #[source]
+        cause: Box<crate::checked::SemanticError>,
+    },
+}
+
+impl serde::Serialize for TagCheckError {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&self.to_string())
+    }
 }
 
 #[cfg(test)]

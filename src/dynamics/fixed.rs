@@ -372,10 +372,7 @@ impl<const N: usize> FixedChain<N> {
         let qdd = cholesky_solve(sweep.m, rhs);
         match qdd.iter().position(|x| !x.is_finite()) {
             None => Ok(qdd),
-            Some(index) => Err(StateError::NonFinite {
-                index,
-                value: qdd[index],
-            }),
+            Some(joint) => Err(StateError::NotPositiveDefinite { joint }),
         }
     }
 

@@ -586,8 +586,8 @@ impl DynamicsEngine for TypedEngine {
     }
 
     /// The articulated-body algorithm ([`aba`](super::aba)); a moving subtree without
-    /// mass gives `StateError::NonFinite` naming the first joint whose `q̈` is not a
-    /// number.
+    /// mass gives `StateError::NotPositiveDefinite` naming the first joint whose `q̈`
+    /// is not a number.
     fn forward_dynamics(
         &self,
         q: &[f64],
@@ -598,10 +598,7 @@ impl DynamicsEngine for TypedEngine {
         let qdd = super::aba::forward_dynamics(&self.view, q, qd, tau);
         match qdd.iter().position(|x| !x.is_finite()) {
             None => Ok(qdd),
-            Some(index) => Err(StateError::NonFinite {
-                index,
-                value: qdd[index],
-            }),
+            Some(joint) => Err(StateError::NotPositiveDefinite { joint }),
         }
     }
 }

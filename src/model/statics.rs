@@ -28,6 +28,15 @@ pub enum StateError {
         /// The value.
         value: f64,
     },
+    /// Forward dynamics has no `q̈`: the mass matrix is not positive definite (a moving
+    /// subtree without mass), first seen at this joint.
+    #[error(
+        "the mass matrix is not positive definite at joint value {joint} (does a moving subtree have no mass?): q̈ is not defined"
+    )]
+    NotPositiveDefinite {
+        /// Index in `q` of the first joint without a defined acceleration.
+        joint: usize,
+    },
 }
 
 fn check(view: &DynamicsView, q: &[f64]) -> Result<(), StateError> {
