@@ -141,7 +141,7 @@ fn a_thousand_hertz_through_a_veth_pair() {
             // A loaded machine (the emulator shares it) can hold a reply past the
             // PDU timeout now and then: counted, at most 1 % of the cycles; the
             // next cycle must work.
-            Err(BusError::Ethercat(e)) if e.contains("timeout") => late += 1,
+            Err(BusError::Ethercat(ethercrab::error::Error::Timeout(_))) => late += 1,
             Err(e) => panic!("cycle {k}: {e}"),
         }
     }

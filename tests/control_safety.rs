@@ -200,7 +200,9 @@ fn every_check_trips_naming_the_joint_and_holds_zero_velocity_from_then_on() {
                     cycles: 3,
                 })
             }),
-            Box::new(|t| matches!(t, Trip::Bus(m) if m.starts_with("joint 3: inputs unchanged"))),
+            Box::new(
+                |t| matches!(t, Trip::Bus(e) if matches!(**e, BusError::StaleInputs { joint: 3, .. })),
+            ),
         ),
     ];
     for (name, torques, next, is_expected) in cases {

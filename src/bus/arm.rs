@@ -205,9 +205,21 @@ pub enum BusError {
         /// How many times SM1 was polled.
         polls: u32,
     },
-    /// The EtherCAT master failed (timeouts, transitions, the wire).
+    /// The EtherCAT master failed (timeouts, transitions, the wire): ethercrab's error.
     #[error("EtherCAT: {0}")]
-    Ethercat(String),
+    Ethercat(#[source] ethercrab::error::Error),
+    /// The I/O loop's thread could not be started.
+    #[error("EtherCAT: cannot start the I/O thread: {0}")]
+    IoThread(#[source] std::io::Error),
+    /// The master's frame storage was already handed to another master.
+    #[error("EtherCAT: the frame storage was already split (one master per storage)")]
+    FrameStorageTaken,
+    /// The group's inputs held fewer joints than the arm has.
+    #[error("EtherCAT: the group's inputs hold {found} joints, the arm has 5")]
+    GroupIncomplete {
+        /// How many joints the inputs held.
+        found: usize,
+    },
     /// No joint with this number.
     #[error("no joint {0}: the arm's joints are 1 to 5")]
     NoJoint(usize),
@@ -308,7 +320,7 @@ fn found_list(found: &[String]) -> String {
 
 impl From<ethercrab::error::Error> for BusError {
     fn from(e: ethercrab::error::Error) -> Self {
-        BusError::Ethercat(e.to_string())
+        BusError::Ethercat(e)
     }
 }
 

@@ -201,9 +201,9 @@ impl<W: Wire + 'static> EthercatArm<W> {
             Box::leak(Box::new(PduStorage::new()));
         let (tx, rx, pdu_loop) = storage
             .try_split()
-            .map_err(|()| BusError::Ethercat("the frame storage was already split".into()))?;
-        let io = IoLoop::spawn(tx, rx, wire, options.idle, options.spin)
-            .map_err(|e| BusError::Ethercat(format!("cannot start the I/O thread: {e}")))?;
+            .map_err(|()| BusError::FrameStorageTaken)?;
+        let io =
+            IoLoop::spawn(tx, rx, wire, options.idle, options.spin).map_err(BusError::IoThread)?;
         let md = MainDevice::new(
             pdu_loop,
             Timeouts {
@@ -674,7 +674,7 @@ impl<W: Wire + 'static> ArmBus for EthercatArm<W> {
         }
         let joints: [JointState; JOINTS] = joints
             .try_into()
-            .map_err(|_| BusError::Ethercat("the group lost a joint".into()))?;
+            .map_err(|found: Vec<JointState>| BusError::GroupIncomplete { found: found.len() })?;
         // The inputs of this frame were written before the firmware saw this
         // cycle's outputs: they show the previous cycle's commands at work.
         let driving = std::mem::replace(&mut self.previous_commands, *commands);

@@ -103,13 +103,12 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             Clock::Frames
         }
     };
-    let segment =
-        YoubotArm::new(config).map_err(|e| CliError::Device(format!("the emulated arm: {e}")))?;
+    let segment = YoubotArm::new(config).map_err(|e| CliError::device("the emulated arm", e))?;
     let segment = Arc::new(Mutex::new(segment));
     let mut wire = RawSocket::open(iface).map_err(|e| {
-        CliError::Device(format!(
-            "{iface}: {e} (an AF_PACKET socket needs the interface and CAP_NET_RAW: root, setcap, or unshare -Urn)"
-        ))
+        CliError::device(iface.to_string(), e).with_hint(
+            "an AF_PACKET socket needs the interface and CAP_NET_RAW: root, setcap, or unshare -Urn",
+        )
     })?;
     writeln!(
         out,
@@ -134,7 +133,7 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
         clock,
         &stats,
     )
-    .map_err(|e| CliError::Device(format!("{iface}: {e}")))?;
+    .map_err(|e| CliError::device(iface.to_string(), e))?;
     writeln!(
         out,
         "served {} frames in {:.1} s ({} malformed, {} dropped)",

@@ -231,7 +231,7 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
     // its last link.
     if model.dof() > 5 && model.link_id(ARM_TIP).is_some() {
         model = model.chain_to(ARM_TIP).map_err(|e| {
-            CliError::Device(format!("the arm chain of {}: {e}", opt.model.display()))
+            CliError::device(format!("the arm chain of {}", opt.model.display()), e)
         })?;
         writeln!(
             out,
@@ -245,14 +245,13 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
         AnglesChoice::Raw => ModelAngles::Raw,
     };
     let controller = GravityCompensation::with_angles(&model, angles, offsets)
-        .map_err(|e| CliError::Device(format!("the controller: {e}")))?;
+        .map_err(|e| CliError::device("the controller", e))?;
     let limits = SafetyLimits::youbot(match opt.torque_limits {
         LimitChoice::Existing => TorqueLimitSet::Existing,
         LimitChoice::New => TorqueLimitSet::New,
     });
     let firmware = JointFirmware::from(opt.firmware);
     catch_ctrl_c();
-    let device = |e: &dyn std::fmt::Display| CliError::Device(e.to_string());
     // Lines for the report beyond the run's own.
     let mut notes: Vec<String> = Vec::new();
     // 2. The arm, 3. the loop.
@@ -262,7 +261,10 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
             let pose = opt.pose.offsets();
             let q = core::array::from_fn(|k| candle.as_array()[k] + pose[k]);
             let mut config = ArmConfig::new(firmware)
-                .pose(RawAngles::try_new(q).map_err(|e| device(&e))?)
+                .pose(
+                    RawAngles::try_new(q)
+                        .map_err(|e| CliError::device("the emulated arm's pose", e))?,
+                )
                 .initialized()
                 .time_per_cycle(Duration::from_millis(1));
             if let Some(p) = &opt.plant {
@@ -272,22 +274,24 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
                 let plant = match config.model.take() {
                     Some(m) => m,
                     None => semdyn::youbot::reference::store_model()
-                        .map_err(|e| CliError::Device(format!("the store model: {e}")))?,
+                        .map_err(|e| CliError::device("the store model", e))?,
                 };
                 config.model = Some(
                     plant
                         .with_inertia_scaled(opt.plant_scale)
-                        .map_err(|e| device(&e))?,
+                        .map_err(|e| CliError::device("the emulated arm's plant", e))?,
                 );
             }
-            let sim = Arc::new(Mutex::new(YoubotArm::new(config).map_err(|e| device(&e))?));
+            let sim = Arc::new(Mutex::new(
+                YoubotArm::new(config).map_err(|e| CliError::device("the emulated arm", e))?,
+            ));
             let emulator = Arc::clone(&sim);
             let options = BringUpOptions {
                 cycle_budget: Duration::from_secs(1),
                 ..BringUpOptions::default()
             };
-            let arm =
-                EthercatArm::bring_up(InProcess::new(sim), options).map_err(|e| device(&e))?;
+            let arm = EthercatArm::bring_up(InProcess::new(sim), options)
+                .map_err(|e| CliError::device("the emulated arm's bring-up", e))?;
             writeln!(
                 out,
                 "semdyn gravcomp: the emulated arm ({firmware:?}, {:?} pose) is in OP after {:?}; {} s of virtual time",
@@ -335,18 +339,20 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
                     return Ok(2);
                 };
                 let wire = semdyn::bus::raw_socket::RawSocket::open(iface).map_err(|e| {
-                    CliError::Device(format!(
-                        "{iface}: {e} (an AF_PACKET socket needs CAP_NET_RAW: root, setcap, or unshare -Urn)"
-                    ))
+                    CliError::device(iface.to_string(), e).with_hint(
+                        "an AF_PACKET socket needs CAP_NET_RAW: root, setcap, or unshare -Urn",
+                    )
                 })?;
                 let mut arm = EthercatArm::bring_up(wire, BringUpOptions::default())
-                    .map_err(|e| device(&e))?;
+                    .map_err(|e| CliError::device(format!("the arm's bring-up on {iface}"), e))?;
                 writeln!(
                     out,
                     "semdyn gravcomp: the arm on {iface} is in OP after {:?}; commutating",
                     arm.bring_up_time
                 )?;
-                let _ = arm.initialise_commutation(5000).map_err(|e| device(&e))?;
+                let _ = arm
+                    .initialise_commutation(5000)
+                    .map_err(|e| CliError::device("the arm's commutation", e))?;
                 let report = hold(
                     arm,
                     limits,
@@ -404,8 +410,8 @@ fn hold<B: ArmBus>(
     options: RunOptions,
     before_cycle: impl FnMut(usize),
 ) -> Result<RunReport, CliError> {
-    let mut layer = SafetyLayer::new(arm, limits)
-        .map_err(|e| CliError::Device(format!("the safety limits: {e}")))?;
+    let mut layer =
+        SafetyLayer::new(arm, limits).map_err(|e| CliError::device("the safety limits", e))?;
     let report = run_with(&mut layer, controller, &options, &INTERRUPTED, before_cycle);
     // Closing is best effort: the report is what matters now.
     let _ = layer.into_bus().close();

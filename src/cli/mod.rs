@@ -199,8 +199,41 @@ pub enum CliError {
     Convert(semdyn::formats::FormatError),
     /// A golden file or its model could not be read.
     Conformance(semdyn::report::conformance::ConformanceError),
-    /// A network interface or the emulated segment could not be used.
-    Device(String),
+    /// A network interface, the arm or the emulated segment could not be used.
+    Device {
+        /// What could not be used ("the emulated arm", an interface).
+        what: String,
+        /// Why.
+        source: Box<dyn std::error::Error + Send + Sync>,
+        /// What usually fixes it.
+        hint: Option<&'static str>,
+    },
+}
+
+impl CliError {
+    /// A [`CliError::Device`]: `what` could not be used, because of `source`.
+    pub fn device(
+        what: impl Into<String>,
+        source: impl std::error::Error + Send + Sync + 'static,
+    ) -> CliError {
+        CliError::Device {
+            what: what.into(),
+            source: Box::new(source),
+            hint: None,
+        }
+    }
+
+    /// The same error with what usually fixes it.
+    pub fn with_hint(self, hint: &'static str) -> CliError {
+        match self {
+            CliError::Device { what, source, .. } => CliError::Device {
+                what,
+                source,
+                hint: Some(hint),
+            },
+            other => other,
+        }
+    }
 }
 
 impl CliError {
@@ -224,7 +257,13 @@ impl fmt::Display for CliError {
             CliError::Model { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Convert(error) => write!(f, "{error}"),
             CliError::Conformance(error) => write!(f, "{error}"),
-            CliError::Device(message) => write!(f, "{message}"),
+            CliError::Device { what, source, hint } => {
+                write!(f, "{what}: {source}")?;
+                match hint {
+                    Some(hint) => write!(f, " ({hint})"),
+                    None => Ok(()),
+                }
+            }
         }
     }
 }

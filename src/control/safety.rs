@@ -159,7 +159,7 @@ pub enum LimitsError {
 }
 
 /// Why the layer tripped: which check, which joint, the values.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[derive(Clone, Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Trip {
     /// The controller asked for a torque that is not a number.
@@ -204,9 +204,10 @@ pub enum Trip {
         /// The limit.
         limit: f64,
     },
-    /// The bus reported a fault (its message names the joint or device).
+    /// The bus reported a fault (it names the joint or device). Shared, so that the
+    /// trip the layer keeps and the one it returns are one.
     #[error("bus: {0}")]
-    Bus(String),
+    Bus(#[source] std::sync::Arc<BusError>),
 }
 
 /// The command of the safe state: zero velocity on every joint.
@@ -277,7 +278,7 @@ impl<B: ArmBus> SafetyLayer<B> {
                     Err(trip) => Err(self.stop(trip)),
                 }
             }
-            Err(e) => Err(self.stop(Trip::Bus(e.to_string()))),
+            Err(e) => Err(self.stop(Trip::Bus(std::sync::Arc::new(e)))),
         }
     }
 
@@ -389,6 +390,6 @@ fn check_state(limits: &SafetyLimits, state: &ArmState) -> Result<(), Trip> {
 
 impl From<BusError> for Trip {
     fn from(e: BusError) -> Self {
-        Trip::Bus(e.to_string())
+        Trip::Bus(std::sync::Arc::new(e))
     }
 }
