@@ -1,13 +1,11 @@
-//! What the adapters share: the error type, format detection, and the TOML pieces
+//! What the adapters share: the error type and the TOML pieces
 //! (origins, inertias, limits) every TOML-based format spells the same way.
-
-use std::path::Path;
 
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::model::{JointDynamics, Limits, Model, ModelError, rotation};
+use crate::model::{JointDynamics, Limits, ModelError, rotation};
 
 /// Why a model file could not be read or written.
 #[derive(Debug, Error)]
@@ -68,108 +66,6 @@ pub enum FormatError {
     /// The format could not be told from the file.
     #[error("cannot tell the format of `{0}`; name it with --format")]
     UnknownFormat(String),
-}
-
-/// The model file formats.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Format {
-    /// URDF (XML).
-    Urdf,
-    /// KDL chain (TOML).
-    Kdl,
-    /// Featherstone model (TOML).
-    Featherstone,
-    /// youBot-store parameter table (TOML).
-    YoubotStore,
-    /// DH table (TOML).
-    Dh,
-}
-
-impl Format {
-    /// All formats.
-    pub const ALL: [Format; 5] = [
-        Format::Urdf,
-        Format::Kdl,
-        Format::Featherstone,
-        Format::YoubotStore,
-        Format::Dh,
-    ];
-
-    /// The name used on the command line and in TOML `format = "..."` keys.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Format::Urdf => "urdf",
-            Format::Kdl => "kdl",
-            Format::Featherstone => "featherstone",
-            Format::YoubotStore => "youbot-store",
-            Format::Dh => "dh",
-        }
-    }
-
-    /// The format named `name`.
-    pub fn from_name(name: &str) -> Option<Format> {
-        Format::ALL.into_iter().find(|f| f.name() == name)
-    }
-
-    /// Tells the format from the contents: XML is URDF; a TOML file names its
-    /// format in a top-level `format = "..."` key.
-    pub fn detect(text: &str) -> Option<Format> {
-        let t = text.trim_start_matches('\u{feff}').trim_start();
-        if t.starts_with('<') {
-            return Some(Format::Urdf);
-        }
-        let value: toml::Table = toml::from_str(text).ok()?;
-        value.get("format")?.as_str().and_then(Format::from_name)
-    }
-}
-
-/// Reads the model in `path`, in `format` or the detected one.
-pub fn read(path: &Path, format: Option<Format>) -> Result<Model, FormatError> {
-    let text = std::fs::read_to_string(path).map_err(|source| FormatError::Io {
-        path: path.display().to_string(),
-        source,
-    })?;
-    let format = match format.or_else(|| Format::detect(&text)) {
-        Some(f) => f,
-        None => {
-            // Not XML: if it is not even TOML, the parser's message (with the line)
-            // says more than "unknown format".
-            let t = text.trim_start_matches('\u{feff}').trim_start();
-            if !t.is_empty()
-                && !t.starts_with('<')
-                && let Err(e) = toml::from_str::<toml::Table>(&text)
-            {
-                return Err(FormatError::Toml {
-                    format: "toml",
-                    message: format!("{e}(not XML, and not valid TOML)"),
-                });
-            }
-            return Err(FormatError::UnknownFormat(path.display().to_string()));
-        }
-    };
-    read_str(&text, format)
-}
-
-/// Reads a model from text in `format`.
-pub fn read_str(text: &str, format: Format) -> Result<Model, FormatError> {
-    match format {
-        Format::Urdf => super::urdf::read(text),
-        Format::Kdl => super::kdl::read(text),
-        Format::Featherstone => super::featherstone::read(text),
-        Format::YoubotStore => super::youbot_store::read(text),
-        Format::Dh => super::dh::read(text),
-    }
-}
-
-/// Writes `model` in `format`.
-pub fn write(model: &Model, format: Format) -> Result<String, FormatError> {
-    match format {
-        Format::Urdf => Ok(super::urdf::write(model)),
-        Format::Kdl => super::kdl::write(model),
-        Format::Featherstone => super::featherstone::write(model),
-        Format::YoubotStore => super::youbot_store::write(model),
-        Format::Dh => super::dh::write(model),
-    }
 }
 
 /// Parses a TOML document into `T`, naming the format in the error.
