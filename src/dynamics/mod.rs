@@ -4,8 +4,8 @@
 //!
 //! - [`engine`]: the [`DynamicsEngine`] interface every engine offers (typed and
 //!   convention engines), and the state check they share.
-//! - [`rnea`]: the typed engine [`TypedEngine`]: recursive Newton-Euler with per-joint
-//!   steps generic over role markers, on a tree known at runtime.
+//! - [`rnea`]: recursive Newton-Euler, per-joint steps generic over role markers.
+//! - [`typed`]: [`TypedEngine`], the typed recursions on a tree known at runtime.
 //! - [`fixed`]: [`FixedChain<N>`](fixed::FixedChain), the same steps for a serial
 //!   chain of `N` joints known at compile time: arrays, no allocation.
 //! - [`crba`], [`aba`]: the mass matrix and forward dynamics of the typed engine.
@@ -25,9 +25,11 @@ pub(crate) mod joints;
 pub mod kinematics;
 pub mod regressor;
 pub mod rnea;
+pub mod typed;
 
 pub use engine::{
     DynamicsEngine, ExternalWrench, StateError, WrenchError, check_state, check_wrenches,
 };
 pub use fixed::{ChainError, FixedChain};
-pub use rnea::{TypedEngine, gravity_as_base_acceleration};
+pub use rnea::gravity_as_base_acceleration;
+pub use typed::TypedEngine;

@@ -1,5 +1,5 @@
-//! The typed engine: recursive Newton-Euler on the [`DynamicsView`], every line a
-//! semantic operation (SEMANTICS.md §4.7).
+//! Recursive Newton-Euler on the [`DynamicsView`], every line a semantic operation
+//! (the engine that runs it on a loaded model is [`TypedEngine`](super::TypedEngine)).
 //!
 //! | line | typed operation | rules |
 //! |---|---|---|
@@ -20,17 +20,14 @@
 //! constructor [`gravity_as_base_acceleration`], which takes the proof that the base
 //! is fixed to the world.
 
-use nalgebra::{DMatrix, DVector, Vector3};
+use nalgebra::{DVector, Vector3};
 
-use super::engine::{
-    DynamicsEngine, ExternalWrench, StateError, WrenchError, check_state, check_wrenches,
-};
 use super::joints::{
     JointTwist, LinkAcceleration, LinkTwist, at_rest, joints, relabel, root_fixed, root_gravity,
 };
+use crate::model::DynamicsView;
 use crate::model::merge::LinkRole;
-use crate::model::roles::{ParentLink, SourceLink, ThisLink};
-use crate::model::{DynamicsView, Model};
+use crate::model::roles::{ParentLink, ThisLink};
 use crate::semantics::coords::DENSE;
 use crate::semantics::operand::{
     AccelerationOperand, AtRestOperand, MotionSubspaceOperand, PoseOperand, RigidOperand,
@@ -41,8 +38,8 @@ use crate::semantics::rules::{
     F4Body, F4Point, T2Basis, T2Chain, T2Point, T5Basis, T5Point, T6Of, T6Wrt,
 };
 use crate::semantics::{
-    Acceleration, AtRest, ForceCoords, Gravity, MotionCoords, MotionSubspace, Net, NetWrench,
-    Partial, PartialWrench, Pose, Spatial, Twist, World, Wrench,
+    Acceleration, AtRest, Gravity, MotionCoords, MotionSubspace, Net, NetWrench, Partial,
+    PartialWrench, Pose, Spatial, Twist, World, Wrench,
 };
 
 mod markers {
@@ -57,7 +54,7 @@ pub(crate) use markers::Environment;
 
 /// An external wrench moved to the body its link was merged into: on the body, at
 /// the body origin, in the body axes.
-type ExternalOnBody = Wrench<ThisLink, ThisLink, Environment, ThisLink>;
+pub(crate) type ExternalOnBody = Wrench<ThisLink, ThisLink, Environment, ThisLink>;
 
 /// The base acceleration that puts gravity into the recursion: the fixed base
 /// accelerates at `−g` relative to a frame falling freely with gravity, so every
@@ -434,173 +431,40 @@ pub(crate) fn forward_pass(
     ForwardPass { v, a, x_cp, s }
 }
 
-/// The typed engine for one model: fixed joints merged ([`DynamicsView`]), one body
-/// per degree of freedom.
-#[derive(Clone, Debug)]
-pub struct TypedEngine {
-    view: DynamicsView,
-    /// Link names by link id, to place external wrenches.
-    links: Vec<String>,
-}
-
-impl TypedEngine {
-    /// The engine for `model`.
-    ///
-    /// ```
-    /// use semdyn::dynamics::{DynamicsEngine, TypedEngine};
-    /// let model = semdyn::formats::urdf::read(r#"<robot name="p">
-    ///   <link name="base"/>
-    ///   <link name="arm"><inertial><origin xyz="0.5 0 0"/><mass value="2"/>
-    ///     <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
-    ///   <joint name="j" type="continuous"><parent link="base"/><child link="arm"/>
-    ///     <axis xyz="0 1 0"/></joint></robot>"#)?;
-    /// let engine = TypedEngine::new(&model);
-    /// // The holding torque of 2 kg at 0.5 m: −m·g·c = −9.81 N·m.
-    /// assert!((engine.gravity(&[0.0])?[0] + 9.81).abs() < 1e-12);
-    /// # Ok::<(), Box<dyn std::error::Error>>(())
-    /// ```
-    pub fn new(model: &Model) -> TypedEngine {
-        TypedEngine {
-            view: DynamicsView::new(model),
-            links: model.links().iter().map(|l| l.name.clone()).collect(),
-        }
+/// RNEA on `view` with a given gravity (zero for the velocity-product terms) and
+/// external wrenches already on their bodies.
+pub(crate) fn inverse_dynamics(
+    view: &DynamicsView,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    g: &Vector3<f64>,
+    external: &[(usize, ExternalOnBody)],
+) -> DVector<f64> {
+    let bodies = view.bodies();
+    let n = bodies.len();
+    let ForwardPass { v, a, x_cp, s } = forward_pass(view, q, qd, qdd, g);
+    let net: Vec<NetWrench<ThisLink, ThisLink, ThisLink>> = bodies
+        .iter()
+        .zip(v.iter().zip(&a))
+        .map(|(b, (vi, ai))| b.inertia.newton_euler(vi, ai))
+        .collect();
+    // Every wrench on a body but its parent's, a partial sum: the environment's
+    // now, the children's reactions as the backward pass reaches them (F1).
+    let mut others: Vec<PartialWrench<ThisLink, ThisLink, ThisLink>> = vec![Wrench::zero(); n];
+    for (b, w) in external {
+        others[*b] += w.into_partial();
     }
-
-    /// The dynamics view the engine runs on.
-    pub fn view(&self) -> &DynamicsView {
-        &self.view
+    let mut tau = DVector::zeros(n - 1);
+    for i in (1..n).rev() {
+        let (t, on_parent) =
+            backward_step_of::<false, DENSE, DENSE, _, _>(&net[i], &others[i], &s[i], &x_cp[i]);
+        tau[i - 1] = t;
+        let p = bodies[i].parent.unwrap_or(0);
+        // The parent sums its children's reactions as contributions (F1).
+        others[p] += relabel(&on_parent).into_partial();
     }
-
-    /// Each external wrench, from its link's origin and axes to the origin and axes of
-    /// the body the link was merged into (T5/F3 through the placement).
-    fn external_on_bodies(
-        &self,
-        external: &[ExternalWrench],
-    ) -> Result<Vec<(usize, ExternalOnBody)>, WrenchError> {
-        check_wrenches(external)?;
-        external
-            .iter()
-            .map(|w| {
-                let link = self
-                    .links
-                    .iter()
-                    .position(|n| *n == w.link)
-                    .ok_or_else(|| WrenchError::UnknownLink(w.link.clone()))?;
-                let placement = self.view.placement(link);
-                // The user's numbers, named: on the body the link is part of, at the
-                // link origin, in the link axes.
-                let at_link: Wrench<SourceLink, ThisLink, Environment, SourceLink> =
-                    Wrench::assume_from_raw(ForceCoords {
-                        moment: w.moment,
-                        force: w.force,
-                    });
-                Ok((placement.body, at_link.transform_by(&placement.pose)))
-            })
-            .collect()
-    }
-
-    /// RNEA with a given gravity (zero for the velocity-product terms) and external
-    /// wrenches already on their bodies.
-    fn rnea(
-        &self,
-        q: &[f64],
-        qd: &[f64],
-        qdd: &[f64],
-        g: &Vector3<f64>,
-        external: &[(usize, ExternalOnBody)],
-    ) -> DVector<f64> {
-        let bodies = self.view.bodies();
-        let n = bodies.len();
-        let ForwardPass { v, a, x_cp, s } = forward_pass(&self.view, q, qd, qdd, g);
-        let net: Vec<NetWrench<ThisLink, ThisLink, ThisLink>> = bodies
-            .iter()
-            .zip(v.iter().zip(&a))
-            .map(|(b, (vi, ai))| b.inertia.newton_euler(vi, ai))
-            .collect();
-        // Every wrench on a body but its parent's, a partial sum: the environment's
-        // now, the children's reactions as the backward pass reaches them (F1).
-        let mut others: Vec<PartialWrench<ThisLink, ThisLink, ThisLink>> = vec![Wrench::zero(); n];
-        for (b, w) in external {
-            others[*b] += w.into_partial();
-        }
-        let mut tau = DVector::zeros(n - 1);
-        for i in (1..n).rev() {
-            let (t, on_parent) =
-                backward_step_of::<false, DENSE, DENSE, _, _>(&net[i], &others[i], &s[i], &x_cp[i]);
-            tau[i - 1] = t;
-            let p = bodies[i].parent.unwrap_or(0);
-            // The parent sums its children's reactions as contributions (F1).
-            others[p] += relabel(&on_parent).into_partial();
-        }
-        tau
-    }
-}
-
-impl DynamicsEngine for TypedEngine {
-    fn name(&self) -> &'static str {
-        "typed"
-    }
-
-    fn dof(&self) -> usize {
-        self.view.dof()
-    }
-
-    fn inverse_dynamics(
-        &self,
-        q: &[f64],
-        qd: &[f64],
-        qdd: &[f64],
-    ) -> Result<DVector<f64>, StateError> {
-        check_state(self.dof(), &[q, qd, qdd])?;
-        Ok(self.rnea(q, qd, qdd, &self.view.gravity, &[]))
-    }
-
-    fn inverse_dynamics_with_wrenches(
-        &self,
-        q: &[f64],
-        qd: &[f64],
-        qdd: &[f64],
-        external: &[ExternalWrench],
-    ) -> Result<DVector<f64>, WrenchError> {
-        check_state(self.dof(), &[q, qd, qdd])?;
-        let on_bodies = self.external_on_bodies(external)?;
-        Ok(self.rnea(q, qd, qdd, &self.view.gravity, &on_bodies))
-    }
-
-    fn gravity(&self, q: &[f64]) -> Result<DVector<f64>, StateError> {
-        check_state(self.dof(), &[q])?;
-        let zero = vec![0.0; self.dof()];
-        Ok(self.rnea(q, &zero, &zero, &self.view.gravity, &[]))
-    }
-
-    fn coriolis(&self, q: &[f64], qd: &[f64]) -> Result<DVector<f64>, StateError> {
-        check_state(self.dof(), &[q, qd])?;
-        let zero = vec![0.0; self.dof()];
-        Ok(self.rnea(q, qd, &zero, &Vector3::zeros(), &[]))
-    }
-
-    /// The composite-rigid-body algorithm ([`crba`](super::crba)).
-    fn mass_matrix(&self, q: &[f64]) -> Result<DMatrix<f64>, StateError> {
-        check_state(self.dof(), &[q])?;
-        Ok(super::crba::mass_matrix(&self.view, q))
-    }
-
-    /// The articulated-body algorithm ([`aba`](super::aba)); a moving subtree without
-    /// mass gives `StateError::NotPositiveDefinite` naming the first joint whose `q̈`
-    /// is not a number.
-    fn forward_dynamics(
-        &self,
-        q: &[f64],
-        qd: &[f64],
-        tau: &[f64],
-    ) -> Result<DVector<f64>, StateError> {
-        check_state(self.dof(), &[q, qd, tau])?;
-        let qdd = super::aba::forward_dynamics(&self.view, q, qd, tau);
-        match qdd.iter().position(|x| !x.is_finite()) {
-            None => Ok(qdd),
-            Some(joint) => Err(StateError::NotPositiveDefinite { joint }),
-        }
-    }
+    tau
 }
 
 #[cfg(test)]
@@ -609,7 +473,7 @@ mod tests {
 
     use super::*;
     use crate::dynamics::check::Sampler;
-    use crate::semantics::PoseCoords;
+    use crate::semantics::{ForceCoords, PoseCoords};
 
     fn vector(rng: &mut Sampler, scale: f64) -> Vector3<f64> {
         Vector3::new(
