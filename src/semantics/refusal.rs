@@ -272,8 +272,9 @@ pub trait G2Default: sealed::Never {
         Self: Sized;
 }
 
-/// Implements the refused vector-space operators (`-x` with the negation bound `$neg`,
-/// `a - b`, `a -= b`, `x / k`, `k * x`; `scale`: `x * k`; `sum`: `Sum`; `add`: `a + b`
+/// Implements the refused vector-space operators (`-x` and `-&x` with the negation
+/// bound `$neg`, `a - b`, `&a - b`, `a -= b`, `x / k`, `x /= k`, `k * x`, `k * &x`;
+/// `scale`: `x * k`, `&x * k`, `x *= k`; `sum`: `Sum`; `add`: `a + b`
 /// and `a += b` for relations that chain; `mul_assign`: `x *= y` for those that compose
 /// with `*`; `not_superposed`: `a + b` for relations that are not contributions) on a
 /// relation type. `rated` leaves out `x / k` and `k * x`, for a relation a rate
@@ -379,6 +380,16 @@ macro_rules! refuse_vector_ops {
             }
         }
 
+        impl<'a, $($g: $gb,)*> core::ops::Mul<&'a $ty<$($g,)* f64>> for f64
+        where
+            $ty<$($g,)* f64>: $crate::semantics::refusal::T7Scaling<f64>,
+        {
+            type Output = &'a $ty<$($g,)* f64>;
+            fn mul(self, x: &'a $ty<$($g,)* f64>) -> &'a $ty<$($g,)* f64> {
+                x
+            }
+        }
+
         // An integer literal (`-1 * x`) would otherwise find no `Mul` and name no rule.
         impl<$($g: $gb,)*> core::ops::Mul<$ty<$($g,)* f64>> for i32
         where
@@ -404,6 +415,16 @@ macro_rules! refuse_vector_ops {
         impl<$($g: $gb,)* Factor, T: $crate::semantics::Real> core::ops::Mul<Factor> for $ty<$($g,)* T>
         where
             Factor: $crate::semantics::refusal::T7Scaling<Self>,
+        {
+            type Output = Self;
+            fn mul(self, _k: Factor) -> Self {
+                self
+            }
+        }
+
+        impl<'a, $($g: $gb,)* Factor, T: $crate::semantics::Real> core::ops::Mul<Factor> for &'a $ty<$($g,)* T>
+        where
+            Factor: $crate::semantics::refusal::T7Scaling<$ty<$($g,)* T>>,
         {
             type Output = Self;
             fn mul(self, _k: Factor) -> Self {
