@@ -37,9 +37,11 @@
 //!     .time_per_cycle(Duration::from_millis(1));
 //! config.joints[4].encoder_offset = 1234;
 //! let sim = Arc::new(Mutex::new(YoubotArm::new(config)?));
+//! // Generous budgets: the emulator shares the machine with whatever else runs.
 //! let options = BringUpOptions {
 //!     cycle_budget: Duration::from_secs(1),
 //!     eeprom_timeout: Duration::from_secs(1),
+//!     pdu_timeout: Duration::from_secs(2),
 //!     ..Default::default()
 //! };
 //! let mut arm = EthercatArm::bring_up(InProcess::new(Arc::clone(&sim)), options)?;

@@ -25,7 +25,12 @@
 //!     .initialized()
 //!     .time_per_cycle(Duration::from_millis(1));
 //! let sim = Arc::new(Mutex::new(YoubotArm::new(config)?));
-//! let options = BringUpOptions { cycle_budget: Duration::from_secs(1), ..Default::default() };
+//! // Generous budgets: the emulator shares the machine with whatever else runs.
+//! let options = BringUpOptions {
+//!     cycle_budget: Duration::from_secs(1),
+//!     pdu_timeout: Duration::from_secs(2),
+//!     ..Default::default()
+//! };
 //! let arm = EthercatArm::bring_up(InProcess::new(sim), options)?;
 //! let mut layer = SafetyLayer::new(arm, SafetyLimits::youbot(TorqueLimitSet::Existing))?;
 //! let controller = GravityCompensation::new(&semdyn::youbot::reference::store_model()?, offsets)?;
