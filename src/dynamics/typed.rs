@@ -77,19 +77,6 @@ impl TypedEngine {
             })
             .collect()
     }
-
-    /// RNEA with a given gravity (zero for the velocity-product terms) and external
-    /// wrenches already on their bodies.
-    fn rnea(
-        &self,
-        q: &[f64],
-        qd: &[f64],
-        qdd: &[f64],
-        g: &Vector3<f64>,
-        external: &[(usize, ExternalOnBody)],
-    ) -> DVector<f64> {
-        inverse_dynamics(&self.view, q, qd, qdd, g, external)
-    }
 }
 
 impl DynamicsEngine for TypedEngine {
@@ -108,7 +95,14 @@ impl DynamicsEngine for TypedEngine {
         qdd: &[f64],
     ) -> Result<DVector<f64>, StateError> {
         check_state(self.dof(), &[q, qd, qdd])?;
-        Ok(self.rnea(q, qd, qdd, &self.view.gravity, &[]))
+        Ok(inverse_dynamics(
+            &self.view,
+            q,
+            qd,
+            qdd,
+            &self.view.gravity,
+            &[],
+        ))
     }
 
     fn inverse_dynamics_with_wrenches(
@@ -120,19 +114,40 @@ impl DynamicsEngine for TypedEngine {
     ) -> Result<DVector<f64>, WrenchError> {
         check_state(self.dof(), &[q, qd, qdd])?;
         let on_bodies = self.external_on_bodies(external)?;
-        Ok(self.rnea(q, qd, qdd, &self.view.gravity, &on_bodies))
+        Ok(inverse_dynamics(
+            &self.view,
+            q,
+            qd,
+            qdd,
+            &self.view.gravity,
+            &on_bodies,
+        ))
     }
 
     fn gravity(&self, q: &[f64]) -> Result<DVector<f64>, StateError> {
         check_state(self.dof(), &[q])?;
         let zero = vec![0.0; self.dof()];
-        Ok(self.rnea(q, &zero, &zero, &self.view.gravity, &[]))
+        Ok(inverse_dynamics(
+            &self.view,
+            q,
+            &zero,
+            &zero,
+            &self.view.gravity,
+            &[],
+        ))
     }
 
     fn coriolis(&self, q: &[f64], qd: &[f64]) -> Result<DVector<f64>, StateError> {
         check_state(self.dof(), &[q, qd])?;
         let zero = vec![0.0; self.dof()];
-        Ok(self.rnea(q, qd, &zero, &Vector3::zeros(), &[]))
+        Ok(inverse_dynamics(
+            &self.view,
+            q,
+            qd,
+            &zero,
+            &Vector3::zeros(),
+            &[],
+        ))
     }
 
     /// The composite-rigid-body algorithm ([`crba`](super::crba)).
