@@ -20,6 +20,8 @@
 //!   cross-check.
 //! - [`verify`]: the verifier, and [`Verified<Model>`](verify::Verified), the proof
 //!   that only it makes and the controllers take.
+//! - [`diagnose`]: naming the convention mistake (a catalogued kind on a link or
+//!   joint, with fitted parameters) behind a difference from another model or table.
 //! - [`bus`]: the arm's EtherCAT bus: semdyn's own I/O loop over ethercrab.
 //! - [`report`]: reports semdyn writes: the conformance table against Pinocchio, KDL
 //!   and MuJoCo ([`report::conformance`]).
@@ -40,6 +42,8 @@ pub mod checked;
 pub mod control;
 #[cfg(feature = "models")]
 pub mod conventions;
+#[cfg(feature = "models")]
+pub mod diagnose;
 #[cfg(feature = "models")]
 pub mod dynamics;
 #[cfg(feature = "models")]

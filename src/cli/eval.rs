@@ -23,6 +23,7 @@ use semdyn::conventions::kdl::KdlEngine;
 use semdyn::dynamics::{
     Coupled, DynamicsEngine, ExternalWrench, JointSlice, TypedEngine, kinematics,
 };
+use semdyn::formats::table::{StateRow, StateTable, TableError};
 use semdyn::formats::{Format, FormatError};
 use semdyn::model::Model;
 
@@ -60,6 +61,32 @@ pub enum Quantity {
     JBody,
 }
 
+/// One state of the states file, with its wrenches as the engines take them.
+struct State {
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    qdd: Vec<f64>,
+    tau: Vec<f64>,
+    external: Vec<ExternalWrench>,
+}
+
+impl From<StateRow> for State {
+    fn from(r: StateRow) -> State {
+        let n = r.q.len();
+        State {
+            tau: r.tau.unwrap_or_else(|| vec![0.0; n]),
+            external: r
+                .external
+                .into_iter()
+                .map(|w| ExternalWrench::new(w.link, w.force, w.moment))
+                .collect(),
+            q: r.q,
+            qd: r.qd,
+            qdd: r.qdd,
+        }
+    }
+}
+
 pub struct Options {
     pub path: PathBuf,
     pub format: Option<Format>,
@@ -69,25 +96,6 @@ pub struct Options {
     pub json: bool,
     pub link: Option<String>,
 }
-
-#[derive(Default, Clone)]
-struct State {
-    q: Vec<f64>,
-    qd: Vec<f64>,
-    qdd: Vec<f64>,
-    tau: Vec<f64>,
-    external: Vec<ExternalWrench>,
-}
-
-/// A CSV column: a joint vector's entry (vector, joint) or an external wrench's
-/// component (wrench, component: `fx fy fz mx my mz` = 0..6).
-#[derive(Clone, Copy, PartialEq)]
-enum Column {
-    Joint(usize, usize),
-    Wrench(usize, usize),
-}
-
-const WRENCH_COMPONENTS: [&str; 6] = ["fx", "fy", "fz", "mx", "my", "mz"];
 
 fn bad(path: &Path, message: String) -> CliError {
     CliError::Model {
@@ -103,182 +111,22 @@ fn joint_names(model: &Model) -> Vec<String> {
     model.movable_joints().map(|j| j.name.clone()).collect()
 }
 
-fn read_csv(path: &Path, text: &str, joints: &[String]) -> Result<Vec<State>, CliError> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let Some((_, header)) = lines.next() else {
-        return Err(bad(path, "the file has no header".to_string()));
+/// The states file read and put in the model's joint order.
+pub(super) fn read_states(path: &Path, model: &Model) -> Result<StateTable, CliError> {
+    let text = std::fs::read_to_string(path).map_err(|source| CliError::Model {
+        path: path.to_path_buf(),
+        error: FormatError::Io {
+            path: path.display().to_string(),
+            source,
+        },
+    })?;
+    let table = |error: TableError| CliError::Table {
+        path: path.to_path_buf(),
+        error,
     };
-    let n = joints.len();
-    // For each column: which vector and which joint, or which wrench component.
-    let mut columns = Vec::new();
-    let mut wrench_links: Vec<String> = Vec::new();
-    for name in header.split(',').map(str::trim) {
-        let (kind, joint) = name
-            .split_once('.')
-            .ok_or_else(|| bad(path, format!("column `{name}` is not `q.<joint>`, `qd.<joint>`, `qdd.<joint>`, `tau.<joint>` or `w.<link>.<fx|fy|fz|mx|my|mz>`")))?;
-        if kind == "w" {
-            let component = joint.rsplit_once('.').and_then(|(link, c)| {
-                let k = WRENCH_COMPONENTS.iter().position(|x| *x == c)?;
-                Some((link, k))
-            });
-            let Some((link, k)) = component else {
-                return Err(bad(
-                    path,
-                    format!("column `{name}` is not `w.<link>.<fx|fy|fz|mx|my|mz>`"),
-                ));
-            };
-            let w = match wrench_links.iter().position(|l| l == link) {
-                Some(w) => w,
-                None => {
-                    wrench_links.push(link.to_owned());
-                    wrench_links.len() - 1
-                }
-            };
-            if columns.contains(&Column::Wrench(w, k)) {
-                return Err(bad(path, format!("column `{name}` appears twice")));
-            }
-            columns.push(Column::Wrench(w, k));
-            continue;
-        }
-        let k = match kind {
-            "q" => 0,
-            "qd" => 1,
-            "qdd" => 2,
-            "tau" => 3,
-            _ => {
-                return Err(bad(
-                    path,
-                    format!("column `{name}`: unknown quantity `{kind}`"),
-                ));
-            }
-        };
-        let j = joints.iter().position(|x| x == joint).ok_or_else(|| {
-            bad(
-                path,
-                format!("column `{name}`: the model has no movable joint `{joint}`"),
-            )
-        })?;
-        columns.push(Column::Joint(k, j));
-    }
-    for (j, name) in joints.iter().enumerate() {
-        if !columns.contains(&Column::Joint(0, j)) {
-            return Err(bad(path, format!("no column `q.{name}`")));
-        }
-    }
-    let mut states = Vec::new();
-    for (line, row) in lines {
-        let values: Vec<&str> = row.split(',').map(str::trim).collect();
-        if values.len() != columns.len() {
-            return Err(bad(
-                path,
-                format!(
-                    "line {}: {} values, the header has {}",
-                    line + 1,
-                    values.len(),
-                    columns.len()
-                ),
-            ));
-        }
-        let mut s = State {
-            q: vec![0.0; n],
-            qd: vec![0.0; n],
-            qdd: vec![0.0; n],
-            tau: vec![0.0; n],
-            external: wrench_links
-                .iter()
-                .map(|l| ExternalWrench::new(l.as_str(), [0.0; 3], [0.0; 3]))
-                .collect(),
-        };
-        for (c, v) in columns.iter().zip(values) {
-            let x: f64 = v
-                .parse()
-                .map_err(|_| bad(path, format!("line {}: `{v}` is not a number", line + 1)))?;
-            match *c {
-                Column::Joint(k, j) => [&mut s.q, &mut s.qd, &mut s.qdd, &mut s.tau][k][j] = x,
-                Column::Wrench(w, k) if k < 3 => s.external[w].force[k] = x,
-                Column::Wrench(w, k) => s.external[w].moment[k - 3] = x,
-            }
-        }
-        states.push(s);
-    }
-    Ok(states)
-}
-
-/// One external wrench in a JSON states file.
-#[derive(serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-struct WrenchJson {
-    link: String,
-    #[serde(default)]
-    force: [f64; 3],
-    #[serde(default)]
-    moment: [f64; 3],
-}
-
-fn read_json(path: &Path, text: &str, joints: &[String]) -> Result<Vec<State>, CliError> {
-    let v: serde_json::Value =
-        serde_json::from_str(text).map_err(|e| bad(path, format!("not valid JSON: {e}")))?;
-    if let Some(given) = v.get("joints") {
-        let given: Vec<String> = serde_json::from_value(given.clone())
-            .map_err(|e| bad(path, format!("`joints`: {e}")))?;
-        if given != joints {
-            return Err(bad(
-                path,
-                format!("`joints` is {given:?}; the model's order is {joints:?}"),
-            ));
-        }
-    }
-    let rows = v
-        .get("states")
-        .and_then(|s| s.as_array())
-        .ok_or_else(|| bad(path, "no `states` array".to_string()))?;
-    let n = joints.len();
-    let mut states = Vec::new();
-    for (i, r) in rows.iter().enumerate() {
-        let get = |key: &str, required: bool| -> Result<Vec<f64>, CliError> {
-            match r.get(key) {
-                None if !required => Ok(vec![0.0; n]),
-                None => Err(bad(path, format!("state {i}: no `{key}`"))),
-                Some(x) => {
-                    let v: Vec<f64> = serde_json::from_value(x.clone())
-                        .map_err(|e| bad(path, format!("state {i}: `{key}`: {e}")))?;
-                    if v.len() == n {
-                        Ok(v)
-                    } else {
-                        Err(bad(
-                            path,
-                            format!(
-                                "state {i}: `{key}` has {} values, the model has {n} joints",
-                                v.len()
-                            ),
-                        ))
-                    }
-                }
-            }
-        };
-        let external = match r.get("external") {
-            None => Vec::new(),
-            Some(x) => {
-                let given: Vec<WrenchJson> = serde_json::from_value(x.clone())
-                    .map_err(|e| bad(path, format!("state {i}: `external`: {e}")))?;
-                given
-                    .into_iter()
-                    .map(|w| ExternalWrench::new(w.link, w.force, w.moment))
-                    .collect()
-            }
-        };
-        states.push(State {
-            q: get("q", true)?,
-            qd: get("qd", false)?,
-            qdd: get("qdd", false)?,
-            tau: get("tau", false)?,
-            external,
-        });
-    }
-    Ok(states)
+    StateTable::parse(&text)
+        .and_then(|t| t.in_order(&joint_names(model)))
+        .map_err(table)
 }
 
 pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
@@ -293,19 +141,12 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             Box::new(Coupled::new(&model, FeatherstoneEngine::new).map_err(CliError::Convert)?)
         }
     };
-    let text = std::fs::read_to_string(&opt.states).map_err(|source| CliError::Model {
-        path: opt.states.clone(),
-        error: FormatError::Io {
-            path: opt.states.display().to_string(),
-            source,
-        },
-    })?;
     let joints = joint_names(&model);
-    let states = if text.trim_start().starts_with('{') {
-        read_json(&opt.states, &text, &joints)?
-    } else {
-        read_csv(&opt.states, &text, &joints)?
-    };
+    let states: Vec<State> = read_states(&opt.states, &model)?
+        .rows
+        .into_iter()
+        .map(State::from)
+        .collect();
     let view = semdyn::model::DynamicsView::new(&model);
     let jacobian_target = match opt.quantity {
         Quantity::JWorld | Quantity::JBody => {

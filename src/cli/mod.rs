@@ -229,6 +229,13 @@ pub enum CliError {
         /// Why.
         error: semdyn::formats::FormatError,
     },
+    /// A table of states could not be read.
+    Table {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        error: semdyn::formats::table::TableError,
+    },
     /// A model could not be written in the requested format.
     Convert(semdyn::formats::FormatError),
     /// A model has an invalid inertial with no nearest valid one.
@@ -290,7 +297,10 @@ impl CliError {
     /// The process exit code: 2 for unreadable input, 1 otherwise.
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::Model { .. } | CliError::Conformance(_) | CliError::Expected { .. } => 2,
+            CliError::Model { .. }
+            | CliError::Table { .. }
+            | CliError::Conformance(_)
+            | CliError::Expected { .. } => 2,
             _ => 1,
         }
     }
@@ -305,6 +315,7 @@ impl fmt::Display for CliError {
             ),
             CliError::Io(err) => write!(f, "cannot write the output: {err}"),
             CliError::Model { path, error } => write!(f, "{}: {error}", path.display()),
+            CliError::Table { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Convert(error) => write!(f, "{error}"),
             CliError::Repair { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Dynamics(error) => write!(f, "{error}"),

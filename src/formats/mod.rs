@@ -17,6 +17,7 @@ pub mod common;
 pub mod dh;
 pub mod featherstone;
 pub mod kdl;
+pub mod table;
 pub mod urdf;
 pub mod youbot_store;
 

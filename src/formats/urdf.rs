@@ -545,63 +545,8 @@ pub fn write(model: &Model) -> String {
     for f in model.frames() {
         write_link(&mut s, &f.name, &LinkInertial::Absent);
     }
-    for j in model.joints() {
-        let o = j.origin.as_coords();
-        let _ = writeln!(
-            s,
-            "  <joint name=\"{}\" type=\"{}\">",
-            escape(&j.name),
-            j.kind.name()
-        );
-        let _ = writeln!(
-            s,
-            "    <parent link=\"{}\"/>",
-            escape(&model.link(j.parent).name)
-        );
-        let _ = writeln!(
-            s,
-            "    <child link=\"{}\"/>",
-            escape(&model.link(j.child).name)
-        );
-        write_origin(&mut s, "    ", &o.translation, &o.rotation);
-        if j.kind.is_movable() {
-            let a = j.axis;
-            let _ = writeln!(
-                s,
-                "    <axis xyz=\"{} {} {}\"/>",
-                num(a.x),
-                num(a.y),
-                num(a.z)
-            );
-        }
-        if let Some(l) = j.limits {
-            let _ = writeln!(
-                s,
-                "    <limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"{}\"/>",
-                num(l.lower),
-                num(l.upper),
-                num(l.effort),
-                num(l.velocity)
-            );
-        }
-        if let Some(d) = j.dynamics {
-            let _ = writeln!(
-                s,
-                "    <dynamics damping=\"{}\" friction=\"{}\"/>",
-                num(d.damping),
-                num(d.friction)
-            );
-        }
-        if let Some(m) = &j.mimic {
-            let _ = writeln!(
-                s,
-                "    <mimic joint=\"{}\" multiplier=\"{}\" offset=\"{}\"/>",
-                escape(&m.joint),
-                num(m.multiplier),
-                num(m.offset)
-            );
-        }
-        let _ = writeln!(s, "  </joint>");
+    for j in 0..model.joints().len() {
+        s.push_str(&joint_element(model, j));
     }
     for f in model.frames() {
         let o = f.pose.as_coords();
@@ -620,6 +565,76 @@ pub fn write(model: &Model) -> String {
         let _ = writeln!(s, "  </joint>");
     }
     let _ = writeln!(s, "</robot>");
+    s
+}
+
+/// Joint `j` of `model` as a URDF `<joint>` element (what `write` writes for it).
+pub fn joint_element(model: &Model, j: crate::model::JointId) -> String {
+    let mut s = String::new();
+    let j = model.joint(j);
+    let o = j.origin.as_coords();
+    let _ = writeln!(
+        s,
+        "  <joint name=\"{}\" type=\"{}\">",
+        escape(&j.name),
+        j.kind.name()
+    );
+    let _ = writeln!(
+        s,
+        "    <parent link=\"{}\"/>",
+        escape(&model.link(j.parent).name)
+    );
+    let _ = writeln!(
+        s,
+        "    <child link=\"{}\"/>",
+        escape(&model.link(j.child).name)
+    );
+    write_origin(&mut s, "    ", &o.translation, &o.rotation);
+    if j.kind.is_movable() {
+        let a = j.axis;
+        let _ = writeln!(
+            s,
+            "    <axis xyz=\"{} {} {}\"/>",
+            num(a.x),
+            num(a.y),
+            num(a.z)
+        );
+    }
+    if let Some(l) = j.limits {
+        let _ = writeln!(
+            s,
+            "    <limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"{}\"/>",
+            num(l.lower),
+            num(l.upper),
+            num(l.effort),
+            num(l.velocity)
+        );
+    }
+    if let Some(d) = j.dynamics {
+        let _ = writeln!(
+            s,
+            "    <dynamics damping=\"{}\" friction=\"{}\"/>",
+            num(d.damping),
+            num(d.friction)
+        );
+    }
+    if let Some(m) = &j.mimic {
+        let _ = writeln!(
+            s,
+            "    <mimic joint=\"{}\" multiplier=\"{}\" offset=\"{}\"/>",
+            escape(&m.joint),
+            num(m.multiplier),
+            num(m.offset)
+        );
+    }
+    let _ = writeln!(s, "  </joint>");
+    s
+}
+
+/// A link named `name` with `inertial` as a URDF `<link>` element.
+pub fn link_element(name: &str, inertial: &LinkInertial) -> String {
+    let mut s = String::new();
+    write_link(&mut s, name, inertial);
     s
 }
 

@@ -1,0 +1,868 @@
+//! Naming the convention mistake behind a torque difference.
+//!
+//! [`diagnose`] takes a model and a reference (another model of the same robot, or a
+//! [`StateTable`] of what another library or the real arm gave for some states) and
+//! answers: do they [`agree`](Verdict::Agree) within the stated tolerance; or which
+//! catalogued mistakes ([`catalogue`], [`Kind`]), on which link or joint and with which
+//! fitted parameters, [`explain`](Verdict::Explained) the difference; or, when none
+//! does, that it is [`unexplained`](Verdict::Unexplained), with the best partial
+//! explanations and what each leaves.
+//!
+//! ```
+//! use semdyn::diagnose::{Options, Reference, Verdict, Kind, diagnose};
+//! use semdyn::formats::table::StateTable;
+//! let model = semdyn::formats::read(
+//!     concat!(env!("CARGO_MANIFEST_DIR"), "/models/synthetic/planar2.urdf").as_ref(), None)?;
+//! // The other side's gravity torques for link2's mass read in grams.
+//! let mut wrong = model.clone();
+//! let link2 = model.link_id("link2").unwrap();
+//! let i = model.link(link2).inertial().effective();
+//! let grams = semdyn::semantics::InertiaCoords::from_com(1000.0 * i.mass, &i.com().unwrap(), &i.about_com());
+//! wrong.assume_inertial(link2, semdyn::model::LinkInertial::Authored(grams));
+//! let states = semdyn::diagnose::sample_states(&model, 8, 1, false);
+//! let table = semdyn::diagnose::predict::table(&wrong, &states, false)?;
+//! let d = diagnose(&model, &Reference::Table(table), &Options::default())?;
+//! assert_eq!(d.verdict, Verdict::Explained);
+//! assert_eq!(d.causes[0].kind, Kind::MassInGrams);
+//! assert_eq!(d.causes[0].subject, ["link2"]);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+pub mod catalogue;
+pub mod fit;
+pub mod predict;
+mod search;
+
+pub use catalogue::{Hypothesis, Kind, Parameter, Value};
+
+use crate::dynamics::StateError;
+use crate::dynamics::check::{Sampler, StateBounds};
+use crate::formats::table::{StateRow, StateTable, TableError};
+use crate::model::Model;
+use crate::model::lint::{LintOptions, Severity, lint};
+use predict::{Quantities, Stack};
+use search::{Base, Candidate, score};
+
+/// How to diagnose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    /// The largest difference (N·m, N, kg·m²) taken as agreement; `None`: 10⁻⁵ of the
+    /// largest reference value, at least 10⁻⁵ (the reference's own rounding, a table
+    /// printed with six digits, stays below it).
+    pub tolerance: Option<f64>,
+    /// Whether to search pairs (and longer walks) when no single mistake explains.
+    pub pairs: bool,
+    /// The most mistakes one explanation may have.
+    pub max_causes: usize,
+    /// How many of the best singles seed the pair search.
+    pub beam: usize,
+    /// States drawn for a model reference (half at rest, half moving).
+    pub states: usize,
+    /// Their seed.
+    pub seed: u64,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            tolerance: None,
+            pairs: true,
+            max_causes: 4,
+            beam: 8,
+            states: 64,
+            seed: 1,
+        }
+    }
+}
+
+/// What the other side is.
+#[derive(Clone, Debug)]
+pub enum Reference {
+    /// Numbers for given states (τ, g and/or M), in the model's joint order
+    /// ([`StateTable::in_order`]).
+    Table(StateTable),
+    /// Another model of the same robot: both are evaluated on drawn states, and the
+    /// catalogue is applied to each against the other.
+    Model(Model),
+}
+
+/// The answer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    /// The largest difference is within the tolerance.
+    Agree,
+    /// Catalogued mistakes account for the difference (what is left is within the
+    /// tolerance).
+    Explained,
+    /// No catalogued hypothesis accounts for it.
+    Unexplained,
+}
+
+impl Verdict {
+    /// The JSON name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Verdict::Agree => "agree",
+            Verdict::Explained => "explained",
+            Verdict::Unexplained => "unexplained",
+        }
+    }
+}
+
+/// A difference per joint.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointResidual {
+    /// The joint (coordinate).
+    pub joint: String,
+    /// Largest absolute difference.
+    pub max: f64,
+    /// Root mean square.
+    pub rms: f64,
+}
+
+/// A difference: largest, RMS, per joint.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Residual {
+    /// Largest absolute difference.
+    pub max: f64,
+    /// Root mean square over every entry.
+    pub rms: f64,
+    /// Per joint (τ and g of the joint, and its row of M).
+    pub per_joint: Vec<JointResidual>,
+}
+
+impl Residual {
+    fn of(r: &[f64], stack: &Stack, joints: &[String]) -> Residual {
+        let rms = |s: f64, n: usize| if n == 0 { 0.0 } else { (s / n as f64).sqrt() };
+        let mut per = vec![(0.0f64, 0.0f64, 0usize); joints.len()];
+        for (x, &j) in r.iter().zip(&stack.joint) {
+            let e = &mut per[j];
+            e.0 = e.0.max(x.abs());
+            e.1 += x * x;
+            e.2 += 1;
+        }
+        Residual {
+            max: r.iter().fold(0.0, |m, x| m.max(x.abs())),
+            rms: rms(r.iter().map(|x| x * x).sum(), r.len()),
+            per_joint: joints
+                .iter()
+                .zip(per)
+                .map(|(j, (m, s, n))| JointResidual {
+                    joint: j.clone(),
+                    max: m,
+                    rms: rms(s, n),
+                })
+                .collect(),
+        }
+    }
+}
+
+/// Which side a mistake is probably on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Side {
+    /// The diagnosed model: its lint flags the subject, and the hypothesis cures it.
+    Model,
+    /// The reference: the model is lint-clean on the subject and the hypothesis would
+    /// make it implausible (or a reference model's lint flags it).
+    Reference,
+    /// The numbers cannot tell.
+    Unknown,
+}
+
+impl Side {
+    /// The JSON name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Side::Model => "model",
+            Side::Reference => "reference",
+            Side::Unknown => "unknown",
+        }
+    }
+}
+
+/// Which model the hypothesis edits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AppliedTo {
+    /// The diagnosed model, to reproduce the reference.
+    Model,
+    /// The reference model, to reproduce the diagnosed model.
+    Reference,
+}
+
+/// A state that tells two hypotheses apart.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Separation {
+    /// Positions.
+    pub q: Vec<f64>,
+    /// Velocities.
+    pub qd: Vec<f64>,
+    /// Accelerations.
+    pub qdd: Vec<f64>,
+    /// The largest difference of the two predictions there.
+    pub difference: f64,
+    /// Whether only moving states separate them (they agree on every static probe).
+    pub needs_motion: bool,
+}
+
+/// Another hypothesis that explains the difference as well on the given states.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Alternative {
+    /// Its kind.
+    pub kind: Kind,
+    /// Its subject.
+    pub subject: Vec<String>,
+    /// Its parameters.
+    pub parameters: Vec<Parameter>,
+    /// A state that separates it from the cause; `None` when no probe does.
+    pub separated_by: Option<Separation>,
+}
+
+/// One ranked cause.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cause {
+    /// The kind.
+    pub kind: Kind,
+    /// The links or joints (empty: the whole model).
+    pub subject: Vec<String>,
+    /// Parameters, fitted or exact.
+    pub parameters: Vec<Parameter>,
+    /// The difference before any hypothesis.
+    pub residual_before: Residual,
+    /// What is left after the explanation this cause belongs to.
+    pub residual_after: Residual,
+    /// What this cause alone leaves (the same as `residual_after` for a single).
+    pub residual_alone: Option<Residual>,
+    /// The explanation it belongs to (0 is the best; causes of one explanation share it).
+    pub explanation: usize,
+    /// Hypotheses it cannot be told apart from on the given states.
+    pub indistinguishable_from: Vec<Alternative>,
+    /// Which side the mistake is probably on.
+    pub side: Side,
+    /// Which model the hypothesis edits.
+    pub applied_to: AppliedTo,
+    /// The edited element in the model's format (URDF), what the model would have to
+    /// say to match the reference.
+    pub fix: Option<String>,
+}
+
+/// A hypothesis without effect on the given states.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NoEffect {
+    /// The kind.
+    pub kind: Kind,
+    /// The subjects it was tried on.
+    pub subjects: Vec<Vec<String>>,
+}
+
+/// One joint's difference per stacked entry, before and after the best explanation
+/// (for the plots).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    /// The joint.
+    pub joint: String,
+    /// Before.
+    pub before: Vec<f64>,
+    /// After.
+    pub after: Vec<f64>,
+}
+
+/// The diagnosis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Diagnosis {
+    /// The verdict.
+    pub verdict: Verdict,
+    /// The tolerance used.
+    pub tolerance: f64,
+    /// `max |model − reference|` over every entry.
+    pub max_abs_difference: f64,
+    /// The difference before any hypothesis.
+    pub residual_before: Residual,
+    /// The ranked causes.
+    pub causes: Vec<Cause>,
+    /// Hypotheses that change nothing on these states.
+    pub no_effect: Vec<NoEffect>,
+    /// The model's coordinates.
+    pub joints: Vec<String>,
+    /// How many states, and whether any moves.
+    pub states: usize,
+    /// Whether any state moves.
+    pub moving: bool,
+    /// The quantities compared (`tau`, `g`, `M`).
+    pub quantities: Vec<&'static str>,
+    /// The per-joint differences for the plots.
+    pub series: Vec<Series>,
+    /// How many hypotheses were scored.
+    pub hypotheses: usize,
+}
+
+/// Why a diagnosis could not be made.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum DiagnoseError {
+    /// The table does not fit the model.
+    #[error(transparent)]
+    Table(#[from] TableError),
+    /// The table has neither τ, g nor M in every row.
+    #[error("the table gives no `tau`, `g` or `M` in every row: nothing to compare")]
+    NothingToCompare,
+    /// A state the engines refuse.
+    #[error(transparent)]
+    State(#[from] StateError),
+    /// The reference model has other coordinates.
+    #[error("the reference has {found} coordinates, the model {expected}")]
+    Coordinates {
+        /// The model's.
+        expected: usize,
+        /// The reference's.
+        found: usize,
+    },
+    /// The model has no degree of freedom.
+    #[error("the model has no degree of freedom: no joint torque to compare")]
+    NoDegreesOfFreedom,
+}
+
+/// A progress report while the search runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Progress {
+    /// The stage (`singles`, `pairs`, `walk`).
+    pub stage: &'static str,
+    /// Done.
+    pub done: usize,
+    /// Of.
+    pub total: usize,
+}
+
+/// `count` seeded states of `model` within its limits; the first half at rest, the
+/// rest moving (all at rest when `static_only`).
+pub fn sample_states(model: &Model, count: usize, seed: u64, static_only: bool) -> StateTable {
+    let mut s = Sampler::new(seed);
+    let bounds = StateBounds::default();
+    let rows = (0..count)
+        .map(|k| {
+            let st = s.state(model, &bounds);
+            let rest = static_only || k < count / 2;
+            let n = st.q.len();
+            StateRow {
+                q: st.q,
+                qd: if rest { vec![0.0; n] } else { st.qd },
+                qdd: if rest { vec![0.0; n] } else { st.qdd },
+                ..StateRow::default()
+            }
+        })
+        .collect();
+    StateTable {
+        joints: model.movable_joints().map(|j| j.name.clone()).collect(),
+        rows,
+    }
+}
+
+fn coordinates(model: &Model) -> Vec<String> {
+    model.movable_joints().map(|j| j.name.clone()).collect()
+}
+
+/// Diagnoses `model` against `reference`.
+///
+/// # Errors
+/// [`DiagnoseError`] when the reference does not fit the model.
+pub fn diagnose(
+    model: &Model,
+    reference: &Reference,
+    options: &Options,
+) -> Result<Diagnosis, DiagnoseError> {
+    diagnose_with_progress(model, reference, options, &mut |_| {})
+}
+
+/// [`diagnose`], reporting progress.
+///
+/// # Errors
+/// As [`diagnose`].
+pub fn diagnose_with_progress(
+    model: &Model,
+    reference: &Reference,
+    options: &Options,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<Diagnosis, DiagnoseError> {
+    if model.dof() == 0 {
+        return Err(DiagnoseError::NoDegreesOfFreedom);
+    }
+    match reference {
+        Reference::Table(t) => {
+            let t = t.in_order(&coordinates(model))?;
+            Ok(run(model, &t, options, progress, AppliedTo::Model)?.0)
+        }
+        Reference::Model(other) => {
+            if other.dof() != model.dof() {
+                return Err(DiagnoseError::Coordinates {
+                    expected: model.dof(),
+                    found: other.dof(),
+                });
+            }
+            // The other model's coordinates, by name when they match, else in order.
+            let states = sample_states(model, options.states, options.seed, false);
+            let theirs = predict::table(other, &renamed(&states, &coordinates(other)), false)?;
+            let forward = run(
+                model,
+                &renamed(&theirs, &coordinates(model)),
+                options,
+                progress,
+                AppliedTo::Model,
+            )?;
+            if forward.0.verdict != Verdict::Unexplained {
+                return Ok(forward.0);
+            }
+            let ours = predict::table(model, &states, false)?;
+            let back = run(
+                other,
+                &renamed(&ours, &coordinates(other)),
+                options,
+                progress,
+                AppliedTo::Reference,
+            )?;
+            Ok(if back.0.verdict == Verdict::Explained {
+                back.0
+            } else {
+                forward.0
+            })
+        }
+    }
+}
+
+/// `t` with its joints renamed to `names` (the same order).
+fn renamed(t: &StateTable, names: &[String]) -> StateTable {
+    let mut t = t.clone();
+    t.joints = names.to_vec();
+    t
+}
+
+fn run(
+    model: &Model,
+    table: &StateTable,
+    options: &Options,
+    progress: &mut dyn FnMut(Progress),
+    applied_to: AppliedTo,
+) -> Result<(Diagnosis,), DiagnoseError> {
+    let quantities = Quantities::of(table);
+    if !(quantities.tau || quantities.g || quantities.m) {
+        return Err(DiagnoseError::NothingToCompare);
+    }
+    let stack = Stack::new(table, quantities);
+    let joints = table.joints.clone();
+    let n = joints.len();
+    let largest = stack.values.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let tolerance = options.tolerance.unwrap_or(1e-5 * largest.max(1.0));
+    let base = Base::new(
+        model.clone(),
+        vec![0.0; n],
+        Vec::new(),
+        table,
+        quantities,
+        &stack.values,
+    )?;
+    let start = base.candidate();
+    let before = Residual::of(&start.residual, &stack, &joints);
+    let mut d = Diagnosis {
+        verdict: Verdict::Agree,
+        tolerance,
+        max_abs_difference: start.max,
+        residual_before: before.clone(),
+        causes: Vec::new(),
+        no_effect: Vec::new(),
+        joints: joints.clone(),
+        states: table.rows.len(),
+        moving: table.moves(),
+        quantities: quantities.names(),
+        series: Vec::new(),
+        hypotheses: 0,
+    };
+    let effect_floor = 1e-3 * tolerance;
+    let explains = |c: &Candidate| c.max <= tolerance;
+    if start.max <= tolerance {
+        d.series = series(&start.residual, &start.residual, &stack, &joints);
+        return Ok((d,));
+    }
+    progress(Progress {
+        stage: "singles",
+        done: 0,
+        total: 1,
+    });
+    let singles = score(&base, effect_floor);
+    progress(Progress {
+        stage: "singles",
+        done: 1,
+        total: 1,
+    });
+    d.hypotheses = singles.ranked.len() + singles.no_effect.len();
+    d.no_effect = group_no_effect(&singles.no_effect);
+    let rank = |a: &Candidate, b: &Candidate| {
+        (a.steps.len(), a.fitted())
+            .cmp(&(b.steps.len(), b.fitted()))
+            .then(a.max.total_cmp(&b.max))
+    };
+    let mut explaining: Vec<Candidate> = singles
+        .ranked
+        .iter()
+        .filter(|c| explains(c))
+        .cloned()
+        .collect();
+    if explaining.is_empty() && options.pairs && options.max_causes >= 2 {
+        let seeds: Vec<&Candidate> = singles
+            .ranked
+            .iter()
+            .filter(|c| c.max < start.max)
+            .take(options.beam)
+            .collect();
+        let mut best_pairs: Vec<Candidate> = Vec::new();
+        for (k, seed) in seeds.iter().enumerate() {
+            progress(Progress {
+                stage: "pairs",
+                done: k,
+                total: seeds.len(),
+            });
+            let Ok(b) = Base::new(
+                seed.model.clone(),
+                seed.shift.clone(),
+                seed.steps.clone(),
+                table,
+                quantities,
+                &stack.values,
+            ) else {
+                continue;
+            };
+            let s = score(&b, effect_floor);
+            d.hypotheses += s.ranked.len() + s.no_effect.len();
+            for c in s.ranked.into_iter().take(4) {
+                let dup = best_pairs.iter().any(|p| same_steps(p, &c));
+                if !dup {
+                    best_pairs.push(c);
+                }
+            }
+        }
+        progress(Progress {
+            stage: "pairs",
+            done: seeds.len(),
+            total: seeds.len(),
+        });
+        best_pairs.sort_by(rank);
+        explaining = best_pairs.iter().filter(|c| explains(c)).cloned().collect();
+        if explaining.is_empty() {
+            // A greedy walk from the best pair.
+            if let Some(mut walk) = best_pairs.first().cloned() {
+                while walk.steps.len() < options.max_causes && !explains(&walk) {
+                    progress(Progress {
+                        stage: "walk",
+                        done: walk.steps.len(),
+                        total: options.max_causes,
+                    });
+                    let Ok(b) = Base::new(
+                        walk.model.clone(),
+                        walk.shift.clone(),
+                        walk.steps.clone(),
+                        table,
+                        quantities,
+                        &stack.values,
+                    ) else {
+                        break;
+                    };
+                    let s = score(&b, effect_floor);
+                    match s.ranked.into_iter().next() {
+                        Some(next) if next.max < 0.5 * walk.max => walk = next,
+                        _ => break,
+                    }
+                }
+                if explains(&walk) {
+                    explaining.push(walk);
+                } else {
+                    best_pairs.insert(0, walk);
+                }
+            }
+            if explaining.is_empty() {
+                // Partial explanations: the best walk, then the best singles.
+                let mut partial: Vec<Candidate> = best_pairs.into_iter().take(1).collect();
+                partial.extend(singles.ranked.iter().take(4).cloned());
+                d.verdict = Verdict::Unexplained;
+                d.causes = causes(
+                    model,
+                    &partial,
+                    &singles.ranked,
+                    &stack,
+                    &joints,
+                    &before,
+                    table,
+                    quantities,
+                    tolerance,
+                    applied_to,
+                    false,
+                );
+                let best = partial.first().map_or(&start.residual, |c| &c.residual);
+                d.series = series(&start.residual, best, &stack, &joints);
+                return Ok((d,));
+            }
+        }
+    }
+    if explaining.is_empty() {
+        d.verdict = Verdict::Unexplained;
+        let partial: Vec<Candidate> = singles.ranked.iter().take(5).cloned().collect();
+        d.causes = causes(
+            model,
+            &partial,
+            &singles.ranked,
+            &stack,
+            &joints,
+            &before,
+            table,
+            quantities,
+            tolerance,
+            applied_to,
+            false,
+        );
+        let best = partial.first().map_or(&start.residual, |c| &c.residual);
+        d.series = series(&start.residual, best, &stack, &joints);
+        return Ok((d,));
+    }
+    explaining.sort_by(rank);
+    d.verdict = Verdict::Explained;
+    d.causes = causes(
+        model,
+        &explaining,
+        &singles.ranked,
+        &stack,
+        &joints,
+        &before,
+        table,
+        quantities,
+        tolerance,
+        applied_to,
+        true,
+    );
+    d.series = series(&start.residual, &explaining[0].residual, &stack, &joints);
+    Ok((d,))
+}
+
+fn same_steps(a: &Candidate, b: &Candidate) -> bool {
+    a.steps.len() == b.steps.len()
+        && a.steps.iter().all(|s| {
+            b.steps
+                .iter()
+                .any(|t| t.kind == s.kind && t.subject == s.subject && t.parameters == s.parameters)
+        })
+}
+
+fn group_no_effect(hs: &[Hypothesis]) -> Vec<NoEffect> {
+    let mut out: Vec<NoEffect> = Vec::new();
+    for h in hs {
+        match out.iter_mut().find(|e| e.kind == h.kind) {
+            Some(e) => {
+                if !e.subjects.contains(&h.subject) {
+                    e.subjects.push(h.subject.clone());
+                }
+            }
+            None => out.push(NoEffect {
+                kind: h.kind,
+                subjects: vec![h.subject.clone()],
+            }),
+        }
+    }
+    out
+}
+
+fn series(before: &[f64], after: &[f64], stack: &Stack, joints: &[String]) -> Vec<Series> {
+    joints
+        .iter()
+        .enumerate()
+        .map(|(j, name)| {
+            let pick = |v: &[f64]| {
+                v.iter()
+                    .zip(&stack.joint)
+                    .filter(|(_, k)| **k == j)
+                    .map(|(x, _)| *x)
+                    .collect::<Vec<f64>>()
+            };
+            Series {
+                joint: name.clone(),
+                before: pick(before),
+                after: pick(after),
+            }
+        })
+        .collect()
+}
+
+/// The causes of the ranked explanations (the first is the best); `explained`: the
+/// others that explain as well are its alternatives.
+#[allow(clippy::too_many_arguments)]
+fn causes(
+    model: &Model,
+    explanations: &[Candidate],
+    singles: &[Candidate],
+    stack: &Stack,
+    joints: &[String],
+    before: &Residual,
+    table: &StateTable,
+    quantities: Quantities,
+    tolerance: f64,
+    applied_to: AppliedTo,
+    explained: bool,
+) -> Vec<Cause> {
+    if explanations.is_empty() {
+        return Vec::new();
+    }
+    let mut out = Vec::new();
+    let probes = probe_states(model, table);
+    // Alternatives of the best explanation (explained verdicts only).
+    let alternatives: Vec<&Candidate> = if explained {
+        explanations[1..].iter().take(8).collect()
+    } else {
+        Vec::new()
+    };
+    for (e, c) in explanations.iter().enumerate() {
+        let after = Residual::of(&c.residual, stack, joints);
+        for h in &c.steps {
+            let alone = (c.steps.len() > 1)
+                .then(|| {
+                    singles
+                        .iter()
+                        .find(|s| s.steps[0].kind == h.kind && s.steps[0].subject == h.subject)
+                        .map(|s| Residual::of(&s.residual, stack, joints))
+                })
+                .flatten();
+            let indistinguishable = if e == 0 {
+                alternatives
+                    .iter()
+                    .flat_map(|a| a.steps.iter().map(move |s| (a, s)))
+                    .filter(|(_, s)| {
+                        !c.steps
+                            .iter()
+                            .any(|t| t.kind == s.kind && t.subject == s.subject)
+                            && (c.steps.len() == 1
+                                || s.subject == h.subject
+                                || s.subject.is_empty())
+                    })
+                    .map(|(a, s)| Alternative {
+                        kind: s.kind,
+                        subject: s.subject.clone(),
+                        parameters: s.parameters.clone(),
+                        separated_by: separate(c, a, &probes, quantities, tolerance),
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            out.push(Cause {
+                kind: h.kind,
+                subject: h.subject.clone(),
+                parameters: h.parameters.clone(),
+                residual_before: before.clone(),
+                residual_after: after.clone(),
+                residual_alone: alone,
+                explanation: e,
+                indistinguishable_from: indistinguishable,
+                side: side(model, &c.model, &h.subject),
+                applied_to,
+                fix: fix(model, &c.model, h),
+            });
+        }
+        if !explained && e >= 4 {
+            break;
+        }
+    }
+    out
+}
+
+/// States to tell hypotheses apart: as many at rest as moving, within the limits.
+fn probe_states(model: &Model, table: &StateTable) -> StateTable {
+    let mut t = sample_states(model, 32, 0x5eed, false);
+    t.joints = table.joints.clone();
+    t
+}
+
+/// The state of `probes` where the two candidates differ most, when above `tolerance`.
+fn separate(
+    a: &Candidate,
+    b: &Candidate,
+    probes: &StateTable,
+    quantities: Quantities,
+    tolerance: f64,
+) -> Option<Separation> {
+    let q = Quantities {
+        tau: true,
+        g: quantities.g,
+        m: false,
+    };
+    let pa = predict::predict(&a.model, &predict::shifted(probes, &a.shift), q).ok()?;
+    let pb = predict::predict(&b.model, &predict::shifted(probes, &b.shift), q).ok()?;
+    let stack = Stack::new(&predict::table(&a.model, probes, false).ok()?, q);
+    let mut best: Option<(f64, usize)> = None;
+    let mut static_max = 0.0f64;
+    for (k, (x, y)) in pa.iter().zip(&pb).enumerate() {
+        let d = (x - y).abs();
+        let row = &probes.rows[stack.state[k]];
+        if row.qd.iter().chain(&row.qdd).all(|v| *v == 0.0) {
+            static_max = static_max.max(d);
+        }
+        if best.is_none_or(|(m, _)| d > m) {
+            best = Some((d, k));
+        }
+    }
+    let (d, k) = best?;
+    if d <= tolerance {
+        return None;
+    }
+    let row = &probes.rows[stack.state[k]];
+    Some(Separation {
+        q: row.q.clone(),
+        qd: row.qd.clone(),
+        qdd: row.qdd.clone(),
+        difference: d,
+        needs_motion: static_max <= tolerance,
+    })
+}
+
+/// Lint warnings and errors on `subject`.
+fn flagged(model: &Model, subject: &[String]) -> usize {
+    lint(model, &LintOptions::default())
+        .findings
+        .iter()
+        .filter(|f| {
+            f.severity >= Severity::Warning
+                && subject.iter().any(|s| f.subject.contains(s.as_str()))
+        })
+        .count()
+}
+
+fn side(model: &Model, edited: &Model, subject: &[String]) -> Side {
+    if subject.is_empty() {
+        return Side::Unknown;
+    }
+    let (now, then) = (flagged(model, subject), flagged(edited, subject));
+    match now.cmp(&then) {
+        std::cmp::Ordering::Greater => Side::Model,
+        std::cmp::Ordering::Less => Side::Reference,
+        std::cmp::Ordering::Equal => Side::Unknown,
+    }
+}
+
+/// The edited element of the hypothesis's subject, as URDF.
+fn fix(model: &Model, edited: &Model, h: &Hypothesis) -> Option<String> {
+    let mut s = String::new();
+    for name in &h.subject {
+        if let Some(l) = edited.link_id(name) {
+            if model.link(l).inertial() != edited.link(l).inertial() {
+                s.push_str(&crate::formats::urdf::link_element(
+                    &edited.link(l).name,
+                    edited.link(l).inertial(),
+                ));
+            }
+        } else if let Some(j) = edited.joint_id(name) {
+            if model.joint(j) != edited.joint(j) {
+                s.push_str(&crate::formats::urdf::joint_element(edited, j));
+            }
+        }
+    }
+    if s.is_empty() && edited.gravity != model.gravity {
+        let g = edited.gravity;
+        s = format!(
+            "gravity ({:.6}, {:.6}, {:.6}) m/s² in the root frame\n",
+            g.x, g.y, g.z
+        );
+    }
+    (!s.is_empty()).then_some(s)
+}
