@@ -448,8 +448,6 @@ fn run(
     let stack = Stack::new(table, quantities);
     let joints = table.joints.clone();
     let n = joints.len();
-    let largest = stack.values.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let tolerance = options.tolerance.unwrap_or(1e-5 * largest.max(1.0));
     let base = Base::new(
         model.clone(),
         vec![0.0; n],
@@ -459,6 +457,11 @@ fn run(
         &stack.values,
     )?;
     let start = base.candidate();
+    // The scale of the torques: the smaller side's, so that a reference a thousand
+    // times too large does not loosen the tolerance a thousandfold.
+    let largest = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let scale = largest(&stack.values).min(largest(&base.prediction));
+    let tolerance = options.tolerance.unwrap_or(1e-5 * scale.max(1.0));
     let before = Residual::of(&start.residual, &stack, &joints);
     let mut d = Diagnosis {
         verdict: Verdict::Agree,
@@ -542,6 +545,15 @@ fn run(
             done: seeds.len(),
             total: seeds.len(),
         });
+        best_pairs.sort_by(rank);
+        // The same pairs in the other order: mistakes that do not commute (a swap of
+        // masses after a tensor moved with the old mass).
+        let reversed: Vec<Candidate> = best_pairs
+            .iter()
+            .take(options.beam)
+            .filter_map(|p| reverse(p, &singles.ranked, table, quantities, &stack.values))
+            .collect();
+        best_pairs.extend(reversed);
         best_pairs.sort_by(rank);
         explaining = best_pairs.iter().filter(|c| explains(c)).cloned().collect();
         if explaining.is_empty() {
@@ -636,6 +648,40 @@ fn run(
     );
     d.series = series(&start.residual, &explaining[0].residual, &stack, &joints);
     Ok((d,))
+}
+
+/// `pair` applied in the other order, from the singles.
+fn reverse(
+    pair: &Candidate,
+    singles: &[Candidate],
+    table: &StateTable,
+    quantities: Quantities,
+    reference: &[f64],
+) -> Option<Candidate> {
+    let [first, second] = &pair.steps[..] else {
+        return None;
+    };
+    let alike = |a: &Hypothesis, b: &Hypothesis| {
+        a.kind == b.kind
+            && a.subject == b.subject
+            && (a.fitted_parameters() > 0 || a.parameters == b.parameters)
+    };
+    let seed = singles.iter().find(|s| alike(&s.steps[0], second))?;
+    let b = Base::new(
+        seed.model.clone(),
+        seed.shift.clone(),
+        seed.steps.clone(),
+        table,
+        quantities,
+        reference,
+    )
+    .ok()?;
+    let h = catalogue::hypotheses(&b.model).into_iter().find(|h| {
+        h.kind == first.kind
+            && h.subject == first.subject
+            && (h.fitted_parameters() > 0 || h.parameters == first.parameters)
+    })?;
+    Some(b.evaluate(&h)?.0)
 }
 
 fn same_steps(a: &Candidate, b: &Candidate) -> bool {

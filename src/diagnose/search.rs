@@ -106,6 +106,9 @@ impl<'a> Base<'a> {
             Form::Exact(e) => (h.clone(), e.clone()),
             Form::Fitted(f) => {
                 let x = self.fit(*f)?;
+                if !self.identified(*f, &x) {
+                    return None;
+                }
                 let mut filled = h.clone();
                 filled.parameters = fitted_names(*f)
                     .iter()
@@ -192,6 +195,33 @@ impl<'a> Base<'a> {
                 self.fit_from(f, &starts, &[1e-7; 3], inertial)
             }
         }
+    }
+
+    /// Whether the states determine every fitted parameter at `x`: the Jacobian of
+    /// the prediction has full rank. A turn of a tensor of which the states see one
+    /// moment (the first link of an arm about the vertical) fits any change of that
+    /// moment, and would explain what is not a turn.
+    fn identified(&self, f: Fitted, x: &[f64]) -> bool {
+        let inertial = matches!(f, Fitted::TensorTurn { .. });
+        let Some((_, _, p0)) = self.predict(&fitted_edits(&self.model, f, x), inertial) else {
+            return false;
+        };
+        let k = x.len();
+        let mut j = nalgebra::DMatrix::zeros(p0.len(), k);
+        for c in 0..k {
+            let mut xc = x.to_vec();
+            xc[c] += 1e-6;
+            let Some((_, _, pc)) = self.predict(&fitted_edits(&self.model, f, &xc), inertial)
+            else {
+                return false;
+            };
+            for (i, (a, b)) in pc.iter().zip(&p0).enumerate() {
+                j[(i, c)] = (a - b) / 1e-6;
+            }
+        }
+        let sv = j.singular_values();
+        let (lo, hi) = (sv.min(), sv.max());
+        hi > 0.0 && lo > 1e-6 * hi
     }
 
     /// Least squares from the three best of `starts`.
