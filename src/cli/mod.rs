@@ -3,6 +3,7 @@
 mod check;
 mod conformance;
 mod convert;
+mod diagnose;
 mod emulate;
 mod eval;
 mod gravcomp;
@@ -135,6 +136,13 @@ pub enum Command {
     /// the Markdown table. Exit 0 when no file panicked and every outcome was
     /// expected.
     Zoo(zoo::Options),
+    /// Name the convention mistake behind a torque difference: MODEL against another
+    /// model of the same robot or a table of another side's τ, g or M (another
+    /// library, a MATLAB script, a log of the arm). The verdict is `agree`,
+    /// `explained` (catalogued mistakes, on which link or joint, with fitted
+    /// parameters, account for it) or `unexplained` (the best partial explanations).
+    /// Exit 0 agree, 1 explained or unexplained, 2 unreadable input.
+    Diagnose(diagnose::Options),
     /// Convert a model between formats (through the canonical model).
     Convert {
         /// The model file.
@@ -236,6 +244,13 @@ pub enum CliError {
         /// Why.
         error: semdyn::formats::table::TableError,
     },
+    /// A diagnosis could not be made.
+    Diagnose {
+        /// The reference.
+        path: PathBuf,
+        /// Why.
+        error: semdyn::diagnose::DiagnoseError,
+    },
     /// A model could not be written in the requested format.
     Convert(semdyn::formats::FormatError),
     /// A model has an invalid inertial with no nearest valid one.
@@ -299,6 +314,7 @@ impl CliError {
         match self {
             CliError::Model { .. }
             | CliError::Table { .. }
+            | CliError::Diagnose { .. }
             | CliError::Conformance(_)
             | CliError::Expected { .. } => 2,
             _ => 1,
@@ -316,6 +332,7 @@ impl fmt::Display for CliError {
             CliError::Io(err) => write!(f, "cannot write the output: {err}"),
             CliError::Model { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Table { path, error } => write!(f, "{}: {error}", path.display()),
+            CliError::Diagnose { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Convert(error) => write!(f, "{error}"),
             CliError::Repair { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Dynamics(error) => write!(f, "{error}"),
@@ -410,6 +427,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
         ),
         Command::Emulate(options) => emulate::run(&options, out),
         Command::Zoo(options) => zoo::run(&options, out),
+        Command::Diagnose(options) => diagnose::run(&options, out, &mut io::stderr().lock()),
         Command::Gravcomp(options) => gravcomp::run_gravcomp(&options, out),
         Command::Convert {
             model,

@@ -38,13 +38,12 @@ pub fn least_squares(
 ) -> Option<Solution> {
     let mut best: Option<Solution> = None;
     for x0 in starts {
-        if let Some(s) = from(f, x0, steps) {
-            if best
+        if let Some(s) = from(f, x0, steps)
+            && best
                 .as_ref()
                 .is_none_or(|b| cost(&s.residual) < cost(&b.residual))
-            {
-                best = Some(s);
-            }
+        {
+            best = Some(s);
         }
     }
     best

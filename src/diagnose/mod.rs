@@ -293,6 +293,10 @@ pub struct Diagnosis {
     pub series: Vec<Series>,
     /// How many hypotheses were scored.
     pub hypotheses: usize,
+    /// The diagnosed model with the best explanation applied, and the offsets of its
+    /// coordinates (the table's angle plus the offset is the model's): a model that
+    /// reproduces the reference. `None` unless explained.
+    pub edited: Option<(Model, Vec<f64>)>,
 }
 
 /// Why a diagnosis could not be made.
@@ -316,6 +320,12 @@ pub enum DiagnoseError {
         /// The reference's.
         found: usize,
     },
+    /// No catalogued explanation reproduces the second table of
+    /// [`diagnose_between`].
+    #[error(
+        "the second table is not explained by the catalogue: nothing to compare the first with"
+    )]
+    NotReproduced,
     /// The model has no degree of freedom.
     #[error("the model has no degree of freedom: no joint torque to compare")]
     NoDegreesOfFreedom,
@@ -427,6 +437,32 @@ pub fn diagnose_with_progress(
     }
 }
 
+/// Diagnoses two tables of the same model against each other: `first` against a
+/// model that reproduces `second` (`model` itself when `second` agrees with it, else
+/// `model` with `second`'s explanation applied). KDL's table against Pinocchio's for
+/// one URDF is explained as the mistake that separates them.
+///
+/// # Errors
+/// As [`diagnose`]; [`DiagnoseError::NotReproduced`] when no model reproduces
+/// `second`.
+pub fn diagnose_between(
+    model: &Model,
+    first: &StateTable,
+    second: &StateTable,
+    options: &Options,
+) -> Result<Diagnosis, DiagnoseError> {
+    let names = coordinates(model);
+    let d2 = diagnose(model, &Reference::Table(second.clone()), options)?;
+    let (base, offsets) = match (d2.verdict, d2.edited) {
+        (Verdict::Agree, _) => (model.clone(), vec![0.0; names.len()]),
+        (Verdict::Explained, Some(e)) => e,
+        _ => return Err(DiagnoseError::NotReproduced),
+    };
+    // The base reads the table's angle plus its offsets.
+    let first = predict::shifted(&first.in_order(&names)?, &offsets);
+    diagnose(&base, &Reference::Table(first), options)
+}
+
 /// `t` with its joints renamed to `names` (the same order).
 fn renamed(t: &StateTable, names: &[String]) -> StateTable {
     let mut t = t.clone();
@@ -476,6 +512,7 @@ fn run(
         quantities: quantities.names(),
         series: Vec::new(),
         hypotheses: 0,
+        edited: None,
     };
     let effect_floor = 1e-3 * tolerance;
     let explains = |c: &Candidate| c.max <= tolerance;
@@ -647,6 +684,7 @@ fn run(
         true,
     );
     d.series = series(&start.residual, &explaining[0].residual, &stack, &joints);
+    d.edited = Some((explaining[0].model.clone(), explaining[0].shift.clone()));
     Ok((d,))
 }
 
@@ -898,8 +936,26 @@ fn fix(model: &Model, edited: &Model, h: &Hypothesis) -> Option<String> {
                 ));
             }
         } else if let Some(j) = edited.joint_id(name) {
-            if model.joint(j) != edited.joint(j) {
-                s.push_str(&crate::formats::urdf::joint_element(edited, j));
+            let mut shown = edited.clone();
+            if h.kind == Kind::JointOffset {
+                // The offset as the joint's zero: its origin turned (or moved) by it.
+                let offset = h
+                    .parameters
+                    .first()
+                    .and_then(Parameter::number)
+                    .unwrap_or(0.0);
+                let joint = shown.joint(j).clone();
+                let mut o = *joint.origin_coords();
+                match joint.kind() {
+                    crate::model::JointKind::Prismatic => {
+                        o.translation += o.rotation * joint.axis().into_inner() * offset
+                    }
+                    _ => o.rotation *= nalgebra::Rotation3::from_axis_angle(&joint.axis(), offset),
+                }
+                shown.joint_mut(j).assume_origin(o);
+            }
+            if model.joint(j) != shown.joint(j) {
+                s.push_str(&crate::formats::urdf::joint_element(&shown, j));
             }
         }
     }
