@@ -60,11 +60,11 @@ fn bench(c: &mut Criterion) {
         Verdict::Explained
     );
     let mut g = c.benchmark_group("diagnose_panda7_64_states");
-    g.sample_size(10);
-    g.bench_function("single_mistakes", |b| {
+    let _ = g.sample_size(10);
+    let _ = g.bench_function("single_mistakes", |b| {
         b.iter(|| diagnose(&model, &one, &singles))
     });
-    g.bench_function("two_mistakes", |b| {
+    let _ = g.bench_function("two_mistakes", |b| {
         b.iter(|| diagnose(&model, &two, &Options::default()))
     });
     g.finish();

@@ -26,8 +26,8 @@ fn planar() -> semdyn::model::Model {
     .unwrap()
 }
 
-/// The planar arm's table with link1's CoM read in millimetres (8 states).
-fn millimetre_table(static_only: bool) -> semdyn::formats::table::StateTable {
+/// The planar arm with link1's CoM read in millimetres.
+fn millimetre_model() -> semdyn::model::Model {
     let model = planar();
     let l = model.link_id("link1").unwrap();
     let i = model.link(l).inertial().effective();
@@ -40,8 +40,13 @@ fn millimetre_table(static_only: bool) -> semdyn::formats::table::StateTable {
             &i.about_com(),
         )),
     );
-    let states = sample_states(&model, 8, 3, static_only);
-    predict::table(&wrong, &states, false).unwrap()
+    wrong
+}
+
+/// Its table on 8 states.
+fn millimetre_table(static_only: bool) -> semdyn::formats::table::StateTable {
+    let states = sample_states(&planar(), 8, 3, static_only);
+    predict::table(&millimetre_model(), &states, false).unwrap()
 }
 
 #[test]
@@ -156,18 +161,7 @@ fn two_tables_are_diagnosed_against_each_other() {
     )
     .unwrap();
     let wrong = temp("wrong.csv");
-    // The same states as `right`, link1's CoM in millimetres.
-    let l = model.link_id("link1").unwrap();
-    let i = model.link(l).inertial().effective();
-    let mut mm = model.clone();
-    mm.assume_inertial(
-        l,
-        LinkInertial::Authored(InertiaCoords::from_com(
-            i.mass,
-            &(i.com().unwrap() * 1000.0),
-            &i.about_com(),
-        )),
-    );
+    let mm = millimetre_model();
     std::fs::write(
         &wrong,
         predict::table(&mm, &states, false).unwrap().to_csv(),

@@ -538,6 +538,7 @@ fn run(
             .cmp(&(b.steps.len(), b.fitted()))
             .then(a.max.total_cmp(&b.max))
     };
+    let mut partial: Vec<Candidate> = Vec::new();
     let mut explaining: Vec<Candidate> = singles
         .ranked
         .iter()
@@ -626,31 +627,14 @@ fn run(
             }
             if explaining.is_empty() {
                 // Partial explanations: the best walk, then the best singles.
-                let mut partial: Vec<Candidate> = best_pairs.into_iter().take(1).collect();
-                partial.extend(singles.ranked.iter().take(4).cloned());
-                d.verdict = Verdict::Unexplained;
-                d.causes = causes(
-                    model,
-                    &partial,
-                    &singles.ranked,
-                    &stack,
-                    &joints,
-                    &before,
-                    table,
-                    quantities,
-                    tolerance,
-                    applied_to,
-                    false,
-                );
-                let best = partial.first().map_or(&start.residual, |c| &c.residual);
-                d.series = series(&start.residual, best, &stack, &joints);
-                return Ok((d,));
+                partial = best_pairs.into_iter().take(1).collect();
             }
         }
     }
     if explaining.is_empty() {
         d.verdict = Verdict::Unexplained;
-        let partial: Vec<Candidate> = singles.ranked.iter().take(5).cloned().collect();
+        let take = 5 - partial.len();
+        partial.extend(singles.ranked.iter().take(take).cloned());
         d.causes = causes(
             model,
             &partial,

@@ -45,13 +45,19 @@ fn separation(s: &Option<Separation>) -> Json {
     }
 }
 
+/// The kinds a cause cannot be told from, each once.
+fn kinds(c: &Cause) -> Vec<&'static str> {
+    let mut k: Vec<&'static str> = Vec::new();
+    for a in &c.indistinguishable_from {
+        if !k.contains(&a.kind.id()) {
+            k.push(a.kind.id());
+        }
+    }
+    k
+}
+
 fn cause(c: &Cause) -> Json {
-    let mut kinds: Vec<&str> = c
-        .indistinguishable_from
-        .iter()
-        .map(|a| a.kind.id())
-        .collect();
-    kinds.dedup();
+    let kinds = kinds(c);
     json!({
         "kind": c.kind.id(),
         "description": c.kind.describe(),
@@ -194,12 +200,7 @@ pub fn markdown(d: &Diagnosis, title: &str, plots: Option<&[String]>) -> String 
         );
         let _ = writeln!(s, "|---|---|---|---|---|---|---|");
         for c in &d.causes {
-            let mut kinds: Vec<&str> = c
-                .indistinguishable_from
-                .iter()
-                .map(|a| a.kind.id())
-                .collect();
-            kinds.dedup();
+            let kinds = kinds(c);
             let _ = writeln!(
                 s,
                 "| {} | `{}` | {} | {} | {} | {} | {} |",
