@@ -188,7 +188,7 @@ impl fmt::Display for Kind {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Edit {
     /// Link `link`'s inertial replaced.
-    Inertial {
+    SetInertial {
         /// The link.
         link: LinkId,
         /// The new inertial.
@@ -224,7 +224,7 @@ impl Edit {
     /// Whether the edit changes only inertial parameters (the torques stay linear in
     /// them through the regressor).
     pub fn is_inertial(&self) -> bool {
-        matches!(self, Edit::Inertial { .. })
+        matches!(self, Edit::SetInertial { .. })
     }
 }
 
@@ -232,7 +232,7 @@ impl Edit {
 pub fn apply(model: &mut Model, shift: &mut [f64], edits: &[Edit]) {
     for e in edits {
         match e {
-            Edit::Inertial { link, inertial } => model.assume_inertial(*link, inertial.clone()),
+            Edit::SetInertial { link, inertial } => model.assume_inertial(*link, inertial.clone()),
             Edit::Origin { joint, origin } => model.joint_mut(*joint).assume_origin(*origin),
             Edit::Axis { joint, axis } => *model.joint_mut(*joint).axis = *axis,
             Edit::Offset { coordinate, offset } => {
@@ -375,7 +375,7 @@ fn inertial(m: f64, c: &Vector3<f64>, t: &Matrix3<f64>) -> LinkInertial {
 }
 
 fn set(link: LinkId, m: f64, c: &Vector3<f64>, t: &Matrix3<f64>) -> Vec<Edit> {
-    vec![Edit::Inertial {
+    vec![Edit::SetInertial {
         link,
         inertial: inertial(m, c, t),
     }]
@@ -444,7 +444,7 @@ pub fn hypotheses(model: &Model) -> Vec<Hypothesis> {
                     Kind::RootInertiaDropped,
                     name,
                     vec![],
-                    vec![Edit::Inertial {
+                    vec![Edit::SetInertial {
                         link: 0,
                         inertial: LinkInertial::Absent,
                     }],
@@ -537,22 +537,34 @@ fn link_hypotheses(
             ));
         }
     }
-    let diag = t.diagonal();
-    for perm in PERMUTATIONS {
-        let mut u = *t;
-        for k in 0..3 {
-            u[(k, k)] = diag[perm[k]];
+    // The diagonal as authored: in the inertial axes when they are not the link's.
+    let axes = link.source.inertial_axes.filter(|r| !is_identity(r));
+    for (frame, r) in [("link", None), ("inertial", axes)] {
+        if frame == "inertial" && r.is_none() {
+            continue;
         }
-        if u != *t {
-            out.push(Hypothesis::exact(
-                Kind::InertiaDiagonalPermuted,
-                name.clone(),
-                vec![text(
-                    "diagonal",
-                    &perm.iter().map(|&k| AXES[k]).collect::<String>(),
-                )],
-                set(l, m, c, &u),
-            ));
+        let authored = r.map_or(*t, |r| turned(t, &r.inverse()));
+        let diag = authored.diagonal();
+        for perm in PERMUTATIONS {
+            let mut u = authored;
+            for k in 0..3 {
+                u[(k, k)] = diag[perm[k]];
+            }
+            if u != authored {
+                let back = r.map_or(u, |r| turned(&u, &r));
+                out.push(Hypothesis::exact(
+                    Kind::InertiaDiagonalPermuted,
+                    name.clone(),
+                    vec![
+                        text(
+                            "diagonal",
+                            &perm.iter().map(|&k| AXES[k]).collect::<String>(),
+                        ),
+                        text("axes", frame),
+                    ],
+                    set(l, m, c, &back),
+                ));
+            }
         }
     }
     if c.norm() > 0.0 {
@@ -678,7 +690,7 @@ fn link_hypotheses(
             Kind::AbsentInertialDefaulted,
             name,
             vec![p("mass", 0.0)],
-            vec![Edit::Inertial {
+            vec![Edit::SetInertial {
                 link: l,
                 inertial: LinkInertial::Absent,
             }],

@@ -515,7 +515,14 @@ fn run(
         edited: None,
     };
     let effect_floor = 1e-3 * tolerance;
-    let explains = |c: &Candidate| c.max <= tolerance;
+    // Within the tolerance, and, under the default tolerance, either exact or
+    // removing all but 1 % of the difference: a difference the states see in one
+    // number (the first link's moment about a vertical axis) is otherwise matched
+    // within the tolerance by whichever hypothesis changes that number about as much.
+    let stated = options.tolerance.is_some();
+    let explains = |c: &Candidate| {
+        c.max <= tolerance && (stated || c.max <= 1e-3 * tolerance || c.max <= 0.01 * start.max)
+    };
     if start.max <= tolerance {
         d.series = series(&start.residual, &start.residual, &stack, &joints);
         return Ok((d,));
@@ -814,6 +821,22 @@ fn causes(
             } else {
                 Vec::new()
             };
+            let mut indistinguishable = indistinguishable;
+            if matches!(
+                h.form,
+                catalogue::Form::Fitted(catalogue::Fitted::TensorTurn { .. })
+            ) {
+                // A fitted turn is what any of the three rotation mistakes gives; the
+                // authored inertial rpy would tell them apart.
+                for kind in [Kind::InertiaRotatedWrongWay, Kind::RpyOrderSwapped] {
+                    indistinguishable.push(Alternative {
+                        kind,
+                        subject: h.subject.clone(),
+                        parameters: h.parameters.clone(),
+                        separated_by: None,
+                    });
+                }
+            }
             out.push(Cause {
                 kind: h.kind,
                 subject: h.subject.clone(),
