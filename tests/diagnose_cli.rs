@@ -97,10 +97,10 @@ fn gravity_alone_is_enough_and_the_report_has_a_plot_per_joint() {
     let md = std::fs::read_to_string(&report).unwrap();
     assert!(md.contains("Verdict: **explained**"));
     for j in ["shoulder", "elbow"] {
-        let svg = report.with_file_name(format!("mm-0-{j}.svg"));
+        let svg = report.with_file_name(format!("mm-plots/0-{j}.svg"));
         let text = std::fs::read_to_string(&svg).unwrap();
         assert!(text.contains("<polyline"), "{}", svg.display());
-        assert!(md.contains(&format!("mm-0-{j}.svg")));
+        assert!(md.contains(&format!("mm-plots/0-{j}.svg")));
     }
 }
 

@@ -167,7 +167,6 @@ fn the_corpus_is_diagnosed_to_target_both_ways() {
     let mut undetected: Vec<String> = Vec::new();
     let mut models = Vec::new();
     let mut pinocchio = String::new();
-    let start = std::time::Instant::now();
     for dir in corpus_dirs() {
         let corpus: Corpus =
             serde_json::from_str(&std::fs::read_to_string(dir.join("corpus.json")).unwrap())
@@ -298,7 +297,6 @@ fn the_corpus_is_diagnosed_to_target_both_ways() {
             }
         }
     }
-    let elapsed = start.elapsed().as_secs_f64();
     let report = render(
         &scores,
         &confusion,
@@ -306,7 +304,6 @@ fn the_corpus_is_diagnosed_to_target_both_ways() {
         &undetected,
         &models,
         &pinocchio,
-        elapsed,
     );
     std::fs::write(
         Path::new(env!("CARGO_MANIFEST_DIR")).join("reports/diagnosis.md"),
@@ -332,7 +329,6 @@ fn the_corpus_is_diagnosed_to_target_both_ways() {
     );
 }
 
-#[allow(clippy::too_many_arguments)]
 fn render(
     scores: &BTreeMap<&str, Score>,
     confusion: &BTreeMap<String, BTreeMap<String, usize>>,
@@ -340,7 +336,6 @@ fn render(
     undetected: &[String],
     models: &[String],
     pinocchio: &str,
-    elapsed: f64,
 ) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# The diagnosis, scored\n");
@@ -373,10 +368,7 @@ fn render(
         "\nMutants whose effect stays within the tolerance (reported `agree`, not scored): {}.",
         undetected.len()
     );
-    let _ = writeln!(
-        s,
-        "Wall time of the whole scoring (release, 2 cores): {elapsed:.1} s.\n"
-    );
+    let _ = writeln!(s);
     let _ = writeln!(
         s,
         "## Confusion matrix (single mistakes, and mistakes outside the catalogue)\n"

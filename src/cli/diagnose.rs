@@ -34,7 +34,8 @@ pub struct Options {
     /// Print JSON instead of Markdown.
     #[arg(long)]
     pub json: bool,
-    /// Write the Markdown report here, with one SVG plot per joint beside it.
+    /// Write the Markdown report here, with one SVG plot per joint in `<stem>-plots/`
+    /// beside it.
     #[arg(long)]
     pub report: Option<PathBuf>,
     /// The largest difference taken as agreement (N·m; default 10⁻⁵ of the torque
@@ -50,6 +51,72 @@ pub struct Options {
     /// Their seed.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// The convention of the tables' angles and torques: `model` (as the model reads
+    /// them) or `raw` (the youBot driver's raw angles and directions, as `semdyn
+    /// gravcomp --log` writes them: taken to each youBot model's own convention
+    /// through the quick-reference candle offsets, store angles for the store model).
+    #[arg(long, value_enum, default_value_t = TableAngles::Model)]
+    pub table_angles: TableAngles,
+}
+
+/// The convention of a table's angles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum TableAngles {
+    /// The model's own.
+    Model,
+    /// The youBot driver's raw angles and torque directions.
+    Raw,
+}
+
+/// `table` in `model`'s convention: raw youBot angles taken to store angles when the
+/// model reads store angles (its candle is at `q = 0`).
+fn in_convention(
+    model: &Model,
+    table: &StateTable,
+    angles: TableAngles,
+) -> Result<StateTable, CliError> {
+    use semdyn::youbot::angles::{CandleOffsets, JointTorques, Raw, RawAngles};
+    use semdyn::youbot::reference::store_reference;
+    if angles == TableAngles::Model {
+        return Ok(table.clone());
+    }
+    let not_youbot = || CliError::NotYoubot {
+        model: model.name.clone(),
+    };
+    let reference = store_reference(model)
+        .ok_or_else(not_youbot)?
+        .map_err(CliError::Convert)?;
+    if reference.q_model.iter().any(|q| *q != 0.0) {
+        return Ok(table.clone()); // the model reads raw angles itself
+    }
+    let offsets = CandleOffsets::quick_reference();
+    let joints: Vec<String> = (1..=5).map(|k| format!("arm_joint_{k}")).collect();
+    let t = table.in_order(&joints).map_err(|error| CliError::Table {
+        path: PathBuf::from("(table)"),
+        error,
+    })?;
+    let five = |v: &[f64]| -> [f64; 5] { std::array::from_fn(|k| v[k]) };
+    let mut out = t.clone();
+    for r in &mut out.rows {
+        let q = RawAngles::try_new(five(&r.q)).map_err(CliError::Angle)?;
+        r.q = q.to_store(&offsets).as_array().to_vec();
+        let flip = |v: &mut Vec<f64>| -> Result<(), CliError> {
+            let t = JointTorques::<Raw>::try_new(five(v)).map_err(CliError::Angle)?;
+            *v = t.to_store().as_array().to_vec();
+            Ok(())
+        };
+        for v in [&mut r.qd, &mut r.qdd] {
+            // Rates turn with the angles' directions, as torques do.
+            flip(v)?;
+        }
+        if let Some(v) = r.tau.as_mut() {
+            flip(v)?;
+        }
+        if let Some(v) = r.g.as_mut() {
+            flip(v)?;
+        }
+    }
+    Ok(out)
 }
 
 /// A reference as read.
@@ -108,8 +175,9 @@ pub fn run(opt: &Options, out: &mut dyn Write, err: &mut dyn Write) -> Result<u8
     let mut diagnoses: Vec<(String, Diagnosis)> = Vec::new();
     for (path, r) in opt.against.iter().zip(&references) {
         let reference = match r {
-            Read::Model(m) => Reference::Model(m.clone()),
-            Read::Table(t) => Reference::Table(t.clone()),
+            Read::Model(m) => youbot_pairing(&model, m)
+                .map_or_else(|| Reference::Model(m.clone()), Reference::Paired),
+            Read::Table(t) => Reference::Table(in_convention(&model, t, opt.table_angles)?),
         };
         let mut progress = |p: Progress| {
             let _ = writeln!(
@@ -125,10 +193,27 @@ pub fn run(opt: &Options, out: &mut dyn Write, err: &mut dyn Write) -> Result<u8
             .map_err(|e| failed(path, e))?;
         diagnoses.push((path.display().to_string(), d));
     }
-    // Tables that disagree with each other.
+    // Tables that disagree with each other, and a table against a reference model.
     let mut comparisons: Vec<(String, String, Diagnosis)> = Vec::new();
     for i in 0..references.len() {
-        for j in i + 1..references.len() {
+        for j in 0..references.len() {
+            if let (Read::Table(t), Read::Model(m)) = (&references[i], &references[j]) {
+                let d = diagnose_with_progress(
+                    m,
+                    &Reference::Table(in_convention(m, t, opt.table_angles)?),
+                    &search,
+                    &mut |_| {},
+                )
+                .map_err(|e| failed(&opt.against[i], e))?;
+                comparisons.push((
+                    opt.against[j].display().to_string(),
+                    opt.against[i].display().to_string(),
+                    d,
+                ));
+            }
+            if j <= i {
+                continue;
+            }
             let (Read::Table(a), Read::Table(b)) = (&references[i], &references[j]) else {
                 continue;
             };
@@ -162,12 +247,15 @@ pub fn run(opt: &Options, out: &mut dyn Write, err: &mut dyn Write) -> Result<u8
                 .file_stem()
                 .map(|s| s.to_string_lossy().to_string())
                 .unwrap_or_else(|| "diagnosis".to_string());
-            let dir = report.parent().unwrap_or(Path::new(""));
+            // The plots in a directory beside the report.
+            let folder = format!("{stem}-plots");
+            let dir = report.parent().unwrap_or(Path::new("")).join(&folder);
+            std::fs::create_dir_all(&dir)?;
             let mut files = Vec::new();
             for s in &d.series {
-                let name = format!("{stem}-{k}-{}.svg", safe(&s.joint));
+                let name = format!("{k}-{}.svg", safe(&s.joint));
                 std::fs::write(dir.join(&name), diagnosis::svg(s))?;
-                files.push(name);
+                files.push(format!("{folder}/{name}"));
             }
             text.push_str(&diagnosis::markdown(d, &title(against), Some(&files)));
             text.push('\n');
@@ -221,6 +309,20 @@ pub fn run(opt: &Options, out: &mut dyn Write, err: &mut dyn Write) -> Result<u8
     }
     let all_agree = diagnoses.iter().all(|(_, d)| d.verdict == Verdict::Agree);
     Ok(if all_agree { 0 } else { 1 })
+}
+
+/// Two youBot arms compared in the candle pose, each read in its own joint
+/// convention (store angles, or the description's raw angles).
+fn youbot_pairing(model: &Model, reference: &Model) -> Option<semdyn::model::lint::Reference> {
+    use semdyn::youbot::reference::store_reference;
+    let ours = store_reference(model)?.ok()?;
+    let theirs = store_reference(reference)?.ok()?;
+    Some(semdyn::model::lint::Reference {
+        model: reference.clone(),
+        q_reference: theirs.q_model,
+        description: format!("`{}`", reference.name),
+        ..ours
+    })
 }
 
 fn safe(name: &str) -> String {

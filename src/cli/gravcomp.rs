@@ -123,6 +123,40 @@ pub struct Options {
     /// Where to write the report.
     #[arg(long, default_value = "reports/gravcomp.md")]
     pub report: PathBuf,
+    /// Write a log of the run here (CSV, the columns of `semdyn eval` and `semdyn
+    /// diagnose`): per logged cycle the raw angles `q.<joint>`, velocities
+    /// `qd.<joint>` and the commanded gravity torques `g.<joint>` (raw direction).
+    #[arg(long)]
+    pub log: Option<PathBuf>,
+    /// Log every this many cycles.
+    #[arg(long, default_value_t = 100, requires = "log")]
+    pub log_every: usize,
+}
+
+/// The run's log as a table of states: raw angles, velocities, commanded torques.
+fn log_csv(log: &[semdyn::control::gravcomp::LoggedCycle], context: &str) -> String {
+    let joints: Vec<String> = (1..=5).map(|k| format!("arm_joint_{k}")).collect();
+    let table = semdyn::formats::table::StateTable {
+        rows: log
+            .iter()
+            .map(|c| semdyn::formats::table::StateRow {
+                q: c.q.to_vec(),
+                qd: c.qd.to_vec(),
+                qdd: vec![0.0; 5],
+                g: Some(c.torque.to_vec()),
+                ..Default::default()
+            })
+            .collect(),
+        joints,
+    };
+    let mut text = String::from(
+        "# semdyn gravcomp log: raw angles (rad) and velocities (rad/s) read, gravity torques commanded (N·m, raw direction)\n",
+    );
+    for line in context.lines().filter(|l| !l.is_empty()) {
+        text.push_str(&format!("# {line}\n"));
+    }
+    text.push_str(&table.to_csv());
+    text
 }
 
 /// The youBot arm's last link.
@@ -247,6 +281,7 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
             LimitChoice::New => TorqueLimitSet::New,
         },
         cycles,
+        log_every: opt.log.as_ref().map(|_| opt.log_every),
         arm,
     };
     catch_ctrl_c();
@@ -284,6 +319,9 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
         opt.model_angles,
         opt.torque_limits
     );
+    if let Some(path) = &opt.log {
+        std::fs::write(path, log_csv(&outcome.report.log, &context))?;
+    }
     let text = outcome.to_markdown(&title, &context);
     if let Some(dir) = opt.report.parent() {
         std::fs::create_dir_all(dir)?;

@@ -244,6 +244,13 @@ pub enum CliError {
         /// Why.
         error: semdyn::formats::table::TableError,
     },
+    /// `--table-angles raw` with a model that is not a youBot arm.
+    NotYoubot {
+        /// The model.
+        model: String,
+    },
+    /// A youBot angle or torque that is not finite.
+    Angle(semdyn::youbot::AngleError),
     /// A diagnosis could not be made.
     Diagnose {
         /// The reference.
@@ -315,6 +322,8 @@ impl CliError {
             CliError::Model { .. }
             | CliError::Table { .. }
             | CliError::Diagnose { .. }
+            | CliError::NotYoubot { .. }
+            | CliError::Angle(_)
             | CliError::Conformance(_)
             | CliError::Expected { .. } => 2,
             _ => 1,
@@ -333,6 +342,11 @@ impl fmt::Display for CliError {
             CliError::Model { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Table { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Diagnose { path, error } => write!(f, "{}: {error}", path.display()),
+            CliError::NotYoubot { model } => write!(
+                f,
+                "--table-angles raw: `{model}` is not a youBot arm (links arm_link_0…5, joints arm_joint_1…5)"
+            ),
+            CliError::Angle(error) => write!(f, "{error}"),
             CliError::Convert(error) => write!(f, "{error}"),
             CliError::Repair { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Dynamics(error) => write!(f, "{error}"),

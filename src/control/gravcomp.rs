@@ -134,15 +134,28 @@ pub struct RunOptions {
     /// arm, or an emulator on an interface). `None`: as fast as the bus answers (an
     /// in-process emulator whose time moves per cycle).
     pub period: Option<Duration>,
+    /// `Some(n)`: every `n`th cycle's angles, velocities and commanded torques are kept
+    /// in [`RunReport::log`] (room for them is made before the loop).
+    pub log_every: Option<usize>,
 }
 
 impl RunOptions {
+    /// The same options, keeping every `n`th cycle in the report's log.
+    #[must_use]
+    pub fn logging_every(self, n: usize) -> Self {
+        RunOptions {
+            log_every: Some(n.max(1)),
+            ..self
+        }
+    }
+
     /// `cycles` cycles as fast as the bus answers.
     #[must_use]
     pub fn free_running(cycles: usize) -> Self {
         RunOptions {
             cycles,
             period: None,
+            log_every: None,
         }
     }
 
@@ -152,6 +165,7 @@ impl RunOptions {
         RunOptions {
             cycles,
             period: Some(Duration::from_millis(1)),
+            log_every: None,
         }
     }
 }
@@ -179,6 +193,21 @@ pub struct RunReport {
     pub fault: Option<RunFault>,
     /// Whether the operator stopped it.
     pub interrupted: bool,
+    /// The logged cycles ([`RunOptions::log_every`]).
+    pub log: Vec<LoggedCycle>,
+}
+
+/// One logged cycle: what the controller read and what it commanded (raw convention).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LoggedCycle {
+    /// The cycle (0-based).
+    pub cycle: usize,
+    /// The angles read \[rad, raw\].
+    pub q: [f64; JOINT_COUNT],
+    /// The velocities read \[rad/s, raw\].
+    pub qd: [f64; JOINT_COUNT],
+    /// The torques commanded \[N·m, raw direction\].
+    pub torque: [f64; JOINT_COUNT],
 }
 
 /// Runs gravity compensation through `layer` until `options.cycles` have passed,
@@ -213,6 +242,7 @@ pub fn run_with<B: ArmBus>(
         cycle: [Duration::ZERO; 3],
         fault: None,
         interrupted: false,
+        log: Vec::with_capacity(options.log_every.map_or(0, |n| options.cycles / n + 1)),
     };
     // The first read, with no torque for one cycle.
     let mut state = match layer.torque_cycle(&JointTorques::zero()) {
@@ -249,6 +279,14 @@ pub fn run_with<B: ArmBus>(
             }
         };
         compute.push(t0.elapsed());
+        if options.log_every.is_some_and(|n| k % n == 0) {
+            report.log.push(LoggedCycle {
+                cycle: k,
+                q: state.joints.map(|j| j.position),
+                qd: state.joints.map(|j| j.velocity),
+                torque: *torques.as_array(),
+            });
+        }
         let result: Result<ArmState, Trip> = layer.torque_cycle(&torques);
         cycle.push(t0.elapsed());
         match result {

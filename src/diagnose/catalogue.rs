@@ -77,11 +77,24 @@ pub enum Kind {
     GravitySignFlipped,
     /// Another gravity magnitude (9.81, 9.80665, 10, or a scaled model; fitted).
     GravityMagnitude,
+    /// A CoM whose numbers are another model's numbers in that model's link frame,
+    /// copied without the frame change (E4: youbot/youbot-ros-pkg#24, the youBot
+    /// description's CoMs). Told only against a reference model
+    /// ([`super::pairing`]).
+    ComInWrongFrame,
+    /// The links beyond a link taken as the chain's tip left out (KDL's
+    /// `Tree::getChain` to an inner link, a controller built for the arm without its
+    /// gripper): their masses are missing.
+    LinksBeyondTipDropped,
+    /// One CoM coordinate differs from the reference model's while the other two agree
+    /// (a typing slip: the youBot description's link-1 z). Told only against a
+    /// reference model ([`super::pairing`]).
+    ComMistyped,
 }
 
 impl Kind {
     /// Every kind, in catalogue order.
-    pub const ALL: [Kind; 20] = [
+    pub const ALL: [Kind; 23] = [
         Kind::InertialRpyDropped,
         Kind::InertiaRotatedWrongWay,
         Kind::ComRotatedWithInertia,
@@ -102,6 +115,9 @@ impl Kind {
         Kind::AbsentInertialDefaulted,
         Kind::GravitySignFlipped,
         Kind::GravityMagnitude,
+        Kind::ComInWrongFrame,
+        Kind::LinksBeyondTipDropped,
+        Kind::ComMistyped,
     ];
 
     /// The identifier in the JSON and the reports.
@@ -133,6 +149,9 @@ impl Kind {
             Kind::AbsentInertialDefaulted => "absent_inertial_defaulted",
             Kind::GravitySignFlipped => "gravity_sign_flipped",
             Kind::GravityMagnitude => "gravity_magnitude",
+            Kind::ComInWrongFrame => "com_in_wrong_frame",
+            Kind::LinksBeyondTipDropped => "links_beyond_tip_dropped",
+            Kind::ComMistyped => "com_mistyped",
         }
     }
 
@@ -174,6 +193,15 @@ impl Kind {
             }
             Kind::GravitySignFlipped => "gravity has the opposite sign",
             Kind::GravityMagnitude => "gravity has another magnitude",
+            Kind::ComInWrongFrame => {
+                "the CoM's numbers are the reference's, in the reference's link frame"
+            }
+            Kind::LinksBeyondTipDropped => {
+                "the links beyond this one were left out (a chain ending here)"
+            }
+            Kind::ComMistyped => {
+                "one CoM coordinate differs from the reference's, the others agree"
+            }
         }
     }
 }
@@ -482,6 +510,28 @@ pub fn hypotheses(model: &Model) -> Vec<Hypothesis> {
     }
     for j in 0..model.joints().len() {
         joint_hypotheses(model, j, &mut out);
+    }
+    // A chain ending at an inner link: everything beyond it left out.
+    for (l, link) in links.iter().enumerate().skip(1) {
+        let mut beyond = Vec::new();
+        let mut stack: Vec<LinkId> = model.children(l).collect();
+        while let Some(c) = stack.pop() {
+            if model.link(c).inertial().mass() != 0.0 {
+                beyond.push(Edit::SetInertial {
+                    link: c,
+                    inertial: LinkInertial::Absent,
+                });
+            }
+            stack.extend(model.children(c));
+        }
+        if !beyond.is_empty() {
+            out.push(Hypothesis::exact(
+                Kind::LinksBeyondTipDropped,
+                vec![link.name.clone()],
+                vec![p("links", beyond.len() as f64)],
+                beyond,
+            ));
+        }
     }
     out.push(Hypothesis::exact(
         Kind::GravitySignFlipped,

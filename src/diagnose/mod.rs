@@ -30,6 +30,7 @@
 
 pub mod catalogue;
 pub mod fit;
+pub mod pairing;
 pub mod predict;
 mod search;
 
@@ -79,11 +80,19 @@ impl Default for Options {
 #[derive(Clone, Debug)]
 pub enum Reference {
     /// Numbers for given states (τ, g and/or M), in the model's joint order
-    /// ([`StateTable::in_order`]).
+    /// ([`StateTable::in_order`]); coordinates of the model the table does not name
+    /// are held at zero.
     Table(StateTable),
     /// Another model of the same robot: both are evaluated on drawn states, and the
-    /// catalogue is applied to each against the other.
+    /// catalogue is applied to each against the other; links of the same name are
+    /// compared at `q = 0` ([`pairing::by_name`]).
     Model(Model),
+    /// Another model with the pose in which both are the same robot in the same place
+    /// and the links to compare (the lint's reference, e.g.
+    /// `youbot::reference::store_reference`'s): its joint angles are this model's less
+    /// the model's pose plus the reference's, and the model's coordinates the
+    /// reference lacks are held at zero.
+    Paired(crate::model::lint::Reference),
 }
 
 /// The answer.
@@ -293,6 +302,9 @@ pub struct Diagnosis {
     pub series: Vec<Series>,
     /// How many hypotheses were scored.
     pub hypotheses: usize,
+    /// For a model reference: the links whose mass or CoM differ from the reference's,
+    /// each with the mistake it looks like.
+    pub links: Vec<pairing::LinkComparison>,
     /// The diagnosed model with the best explanation applied, and the offsets of its
     /// coordinates (the table's angle plus the offset is the model's): a model that
     /// reproduces the reference. `None` unless explained.
@@ -326,6 +338,9 @@ pub enum DiagnoseError {
         "the second table is not explained by the catalogue: nothing to compare the first with"
     )]
     NotReproduced,
+    /// The model's extra coordinates cannot be held.
+    #[error(transparent)]
+    Model(crate::model::ModelError),
     /// The model has no degree of freedom.
     #[error("the model has no degree of freedom: no joint torque to compare")]
     NoDegreesOfFreedom,
@@ -397,44 +412,165 @@ pub fn diagnose_with_progress(
     }
     match reference {
         Reference::Table(t) => {
-            let t = t.in_order(&coordinates(model))?;
-            Ok(run(model, &t, options, progress, AppliedTo::Model)?.0)
+            // A table of some of the model's coordinates (an arm without its gripper's
+            // fingers): the others are held at zero.
+            let ours = coordinates(model);
+            let missing: Vec<&str> = ours
+                .iter()
+                .filter(|j| !t.joints.is_empty() && !t.joints.contains(j))
+                .map(String::as_str)
+                .collect();
+            let unknown = t.joints.iter().any(|j| !ours.contains(j));
+            let base = if missing.is_empty() || unknown || missing.len() == ours.len() {
+                model.clone()
+            } else {
+                model
+                    .with_joints_fixed(&missing)
+                    .map_err(DiagnoseError::Model)?
+            };
+            let t = t.in_order(&coordinates(&base))?;
+            Ok(run(&base, &t, options, progress, AppliedTo::Model)?.0)
         }
         Reference::Model(other) => {
-            if other.dof() != model.dof() {
+            if other.dof() != model.dof()
+                && !names_cover(other, model)
+                && !names_cover(model, other)
+            {
                 return Err(DiagnoseError::Coordinates {
                     expected: model.dof(),
                     found: other.dof(),
                 });
             }
-            // The other model's coordinates, by name when they match, else in order.
-            let states = sample_states(model, options.states, options.seed, false);
-            let theirs = predict::table(other, &renamed(&states, &coordinates(other)), false)?;
-            let forward = run(
-                model,
-                &renamed(&theirs, &coordinates(model)),
-                options,
-                progress,
-                AppliedTo::Model,
-            )?;
-            if forward.0.verdict != Verdict::Unexplained {
-                return Ok(forward.0);
+            let pairing = pairing::by_name(model, other);
+            let mut d = paired(model, &pairing, options, progress)?;
+            if d.verdict == Verdict::Unexplained && other.dof() == model.dof() {
+                // The catalogue applied to the reference against the model's numbers.
+                let states = sample_states(model, options.states, options.seed, false);
+                let ours = predict::table(model, &states, false)?;
+                let back = run(
+                    other,
+                    &renamed(&ours, &coordinates(other)),
+                    options,
+                    progress,
+                    AppliedTo::Reference,
+                )?
+                .0;
+                if back.verdict == Verdict::Explained {
+                    let links = std::mem::take(&mut d.links);
+                    d = back;
+                    d.links = links;
+                }
             }
-            let ours = predict::table(model, &states, false)?;
-            let back = run(
-                other,
-                &renamed(&ours, &coordinates(other)),
-                options,
-                progress,
-                AppliedTo::Reference,
-            )?;
-            Ok(if back.0.verdict == Verdict::Explained {
-                back.0
-            } else {
-                forward.0
-            })
+            Ok(d)
         }
+        Reference::Paired(pairing) => paired(model, pairing, options, progress),
     }
+}
+
+/// Whether every coordinate of `reference` is a coordinate of `model` by name.
+fn names_cover(reference: &Model, model: &Model) -> bool {
+    let ours = coordinates(model);
+    coordinates(reference).iter().all(|j| ours.contains(j))
+}
+
+/// A model reference with its pairing: the links compared, then the torques on drawn
+/// states with the angles mapped through the common pose.
+fn paired(
+    model: &Model,
+    pairing: &crate::model::lint::Reference,
+    options: &Options,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<Diagnosis, DiagnoseError> {
+    let links = pairing::compare_links(model, pairing);
+    // The reference's coordinates the model lacks are held at zero too.
+    let ours = coordinates(model);
+    let extra: Vec<String> = coordinates(&pairing.model)
+        .into_iter()
+        .filter(|j| !ours.contains(j))
+        .collect();
+    let shares = coordinates(&pairing.model).iter().any(|j| ours.contains(j));
+    let held_theirs: Vec<&str> = if shares {
+        extra.iter().map(String::as_str).collect()
+    } else {
+        Vec::new()
+    };
+    let other = &pairing
+        .model
+        .with_joints_fixed(&held_theirs)
+        .map_err(DiagnoseError::Model)?;
+    let q_reference: Vec<f64> = coordinates(&pairing.model)
+        .iter()
+        .zip(&pairing.q_reference)
+        .filter(|(j, _)| !held_theirs.contains(&j.as_str()))
+        .map(|(_, q)| *q)
+        .collect();
+    let theirs = coordinates(other);
+    // The model's coordinates the reference lacks are held at zero; with no name in
+    // common the coordinates pair in order.
+    let by_name = theirs.iter().all(|j| ours.contains(j));
+    let (held, pairs): (Vec<&str>, Vec<(usize, usize)>) = if by_name {
+        (
+            ours.iter()
+                .filter(|j| !theirs.contains(j))
+                .map(String::as_str)
+                .collect(),
+            theirs
+                .iter()
+                .enumerate()
+                .map(|(t, j)| (ours.iter().position(|o| o == j).unwrap_or(t), t))
+                .collect(),
+        )
+    } else if ours.len() == theirs.len() {
+        (Vec::new(), (0..ours.len()).map(|k| (k, k)).collect())
+    } else {
+        return Err(DiagnoseError::Coordinates {
+            expected: ours.len(),
+            found: theirs.len(),
+        });
+    };
+    let base = model
+        .with_joints_fixed(&held)
+        .map_err(DiagnoseError::Model)?;
+    let names = coordinates(&base);
+    let states = sample_states(&base, options.states, options.seed, false);
+    // The reference's angles: ours less our common pose plus theirs.
+    let pose = |q: &[f64], k: usize| q.get(k).copied().unwrap_or(0.0);
+    let mut mapped = StateTable {
+        joints: theirs.clone(),
+        rows: Vec::new(),
+    };
+    for r in &states.rows {
+        let mut row = StateRow {
+            q: vec![0.0; theirs.len()],
+            qd: vec![0.0; theirs.len()],
+            qdd: vec![0.0; theirs.len()],
+            ..StateRow::default()
+        };
+        for &(o, t) in &pairs {
+            let b = names.iter().position(|n| *n == ours[o]).unwrap_or(o);
+            row.q[t] = r.q[b] - pose(&pairing.q_model, o) + pose(&q_reference, t);
+            row.qd[t] = r.qd[b];
+            row.qdd[t] = r.qdd[b];
+        }
+        mapped.rows.push(row);
+    }
+    let reference = predict::table(other, &mapped, false)?;
+    // Back in our coordinates and angles.
+    let mut table = states.clone();
+    for (row, theirs_row) in table.rows.iter_mut().zip(&reference.rows) {
+        let n = names.len();
+        let (mut tau, mut g) = (vec![0.0; n], vec![0.0; n]);
+        for &(o, t) in &pairs {
+            let b = names.iter().position(|x| *x == ours[o]).unwrap_or(o);
+            tau[b] = theirs_row.tau.as_ref().map_or(0.0, |v| v[t]);
+            g[b] = theirs_row.g.as_ref().map_or(0.0, |v| v[t]);
+        }
+        row.tau = Some(tau);
+        row.g = Some(g);
+    }
+    let mut d = run(&base, &table, options, progress, AppliedTo::Model)?.0;
+    d.links = links;
+    Ok(d)
 }
 
 /// Diagnoses two tables of the same model against each other: `first` against a
@@ -512,6 +648,7 @@ fn run(
         quantities: quantities.names(),
         series: Vec::new(),
         hypotheses: 0,
+        links: Vec::new(),
         edited: None,
     };
     let effect_floor = 1e-3 * tolerance;
@@ -524,6 +661,10 @@ fn run(
         c.max <= tolerance && (stated || c.max <= 1e-3 * tolerance || c.max <= 0.01 * start.max)
     };
     if start.max <= tolerance {
+        // What these states could not have shown.
+        let singles = score(&base, effect_floor);
+        d.hypotheses = singles.ranked.len() + singles.no_effect.len();
+        d.no_effect = group_no_effect(&singles.no_effect);
         d.series = series(&start.residual, &start.residual, &stack, &joints);
         return Ok((d,));
     }

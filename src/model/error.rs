@@ -167,6 +167,14 @@ pub enum ModelError {
         /// The named target.
         target: String,
     },
+    /// A joint to hold fixed has a mimic joint following it.
+    #[error("joint `{leader}` cannot be held fixed: mimic joint `{joint}` follows it")]
+    MimicOfFixed {
+        /// The mimic joint.
+        joint: String,
+        /// The joint to hold.
+        leader: String,
+    },
 }
 
 impl ModelError {

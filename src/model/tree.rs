@@ -190,6 +190,43 @@ impl Model {
         free
     }
 
+    /// This model with the movable joints named in `joints` held at zero: fixed, their
+    /// child links rigidly attached at the joint's zero frame, and mimic joints of
+    /// theirs fixed with them (at their offset, as a fixed joint is at zero: a mimic
+    /// follower of a held joint is refused). Names that are not joints are ignored.
+    ///
+    /// ```
+    /// # let model = semdyn::formats::read(concat!(env!("CARGO_MANIFEST_DIR"), "/models/youbot/description.urdf").as_ref(), None)?;
+    /// assert_eq!(model.dof(), 7);
+    /// let arm = model.with_joints_fixed(&["gripper_finger_joint_l", "gripper_finger_joint_r"])?;
+    /// assert_eq!(arm.dof(), 5);
+    /// assert_eq!(arm.total_mass(), model.total_mass());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`ModelError::MimicOfFixed`] when a mimic joint follows a held joint.
+    pub fn with_joints_fixed(&self, joints: &[&str]) -> Result<Model, ModelError> {
+        let mut held = self.clone();
+        for name in joints {
+            let Some(j) = self.joint_id(name) else {
+                continue;
+            };
+            if let Some(follower) = self
+                .joints
+                .iter()
+                .find(|f| f.mimic.as_ref().is_some_and(|m| m.joint == *name))
+            {
+                return Err(ModelError::MimicOfFixed {
+                    joint: follower.name.clone(),
+                    leader: name.to_string(),
+                });
+            }
+            held.joints[j].kind = JointKind::Fixed;
+        }
+        Ok(held)
+    }
+
     /// The parent link of link `i` (`None` for the root).
     pub fn parent(&self, i: LinkId) -> Option<LinkId> {
         self.links[i].parent_joint.map(|j| self.joints[j].parent)

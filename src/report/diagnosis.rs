@@ -4,12 +4,15 @@
 //! `quantities`, `joints`, `residual_before`, `causes` (ranked: `kind`, `subject`,
 //! `parameters`, `residual_before`, `residual_after`, `residual_alone`, `explanation`,
 //! `indistinguishable_from` (kinds), `alternatives` (with the state that separates
-//! each), `side`, `applied_to`, `fix`, `description`) and `no_effect`.
+//! each), `side`, `applied_to`, `fix`, `description`), `no_effect`, and for a model
+//! reference `links` (each differing link's masses, CoMs in the root frame, distance
+//! and the mistake it looks like).
 
 use std::fmt::Write as _;
 
 use serde_json::{Value as Json, json};
 
+use crate::diagnose::pairing::LinkComparison;
 use crate::diagnose::{
     AppliedTo, Cause, Diagnosis, Parameter, Residual, Separation, Series, Value, Verdict,
 };
@@ -106,6 +109,24 @@ pub fn json(d: &Diagnosis) -> Json {
         "residual_before": residual(&d.residual_before),
         "causes": d.causes.iter().map(cause).collect::<Vec<_>>(),
         "no_effect": d.no_effect.iter().map(|e| json!({"kind": e.kind.id(), "subjects": e.subjects})).collect::<Vec<_>>(),
+        "links": d.links.iter().map(link).collect::<Vec<_>>(),
+    })
+}
+
+fn link(l: &LinkComparison) -> Json {
+    json!({
+        "link": l.link,
+        "reference_link": l.reference_link,
+        "mass": l.mass,
+        "com": [l.com[0].as_slice(), l.com[1].as_slice()],
+        "distance": l.distance,
+        "explanation": l.explanation.as_ref().map(|e| json!({
+            "kind": e.kind.id(),
+            "description": e.kind.describe(),
+            "parameters": parameters(&e.parameters),
+            "distance_after": e.distance_after,
+            "com_fixed": e.com_fixed.as_slice(),
+        })),
     })
 }
 
@@ -285,6 +306,40 @@ pub fn markdown(d: &Diagnosis, title: &str, plots: Option<&[String]>) -> String 
                     fix
                 );
             }
+        }
+    }
+    if !d.links.is_empty() {
+        let _ = writeln!(s, "\n## Link by link against the reference model\n");
+        let _ = writeln!(
+            s,
+            "Mass and CoM of each link that differs, in the root frame with both models in the same pose.\n"
+        );
+        let _ = writeln!(
+            s,
+            "| link | mass (kg) | reference mass | CoM apart (mm) | looks like | parameters | apart once undone (mm) | the CoM the model should have (link frame, m) |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
+        for l in &d.links {
+            let (kind, params, after, fixed) = match &l.explanation {
+                Some(e) => (
+                    format!("`{}`", e.kind.id()),
+                    params_text(&e.parameters),
+                    short(1000.0 * e.distance_after),
+                    format!(
+                        "({:.5}, {:.5}, {:.5})",
+                        e.com_fixed.x, e.com_fixed.y, e.com_fixed.z
+                    ),
+                ),
+                None => ("–".into(), "–".into(), "–".into(), "–".into()),
+            };
+            let _ = writeln!(
+                s,
+                "| `{}` | {} | {} | {} | {kind} | {params} | {after} | {fixed} |",
+                l.link,
+                short(l.mass[0]),
+                short(l.mass[1]),
+                short(1000.0 * l.distance)
+            );
         }
     }
     if !d.no_effect.is_empty() {

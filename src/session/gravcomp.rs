@@ -61,6 +61,8 @@ pub struct Plan {
     pub limits: TorqueLimitSet,
     /// How many cycles of 1 ms.
     pub cycles: usize,
+    /// `Some(n)`: keep every `n`th cycle in the report's log.
+    pub log_every: Option<usize>,
     /// The arm.
     pub arm: Arm,
 }
@@ -75,6 +77,7 @@ impl Plan {
             offsets: CandleOffsets::quick_reference(),
             limits: TorqueLimitSet::Existing,
             cycles,
+            log_every: None,
             arm,
         }
     }
@@ -279,7 +282,7 @@ pub fn run(
                 arm,
                 limits,
                 &mut controller,
-                RunOptions::free_running(plan.cycles),
+                run_options(RunOptions::free_running(plan.cycles), plan.log_every),
                 stop,
                 inject,
             )?;
@@ -331,7 +334,7 @@ fn ethercat(
         arm,
         limits,
         &mut controller,
-        RunOptions::at_1khz(plan.cycles),
+        run_options(RunOptions::at_1khz(plan.cycles), plan.log_every),
         stop,
         |_| (),
     )?;
@@ -369,6 +372,14 @@ fn hold<B: ArmBus>(
     // Closing is best effort: the report is what matters now.
     let _ = layer.into_bus().close();
     Ok(report)
+}
+
+/// `o` keeping every `n`th cycle when `log_every` says so.
+fn run_options(o: RunOptions, log_every: Option<usize>) -> RunOptions {
+    match log_every {
+        Some(n) => o.logging_every(n),
+        None => o,
+    }
 }
 
 impl Outcome {
