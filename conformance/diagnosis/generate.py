@@ -3,6 +3,9 @@
 the real Pinocchio.
 
 usage: generate.py [--out DIR] [--states N] MODEL.urdf [MODEL.urdf ...]
+       generate.py --compare COMMITTED_DIR FRESH_DIR   (CI: the corpus still what Pinocchio gives)
+
+conformance/diagnosis/regenerate runs it on conformance/diagnosis/models.txt.
 
 For each model this writes DIR/<name>/original.urdf (the model with every <origin>
 written out in full, so that edits name an attribute that exists) and
@@ -364,7 +367,49 @@ def draw_states(model, count, rng):
     return dict(joints=joints, q=q, qd=qd, qdd=qdd)
 
 
+def compare(committed, fresh):
+    """Exit 1 unless `fresh` has the same mutants as `committed`, every number within
+    1e-9 relative."""
+    bad = []
+    names = sorted(p.name for p in Path(committed).iterdir() if (p / "corpus.json").exists())
+    fresh_names = sorted(p.name for p in Path(fresh).iterdir() if (p / "corpus.json").exists())
+    if names != fresh_names:
+        bad.append(f"models {names} against {fresh_names}")
+    for name in set(names) & set(fresh_names):
+        a = json.loads((Path(committed) / name / "corpus.json").read_text())
+        b = json.loads((Path(fresh) / name / "corpus.json").read_text())
+        if (Path(committed) / name / "original.urdf").read_text() != (Path(fresh) / name / "original.urdf").read_text():
+            bad.append(f"{name}: original.urdf differs")
+
+        def close(x, y, where):
+            if isinstance(x, list) and isinstance(y, list) and len(x) == len(y):
+                for i, (p, q) in enumerate(zip(x, y)):
+                    close(p, q, f"{where}[{i}]")
+            elif isinstance(x, float) or isinstance(y, float):
+                if abs(x - y) > 1e-9 * max(1.0, abs(x), abs(y)):
+                    bad.append(f"{name} {where}: {x} against {y}")
+            elif x != y:
+                bad.append(f"{name} {where}: {x!r} against {y!r}")
+
+        close(a["tau"], b["tau"], "tau")
+        close(a["g"], b["g"], "g")
+        if [m["id"] for m in a["mutants"]] != [m["id"] for m in b["mutants"]]:
+            bad.append(f"{name}: other mutants")
+            continue
+        for m, n in zip(a["mutants"], b["mutants"]):
+            if m["edits"] != n["edits"] or m["mistakes"] != n["mistakes"]:
+                bad.append(f"{m['id']}: other edits")
+            close(m["tau"], n["tau"], m["id"] + " tau")
+            close(m["g"], n["g"], m["id"] + " g")
+    for b in bad[:20]:
+        print(b, file=sys.stderr)
+    print(f"diagnosis corpus: {len(names)} models, {'drift: ' + str(len(bad)) + ' differences' if bad else 'the same within 1e-9'}")
+    sys.exit(1 if bad else 0)
+
+
 def main():
+    if len(sys.argv) == 4 and sys.argv[1] == "--compare":
+        compare(sys.argv[2], sys.argv[3])
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", default=str(ROOT / "tests/data/diagnosis"))
     ap.add_argument("--states", type=int, default=12)

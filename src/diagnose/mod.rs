@@ -249,8 +249,9 @@ pub struct Cause {
     pub side: Side,
     /// Which model the hypothesis edits.
     pub applied_to: AppliedTo,
-    /// The edited element in the model's format (URDF), what the model would have to
-    /// say to match the reference.
+    /// The edited element in the model's own format (a URDF element, or the TOML
+    /// tables of a KDL, Featherstone, store or DH model that name the subject): what
+    /// the model would have to say to match the reference.
     pub fix: Option<String>,
 }
 
@@ -1074,37 +1075,73 @@ fn side(model: &Model, edited: &Model, subject: &[String]) -> Side {
 
 /// The edited element of the hypothesis's subject, as URDF.
 fn fix(model: &Model, edited: &Model, h: &Hypothesis) -> Option<String> {
+    use crate::formats::Format;
+    use crate::model::SourceFormat;
+    let mut shown = edited.clone();
+    if h.kind == Kind::JointOffset
+        && let Some(j) = h.subject.first().and_then(|n| shown.joint_id(n))
+    {
+        // The offset as the joint's zero: its origin turned (or moved) by it.
+        let offset = h
+            .parameters
+            .first()
+            .and_then(Parameter::number)
+            .unwrap_or(0.0);
+        let joint = shown.joint(j).clone();
+        let mut o = *joint.origin_coords();
+        match joint.kind() {
+            crate::model::JointKind::Prismatic => {
+                o.translation += o.rotation * joint.axis().into_inner() * offset
+            }
+            _ => o.rotation *= nalgebra::Rotation3::from_axis_angle(&joint.axis(), offset),
+        }
+        shown.joint_mut(j).assume_origin(o);
+    }
+    let changed = |name: &String| match (shown.link_id(name), shown.joint_id(name)) {
+        (Some(l), _) => model.link(l).inertial() != shown.link(l).inertial(),
+        (None, Some(j)) => model.joint(j) != shown.joint(j),
+        _ => false,
+    };
+    let subjects: Vec<&String> = h.subject.iter().filter(|n| changed(n)).collect();
+    // The model's own format: the TOML tables that name the subject.
+    let format = match model.format {
+        SourceFormat::Kdl => Some(Format::Kdl),
+        SourceFormat::Featherstone => Some(Format::Featherstone),
+        SourceFormat::YoubotStore => Some(Format::YoubotStore),
+        SourceFormat::Dh => Some(Format::Dh),
+        SourceFormat::Urdf | SourceFormat::Code => None,
+    };
+    if let Some(text) = format.and_then(|f| crate::formats::write(&shown, f).ok()) {
+        let mut blocks: Vec<String> = Vec::new();
+        for line in text.lines() {
+            if line.starts_with("[[") || blocks.is_empty() {
+                blocks.push(String::new());
+            }
+            if let Some(b) = blocks.last_mut() {
+                b.push_str(line);
+                b.push('\n');
+            }
+        }
+        let picked: String = blocks
+            .iter()
+            .filter(|b| {
+                b.starts_with("[[") && subjects.iter().any(|n| b.contains(&format!("\"{n}\"")))
+            })
+            .cloned()
+            .collect();
+        if !picked.is_empty() {
+            return Some(picked);
+        }
+    }
     let mut s = String::new();
-    for name in &h.subject {
-        if let Some(l) = edited.link_id(name) {
-            if model.link(l).inertial() != edited.link(l).inertial() {
-                s.push_str(&crate::formats::urdf::link_element(
-                    &edited.link(l).name,
-                    edited.link(l).inertial(),
-                ));
-            }
-        } else if let Some(j) = edited.joint_id(name) {
-            let mut shown = edited.clone();
-            if h.kind == Kind::JointOffset {
-                // The offset as the joint's zero: its origin turned (or moved) by it.
-                let offset = h
-                    .parameters
-                    .first()
-                    .and_then(Parameter::number)
-                    .unwrap_or(0.0);
-                let joint = shown.joint(j).clone();
-                let mut o = *joint.origin_coords();
-                match joint.kind() {
-                    crate::model::JointKind::Prismatic => {
-                        o.translation += o.rotation * joint.axis().into_inner() * offset
-                    }
-                    _ => o.rotation *= nalgebra::Rotation3::from_axis_angle(&joint.axis(), offset),
-                }
-                shown.joint_mut(j).assume_origin(o);
-            }
-            if model.joint(j) != shown.joint(j) {
-                s.push_str(&crate::formats::urdf::joint_element(&shown, j));
-            }
+    for name in subjects {
+        if let Some(l) = shown.link_id(name) {
+            s.push_str(&crate::formats::urdf::link_element(
+                &shown.link(l).name,
+                shown.link(l).inertial(),
+            ));
+        } else if let Some(j) = shown.joint_id(name) {
+            s.push_str(&crate::formats::urdf::joint_element(&shown, j));
         }
     }
     if s.is_empty() && edited.gravity != model.gravity {

@@ -300,9 +300,14 @@ pub fn markdown(d: &Diagnosis, title: &str, plots: Option<&[String]>) -> String 
                 );
             }
             if let Some(fix) = &c.fix {
+                let language = if fix.trim_start().starts_with('<') {
+                    "xml"
+                } else {
+                    "toml"
+                };
                 let _ = writeln!(
                     s,
-                    "\nWhat the model would have to say to match the reference:\n\n```xml\n{}```",
+                    "\nWhat the model would have to say to match the reference:\n\n```{language}\n{}```",
                     fix
                 );
             }
