@@ -375,14 +375,14 @@ impl Hypothesis {
     }
 }
 
-fn p(name: &'static str, value: f64) -> Parameter {
+pub(crate) fn p(name: &'static str, value: f64) -> Parameter {
     Parameter {
         name,
         value: Value::Number(value),
     }
 }
 
-fn text(name: &'static str, value: &str) -> Parameter {
+pub(crate) fn text(name: &'static str, value: &str) -> Parameter {
     Parameter {
         name,
         value: Value::Text(value.to_string()),

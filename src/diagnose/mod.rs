@@ -708,14 +708,7 @@ fn run(
                 done: k,
                 total: seeds.len(),
             });
-            let Ok(b) = Base::new(
-                seed.model.clone(),
-                seed.shift.clone(),
-                seed.steps.clone(),
-                table,
-                quantities,
-                &stack.values,
-            ) else {
+            let Ok(b) = Base::at(seed, table, quantities, &stack.values) else {
                 continue;
             };
             let s = score(&b, effect_floor);
@@ -752,14 +745,7 @@ fn run(
                         done: walk.steps.len(),
                         total: options.max_causes,
                     });
-                    let Ok(b) = Base::new(
-                        walk.model.clone(),
-                        walk.shift.clone(),
-                        walk.steps.clone(),
-                        table,
-                        quantities,
-                        &stack.values,
-                    ) else {
+                    let Ok(b) = Base::at(&walk, table, quantities, &stack.values) else {
                         break;
                     };
                     let s = score(&b, effect_floor);
@@ -838,15 +824,7 @@ fn reverse(
             && (a.fitted_parameters() > 0 || a.parameters == b.parameters)
     };
     let seed = singles.iter().find(|s| alike(&s.steps[0], second))?;
-    let b = Base::new(
-        seed.model.clone(),
-        seed.shift.clone(),
-        seed.steps.clone(),
-        table,
-        quantities,
-        reference,
-    )
-    .ok()?;
+    let b = Base::at(seed, table, quantities, reference).ok()?;
     let h = catalogue::hypotheses(&b.model).into_iter().find(|h| {
         h.kind == first.kind
             && h.subject == first.subject

@@ -11,7 +11,7 @@
 use nalgebra::Vector3;
 
 use super::Kind;
-use super::catalogue::{Edit, Form, Parameter, Value, apply, hypotheses};
+use super::catalogue::{Edit, Form, Parameter, apply, hypotheses, p as number, text};
 use crate::model::lint::Reference;
 use crate::model::statics::body_poses;
 use crate::model::{DynamicsView, Model};
@@ -68,20 +68,6 @@ fn reading(m: &Model, q: &[f64], link: &str) -> Option<Reading> {
     );
     let local = c.com();
     Some((c.mass, local.map(|com| x.transform_point(&com)), local, iso))
-}
-
-fn number(name: &'static str, value: f64) -> Parameter {
-    Parameter {
-        name,
-        value: Value::Number(value),
-    }
-}
-
-fn text(name: &'static str, value: &str) -> Parameter {
-    Parameter {
-        name,
-        value: Value::Text(value.to_string()),
-    }
 }
 
 /// Every paired link whose CoM is more than `pairing.tolerance` away from the

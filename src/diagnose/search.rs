@@ -72,6 +72,23 @@ impl<'a> Base<'a> {
         })
     }
 
+    /// The base at `c`'s edited model.
+    pub fn at(
+        c: &Candidate,
+        states: &StateTable,
+        quantities: Quantities,
+        reference: &'a [f64],
+    ) -> Result<Base<'a>, StateError> {
+        Base::new(
+            c.model.clone(),
+            c.shift.clone(),
+            c.steps.clone(),
+            states,
+            quantities,
+            reference,
+        )
+    }
+
     pub fn candidate(&self) -> Candidate {
         let residual = minus(&self.prediction, self.reference);
         Candidate {
