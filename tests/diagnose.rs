@@ -388,3 +388,42 @@ fn pairs_and_outside_mistakes() {
     assert!(pairs.1 as f64 >= 0.8 * pairs.0 as f64);
     assert!(outs.1 as f64 >= 0.9 * outs.0 as f64);
 }
+
+#[test]
+fn a_whole_inertial_in_grams_and_an_inertial_rpy_in_degrees_are_named() {
+    use nalgebra::Matrix3;
+    let original = model("models/synthetic/inertial_rpy.urdf");
+    let states = sample_states(&original, 16, 5, false);
+    // link_b: mass and tensor both in grams.
+    let l = original.link_id("link_b").unwrap();
+    let (m, c, t) = parts(&original, l).unwrap();
+    let grams = with_link(&original, l, m * 1000.0, c, t * 1000.0);
+    // link_c: its inertial rpy's first non-zero angle written in degrees.
+    let k = original.link_id("link_c").unwrap();
+    let (mk, ck, tk) = parts(&original, k).unwrap();
+    let r = original.link(k).source.inertial_axes.unwrap();
+    let mut rpy = semdyn::model::rotation::to_rpy(&r);
+    let i = rpy.iter().position(|a| *a != 0.0).unwrap();
+    rpy[i] = rpy[i].to_degrees();
+    let r2 = semdyn::model::rotation::from_rpy(rpy);
+    let authored: Matrix3<f64> = r.matrix().transpose() * tk * r.matrix();
+    let degrees = with_link(
+        &original,
+        k,
+        mk,
+        ck,
+        r2.matrix() * authored * r2.matrix().transpose(),
+    );
+    for (kind, subject, wrong) in [
+        (Kind::MassInGrams, "link_b", grams),
+        (Kind::DegreesAsRadians, "link_c", degrees),
+    ] {
+        let table = predict::table(&wrong, &states, false).unwrap();
+        let d = diagnose(&original, &Reference::Table(table), &Options::default()).unwrap();
+        assert_eq!(d.verdict, Verdict::Explained, "{kind}");
+        assert_eq!(
+            (d.causes[0].kind, d.causes[0].subject.clone()),
+            (kind, vec![subject.to_string()])
+        );
+    }
+}

@@ -566,6 +566,13 @@ fn link_hypotheses(
             vec![p("scale", s)],
             set(l, m * s, c, t),
         ));
+        // The whole inertial in grams: the tensor in g·m² with the mass.
+        out.push(Hypothesis::exact(
+            Kind::MassInGrams,
+            name.clone(),
+            vec![p("scale", s), text("tensor", "scaled too")],
+            set(l, m * s, c, &(t * s)),
+        ));
         if c.norm() > 0.0 {
             out.push(Hypothesis::exact(
                 Kind::ComInMillimetres,
@@ -664,6 +671,25 @@ fn link_hypotheses(
                 name.clone(),
                 vec![p("direction", sign)],
                 set(l, m, c, &turned(&authored, &other)),
+            ));
+        }
+        // An inertial rpy component written in degrees.
+        for k in 0..3 {
+            if rpy[k] == 0.0 {
+                continue;
+            }
+            let mut a = rpy;
+            a[k] = a[k].to_degrees();
+            out.push(Hypothesis::exact(
+                Kind::DegreesAsRadians,
+                name.clone(),
+                vec![
+                    p("direction", 1.0),
+                    text("component", ["roll", "pitch", "yaw"][k]),
+                    p("value", a[k]),
+                    text("of", "inertial rpy"),
+                ],
+                set(l, m, c, &turned(&authored, &from_rpy(a))),
             ));
         }
     }

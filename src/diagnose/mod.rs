@@ -946,9 +946,13 @@ fn causes(
                 h.form,
                 catalogue::Form::Fitted(catalogue::Fitted::TensorTurn { .. })
             ) {
-                // A fitted turn is what any of the three rotation mistakes gives; the
+                // A fitted turn is what any of the rotation mistakes gives; the
                 // authored inertial rpy would tell them apart.
-                for kind in [Kind::InertiaRotatedWrongWay, Kind::RpyOrderSwapped] {
+                for kind in [
+                    Kind::InertiaRotatedWrongWay,
+                    Kind::RpyOrderSwapped,
+                    Kind::DegreesAsRadians,
+                ] {
                     indistinguishable.push(Alternative {
                         kind,
                         subject: h.subject.clone(),
