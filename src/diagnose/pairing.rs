@@ -13,7 +13,7 @@ use nalgebra::Vector3;
 use super::Kind;
 use super::catalogue::{Edit, Form, Parameter, apply, hypotheses, p as number, text};
 use crate::model::lint::Reference;
-use crate::model::statics::body_poses;
+use crate::model::statics::link_pose;
 use crate::model::{DynamicsView, Model};
 
 /// One link's mass and CoM against the reference's.
@@ -56,12 +56,9 @@ type Reading = (
 /// Mass, CoM in the root frame, CoM in the link frame and the link's pose in the root
 /// frame, at `q`.
 fn reading(m: &Model, q: &[f64], link: &str) -> Option<Reading> {
-    let view = DynamicsView::new(m);
-    let poses = body_poses(&view, q).ok()?;
     let id = m.link_id(link)?;
-    let placement = view.placement(id);
+    let x = link_pose(&DynamicsView::new(m), q, id).ok()?;
     let c = m.link(id).inertial().effective();
-    let x = poses[placement.body].compose(placement.pose.as_coords());
     let iso = nalgebra::Isometry3::from_parts(
         nalgebra::Translation3::from(x.translation),
         nalgebra::UnitQuaternion::from_rotation_matrix(&x.rotation),

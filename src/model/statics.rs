@@ -6,6 +6,7 @@
 use nalgebra::{DVector, Vector3};
 
 use super::dynamics_view::DynamicsView;
+use super::joint::LinkId;
 use crate::semantics::PoseCoords;
 
 /// Why a joint-space vector was refused.
@@ -92,6 +93,29 @@ pub fn body_poses(view: &DynamicsView, q: &[f64]) -> Result<Vec<PoseCoords<f64>>
         poses.push(poses[parent].compose(b.x_tree.as_coords()).compose(&motion));
     }
     Ok(poses)
+}
+
+/// Link `link`'s frame in the root frame at `q` (through the body it is merged into).
+///
+/// ```
+/// use semdyn::model::{DynamicsView, statics::link_pose};
+/// let model = semdyn::formats::read(concat!(env!("CARGO_MANIFEST_DIR"), "/models/synthetic/planar2.urdf").as_ref(), None)?;
+/// let view = DynamicsView::new(&model);
+/// let x = link_pose(&view, &[0.0, 0.0], model.link_id("base").unwrap())?;
+/// assert_eq!(x.translation.norm(), 0.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+/// [`StateError`] when `q` does not fit the view.
+pub fn link_pose(
+    view: &DynamicsView,
+    q: &[f64],
+    link: LinkId,
+) -> Result<PoseCoords<f64>, StateError> {
+    let poses = body_poses(view, q)?;
+    let placement = view.placement(link);
+    Ok(poses[placement.body].compose(placement.pose.as_coords()))
 }
 
 /// The holding torques `g(q)` (N·m or N per joint, in the order of `q`): the joint

@@ -5,7 +5,7 @@
 
 use crate::formats::{FormatError, youbot_store};
 use crate::model::lint::Reference;
-use crate::model::statics::body_poses;
+use crate::model::statics::link_pose;
 use crate::model::{DynamicsView, Model};
 
 use super::CandleOffsets;
@@ -71,11 +71,13 @@ pub fn store_reference(model: &Model) -> Option<Result<Reference, FormatError>> 
         }
     }
     let height = |q: &[f64]| {
-        let view = DynamicsView::new(model);
         let link = model.link_id("arm_link_5")?;
-        let poses = body_poses(&view, q).ok()?;
-        let p = view.placement(link);
-        Some(poses[p.body].compose(p.pose.as_coords()).translation.z)
+        Some(
+            link_pose(&DynamicsView::new(model), q, link)
+                .ok()?
+                .translation
+                .z,
+        )
     };
     let q_model = if height(&raw_candle).unwrap_or(f64::MIN) > height(&zero).unwrap_or(f64::MIN) {
         raw_candle

@@ -784,16 +784,13 @@ fn reference(model: &Model, r: &Reference, out: &mut Out) {
     // Mass and (when massive) CoM of `link` in the root frame at `q`.
     type Reading = Result<(f64, Option<Vector3<f64>>), String>;
     let com_in_root = |m: &Model, q: &[f64], link: &str| -> Reading {
-        let view = DynamicsView::new(m);
-        let poses =
-            body_poses(&view, q).map_err(|e| format!("`{}` at the common pose: {e}", m.name))?;
         let id = m
             .link_id(link)
             .ok_or_else(|| format!("`{}` has no link `{link}`", m.name))?;
-        let placement = view.placement(id);
+        let x = crate::model::statics::link_pose(&DynamicsView::new(m), q, id)
+            .map_err(|e| format!("`{}` at the common pose: {e}", m.name))?;
         let inertia = m.link(id).inertial.effective_role();
         let c = inertia.as_coords();
-        let x = poses[placement.body].compose(placement.pose.as_coords());
         Ok((c.mass, c.com().map(|com| x.transform_point(&com))))
     };
     for (ours, theirs) in &r.links {
