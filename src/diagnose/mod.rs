@@ -430,7 +430,7 @@ pub fn diagnose_with_progress(
                     .map_err(DiagnoseError::Model)?
             };
             let t = t.in_order(&coordinates(&base))?;
-            Ok(run(&base, &t, options, progress, AppliedTo::Model)?.0)
+            run(&base, &t, options, progress, AppliedTo::Model)
         }
         Reference::Model(other) => {
             if other.dof() != model.dof()
@@ -454,8 +454,7 @@ pub fn diagnose_with_progress(
                     options,
                     progress,
                     AppliedTo::Reference,
-                )?
-                .0;
+                )?;
                 if back.verdict == Verdict::Explained {
                     let links = std::mem::take(&mut d.links);
                     d = back;
@@ -569,7 +568,7 @@ fn paired(
         row.tau = Some(tau);
         row.g = Some(g);
     }
-    let mut d = run(&base, &table, options, progress, AppliedTo::Model)?.0;
+    let mut d = run(&base, &table, options, progress, AppliedTo::Model)?;
     d.links = links;
     Ok(d)
 }
@@ -613,7 +612,7 @@ fn run(
     options: &Options,
     progress: &mut dyn FnMut(Progress),
     applied_to: AppliedTo,
-) -> Result<(Diagnosis,), DiagnoseError> {
+) -> Result<Diagnosis, DiagnoseError> {
     let quantities = Quantities::of(table);
     if !(quantities.tau || quantities.g || quantities.m) {
         return Err(DiagnoseError::NothingToCompare);
@@ -667,7 +666,7 @@ fn run(
         d.hypotheses = singles.ranked.len() + singles.no_effect.len();
         d.no_effect = group_no_effect(&singles.no_effect);
         d.series = series(&start.residual, &start.residual, &stack, &joints);
-        return Ok((d,));
+        return Ok(d);
     }
     progress(Progress {
         stage: "singles",
@@ -785,7 +784,7 @@ fn run(
         );
         let best = partial.first().map_or(&start.residual, |c| &c.residual);
         d.series = series(&start.residual, best, &stack, &joints);
-        return Ok((d,));
+        return Ok(d);
     }
     explaining.sort_by(rank);
     d.verdict = Verdict::Explained;
@@ -804,7 +803,7 @@ fn run(
     );
     d.series = series(&start.residual, &explaining[0].residual, &stack, &joints);
     d.edited = Some((explaining[0].model.clone(), explaining[0].shift.clone()));
-    Ok((d,))
+    Ok(d)
 }
 
 /// `pair` applied in the other order, from the singles.
