@@ -765,32 +765,23 @@ fn run(
             }
         }
     }
-    if explaining.is_empty() {
-        d.verdict = Verdict::Unexplained;
+    let explained = !explaining.is_empty();
+    let list = if explained {
+        explaining.sort_by(rank);
+        explaining
+    } else {
         let take = 5 - partial.len();
         partial.extend(singles.ranked.iter().take(take).cloned());
-        d.causes = causes(
-            model,
-            &partial,
-            &singles.ranked,
-            &stack,
-            &joints,
-            &before,
-            table,
-            quantities,
-            tolerance,
-            applied_to,
-            false,
-        );
-        let best = partial.first().map_or(&start.residual, |c| &c.residual);
-        d.series = series(&start.residual, best, &stack, &joints);
-        return Ok(d);
-    }
-    explaining.sort_by(rank);
-    d.verdict = Verdict::Explained;
+        partial
+    };
+    d.verdict = if explained {
+        Verdict::Explained
+    } else {
+        Verdict::Unexplained
+    };
     d.causes = causes(
         model,
-        &explaining,
+        &list,
         &singles.ranked,
         &stack,
         &joints,
@@ -799,10 +790,13 @@ fn run(
         quantities,
         tolerance,
         applied_to,
-        true,
+        explained,
     );
-    d.series = series(&start.residual, &explaining[0].residual, &stack, &joints);
-    d.edited = Some((explaining[0].model.clone(), explaining[0].shift.clone()));
+    let best = list.first().map_or(&start.residual, |c| &c.residual);
+    d.series = series(&start.residual, best, &stack, &joints);
+    if explained {
+        d.edited = list.first().map(|c| (c.model.clone(), c.shift.clone()));
+    }
     Ok(d)
 }
 
