@@ -32,6 +32,8 @@
 //!   behind the safety layer, the report.
 //! - [`sim`]: emulated hardware for tests and CI: the EtherCAT slave controller
 //!   emulator and the youBot arm segment ([`sim::esc`]).
+//! - [`testing`]: semdyn as the referee in your own tests: your engine against
+//!   semdyn and the golden corpus, the mistake named when it differs.
 //! - [`notation`]: the notation guide (`docs/NOTATION.md`), with compiled examples.
 //! - [`guide`]: a tour (`docs/guide.md`), with compiled examples.
 
@@ -53,6 +55,8 @@ pub mod model;
 #[cfg(feature = "models")]
 pub mod report;
 pub mod semantics;
+#[cfg(feature = "testing")]
+pub mod testing;
 #[cfg(all(feature = "control", feature = "sim"))]
 pub mod session;
 #[cfg(feature = "sim")]

@@ -1,5 +1,6 @@
 //! `semdyn conformance`: semdyn's engines against the golden vectors of Pinocchio,
-//! KDL and MuJoCo, and the Markdown report of it.
+//! KDL and MuJoCo, and the Markdown report of it; with `--engine-cmd`, an external
+//! program refereed the same way (`semdyn::testing`).
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -52,4 +53,70 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
         writeln!(out, "report written to {}", path.display())?;
     }
     Ok(if all { 0 } else { 1 })
+}
+
+/// `conformance --engine-cmd`.
+pub struct Referee {
+    pub command: String,
+    pub model: Option<PathBuf>,
+    pub case: Option<String>,
+    pub states: usize,
+    pub seed: u64,
+    pub tolerance: Option<f64>,
+    pub links: Vec<String>,
+    pub timeout: u64,
+    pub json: bool,
+}
+
+pub fn referee(opt: &Referee, out: &mut dyn Write) -> Result<u8, CliError> {
+    use semdyn::testing::{self, external::External};
+    let (mut referee, urdf, path) = match (&opt.model, &opt.case) {
+        (Some(path), _) => {
+            let model = semdyn::formats::read(path, None).map_err(|error| CliError::Model {
+                path: path.clone(),
+                error,
+            })?;
+            let urdf = semdyn::formats::urdf::write(&model);
+            (
+                testing::Referee::new(model).states(opt.states).seed(opt.seed),
+                urdf,
+                std::fs::canonicalize(path).ok(),
+            )
+        }
+        (None, Some(name)) => {
+            let referee = testing::Referee::case(name).map_err(CliError::Referee)?;
+            let case = testing::corpus::case(name).ok_or(CliError::NoModel)?;
+            let path = std::fs::canonicalize(case.model_path).ok();
+            (referee, case.model_text.to_string(), path)
+        }
+        (None, None) => return Err(CliError::NoModel),
+    };
+    if let Some(t) = opt.tolerance {
+        referee = referee.tolerance(t);
+    }
+    let links: Vec<String> = if opt.links.is_empty() {
+        referee.model().links()[1..]
+            .iter()
+            .map(|l| l.name.clone())
+            .collect()
+    } else {
+        referee = referee.links(opt.links.iter().cloned());
+        opt.links.clone()
+    };
+    let mut engine = External::spawn(
+        &opt.command,
+        referee.model(),
+        &urdf,
+        path.as_deref(),
+        &links,
+        std::time::Duration::from_secs(opt.timeout),
+    )
+    .map_err(CliError::External)?;
+    let report = referee.check(&mut engine).map_err(CliError::Referee)?;
+    if opt.json {
+        writeln!(out, "{:#}", report.json())?;
+    } else {
+        writeln!(out, "{report}")?;
+    }
+    Ok(if report.passed() { 0 } else { 1 })
 }

@@ -119,6 +119,39 @@ pub enum Command {
         /// Write the Markdown report here (`reports/conformance.md`).
         #[arg(long)]
         report: Option<PathBuf>,
+        /// Referee an external program instead: `CMD` (run through `sh -c`) speaks
+        /// the line protocol of `docs/testing.md` on stdin/stdout; its numbers are
+        /// compared with semdyn's (and the libraries' for a shipped case) and a
+        /// difference is diagnosed. Exit 0 when it conforms, 1 when it differs.
+        #[arg(long, value_name = "CMD")]
+        engine_cmd: Option<String>,
+        /// With --engine-cmd: the model to referee on (any format).
+        #[arg(long, conflicts_with = "case")]
+        model: Option<PathBuf>,
+        /// With --engine-cmd: the shipped case to referee on, over its golden states
+        /// (`semdyn conformance --engine-cmd CMD --case list` lists them).
+        #[arg(long)]
+        case: Option<String>,
+        /// With --engine-cmd --model: how many seeded states (half at rest).
+        #[arg(long, default_value_t = 24)]
+        states: usize,
+        /// With --engine-cmd --model: their seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// With --engine-cmd: an absolute tolerance instead of 1e-6 of each
+        /// quantity's scale.
+        #[arg(long)]
+        tolerance: Option<f64>,
+        /// With --engine-cmd: the links whose poses and Jacobians are asked for
+        /// (repeatable; default every link but the root).
+        #[arg(long = "link")]
+        links: Vec<String>,
+        /// With --engine-cmd: seconds to wait for one line of the program.
+        #[arg(long, default_value_t = 60)]
+        timeout: u64,
+        /// With --engine-cmd: print the report as JSON.
+        #[arg(long)]
+        json: bool,
     },
     /// Serve the emulated youBot arm (joint firmware models over the store model's
     /// dynamics) as an EtherCAT segment on a network interface (e.g. one end of a
@@ -271,6 +304,12 @@ pub enum CliError {
     Dynamics(semdyn::dynamics::StateError),
     /// A golden file or its model could not be read.
     Conformance(semdyn::report::conformance::ConformanceError),
+    /// The referee could not referee (`conformance --engine-cmd`).
+    Referee(semdyn::testing::RefereeError),
+    /// The external engine could not be run or broke the protocol.
+    External(semdyn::testing::external::ExternalError),
+    /// `conformance --engine-cmd` without `--model` or `--case`.
+    NoModel,
     /// A file of expected outcomes could not be read.
     Expected {
         /// The file.
@@ -325,6 +364,9 @@ impl CliError {
             | CliError::NotYoubot { .. }
             | CliError::Angle(_)
             | CliError::Conformance(_)
+            | CliError::Referee(_)
+            | CliError::External(_)
+            | CliError::NoModel
             | CliError::Expected { .. } => 2,
             _ => 1,
         }
@@ -351,6 +393,17 @@ impl fmt::Display for CliError {
             CliError::Repair { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Dynamics(error) => write!(f, "{error}"),
             CliError::Conformance(error) => write!(f, "{error}"),
+            CliError::Referee(error) => write!(f, "{error}"),
+            CliError::External(error) => write!(f, "{error}"),
+            CliError::NoModel => write!(
+                f,
+                "--engine-cmd needs --model FILE or --case NAME (the cases: {})",
+                semdyn::testing::corpus::CASES
+                    .iter()
+                    .map(|c| c.name)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
             CliError::Expected { path, error } => write!(f, "{}: {error}", path.display()),
             CliError::Device { what, source, hint } => {
                 write!(f, "{what}: {source}")?;
@@ -431,14 +484,39 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
             golden,
             root,
             report,
-        } => conformance::run(
-            &conformance::Options {
-                golden,
-                root,
-                report,
-            },
-            out,
-        ),
+            engine_cmd,
+            model,
+            case,
+            states,
+            seed,
+            tolerance,
+            links,
+            timeout,
+            json,
+        } => match engine_cmd {
+            None => conformance::run(
+                &conformance::Options {
+                    golden,
+                    root,
+                    report,
+                },
+                out,
+            ),
+            Some(command) => conformance::referee(
+                &conformance::Referee {
+                    command,
+                    model,
+                    case,
+                    states,
+                    seed,
+                    tolerance,
+                    links,
+                    timeout,
+                    json,
+                },
+                out,
+            ),
+        },
         Command::Emulate(options) => emulate::run(&options, out),
         Command::Zoo(options) => zoo::run(&options, out),
         Command::Diagnose(options) => diagnose::run(&options, out, &mut io::stderr().lock()),
