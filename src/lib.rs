@@ -55,12 +55,12 @@ pub mod model;
 #[cfg(feature = "models")]
 pub mod report;
 pub mod semantics;
-#[cfg(feature = "testing")]
-pub mod testing;
 #[cfg(all(feature = "control", feature = "sim"))]
 pub mod session;
 #[cfg(feature = "sim")]
 pub mod sim;
+#[cfg(feature = "testing")]
+pub mod testing;
 #[cfg(feature = "models")]
 pub mod verify;
 #[cfg(feature = "youbot")]

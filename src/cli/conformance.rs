@@ -78,7 +78,9 @@ pub fn referee(opt: &Referee, out: &mut dyn Write) -> Result<u8, CliError> {
             })?;
             let urdf = semdyn::formats::urdf::write(&model);
             (
-                testing::Referee::new(model).states(opt.states).seed(opt.seed),
+                testing::Referee::new(model)
+                    .states(opt.states)
+                    .seed(opt.seed),
                 urdf,
                 std::fs::canonicalize(path).ok(),
             )

@@ -224,6 +224,8 @@ pub(crate) enum Remap {
     Shift(Vec<f64>),
     /// Its Jacobian rows are in the other order.
     SwapJacobianRows,
+    /// Its mass matrix is right in one triangle only.
+    Symmetrize(Triangle),
 }
 
 fn permuted(x: &[f64], p: &[usize]) -> Vec<f64> {
@@ -286,6 +288,19 @@ pub(crate) fn remap(r: &Remap, p: &Probe, v: &Values) -> (Probe, Values) {
                 *a += k;
             }
         }
+        Remap::Symmetrize(t) => {
+            if let Some(m) = &mut v.m {
+                let n = (m.len() as f64).sqrt().round() as usize;
+                for i in 0..n {
+                    for j in i + 1..n {
+                        match t {
+                            Triangle::Upper => m[j * n + i] = m[i * n + j],
+                            Triangle::Lower => m[i * n + j] = m[j * n + i],
+                        }
+                    }
+                }
+            }
+        }
         Remap::SwapJacobianRows => {
             for j in v.jacobians.iter_mut().flatten() {
                 let n = j.len() / 6;
@@ -332,6 +347,15 @@ pub(crate) fn permutations(n: usize) -> Vec<Vec<usize>> {
         out.push((0..n).rev().collect());
     }
     out
+}
+
+/// A triangle of a matrix.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Triangle {
+    /// On and above the diagonal.
+    Upper,
+    /// On and below the diagonal.
+    Lower,
 }
 
 /// How a zero shift reads.
@@ -396,6 +420,12 @@ pub enum BoundaryMistake {
         /// What the shift is.
         reading: ZeroReading,
     },
+    /// The code's mass matrix is right in one triangle only (Pinocchio's `crba` fills
+    /// the upper triangle and leaves the rest of `data.M` as it was).
+    MassMatrixTriangle {
+        /// The triangle that is right.
+        filled: Triangle,
+    },
     /// The code's Jacobians follow another convention than it declared.
     JacobianConvention {
         /// As declared.
@@ -407,12 +437,13 @@ pub enum BoundaryMistake {
 
 impl BoundaryMistake {
     /// A short identifier (`joint_order`, `angle_unit`, `angle_zero`,
-    /// `jacobian_convention`).
+    /// `mass_matrix_triangle`, `jacobian_convention`).
     pub const fn id(&self) -> &'static str {
         match self {
             BoundaryMistake::JointOrder { .. } => "joint_order",
             BoundaryMistake::AngleUnit { .. } => "angle_unit",
             BoundaryMistake::AngleZero { .. } => "angle_zero",
+            BoundaryMistake::MassMatrixTriangle { .. } => "mass_matrix_triangle",
             BoundaryMistake::JacobianConvention { .. } => "jacobian_convention",
         }
     }
@@ -459,6 +490,14 @@ impl core::fmt::Display for BoundaryMistake {
                     o.join(", ")
                 )
             }
+            BoundaryMistake::MassMatrixTriangle { filled } => write!(
+                f,
+                "its mass matrix is right in the {} triangle only: it is not symmetrised",
+                match filled {
+                    Triangle::Upper => "upper",
+                    Triangle::Lower => "lower",
+                }
+            ),
             BoundaryMistake::JacobianConvention { declared, used } => write!(
                 f,
                 "its Jacobians are in {}, not the declared {}",

@@ -67,29 +67,117 @@ macro_rules! case {
 /// Every shipped case, in name order (`tests/testing.rs` checks that it is every
 /// file of `conformance/golden/`).
 pub const CASES: &[Case] = &[
-    case!("kinova6", "models/kinova6.urdf", "conformance/golden/kinova6.json"),
-    case!("panda7", "models/panda7.urdf", "conformance/golden/panda7.json"),
-    case!("panda_hand", "models/panda_hand.urdf", "conformance/golden/panda_hand.json"),
-    case!("synthetic_continuous", "models/synthetic/continuous.urdf", "conformance/golden/synthetic_continuous.json"),
-    case!("synthetic_equivalent_arm3", "models/synthetic/equivalent/arm3.urdf", "conformance/golden/synthetic_equivalent_arm3.json"),
-    case!("synthetic_fixed_rotated", "models/synthetic/fixed_rotated.urdf", "conformance/golden/synthetic_fixed_rotated.json"),
-    case!("synthetic_fixed_rotated_premerged", "models/synthetic/fixed_rotated_premerged.urdf", "conformance/golden/synthetic_fixed_rotated_premerged.json"),
-    case!("synthetic_inertial_rpy", "models/synthetic/inertial_rpy.urdf", "conformance/golden/synthetic_inertial_rpy.json"),
-    case!("synthetic_inertial_rpy_prerotated", "models/synthetic/inertial_rpy_prerotated.urdf", "conformance/golden/synthetic_inertial_rpy_prerotated.json"),
-    case!("synthetic_massless_moving", "models/synthetic/massless_moving.urdf", "conformance/golden/synthetic_massless_moving.json"),
-    case!("synthetic_massless_tip", "models/synthetic/massless_tip.urdf", "conformance/golden/synthetic_massless_tip.json"),
-    case!("synthetic_mimic_gripper", "models/synthetic/mimic_gripper.urdf", "conformance/golden/synthetic_mimic_gripper.json"),
-    case!("synthetic_negative_tilted_axes", "models/synthetic/negative_tilted_axes.urdf", "conformance/golden/synthetic_negative_tilted_axes.json"),
-    case!("synthetic_planar2", "models/synthetic/planar2.urdf", "conformance/golden/synthetic_planar2.json"),
-    case!("synthetic_prismatic", "models/synthetic/prismatic.urdf", "conformance/golden/synthetic_prismatic.json"),
-    case!("synthetic_root_inertia", "models/synthetic/root_inertia.urdf", "conformance/golden/synthetic_root_inertia.json"),
-    case!("synthetic_single_link_probe", "models/synthetic/single_link_probe.urdf", "conformance/golden/synthetic_single_link_probe.json"),
-    case!("synthetic_tree", "models/synthetic/tree.urdf", "conformance/golden/synthetic_tree.json"),
-    case!("synthetic_youbot5", "models/synthetic/youbot5.urdf", "conformance/golden/synthetic_youbot5.json"),
+    case!(
+        "kinova6",
+        "models/kinova6.urdf",
+        "conformance/golden/kinova6.json"
+    ),
+    case!(
+        "panda7",
+        "models/panda7.urdf",
+        "conformance/golden/panda7.json"
+    ),
+    case!(
+        "panda_hand",
+        "models/panda_hand.urdf",
+        "conformance/golden/panda_hand.json"
+    ),
+    case!(
+        "synthetic_continuous",
+        "models/synthetic/continuous.urdf",
+        "conformance/golden/synthetic_continuous.json"
+    ),
+    case!(
+        "synthetic_equivalent_arm3",
+        "models/synthetic/equivalent/arm3.urdf",
+        "conformance/golden/synthetic_equivalent_arm3.json"
+    ),
+    case!(
+        "synthetic_fixed_rotated",
+        "models/synthetic/fixed_rotated.urdf",
+        "conformance/golden/synthetic_fixed_rotated.json"
+    ),
+    case!(
+        "synthetic_fixed_rotated_premerged",
+        "models/synthetic/fixed_rotated_premerged.urdf",
+        "conformance/golden/synthetic_fixed_rotated_premerged.json"
+    ),
+    case!(
+        "synthetic_inertial_rpy",
+        "models/synthetic/inertial_rpy.urdf",
+        "conformance/golden/synthetic_inertial_rpy.json"
+    ),
+    case!(
+        "synthetic_inertial_rpy_prerotated",
+        "models/synthetic/inertial_rpy_prerotated.urdf",
+        "conformance/golden/synthetic_inertial_rpy_prerotated.json"
+    ),
+    case!(
+        "synthetic_massless_moving",
+        "models/synthetic/massless_moving.urdf",
+        "conformance/golden/synthetic_massless_moving.json"
+    ),
+    case!(
+        "synthetic_massless_tip",
+        "models/synthetic/massless_tip.urdf",
+        "conformance/golden/synthetic_massless_tip.json"
+    ),
+    case!(
+        "synthetic_mimic_gripper",
+        "models/synthetic/mimic_gripper.urdf",
+        "conformance/golden/synthetic_mimic_gripper.json"
+    ),
+    case!(
+        "synthetic_negative_tilted_axes",
+        "models/synthetic/negative_tilted_axes.urdf",
+        "conformance/golden/synthetic_negative_tilted_axes.json"
+    ),
+    case!(
+        "synthetic_planar2",
+        "models/synthetic/planar2.urdf",
+        "conformance/golden/synthetic_planar2.json"
+    ),
+    case!(
+        "synthetic_prismatic",
+        "models/synthetic/prismatic.urdf",
+        "conformance/golden/synthetic_prismatic.json"
+    ),
+    case!(
+        "synthetic_root_inertia",
+        "models/synthetic/root_inertia.urdf",
+        "conformance/golden/synthetic_root_inertia.json"
+    ),
+    case!(
+        "synthetic_single_link_probe",
+        "models/synthetic/single_link_probe.urdf",
+        "conformance/golden/synthetic_single_link_probe.json"
+    ),
+    case!(
+        "synthetic_tree",
+        "models/synthetic/tree.urdf",
+        "conformance/golden/synthetic_tree.json"
+    ),
+    case!(
+        "synthetic_youbot5",
+        "models/synthetic/youbot5.urdf",
+        "conformance/golden/synthetic_youbot5.json"
+    ),
     case!("ur5", "models/ur5.urdf", "conformance/golden/ur5.json"),
-    case!("youbot_description", "models/youbot/description.urdf", "conformance/golden/youbot_description.json"),
-    case!("youbot_store", "models/youbot/store.urdf", "conformance/golden/youbot_store.json"),
-    case!("youbot_store_gripper", "models/youbot/store_gripper.urdf", "conformance/golden/youbot_store_gripper.json"),
+    case!(
+        "youbot_description",
+        "models/youbot/description.urdf",
+        "conformance/golden/youbot_description.json"
+    ),
+    case!(
+        "youbot_store",
+        "models/youbot/store.urdf",
+        "conformance/golden/youbot_store.json"
+    ),
+    case!(
+        "youbot_store_gripper",
+        "models/youbot/store_gripper.urdf",
+        "conformance/golden/youbot_store_gripper.json"
+    ),
 ];
 
 /// The case named `name`.

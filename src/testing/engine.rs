@@ -355,24 +355,45 @@ impl UserEngine for Closures {
         self.conventions.clone()
     }
     fn inverse_dynamics(&mut self, q: &[f64], qd: &[f64], qdd: &[f64]) -> Answer<Vec<f64>> {
-        self.tau.as_mut().map(|f| f(q, qd, qdd)).ok_or(NotAnswered::NotComputed)
+        self.tau
+            .as_mut()
+            .map(|f| f(q, qd, qdd))
+            .ok_or(NotAnswered::NotComputed)
     }
     fn gravity(&mut self, q: &[f64]) -> Answer<Vec<f64>> {
-        self.g.as_mut().map(|f| f(q)).ok_or(NotAnswered::NotComputed)
+        self.g
+            .as_mut()
+            .map(|f| f(q))
+            .ok_or(NotAnswered::NotComputed)
     }
     fn mass_matrix(&mut self, q: &[f64]) -> Answer<Vec<Vec<f64>>> {
-        self.m.as_mut().map(|f| f(q)).ok_or(NotAnswered::NotComputed)
+        self.m
+            .as_mut()
+            .map(|f| f(q))
+            .ok_or(NotAnswered::NotComputed)
     }
     fn coriolis(&mut self, q: &[f64], qd: &[f64]) -> Answer<Vec<f64>> {
-        self.c.as_mut().map(|f| f(q, qd)).ok_or(NotAnswered::NotComputed)
+        self.c
+            .as_mut()
+            .map(|f| f(q, qd))
+            .ok_or(NotAnswered::NotComputed)
     }
     fn forward_dynamics(&mut self, q: &[f64], qd: &[f64], tau: &[f64]) -> Answer<Vec<f64>> {
-        self.fd.as_mut().map(|f| f(q, qd, tau)).ok_or(NotAnswered::NotComputed)
+        self.fd
+            .as_mut()
+            .map(|f| f(q, qd, tau))
+            .ok_or(NotAnswered::NotComputed)
     }
     fn pose(&mut self, link: &str, q: &[f64]) -> Answer<[[f64; 4]; 4]> {
-        self.pose.as_mut().map(|f| f(link, q)).ok_or(NotAnswered::NotComputed)
+        self.pose
+            .as_mut()
+            .map(|f| f(link, q))
+            .ok_or(NotAnswered::NotComputed)
     }
     fn jacobian(&mut self, link: &str, q: &[f64]) -> Answer<Vec<Vec<f64>>> {
-        self.jacobian.as_mut().map(|f| f(link, q)).ok_or(NotAnswered::NotComputed)
+        self.jacobian
+            .as_mut()
+            .map(|f| f(link, q))
+            .ok_or(NotAnswered::NotComputed)
     }
 }

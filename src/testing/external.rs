@@ -31,7 +31,7 @@ use std::time::Duration;
 use serde_json::{Value as Json, json};
 
 use super::engine::{
-    Answer, AngleUnit, Conventions, JacobianConvention, JacobianRows, NotAnswered, UserEngine,
+    AngleUnit, Answer, Conventions, JacobianConvention, JacobianRows, NotAnswered, UserEngine,
 };
 use super::values::Quantity;
 use crate::dynamics::kinematics::JacobianAxes;
@@ -239,7 +239,9 @@ impl External {
                 "its input is closed",
             ))
         })?;
-        writeln!(stdin, "{v}").and_then(|()| stdin.flush()).map_err(io)
+        writeln!(stdin, "{v}")
+            .and_then(|()| stdin.flush())
+            .map_err(io)
     }
 
     fn receive(&mut self, waiting: &str) -> Result<serde_json::Map<String, Json>, ExternalError> {
@@ -344,10 +346,7 @@ impl External {
                     .map(|n| Quantity::from_name(n))
                     .collect::<Option<Vec<_>>>()
                     .ok_or_else(|| {
-                        field(
-                            "computes",
-                            "names among tau, g, M, c, fd, pose, jacobian",
-                        )
+                        field("computes", "names among tau, g, M, c, fd, pose, jacobian")
                     })?,
             );
         }
@@ -380,7 +379,13 @@ impl External {
         match reply.get("id").and_then(Json::as_u64) {
             Some(found) if found == id => {}
             Some(found) => {
-                return Err(self.problem(ProtocolProblem::OutOfOrder { expected: id, found }, &text));
+                return Err(self.problem(
+                    ProtocolProblem::OutOfOrder {
+                        expected: id,
+                        found,
+                    },
+                    &text,
+                ));
             }
             None => {
                 return Err(self.problem(
@@ -406,12 +411,16 @@ impl External {
     }
 
     fn vector(&mut self, quantity: Quantity, fields: Json) -> Answer<Vec<f64>> {
-        let v = self.ask(quantity, fields)?.ok_or(NotAnswered::NotComputed)?;
+        let v = self
+            .ask(quantity, fields)?
+            .ok_or(NotAnswered::NotComputed)?;
         numbers(&v).ok_or_else(|| self.shape(quantity, &v))
     }
 
     fn rows(&mut self, quantity: Quantity, fields: Json) -> Answer<Vec<Vec<f64>>> {
-        let v = self.ask(quantity, fields)?.ok_or(NotAnswered::NotComputed)?;
+        let v = self
+            .ask(quantity, fields)?
+            .ok_or(NotAnswered::NotComputed)?;
         v.as_array()
             .and_then(|r| r.iter().map(numbers).collect::<Option<Vec<_>>>())
             .ok_or_else(|| self.shape(quantity, &v))
@@ -419,7 +428,9 @@ impl External {
 
     fn shape(&self, quantity: Quantity, v: &Json) -> NotAnswered {
         let expected = match quantity {
-            Quantity::MassMatrix | Quantity::Pose | Quantity::Jacobian => "a list of rows of numbers",
+            Quantity::MassMatrix | Quantity::Pose | Quantity::Jacobian => {
+                "a list of rows of numbers"
+            }
             _ => "a list of numbers",
         };
         NotAnswered::Failed(Box::new(self.problem(

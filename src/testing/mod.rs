@@ -44,13 +44,13 @@ mod report;
 mod search;
 mod values;
 
-pub use boundary::{BoundaryMistake, ConventionError, ZeroReading};
+pub use boundary::{BoundaryMistake, ConventionError, Triangle, ZeroReading};
+pub use engine::{
+    AngleUnit, Answer, Closures, Conventions, JacobianConvention, JacobianRows, NotAnswered,
+    UserEngine,
+};
 pub use report::{
     BoundaryFinding, Check, Finding, KinematicCause, OracleCheck, Problem, Report, Residuals,
-};
-pub use engine::{
-    Answer, AngleUnit, Closures, Conventions, JacobianConvention, JacobianRows, NotAnswered,
-    UserEngine,
 };
 pub use values::Quantity;
 
@@ -275,7 +275,11 @@ impl Referee {
                         })
                     })
                     .collect::<Result<_, _>>()?;
-                let pick = |v: &[f64]| map.iter().map(|&k| v.get(k).copied().unwrap_or(0.0)).collect();
+                let pick = |v: &[f64]| {
+                    map.iter()
+                        .map(|&k| v.get(k).copied().unwrap_or(0.0))
+                        .collect()
+                };
                 Ok((
                     g.states
                         .iter()

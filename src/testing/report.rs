@@ -49,14 +49,22 @@ pub enum Problem {
 
 impl core::fmt::Display for Problem {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        let at = |link: &Option<String>| link.as_ref().map_or(String::new(), |l| format!(" of link `{l}`"));
+        let at = |link: &Option<String>| {
+            link.as_ref()
+                .map_or(String::new(), |l| format!(" of link `{l}`"))
+        };
         match self {
             Problem::Failed {
                 quantity,
                 state,
                 link,
                 message,
-            } => write!(f, "{}{} at state {state} failed: {message}", quantity.name(), at(link)),
+            } => write!(
+                f,
+                "{}{} at state {state} failed: {message}",
+                quantity.name(),
+                at(link)
+            ),
             Problem::Shape {
                 quantity,
                 state,
@@ -72,7 +80,12 @@ impl core::fmt::Display for Problem {
                 quantity,
                 state,
                 link,
-            } => write!(f, "{}{} at state {state} is not finite", quantity.name(), at(link)),
+            } => write!(
+                f,
+                "{}{} at state {state} is not finite",
+                quantity.name(),
+                at(link)
+            ),
         }
     }
 }
@@ -362,19 +375,16 @@ impl core::fmt::Display for Report {
         let boundary = |s: &mut String, b: &BoundaryFinding| {
             let _ = writeln!(
                 s,
-                "  - at the boundary, {}: residual {}",
+                "  - {} [{}]: residual {}",
                 b.mistake,
+                b.mistake.id(),
                 residuals_text(&b.residuals)
             );
         };
         match &self.finding {
             Finding::Agrees | Finding::Problems => {}
             Finding::Boundary(b) => {
-                let _ = writeln!(
-                    s,
-                    "diagnosis: your {} match semdyn's when read as the code reads them:",
-                    quantities_text(&b.residuals)
-                );
+                let _ = writeln!(s, "diagnosis: a mistake at the boundary explains it:");
                 boundary(&mut s, b);
             }
             Finding::Model {
@@ -416,7 +426,6 @@ impl core::fmt::Display for Report {
     }
 }
 
-
 fn parameters(p: &[Parameter]) -> Json {
     let mut m = serde_json::Map::new();
     for x in p {
@@ -445,13 +454,16 @@ fn boundary_json(b: &BoundaryFinding) -> Json {
         "explains": b.explains,
     });
     let extra = match &b.mistake {
-        BoundaryMistake::JointOrder { declared, used } => json!({"declared": declared, "used": used}),
+        BoundaryMistake::JointOrder { declared, used } => {
+            json!({"declared": declared, "used": used})
+        }
         BoundaryMistake::AngleUnit { declared, used } => {
             json!({"declared": declared.name(), "used": used.name()})
         }
         BoundaryMistake::AngleZero { offsets, reading } => {
             json!({"offsets": offsets, "reading": format!("{reading:?}")})
         }
+        BoundaryMistake::MassMatrixTriangle { filled } => json!({"filled": format!("{filled:?}")}),
         BoundaryMistake::JacobianConvention { declared, used } => json!({
             "declared": format!("{declared:?}"), "used": format!("{used:?}")
         }),
@@ -474,7 +486,10 @@ impl Report {
             Finding::Agrees => json!({"kind": "agrees"}),
             Finding::Problems => json!({"kind": "problems"}),
             Finding::Boundary(b) => json!({"kind": "boundary", "boundary": boundary_json(b)}),
-            Finding::Model { boundary, diagnosis } => json!({
+            Finding::Model {
+                boundary,
+                diagnosis,
+            } => json!({
                 "kind": "model",
                 "boundary": boundary.as_ref().map(boundary_json),
                 "diagnosis": crate::report::diagnosis::json(diagnosis),
@@ -489,7 +504,10 @@ impl Report {
                     "residuals": residuals_json(&k.residuals),
                 },
             }),
-            Finding::Unexplained { boundary, diagnosis } => json!({
+            Finding::Unexplained {
+                boundary,
+                diagnosis,
+            } => json!({
                 "kind": "unexplained",
                 "boundary": boundary.as_ref().map(boundary_json),
                 "diagnosis": diagnosis.as_deref().map(crate::report::diagnosis::json),

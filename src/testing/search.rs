@@ -3,7 +3,9 @@
 //! the dynamics, then the catalogue's kinematic edits, then a boundary mistake and a
 //! catalogued one together.
 
-use super::boundary::{BoundaryMistake, Declared, Remap, ZeroReading, permutations, remap};
+use super::boundary::{
+    BoundaryMistake, Declared, Remap, Triangle, ZeroReading, permutations, remap,
+};
 use super::engine::{AngleUnit, JacobianConvention, JacobianRows};
 use super::report::{BoundaryFinding, Finding, KinematicCause, Residuals};
 use super::values::{Probe, Quantity, Reference, Values, differing_entries, largest};
@@ -107,7 +109,8 @@ impl Search<'_> {
         let mut orders: Vec<(f64, Vec<usize>)> = Vec::new();
         if n > 1 {
             for p in permutations(n) {
-                let r = self.residuals(&[Remap::Permute(p.clone())], axes, screen, self.reference)?;
+                let r =
+                    self.residuals(&[Remap::Permute(p.clone())], axes, screen, self.reference)?;
                 orders.push((self.score(&r), p));
             }
             orders.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -162,6 +165,15 @@ impl Search<'_> {
                 vec![Remap::Scale(s)],
                 axes,
             ));
+        }
+        if self.tolerances.iter().any(|t| t.0 == Quantity::MassMatrix) {
+            for filled in [Triangle::Upper, Triangle::Lower] {
+                candidates.push((
+                    BoundaryMistake::MassMatrixTriangle { filled },
+                    vec![Remap::Symmetrize(filled)],
+                    axes,
+                ));
+            }
         }
         if self.tolerances.iter().any(|t| t.0 == Quantity::Jacobian) {
             let other = match axes {
@@ -225,8 +237,7 @@ impl Search<'_> {
                 &diagnose::Reference::Table(table),
                 &self.options(),
             )?;
-            let kinematics_agree = !differs(Quantity::Pose) && !differs(Quantity::Jacobian);
-            if d.verdict == Verdict::Explained && kinematics_agree {
+            if d.verdict == Verdict::Explained && self.kinematics_explained(&d)? {
                 return Ok(Finding::Model {
                     boundary: None,
                     diagnosis: Box::new(d),
@@ -263,6 +274,33 @@ impl Search<'_> {
             boundary: partial.map(|(_, f, _)| f),
             diagnosis,
         })
+    }
+
+    /// Whether the poses and Jacobians agree with the model `d` explains the
+    /// dynamics with (a flipped axis shows in both; a mass in grams in neither).
+    fn kinematics_explained(&self, d: &diagnose::Diagnosis) -> Result<bool, RefereeError> {
+        let kinematic = self
+            .tolerances
+            .iter()
+            .any(|t| matches!(t.0, Quantity::Pose | Quantity::Jacobian));
+        if !kinematic {
+            return Ok(true);
+        }
+        let Some((edited, offsets)) = &d.edited else {
+            return Ok(false);
+        };
+        let reference = Reference::new(edited, self.reference.links.clone());
+        // The edited model reads the table's angle plus its offsets.
+        let r = self.residuals(
+            &[Remap::Shift(offsets.clone())],
+            self.declared.jacobian.axes,
+            self.probes.len(),
+            &reference,
+        )?;
+        Ok(r.iter()
+            .zip(self.tolerances)
+            .filter(|((q, _), _)| matches!(q, Quantity::Pose | Quantity::Jacobian))
+            .all(|((_, d), (_, t))| d <= t))
     }
 
     fn options(&self) -> diagnose::Options {
@@ -327,15 +365,21 @@ impl Search<'_> {
     /// Several joints' angles shifted by one fitted zero: accepted only when it
     /// accounts for every difference and the states tell at least two offsets (a
     /// single joint's offset is the catalogue's `joint_offset`).
-    fn zero_shift(&self, before: &[(Quantity, f64)]) -> Result<Option<BoundaryFinding>, RefereeError> {
+    fn zero_shift(
+        &self,
+        before: &[(Quantity, f64)],
+    ) -> Result<Option<BoundaryFinding>, RefereeError> {
         let d = self.declared;
         let n = d.names.len();
         let axes = d.jacobian.axes;
         let all = self.probes.len();
         let declared_zero: Vec<f64> = (0..n).map(|i| d.zero[i] / d.scale[i]).collect();
-        let candle: Option<Vec<f64>> = (n == crate::youbot::joints::JOINT_COUNT
-            && d.revolute.iter().all(|&r| r))
-        .then(|| crate::youbot::angles::CandleOffsets::default().as_array().to_vec());
+        let candle: Option<Vec<f64>> =
+            (n == crate::youbot::joints::JOINT_COUNT && d.revolute.iter().all(|&r| r)).then(|| {
+                crate::youbot::angles::CandleOffsets::default()
+                    .as_array()
+                    .to_vec()
+            });
         let mut starts: Vec<(ZeroReading, Vec<f64>)> = vec![(ZeroReading::Shifted, vec![0.0; n])];
         if declared_zero.iter().any(|&z| z != 0.0) {
             starts.push((ZeroReading::DeclaredZeroNotApplied, declared_zero.clone()));
@@ -381,7 +425,12 @@ impl Search<'_> {
             let r = self.residuals(&[Remap::Shift(moved)], axes, all, self.reference)?;
             offsets.push((self.score(&r) > 2.0).then_some(z[i]));
         }
-        if offsets.iter().filter(|o| o.is_some_and(|x| x.abs() > 1e-9)).count() < 2 {
+        if offsets
+            .iter()
+            .filter(|o| o.is_some_and(|x| x.abs() > 1e-9))
+            .count()
+            < 2
+        {
             return Ok(None);
         }
         let matches = |target: &[f64]| {
@@ -406,7 +455,10 @@ impl Search<'_> {
 
     /// The catalogue's kinematic edits (origins, axes), each alone, on poses and
     /// Jacobians.
-    fn kinematic(&self, before: &[(Quantity, f64)]) -> Result<Option<KinematicCause>, RefereeError> {
+    fn kinematic(
+        &self,
+        before: &[(Quantity, f64)],
+    ) -> Result<Option<KinematicCause>, RefereeError> {
         let model = self.reference.model;
         let axes = self.declared.jacobian.axes;
         let mut best: Option<(f64, KinematicCause)> = None;
@@ -441,4 +493,3 @@ impl Search<'_> {
         Ok(best.map(|b| b.1))
     }
 }
-

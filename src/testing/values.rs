@@ -1,12 +1,12 @@
 //! The numbers of one state on either side: the states asked about, what the code
 //! under test and semdyn give for each, and their difference per quantity.
 
-use crate::dynamics::KinematicsError;
-use crate::dynamics::kinematics::JacobianAxes;
-use crate::dynamics::{JointSlice, TypedEngine};
 use super::boundary::Declared;
 use super::engine::{Answer, NotAnswered, UserEngine};
 use super::report::{Check, OracleCheck, Problem};
+use crate::dynamics::KinematicsError;
+use crate::dynamics::kinematics::JacobianAxes;
+use crate::dynamics::{JointSlice, TypedEngine};
 use crate::model::{DynamicsView, LinkId, Model};
 use crate::report::conformance::Golden;
 
@@ -166,12 +166,8 @@ impl<'m> Reference<'m> {
         for &a in asked {
             match a {
                 Quantity::InverseDynamics => {
-                    let t = e.inverse_dynamics_in(
-                        &mut ws,
-                        q,
-                        qd,
-                        JointSlice::accelerations(&p.qdd),
-                    )?;
+                    let t =
+                        e.inverse_dynamics_in(&mut ws, q, qd, JointSlice::accelerations(&p.qdd))?;
                     v.tau = Some(t.as_slice().to_vec());
                 }
                 Quantity::Gravity => v.g = Some(e.gravity_in(&mut ws, q)?.as_slice().to_vec()),
@@ -266,10 +262,10 @@ impl Asked {
             let tau = declared.torques(&p.tau);
             let mut v = Values::default();
             let note = |quantity: Quantity,
-                            link: Option<&str>,
-                            problems: &mut Vec<Problem>,
-                            e: Option<NotAnswered>,
-                            shape: &str| {
+                        link: Option<&str>,
+                        problems: &mut Vec<Problem>,
+                        e: Option<NotAnswered>,
+                        shape: &str| {
                 let link = link.map(str::to_string);
                 problems.push(match e {
                     Some(NotAnswered::Failed(e)) => Problem::Failed {
@@ -322,7 +318,13 @@ impl Asked {
                                 }
                                 Ok(None) => {
                                     any = true;
-                                    note(quantity, Some(link), &mut problems, None, &format!("6×{n}"));
+                                    note(
+                                        quantity,
+                                        Some(link),
+                                        &mut problems,
+                                        None,
+                                        &format!("6×{n}"),
+                                    );
                                     all.push(None);
                                 }
                                 Err(NotAnswered::NotComputed) => all.push(None),
@@ -394,7 +396,12 @@ impl Asked {
 /// Names the largest entry of a quantity.
 fn entry_name(q: Quantity, k: usize, declared: &Declared, reference: &Reference<'_>) -> String {
     let n = declared.names.len();
-    let joint = |i: usize| format!("joint `{}`", declared.names.get(i).map_or("?", String::as_str));
+    let joint = |i: usize| {
+        format!(
+            "joint `{}`",
+            declared.names.get(i).map_or("?", String::as_str)
+        )
+    };
     match q {
         Quantity::MassMatrix => format!(
             "M[`{}`, `{}`]",
@@ -402,7 +409,10 @@ fn entry_name(q: Quantity, k: usize, declared: &Declared, reference: &Reference<
             declared.names.get(k % n).map_or("?", String::as_str)
         ),
         Quantity::Pose => {
-            let link = reference.links.get(k / 12).map(|&l| reference.model.link(l).name.as_str());
+            let link = reference
+                .links
+                .get(k / 12)
+                .map(|&l| reference.model.link(l).name.as_str());
             let (r, c) = ((k % 12) / 4, k % 4);
             format!(
                 "link `{}` {}",
@@ -416,7 +426,10 @@ fn entry_name(q: Quantity, k: usize, declared: &Declared, reference: &Reference<
         }
         Quantity::Jacobian => {
             let per = 6 * n;
-            let link = reference.links.get(k / per).map(|&l| reference.model.link(l).name.as_str());
+            let link = reference
+                .links
+                .get(k / per)
+                .map(|&l| reference.model.link(l).name.as_str());
             let e = k % per;
             format!(
                 "link `{}` {} row {}, {}",
@@ -493,14 +506,24 @@ pub(crate) fn differing_entries(q: Quantity, user: &Values, ours: &Values) -> Op
 }
 
 /// The code's numbers against each library's, for a shipped case's states.
-pub(crate) fn oracle_checks(checks: &mut [Check], g: &Golden, map: &[usize], user: &[Values], ours: &[Values]) {
+pub(crate) fn oracle_checks(
+    checks: &mut [Check],
+    g: &Golden,
+    map: &[usize],
+    user: &[Values],
+    ours: &[Values],
+) {
     let n = map.len();
     for c in checks.iter_mut() {
         for (oracle, record) in &g.oracles {
             if record.refused.is_some() || record.results.len() != g.states.len() {
                 continue;
             }
-            let pick = |v: &[f64]| -> Vec<f64> { map.iter().map(|&k| v.get(k).copied().unwrap_or(f64::NAN)).collect() };
+            let pick = |v: &[f64]| -> Vec<f64> {
+                map.iter()
+                    .map(|&k| v.get(k).copied().unwrap_or(f64::NAN))
+                    .collect()
+            };
             let (mut theirs_max, mut ours_max, mut any) = (0.0f64, 0.0f64, false);
             for ((r, u), o) in record.results.iter().zip(user).zip(ours) {
                 let lib = match c.quantity {
@@ -512,7 +535,12 @@ pub(crate) fn oracle_checks(checks: &mut [Check], g: &Golden, map: &[usize], use
                         let mut m = Vec::with_capacity(n * n);
                         for &i in map {
                             for &j in map {
-                                m.push(r.m.get(i).and_then(|row| row.get(j)).copied().unwrap_or(f64::NAN));
+                                m.push(
+                                    r.m.get(i)
+                                        .and_then(|row| row.get(j))
+                                        .copied()
+                                        .unwrap_or(f64::NAN),
+                                );
                             }
                         }
                         m
@@ -537,4 +565,3 @@ pub(crate) fn oracle_checks(checks: &mut [Check], g: &Golden, map: &[usize], use
         }
     }
 }
-
