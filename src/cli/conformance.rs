@@ -114,7 +114,12 @@ pub fn referee(opt: &Referee, out: &mut dyn Write) -> Result<u8, CliError> {
         std::time::Duration::from_secs(opt.timeout),
     )
     .map_err(CliError::External)?;
-    let report = referee.check(&mut engine).map_err(CliError::Referee)?;
+    let report = referee.check(&mut engine);
+    // A program that hung, exited or broke the protocol is an error, not a report.
+    if let Some(e) = engine.take_error() {
+        return Err(CliError::External(e));
+    }
+    let report = report.map_err(CliError::Referee)?;
     if opt.json {
         writeln!(out, "{:#}", report.json())?;
     } else {

@@ -22,10 +22,12 @@
 //! A 20-line Python program with Pinocchio is `conformance/referee/pinocchio_engine.py`
 //! (`docs/testing.md` §"From another language").
 
+use std::collections::VecDeque;
 use std::io::{BufRead, BufReader, Write};
 use std::path::Path;
 use std::process::{Child, ChildStdin, Command, Stdio};
 use std::sync::mpsc::{Receiver, RecvTimeoutError, channel};
+use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use serde_json::{Value as Json, json};
@@ -39,6 +41,9 @@ use crate::model::Model;
 
 /// The protocol's name and version, in the hello.
 pub const PROTOCOL: &str = "semdyn-referee/1";
+
+/// How many of the program's last lines of standard error an error carries.
+pub const STDERR_LINES: usize = 20;
 
 /// How long semdyn waits for one line of the program by default.
 pub const TIMEOUT: Duration = Duration::from_secs(60);
@@ -64,12 +69,17 @@ pub enum ExternalError {
         source: std::io::Error,
     },
     /// It closed its output (exited) before answering.
-    #[error("`{command}` closed its output before answering {waiting}")]
+    #[error(
+        "`{command}` closed its output before answering {waiting}{}",
+        said(stderr)
+    )]
     Closed {
         /// The command.
         command: String,
         /// What was awaited (`the hello`, `request 7`).
         waiting: String,
+        /// The last lines it wrote to its standard error.
+        stderr: String,
     },
     /// It did not answer in time.
     #[error("`{command}` did not answer {waiting} within {seconds} s")]
@@ -93,6 +103,14 @@ pub enum ExternalError {
         /// The line (at most 200 characters).
         text: String,
     },
+    /// An earlier error ended the dialogue.
+    #[error("`{command}` is no longer asked: {first}")]
+    Ended {
+        /// The command.
+        command: String,
+        /// The error that ended it.
+        first: String,
+    },
     /// The program reported an error for a request.
     #[error("`{command}` failed request {id} ({ask}): {message}")]
     Failed {
@@ -105,6 +123,14 @@ pub enum ExternalError {
         /// The program's message.
         message: String,
     },
+}
+
+fn said(stderr: &str) -> String {
+    if stderr.is_empty() {
+        String::new()
+    } else {
+        format!("; its standard error ended with:\n{stderr}")
+    }
 }
 
 /// What is wrong with a line of the program.
@@ -142,12 +168,17 @@ pub struct External {
     child: Child,
     stdin: Option<ChildStdin>,
     lines: Receiver<std::io::Result<String>>,
+    /// The last lines of its standard error.
+    stderr: Arc<Mutex<VecDeque<String>>>,
     timeout: Duration,
     line: usize,
     next: u64,
     name: String,
     conventions: Conventions,
     computes: Option<Vec<Quantity>>,
+    /// The first error that ended the dialogue (the program hung, exited or broke
+    /// the protocol): every later request fails at once.
+    broken: Option<ExternalError>,
 }
 
 impl External {
@@ -171,7 +202,7 @@ impl External {
             .arg(command)
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
+            .stderr(Stdio::piped())
             .spawn()
             .map_err(|source| ExternalError::Spawn {
                 command: command.to_string(),
@@ -190,17 +221,35 @@ impl External {
                 }
             });
         }
+        // Its standard error is kept (the last lines), not passed on: a library does
+        // not print, and a child it leaves behind must not hold the caller's stderr.
+        let kept = Arc::new(Mutex::new(VecDeque::new()));
+        if let Some(err) = child.stderr.take() {
+            let kept = Arc::clone(&kept);
+            let _ = std::thread::spawn(move || {
+                for line in BufReader::new(err).lines().map_while(Result::ok) {
+                    if let Ok(mut k) = kept.lock() {
+                        if k.len() == STDERR_LINES {
+                            let _ = k.pop_front();
+                        }
+                        k.push_back(line);
+                    }
+                }
+            });
+        }
         let mut e = External {
             command: command.to_string(),
             child,
             stdin,
             lines: rx,
+            stderr: kept,
             timeout,
             line: 0,
             next: 0,
             name: command.to_string(),
             conventions: Conventions::default(),
             computes: None,
+            broken: None,
         };
         let hello = json!({
             "protocol": PROTOCOL,
@@ -213,9 +262,12 @@ impl External {
             "joints": model.movable_joints().map(|j| j.name.as_str()).collect::<Vec<_>>(),
             "links": links,
         });
-        e.send(&hello)?;
+        // A program that exits at once closes its input before the hello is written:
+        // what it printed says more than the broken pipe.
+        let sent = e.send(&hello);
         let d = e.receive("the hello")?;
         e.declare(&d)?;
+        sent?;
         Ok(e)
     }
 
@@ -261,9 +313,19 @@ impl External {
                 });
             }
             Err(RecvTimeoutError::Disconnected) => {
+                // Its standard error may still be on the way (a program that closed
+                // its output but runs on is not waited for long).
+                for _ in 0..50 {
+                    if matches!(self.child.try_wait(), Ok(Some(_))) {
+                        break;
+                    }
+                    std::thread::sleep(Duration::from_millis(10));
+                }
+                std::thread::sleep(Duration::from_millis(20));
                 return Err(ExternalError::Closed {
                     command: self.command.clone(),
                     waiting: waiting.to_string(),
+                    stderr: self.stderr_tail(),
                 });
             }
         };
@@ -358,8 +420,47 @@ impl External {
         Ok(())
     }
 
-    /// Sends one request and reads its answer.
+    /// The last lines the program wrote to its standard error.
+    pub fn stderr_tail(&self) -> String {
+        self.stderr
+            .lock()
+            .map(|k| k.iter().cloned().collect::<Vec<_>>().join("\n"))
+            .unwrap_or_default()
+    }
+
+    /// The error that ended the dialogue, if one did: the referee's report of a
+    /// program that stopped answering says little, this says why.
+    pub fn take_error(&mut self) -> Option<ExternalError> {
+        self.broken.take()
+    }
+
+    /// Sends one request and reads its answer; an error other than the program's own
+    /// for the request ends the dialogue.
     fn ask(&mut self, quantity: Quantity, fields: Json) -> Result<Option<Json>, ExternalError> {
+        if let Some(e) = &self.broken {
+            return Err(ExternalError::Ended {
+                command: self.command.clone(),
+                first: e.to_string(),
+            });
+        }
+        match self.exchange(quantity, fields) {
+            Err(e) if !matches!(e, ExternalError::Failed { .. }) => {
+                let ended = ExternalError::Ended {
+                    command: self.command.clone(),
+                    first: e.to_string(),
+                };
+                self.broken = Some(e);
+                Err(ended)
+            }
+            other => other,
+        }
+    }
+
+    fn exchange(
+        &mut self,
+        quantity: Quantity,
+        fields: Json,
+    ) -> Result<Option<Json>, ExternalError> {
         if self
             .computes
             .as_ref()

@@ -299,13 +299,24 @@ fn subject_text(kind: Kind, subject: &[String], parameters: &[Parameter]) -> Str
 }
 
 fn diagnosis_text(out: &mut String, d: &Diagnosis) {
-    let names: Vec<&str> = d.quantities.to_vec();
-    // The best explanations, each once (an unexplained diagnosis lists several).
-    for c in d.causes.iter().filter(|c| c.explanation < 3) {
+    // The table's quantities by their names in the report ("tau" holds the forward
+    // dynamics and C·q̇ read as torques too).
+    let names: Vec<&str> = d
+        .quantities
+        .iter()
+        .map(|q| Quantity::from_name(q).map_or(*q, Quantity::describe))
+        .collect();
+    // An explained diagnosis: its explanation; an unexplained one: the best three.
+    let shown = if d.verdict == diagnose::Verdict::Explained {
+        1
+    } else {
+        3
+    };
+    for c in d.causes.iter().filter(|c| c.explanation < shown) {
         let _ = writeln!(
             out,
             "  - your {} match semdyn's if {}: residual {} → {}",
-            names.join(", "),
+            names.join(" and "),
             subject_text(c.kind, &c.subject, &c.parameters),
             short(c.residual_before.max),
             short(c.residual_after.max),
