@@ -368,8 +368,8 @@ pub enum ZeroReading {
     /// off.
     DeclaredZeroReversed,
     /// The code takes youBot raw (driver) angles, zero at the mechanical stops, where
-    /// the model's candle angles are sent (the candle offsets of docs/youbot.md
-    /// §"Quick reference").
+    /// the model's candle angles are sent
+    /// (the candle offsets of docs/youbot.md §"Candle offsets").
     RawForCandle,
     /// The code takes candle angles where the model's raw angles are sent.
     CandleForRaw,

@@ -20,7 +20,7 @@
 //! 4. When semdyn is done it closes the program's standard input.
 //!
 //! A 20-line Python program with Pinocchio is `conformance/referee/pinocchio_engine.py`
-//! (`docs/testing.md` §"From another language").
+//! (docs/testing.md §"From another language").
 
 use std::collections::VecDeque;
 use std::io::{BufRead, BufReader, Write};

@@ -339,7 +339,7 @@ fn diagnosis_text(out: &mut String, d: &Diagnosis) {
 }
 
 impl core::fmt::Display for Report {
-    /// The message of a failed [`assert_conforms`]: each quantity, then the finding.
+    /// The message of a failed [`assert_conforms`](super::assert_conforms): each quantity, then the finding.
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         let mut s = String::new();
         let _ = writeln!(
