@@ -15,7 +15,7 @@ fn bench(c: &mut Criterion) {
     let case = corpus::case("panda7").expect("case");
     let referee = Referee::case("panda7").expect("referee");
     let mut group = c.benchmark_group("referee_panda7");
-    group.sample_size(10);
+    let _ = group.sample_size(10);
     for (name, mistake) in [
         ("conforms", Mistake::None),
         ("mass_in_grams", Mistake::Grams("panda_link4")),
@@ -27,7 +27,7 @@ fn bench(c: &mut Criterion) {
             (mistake == Mistake::None) == (r.finding == Finding::Agrees),
             "{r}"
         );
-        group.bench_function(name, |b| {
+        let _ = group.bench_function(name, |b| {
             b.iter(|| referee.check(&mut engine).expect("refereed"))
         });
     }
