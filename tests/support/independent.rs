@@ -188,12 +188,28 @@ impl Independent {
         self.joints.len()
     }
 
+    /// Whether coordinate `k` is a rotation.
+    fn revolute(&self, k: usize) -> bool {
+        self.hinges
+            .iter()
+            .any(|h| h.coordinate == Some(k) && !h.prismatic)
+    }
+
+    /// Degrees to radians on the revolute coordinates (`back`: the other way).
+    fn degrees(&self, v: &mut [f64], back: bool) {
+        for (k, a) in v.iter_mut().enumerate() {
+            if self.revolute(k) {
+                *a = if back { a.to_degrees() } else { a.to_radians() };
+            }
+        }
+    }
+
     /// `q` as the engine reads what it is sent.
     fn read(&self, x: &[f64]) -> Vec<f64> {
         let mut q = x.to_vec();
         match &self.mistake {
             Mistake::ReversedOrder => q.reverse(),
-            Mistake::Degrees => q.iter_mut().for_each(|v| *v = v.to_radians()),
+            Mistake::Degrees => self.degrees(&mut q, false),
             Mistake::RawAngles(c) => q.iter_mut().zip(c).for_each(|(v, c)| *v -= c),
             _ => {}
         }
@@ -205,7 +221,7 @@ impl Independent {
         let mut v = x.to_vec();
         match &self.mistake {
             Mistake::ReversedOrder => v.reverse(),
-            Mistake::Degrees => v.iter_mut().for_each(|a| *a = a.to_radians()),
+            Mistake::Degrees => self.degrees(&mut v, false),
             _ => {}
         }
         v
@@ -377,7 +393,7 @@ impl UserEngine for Independent {
             .ok_or_else(|| NotAnswered::from("singular mass matrix"))?;
         let mut a: Vec<f64> = a.iter().copied().collect();
         if self.mistake == Mistake::Degrees {
-            a.iter_mut().for_each(|v| *v = v.to_degrees());
+            self.degrees(&mut a, true);
         }
         Ok(self.write(a))
     }
