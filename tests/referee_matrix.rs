@@ -174,7 +174,11 @@ fn every_mistake_on_every_case_is_named() {
                 _ => "–".to_string(),
             };
             let _ = writeln!(table, "| `{name}` | {what} | {found} | {s} |");
-            let key = if s.starts_with("other") { "other" } else { s.as_str() };
+            let key = if s.starts_with("other") {
+                "other"
+            } else {
+                s.as_str()
+            };
             *counts.entry(key.to_string()).or_default() += 1;
             if !(s == "named" || s == "indistinguishable" || s == "no effect") {
                 wrong.push(format!("{name}: {what}: {s}\n{r}"));

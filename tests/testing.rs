@@ -205,6 +205,18 @@ fn a_wrong_joint_order_is_a_boundary_mistake() {
 }
 
 #[test]
+fn any_joint_order_is_named_the_way_the_code_reads_it() {
+    // Declared in the model's order; it reads position k as its joint [1, 2, 0, 3, 4, 5][k].
+    let r = check("ur5", Mistake::Order(vec![1, 2, 0, 3, 4, 5]));
+    let Some(BoundaryMistake::JointOrder { declared, used }) = r.boundary().map(|b| &b.mistake)
+    else {
+        panic!("{r}")
+    };
+    let at = |k: usize| declared[k].clone();
+    assert_eq!(used, &[at(1), at(2), at(0), at(3), at(4), at(5)], "{r}");
+}
+
+#[test]
 fn degrees_for_radians_is_a_boundary_mistake() {
     let r = check("synthetic_planar2", Mistake::Degrees);
     let Finding::Boundary(b) = &r.finding else {
@@ -396,6 +408,31 @@ fn bad_declarations_are_typed_errors() {
         r.check(&mut nothing),
         Err(RefereeError::NothingComputed { .. })
     ));
+    for t in [f64::NAN, -1.0, f64::INFINITY] {
+        let r = Referee::case("synthetic_planar2").unwrap().tolerance(t);
+        assert!(matches!(
+            r.check(&mut engine("synthetic_planar2", Mistake::None)),
+            Err(RefereeError::Tolerance(_))
+        ));
+    }
+    let none = Referee::case("synthetic_planar2").unwrap().states(0);
+    assert!(matches!(
+        none.check(&mut engine("synthetic_planar2", Mistake::None)),
+        Err(RefereeError::NoStates)
+    ));
+    let mut mimic = Closures::new("x")
+        .with_conventions(Conventions::default().joints(["shoulder", "elbow", "wrist"]))
+        .with_gravity(|_| vec![0.0]);
+    match Referee::case("synthetic_mimic_gripper")
+        .unwrap()
+        .check(&mut mimic)
+    {
+        Err(RefereeError::Conventions {
+            error: ConventionError::MimicJoint { joint, leader },
+            ..
+        }) => assert_eq!((joint.as_str(), leader.as_str()), ("wrist", "elbow")),
+        other => panic!("{other:?}"),
+    }
     assert!(matches!(
         Referee::case("no_such_case"),
         Err(RefereeError::UnknownCase { .. })
@@ -441,6 +478,32 @@ fn bad_answers_are_problems_not_panics() {
     );
     let text = report.to_string();
     assert!(text.contains("the solver diverged"), "{text}");
+    // A quantity answered once and then no more is not a pass on one state.
+    struct Sometimes(usize);
+    impl UserEngine for Sometimes {
+        fn gravity(&mut self, q: &[f64]) -> Answer<Vec<f64>> {
+            self.0 += 1;
+            if self.0 > 1 {
+                return Err(NotAnswered::NotComputed);
+            }
+            let (c1, c12) = (q[0].cos(), (q[0] + q[1]).cos());
+            Ok(vec![-9.81 * (1.25 * c1 + 0.3 * c12), -9.81 * 0.3 * c12])
+        }
+    }
+    let report = r.check(&mut Sometimes(0)).unwrap();
+    assert!(!report.passed(), "{report}");
+    assert!(
+        matches!(report.problems[0], Problem::Missing { state: 1, .. }),
+        "{report}"
+    );
+    // Every answer malformed: no state compared, not "agrees".
+    let mut empty = Closures::new("empty").with_gravity(|_| vec![]);
+    let report = r.check(&mut empty).unwrap();
+    assert!(!report.checks[0].agrees && report.checks[0].states == 0);
+    assert!(
+        report.to_string().contains("no valid answer in any state"),
+        "{report}"
+    );
     let mut matrix = Closures::new("ragged").with_mass_matrix(|_| vec![vec![1.0, 0.0], vec![0.0]]);
     let report = r.check(&mut matrix).unwrap();
     assert!(matches!(&report.problems[0], Problem::Shape { expected, .. } if expected == "2×2"));
@@ -475,10 +538,26 @@ fn a_hand_written_gravity_model_in_degrees_with_a_zero() {
         });
     let report = r.check(&mut forgot).unwrap();
     assert!(!report.passed());
-    // One joint's zero is the catalogue's joint offset, fitted.
+    let Finding::Boundary(b) = &report.finding else {
+        panic!("{report}")
+    };
+    let BoundaryMistake::AngleZero { offsets, reading } = &b.mistake else {
+        panic!("{report}")
+    };
+    assert_eq!(*reading, ZeroReading::DeclaredZeroNotApplied, "{report}");
+    assert!(
+        (offsets[0].unwrap() - 90f64.to_radians()).abs() < 1e-6,
+        "{report}"
+    );
+    // A zero of one joint that is not a declared one is the catalogue's joint offset.
+    let mut shifted = Closures::new("shifted").with_gravity(|u| {
+        let (c1, c12) = ((u[0] + 0.3).cos(), (u[0] + 0.3 + u[1]).cos());
+        vec![-9.81 * (1.25 * c1 + 0.3 * c12), -9.81 * 0.3 * c12]
+    });
+    let report = r.check(&mut shifted).unwrap();
     assert_eq!(report.kind(), Some(Kind::JointOffset), "{report}");
     let offset = report.diagnosis().unwrap().causes[0].parameters[0]
         .number()
         .unwrap();
-    assert!((offset.abs() - 90f64.to_radians()).abs() < 1e-6, "{report}");
+    assert!((offset.abs() - 0.3).abs() < 1e-6, "{report}");
 }

@@ -154,6 +154,31 @@ fn a_program_that_fails_a_request_is_reported() {
 }
 
 #[test]
+fn python_s_nan_and_float_ids_are_read() {
+    // Python's json writes NaN; some JSON libraries write every number as a float.
+    let cmd = r#"read -r hello; echo '{"computes": ["g"]}'; while read -r l; do id=$(echo "$l" | sed 's/.*"id":\([0-9]*\).*/\1/'); echo "{\"id\": $id.0, \"value\": [NaN, -Infinity]}"; done"#;
+    let (code, out, err) = semdyn(&[
+        "conformance",
+        "--engine-cmd",
+        cmd,
+        "--case",
+        "synthetic_planar2",
+    ]);
+    assert_eq!(code, 1, "{out}{err}");
+    assert!(out.contains("g at state 0 is not finite"), "{out}");
+    let (code, _, err) = semdyn(&[
+        "conformance",
+        "--engine-cmd",
+        ENGINE,
+        "--case",
+        "ur5",
+        "--timeout",
+        "0",
+    ]);
+    assert_eq!(code, 2, "{err}");
+}
+
+#[test]
 fn the_model_must_be_named() {
     let (code, _, err) = semdyn(&["conformance", "--engine-cmd", ENGINE]);
     assert_eq!(code, 2);

@@ -147,7 +147,7 @@ pub enum Command {
         #[arg(long = "link")]
         links: Vec<String>,
         /// With --engine-cmd: seconds to wait for one line of the program.
-        #[arg(long, default_value_t = 60)]
+        #[arg(long, default_value_t = 60, value_parser = clap::value_parser!(u64).range(1..))]
         timeout: u64,
         /// With --engine-cmd: print the report as JSON.
         #[arg(long)]

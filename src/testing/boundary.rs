@@ -21,6 +21,16 @@ pub enum ConventionError {
         /// The model's movable joints, comma-separated.
         known: String,
     },
+    /// A declared joint follows another (a URDF mimic joint): it has no coordinate.
+    #[error(
+        "the declared joint order names `{joint}`, a mimic of `{leader}`: it has no coordinate of its own, leave it out"
+    )]
+    MimicJoint {
+        /// The name.
+        joint: String,
+        /// The joint it follows.
+        leader: String,
+    },
     /// A joint of the model is not in the declared order.
     #[error("the declared joint order leaves out the model's joint `{joint}`")]
     MissingJoint {
@@ -82,9 +92,20 @@ impl Declared {
                 let mut order = Vec::with_capacity(n);
                 for d in declared {
                     let i = names.iter().position(|x| x == d).ok_or_else(|| {
-                        ConventionError::UnknownJoint {
-                            joint: d.clone(),
-                            known: names.join(", "),
+                        match model
+                            .joints()
+                            .iter()
+                            .find(|j| &j.name == d)
+                            .and_then(|j| j.mimic.as_ref())
+                        {
+                            Some(m) => ConventionError::MimicJoint {
+                                joint: d.clone(),
+                                leader: m.joint.clone(),
+                            },
+                            None => ConventionError::UnknownJoint {
+                                joint: d.clone(),
+                                known: names.join(", "),
+                            },
                         }
                     })?;
                     if order.contains(&i) {

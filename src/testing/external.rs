@@ -16,7 +16,9 @@
 //!    `tau`; `pose` and `jacobian` send `q` and `link`), in the program's order and
 //!    units; the program answers `{"id": 7, "value": ..}`: a list for a vector,
 //!    a list of rows for `M` (n × n), a pose (4 × 4) and a Jacobian (6 × n); `null`
-//!    when it does not compute it; `{"id": 7, "error": "…"}` when it fails.
+//!    when it does not compute it; `{"id": 7, "error": "…"}` when it fails. An entry
+//!    `null`, `NaN` or `±Infinity` (as Python's `json` writes them) is not finite:
+//!    a problem of the report.
 //! 4. When semdyn is done it closes the program's standard input.
 //!
 //! A 20-line Python program with Pinocchio is `conformance/referee/pinocchio_engine.py`
@@ -330,7 +332,7 @@ impl External {
             }
         };
         self.line += 1;
-        match serde_json::from_str::<Json>(&text) {
+        match serde_json::from_str::<Json>(&non_finite_as_null(&text)) {
             Ok(Json::Object(m)) => Ok(m),
             Ok(_) => Err(self.problem(ProtocolProblem::NotAnObject, &text)),
             Err(e) => Err(self.problem(ProtocolProblem::NotJson(e.to_string()), &text)),
@@ -477,7 +479,15 @@ impl External {
         self.send(&request)?;
         let reply = self.receive(&format!("request {id}"))?;
         let text = Json::Object(reply.clone()).to_string();
-        match reply.get("id").and_then(Json::as_u64) {
+        // An id written as a float (`7.0`) is the same request.
+        let answered = reply.get("id").and_then(|v| {
+            v.as_u64().or_else(|| {
+                v.as_f64()
+                    .filter(|x| x.fract() == 0.0 && *x >= 0.0)
+                    .map(|x| x as u64)
+            })
+        });
+        match answered {
             Some(found) if found == id => {}
             Some(found) => {
                 return Err(self.problem(
@@ -544,8 +554,59 @@ impl External {
     }
 }
 
+/// A number of an answer; `null` (and `NaN`, `Infinity` as Python's `json` writes
+/// them, read as `null`) is not finite: the report's problem, not a protocol error.
 fn numbers(v: &Json) -> Option<Vec<f64>> {
-    v.as_array()?.iter().map(Json::as_f64).collect()
+    v.as_array()?
+        .iter()
+        .map(|x| {
+            if x.is_null() {
+                Some(f64::NAN)
+            } else {
+                x.as_f64()
+            }
+        })
+        .collect()
+}
+
+/// `text` with the bare tokens `NaN`, `Infinity` and `-Infinity` outside strings
+/// replaced by `null` (Python's `json.dumps` writes them by default; JSON has no such
+/// numbers).
+fn non_finite_as_null(text: &str) -> std::borrow::Cow<'_, str> {
+    if !(text.contains("NaN") || text.contains("Infinity")) {
+        return std::borrow::Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len());
+    let (mut in_string, mut escaped) = (false, false);
+    let mut rest = text;
+    while let Some(c) = rest.chars().next() {
+        if in_string {
+            out.push(c);
+            if escaped {
+                escaped = false;
+            } else if c == '\\' {
+                escaped = true;
+            } else if c == '"' {
+                in_string = false;
+            }
+            rest = &rest[c.len_utf8()..];
+            continue;
+        }
+        if let Some(token) = ["-Infinity", "Infinity", "NaN"]
+            .into_iter()
+            .find(|t| rest.starts_with(t))
+        {
+            out.push_str("null");
+            rest = &rest[token.len()..];
+            continue;
+        }
+        if c == '"' {
+            in_string = true;
+        }
+        out.push(c);
+        rest = &rest[c.len_utf8()..];
+    }
+    std::borrow::Cow::Owned(out)
 }
 
 impl Drop for External {

@@ -109,6 +109,12 @@ pub enum RefereeError {
     /// The model has no joint to move.
     #[error("the model has no degree of freedom: nothing to referee")]
     NoDegreesOfFreedom,
+    /// No states to ask about (`states(0)`).
+    #[error("no states to ask about: ask for at least one")]
+    NoStates,
+    /// The tolerance is not a finite number ≥ 0.
+    #[error("the tolerance {0} is not a finite number ≥ 0")]
+    Tolerance(f64),
     /// The code computes none of the quantities.
     #[error("`{engine}` computes none of τ, g, M, C·q̇, forward dynamics, poses or Jacobians")]
     NothingComputed {
@@ -190,7 +196,9 @@ impl Referee {
         &self.model
     }
 
-    /// Seeded states instead (half at rest, half moving), `count` of them.
+    /// Seeded states instead (half at rest, half moving), `count` of them (a shipped
+    /// case's referee switches from its golden states, and the libraries' numbers
+    /// for them, to these).
     pub fn states(mut self, count: usize) -> Self {
         let seed = match self.states {
             States::Sampled { seed, .. } => seed,
@@ -200,7 +208,8 @@ impl Referee {
         self
     }
 
-    /// The seed of the seeded states.
+    /// The seed of the seeded states (a shipped case's referee switches to seeded
+    /// states, without the libraries' numbers).
     pub fn seed(mut self, seed: u64) -> Self {
         let count = match self.states {
             States::Sampled { count, .. } => count,
@@ -319,6 +328,14 @@ impl Referee {
         if self.model.dof() == 0 {
             return Err(RefereeError::NoDegreesOfFreedom);
         }
+        if let Some(t) = self.tolerance
+            && !(t.is_finite() && t >= 0.0)
+        {
+            return Err(RefereeError::Tolerance(t));
+        }
+        if matches!(self.states, States::Sampled { count: 0, .. }) {
+            return Err(RefereeError::NoStates);
+        }
         let name = engine.name();
         let declared = Declared::new(&self.model, &engine.conventions()).map_err(|error| {
             RefereeError::Conventions {
@@ -366,7 +383,9 @@ impl Referee {
             problems: asked.problems,
             finding: Finding::Agrees,
         };
-        if report.checks.iter().all(|c| c.agrees) {
+        // Only a difference in answers given is diagnosed (a quantity never answered
+        // well is a problem, not a difference).
+        if report.checks.iter().all(|c| c.agrees || c.states == 0) {
             if !report.problems.is_empty() {
                 report.finding = Finding::Problems;
             }

@@ -36,6 +36,15 @@ pub enum Problem {
         /// The shape expected (`5`, `5×5`, `6×5`).
         expected: String,
     },
+    /// The code answered at an earlier state and says it does not compute this one.
+    Missing {
+        /// The quantity.
+        quantity: Quantity,
+        /// The state.
+        state: usize,
+        /// The link, for poses and Jacobians.
+        link: Option<String>,
+    },
     /// The answer has an entry that is not finite.
     NotFinite {
         /// The quantity.
@@ -73,6 +82,16 @@ impl core::fmt::Display for Problem {
             } => write!(
                 f,
                 "{}{} at state {state} does not have the shape {expected}",
+                quantity.name(),
+                at(link)
+            ),
+            Problem::Missing {
+                quantity,
+                state,
+                link,
+            } => write!(
+                f,
+                "{}{} at state {state} is not computed, though an earlier state's was",
                 quantity.name(),
                 at(link)
             ),
@@ -312,15 +331,34 @@ fn diagnosis_text(out: &mut String, d: &Diagnosis) {
     } else {
         3
     };
+    let explained = d.verdict == diagnose::Verdict::Explained;
+    let mut lines: Vec<String> = Vec::new();
     for c in d.causes.iter().filter(|c| c.explanation < shown) {
-        let _ = writeln!(
-            out,
-            "  - your {} match semdyn's if {}: residual {} → {}",
-            names.join(" and "),
-            subject_text(c.kind, &c.subject, &c.parameters),
-            short(c.residual_before.max),
-            short(c.residual_after.max),
-        );
+        // A partial explanation that removes nothing is not one.
+        if !explained && c.residual_after.max >= 0.99 * c.residual_before.max {
+            continue;
+        }
+        let line = if explained {
+            format!(
+                "  - your {} match semdyn's if {}: residual {} → {}",
+                names.join(" and "),
+                subject_text(c.kind, &c.subject, &c.parameters),
+                short(c.residual_before.max),
+                short(c.residual_after.max),
+            )
+        } else {
+            format!(
+                "  - partly, if {}: residual {} → {}",
+                subject_text(c.kind, &c.subject, &c.parameters),
+                short(c.residual_before.max),
+                short(c.residual_after.max),
+            )
+        };
+        if lines.contains(&line) {
+            continue;
+        }
+        lines.push(line.clone());
+        let _ = writeln!(out, "{line}");
         let mut alternatives: Vec<String> = Vec::new();
         for a in &c.indistinguishable_from {
             let t = format!("{} on {}", a.kind.id(), a.subject.join(", "));
@@ -328,13 +366,16 @@ fn diagnosis_text(out: &mut String, d: &Diagnosis) {
                 alternatives.push(t);
             }
         }
-        if !alternatives.is_empty() {
+        if explained && !alternatives.is_empty() {
             let _ = writeln!(
                 out,
                 "    (these states cannot tell it from: {})",
                 alternatives.join("; ")
             );
         }
+    }
+    if lines.is_empty() {
+        let _ = writeln!(out, "  - no catalogued mistake reduces the difference");
     }
 }
 
@@ -351,6 +392,14 @@ impl core::fmt::Display for Report {
             if self.passed() { "conforms" } else { "DIFFERS" }
         );
         for c in &self.checks {
+            if c.states == 0 {
+                let _ = writeln!(
+                    s,
+                    "  {:<9} no valid answer in any state (see the problems)",
+                    c.quantity.name()
+                );
+                continue;
+            }
             let _ = write!(
                 s,
                 "  {:<9} {:<8} largest difference {} {}",
@@ -423,13 +472,17 @@ impl core::fmt::Display for Report {
             } => {
                 let _ = writeln!(
                     s,
-                    "diagnosis: no catalogued mistake explains the difference; the best partial explanations:"
+                    "diagnosis: no catalogued mistake explains the difference; what comes closest:"
                 );
                 if let Some(b) = b {
                     boundary(&mut s, b);
                 }
-                if let Some(d) = diagnosis {
-                    diagnosis_text(&mut s, d);
+                match diagnosis {
+                    Some(d) => diagnosis_text(&mut s, d),
+                    None if b.is_none() => {
+                        let _ = writeln!(s, "  - no candidate reduces the difference");
+                    }
+                    None => {}
                 }
             }
         }

@@ -116,8 +116,8 @@ impl Search<'_> {
             orders.sort_by(|a, b| a.0.total_cmp(&b.0));
         }
         for (_, p) in orders.into_iter().take(3) {
-            // Ours `i` is its `p[i]`: it reads the model's joint `i` where it declared
-            // joint `p[i]`.
+            // Ours `i` is its `p[i]`: at the position where it was sent the model's
+            // joint `i`, it reads its joint `p[i]`.
             let declared_names: Vec<String> = self
                 .declared
                 .order
@@ -128,10 +128,7 @@ impl Search<'_> {
                 .declared
                 .order
                 .iter()
-                .map(|&i| {
-                    let from = p.iter().position(|&x| x == i).unwrap_or(i);
-                    self.declared.names[from].clone()
-                })
+                .map(|&i| self.declared.names[p[i]].clone())
                 .collect();
             candidates.push((
                 BoundaryMistake::JointOrder {
@@ -425,14 +422,6 @@ impl Search<'_> {
             let r = self.residuals(&[Remap::Shift(moved)], axes, all, self.reference)?;
             offsets.push((self.score(&r) > 2.0).then_some(z[i]));
         }
-        if offsets
-            .iter()
-            .filter(|o| o.is_some_and(|x| x.abs() > 1e-9))
-            .count()
-            < 2
-        {
-            return Ok(None);
-        }
         let matches = |target: &[f64]| {
             offsets.iter().zip(target).all(|(o, t)| {
                 o.is_none_or(|x| {
@@ -446,6 +435,15 @@ impl Search<'_> {
             .skip(1)
             .find(|(_, t)| matches(t))
             .map_or(ZeroReading::Shifted, |s| s.0);
+        // A shift of one joint alone is the catalogue's `joint_offset`, unless it is
+        // the declared zero.
+        let told = offsets
+            .iter()
+            .filter(|o| o.is_some_and(|x| x.abs() > 1e-9))
+            .count();
+        if told < 2 && reading == ZeroReading::Shifted {
+            return Ok(None);
+        }
         Ok(Some(BoundaryFinding {
             mistake: BoundaryMistake::AngleZero { offsets, reading },
             residuals: self.findings(before, &after),

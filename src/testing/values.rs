@@ -253,6 +253,8 @@ impl Asked {
         let n = declared.order.len();
         let mut computes: Vec<Quantity> = Quantity::ALL.to_vec();
         let mut answered: Vec<Quantity> = Vec::new();
+        // The links each of poses and Jacobians was answered for.
+        let mut answered_links: Vec<(Quantity, LinkId)> = Vec::new();
         let mut problems = Vec::new();
         let mut values = Vec::with_capacity(probes.len());
         for (k, p) in probes.iter().enumerate() {
@@ -302,6 +304,11 @@ impl Asked {
                             } else {
                                 engine.jacobian(link, &q).map(|j| declared.jacobian(&j))
                             };
+                            if !matches!(a, Err(NotAnswered::NotComputed))
+                                && !answered_links.contains(&(quantity, l))
+                            {
+                                answered_links.push((quantity, l));
+                            }
                             match a {
                                 Ok(Some(x)) if x.iter().all(|e| e.is_finite()) => {
                                     any = true;
@@ -327,7 +334,16 @@ impl Asked {
                                     );
                                     all.push(None);
                                 }
-                                Err(NotAnswered::NotComputed) => all.push(None),
+                                Err(NotAnswered::NotComputed) => {
+                                    if answered_links.contains(&(quantity, l)) {
+                                        problems.push(Problem::Missing {
+                                            quantity,
+                                            state: k,
+                                            link: Some(link.clone()),
+                                        });
+                                    }
+                                    all.push(None);
+                                }
                                 Err(e) => {
                                     any = true;
                                     note(quantity, Some(link), &mut problems, Some(e), "");
@@ -364,7 +380,13 @@ impl Asked {
                 };
                 match got {
                     Err(NotAnswered::NotComputed) => {
-                        if k == 0 {
+                        if answered.contains(&quantity) {
+                            problems.push(Problem::Missing {
+                                quantity,
+                                state: k,
+                                link: None,
+                            });
+                        } else if k == 0 {
                             computes.retain(|&x| x != quantity);
                         }
                         continue;
@@ -478,7 +500,7 @@ pub(crate) fn compare(
             c.max_abs = worst.0;
             c.worst_state = worst.1;
             c.worst_entry = entry_name(q, worst.2, declared, reference);
-            c.agrees = c.max_abs <= tol;
+            c.agrees = c.states > 0 && c.max_abs <= tol;
             c
         })
         .collect()

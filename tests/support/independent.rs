@@ -23,6 +23,8 @@ pub enum Mistake {
     FlippedAxis(&'static str),
     /// The joints read in the reverse of the order it declares.
     ReversedOrder,
+    /// The joint it declares at position `k` read as its joint `order[k]`.
+    Order(Vec<usize>),
     /// The link's mass read as grams (×1000).
     Grams(&'static str),
     /// Joint values taken in degrees while radians are declared.
@@ -152,6 +154,9 @@ impl Independent {
             gravity: Vector3::new(0.0, 0.0, -9.81),
             mistake: mistake.clone(),
         };
+        if mistake == Mistake::ReversedOrder {
+            e.mistake = Mistake::Order((0..e.joints.len()).rev().collect());
+        }
         e.misread(root);
         e
     }
@@ -208,7 +213,7 @@ impl Independent {
     fn read(&self, x: &[f64]) -> Vec<f64> {
         let mut q = x.to_vec();
         match &self.mistake {
-            Mistake::ReversedOrder => q.reverse(),
+            Mistake::Order(o) => q = self.unorder(o, x),
             Mistake::Degrees => self.degrees(&mut q, false),
             Mistake::RawAngles(c) => q.iter_mut().zip(c).for_each(|(v, c)| *v -= c),
             _ => {}
@@ -220,19 +225,28 @@ impl Independent {
     fn read_rate(&self, x: &[f64]) -> Vec<f64> {
         let mut v = x.to_vec();
         match &self.mistake {
-            Mistake::ReversedOrder => v.reverse(),
+            Mistake::Order(o) => v = self.unorder(o, x),
             Mistake::Degrees => self.degrees(&mut v, false),
             _ => {}
         }
         v
     }
 
-    /// A result in the order it writes it.
-    fn write(&self, mut v: Vec<f64>) -> Vec<f64> {
-        if self.mistake == Mistake::ReversedOrder {
-            v.reverse();
+    /// What it was sent, in its own order under `Order(o)`.
+    fn unorder(&self, o: &[usize], x: &[f64]) -> Vec<f64> {
+        let mut q = vec![0.0; x.len()];
+        for (k, &e) in o.iter().enumerate() {
+            q[e] = x[k];
         }
-        v
+        q
+    }
+
+    /// A result in the order it writes it.
+    fn write(&self, v: Vec<f64>) -> Vec<f64> {
+        match &self.mistake {
+            Mistake::Order(o) => o.iter().map(|&e| v[e]).collect(),
+            _ => v,
+        }
     }
 
     fn kinematics(&self, q: &[f64]) -> Kinematics {
@@ -362,9 +376,9 @@ impl UserEngine for Independent {
 
     fn mass_matrix(&mut self, q: &[f64]) -> Answer<Vec<Vec<f64>>> {
         let mut m = self.mass(&self.read(q));
-        if self.mistake == Mistake::ReversedOrder {
+        if let Mistake::Order(o) = &self.mistake {
             let n = m.nrows();
-            m = DMatrix::from_fn(n, n, |i, j| m[(n - 1 - i, n - 1 - j)]);
+            m = DMatrix::from_fn(n, n, |i, j| m[(o[i], o[j])]);
         }
         if self.mistake == Mistake::UpperTriangleOnly {
             m = m.upper_triangle();
@@ -383,8 +397,8 @@ impl UserEngine for Independent {
         let z = vec![0.0; self.dof()];
         let bias = DVector::from_vec(self.rnea(&q, &qd, &z, self.gravity));
         let mut t = DVector::from_vec(tau.to_vec());
-        if self.mistake == Mistake::ReversedOrder {
-            t = DVector::from_iterator(t.len(), t.iter().rev().copied());
+        if let Mistake::Order(o) = &self.mistake {
+            t = DVector::from_vec(self.unorder(o, tau));
         }
         let a = self
             .mass(&q)
