@@ -1,10 +1,10 @@
 //! The boundary between the model and the code under test: how the model's joint
 //! values reach the code in the order and units it declares ([`Declared`]), and the
 //! mistakes made there ([`BoundaryMistake`]): another joint order, another angle
-//! unit, another zero, another Jacobian convention.
+//! unit, another zero, a mass matrix right in one triangle, another Jacobian
+//! convention.
 
 use super::engine::{AngleUnit, Conventions, JacobianConvention, JacobianRows};
-use super::values::{Probe, Values};
 use crate::model::Model;
 
 /// Why the declared conventions do not fit the model.
@@ -231,143 +231,6 @@ impl Declared {
     pub fn pose(&self, x: &[[f64; 4]; 4]) -> Vec<f64> {
         x[..3].iter().flat_map(|r| r.iter().copied()).collect()
     }
-}
-
-/// How the code's internal state is read from what it was sent, under a hypothesis:
-/// its state is `Remap` of ours, and its numbers are of that state.
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) enum Remap {
-    /// Coordinate `i` of ours is its coordinate `p[i]`.
-    Permute(Vec<usize>),
-    /// Its positions, velocities and accelerations are ours times the scale.
-    Scale(Vec<f64>),
-    /// Its positions are ours plus the shift.
-    Shift(Vec<f64>),
-    /// Its Jacobian rows are in the other order.
-    SwapJacobianRows,
-    /// Its mass matrix is right in one triangle only.
-    Symmetrize(Triangle),
-}
-
-fn permuted(x: &[f64], p: &[usize]) -> Vec<f64> {
-    let mut y = vec![0.0; x.len()];
-    for (i, &pi) in p.iter().enumerate() {
-        y[pi] = x[i];
-    }
-    y
-}
-
-/// `(probe, values)` as the code's state and numbers under `remap`.
-pub(crate) fn remap(r: &Remap, p: &Probe, v: &Values) -> (Probe, Values) {
-    let mut p = p.clone();
-    let mut v = v.clone();
-    match r {
-        Remap::Permute(perm) => {
-            let n = perm.len();
-            for x in [&mut p.q, &mut p.qd, &mut p.qdd, &mut p.tau] {
-                *x = permuted(x, perm);
-            }
-            for x in [&mut v.tau, &mut v.g, &mut v.c, &mut v.fd]
-                .into_iter()
-                .flatten()
-            {
-                *x = permuted(x, perm);
-            }
-            if let Some(m) = &mut v.m {
-                let mut out = vec![0.0; n * n];
-                for i in 0..n {
-                    for j in 0..n {
-                        out[perm[i] * n + perm[j]] = m[i * n + j];
-                    }
-                }
-                *m = out;
-            }
-            for j in v.jacobians.iter_mut().flatten() {
-                let mut out = vec![0.0; 6 * n];
-                for r in 0..6 {
-                    for i in 0..n {
-                        out[r * n + perm[i]] = j[r * n + i];
-                    }
-                }
-                *j = out;
-            }
-        }
-        Remap::Scale(s) => {
-            for x in [&mut p.q, &mut p.qd, &mut p.qdd] {
-                for (a, k) in x.iter_mut().zip(s) {
-                    *a *= k;
-                }
-            }
-            if let Some(fd) = &mut v.fd {
-                for (a, k) in fd.iter_mut().zip(s) {
-                    *a *= k;
-                }
-            }
-        }
-        Remap::Shift(z) => {
-            for (a, k) in p.q.iter_mut().zip(z) {
-                *a += k;
-            }
-        }
-        Remap::Symmetrize(t) => {
-            if let Some(m) = &mut v.m {
-                let n = (m.len() as f64).sqrt().round() as usize;
-                for i in 0..n {
-                    for j in i + 1..n {
-                        match t {
-                            Triangle::Upper => m[j * n + i] = m[i * n + j],
-                            Triangle::Lower => m[i * n + j] = m[j * n + i],
-                        }
-                    }
-                }
-            }
-        }
-        Remap::SwapJacobianRows => {
-            for j in v.jacobians.iter_mut().flatten() {
-                let n = j.len() / 6;
-                let (top, bottom) = j.split_at_mut(3 * n);
-                top.swap_with_slice(bottom);
-            }
-        }
-    }
-    (p, v)
-}
-
-/// Every permutation of `0..n` but the identity when `n ≤ 7`; beyond, every
-/// exchange of two and the reversal.
-pub(crate) fn permutations(n: usize) -> Vec<Vec<usize>> {
-    let mut out = Vec::new();
-    if n <= 7 {
-        // Heap's algorithm (B. R. Heap, "Permutations by interchanges", 1963).
-        let mut a: Vec<usize> = (0..n).collect();
-        let mut c = vec![0usize; n];
-        let mut i = 0;
-        while i < n {
-            if c[i] < i {
-                if i % 2 == 0 {
-                    a.swap(0, i);
-                } else {
-                    a.swap(c[i], i);
-                }
-                out.push(a.clone());
-                c[i] += 1;
-                i = 0;
-            } else {
-                c[i] = 0;
-                i += 1;
-            }
-        }
-    } else {
-        for i in 0..n {
-            for j in i + 1..n {
-                let mut a: Vec<usize> = (0..n).collect();
-                a.swap(i, j);
-                out.push(a);
-            }
-        }
-        out.push((0..n).rev().collect());
-    }
-    out
 }
 
 /// A triangle of a matrix.

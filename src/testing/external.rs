@@ -37,7 +37,7 @@ use serde_json::{Value as Json, json};
 use super::engine::{
     AngleUnit, Answer, Conventions, JacobianConvention, JacobianRows, NotAnswered, UserEngine,
 };
-use super::values::Quantity;
+use super::quantity::Quantity;
 use crate::dynamics::kinematics::JacobianAxes;
 use crate::model::Model;
 

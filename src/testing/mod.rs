@@ -40,6 +40,7 @@ pub mod external;
 
 mod boundary;
 mod engine;
+mod quantity;
 mod report;
 mod search;
 mod values;
@@ -49,10 +50,10 @@ pub use engine::{
     AngleUnit, Answer, Closures, Conventions, JacobianConvention, JacobianRows, NotAnswered,
     UserEngine,
 };
+pub use quantity::Quantity;
 pub use report::{
     BoundaryFinding, Check, Finding, KinematicCause, OracleCheck, Problem, Report, Residuals,
 };
-pub use values::Quantity;
 
 use boundary::Declared;
 use search::Search;

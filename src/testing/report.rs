@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use serde_json::{Value as Json, json};
 
 use super::boundary::BoundaryMistake;
-use super::values::Quantity;
+use super::quantity::Quantity;
 use crate::diagnose::{self, Diagnosis, Kind, Parameter};
 
 /// What went wrong in one answer of the code under test.
