@@ -11,22 +11,9 @@ mod independent;
 
 use std::fmt::Write as _;
 
-use independent::{Independent, Mistake};
+use independent::{Independent, Mistake, SERIAL};
 use semdyn::diagnose::Kind;
 use semdyn::testing::{BoundaryMistake, Finding, Referee, Report, corpus};
-
-const CASES: [&str; 10] = [
-    "synthetic_planar2",
-    "synthetic_prismatic",
-    "synthetic_negative_tilted_axes",
-    "synthetic_inertial_rpy",
-    "synthetic_fixed_rotated",
-    "synthetic_youbot5",
-    "ur5",
-    "panda7",
-    "kinova6",
-    "youbot_store",
-];
 
 /// What the referee should say.
 enum Expected {
@@ -151,7 +138,7 @@ fn every_mistake_on_every_case_is_named() {
     let mut table = String::new();
     let mut counts = std::collections::BTreeMap::<String, usize>::new();
     let mut wrong = Vec::new();
-    for name in CASES {
+    for name in SERIAL {
         let case = corpus::case(name).unwrap();
         let referee = Referee::case(name).unwrap();
         for (what, mistake, expected) in mistakes(name) {

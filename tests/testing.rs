@@ -6,7 +6,7 @@
 #[path = "support/independent.rs"]
 mod independent;
 
-use independent::{Independent, Mistake};
+use independent::{Independent, Mistake, SERIAL};
 use semdyn::diagnose::Kind;
 use semdyn::testing::corpus::{CASES, case};
 use semdyn::testing::{
@@ -64,20 +64,6 @@ fn the_corpus_is_every_golden_file_and_each_reads() {
         assert!(Referee::case(c.name).is_ok());
     }
 }
-
-/// Serial models without mimic joints, which the independent engine reads.
-const SERIAL: [&str; 10] = [
-    "synthetic_planar2",
-    "synthetic_prismatic",
-    "synthetic_negative_tilted_axes",
-    "synthetic_inertial_rpy",
-    "synthetic_fixed_rotated",
-    "synthetic_youbot5",
-    "ur5",
-    "panda7",
-    "kinova6",
-    "youbot_store",
-];
 
 #[test]
 fn a_correct_independent_engine_conforms_on_every_serial_case() {

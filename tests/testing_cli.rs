@@ -138,17 +138,25 @@ fn a_broken_program_is_an_error_naming_it() {
     );
 }
 
+/// A program that computes g and answers every request `{"id": ID<answer>}`, on
+/// planar2's golden states.
+fn answering(answer: &str) -> (i32, String, String) {
+    let cmd = format!(
+        r#"read -r hello; echo '{{"computes": ["g"]}}'; while read -r l; do id=$(echo "$l" | sed 's/.*"id":\([0-9]*\).*/\1/'); echo "{{\"id\": $id{answer}}}"; done"#
+    );
+    semdyn(&[
+        "conformance",
+        "--engine-cmd",
+        &cmd,
+        "--case",
+        "synthetic_planar2",
+    ])
+}
+
 #[test]
 fn a_program_that_fails_a_request_is_reported() {
     // The program's own error for a request is a problem of the report (exit 1).
-    let cmd = r#"read -r hello; echo '{"computes": ["g"]}'; while read -r l; do id=$(echo "$l" | sed 's/.*"id":\([0-9]*\).*/\1/'); echo "{\"id\": $id, \"error\": \"no gravity here\"}"; done"#;
-    let (code, out, err) = semdyn(&[
-        "conformance",
-        "--engine-cmd",
-        cmd,
-        "--case",
-        "synthetic_planar2",
-    ]);
+    let (code, out, err) = answering(r#", \"error\": \"no gravity here\""#);
     assert_eq!(code, 1, "{out}{err}");
     assert!(out.contains("no gravity here"), "{out}");
 }
@@ -156,14 +164,7 @@ fn a_program_that_fails_a_request_is_reported() {
 #[test]
 fn python_s_nan_and_float_ids_are_read() {
     // Python's json writes NaN; some JSON libraries write every number as a float.
-    let cmd = r#"read -r hello; echo '{"computes": ["g"]}'; while read -r l; do id=$(echo "$l" | sed 's/.*"id":\([0-9]*\).*/\1/'); echo "{\"id\": $id.0, \"value\": [NaN, -Infinity]}"; done"#;
-    let (code, out, err) = semdyn(&[
-        "conformance",
-        "--engine-cmd",
-        cmd,
-        "--case",
-        "synthetic_planar2",
-    ]);
+    let (code, out, err) = answering(r#".0, \"value\": [NaN, -Infinity]"#);
     assert_eq!(code, 1, "{out}{err}");
     assert!(out.contains("g at state 0 is not finite"), "{out}");
     let (code, _, err) = semdyn(&[

@@ -9,13 +9,61 @@ use semdyn::report::conformance::{check_all, markdown};
 
 use super::CliError;
 
-pub struct Options {
+/// `semdyn conformance`'s arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub struct Args {
+    /// The directory of golden files.
+    #[arg(long, default_value = "conformance/golden")]
     pub golden: PathBuf,
+    /// The directory the golden files' model paths are relative to.
+    #[arg(long, default_value = ".")]
     pub root: PathBuf,
+    /// Write the Markdown report here (`reports/conformance.md`).
+    #[arg(long)]
     pub report: Option<PathBuf>,
+    /// Referee an external program instead: `CMD` (run through `sh -c`) speaks
+    /// the line protocol of `docs/testing.md` on stdin/stdout; its numbers are
+    /// compared with semdyn's (and the libraries' for a shipped case) and a
+    /// difference is diagnosed. Exit 0 when it conforms, 1 when it differs.
+    #[arg(long, value_name = "CMD")]
+    pub engine_cmd: Option<String>,
+    /// With --engine-cmd: the model to referee on (any format).
+    #[arg(long, conflicts_with = "case")]
+    pub model: Option<PathBuf>,
+    /// With --engine-cmd: the shipped case to referee on, over its golden states
+    /// (a name that is not a case lists the cases).
+    #[arg(long)]
+    pub case: Option<String>,
+    /// With --engine-cmd --model: how many seeded states (half at rest).
+    #[arg(long, default_value_t = 24)]
+    pub states: usize,
+    /// With --engine-cmd --model: their seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// With --engine-cmd: an absolute tolerance instead of 1e-6 of each
+    /// quantity's scale.
+    #[arg(long)]
+    pub tolerance: Option<f64>,
+    /// With --engine-cmd: the links whose poses and Jacobians are asked for
+    /// (repeatable; default every link but the root).
+    #[arg(long = "link")]
+    pub links: Vec<String>,
+    /// With --engine-cmd: seconds to wait for one line of the program.
+    #[arg(long, default_value_t = 60, value_parser = clap::value_parser!(u64).range(1..))]
+    pub timeout: u64,
+    /// With --engine-cmd: print the report as JSON.
+    #[arg(long)]
+    pub json: bool,
 }
 
-pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
+pub fn main(a: Args, out: &mut dyn Write) -> Result<u8, CliError> {
+    match a.engine_cmd.clone() {
+        None => run(&a, out),
+        Some(command) => referee(&command, &a, out),
+    }
+}
+
+pub fn run(opt: &Args, out: &mut dyn Write) -> Result<u8, CliError> {
     let reports = check_all(&opt.golden, &opt.root).map_err(CliError::Conformance)?;
     let all = reports.iter().all(|r| r.agrees());
     for r in &reports {
@@ -55,20 +103,7 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
     Ok(if all { 0 } else { 1 })
 }
 
-/// `conformance --engine-cmd`.
-pub struct Referee {
-    pub command: String,
-    pub model: Option<PathBuf>,
-    pub case: Option<String>,
-    pub states: usize,
-    pub seed: u64,
-    pub tolerance: Option<f64>,
-    pub links: Vec<String>,
-    pub timeout: u64,
-    pub json: bool,
-}
-
-pub fn referee(opt: &Referee, out: &mut dyn Write) -> Result<u8, CliError> {
+pub fn referee(command: &str, opt: &Args, out: &mut dyn Write) -> Result<u8, CliError> {
     use semdyn::testing::{self, external::External};
     let (mut referee, urdf, path) = match (&opt.model, &opt.case) {
         (Some(path), _) => {
@@ -106,7 +141,7 @@ pub fn referee(opt: &Referee, out: &mut dyn Write) -> Result<u8, CliError> {
         opt.links.clone()
     };
     let mut engine = External::spawn(
-        &opt.command,
+        command,
         referee.model(),
         &urdf,
         path.as_deref(),

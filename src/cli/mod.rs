@@ -109,50 +109,10 @@ pub enum Command {
     /// Check every engine against the golden vectors of Pinocchio, Orocos KDL and
     /// MuJoCo (`conformance/golden/`), with each library's conventions applied, and
     /// optionally write the Markdown report. Exit 0 in agreement, 1 not, 2 unreadable.
-    Conformance {
-        /// The directory of golden files.
-        #[arg(long, default_value = "conformance/golden")]
-        golden: PathBuf,
-        /// The directory the golden files' model paths are relative to.
-        #[arg(long, default_value = ".")]
-        root: PathBuf,
-        /// Write the Markdown report here (`reports/conformance.md`).
-        #[arg(long)]
-        report: Option<PathBuf>,
-        /// Referee an external program instead: `CMD` (run through `sh -c`) speaks
-        /// the line protocol of `docs/testing.md` on stdin/stdout; its numbers are
-        /// compared with semdyn's (and the libraries' for a shipped case) and a
-        /// difference is diagnosed. Exit 0 when it conforms, 1 when it differs.
-        #[arg(long, value_name = "CMD")]
-        engine_cmd: Option<String>,
-        /// With --engine-cmd: the model to referee on (any format).
-        #[arg(long, conflicts_with = "case")]
-        model: Option<PathBuf>,
-        /// With --engine-cmd: the shipped case to referee on, over its golden states
-        /// (`semdyn conformance --engine-cmd CMD --case list` lists them).
-        #[arg(long)]
-        case: Option<String>,
-        /// With --engine-cmd --model: how many seeded states (half at rest).
-        #[arg(long, default_value_t = 24)]
-        states: usize,
-        /// With --engine-cmd --model: their seed.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// With --engine-cmd: an absolute tolerance instead of 1e-6 of each
-        /// quantity's scale.
-        #[arg(long)]
-        tolerance: Option<f64>,
-        /// With --engine-cmd: the links whose poses and Jacobians are asked for
-        /// (repeatable; default every link but the root).
-        #[arg(long = "link")]
-        links: Vec<String>,
-        /// With --engine-cmd: seconds to wait for one line of the program.
-        #[arg(long, default_value_t = 60, value_parser = clap::value_parser!(u64).range(1..))]
-        timeout: u64,
-        /// With --engine-cmd: print the report as JSON.
-        #[arg(long)]
-        json: bool,
-    },
+    /// With --engine-cmd, referee another program instead over a line protocol
+    /// (docs/testing.md): exit 0 when it conforms, 1 when it differs, 2 when it cannot
+    /// be refereed.
+    Conformance(conformance::Args),
     /// Serve the emulated youBot arm (joint firmware models over the store model's
     /// dynamics) as an EtherCAT segment on a network interface (e.g. one end of a
     /// veth pair) for a master on the other end. Needs CAP_NET_RAW.
@@ -480,43 +440,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
             },
             out,
         ),
-        Command::Conformance {
-            golden,
-            root,
-            report,
-            engine_cmd,
-            model,
-            case,
-            states,
-            seed,
-            tolerance,
-            links,
-            timeout,
-            json,
-        } => match engine_cmd {
-            None => conformance::run(
-                &conformance::Options {
-                    golden,
-                    root,
-                    report,
-                },
-                out,
-            ),
-            Some(command) => conformance::referee(
-                &conformance::Referee {
-                    command,
-                    model,
-                    case,
-                    states,
-                    seed,
-                    tolerance,
-                    links,
-                    timeout,
-                    json,
-                },
-                out,
-            ),
-        },
+        Command::Conformance(args) => conformance::main(args, out),
         Command::Emulate(options) => emulate::run(&options, out),
         Command::Zoo(options) => zoo::run(&options, out),
         Command::Diagnose(options) => diagnose::run(&options, out, &mut io::stderr().lock()),

@@ -17,7 +17,8 @@ use crate::diagnose::{
     AppliedTo, Cause, Diagnosis, Parameter, Residual, Separation, Series, Value, Verdict,
 };
 
-fn parameters(p: &[Parameter]) -> Json {
+/// Parameters as a JSON object, name to value.
+pub(crate) fn parameters(p: &[Parameter]) -> Json {
     let mut m = serde_json::Map::new();
     for x in p {
         let v = match &x.value {

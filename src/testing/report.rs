@@ -490,18 +490,6 @@ impl core::fmt::Display for Report {
     }
 }
 
-fn parameters(p: &[Parameter]) -> Json {
-    let mut m = serde_json::Map::new();
-    for x in p {
-        let v = match &x.value {
-            diagnose::Value::Number(n) => json!(n),
-            diagnose::Value::Text(t) => json!(t),
-        };
-        let _ = m.insert(x.name.to_string(), v);
-    }
-    Json::Object(m)
-}
-
 fn residuals_json(r: &[Residuals]) -> Json {
     Json::Array(
         r.iter()
@@ -564,7 +552,7 @@ impl Report {
                     "kind": k.kind.id(),
                     "description": k.kind.describe(),
                     "subject": k.subject,
-                    "parameters": parameters(&k.parameters),
+                    "parameters": crate::report::diagnosis::parameters(&k.parameters),
                     "residuals": residuals_json(&k.residuals),
                 },
             }),

@@ -10,6 +10,20 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Vector3};
 use semdyn::testing::{Answer, Conventions, NotAnswered, UserEngine};
 
+/// The shipped cases it reads: serial, without mimic joints.
+pub const SERIAL: [&str; 10] = [
+    "synthetic_planar2",
+    "synthetic_prismatic",
+    "synthetic_negative_tilted_axes",
+    "synthetic_inertial_rpy",
+    "synthetic_fixed_rotated",
+    "synthetic_youbot5",
+    "ur5",
+    "panda7",
+    "kinova6",
+    "youbot_store",
+];
+
 /// A mistake the engine makes on purpose.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Mistake {
@@ -336,6 +350,14 @@ impl Independent {
         })
     }
 
+    /// The body of `link`.
+    fn body(&self, link: &str) -> Answer<usize> {
+        self.bodies
+            .iter()
+            .position(|x| x.name == link)
+            .ok_or(NotAnswered::NotComputed)
+    }
+
     /// The chain of hinges from the root to `link`.
     fn chain(&self, link: usize) -> Vec<&Hinge> {
         let mut out = Vec::new();
@@ -413,11 +435,7 @@ impl UserEngine for Independent {
     }
 
     fn pose(&mut self, link: &str, q: &[f64]) -> Answer<[[f64; 4]; 4]> {
-        let b = self
-            .bodies
-            .iter()
-            .position(|x| x.name == link)
-            .ok_or(NotAnswered::NotComputed)?;
+        let b = self.body(link)?;
         let k = self.kinematics(&self.read(q));
         let (r, p) = (k.r[b].matrix(), k.p[b]);
         let mut x = [[0.0; 4]; 4];
@@ -432,11 +450,7 @@ impl UserEngine for Independent {
     }
 
     fn jacobian(&mut self, link: &str, q: &[f64]) -> Answer<Vec<Vec<f64>>> {
-        let b = self
-            .bodies
-            .iter()
-            .position(|x| x.name == link)
-            .ok_or(NotAnswered::NotComputed)?;
+        let b = self.body(link)?;
         let k = self.kinematics(&self.read(q));
         let n = self.dof();
         // Linear rows first, at the link origin, world axes (what it declares).
