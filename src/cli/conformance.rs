@@ -131,15 +131,10 @@ pub fn referee(command: &str, opt: &Args, out: &mut dyn Write) -> Result<u8, Cli
     if let Some(t) = opt.tolerance {
         referee = referee.tolerance(t);
     }
-    let links: Vec<String> = if opt.links.is_empty() {
-        referee.model().links()[1..]
-            .iter()
-            .map(|l| l.name.clone())
-            .collect()
-    } else {
+    if !opt.links.is_empty() {
         referee = referee.links(opt.links.iter().cloned());
-        opt.links.clone()
-    };
+    }
+    let links = referee.asked_links().map_err(CliError::Referee)?;
     let mut engine = External::spawn(
         command,
         referee.model(),

@@ -306,6 +306,20 @@ impl Referee {
         }
     }
 
+    /// The links whose poses and Jacobians are asked for, by name (what an external
+    /// program is told in the hello).
+    ///
+    /// # Errors
+    /// [`RefereeError::UnknownLink`] for a link [`links`](Self::links) named that
+    /// the model does not have.
+    pub fn asked_links(&self) -> Result<Vec<String>, RefereeError> {
+        Ok(self
+            .link_ids()?
+            .into_iter()
+            .map(|l| self.model.link(l).name.clone())
+            .collect())
+    }
+
     fn link_ids(&self) -> Result<Vec<LinkId>, RefereeError> {
         match &self.links {
             None => Ok((1..self.model.links().len()).collect()),

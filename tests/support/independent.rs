@@ -171,12 +171,12 @@ impl Independent {
         if mistake == Mistake::ReversedOrder {
             e.mistake = Mistake::Order((0..e.joints.len()).rev().collect());
         }
-        e.misread(root);
+        e.misread();
         e
     }
 
     /// Reads the model the mistaken way.
-    fn misread(&mut self, _root: usize) {
+    fn misread(&mut self) {
         let body = |e: &Independent, n: &str| e.bodies.iter().position(|b| b.name == n).unwrap();
         match self.mistake.clone() {
             Mistake::TipFrameCom(link) => {
