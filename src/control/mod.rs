@@ -1,8 +1,10 @@
 //! Control of the arm: [`safety`], the only path from a controller to the bus, and
-//! the controllers behind it ([`gravcomp`]); what stops them ([`error`]).
+//! the controllers behind it ([`gravcomp`]); the desired motions they track
+//! ([`trajectory`]); what stops them ([`error`]).
 
 pub mod error;
 pub mod gravcomp;
 pub mod safety;
+pub mod trajectory;
 
 pub use error::{LimitsError, RunFault, Trip};
