@@ -38,6 +38,40 @@ pub enum LimitsError {
     },
 }
 
+/// Gains or limits a controller cannot run with.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum GainsError {
+    /// A gain that is negative or not a number.
+    #[error("joint {joint}: the gain {which} = {value} is not a finite number ≥ 0")]
+    Gain {
+        /// The joint (index among the controlled joints).
+        joint: usize,
+        /// Which gain (`position kp`, `velocity ki`, …).
+        which: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// A limit or period that is not a positive number.
+    #[error("joint {joint}: the {which} {value} is not a positive finite number")]
+    Limit {
+        /// The joint (0 for the period).
+        joint: usize,
+        /// Which (`velocity limit`, `torque limit`, `period`, `window`, `cut-off`).
+        which: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// Slices of another length than the controlled joints.
+    #[error("{found} values for {expected} controlled joints")]
+    Length {
+        /// The controlled joints.
+        expected: usize,
+        /// Given.
+        found: usize,
+    },
+}
+
 /// Why the layer tripped: which check, which joint, the values.
 #[derive(Clone, Debug, thiserror::Error)]
 #[non_exhaustive]

@@ -2,9 +2,10 @@
 //! the controllers behind it ([`gravcomp`]); the desired motions they track
 //! ([`trajectory`]); what stops them ([`error`]).
 
+pub mod cascade;
 pub mod error;
 pub mod gravcomp;
 pub mod safety;
 pub mod trajectory;
 
-pub use error::{LimitsError, RunFault, Trip};
+pub use error::{GainsError, LimitsError, RunFault, Trip};
