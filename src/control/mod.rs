@@ -7,5 +7,6 @@ pub mod error;
 pub mod gravcomp;
 pub mod safety;
 pub mod trajectory;
+pub mod velocity;
 
 pub use error::{GainsError, LimitsError, RunFault, Trip};
