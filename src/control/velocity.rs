@@ -75,7 +75,7 @@ impl VelocityEstimator {
             return Err(bad("period", dt));
         }
         let rows = match kind {
-            Estimator::MovingAverage { window } if window == 0 => {
+            Estimator::MovingAverage { window: 0 } => {
                 return Err(bad("window", 0.0));
             }
             Estimator::MovingAverage { window } => window + 1,
@@ -121,9 +121,7 @@ impl VelocityEstimator {
             Estimator::MovingAverage { window } => {
                 let rows = window + 1;
                 let at = self.samples % rows;
-                for j in 0..n {
-                    self.history[at * n + j] = q[j];
-                }
+                self.history[at * n..(at + 1) * n].copy_from_slice(q);
                 let span = self.samples.min(window);
                 let oldest = (self.samples - span) % rows;
                 for j in 0..n {
