@@ -124,34 +124,36 @@ impl VelocityEstimator {
                 self.history[at * n..(at + 1) * n].copy_from_slice(q);
                 let span = self.samples.min(window);
                 let oldest = (self.samples - span) % rows;
-                for j in 0..n {
-                    self.velocity[j] = if span == 0 {
+                let old = &self.history[oldest * n..(oldest + 1) * n];
+                for ((v, now), then) in self.velocity.iter_mut().zip(q).zip(old) {
+                    *v = if span == 0 {
                         0.0
                     } else {
-                        (q[j] - self.history[oldest * n + j]) / (span as f64 * dt)
+                        (now - then) / (span as f64 * dt)
                     };
                 }
             }
             Estimator::LowPass { hz } => {
                 let alpha = dt / (dt + 1.0 / (core::f64::consts::TAU * hz));
-                for j in 0..n {
-                    if self.samples > 0 {
-                        let raw = (q[j] - self.history[j]) / dt;
-                        self.velocity[j] += alpha * (raw - self.velocity[j]);
+                let first = self.samples == 0;
+                for ((v, last), now) in self.velocity.iter_mut().zip(&mut self.history).zip(q) {
+                    if !first {
+                        *v += alpha * ((now - *last) / dt - *v);
                     }
-                    self.history[j] = q[j];
+                    *last = *now;
                 }
             }
             Estimator::AlphaBeta { alpha, beta } => {
-                for j in 0..n {
-                    if self.samples == 0 {
-                        self.position[j] = q[j];
+                let first = self.samples == 0;
+                for ((p, v), now) in self.position.iter_mut().zip(&mut self.velocity).zip(q) {
+                    if first {
+                        *p = *now;
                         continue;
                     }
-                    let predicted = self.position[j] + self.velocity[j] * dt;
-                    let r = q[j] - predicted;
-                    self.position[j] = predicted + alpha * r;
-                    self.velocity[j] += beta / dt * r;
+                    let predicted = *p + *v * dt;
+                    let r = now - predicted;
+                    *p = predicted + alpha * r;
+                    *v += beta / dt * r;
                 }
             }
         }
