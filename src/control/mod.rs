@@ -4,6 +4,7 @@
 
 pub mod cascade;
 pub mod error;
+pub mod friction;
 pub mod gravcomp;
 pub mod safety;
 pub mod trajectory;

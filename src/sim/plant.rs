@@ -112,18 +112,13 @@ impl Friction {
     /// The default for `joint` (see the [module docs](self), docs/youbot.md §"Friction").
     #[must_use]
     pub const fn arm(joint: ArmJoint) -> Friction {
-        let breakaway = match joint {
-            ArmJoint::J1 => 1.260,
-            ArmJoint::J2 => 0.956,
-            ArmJoint::J3 => 0.486,
-            ArmJoint::J4 => 0.300,
-            ArmJoint::J5 => 0.177,
-        };
+        use crate::youbot::friction::{BREAKAWAY, COULOMB_RATIO, STICK_VELOCITY, VISCOUS};
+        let breakaway = BREAKAWAY[joint.index()];
         Friction {
             static_torque: breakaway,
-            coulomb: 0.8 * breakaway,
-            viscous: 0.1,
-            stick_velocity: 0.02,
+            coulomb: COULOMB_RATIO * breakaway,
+            viscous: VISCOUS,
+            stick_velocity: STICK_VELOCITY,
         }
     }
 }

@@ -136,6 +136,7 @@
 pub mod angles;
 pub mod chain;
 pub mod flags;
+pub mod friction;
 pub mod gravity;
 pub mod joints;
 pub mod modes;
