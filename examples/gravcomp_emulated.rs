@@ -7,7 +7,8 @@
 use std::sync::atomic::AtomicBool;
 
 use semdyn::prelude::*;
-use semdyn::session::gravcomp::{Arm, EmulatedArm, Event, Plan, run};
+use semdyn::session::arm::{Arm, EmulatedArm, Event};
+use semdyn::session::gravcomp::{Plan, run};
 use semdyn::youbot::RawAngles;
 use semdyn::youbot::angles::CandleOffsets;
 

@@ -10,7 +10,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use semdyn::control::gravcomp::ModelAngles;
 use semdyn::control::safety::TorqueLimitSet;
 use semdyn::model::Model;
-use semdyn::session::gravcomp::{Arm, EmulatedArm, Event, Injection, Plan, run};
+use semdyn::session::arm::{Arm, EmulatedArm, Event, Injection};
+use semdyn::session::gravcomp::{Plan, run};
 use semdyn::sim::ArmFault;
 use semdyn::sim::esc::sii::youbot::JointFirmware;
 use semdyn::verify::{Verified, verify};
@@ -163,14 +164,14 @@ fn log_csv(log: &[semdyn::control::gravcomp::LoggedCycle], context: &str) -> Str
 const ARM_TIP: &str = "arm_link_5";
 
 /// Set by Ctrl-C.
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+pub(super) static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
 extern "C" fn on_interrupt(_: libc::c_int) {
     INTERRUPTED.store(true, Ordering::Relaxed);
 }
 
 #[allow(unsafe_code)]
-fn catch_ctrl_c() {
+pub(super) fn catch_ctrl_c() {
     // SAFETY: the handler only stores to an atomic, which is async-signal-safe; the
     // function pointer has the C signature `signal` expects.
     unsafe {
@@ -232,7 +233,7 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
         AnglesChoice::Store => ModelAngles::Store,
         AnglesChoice::Raw => ModelAngles::Raw,
     };
-    let Some(controller) = verified_controller(&opt.model, out)? else {
+    let Some(controller) = verified_controller(&opt.model, "gravcomp", out)? else {
         return Ok(1);
     };
     let offsets = CandleOffsets::quick_reference();
@@ -252,6 +253,7 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
                 plant,
                 plant_scale: opt.plant_scale,
                 injection,
+                realism: semdyn::session::arm::PlantOptions::ideal(),
             })
         }
         BusChoice::Ethercat => {
@@ -338,15 +340,17 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
 
 /// The controller's model, verified as `semdyn check` verifies (the table printed):
 /// a whole youBot description (gripper fingers included) is cut to the arm's chain
-/// first. `None` when it is unreadable or not verified (the reason printed).
-fn verified_controller(
+/// first. `None` when it is unreadable or not verified (the reason printed, for
+/// `semdyn <command>`).
+pub(super) fn verified_controller(
     path: &Path,
+    command: &str,
     out: &mut dyn Write,
 ) -> Result<Option<Verified<Model>>, CliError> {
     let refuse = |out: &mut dyn Write, why: &str| {
         writeln!(
             out,
-            "semdyn gravcomp: refusing to start: {} is {why} (see above); gravity compensation runs only on a verified model",
+            "semdyn {command}: refusing to start: {} is {why} (see above); the controller runs only on a verified model",
             path.display()
         )
     };
@@ -368,7 +372,7 @@ fn verified_controller(
             .map_err(|e| CliError::device(format!("the arm chain of {}", path.display()), e))?;
         writeln!(
             out,
-            "semdyn gravcomp: controlling the chain to {ARM_TIP} ({} joints)",
+            "semdyn {command}: controlling the chain to {ARM_TIP} ({} joints)",
             model.dof()
         )?;
     }
@@ -387,7 +391,7 @@ fn verified_controller(
     }
 }
 
-fn read(p: &Path) -> Result<Model, CliError> {
+pub(super) fn read(p: &Path) -> Result<Model, CliError> {
     semdyn::formats::read(p, None).map_err(|error| CliError::Model {
         path: p.to_path_buf(),
         error,

@@ -9,6 +9,7 @@ mod eval;
 mod gravcomp;
 mod lint;
 mod rules;
+mod track;
 mod zoo;
 
 use std::fmt;
@@ -123,6 +124,13 @@ pub enum Command {
     /// when the run ended without a fault, 1 with one or on an unverified model, 2
     /// for unreadable input.
     Gravcomp(gravcomp::Options),
+    /// A tracking check: verify the controller's model (refusing an unverified one),
+    /// bring the arm up, move it slowly to the trajectory's start, track a sine, a
+    /// Fourier excitation or steps on the chosen joints through the safety layer every
+    /// 1 ms, return to where it started, and write the report (errors, torque split,
+    /// faults, cycle times, plots). Exit 0 when every tracked joint stayed within
+    /// --tolerance and nothing tripped, 1 otherwise, 2 for unusable options.
+    Track(track::Options),
     /// `semdyn check` on every URDF under a directory (a public model collection):
     /// one line per file with its outcome, any panic caught and reported; with
     /// `--expect`, exit 1 when an outcome is not the expected one; with `--report`,
@@ -445,6 +453,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
         Command::Zoo(options) => zoo::run(&options, out),
         Command::Diagnose(options) => diagnose::run(&options, out, &mut io::stderr().lock()),
         Command::Gravcomp(options) => gravcomp::run_gravcomp(&options, out),
+        Command::Track(options) => track::run_track(&options, out),
         Command::Convert {
             model,
             to,

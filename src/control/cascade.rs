@@ -26,7 +26,8 @@
 use super::error::GainsError;
 
 /// A PI's gains.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PiGains {
     /// Proportional.
     pub kp: f64,
@@ -66,15 +67,15 @@ struct Pi {
 }
 
 impl Pi {
-    /// The output for error `e`, the sum advanced by `de` (`e` or `e·Δt`) unless the
-    /// output is held at its limit in that direction.
-    fn step(&mut self, e: f64, de: f64) -> f64 {
-        let unclamped = self.gains.kp * e + self.gains.ki * (self.sum + de);
+    /// The output `offset + kp·e + ki·Σ` for error `e`, limited, the sum advanced by
+    /// `de` (`e` or `e·Δt`) unless the output is held at its limit in that direction.
+    fn step(&mut self, offset: f64, e: f64, de: f64) -> f64 {
+        let unclamped = offset + self.gains.kp * e + self.gains.ki * (self.sum + de);
         let out = unclamped.clamp(-self.limit, self.limit);
         if out == unclamped || (unclamped > self.limit) != (de > 0.0) {
             self.sum += de;
         }
-        (self.gains.kp * e + self.gains.ki * self.sum).clamp(-self.limit, self.limit)
+        (offset + self.gains.kp * e + self.gains.ki * self.sum).clamp(-self.limit, self.limit)
     }
 }
 
@@ -197,6 +198,37 @@ impl CascadePi {
         velocity_setpoint: &mut [f64],
         tau: &mut [f64],
     ) {
+        self.cycle(q_desired, |_| 0.0, q, qd, velocity_setpoint, tau);
+    }
+
+    /// [`step`](Self::step) with the desired velocity `qd_desired` added to the
+    /// position PI's output before the limit (the thesis's §3.5.3: the trajectory's
+    /// derivative fed forward, so that the joint does not start late).
+    ///
+    /// # Panics
+    /// When a slice has another length.
+    pub fn step_with_feedforward(
+        &mut self,
+        q_desired: &[f64],
+        qd_desired: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        velocity_setpoint: &mut [f64],
+        tau: &mut [f64],
+    ) {
+        assert_eq!(qd_desired.len(), self.joints(), "the desired velocities");
+        self.cycle(q_desired, |j| qd_desired[j], q, qd, velocity_setpoint, tau);
+    }
+
+    fn cycle(
+        &mut self,
+        q_desired: &[f64],
+        feedforward: impl Fn(usize) -> f64,
+        q: &[f64],
+        qd: &[f64],
+        velocity_setpoint: &mut [f64],
+        tau: &mut [f64],
+    ) {
         let n = self.joints();
         assert!(
             q_desired.len() == n
@@ -212,10 +244,10 @@ impl CascadePi {
         };
         for j in 0..n {
             let e = q_desired[j] - q[j];
-            let v = self.position[j].step(e, e * scale);
+            let v = self.position[j].step(feedforward(j), e, e * scale);
             let ev = v - qd[j];
             velocity_setpoint[j] = v;
-            tau[j] = self.velocity[j].step(ev, ev * scale);
+            tau[j] = self.velocity[j].step(0.0, ev, ev * scale);
         }
     }
 }

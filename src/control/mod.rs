@@ -4,9 +4,11 @@
 
 pub mod cascade;
 pub mod error;
+pub mod excitation;
 pub mod friction;
 pub mod gravcomp;
 pub mod safety;
+pub mod tracking;
 pub mod trajectory;
 pub mod velocity;
 

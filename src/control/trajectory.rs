@@ -298,6 +298,13 @@ impl Fourier {
         TAU / self.omega
     }
 
+    /// The base frequency ω_f \[rad/s\], the offsets `q_i0` and the coefficients
+    /// `a[i][l−1]`, `b[i][l−1]`.
+    #[must_use]
+    pub fn parts(&self) -> (f64, &[f64], &[Vec<f64>], &[Vec<f64>]) {
+        (self.omega, &self.q0, &self.a, &self.b)
+    }
+
     /// Per joint, bounds on `|q − q0|`, `|q̇|` and `|q̈|` over all time: each harmonic
     /// `a·sin + b·cos` peaks at `√(a² + b²)`, so the sums of the peaks bound the
     /// series (reached when the harmonics' peaks coincide).

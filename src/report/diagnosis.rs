@@ -383,66 +383,16 @@ fn capitalised(s: &str) -> String {
 /// assert!(svg.starts_with("<svg") && svg.contains("polyline"));
 /// ```
 pub fn svg(series: &Series) -> String {
-    let (w, h, pad) = (640.0, 240.0, 40.0);
-    let n = series.before.len().max(2);
-    let top = series
-        .before
-        .iter()
-        .chain(&series.after)
-        .fold(0.0f64, |m, x| m.max(x.abs()))
-        .max(f64::MIN_POSITIVE);
-    let x = |k: usize| pad + (w - 2.0 * pad) * k as f64 / (n - 1) as f64;
-    let y = |v: f64| h / 2.0 - (h / 2.0 - pad) * v / top;
-    let line = |v: &[f64]| {
-        v.iter()
-            .enumerate()
-            .map(|(k, v)| format!("{:.1},{:.1}", x(k), y(*v)))
-            .collect::<Vec<_>>()
-            .join(" ")
-    };
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="12">"#
-    );
-    let _ = writeln!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
-    let _ = writeln!(
-        s,
-        r#"<line x1="{pad}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="gray"/>"#,
-        h / 2.0,
-        w - pad,
-        h / 2.0
-    );
-    let _ = writeln!(
-        s,
-        r#"<text x="{pad}" y="20">{} : model − reference (±{})</text>"#,
-        escape(&series.joint),
-        short(top)
-    );
-    let _ = writeln!(
-        s,
-        r#"<polyline fill="none" stroke="red" stroke-width="1.5" points="{}"/>"#,
-        line(&series.before)
-    );
-    let _ = writeln!(
-        s,
-        r#"<polyline fill="none" stroke="blue" stroke-width="1.5" points="{}"/>"#,
-        line(&series.after)
-    );
-    let _ = writeln!(
-        s,
-        r#"<text x="{:.1}" y="{:.1}" fill="red">before</text><text x="{:.1}" y="{:.1}" fill="blue">after</text>"#,
-        w - 120.0,
-        20.0,
-        w - 60.0,
-        20.0
-    );
-    let _ = writeln!(s, "</svg>");
-    s
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+    use super::plot::{Chart, Line};
+    Chart {
+        title: format!("{} : model − reference", series.joint),
+        x: Vec::new(),
+        x_label: "entry".into(),
+        lines: vec![
+            Line::new("before", "red", series.before.clone()),
+            Line::new("after", "blue", series.after.clone()),
+        ],
+        symmetric: true,
+    }
+    .svg()
 }

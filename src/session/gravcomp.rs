@@ -5,7 +5,8 @@
 //!
 //! ```
 //! use std::sync::atomic::AtomicBool;
-//! use semdyn::session::gravcomp::{Arm, EmulatedArm, Plan, run};
+//! use semdyn::session::arm::{Arm, EmulatedArm};
+//! use semdyn::session::gravcomp::{Plan, run};
 //! use semdyn::verify::{VerifyOptions, verify};
 //! use semdyn::youbot::RawAngles;
 //! use semdyn::youbot::angles::CandleOffsets;
@@ -27,25 +28,19 @@
 
 use std::fmt::Write as _;
 use std::sync::atomic::AtomicBool;
-use std::sync::{Arc, Mutex};
-use std::time::Duration;
 
+#[cfg(target_os = "linux")]
+use super::arm::bring_up_ethercat;
+use super::arm::{Arm, Event, Injection, InjectionFailed, SessionError, bring_up_emulated};
 use crate::bus::ArmBus;
-use crate::bus::BusError;
-use crate::bus::ethercat::{BringUpOptions, EthercatArm};
-use crate::control::LimitsError;
 use crate::control::gravcomp::{
     GravityCompensation, ModelAngles, RunOptions, RunReport, four_places, run_with,
 };
 use crate::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
-use crate::model::{Model, ModelError};
-use crate::sim::esc::sii::youbot::JointFirmware;
-use crate::sim::in_process::InProcess;
-use crate::sim::{ArmConfig, ArmFault, SimError, YoubotArm};
+use crate::model::Model;
 use crate::verify::Verified;
+use crate::youbot::JOINT_COUNT;
 use crate::youbot::angles::CandleOffsets;
-use crate::youbot::gravity::GravityError;
-use crate::youbot::{ArmJoint, JOINT_COUNT, RawAngles};
 
 /// What to run: the controller's verified model and how to read its angles, the
 /// limits, how long, and on which arm.
@@ -83,129 +78,6 @@ impl Plan {
     }
 }
 
-/// Which arm.
-#[derive(Debug)]
-pub enum Arm {
-    /// The emulated arm in this process: each cycle advances its virtual time by
-    /// 1 ms, so the run goes as fast as the machine.
-    Emulated(EmulatedArm),
-    /// EtherCAT on a network interface (the real arm, or `semdyn emulate` on a veth
-    /// end), at 1 kHz of the wall clock, after the commutation is initialised.
-    Ethercat {
-        /// The interface.
-        iface: String,
-    },
-}
-
-/// The emulated arm of a run.
-#[derive(Debug)]
-pub struct EmulatedArm {
-    /// The joints' firmware.
-    pub firmware: JointFirmware,
-    /// The start pose.
-    pub pose: RawAngles,
-    /// The arm's "true" model (`None`: the store model), to simulate model error.
-    pub plant: Option<Box<Model>>,
-    /// Every link of the plant this many times as dense (mass, first moment and
-    /// inertia); 1 leaves it as it is.
-    pub plant_scale: f64,
-    /// A fault to inject during the run.
-    pub injection: Option<Injection>,
-}
-
-impl EmulatedArm {
-    /// The store-model arm with firmware 2.00 at `pose`, without a fault.
-    pub fn at(pose: RawAngles) -> EmulatedArm {
-        EmulatedArm {
-            firmware: JointFirmware::V2_00,
-            pose,
-            plant: None,
-            plant_scale: 1.0,
-            injection: None,
-        }
-    }
-}
-
-/// A fault injected into the emulated arm.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Injection {
-    /// What.
-    pub fault: ArmFault,
-    /// On which joint (for the joint faults).
-    pub joint: ArmJoint,
-    /// Before which cycle (0-based; cycle `k` starts at `k` ms).
-    pub before_cycle: usize,
-}
-
-/// Why an injection did not happen.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum InjectionFailed {
-    /// The emulator refused it.
-    #[error(transparent)]
-    Emulator(#[from] SimError),
-    /// A thread panicked while holding the emulated arm.
-    #[error("the emulated arm's lock is poisoned")]
-    Poisoned,
-}
-
-/// What the run says while it runs.
-#[derive(Debug)]
-#[non_exhaustive]
-pub enum Event {
-    /// The arm is in OP.
-    InOp {
-        /// How long the bring-up took.
-        after: Duration,
-    },
-    /// The commutation of the real arm's motors is being initialised.
-    Commutating,
-}
-
-/// Why a run could not start.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum SessionError {
-    /// The controller refuses the model.
-    #[error("the controller: {0}")]
-    Controller(#[from] GravityError),
-    /// The safety limits are inconsistent.
-    #[error("the safety limits: {0}")]
-    Limits(#[from] LimitsError),
-    /// The emulated arm's plant model cannot be made.
-    #[error("the emulated arm's plant: {0}")]
-    Plant(#[from] ModelError),
-    /// The store model (the default plant) cannot be read.
-    #[error("the store model: {0}")]
-    StoreModel(#[from] crate::formats::FormatError),
-    /// The emulated arm cannot be built.
-    #[error("the emulated arm: {0}")]
-    Emulator(#[from] SimError),
-    /// A raw socket cannot be opened on the interface.
-    #[error(
-        "interface {iface}: {source} (an AF_PACKET socket needs CAP_NET_RAW: root, setcap, or unshare -Urn)"
-    )]
-    Socket {
-        /// The interface.
-        iface: String,
-        /// Why.
-        #[source]
-        source: std::io::Error,
-    },
-    /// The raw EtherCAT wire is Linux only.
-    #[error("EtherCAT on an interface needs Linux (AF_PACKET)")]
-    NoRawSocket,
-    /// The arm does not come up, or its commutation fails.
-    #[error("{stage}: {source}")]
-    Bus {
-        /// Which step ("bring-up", "commutation").
-        stage: &'static str,
-        /// Why.
-        #[source]
-        source: BusError,
-    },
-}
-
 /// What a run did.
 #[derive(Debug)]
 pub struct Outcome {
@@ -236,38 +108,7 @@ pub fn run(
     let limits = SafetyLimits::youbot(plan.limits);
     match &plan.arm {
         Arm::Emulated(e) => {
-            let mut config = ArmConfig::new(e.firmware)
-                .pose(e.pose)
-                .initialized()
-                .time_per_cycle(Duration::from_millis(1));
-            config.model = e.plant.as_deref().cloned();
-            if e.plant_scale != 1.0 {
-                let plant = match config.model.take() {
-                    Some(m) => m,
-                    None => crate::youbot::reference::store_model()?,
-                };
-                config.model = Some(plant.with_inertia_scaled(e.plant_scale)?);
-            }
-            let sim = Arc::new(Mutex::new(YoubotArm::new(config)?));
-            let emulator = Arc::clone(&sim);
-            // In process there is no wire to wait for, but the emulator shares the
-            // machine: a loaded machine must not time out the bring-up's EEPROM reads
-            // or a cycle. The PDU timeout stays the real arm's, so that a late reply
-            // injected into the emulator is one.
-            let options = BringUpOptions {
-                cycle_budget: Duration::from_secs(1),
-                eeprom_timeout: Duration::from_secs(2),
-                ..BringUpOptions::default()
-            };
-            let arm = EthercatArm::bring_up(InProcess::new(sim), options).map_err(|source| {
-                SessionError::Bus {
-                    stage: "the emulated arm's bring-up",
-                    source,
-                }
-            })?;
-            events(Event::InOp {
-                after: arm.bring_up_time,
-            });
+            let (arm, emulator) = bring_up_emulated(e, &mut events)?;
             let mut injected = None;
             let inject = |k: usize| match e.injection {
                 Some(i) if k == i.before_cycle => {
@@ -309,27 +150,7 @@ fn ethercat(
     stop: &AtomicBool,
     mut events: impl FnMut(Event),
 ) -> Result<Outcome, SessionError> {
-    let wire =
-        crate::bus::raw_socket::RawSocket::open(iface).map_err(|source| SessionError::Socket {
-            iface: iface.to_string(),
-            source,
-        })?;
-    let mut arm = EthercatArm::bring_up(wire, BringUpOptions::default()).map_err(|source| {
-        SessionError::Bus {
-            stage: "the arm's bring-up",
-            source,
-        }
-    })?;
-    events(Event::InOp {
-        after: arm.bring_up_time,
-    });
-    events(Event::Commutating);
-    let _ = arm
-        .initialise_commutation(5000)
-        .map_err(|source| SessionError::Bus {
-            stage: "the arm's commutation",
-            source,
-        })?;
+    let arm = bring_up_ethercat(iface, &mut events)?;
     let report = hold(
         arm,
         limits,

@@ -2,4 +2,6 @@
 //! the checks, the control loop behind the safety layer, and the report. The CLI
 //! only parses arguments into a plan and prints what the run says.
 
+pub mod arm;
 pub mod gravcomp;
+pub mod track;

@@ -248,7 +248,25 @@ pub struct JointConfig {
     /// [`CURRENT_NOISE_MA`] (a real module's ADC reading is never perfectly still,
     /// which is what tells a stalled joint from frozen process data).
     pub current_noise_ma: i32,
+    /// The encoder's counts per motor revolution that the reported position is
+    /// quantised to, in units of [`encoder_resolution`](Self::encoder_resolution)
+    /// ticks (default 4000: one tick; 1000 reports every fourth tick).
+    pub encoder_counts: u32,
+    /// The encoder reading's noise: each control step the reported position is the
+    /// quantised one plus a pseudo-random whole number of ticks in ±this (default 0).
+    pub encoder_noise_ticks: i32,
+    /// Mixed into the noise generators' seeds: the same seed, the same noise.
+    pub noise_seed: u32,
+    /// Process-data cycles between a command's arrival and its effect, beyond the
+    /// exchange's own (default 0; at most [`MAX_COMMAND_DELAY`]).
+    pub command_delay: usize,
+    /// The current the module drives is a whole multiple of this \[mA\] (default 1:
+    /// the process data's unit).
+    pub current_step_ma: i32,
 }
+
+/// The longest command delay a module models \[cycles\].
+pub const MAX_COMMAND_DELAY: usize = 64;
 
 /// A fault injected into a joint module ([`JointModule::inject`],
 /// [`YoubotArm::inject_joint`](super::YoubotArm::inject_joint)): what the firmware
@@ -319,6 +337,11 @@ impl JointConfig {
             init_time: Duration::from_millis(200),
             encoder_offset: 0,
             current_noise_ma: 0,
+            encoder_counts: TICKS_PER_REVOLUTION,
+            encoder_noise_ticks: 0,
+            noise_seed: 0,
+            command_delay: 0,
+            current_step_ma: 1,
         }
     }
 }
@@ -369,6 +392,11 @@ pub struct JointModule {
     /// The current reading's noise sample \[mA\] and the generator's state.
     noise_ma: i32,
     noise_state: u32,
+    /// The encoder reading's noise sample \[ticks\] and its generator's state.
+    encoder_noise: i32,
+    encoder_state: u32,
+    /// Commands received, not yet in force ([`JointConfig::command_delay`]).
+    delayed: std::collections::VecDeque<JointOutputs>,
     /// An injected over-current: virtual time it still lasts.
     forced_over_current: Duration,
     record: CommandRecord,
@@ -385,6 +413,7 @@ impl JointModule {
     ) -> Self {
         let drive = drive_with_resolution(joint, config.encoder_resolution)
             .unwrap_or(JointDrive::arm(joint));
+        let seed = config.noise_seed;
         JointModule {
             joint,
             firmware,
@@ -413,7 +442,10 @@ impl JointModule {
             pwm: 0,
             noise_ma: 0,
             // xorshift32 must not start at 0; one seed per joint.
-            noise_state: 0x9E37_79B9 ^ (joint.index() as u32 + 1),
+            noise_state: nonzero(0x9E37_79B9 ^ (joint.index() as u32 + 1) ^ seed.rotate_left(7)),
+            encoder_noise: 0,
+            encoder_state: nonzero(0x85EB_CA6B ^ (joint.index() as u32 + 1) ^ seed.rotate_left(13)),
+            delayed: std::collections::VecDeque::with_capacity(MAX_COMMAND_DELAY + 1),
             forced_over_current: Duration::ZERO,
             record: CommandRecord::default(),
         }
@@ -484,8 +516,15 @@ impl JointModule {
     #[must_use]
     pub fn actual_ticks(&self) -> i32 {
         let raw = self.drive.direction() * self.port.state().position * self.drive.ticks_per_rad();
+        let quantum = f64::from(self.drive.ticks_per_revolution())
+            / f64::from(self.config.encoder_counts.max(1));
+        let counted = if quantum > 1.0 {
+            (raw / quantum).round() * quantum
+        } else {
+            raw
+        };
         // `as` saturates and maps NaN to 0: no panic on a broken state.
-        saturate(raw.round() as i64 + self.encoder_offset)
+        saturate(counted.round() as i64 + self.encoder_offset + i64::from(self.encoder_noise))
     }
 
     /// The motor velocity \[rpm\], unquantised (the controller's estimate is assumed
@@ -509,20 +548,11 @@ impl JointModule {
         saturate(i64::from(self.applied_ma()) + i64::from(self.noise_ma))
     }
 
-    /// The next noise sample: xorshift32, uniform whole mA in ±`current_noise_ma`.
+    /// The next noise samples: uniform whole mA in ±`current_noise_ma`, whole ticks
+    /// in ±`encoder_noise_ticks`.
     fn next_noise(&mut self) {
-        let n = self.config.current_noise_ma.max(0);
-        if n == 0 {
-            self.noise_ma = 0;
-            return;
-        }
-        let mut x = self.noise_state;
-        x ^= x << 13;
-        x ^= x >> 17;
-        x ^= x << 5;
-        self.noise_state = x;
-        let span = 2 * n.unsigned_abs() + 1;
-        self.noise_ma = (x % span) as i32 - n;
+        self.noise_ma = uniform(&mut self.noise_state, self.config.current_noise_ma);
+        self.encoder_noise = uniform(&mut self.encoder_state, self.config.encoder_noise_ticks);
     }
 
     /// The inputs as the firmware generation lays them out.
@@ -619,7 +649,8 @@ impl JointModule {
             self.demand(h, limit)
         };
         self.target_ma = demand;
-        self.applied_ma = demand.clamp(-limit, limit);
+        let step = f64::from(self.config.current_step_ma.max(1));
+        self.applied_ma = ((demand / step).trunc() * step).clamp(-limit, limit);
         // I²t: a first-order filter of I² (mA²/1000) with parameter 25's constant.
         let tau = f64::from(self.config.thermal_time_constant_ms.max(1)) / 1000.0;
         let i2 = self.applied_ma * self.applied_ma / 1000.0;
@@ -863,11 +894,18 @@ impl Firmware for JointModule {
         self.op = info.state == AlState::Op;
         // A timeout holds the motor stopped until SAP 158: outputs are ignored.
         if self.op && !self.timeout {
-            match pdo::decode_outputs(outputs) {
-                Ok(o) => self.latch(o),
-                // A malformed mode byte stops the motor (assumption).
-                Err(_) => self.latch(JointOutputs::new(ControllerMode::MotorStop, 0)),
+            // A malformed mode byte stops the motor (assumption).
+            let o = pdo::decode_outputs(outputs)
+                .unwrap_or(JointOutputs::new(ControllerMode::MotorStop, 0));
+            let delay = self.config.command_delay.min(MAX_COMMAND_DELAY);
+            self.delayed.push_back(o);
+            while self.delayed.len() > delay {
+                if let Some(o) = self.delayed.pop_front() {
+                    self.latch(o);
+                }
             }
+        } else {
+            self.delayed.clear();
         }
         // The input SM's length is the SII's; a mismatch leaves it untouched.
         let _ = pdo::encode_inputs(&self.inputs(), inputs);
@@ -925,6 +963,26 @@ fn drive_with_resolution(joint: ArmJoint, resolution: i32) -> Option<JointDrive>
         arm.torque_constant(),
         arm.is_inverted(),
     )
+}
+
+/// `x` unless it is 0 (xorshift32 stays at 0 forever).
+const fn nonzero(x: u32) -> u32 {
+    if x == 0 { 1 } else { x }
+}
+
+/// The next xorshift32 value of `state` as a whole number uniform in ±`n` (0 for
+/// `n ≤ 0`, the state then untouched).
+fn uniform(state: &mut u32, n: i32) -> i32 {
+    if n <= 0 {
+        return 0;
+    }
+    let mut x = *state;
+    x ^= x << 13;
+    x ^= x >> 17;
+    x ^= x << 5;
+    *state = x;
+    let span = 2 * n.unsigned_abs() + 1;
+    (x % span) as i32 - n
 }
 
 /// An `i64` saturated into `i32`.

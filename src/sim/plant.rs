@@ -53,11 +53,12 @@ use std::time::Duration;
 
 use thiserror::Error;
 
-use crate::dynamics::{DynamicsEngine, JointSlice, TypedEngine};
+use crate::conventions::featherstone::FeatherstoneEngine;
+use crate::dynamics::{DynamicsEngine, JointSlice};
 use crate::model::Model;
 use crate::model::statics::StateError;
 use crate::youbot::angles::{
-    AngleError, CandleOffsets, JointLimits, JointTorques, JointVelocities, Raw, RawAngles,
+    AngleError, CandleOffsets, JointLimits, JointTorques, JointVelocities, Raw, RawAngles, Store,
 };
 use crate::youbot::joints::{ArmJoint, JOINT_COUNT};
 use crate::youbot::units::JointDrive;
@@ -65,7 +66,7 @@ use crate::youbot::units::JointDrive;
 use super::joint::{JointPort, MechanicalState};
 
 /// Why the plant refused a model or a step.
-#[derive(Debug, Clone, PartialEq, Error)]
+#[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum PlantError {
     /// The model does not have the arm's five degrees of freedom.
@@ -85,6 +86,19 @@ pub enum PlantError {
     /// An angle vector was not finite.
     #[error("plant state: {0}")]
     Angle(#[from] AngleError),
+    /// The Featherstone-style engine refused the model.
+    #[error("the plant's engine: {0}")]
+    Engine(#[source] Box<crate::formats::FormatError>),
+    /// A configuration value that is negative or not finite.
+    #[error("{joint}: the plant's {what} {value} is not a finite number ≥ 0")]
+    Config {
+        /// The joint.
+        joint: ArmJoint,
+        /// `rotor inertia` or `backlash`.
+        what: &'static str,
+        /// The value.
+        value: f64,
+    },
 }
 
 /// One joint's friction: breakaway (static), Coulomb and viscous terms.
@@ -135,6 +149,31 @@ pub struct PlantConfig {
     pub offsets: CandleOffsets,
     /// The longest integration substep.
     pub max_substep: Duration,
+    /// Each joint's rotor inertia reflected through its gearbox, `J_rotor·N²`
+    /// \[kg·m², joint side\], added to `M(q)`'s diagonal. Default none (as the store
+    /// model); [`rotor_inertia`] gives the data-sheet values.
+    pub rotor_inertia: [f64; JOINT_COUNT],
+    /// The current loop's time constant: the motor current follows the demand as a
+    /// first-order lag. Zero: the current is the demand at once (the default).
+    pub current_time_constant: Duration,
+    /// Each joint's backlash \[rad, joint side\]: the motor, and the encoder on it,
+    /// move through this gap at a reversal before the link follows. Default none.
+    pub backlash: [f64; JOINT_COUNT],
+}
+
+/// The rotor inertias reflected through the gearboxes \[kg·m², joint side\]: the old
+/// KUKA data sheet's motor inertias `Ja` (0.3285, 0.3285, 0.3285, 0.0466, 0.0176,
+/// docs/youbot.md §"Old KUKA data sheet (DynDat)"), whose unit the sheet does not give,
+/// read as kg·cm² (assumption: the size of a Maxon EC-45/EC-32 flat motor's rotor and
+/// its gearbox's first stage), times the gear ratio squared (156, 156, 100, 71, 71,
+/// docs/youbot.md §"Joint configuration").
+#[must_use]
+pub fn rotor_inertia() -> [f64; JOINT_COUNT] {
+    const JA_KG_CM2: [f64; JOINT_COUNT] = [0.3285, 0.3285, 0.3285, 0.0466, 0.0176];
+    core::array::from_fn(|j| {
+        let n = JointDrive::ARM[j].reduction();
+        JA_KG_CM2[j] * 1e-4 * n * n
+    })
 }
 
 impl PlantConfig {
@@ -147,6 +186,9 @@ impl PlantConfig {
             limits: JointLimits::urdf(),
             offsets: CandleOffsets::quick_reference(),
             max_substep: Duration::from_micros(100),
+            rotor_inertia: [0.0; JOINT_COUNT],
+            current_time_constant: Duration::ZERO,
+            backlash: [0.0; JOINT_COUNT],
         }
     }
 
@@ -163,10 +205,14 @@ impl PlantConfig {
 /// The arm's mechanics. See the [module docs](self).
 #[derive(Debug)]
 pub struct Plant {
-    engine: TypedEngine,
+    engine: FeatherstoneEngine,
     config: PlantConfig,
     q: [f64; JOINT_COUNT],
     qd: [f64; JOINT_COUNT],
+    /// The motor-side angle the encoder reads (the link's, across the backlash).
+    motor: [f64; JOINT_COUNT],
+    /// The current demanded and the one flowing \[A\].
+    demand: [f64; JOINT_COUNT],
     amps: [f64; JOINT_COUNT],
     time: Duration,
 }
@@ -182,9 +228,26 @@ impl Plant {
     /// # Errors
     /// [`PlantError::Dof`] unless the model has five degrees of freedom.
     pub fn new(model: &Model, config: PlantConfig, initial: RawAngles) -> Result<Self, PlantError> {
-        let engine = TypedEngine::new(model);
-        if engine.dof() != JOINT_COUNT {
-            return Err(PlantError::Dof { dof: engine.dof() });
+        let dof = model.movable_joints().count();
+        if dof != JOINT_COUNT {
+            return Err(PlantError::Dof { dof });
+        }
+        let engine = FeatherstoneEngine::new(model).map_err(|e| PlantError::Engine(Box::new(e)))?;
+        for (j, (&r, &b)) in config
+            .rotor_inertia
+            .iter()
+            .zip(&config.backlash)
+            .enumerate()
+        {
+            for (what, value) in [("rotor inertia", r), ("backlash", b)] {
+                if !(value.is_finite() && value >= 0.0) {
+                    return Err(PlantError::Config {
+                        joint: ArmJoint::from_index(j).unwrap_or(ArmJoint::J1),
+                        what,
+                        value,
+                    });
+                }
+            }
         }
         let (lo, hi) = (config.limits.lower(), config.limits.upper());
         let q = core::array::from_fn(|j| initial.as_array()[j].clamp(lo[j], hi[j]));
@@ -193,16 +256,28 @@ impl Plant {
             config,
             q,
             qd: [0.0; JOINT_COUNT],
+            motor: q,
+            demand: [0.0; JOINT_COUNT],
             amps: [0.0; JOINT_COUNT],
             time: Duration::ZERO,
         })
     }
 
-    /// The state of one joint (raw convention).
+    /// The state of one joint's link (raw convention).
     #[must_use]
     pub fn state(&self, joint: ArmJoint) -> MechanicalState {
         MechanicalState {
             position: self.q[joint.index()],
+            velocity: self.qd[joint.index()],
+        }
+    }
+
+    /// What one joint's motor-side sensors see: the motor's angle (the link's across
+    /// the backlash) and the link's velocity.
+    #[must_use]
+    pub fn sensed(&self, joint: ArmJoint) -> MechanicalState {
+        MechanicalState {
+            position: self.motor[joint.index()],
             velocity: self.qd[joint.index()],
         }
     }
@@ -225,13 +300,18 @@ impl Plant {
         self.time
     }
 
-    /// The motor current of `joint` from now on \[A, joint direction\]; NaN and
-    /// infinities count as zero.
+    /// The motor current demanded of `joint` from now on \[A, joint direction\]; NaN
+    /// and infinities count as zero. The current follows it at once, or through the
+    /// current loop's lag ([`PlantConfig::current_time_constant`]).
     pub fn set_current(&mut self, joint: ArmJoint, amps: f64) {
-        self.amps[joint.index()] = if amps.is_finite() { amps } else { 0.0 };
+        let amps = if amps.is_finite() { amps } else { 0.0 };
+        self.demand[joint.index()] = amps;
+        if self.config.current_time_constant.is_zero() {
+            self.amps[joint.index()] = amps;
+        }
     }
 
-    /// The motor current of `joint` \[A, joint direction\].
+    /// The motor current flowing in `joint` \[A, joint direction\].
     #[must_use]
     pub fn current(&self, joint: ArmJoint) -> f64 {
         self.amps[joint.index()]
@@ -243,20 +323,13 @@ impl Plant {
     /// # Errors
     /// [`PlantError`] if the state is not finite.
     pub fn gravity(&self) -> Result<[f64; JOINT_COUNT], PlantError> {
-        use crate::youbot::gravity::{GravityError, raw_gravity};
-        let q = RawAngles::try_new(self.q)?;
-        raw_gravity::<crate::youbot::Store>(
-            &self.engine,
-            &mut self.engine.workspace(),
-            &self.config.offsets,
-            &q,
-        )
-        .map(JointTorques::into_array)
-        .map_err(|e| match e {
-            GravityError::Angle(a) => PlantError::Angle(a),
-            GravityError::State(s) => state_error(s),
-            GravityError::Dof { dof } => PlantError::Dof { dof },
-        })
+        let q = self.store_angles()?;
+        let g = self
+            .engine
+            .gravity(JointSlice::positions(&q))
+            .map_err(state_error)?;
+        let g = JointTorques::<Store>::try_new(core::array::from_fn(|j| g[j]))?;
+        Ok(g.to_raw().into_array())
     }
 
     /// Advances by `dt` in equal substeps of at most `max_substep`.
@@ -291,10 +364,18 @@ impl Plant {
         let qd = *JointVelocities::<Raw>::try_new(self.qd)?
             .to_store()
             .as_array();
+        let lag = self.config.current_time_constant.as_secs_f64();
+        if lag > 0.0 {
+            // The exact step of a first-order lag over `h`: stable for any substep.
+            let k = 1.0 - (-h / lag).exp();
+            for (i, d) in self.amps.iter_mut().zip(&self.demand) {
+                *i += k * (d - *i);
+            }
+        }
         let motor: [f64; JOINT_COUNT] =
             core::array::from_fn(|j| JointDrive::ARM[j].amps_to_torque(self.amps[j]));
-        // C·q̇ + g in raw direction, for the stiction balance.
-        let bias = self
+        // C·q̇ + g, store directions: the bias of the solve and of the stiction balance.
+        let bias_store = self
             .engine
             .inverse_dynamics(
                 JointSlice::positions(&q),
@@ -302,10 +383,10 @@ impl Plant {
                 JointSlice::accelerations(&[0.0; JOINT_COUNT]),
             )
             .map_err(state_error)?;
-        let bias =
-            *JointTorques::<crate::youbot::Store>::try_new(core::array::from_fn(|j| bias[j]))?
-                .to_raw()
-                .as_array();
+        let bias_store: [f64; JOINT_COUNT] = core::array::from_fn(|j| bias_store[j]);
+        let bias = *JointTorques::<Store>::try_new(bias_store)?
+            .to_raw()
+            .as_array();
         let mut tau = [0.0; JOINT_COUNT];
         let mut coulomb = [false; JOINT_COUNT];
         let mut stuck = [false; JOINT_COUNT];
@@ -324,16 +405,27 @@ impl Plant {
             tau[j] = drive + friction;
         }
         let tau_store = *JointTorques::<Raw>::try_new(tau)?.to_store().as_array();
-        let qdd = self
+        // (M + diag(J_rotor·N²))·q̈ = τ − C·q̇ − g: the rotor inertias are on the
+        // diagonal whatever the joints' directions.
+        let mut m = self
             .engine
-            .forward_dynamics(
-                JointSlice::positions(&q),
-                JointSlice::velocities(&qd),
-                JointSlice::torques(&tau_store),
-            )
+            .mass_matrix(JointSlice::positions(&q))
             .map_err(state_error)?;
+        for (j, r) in self.config.rotor_inertia.iter().enumerate() {
+            m[(j, j)] += r;
+        }
+        let rhs = nalgebra::DVector::from_fn(JOINT_COUNT, |j, _| tau_store[j] - bias_store[j]);
+        let qdd = match m.cholesky() {
+            Some(c) => c.solve(&rhs),
+            None => {
+                return Err(PlantError::State {
+                    joint: ArmJoint::J1,
+                    source: StateError::NotPositiveDefinite { joint: 0 },
+                });
+            }
+        };
         let qdd: [f64; JOINT_COUNT] = core::array::from_fn(|j| qdd[j]);
-        let qdd = *crate::youbot::angles::JointAccelerations::<crate::youbot::Store>::try_new(qdd)?
+        let qdd = *crate::youbot::angles::JointAccelerations::<Store>::try_new(qdd)?
             .to_raw()
             .as_array();
         let (lo, hi) = (self.config.limits.lower(), self.config.limits.upper());
@@ -358,6 +450,12 @@ impl Plant {
         if next_q.iter().chain(&next_qd).all(|x| x.is_finite()) {
             self.q = next_q;
             self.qd = next_qd;
+            // The play operator: the motor side stays put until the link has crossed
+            // the gap, then follows it at the gap's edge.
+            for j in 0..JOINT_COUNT {
+                let half = 0.5 * self.config.backlash[j];
+                self.motor[j] = self.motor[j].clamp(self.q[j] - half, self.q[j] + half);
+            }
             Ok(())
         } else {
             let joint = (0..JOINT_COUNT)
@@ -411,7 +509,7 @@ impl PlantPort {
 
 impl JointPort for PlantPort {
     fn state(&self) -> MechanicalState {
-        self.lock().state(self.joint)
+        self.lock().sensed(self.joint)
     }
 
     fn set_current(&mut self, amps: f64) {

@@ -6,7 +6,10 @@
 
 use crate::dynamics::{DynamicsEngine, StateError, TypedEngine, Workspace};
 
-use super::angles::{AngleError, CandleOffsets, Convention, JointTorques, Raw, RawAngles};
+use super::angles::{
+    AngleError, CandleOffsets, Convention, JointAccelerations, JointTorques, JointVelocities, Raw,
+    RawAngles,
+};
 use super::joints::JOINT_COUNT;
 
 /// Why the gravity torques could not be computed.
@@ -46,4 +49,48 @@ pub fn raw_gravity<C: Convention>(
     let q_model = q.convert::<C>(offsets);
     let g = engine.gravity_in(ws, q_model.as_slice())?;
     Ok(JointTorques::<C>::try_from_slice(g)?.to_raw())
+}
+
+/// Inverse dynamics `τ = M(q)·q̈ + C(q, q̇)·q̇ + g(q)` \[N·m, raw direction\] at the raw
+/// state `(q, q̇, q̈)`, with `engine` on a model in convention `C`: the state taken to
+/// `C` (angles through `offsets`, rates and accelerations through the direction
+/// signs), the torques back to raw. Written through `ws` (allocation-free).
+///
+/// ```
+/// use semdyn::youbot::gravity::{raw_gravity, raw_inverse_dynamics};
+/// use semdyn::youbot::{JointAccelerations, JointVelocities, RawAngles, Raw, Store};
+/// use semdyn::youbot::angles::CandleOffsets;
+/// let model = semdyn::youbot::reference::store_model()?;
+/// let engine = semdyn::dynamics::TypedEngine::new(&model);
+/// let mut ws = engine.workspace();
+/// let offsets = CandleOffsets::quick_reference();
+/// let q = RawAngles::candle(&offsets);
+/// let rest = JointVelocities::<Raw>::zero();
+/// let tau = raw_inverse_dynamics::<Store>(&engine, &mut ws, &offsets, &q, &rest, &JointAccelerations::zero())?;
+/// let g = raw_gravity::<Store>(&engine, &mut ws, &offsets, &q)?;
+/// assert_eq!(tau, g); // at rest, inverse dynamics is gravity
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+/// [`GravityError`] for a refused state, a workspace of another model or a model of
+/// another size.
+pub fn raw_inverse_dynamics<C: Convention>(
+    engine: &TypedEngine,
+    ws: &mut Workspace,
+    offsets: &CandleOffsets,
+    q: &RawAngles,
+    qd: &JointVelocities<Raw>,
+    qdd: &JointAccelerations<Raw>,
+) -> Result<JointTorques<Raw>, GravityError> {
+    if engine.dof() != JOINT_COUNT {
+        return Err(GravityError::Dof { dof: engine.dof() });
+    }
+    let (q, qd, qdd) = (
+        q.convert::<C>(offsets),
+        qd.convert::<C>(),
+        qdd.convert::<C>(),
+    );
+    let tau = engine.inverse_dynamics_in(ws, q.as_slice(), qd.as_slice(), qdd.as_slice())?;
+    Ok(JointTorques::<C>::try_from_slice(tau)?.to_raw())
 }
