@@ -204,17 +204,18 @@ impl Gains {
     /// limited to 1.2 rad/s and torques to the joints' effort limits (2, 1 N·m). The
     /// thesis gives no gains for J1–J3, which its experiment held: here they get
     /// holding gains of the same form, scaled to their inertias (J1 and J2 five times
-    /// J4's, J3 twice), and every joint a computed-torque PD of 20 rad/s.
+    /// J4's, J3 twice), and every joint a critically damped computed-torque PD of
+    /// 60 rad/s.
     #[must_use]
     pub fn thesis() -> Gains {
         Gains {
             integration: IntegrationName::PerCycle,
             joint: vec![
-                joint(1.0, 0.05, 15.0, 0.9, 1.2, 9.5, 20.0),
-                joint(1.0, 0.05, 15.0, 0.9, 1.2, 9.5, 20.0),
-                joint(1.0, 0.05, 6.0, 0.36, 1.2, 6.0, 20.0),
-                joint(0.820, 0.063, 2.900, 0.180, 1.2, 2.0, 20.0),
-                joint(1.900, 0.033, 1.500, 0.120, 1.2, 1.0, 20.0),
+                joint(1.0, 0.05, 15.0, 0.9, 1.2, 9.5, 60.0),
+                joint(1.0, 0.05, 15.0, 0.9, 1.2, 9.5, 60.0),
+                joint(1.0, 0.05, 6.0, 0.36, 1.2, 6.0, 60.0),
+                joint(0.820, 0.063, 2.900, 0.180, 1.2, 2.0, 60.0),
+                joint(1.900, 0.033, 1.500, 0.120, 1.2, 1.0, 60.0),
             ],
         }
     }

@@ -50,7 +50,7 @@ use crate::control::Trip;
 use crate::control::excitation::{self, ExcitationError, Limits, Optimised, Settings};
 use crate::control::gravcomp::four_places;
 use crate::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
-use crate::control::tracking::{Desired, Torques, Tracker, TrackerConfig, TrackingError};
+use crate::control::tracking::{Desired, Gains, Torques, Tracker, TrackerConfig, TrackingError};
 use crate::control::trajectory::{Fourier, Sine, Step, Trajectory};
 use crate::control::velocity::{Estimator, VelocityEstimator};
 use crate::model::Model;
@@ -790,7 +790,14 @@ impl Outcome {
     /// `plots` (file names in [`plots`](Self::plots)' order) when given.
     #[must_use]
     pub fn to_markdown(&self, title: &str, context: &str, plots: Option<&[String]>) -> String {
-        let mut s = format!("# {title}\n\n{context}\n\n");
+        format!("# {title}\n\n{context}\n\n{}", self.body(plots))
+    }
+
+    /// [`to_markdown`](Self::to_markdown) without the title and the context: the
+    /// verdict, the tables, the faults, the timing and the plots.
+    #[must_use]
+    pub fn body(&self, plots: Option<&[String]>) -> String {
+        let mut s = String::new();
         let _ = writeln!(
             s,
             "Verdict: **{}** (tolerance {} rad; {} of {} track cycles run; {}).\n",
@@ -866,4 +873,88 @@ impl Outcome {
         }
         s
     }
+}
+
+/// What [`tune`] found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tuned {
+    /// The gains.
+    pub gains: Gains,
+    /// Their score: the sum over the tuned joints of the largest |error| \[rad\].
+    pub score: f64,
+    /// The start gains' score.
+    pub initial_score: f64,
+    /// Every accepted step: the joint, the gain, the factor, the score after it.
+    pub steps: Vec<(ArmJoint, &'static str, f64, f64)>,
+    /// How many runs the search made.
+    pub runs: usize,
+}
+
+/// A run's score for tuning: the sum of the tuned joints' largest |error|, infinite
+/// when a fault stopped it or the track phase did not finish.
+fn score(outcome: &Outcome) -> f64 {
+    if !outcome.faults.is_empty() || outcome.track_cycles < outcome.planned_track_cycles {
+        return f64::INFINITY;
+    }
+    outcome.joints.iter().map(|j| j.max_abs_error).sum()
+}
+
+/// Tunes the cascade's gains of `joints` from `start` by the procedure of
+/// docs/tracking.md §"Tuning": coordinate search on a logarithmic grid. For each joint
+/// in turn and each of its four gains (position kp, ki; velocity kp, ki), the gain is
+/// multiplied and divided by 1.5; a change is kept when the tracking check `evaluate`
+/// runs with it scores at least 2 % lower (the score: the sum of the joints' largest
+/// |error|, infinite with a fault). Rounds repeat until one keeps nothing, at most
+/// `rounds`.
+///
+/// # Errors
+/// The first [`SessionError`] of `evaluate`.
+pub fn tune(
+    start: Gains,
+    joints: &[ArmJoint],
+    rounds: usize,
+    mut evaluate: impl FnMut(&Gains) -> Result<Outcome, SessionError>,
+) -> Result<Tuned, SessionError> {
+    let mut gains = start;
+    let mut best = score(&evaluate(&gains)?);
+    let initial_score = best;
+    let mut runs = 1;
+    let mut steps = Vec::new();
+    for _ in 0..rounds {
+        let mut improved = false;
+        for &joint in joints {
+            for which in ["position kp", "position ki", "velocity kp", "velocity ki"] {
+                for factor in [1.5, 1.0 / 1.5] {
+                    let mut candidate = gains.clone();
+                    let g = &mut candidate.joint[joint.index()];
+                    let slot = match which {
+                        "position kp" => &mut g.position.kp,
+                        "position ki" => &mut g.position.ki,
+                        "velocity kp" => &mut g.velocity.kp,
+                        _ => &mut g.velocity.ki,
+                    };
+                    *slot *= factor;
+                    let s = score(&evaluate(&candidate)?);
+                    runs += 1;
+                    if s < 0.98 * best {
+                        best = s;
+                        gains = candidate;
+                        steps.push((joint, which, factor, s));
+                        improved = true;
+                        break;
+                    }
+                }
+            }
+        }
+        if !improved {
+            break;
+        }
+    }
+    Ok(Tuned {
+        gains,
+        score: best,
+        initial_score,
+        steps,
+        runs,
+    })
 }
