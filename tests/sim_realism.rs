@@ -59,13 +59,12 @@ fn the_rotor_inertia_is_on_the_diagonal_of_the_solve() {
         .unwrap()
         .to_raw()
         .as_array();
-    for j in 0..5 {
-        let v = plant.velocities()[j];
+    for (j, (v, a)) in plant.velocities().iter().zip(qdd_raw).enumerate() {
         assert!(
-            (v - h * qdd_raw[j]).abs() < 1e-9 * (1.0 + (h * qdd_raw[j]).abs()),
+            (v - h * a).abs() < 1e-9 * (1.0 + (h * a).abs()),
             "J{}: q̇ {v} against h·q̈ {}",
             j + 1,
-            h * qdd_raw[j]
+            h * a
         );
     }
     // And without the rotors the joints accelerate more: J5 by far (its link is light).
@@ -175,7 +174,7 @@ fn the_encoder_reports_whole_counts_with_its_noise() {
     };
     let a = noisy(7);
     assert!(a.iter().all(|d| d.abs() <= 3), "{a:?}");
-    assert!(a.iter().any(|&d| d == 3) && a.iter().any(|&d| d == -3));
+    assert!(a.contains(&3) && a.contains(&-3));
     assert_eq!(a, noisy(7), "the same seed, the same noise");
     assert_ne!(a, noisy(8));
 }
