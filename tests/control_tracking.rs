@@ -250,7 +250,7 @@ fn bad_values_are_typed_errors_naming_the_joint() {
         Err(TrackingError::Gains(_))
     ));
     let mut config = TrackerConfig::new(Scheme::ComputedTorque, Gains::thesis());
-    config.gains.joint.pop();
+    let _ = config.gains.joint.pop();
     assert!(matches!(
         Tracker::new(&model, config),
         Err(TrackingError::Gains(_))
@@ -265,7 +265,7 @@ fn a_gains_file_round_trips_and_refuses_what_is_not_the_schema() {
     let g = Gains::thesis();
     assert_eq!(Gains::from_toml(&g.to_toml()).unwrap(), g);
     let mut four = g.clone();
-    four.joint.pop();
+    let _ = four.joint.pop();
     assert!(matches!(
         Gains::from_toml(&four.to_toml()),
         Err(GainsFileError::Joints { found: 4 })
