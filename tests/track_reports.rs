@@ -287,7 +287,7 @@ fn the_thesis_experiment_beats_its_numbers_tenfold_and_tuned_gains_do_better() {
         gains_table(&tuned.gains)
     );
     let _ = writeln!(s, "## The thesis's gains, low-pass run in detail\n");
-    s.push_str(&low.body(Some(&files)));
+    s.push_str(&low.body(Some(&files), false));
     std::fs::write(dir.join("track-thesis.md"), s).unwrap();
 
     robustness(&tuned.gains);
@@ -403,6 +403,6 @@ fn all_five_joints_track_the_optimised_fourier_excitation() {
         faults(&ct),
         faults(&alternate)
     );
-    s.push_str(&ct.body(Some(&files)));
+    s.push_str(&ct.body(Some(&files), false));
     std::fs::write(dir.join("track-fourier.md"), s).unwrap();
 }

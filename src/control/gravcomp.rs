@@ -313,8 +313,16 @@ pub fn run_with<B: ArmBus>(
     report
 }
 
-/// p50, p99 and max of `v` (zeros when empty).
-fn percentiles(v: &mut [Duration]) -> [Duration; 3] {
+/// p50, p99 and max of `v` (zeros when empty), sorting it: what a run reports of its
+/// cycle times.
+///
+/// ```
+/// use std::time::Duration;
+/// let mut v: Vec<Duration> = (1..=100).rev().map(Duration::from_micros).collect();
+/// let [p50, p99, max] = semdyn::control::gravcomp::percentiles(&mut v);
+/// assert_eq!((p50, p99, max), (Duration::from_micros(51), Duration::from_micros(99), Duration::from_micros(100)));
+/// ```
+pub fn percentiles(v: &mut [Duration]) -> [Duration; 3] {
     if v.is_empty() {
         return [Duration::ZERO; 3];
     }
@@ -361,19 +369,29 @@ impl RunReport {
                 four_places(self.max_torque[j])
             );
         }
-        let us = |d: Duration| d.as_secs_f64() * 1e6;
         let _ = writeln!(
             s,
-            "\n| cycle time (µs) | p50 | p99 | max |\n|---|---|---|---|\n| compute g(q) | {:.2} | {:.2} | {:.2} |\n| whole cycle | {:.2} | {:.2} | {:.2} |",
-            us(self.compute[0]),
-            us(self.compute[1]),
-            us(self.compute[2]),
-            us(self.cycle[0]),
-            us(self.cycle[1]),
-            us(self.cycle[2]),
+            "\n{}",
+            timing_table("compute g(q)", &self.compute, &self.cycle)
         );
         s
     }
+}
+
+/// A run's cycle times as a Markdown table: the controller's compute (`label`) and the
+/// whole cycle, p50, p99 and max in µs.
+#[must_use]
+pub fn timing_table(label: &str, compute: &[Duration; 3], cycle: &[Duration; 3]) -> String {
+    let us = |d: Duration| d.as_secs_f64() * 1e6;
+    format!(
+        "| cycle time (µs) | p50 | p99 | max |\n|---|---|---|---|\n| {label} | {:.2} | {:.2} | {:.2} |\n| whole cycle | {:.2} | {:.2} | {:.2} |",
+        us(compute[0]),
+        us(compute[1]),
+        us(compute[2]),
+        us(cycle[0]),
+        us(cycle[1]),
+        us(cycle[2]),
+    )
 }
 
 /// `x` to four decimals, as the reports write torques and drifts: a value that rounds

@@ -1,6 +1,8 @@
 //! Control of the arm: [`safety`], the only path from a controller to the bus, and
-//! the controllers behind it ([`gravcomp`]); the desired motions they track
-//! ([`trajectory`]); what stops them ([`error`]).
+//! the controllers behind it ([`gravcomp`], [`tracking`] with its [`cascade`],
+//! [`velocity`] estimates and [`friction`] compensation); the desired motions they
+//! track ([`trajectory`], the [`excitation`] for identification); what stops them
+//! ([`error`]).
 
 pub mod cascade;
 pub mod error;

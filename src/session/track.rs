@@ -48,7 +48,7 @@ use super::arm::{Arm, Event, SessionError, bring_up_emulated};
 use crate::bus::{ArmBus, ArmState};
 use crate::control::Trip;
 use crate::control::excitation::{self, ExcitationError, Limits, Optimised, Settings};
-use crate::control::gravcomp::four_places;
+use crate::control::gravcomp::{four_places, percentiles, timing_table};
 use crate::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
 use crate::control::tracking::{Desired, Gains, Torques, Tracker, TrackerConfig, TrackingError};
 use crate::control::trajectory::{Fourier, Sine, Step, Trajectory};
@@ -650,16 +650,6 @@ fn joint_result(joint: ArmJoint, samples: &[Sample]) -> JointResult {
     }
 }
 
-/// p50, p99 and max (zeros when empty).
-fn percentiles(v: &mut [Duration]) -> [Duration; 3] {
-    if v.is_empty() {
-        return [Duration::ZERO; 3];
-    }
-    v.sort_unstable();
-    let at = |p: f64| v[((v.len() - 1) as f64 * p).round() as usize];
-    [at(0.5), at(0.99), v[v.len() - 1]]
-}
-
 impl Outcome {
     /// `{"joints": [{"name", "max_abs_error", "rms_error"}], "faults": [...],
     /// "cycles": N, "verdict": "pass" | "fail", ...}`.
@@ -790,13 +780,14 @@ impl Outcome {
     /// `plots` (file names in [`plots`](Self::plots)' order) when given.
     #[must_use]
     pub fn to_markdown(&self, title: &str, context: &str, plots: Option<&[String]>) -> String {
-        format!("# {title}\n\n{context}\n\n{}", self.body(plots))
+        format!("# {title}\n\n{context}\n\n{}", self.body(plots, true))
     }
 
     /// [`to_markdown`](Self::to_markdown) without the title and the context: the
-    /// verdict, the tables, the faults, the timing and the plots.
+    /// verdict, the tables, the faults, the cycle timing when `timing` (it differs from
+    /// run to run, the rest does not on the emulated arm) and the plots.
     #[must_use]
-    pub fn body(&self, plots: Option<&[String]>) -> String {
+    pub fn body(&self, plots: Option<&[String]>, timing: bool) -> String {
         let mut s = String::new();
         let _ = writeln!(
             s,
@@ -836,18 +827,14 @@ impl Outcome {
                 let _ = writeln!(s, "- stopped by the operator");
             }
         }
-        let us = |d: Duration| d.as_secs_f64() * 1e6;
-        let _ = writeln!(
-            s,
-            "\n| cycle time (µs), {} cycles | p50 | p99 | max |\n|---|---|---|---|\n| controller compute | {:.2} | {:.2} | {:.2} |\n| whole cycle | {:.2} | {:.2} | {:.2} |",
-            self.cycles,
-            us(self.compute[0]),
-            us(self.compute[1]),
-            us(self.compute[2]),
-            us(self.cycle[0]),
-            us(self.cycle[1]),
-            us(self.cycle[2]),
-        );
+        let _ = writeln!(s, "\n{} cycles.", self.cycles);
+        if timing {
+            let _ = writeln!(
+                s,
+                "\n{}",
+                timing_table("controller compute", &self.compute, &self.cycle)
+            );
+        }
         if let Some(files) = plots {
             let _ = writeln!(s, "\n## Plots (track phase)\n");
             for f in files {

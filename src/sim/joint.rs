@@ -25,8 +25,17 @@
 //!
 //! # Model (assumptions marked)
 //!
-//! - **Current loop ideal** (assumption): the actual current equals the demanded
-//!   current, clamped to the maximum (parameter 6); no electrical dynamics.
+//! - **Current** (assumption): the module drives the demanded current in whole
+//!   multiples of [`JointConfig::current_step_ma`] (default 1 mA, the process data's
+//!   unit), clamped to the maximum (parameter 6); the loop's lag, if any, is the
+//!   plant's ([`PlantConfig::current_time_constant`](super::plant::PlantConfig::current_time_constant)).
+//! - **Encoder**: the reported position is the motor-side angle in whole ticks,
+//!   quantised to [`JointConfig::encoder_counts`] per revolution, plus a seeded
+//!   pseudo-random whole number of ticks within ±[`JointConfig::encoder_noise_ticks`]
+//!   redrawn every control step (default none).
+//! - **Command delay**: a command takes effect [`JointConfig::command_delay`] process
+//!   data cycles after the one that carried it (default 0: the exchange's own cycle
+//!   only).
 //! - **Velocity PI** (motor rpm → mA) with the TMCM-1630 scaling
 //!   (docs/youbot.md §"Global parameters and the gripper", assumed to
 //!   carry over to the 1610): `mA = P/256·e + I/65536·Σe`, `Σ` summed once per

@@ -3,8 +3,11 @@
 //!
 //! Per substep of length `h`:
 //!
-//! 1. joint torques from the currents, `τ_m = I·kt·N` ([`JointDrive::amps_to_torque`],
-//!    docs/youbot.md §"Unit conversions": no gearbox efficiency);
+//! 1. the motor currents follow their demands, at once or through the current loop's
+//!    first-order lag ([`PlantConfig::current_time_constant`], the exact step
+//!    `I += (1 − e^{−h/T})·(I_d − I)`), then the joint torques from them,
+//!    `τ_m = I·kt·N` ([`JointDrive::amps_to_torque`], docs/youbot.md §"Unit
+//!    conversions": no gearbox efficiency);
 //! 2. friction per joint ([`Friction`]): viscous `−b·q̇`; Coulomb `−τ_c·sign(q̇)` while
 //!    `|q̇| > v_stick`; below that, stiction cancels the joint's net drive
 //!    `τ_m − b·q̇ − (C·q̇ + g)_i` up to the breakaway torque `τ_s`. Cancelling the
@@ -13,15 +16,24 @@
 //!    zero and it does not move in that substep, so a slow joint stops instead of
 //!    creeping on at up to `v_stick` (with only its net drive cancelled, nothing would
 //!    take its remaining velocity away);
-//! 3. `q̈` from semdyn's [`forward_dynamics`](DynamicsEngine::forward_dynamics) on the
-//!    model (store angles, `q_store = q_raw − c` on all five joints, via
-//!    [`youbot::angles`](crate::youbot::angles));
+//! 3. `q̈` from `(M(q) + diag(J_rotor·N²))·q̈ = τ − C(q, q̇)·q̇ − g(q)` with the
+//!    Featherstone-style engine ([`FeatherstoneEngine`]: its CRBA and RNEA, then a
+//!    Cholesky solve) on the model in store angles (via
+//!    [`youbot::angles`](crate::youbot::angles)). The controllers use the typed
+//!    engine, so a matched-model run does not put the same arithmetic on both sides of
+//!    the loop. The reflected rotor inertias ([`PlantConfig::rotor_inertia`],
+//!    [`rotor_inertia`]) are what the store model lacks;
 //! 4. **semi-implicit Euler**: `q̇ += h·q̈`, then `q += h·q̇`. A joint whose velocity
 //!    changes sign within a substep while Coulomb friction acts on it is stopped
 //!    (`q̇ = 0`): friction cannot reverse motion;
 //! 5. **joint stops as an inelastic clamp** (the raw URDF limits, docs/youbot.md §"Joint limits"): past a
 //!    limit the angle is set to the limit and an outward velocity to zero. No bounce,
-//!    unconditionally stable (a stiff spring-damper would need far smaller substeps).
+//!    unconditionally stable (a stiff spring-damper would need far smaller substeps);
+//! 6. **backlash** ([`PlantConfig::backlash`]) as a dead band between the link and the
+//!    motor-side encoder ([`Plant::sensed`], what the joint modules read): the encoder
+//!    stays put at a reversal until the link has crossed the gap, then follows it at
+//!    the gap's edge (assumption: the motor's own motion inside the gap is not
+//!    modelled).
 //!
 //! [`Plant::step`] splits its `dt` into `n = ⌈dt / max_substep⌉` equal substeps
 //! (default `max_substep` 100 µs, the current-loop period of docs/youbot.md §"EtherCAT devices and timing"), so a given
@@ -31,8 +43,9 @@
 //! (docs/youbot.md §"Friction" \[S4\]: breakaway τ_s = 1.260, 0.956, 0.486, 0.300, 0.177 N·m; Coulomb
 //! τ_c = 0.8·τ_s; stick below 0.02 rad/s) and the 0.1 N·m·s/rad viscous placeholder of
 //! jeyaprakash's Simbody simulation; candle offsets
-//! [`CandleOffsets::quick_reference`]. No rotor inertia (the store model has none;
-//! the DynDat motor inertia has no unit, docs/youbot.md §"Old KUKA data sheet (DynDat)").
+//! [`CandleOffsets::quick_reference`]; an ideal current loop, no rotor inertia and no
+//! backlash (the gravity-compensation arm; a tracking check sets them,
+//! docs/tracking.md §"The emulated arm").
 //!
 //! ```
 //! use std::time::Duration;
