@@ -56,6 +56,11 @@ pub struct Options {
     /// What moves the arm's time: the wall clock, or 1 ms per process-data frame.
     #[arg(long, value_enum, default_value_t = ClockChoice::Wall)]
     pub clock: ClockChoice,
+    /// The arm a tracking check faces (`semdyn track`'s default emulated arm: rotor
+    /// inertia, a 0.5 ms current loop, encoder noise; docs/tracking.md) instead of
+    /// the ideal one.
+    #[arg(long)]
+    pub realistic: bool,
 }
 
 pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
@@ -66,6 +71,7 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
         pose,
         commutated,
         clock,
+        realistic,
     } = *opt;
     let iface = iface.as_str();
     let mut config = ArmConfig::new(firmware).pose(match pose {
@@ -74,6 +80,9 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
     });
     if commutated {
         config = config.initialized();
+    }
+    if realistic {
+        semdyn::session::arm::PlantOptions::realistic().apply(&mut config);
     }
     let clock = match clock {
         ClockChoice::Wall => Clock::Wall,
@@ -91,7 +100,8 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
     })?;
     writeln!(
         out,
-        "semdyn emulate: youBot arm (power board + 5 joints, firmware {firmware:?}, {pose:?}, {clock:?} clock) on {iface}"
+        "semdyn emulate: youBot arm (power board + 5 joints, firmware {firmware:?}, {pose:?}, {clock:?} clock{}) on {iface}",
+        if realistic { ", realistic plant" } else { "" }
     )?;
     out.flush()?;
     let stop = Arc::new(AtomicBool::new(false));

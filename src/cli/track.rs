@@ -186,6 +186,10 @@ pub struct Options {
     /// The interface for `--bus ethercat`.
     #[arg(long)]
     pub iface: Option<String>,
+    /// With `--bus ethercat`: the longest a cycle's exchange may take before it is an
+    /// overrun, in ms (1 for the real arm; more for an emulator on a loaded machine).
+    #[arg(long, default_value_t = 1.0)]
+    pub cycle_budget_ms: f64,
     /// Write every cycle here (CSV: t, phase, then q_d, q̇_d, q, q̇, τ, τ_model, I per joint).
     #[arg(long)]
     pub record: Option<PathBuf>,
@@ -249,6 +253,7 @@ pub fn run_track(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
         ("--plant-current-lag-ms", opt.plant_current_lag_ms, false),
         ("--plant-backlash", opt.plant_backlash, false),
         ("--estimator-hz", opt.estimator_hz, true),
+        ("--cycle-budget-ms", opt.cycle_budget_ms, true),
     ] {
         if !within(value, 0.0, strict) {
             return usage(
@@ -419,6 +424,7 @@ pub fn run_track(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
     plan.duration = opt.duration;
     plan.tolerance = opt.tolerance;
     plan.approach_velocity = opt.approach_velocity;
+    plan.cycle_budget = Duration::from_secs_f64(opt.cycle_budget_ms.min(1000.0) / 1000.0);
     plan.estimator = match opt.estimator {
         EstimatorChoice::MovingAverage => Estimator::MovingAverage {
             window: opt.estimator_window,

@@ -219,8 +219,8 @@ impl PlantOptions {
         }
     }
 
-    /// `config` with these options applied.
-    fn apply(&self, config: &mut ArmConfig) {
+    /// `config` with these options applied (its plant and its five joint modules).
+    pub fn apply(&self, config: &mut ArmConfig) {
         let rotor = rotor_inertia();
         let p = &mut config.plant;
         p.rotor_inertia = rotor.map(|r| r * self.rotor_inertia);
@@ -284,10 +284,11 @@ pub(crate) fn bring_up_emulated(
     Ok((arm, sim))
 }
 
-/// The arm on `iface` in OP, its commutation initialised.
+/// The arm on `iface` in OP with the bus's `options`, its commutation initialised.
 #[cfg(target_os = "linux")]
 pub(crate) fn bring_up_ethercat(
     iface: &str,
+    options: BringUpOptions,
     events: &mut impl FnMut(Event),
 ) -> Result<EthercatArm<crate::bus::raw_socket::RawSocket>, SessionError> {
     let wire =
@@ -295,11 +296,9 @@ pub(crate) fn bring_up_ethercat(
             iface: iface.to_string(),
             source,
         })?;
-    let mut arm = EthercatArm::bring_up(wire, BringUpOptions::default()).map_err(|source| {
-        SessionError::Bus {
-            stage: "the arm's bring-up",
-            source,
-        }
+    let mut arm = EthercatArm::bring_up(wire, options).map_err(|source| SessionError::Bus {
+        stage: "the arm's bring-up",
+        source,
     })?;
     events(Event::InOp {
         after: arm.bring_up_time,

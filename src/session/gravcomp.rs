@@ -150,7 +150,11 @@ fn ethercat(
     stop: &AtomicBool,
     mut events: impl FnMut(Event),
 ) -> Result<Outcome, SessionError> {
-    let arm = bring_up_ethercat(iface, &mut events)?;
+    let arm = bring_up_ethercat(
+        iface,
+        crate::bus::ethercat::BringUpOptions::default(),
+        &mut events,
+    )?;
     let report = hold(
         arm,
         limits,

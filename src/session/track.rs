@@ -19,7 +19,7 @@
 //! ```
 //! use std::sync::atomic::AtomicBool;
 //! use semdyn::control::tracking::{Gains, Scheme, TrackerConfig};
-//! use semdyn::session::arm::{Arm, EmulatedArm};
+//! use semdyn::session::arm::{Arm, EmulatedArm, PlantOptions};
 //! use semdyn::session::track::{Plan, TrajectoryKind, run};
 //! use semdyn::verify::{VerifyOptions, verify};
 //! use semdyn::youbot::{ArmJoint, RawAngles};
@@ -27,7 +27,10 @@
 //!
 //! let model = verify(semdyn::youbot::reference::store_model()?, &VerifyOptions::default().states(10), |_| ())?;
 //! let candle = RawAngles::candle(&CandleOffsets::quick_reference());
-//! let mut plan = Plan::new(model, TrackerConfig::new(Scheme::Alternate, Gains::thesis()), Arm::Emulated(EmulatedArm::at(candle)));
+//! // The arm a tracking check faces: the rotors' inertia, encoder noise, a current loop.
+//! let mut arm = EmulatedArm::at(candle);
+//! arm.realism = PlantOptions::realistic();
+//! let mut plan = Plan::new(model, TrackerConfig::new(Scheme::Alternate, Gains::thesis()), Arm::Emulated(arm));
 //! plan.joints = vec![ArmJoint::J5];
 //! plan.trajectory = TrajectoryKind::Sine { period: 2.0, margin: 0.5, velocity: 0.5 };
 //! plan.duration = 1.0;
@@ -116,6 +119,10 @@ pub struct Plan {
     pub approach_velocity: f64,
     /// The safety layer's torque limits.
     pub limits: TorqueLimitSet,
+    /// On EtherCAT, the longest a cycle's exchange may take before it is an overrun
+    /// (1 ms for the real arm at 1 kHz; an emulator sharing a loaded machine needs
+    /// more).
+    pub cycle_budget: Duration,
     /// The arm.
     pub arm: Arm,
 }
@@ -141,6 +148,7 @@ impl Plan {
             tolerance: 0.05,
             approach_velocity: 0.3,
             limits: TorqueLimitSet::Existing,
+            cycle_budget: Duration::from_millis(1),
             arm,
         }
     }
@@ -490,7 +498,11 @@ fn ethercat(
     stop: &AtomicBool,
     mut events: impl FnMut(Event),
 ) -> Result<Outcome, SessionError> {
-    let arm = bring_up_ethercat(iface, &mut events)?;
+    let options = crate::bus::ethercat::BringUpOptions {
+        cycle_budget: plan.cycle_budget,
+        ..crate::bus::ethercat::BringUpOptions::default()
+    };
+    let arm = bring_up_ethercat(iface, options, &mut events)?;
     track(plan, arm, limits, tracker, estimator, stop, false)
 }
 

@@ -6,8 +6,8 @@
 //! 1. the motor currents follow their demands, at once or through the current loop's
 //!    first-order lag ([`PlantConfig::current_time_constant`], the exact step
 //!    `I += (1 − e^{−h/T})·(I_d − I)`), then the joint torques from them,
-//!    `τ_m = I·kt·N` ([`JointDrive::amps_to_torque`], docs/youbot.md §"Unit
-//!    conversions": no gearbox efficiency);
+//!    `τ_m = I·kt·N` ([`JointDrive::amps_to_torque`],
+//!    docs/youbot.md §"Unit conversions": no gearbox efficiency);
 //! 2. friction per joint ([`Friction`]): viscous `−b·q̇`; Coulomb `−τ_c·sign(q̇)` while
 //!    `|q̇| > v_stick`; below that, stiction cancels the joint's net drive
 //!    `τ_m − b·q̇ − (C·q̇ + g)_i` up to the breakaway torque `τ_s`. Cancelling the
