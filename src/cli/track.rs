@@ -145,34 +145,34 @@ pub struct Options {
     #[arg(long, default_value_t = 1.0)]
     pub plant_scale: f64,
     /// The emulated rotor inertias: the data sheet's times this (0: none).
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = PlantOptions::realistic().rotor_inertia)]
     pub plant_rotor_inertia: f64,
     /// The emulated friction times this.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = PlantOptions::realistic().friction)]
     pub plant_friction: f64,
     /// The emulated current loop's time constant (ms; 0: ideal).
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = 1e3 * PlantOptions::realistic().current_time_constant.as_secs_f64())]
     pub plant_current_lag_ms: f64,
     /// The emulated backlash on every joint (rad).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = PlantOptions::realistic().backlash)]
     pub plant_backlash: f64,
     /// The emulated encoder's counts per motor revolution (4000: every tick).
-    #[arg(long, default_value_t = 4000)]
+    #[arg(long, default_value_t = PlantOptions::realistic().encoder_counts)]
     pub plant_encoder_counts: u32,
     /// The emulated encoder reading's noise (± ticks).
-    #[arg(long, default_value_t = 2)]
+    #[arg(long, default_value_t = PlantOptions::realistic().encoder_noise_ticks)]
     pub plant_encoder_noise: i32,
     /// The emulated current reading's noise (± mA).
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, default_value_t = PlantOptions::realistic().current_noise_ma)]
     pub plant_current_noise: i32,
     /// The emulated current's quantum (mA).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = PlantOptions::realistic().current_step_ma)]
     pub plant_current_step: i32,
     /// Process-data cycles of delay beyond the exchange's own.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = PlantOptions::realistic().extra_latency)]
     pub plant_latency: usize,
     /// The emulated noise's seed.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = PlantOptions::realistic().seed)]
     pub seed: u32,
     /// The emulated joints' firmware.
     #[arg(long, value_enum, default_value_t = JointFirmware::V2_00)]
