@@ -24,59 +24,14 @@ use semdyn::sim::{ArmConfig, YoubotArm};
 const INNER: &str = "SEMDYN_VETH_INNER";
 const TEST: &str = "a_thousand_hertz_through_a_veth_pair";
 
-fn run(cmd: &str, args: &[&str]) {
-    let out = std::process::Command::new(cmd)
-        .args(args)
-        .output()
-        .unwrap_or_else(|e| panic!("{cmd}: {e}"));
-    assert!(
-        out.status.success(),
-        "{cmd} {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
+#[path = "support/veth.rs"]
+mod veth;
 
 #[test]
 fn a_thousand_hertz_through_a_veth_pair() {
-    if std::env::var_os(INNER).is_none() {
-        // Re-run this test alone inside a new user + network namespace.
-        let exe = std::env::current_exe().expect("test binary");
-        let out = std::process::Command::new("unshare")
-            .args(["-Urn", "--"])
-            .arg(&exe)
-            .args([TEST, "--exact", "--nocapture", "--test-threads=1"])
-            .env(INNER, "1")
-            .output();
-        let out = match out {
-            Ok(o) => o,
-            Err(e) => {
-                eprintln!("skipped: cannot run unshare ({e})");
-                return;
-            }
-        };
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        let stdout = String::from_utf8_lossy(&out.stdout);
-        if !out.status.success() && stderr.contains("unshare failed") {
-            eprintln!(
-                "skipped: this machine forbids user namespaces ({})",
-                stderr.trim()
-            );
-            return;
-        }
-        eprintln!("{stdout}{stderr}");
-        assert!(out.status.success(), "the namespaced run failed");
-        assert!(stdout.contains("1 passed"), "the inner test did not run");
+    if !veth::inside(TEST, INNER) {
         return;
     }
-    run(
-        "ip",
-        &[
-            "link", "add", "ecm0", "type", "veth", "peer", "name", "ecs0",
-        ],
-    );
-    run("ip", &["link", "set", "ecm0", "up"]);
-    run("ip", &["link", "set", "ecs0", "up"]);
-
     // The device end: the emulated arm.
     let segment = Arc::new(Mutex::new(
         YoubotArm::new(ArmConfig::new(JointFirmware::V2_00).initialized()).expect("the arm"),

@@ -12,51 +12,14 @@ use std::time::Duration;
 const INNER: &str = "SEMDYN_TRACK_VETH_INNER";
 const TEST: &str = "the_tracking_check_runs_over_a_veth_pair";
 
-fn ip(args: &[&str]) {
-    let out = Command::new("ip").args(args).output().expect("ip runs");
-    assert!(
-        out.status.success(),
-        "ip {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
+#[path = "support/veth.rs"]
+mod veth;
 
 #[test]
 fn the_tracking_check_runs_over_a_veth_pair() {
-    if std::env::var_os(INNER).is_none() {
-        let exe = std::env::current_exe().expect("test binary");
-        let out = Command::new("unshare")
-            .args(["-Urn", "--"])
-            .arg(&exe)
-            .args([TEST, "--exact", "--nocapture", "--test-threads=1"])
-            .env(INNER, "1")
-            .output();
-        let out = match out {
-            Ok(o) => o,
-            Err(e) => {
-                eprintln!("skipped: cannot run unshare ({e})");
-                return;
-            }
-        };
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        let stdout = String::from_utf8_lossy(&out.stdout);
-        if !out.status.success() && stderr.contains("unshare failed") {
-            eprintln!(
-                "skipped: this machine forbids user namespaces ({})",
-                stderr.trim()
-            );
-            return;
-        }
-        eprintln!("{stdout}{stderr}");
-        assert!(out.status.success(), "the namespaced run failed");
-        assert!(stdout.contains("1 passed"), "the inner test did not run");
+    if !veth::inside(TEST, INNER) {
         return;
     }
-    ip(&[
-        "link", "add", "ecm0", "type", "veth", "peer", "name", "ecs0",
-    ]);
-    ip(&["link", "set", "ecm0", "up"]);
-    ip(&["link", "set", "ecs0", "up"]);
     let bin = env!("CARGO_BIN_EXE_semdyn");
     let root = env!("CARGO_MANIFEST_DIR");
     let mut emulator = Command::new(bin)
