@@ -50,6 +50,8 @@ pub mod diagnose;
 pub mod dynamics;
 #[cfg(feature = "models")]
 pub mod formats;
+#[cfg(feature = "identify")]
+pub mod identify;
 #[cfg(feature = "models")]
 pub mod model;
 #[cfg(feature = "models")]
