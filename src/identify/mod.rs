@@ -1,5 +1,7 @@
-//! Inertial-parameter identification from a recorded run: the signals a regressor
-//! needs from what the arm measured ([`signal`]: zero-phase filtering and
-//! differentiation of the angles).
+//! Inertial-parameter identification from a recorded run: the run as read
+//! ([`record`]: angles, currents and the motor torque they mean), and the signals a
+//! regressor needs from it ([`signal`]: zero-phase filtering and differentiation of
+//! the angles).
 
+pub mod record;
 pub mod signal;

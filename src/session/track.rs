@@ -129,14 +129,16 @@ pub struct Plan {
 
 impl Plan {
     /// Joints 4 and 5 on the thesis's sine (10 s, 0.5 rad margin, 1.2 rad/s) for two
-    /// periods, velocities by the thesis's moving average of 10, a tolerance of
-    /// 0.05 rad, approaching at 0.3 rad/s.
+    /// periods, velocities by a 50 Hz low-pass of the encoder differences (the
+    /// thesis's moving average of 10 makes J5's velocity loop ring,
+    /// docs/tracking.md §"The controllers"), a tolerance of 0.05 rad, approaching at
+    /// 0.3 rad/s.
     #[must_use]
     pub fn new(controller: Verified<Model>, tracker: TrackerConfig, arm: Arm) -> Plan {
         Plan {
             controller,
             tracker,
-            estimator: Estimator::MovingAverage { window: 10 },
+            estimator: Estimator::LowPass { hz: 50.0 },
             joints: vec![ArmJoint::J4, ArmJoint::J5],
             trajectory: TrajectoryKind::Sine {
                 period: 10.0,
