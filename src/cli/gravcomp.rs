@@ -161,7 +161,7 @@ fn log_csv(log: &[semdyn::control::gravcomp::LoggedCycle], context: &str) -> Str
 }
 
 /// The youBot arm's last link.
-const ARM_TIP: &str = "arm_link_5";
+pub(super) const ARM_TIP: &str = "arm_link_5";
 
 /// Set by Ctrl-C.
 pub(super) static INTERRUPTED: AtomicBool = AtomicBool::new(false);

@@ -7,6 +7,7 @@ mod diagnose;
 mod emulate;
 mod eval;
 mod gravcomp;
+mod identify;
 mod lint;
 mod rules;
 mod track;
@@ -131,6 +132,15 @@ pub enum Command {
     /// faults, cycle times, plots). Exit 0 when every tracked joint stayed within
     /// --tolerance and nothing tripped, 1 otherwise, 2 for unusable options.
     Track(track::Options),
+    /// Inertial-parameter identification from a recorded run (`semdyn track
+    /// --record`): the base parameters (by QR with column pivoting, printed in words),
+    /// friction and armature, by ordinary, weighted, ridge or physically consistent
+    /// least squares; the condition number of the excitation; the torque prediction on
+    /// a held-out run against the prior; the identified model written in the prior's
+    /// format, linted, verified and diagnosed against the prior. Exit 0 when the
+    /// identified model is physical, lint-clean and verified and nothing was warned
+    /// about, 1 otherwise, 2 for unusable input.
+    Identify(identify::Options),
     /// `semdyn check` on every URDF under a directory (a public model collection):
     /// one line per file with its outcome, any panic caught and reported; with
     /// `--expect`, exit 1 when an outcome is not the expected one; with `--report`,
@@ -454,6 +464,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
         Command::Diagnose(options) => diagnose::run(&options, out, &mut io::stderr().lock()),
         Command::Gravcomp(options) => gravcomp::run_gravcomp(&options, out),
         Command::Track(options) => track::run_track(&options, out),
+        Command::Identify(options) => identify::run_identify(&options, out),
         Command::Convert {
             model,
             to,

@@ -59,14 +59,7 @@ use crate::youbot::{JointTorques, Raw};
 use super::error::{RunFault, Trip};
 use super::safety::SafetyLayer;
 
-/// The joint-angle convention of the controller's model.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ModelAngles {
-    /// Store angles, zero at the candle (the store model, docs/youbot.md §"Joint-angle conventions").
-    Store,
-    /// Raw (driver) angles, zero at the stops (youbot_description's `q`).
-    Raw,
-}
+pub use crate::youbot::angles::ModelAngles;
 
 /// The gravity-compensating controller: the model's `g(q)` in raw torques, computed
 /// in a workspace allocated once (a cycle allocates nothing).

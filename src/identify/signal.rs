@@ -153,15 +153,18 @@ pub fn derivative(x: &[f64], dt: f64) -> Vec<f64> {
 }
 
 /// The cut-off for an excitation whose highest harmonic is `f_max` Hz, sampled `dt`
-/// apart: five times `f_max`, so that the band passes with less than 0.01 % of
-/// attenuation (the two passes' gain at `f/f_c = 0.2` is `1/(1 + 0.2⁴)`), at least
-/// 1 Hz and at most a tenth of the sampling rate.
+/// apart: twenty times `f_max`, at least 1 Hz and at most a tenth of the sampling
+/// rate. The band passes untouched (the two passes' gain at `f/f_c = 0.05` is
+/// `1/(1 + 0.05⁴)`, 6·10⁻⁶ short of 1); what a rigid-body model cannot follow
+/// (friction's step at a reversal, a sticking joint's stop) is spread over only
+/// about one period of the cut-off, so little has to be left out around it; and the
+/// current and encoder noise above the cut-off is removed.
 ///
 /// ```
-/// // The tracking excitation: four harmonics of 0.1 Hz.
-/// assert_eq!(semdyn::identify::signal::cutoff_for_band(0.4, 1e-3), 2.0);
+/// // The tracking excitation: harmonics of 0.1 Hz up to 0.45 Hz.
+/// assert_eq!(semdyn::identify::signal::cutoff_for_band(0.45, 1e-3), 9.0);
 /// ```
 #[must_use]
 pub fn cutoff_for_band(f_max: f64, dt: f64) -> f64 {
-    (5.0 * f_max).clamp(1.0, 0.1 / dt)
+    (20.0 * f_max).clamp(1.0, 0.1 / dt)
 }

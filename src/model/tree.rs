@@ -430,7 +430,8 @@ impl Model {
         Ok(m)
     }
 
-    /// Mutable access to a joint's origin, axis and limits; the topology stays fixed.
+    /// Mutable access to a joint's origin, axis, limits and dynamics; the topology
+    /// stays fixed.
     pub fn joint_mut(&mut self, j: JointId) -> JointMut<'_> {
         let joint = &mut self.joints[j];
         JointMut {
@@ -438,6 +439,7 @@ impl Model {
             origin_tags: joint.origin_tags,
             axis: &mut joint.axis,
             limits: &mut joint.limits,
+            dynamics: &mut joint.dynamics,
         }
     }
 }
@@ -451,6 +453,8 @@ pub struct JointMut<'a> {
     pub axis: &'a mut Unit<Vector3<f64>>,
     /// The limits.
     pub limits: &'a mut Option<Limits>,
+    /// Damping and friction.
+    pub dynamics: &'a mut Option<JointDynamics>,
 }
 
 impl JointMut<'_> {

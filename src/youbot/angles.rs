@@ -50,6 +50,16 @@ pub trait Convention: sealed::Sealed + JointConvention {
 /// A convention whose zero is the candle pose (arm straight up). Sealed.
 pub trait CandleZero: Convention {}
 
+/// The joint-angle convention a model of the arm is written in: which `q` its joint
+/// variables are.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModelAngles {
+    /// Store angles, zero at the candle (the store model, docs/youbot.md §"Joint-angle conventions").
+    Store,
+    /// Raw (driver) angles, zero at the stops (youbot_description's `q`).
+    Raw,
+}
+
 /// **Raw / driver** angles: zero at the mechanical stops after calibration (the folded
 /// "home" pose); J1, J2, J4, J5 ≥ 0 and J3 ≤ 0 inside the range. Used by the
 /// youbot_driver API, ROS `joint_states` and the youbot_description URDF `q`
