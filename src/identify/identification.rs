@@ -817,13 +817,7 @@ fn series(
         prior: vec![vec![0.0; n]; JOINT_COUNT],
     };
     for k in 0..n {
-        let block = terms.block(
-            view,
-            &samples.q[k],
-            &samples.qd[k],
-            &samples.qdd[k],
-            &samples.coulomb[k],
-        )?;
+        let block = terms.sample_block(view, samples, k)?;
         let (p, b) = (&block * pi, &block * prior);
         for j in 0..JOINT_COUNT {
             out.measured[j][k] = samples.tau[k][j];

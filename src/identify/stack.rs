@@ -186,6 +186,25 @@ impl Terms {
         Ok(block)
     }
 
+    /// The block of sample `k` of `samples`, every joint's row.
+    ///
+    /// # Errors
+    /// [`StateError`] for a sample the regressor refuses.
+    pub fn sample_block(
+        &self,
+        view: &DynamicsView,
+        samples: &Samples,
+        k: usize,
+    ) -> Result<DMatrix<f64>, StateError> {
+        self.block(
+            view,
+            &samples.q[k],
+            &samples.qd[k],
+            &samples.qdd[k],
+            &samples.coulomb[k],
+        )
+    }
+
     /// The stack of `samples` (see the [module docs](self)).
     ///
     /// # Errors
@@ -204,13 +223,7 @@ impl Terms {
         let mut sample = Vec::with_capacity(used);
         let mut row = 0;
         for k in 0..samples.len() {
-            let block = self.block(
-                view,
-                &samples.q[k],
-                &samples.qd[k],
-                &samples.qdd[k],
-                &samples.coulomb[k],
-            )?;
+            let block = self.sample_block(view, samples, k)?;
             for j in 0..dof {
                 if samples.moving[k][j] {
                     w.row_mut(row).copy_from(&block.row(j));
