@@ -465,6 +465,8 @@ fn identification_recovers_the_emulated_arm() {
             .join(", "),
     );
 
+    s.push_str(&demote(&recovered.markdown("The fit", None)));
+
     // 4. A poor excitation.
     let (train, hold) = pair(PlantOptions::realistic(), None, Motion::Poor, datasheet);
     let poor = identify(&train, &hold, &prior, &physical);

@@ -649,6 +649,47 @@ impl Identification {
             );
         }
         s.push('\n');
+        let _ = writeln!(s, "## What changed from the prior\n");
+        let _ = writeln!(
+            s,
+            "Each moving body's mass and centre of mass (in its own frame) in the prior and in the identified model. A body's own mass is identified only as far as the base parameters above separate it; the rest is the fit's choice near the prior.\n"
+        );
+        let _ = writeln!(
+            s,
+            "| body | prior mass (kg) | identified mass (kg) | change | prior CoM (m) | identified CoM (m) | moved (mm) |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+        let com = |pi: &DVector<f64>, b: usize| -> [f64; 3] {
+            let m = pi[PARAMETERS_PER_BODY * b];
+            core::array::from_fn(|k| {
+                if m > 0.0 {
+                    pi[PARAMETERS_PER_BODY * b + 1 + k] / m
+                } else {
+                    0.0
+                }
+            })
+        };
+        for (b, body) in self.bodies.iter().enumerate() {
+            let (m0, m1) = (
+                self.prior[PARAMETERS_PER_BODY * b],
+                self.fit.pi[PARAMETERS_PER_BODY * b],
+            );
+            let (c0, c1) = (com(&self.prior, b), com(&self.fit.pi, b));
+            let moved = (0..3).map(|k| (c1[k] - c0[k]).powi(2)).sum::<f64>().sqrt();
+            let v = |c: [f64; 3]| format!("({:.4}, {:.4}, {:.4})", c[0], c[1], c[2]);
+            let _ = writeln!(
+                s,
+                "| {} | {:.4} | {:.4} | {} | {} | {} | {:.1} |",
+                body.name,
+                m0,
+                m1,
+                relative(m1, m0),
+                v(c0),
+                v(c1),
+                1e3 * moved
+            );
+        }
+        s.push('\n');
         let extras: Vec<(usize, &Parameter)> = self
             .parameters
             .iter()
