@@ -117,6 +117,38 @@ fn a_recorded_excitation_identifies_a_model_that_checks() {
     assert!(text.contains("<robot") && text.contains("<dynamics"));
     let (code, out, err) = semdyn(&["check", out_model.to_str().unwrap(), "--states", "50"]);
     assert_eq!(code, 0, "{out}\n{err}");
+    // youbot_description (raw angles, a gripper with two fingers beyond the arm): the arm's
+    // chain is identified and written back into the whole model.
+    let description = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("models/youbot/description.urdf")
+        .display()
+        .to_string();
+    let whole = dir.join("description-identified.urdf");
+    let (code, out, err) = semdyn(&[
+        "identify",
+        "--model",
+        &description,
+        "--model-angles",
+        "raw",
+        "--data",
+        &data,
+        "--holdout",
+        &holdout,
+        "--out",
+        whole.to_str().unwrap(),
+        "--json",
+        "--no-diagnose",
+    ]);
+    assert_eq!(code, 0, "{out}\n{err}");
+    let json: serde_json::Value = serde_json::from_str(out.trim()).expect(&out);
+    for j in 0..5 {
+        let id = json["holdout"]["identified"][j]["band"].as_f64().unwrap();
+        let prior = json["holdout"]["prior"][j]["band"].as_f64().unwrap();
+        assert!(id < 0.05 * prior, "J{}: {id} against {prior}", j + 1);
+    }
+    let links = |p: &str| std::fs::read_to_string(p).unwrap().matches("<link").count();
+    assert_eq!(links(whole.to_str().unwrap()), links(&description));
+
     // The Markdown report with its plots.
     let (code, out, err) = semdyn(&[
         "identify",

@@ -143,19 +143,37 @@ fn record(path: &Path) -> Result<Result<Record, String>, CliError> {
     Ok(Record::from_csv(&text).map_err(|e| format!("{}: {e}", path.display())))
 }
 
-/// A model of the arm: the file, cut to the arm's chain when it has more joints.
-fn arm_model(path: &Path) -> Result<(Model, Format), CliError> {
+/// A model of the arm: the file, cut to the arm's chain when it has more joints (the
+/// whole file is returned too, to write the identified chain back into).
+fn arm_model(path: &Path) -> Result<(Model, Format, Option<Model>), CliError> {
     let model = super::gravcomp::read(path)?;
     let text = std::fs::read_to_string(path)?;
     let format = Format::detect(&text).unwrap_or(Format::Urdf);
-    let model = if model.dof() > JOINT_COUNT && model.link_id(super::gravcomp::ARM_TIP).is_some() {
-        model
+    if model.dof() > JOINT_COUNT && model.link_id(super::gravcomp::ARM_TIP).is_some() {
+        let chain = model
             .chain_to(super::gravcomp::ARM_TIP)
-            .map_err(|e| CliError::device(format!("the arm chain of {}", path.display()), e))?
+            .map_err(|e| CliError::device(format!("the arm chain of {}", path.display()), e))?;
+        Ok((chain, format, Some(model)))
     } else {
-        model
-    };
-    Ok((model, format))
+        Ok((model, format, None))
+    }
+}
+
+/// `whole` with the identified chain's link inertials and joint dynamics, by name:
+/// what the chain does not hold (a mobile base, a gripper) keeps the prior's values.
+fn into_whole(chain: &Model, whole: &Model) -> Model {
+    let mut out = whole.clone();
+    for link in chain.links() {
+        if let Some(id) = out.link_id(&link.name) {
+            out.assume_inertial(id, link.inertial().clone());
+        }
+    }
+    for joint in chain.joints() {
+        if let (Some(id), Some(d)) = (out.joint_id(&joint.name), joint.dynamics) {
+            *out.joint_mut(id).dynamics = Some(d);
+        }
+    }
+    out
 }
 
 /// Runs `semdyn identify`; exit 0 when the identified model is physical, lint-clean
@@ -211,10 +229,10 @@ pub fn run_identify(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
         },
         None => None,
     };
-    let (prior, format) = arm_model(&opt.model)?;
+    let (prior, format, whole) = arm_model(&opt.model)?;
     let truth = match &opt.truth {
         Some(p) => {
-            let (m, _) = arm_model(p)?;
+            let (m, _, _) = arm_model(p)?;
             let m = m
                 .with_inertia_scaled(opt.truth_scale)
                 .map_err(|e| CliError::device(format!("--truth-scale on {}", p.display()), e))?;
@@ -281,8 +299,10 @@ pub fn run_identify(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
         Ok(id) => id,
         Err(e) => return usage(out, format_args!("{e}")),
     };
-    // The identified model: lint and verifier, as `semdyn check` runs them.
-    let model = &id.updated.model;
+    // The identified model (in the whole prior when the chain was cut from it): lint
+    // and verifier, as `semdyn check` runs them.
+    let written = whole.as_ref().map(|w| into_whole(&id.updated.model, w));
+    let model = written.as_ref().unwrap_or(&id.updated.model);
     let findings = lint(model, &LintOptions::default());
     let lint_errors = findings.count(Severity::Error);
     let lint_warnings = findings.count(Severity::Warning);
