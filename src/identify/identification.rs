@@ -33,6 +33,7 @@ use super::update::{UpdateError, Updated, with_parameters};
 use super::validate::{JointScore, score};
 use crate::diagnose::{self, Diagnosis, Reference, diagnose};
 use crate::dynamics::StateError;
+use crate::dynamics::check::Sampler;
 use crate::dynamics::regressor::{PARAMETERS_PER_BODY, parameters as body_parameters};
 use crate::model::{DynamicsView, Model};
 use crate::report::plot::{Chart, Line};
@@ -819,17 +820,11 @@ fn structural_base(view: &DynamicsView, terms: &Terms) -> Result<Base, StateErro
     let states = 40;
     let columns = terms.parameters(view).len();
     let mut w = nalgebra::DMatrix::zeros(states * dof, columns);
-    let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
-    let mut uniform = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
+    let mut sampler = Sampler::new(0x9E37_79B9_7F4A_7C15);
     for s in 0..states {
-        let q: Vec<f64> = (0..dof).map(|_| 3.0 * uniform()).collect();
-        let qd: Vec<f64> = (0..dof).map(|_| uniform()).collect();
-        let qdd: Vec<f64> = (0..dof).map(|_| uniform()).collect();
+        let q: Vec<f64> = (0..dof).map(|_| sampler.uniform(-3.0, 3.0)).collect();
+        let qd: Vec<f64> = (0..dof).map(|_| sampler.uniform(-1.0, 1.0)).collect();
+        let qdd: Vec<f64> = (0..dof).map(|_| sampler.uniform(-1.0, 1.0)).collect();
         let sign: Vec<f64> = qd.iter().map(|v| super::samples::sign(*v)).collect();
         let block = terms.block(view, &q, &qd, &qdd, &sign)?;
         w.rows_mut(s * dof, dof).copy_from(&block);

@@ -35,6 +35,7 @@
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
 use crate::dynamics::regressor::PARAMETERS_PER_BODY;
+use crate::semantics::InertiaCoords;
 
 /// One body's parameters in the regressor's order (`m, m·c, Ixx, Ixy, Ixz, Iyy, Iyz,
 /// Izz` about the body origin).
@@ -87,12 +88,12 @@ impl Consistency {
             .fold(f64::INFINITY, f64::min);
         let mass = p[0];
         let (principal, triangle) = if mass > 0.0 {
-            let h = Vector3::new(p[1], p[2], p[3]);
-            let c = h / mass;
-            // I_c = I_o − m·([c]×ᵀ[c]×) = I_o − m·(|c|²·1 − c·cᵀ).
-            let ic =
-                rotational(p) - (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * mass;
-            let e = ic.symmetric_eigenvalues();
+            let coords = InertiaCoords {
+                mass,
+                first_moment: Vector3::new(p[1], p[2], p[3]),
+                rotational: rotational(p),
+            };
+            let e = coords.about_com().symmetric_eigenvalues();
             let (a, b, d) = (e[0], e[1], e[2]);
             let triangle = (a + b - d).min(a + d - b).min(b + d - a);
             (a.min(b).min(d), triangle)
