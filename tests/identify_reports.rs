@@ -339,13 +339,11 @@ fn identification_recovers_the_emulated_arm() {
         }
     }
     // Link 3's mass enters the largest mass combination.
+    // The first base parameter led by link 3's mass (its combination with the masses
+    // beyond it).
     let m3 = rows
         .iter()
-        .find(|r| {
-            r.description.starts_with("m3 ")
-                || r.description.contains(" m3 ")
-                || r.description.starts_with("m3")
-        })
+        .find(|r| r.description.starts_with("m3"))
         .expect("a base parameter with m3");
     assert!((m3.identified - m3.prior).abs() > 0.5 * (m3.truth.unwrap() - m3.prior).abs());
     let armature: [f64; JOINT_COUNT] = core::array::from_fn(|j| recovered.updated.armature[j]);
@@ -359,32 +357,9 @@ fn identification_recovers_the_emulated_arm() {
         );
     }
     let identified_friction = {
-        let coulomb: Vec<f64> = (0..JOINT_COUNT)
-            .map(|j| {
-                recovered
-                    .updated
-                    .model
-                    .movable_joints()
-                    .nth(j)
-                    .unwrap()
-                    .dynamics
-                    .unwrap()
-                    .friction
-            })
-            .collect();
-        let viscous: Vec<f64> = (0..JOINT_COUNT)
-            .map(|j| {
-                recovered
-                    .updated
-                    .model
-                    .movable_joints()
-                    .nth(j)
-                    .unwrap()
-                    .dynamics
-                    .unwrap()
-                    .damping
-            })
-            .collect();
+        let Extras {
+            coulomb, viscous, ..
+        } = Extras::of_model(&recovered.updated.model);
         FrictionCompensation::new(
             Compensation::Coulomb,
             &coulomb,
