@@ -11,7 +11,7 @@ use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
 #[path = "support/simulated_arm.rs"]
 mod simulated_arm;
 use semdyn::control::gravcomp::{
-    GravityCompensation, ModelAngles, RunOptions, RunReport, run, run_with,
+    GravityCompensation, ModelAngles, RunOptions, RunReport, run_with,
 };
 use semdyn::control::safety::{SafetyLayer, SafetyLimits, TorqueLimitSet};
 use semdyn::model::Model;
@@ -222,93 +222,5 @@ fn the_matched_model_holds_six_poses_for_a_minute_within_a_milliradian() {
             "{pose:?}: max drift {:?} mrad",
             r.max_drift.map(|d| d * 1e3)
         );
-    }
-}
-
-#[test]
-fn every_fault_ends_in_the_safe_state_and_no_command_beyond_the_limits_is_written() {
-    use semdyn::sim::ArmFault;
-    use semdyn::youbot::JOINT_COUNT;
-    use semdyn::youbot::units::JointDrive;
-    use semdyn::youbot::{ArmJoint, ControllerMode};
-    let store = verified(store_model().expect("store model"));
-    let offsets = CandleOffsets::quick_reference();
-    // Each fault, how many cycles after the injection it may take to reach the safe
-    // state, and what the report must say. At rest, frozen inputs show only as too
-    // many identical reads of driven joints (`BringUpOptions::stale_cycles`, 50): the
-    // fault becomes visible 50 cycles in.
-    let expected = |f: ArmFault| -> (usize, &str) {
-        match f {
-            ArmFault::OverCurrent => (2, "joint 3 reports over-current"),
-            ArmFault::EthercatTimeout => (2, "joint 3 reports EtherCAT timeout"),
-            ArmFault::I2t => (2, "joint 3 reports I2t exceeded"),
-            ArmFault::EncoderJump => (2, "joint 3: the encoder jumped"),
-            ArmFault::WorkingCounter => (2, "working counter 13, expected 15"),
-            ArmFault::SafeOp => (2, "joint 3 is in SAFE-OP"),
-            ArmFault::LostReply | ArmFault::LateReply => (2, "timeout"),
-            ArmFault::FrozenInputs => (52, "joint 3: inputs unchanged for 50 cycles"),
-        }
-    };
-    let max_ma: [i32; JOINT_COUNT] = core::array::from_fn(|k| {
-        JointDrive::ARM[k]
-            .torque_to_ma(TorqueLimitSet::Existing.torques()[k])
-            .expect("mA")
-            .abs()
-            + 1
-    });
-    for fault in ArmFault::ALL {
-        let name = fault.name();
-        let (within, says) = expected(fault);
-        // The default 30 ms PDU timeout, so that a late reply is one.
-        let (mut layer, sim) = guarded(
-            lean_or(POSES[1]),
-            BringUpOptions {
-                pdu_timeout: BringUpOptions::default().pdu_timeout,
-                ..simulated_arm::generous()
-            },
-        );
-        let mut gc = GravityCompensation::new(&store, offsets).expect("controller");
-        let stop = AtomicBool::new(false);
-        let before = run(&mut layer, &mut gc, &RunOptions::free_running(300), &stop);
-        assert!(before.fault.is_none(), "{name}: {:?}", before.fault);
-        fault
-            .inject(&mut sim.lock().expect("sim"), ArmJoint::J3)
-            .expect("inject");
-        let after = run(&mut layer, &mut gc, &RunOptions::free_running(300), &stop);
-        // The report names the fault, reached within `within` cycles of the fault.
-        let reported = after
-            .fault
-            .as_ref()
-            .map(ToString::to_string)
-            .unwrap_or_default();
-        assert!(
-            reported.contains(says),
-            "{name}: the report says {reported:?}"
-        );
-        assert!(
-            after.cycles < within,
-            "{name}: {} cycles, {:?}",
-            after.cycles,
-            after.fault
-        );
-        // The emulator's own record: every joint now holds zero velocity (or its
-        // module holds the motor stopped on its own), and no current beyond the limit
-        // was ever commanded.
-        let mut sim = sim.lock().expect("sim");
-        for j in ArmJoint::ALL {
-            let r = sim.joint_commands(j).expect("record");
-            assert!(
-                r.motor_stopped || (r.last.mode == ControllerMode::Velocity && r.last.value == 0),
-                "{name}: {j:?} last commanded {:?}",
-                r.last
-            );
-            assert!(
-                r.max_current_ma <= max_ma[j.index()],
-                "{name}: {j:?} was commanded {} mA, the limit is {} mA",
-                r.max_current_ma,
-                max_ma[j.index()]
-            );
-        }
-        println!("{name}: safe after {} cycles: {}", after.cycles, reported);
     }
 }

@@ -146,7 +146,9 @@ fn golden_table(case: &str, library: &str) -> String {
             external: Vec::new(),
         });
     }
-    semdyn::formats::table::StateTable { joints, rows }.to_csv()
+    semdyn::formats::table::StateTable { joints, rows }
+        .to_csv()
+        .unwrap()
 }
 
 #[test]

@@ -52,7 +52,7 @@ fn millimetre_table(static_only: bool) -> semdyn::formats::table::StateTable {
 #[test]
 fn a_csv_table_is_explained_with_the_json_fields() {
     let path = temp("mm.csv");
-    std::fs::write(&path, millimetre_table(false).to_csv()).unwrap();
+    std::fs::write(&path, millimetre_table(false).to_csv().unwrap()).unwrap();
     let (code, out, _) = bin::semdyn(&[
         "diagnose",
         PLANAR,
@@ -82,7 +82,7 @@ fn gravity_alone_is_enough_and_the_report_has_a_plot_per_joint() {
         r.tau = None; // g only
     }
     let path = temp("mm-g.csv");
-    std::fs::write(&path, t.to_csv()).unwrap();
+    std::fs::write(&path, t.to_csv().unwrap()).unwrap();
     let report = temp("mm.md");
     let (code, out, _) = bin::semdyn(&[
         "diagnose",
@@ -157,14 +157,20 @@ fn two_tables_are_diagnosed_against_each_other() {
     let right = temp("right.csv");
     std::fs::write(
         &right,
-        predict::table(&model, &states, false).unwrap().to_csv(),
+        predict::table(&model, &states, false)
+            .unwrap()
+            .to_csv()
+            .unwrap(),
     )
     .unwrap();
     let wrong = temp("wrong.csv");
     let mm = millimetre_model();
     std::fs::write(
         &wrong,
-        predict::table(&mm, &states, false).unwrap().to_csv(),
+        predict::table(&mm, &states, false)
+            .unwrap()
+            .to_csv()
+            .unwrap(),
     )
     .unwrap();
     let (code, out, _) = bin::semdyn(&[

@@ -29,13 +29,16 @@ pub struct Recovery {
     pub devices: Vec<DeviceFault>,
     /// Joints (1..=5) that reported the EtherCAT-timeout flag, now cleared by SAP 158.
     pub timeouts_cleared: Vec<usize>,
+    /// Joints (1..=5) that reported I²t exceeded, now cleared by SAP 29 (a motor
+    /// still too hot exceeds it again at once: the module's own I²t sum decides).
+    pub i2t_cleared: Vec<usize>,
 }
 
 impl Recovery {
     /// Whether nothing needed recovering.
     #[must_use]
     pub fn is_empty(&self) -> bool {
-        self.devices.is_empty() && self.timeouts_cleared.is_empty()
+        self.devices.is_empty() && self.timeouts_cleared.is_empty() && self.i2t_cleared.is_empty()
     }
 }
 
@@ -60,7 +63,8 @@ pub trait ArmBus {
     fn set_user_variable(&mut self, joint: usize, index: u8, value: i32) -> Result<(), BusError>;
     /// After a bus silence or a device leaving OP: every device out of OP has its AL
     /// error acknowledged and is brought back to OP, and every joint reporting the
-    /// EtherCAT-timeout flag has it cleared (SAP 158, docs/youbot.md §"Status flags"). The joints stay
+    /// EtherCAT-timeout flag has it cleared (SAP 158, docs/youbot.md §"Status flags"),
+    /// and the I²t-exceeded flag (SAP 29). The joints stay
     /// stopped until the next command; the checks that compare one cycle with the
     /// previous start afresh. Never called by the bus on its own: the controller
     /// decides whether it is safe to go on.

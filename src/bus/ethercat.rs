@@ -504,13 +504,25 @@ impl<W: Wire + 'static> EthercatArm<W> {
         let tmcl = |error| BusError::Tmcl { joint, error };
         let mut out = vec![0u8; usize::from(m.mailbox_out.1)];
         request.encode(&mut out).map_err(tmcl)?;
+        let status = SM_BASE + 8 + 5;
+        // A reply left over from an exchange a fault cut short would be read as this
+        // one's: empty the send mailbox first.
+        let s: u8 = spin::block_on(
+            Command::fprd(m.address, status).receive(&self.md),
+            self.options.spin,
+        )?;
+        if s & 0x08 != 0 {
+            let _ = spin::block_on(
+                Command::fprd(m.address, m.mailbox_in.0).receive_slice(&self.md, m.mailbox_in.1),
+                self.options.spin,
+            )?;
+        }
         // The whole SM0 written: its last byte hands the request to the firmware; WKC
         // 0 means the mailbox was still full.
         let _ = spin::block_on(
             Command::fpwr(m.address, m.mailbox_out.0).send_receive_slice(&self.md, &out[..]),
             self.options.spin,
         )?;
-        let status = SM_BASE + 8 + 5;
         for _ in 0..MAILBOX_POLLS {
             let s: u8 = spin::block_on(
                 Command::fprd(m.address, status).receive(&self.md),
@@ -813,9 +825,14 @@ impl<W: Wire + 'static> ArmBus for EthercatArm<W> {
         }
         for joint in 1..=JOINT_COUNT {
             let flags = self.get_parameter(joint, axis::ERROR_AND_STATUS)?;
-            if ErrorFlags::from_bits(flags as u32).contains(ErrorFlags::ETHERCAT_TIMEOUT) {
+            let flags = ErrorFlags::from_bits(flags as u32);
+            if flags.contains(ErrorFlags::ETHERCAT_TIMEOUT) {
                 self.set_parameter(joint, axis::CLEAR_MOTOR_CONTROLLER_TIMEOUT_FLAG, 1)?;
                 recovery.timeouts_cleared.push(joint);
+            }
+            if flags.contains(ErrorFlags::I2T_EXCEEDED) {
+                self.set_parameter(joint, axis::CLEAR_I2T_EXCEEDED_FLAG, 1)?;
+                recovery.i2t_cleared.push(joint);
             }
         }
         // One exchange with the motors stopped, unchecked: its inputs were written

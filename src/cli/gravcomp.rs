@@ -135,7 +135,10 @@ pub struct Options {
 }
 
 /// The run's log as a table of states: raw angles, velocities, commanded torques.
-fn log_csv(log: &[semdyn::control::gravcomp::LoggedCycle], context: &str) -> String {
+fn log_csv(
+    log: &[semdyn::control::gravcomp::LoggedCycle],
+    context: &str,
+) -> Result<String, semdyn::formats::table::TableError> {
     let joints: Vec<String> = (1..=5).map(|k| format!("arm_joint_{k}")).collect();
     let table = semdyn::formats::table::StateTable {
         rows: log
@@ -156,8 +159,8 @@ fn log_csv(log: &[semdyn::control::gravcomp::LoggedCycle], context: &str) -> Str
     for line in context.lines().filter(|l| !l.is_empty()) {
         text.push_str(&format!("# {line}\n"));
     }
-    text.push_str(&table.to_csv());
-    text
+    text.push_str(&table.to_csv()?);
+    Ok(text)
 }
 
 /// The youBot arm's last link.
@@ -322,7 +325,11 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
         opt.torque_limits
     );
     if let Some(path) = &opt.log {
-        std::fs::write(path, log_csv(&outcome.report.log, &context))?;
+        let csv = log_csv(&outcome.report.log, &context).map_err(|error| CliError::Table {
+            path: path.clone(),
+            error,
+        })?;
+        std::fs::write(path, csv)?;
     }
     let text = outcome.to_markdown(&title, &context);
     if let Some(dir) = opt.report.parent() {

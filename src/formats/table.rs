@@ -14,7 +14,8 @@
 //! the model the table is read for). `M` may also be one row-major list.
 //!
 //! Missing velocities and accelerations are zero; a missing `tau`, `g` or `M` is
-//! absent (a table of gravity torques alone has no `tau`).
+//! absent (a table of gravity torques alone has no `tau`). In CSV, a state that does
+//! not give one of them leaves all of its cells empty.
 //!
 //! ```
 //! use semdyn::formats::table::StateTable;
@@ -174,6 +175,32 @@ pub enum TableError {
     /// The table has no state.
     #[error("the table has no state")]
     Empty,
+    /// A JSON table that names a joint twice.
+    #[error("the table names joint `{joint}` twice")]
+    DuplicateJoint {
+        /// The joint.
+        joint: String,
+    },
+    /// A table without joint names (a JSON table may leave them to the model) has no
+    /// CSV: its columns would have no names.
+    #[error("the table names no joints, so its CSV columns would have no names")]
+    Unnamed,
+    /// A joint or link name that cannot be a CSV column's: empty, with a comma or a
+    /// line break, or with a space at either end (the reader trims cells).
+    #[error("the name {name:?} cannot be written in a CSV column")]
+    CsvName {
+        /// The name.
+        name: String,
+    },
+    /// A CSV row that leaves some of a quantity's cells empty and fills others (a
+    /// quantity not given in a state leaves all of its cells empty).
+    #[error("line {line}: `{quantity}` is given for some joints and left empty for others")]
+    PartlyGiven {
+        /// The line (1-based).
+        line: usize,
+        /// The quantity: `tau`, `g` or `M`.
+        quantity: &'static str,
+    },
 }
 
 const WRENCH_COMPONENTS: [&str; 6] = ["fx", "fy", "fz", "mx", "my", "mz"];
@@ -332,7 +359,22 @@ impl StateTable {
                     moment: [0.0; 3],
                 })
                 .collect();
+            // τ (3), g (4) and M (5) may be left empty in a row, all of a quantity's
+            // cells at once: not given in that state (as a JSON state can omit them).
+            let (mut cells, mut empty) = ([0usize; 6], [0usize; 6]);
             for ((c, v), name) in columns.iter().zip(&values).zip(&names) {
+                let quantity = match *c {
+                    Column::Joint(k, _) if k >= 3 => Some(k),
+                    Column::Mass(..) => Some(5),
+                    _ => None,
+                };
+                if let Some(k) = quantity {
+                    cells[k] += 1;
+                    if v.is_empty() {
+                        empty[k] += 1;
+                        continue;
+                    }
+                }
                 let x = finite(line, name, v)?;
                 match *c {
                     Column::Joint(k, j) => vectors[k][j] = x,
@@ -341,8 +383,14 @@ impl StateTable {
                     Column::Wrench(w, k) => external[w].moment[k - 3] = x,
                 }
             }
-            let g = vectors.pop().filter(|_| has_g);
-            let tau = vectors.pop().filter(|_| has_tau);
+            for (k, quantity) in [(3, "tau"), (4, "g"), (5, "M")] {
+                if empty[k] != 0 && empty[k] != cells[k] {
+                    return Err(TableError::PartlyGiven { line, quantity });
+                }
+            }
+            let given = |k: usize| cells[k] != 0 && empty[k] == 0;
+            let g = vectors.pop().filter(|_| has_g && given(4));
+            let tau = vectors.pop().filter(|_| has_tau && given(3));
             let qdd = vectors.pop().unwrap_or_default();
             let qd = vectors.pop().unwrap_or_default();
             let q = vectors.pop().unwrap_or_default();
@@ -352,7 +400,7 @@ impl StateTable {
                 qdd,
                 tau,
                 g,
-                m: (masses != 0).then_some(m),
+                m: (masses != 0 && given(5)).then_some(m),
                 external,
             });
         }
@@ -367,6 +415,14 @@ impl StateTable {
             Some(j) => serde_json::from_value(j.clone())
                 .map_err(|e| TableError::Json(format!("`joints`: {e}")))?,
         };
+        if let Some((k, j)) = joints
+            .iter()
+            .enumerate()
+            .find(|(k, j)| joints[..*k].contains(j))
+        {
+            let _ = k;
+            return Err(TableError::DuplicateJoint { joint: j.clone() });
+        }
         let states = v
             .get("states")
             .and_then(|s| s.as_array())
@@ -516,53 +572,99 @@ impl StateTable {
     }
 
     /// The table as CSV in this module's columns, every number with the digits that
-    /// read back to the same `f64`.
+    /// read back to the same `f64`. A `tau`, `g` or `M` that a state does not give
+    /// is left empty in its row; every link any state pushes on gets its wrench
+    /// columns (zero in a state without a wrench there, and two wrenches a state
+    /// puts on one link summed).
     ///
     /// ```
     /// use semdyn::formats::table::StateTable;
     /// let t = StateTable::parse("q.a,tau.a\n0.5,0.1\n")?;
-    /// assert_eq!(StateTable::parse(&t.to_csv())?, t);
+    /// assert_eq!(StateTable::parse(&t.to_csv()?)?, t);
     /// # Ok::<(), semdyn::formats::table::TableError>(())
     /// ```
-    pub fn to_csv(&self) -> String {
+    ///
+    /// # Errors
+    /// [`TableError::Unnamed`] for a table that names no joints,
+    /// [`TableError::CsvName`] for a joint or link name a CSV column cannot hold.
+    pub fn to_csv(&self) -> Result<String, TableError> {
+        if self.joints.is_empty() && self.rows.iter().any(|r| !r.q.is_empty()) {
+            return Err(TableError::Unnamed);
+        }
+        let links = self
+            .rows
+            .iter()
+            .flat_map(|r| r.external.iter().map(|w| &w.link));
+        if let Some(bad) = self
+            .joints
+            .iter()
+            .chain(links)
+            .find(|n| n.is_empty() || n.contains([',', '\n', '\r']) || n.trim() != n.as_str())
+        {
+            return Err(TableError::CsvName { name: bad.clone() });
+        }
         let mut s = String::new();
-        let first = self.rows.first();
+        let any = |f: fn(&StateRow) -> bool| self.rows.iter().any(f);
+        let (with_tau, with_g, with_m) = (
+            any(|r| r.tau.is_some()),
+            any(|r| r.g.is_some()),
+            any(|r| r.m.is_some()),
+        );
         let mut header: Vec<String> = Vec::new();
-        let has = |f: fn(&StateRow) -> bool| first.is_some_and(f);
         let mut keys = vec!["q", "qd", "qdd"];
-        if has(|r| r.tau.is_some()) {
-            keys.push("tau");
-        }
-        if has(|r| r.g.is_some()) {
-            keys.push("g");
-        }
+        keys.extend(with_tau.then_some("tau"));
+        keys.extend(with_g.then_some("g"));
         for k in &keys {
             header.extend(self.joints.iter().map(|j| format!("{k}.{j}")));
         }
-        let with_m = has(|r| r.m.is_some());
         if with_m {
             for a in &self.joints {
                 header.extend(self.joints.iter().map(|b| format!("M.{a}.{b}")));
             }
         }
+        // Every link any state pushes on; a state without a wrench there has zero.
+        let mut links: Vec<&str> = Vec::new();
+        for w in self.rows.iter().flat_map(|r| &r.external) {
+            if !links.contains(&w.link.as_str()) {
+                links.push(&w.link);
+            }
+        }
+        for l in &links {
+            header.extend(WRENCH_COMPONENTS.iter().map(|c| format!("w.{l}.{c}")));
+        }
         let _ = writeln!(s, "{}", header.join(","));
+        let n = self.joints.len();
         for r in &self.rows {
             let mut cells: Vec<String> = Vec::new();
-            for v in [Some(&r.q), Some(&r.qd), Some(&r.qdd)] {
-                cells.extend(v.into_iter().flatten().map(|x| format!("{x:?}")));
+            let mut put = |v: Option<&Vec<f64>>, len: usize| match v {
+                Some(v) => cells.extend(v.iter().map(|x| format!("{x:?}"))),
+                None => cells.extend(std::iter::repeat_n(String::new(), len)),
+            };
+            put(Some(&r.q), n);
+            put(Some(&r.qd), n);
+            put(Some(&r.qdd), n);
+            if with_tau {
+                put(r.tau.as_ref(), n);
             }
-            if keys.contains(&"tau") {
-                cells.extend(r.tau.iter().flatten().map(|x| format!("{x:?}")));
-            }
-            if keys.contains(&"g") {
-                cells.extend(r.g.iter().flatten().map(|x| format!("{x:?}")));
+            if with_g {
+                put(r.g.as_ref(), n);
             }
             if with_m {
-                cells.extend(r.m.iter().flatten().map(|x| format!("{x:?}")));
+                put(r.m.as_ref(), n * n);
+            }
+            for l in &links {
+                let mut w = [0.0; 6];
+                for e in r.external.iter().filter(|e| e.link == *l) {
+                    for k in 0..3 {
+                        w[k] += e.force[k];
+                        w[k + 3] += e.moment[k];
+                    }
+                }
+                cells.extend(w.iter().map(|x| format!("{x:?}")));
             }
             let _ = writeln!(s, "{}", cells.join(","));
         }
-        s
+        Ok(s)
     }
 }
 
@@ -655,6 +757,46 @@ mod tests {
     }
 
     #[test]
+    fn states_that_give_different_quantities_and_wrenches_round_trip_through_csv() {
+        // Found by the `table` fuzz target: the CSV of such a table had ragged rows
+        // and no wrench columns.
+        let t = StateTable::parse(
+            r#"{"joints":["a","b"],"states":[{"q":[1,2],"tau":[3,4],"M":[1,0,0,2],
+            "external":[{"link":"l2","force":[0,0,1],"moment":[0,1,0]}]},{"q":[0,0.5],"g":[1,2]}]}"#,
+        )
+        .unwrap();
+        let csv = t.to_csv().unwrap();
+        let back = StateTable::parse(&csv).unwrap();
+        assert_eq!(back.rows[0].tau, Some(vec![3.0, 4.0]), "{csv}");
+        assert_eq!(back.rows[1].tau, None);
+        assert_eq!(back.rows[0].g, None);
+        assert_eq!(back.rows[1].g, Some(vec![1.0, 2.0]));
+        assert_eq!(back.rows[0].m, Some(vec![1.0, 0.0, 0.0, 2.0]));
+        assert_eq!(back.rows[1].m, None);
+        assert_eq!(back.rows[0].external[0].force, [0.0, 0.0, 1.0]);
+        assert_eq!(back.rows[0].external[0].moment, [0.0, 1.0, 0.0]);
+        assert_eq!(back.rows[1].external[0].force, [0.0; 3]);
+        assert_eq!(
+            StateTable::parse(r#"{"joints":["b","b"],"states":[{"q":[1,2]}]}"#),
+            Err(TableError::DuplicateJoint { joint: "b".into() })
+        );
+        let unnamed = StateTable::parse(r#"{"states":[{"q":[1,2]}]}"#).unwrap();
+        assert_eq!(unnamed.to_csv(), Err(TableError::Unnamed));
+        let comma = StateTable::parse(r#"{"joints":["a,b"],"states":[{"q":[1]}]}"#).unwrap();
+        assert_eq!(
+            comma.to_csv(),
+            Err(TableError::CsvName { name: "a,b".into() })
+        );
+        assert_eq!(
+            StateTable::parse("q.a,q.b,tau.a,tau.b\n1,2,3,\n"),
+            Err(TableError::PartlyGiven {
+                line: 2,
+                quantity: "tau"
+            })
+        );
+    }
+
+    #[test]
     fn json_states_with_nested_mass_matrix() {
         let t = StateTable::parse(
             r#"{"joints":["a","b"],"states":[{"q":[1,2],"g":[3,4],"M":[[1,0],[0,2]]}]}"#,
@@ -692,6 +834,6 @@ mod tests {
                 external: Vec::new(),
             }],
         };
-        assert_eq!(StateTable::parse(&t.to_csv()).unwrap(), t);
+        assert_eq!(StateTable::parse(&t.to_csv().unwrap()).unwrap(), t);
     }
 }

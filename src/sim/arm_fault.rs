@@ -1,5 +1,6 @@
 //! [`ArmFault`]: every fault the emulated arm can show, by name, so a test can go
-//! through all of them and `semdyn gravcomp --inject` can ask for one. Each maps to
+//! through all of them (the fault matrix, `reports/faults.md`) and `semdyn gravcomp
+//! --inject` can ask for one. Each maps to
 //! a joint-module fault ([`JointFault`]) or a segment fault ([`Fault`]) with the
 //! magnitude that makes it a fault for a master with the default
 //! [`BringUpOptions`](crate::bus::ethercat::BringUpOptions).
@@ -49,7 +50,35 @@ pub enum ArmFault {
     LateReply,
     /// The joint's inputs freeze (the firmware runs, the master reads old data).
     FrozenInputs,
+    /// The power board's supply sags: every joint module reports under-voltage and
+    /// leaves its motor unpowered for [`UNDER_VOLTAGE`].
+    UnderVoltage,
+    /// The joint's device drops to INIT (a reset of its ESC).
+    DropToInit,
+    /// The link goes down for [`LINK_DOWN`], then up again: longer than the
+    /// modules' EtherCAT timeout and the devices' watchdog.
+    LinkDownUp,
+    /// One reply arrives twice.
+    DuplicatedFrame,
+    /// One reply arrives cut to [`TRUNCATED_LEN`] bytes.
+    TruncatedFrame,
+    /// One reply's process data has a bit flipped: the top byte of joint 5's
+    /// encoder count (a bit error the frame check did not catch).
+    CorruptedFrame,
+    /// One reply arrives after the one that follows it.
+    OutOfOrder,
 }
+
+/// How long [`ArmFault::UnderVoltage`] lasts (assumption: a supply dip as a motor
+/// starts on a weak battery).
+pub const UNDER_VOLTAGE: Duration = Duration::from_millis(50);
+
+/// How long the link is down in [`ArmFault::LinkDownUp`] (virtual time).
+pub const LINK_DOWN: Duration = Duration::from_millis(150);
+
+/// The bytes of a reply that arrive in [`ArmFault::TruncatedFrame`]: the Ethernet and
+/// EtherCAT headers and the first datagram's header, no data.
+pub const TRUNCATED_LEN: usize = 26;
 
 /// The encoder jump of [`ArmFault::EncoderJump`] \[ticks\]: about 0.8 rad on the
 /// joint (J3), far beyond what one cycle allows.
@@ -71,7 +100,7 @@ pub struct UnknownFault {
 
 impl ArmFault {
     /// Every fault, in the order of the list above.
-    pub const ALL: [ArmFault; 9] = [
+    pub const ALL: [ArmFault; 16] = [
         ArmFault::OverCurrent,
         ArmFault::EthercatTimeout,
         ArmFault::I2t,
@@ -81,6 +110,13 @@ impl ArmFault {
         ArmFault::LostReply,
         ArmFault::LateReply,
         ArmFault::FrozenInputs,
+        ArmFault::UnderVoltage,
+        ArmFault::DropToInit,
+        ArmFault::LinkDownUp,
+        ArmFault::DuplicatedFrame,
+        ArmFault::TruncatedFrame,
+        ArmFault::CorruptedFrame,
+        ArmFault::OutOfOrder,
     ];
 
     /// The fault's name on the command line (kebab case).
@@ -96,6 +132,13 @@ impl ArmFault {
             ArmFault::LostReply => "lost-reply",
             ArmFault::LateReply => "late-reply",
             ArmFault::FrozenInputs => "frozen-inputs",
+            ArmFault::UnderVoltage => "under-voltage",
+            ArmFault::DropToInit => "drop-to-init",
+            ArmFault::LinkDownUp => "link-down-up",
+            ArmFault::DuplicatedFrame => "duplicated-frame",
+            ArmFault::TruncatedFrame => "truncated-frame",
+            ArmFault::CorruptedFrame => "corrupted-frame",
+            ArmFault::OutOfOrder => "out-of-order",
         }
     }
 
@@ -109,9 +152,15 @@ impl ArmFault {
     /// are faults of the wire.
     #[must_use]
     pub const fn is_on_a_joint(self) -> bool {
-        !matches!(
+        matches!(
             self,
-            ArmFault::WorkingCounter | ArmFault::LostReply | ArmFault::LateReply
+            ArmFault::OverCurrent
+                | ArmFault::EthercatTimeout
+                | ArmFault::I2t
+                | ArmFault::EncoderJump
+                | ArmFault::SafeOp
+                | ArmFault::FrozenInputs
+                | ArmFault::DropToInit
         )
     }
 
@@ -131,6 +180,19 @@ impl ArmFault {
             ArmFault::LostReply => "one reply lost".to_string(),
             ArmFault::LateReply => format!("one reply {LATE_REPLY:?} late"),
             ArmFault::FrozenInputs => format!("joint {j}'s inputs frozen"),
+            ArmFault::UnderVoltage => {
+                format!("under-voltage on every joint for {UNDER_VOLTAGE:?}")
+            }
+            ArmFault::DropToInit => format!("joint {j}'s device drops to INIT"),
+            ArmFault::LinkDownUp => {
+                format!("the link down for {LINK_DOWN:?}, then up")
+            }
+            ArmFault::DuplicatedFrame => "one reply arrives twice".to_string(),
+            ArmFault::TruncatedFrame => format!("one reply cut to {TRUNCATED_LEN} bytes"),
+            ArmFault::CorruptedFrame => {
+                "one reply with joint 5's encoder count corrupted".to_string()
+            }
+            ArmFault::OutOfOrder => "two replies out of order".to_string(),
         }
     }
 
@@ -183,6 +245,42 @@ impl ArmFault {
                     frozen: true,
                 },
             ),
+            ArmFault::UnderVoltage => ArmJoint::ALL
+                .into_iter()
+                .try_for_each(|j| arm.inject_joint(j, JointFault::UnderVoltage(UNDER_VOLTAGE))),
+            ArmFault::DropToInit => on_segment(
+                arm,
+                Fault::ForceState {
+                    device,
+                    state: AlState::Init,
+                    code: AlStatusCode(0),
+                },
+            ),
+            ArmFault::LinkDownUp => on_segment(
+                arm,
+                Fault::LinkDown {
+                    duration: LINK_DOWN,
+                },
+            ),
+            ArmFault::DuplicatedFrame => on_segment(arm, Fault::DuplicateReplies { frames: 1 }),
+            ArmFault::TruncatedFrame => on_segment(
+                arm,
+                Fault::TruncateReplies {
+                    frames: 1,
+                    len: TRUNCATED_LEN,
+                },
+            ),
+            ArmFault::CorruptedFrame => on_segment(
+                arm,
+                Fault::CorruptInputs {
+                    frames: 1,
+                    device: ArmJoint::J5.index() + 1,
+                    // The top byte of the encoder count, the inputs' first field.
+                    offset: 3,
+                    xor: 0x40,
+                },
+            ),
+            ArmFault::OutOfOrder => on_segment(arm, Fault::SwapReplies),
         }
     }
 }

@@ -21,6 +21,8 @@ pub struct InProcess<E: Emulated = crate::sim::esc::Segment> {
     segment: Arc<Mutex<E>>,
     /// Replies and when they may be received (later for an injected delay).
     replies: VecDeque<(Instant, Vec<u8>)>,
+    /// A reply held back until the next one (replies out of order).
+    held: Option<Vec<u8>>,
 }
 
 impl<E: Emulated> InProcess<E> {
@@ -29,6 +31,7 @@ impl<E: Emulated> InProcess<E> {
         InProcess {
             segment,
             replies: VecDeque::new(),
+            held: None,
         }
     }
 
@@ -48,10 +51,24 @@ impl<E: Emulated> Wire for InProcess<E> {
             .process_frame(&mut buf)
             .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e.to_string()))?;
         let now = Instant::now();
+        let held = self.held.take();
         match reply {
             Reply::Returned => self.replies.push_back((now, buf)),
             Reply::Delayed(by) => self.replies.push_back((now + by, buf)),
             Reply::Dropped => {}
+            Reply::Duplicated => {
+                self.replies.push_back((now, buf.clone()));
+                self.replies.push_back((now, buf));
+            }
+            Reply::Truncated(len) => {
+                buf.truncate(len);
+                self.replies.push_back((now, buf));
+            }
+            Reply::HeldBack => self.held = Some(buf),
+        }
+        // A reply held back goes after the next one.
+        if let Some(h) = held {
+            self.replies.push_back((now, h));
         }
         Ok(())
     }

@@ -272,6 +272,9 @@ pub struct JointConfig {
     /// The current the module drives is a whole multiple of this \[mA\] (default 1:
     /// the process data's unit).
     pub current_step_ma: i32,
+    /// The limits a command is counted against ([`CommandRecord::outside_limits`]);
+    /// `None` (the default) counts none.
+    pub command_limits: Option<CommandLimits>,
 }
 
 /// The longest command delay a module models \[cycles\].
@@ -294,6 +297,21 @@ pub enum JointFault {
     /// The encoder count jumps by this many ticks (a glitch of the encoder or its
     /// counter).
     EncoderJump(i32),
+    /// The supply sags below the driver's minimum for this long of virtual time
+    /// (the power board's under-voltage): flag bit 1, and the motor unpowered
+    /// meanwhile (assumption: the driver stage cannot drive without its supply).
+    UnderVoltage(Duration),
+}
+
+/// The commands a module counts as outside its limits
+/// ([`CommandRecord::outside_limits`]): the emulator's check of a master's safety,
+/// set by a test from the limits the master must keep.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CommandLimits {
+    /// The largest |current| a current-mode command may ask for \[mA\].
+    pub current_ma: i32,
+    /// The largest |motor velocity| a velocity-mode command may ask for \[rpm\].
+    pub rpm: i32,
 }
 
 /// What a joint module was commanded over its life, as the module saw it: the
@@ -307,8 +325,31 @@ pub struct CommandRecord {
     /// The command in force now.
     pub last: JointOutputs,
     /// Whether the module holds its motor stopped on its own whatever the command
-    /// (not in OP, the EtherCAT timeout, I²t exceeded).
+    /// (not in OP, the EtherCAT timeout, I²t exceeded, under-voltage).
     pub motor_stopped: bool,
+    /// The largest |motor velocity| commanded in velocity mode \[rpm\].
+    pub max_rpm: i32,
+    /// Commands latched outside [`JointConfig::command_limits`] (0 without limits).
+    pub outside_limits: u64,
+    /// The virtual time from which every command latched has been a safe one
+    /// (velocity 0, motor stop, or no new action on a safe one); `None` while the
+    /// command in force drives the motor.
+    pub safe_since: Option<Duration>,
+    /// The virtual time from which the module has held its motor stopped on its own
+    /// ([`motor_stopped`](Self::motor_stopped)); `None` while it does not.
+    pub stopped_since: Option<Duration>,
+}
+
+impl CommandRecord {
+    /// Since when the joint has been in a safe state: commanded to one, or its
+    /// motor stopped by the module (the earlier of the two); `None` while driven.
+    #[must_use]
+    pub fn safe_from(&self) -> Option<Duration> {
+        match (self.safe_since, self.stopped_since) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
 }
 
 /// The current-reading noise of the emulated arm \[mA, ±\] (assumption: a few least
@@ -351,6 +392,7 @@ impl JointConfig {
             noise_seed: 0,
             command_delay: 0,
             current_step_ma: 1,
+            command_limits: None,
         }
     }
 }
@@ -408,6 +450,8 @@ pub struct JointModule {
     delayed: std::collections::VecDeque<JointOutputs>,
     /// An injected over-current: virtual time it still lasts.
     forced_over_current: Duration,
+    /// An injected under-voltage: virtual time it still lasts.
+    under_voltage: Duration,
     record: CommandRecord,
 }
 
@@ -456,6 +500,7 @@ impl JointModule {
             encoder_state: nonzero(0x85EB_CA6B ^ (joint.index() as u32 + 1) ^ seed.rotate_left(13)),
             delayed: std::collections::VecDeque::with_capacity(MAX_COMMAND_DELAY + 1),
             forced_over_current: Duration::ZERO,
+            under_voltage: Duration::ZERO,
             record: CommandRecord::default(),
         }
     }
@@ -471,14 +516,20 @@ impl JointModule {
     pub fn commands(&self) -> CommandRecord {
         CommandRecord {
             last: self.command,
-            motor_stopped: !self.op || self.timeout || self.i2t_exceeded,
+            motor_stopped: self.holds_motor_stopped(),
             ..self.record
         }
+    }
+
+    /// Whether the module holds its motor stopped on its own, whatever the command.
+    fn holds_motor_stopped(&self) -> bool {
+        !self.op || self.timeout || self.i2t_exceeded || !self.under_voltage.is_zero()
     }
 
     /// Injects `fault` (see [`JointFault`]).
     pub fn inject(&mut self, fault: JointFault) {
         match fault {
+            JointFault::UnderVoltage(d) => self.under_voltage = d,
             JointFault::OverCurrent(d) => self.forced_over_current = d,
             JointFault::EthercatTimeout => self.timeout = true,
             JointFault::I2tExceeded => self.i2t_exceeded = true,
@@ -514,6 +565,7 @@ impl JointModule {
                     <= i64::from(self.config.reached_ticks),
             ErrorFlags::POSITION_REACHED,
         );
+        set(!self.under_voltage.is_zero(), ErrorFlags::UNDER_VOLTAGE);
         set(self.initialized, ErrorFlags::MODULE_INITIALIZED);
         set(self.timeout, ErrorFlags::ETHERCAT_TIMEOUT);
         set(self.i2t_exceeded, ErrorFlags::I2T_EXCEEDED);
@@ -589,12 +641,31 @@ impl JointModule {
     /// Latches new outputs (mode changes reset the loops; set-reference acts at once).
     fn latch(&mut self, outputs: JointOutputs) {
         self.record.commands += 1;
-        if outputs.mode == ControllerMode::Current {
-            self.record.max_current_ma = self
-                .record
-                .max_current_ma
-                .max(outputs.value.saturating_abs());
-        }
+        let magnitude = outputs.value.saturating_abs();
+        let limits = self.config.command_limits;
+        let outside = match outputs.mode {
+            ControllerMode::Current => {
+                self.record.max_current_ma = self.record.max_current_ma.max(magnitude);
+                limits.is_some_and(|l| magnitude > l.current_ma)
+            }
+            ControllerMode::Velocity => {
+                self.record.max_rpm = self.record.max_rpm.max(magnitude);
+                limits.is_some_and(|l| magnitude > l.rpm)
+            }
+            _ => false,
+        };
+        self.record.outside_limits += u64::from(outside);
+        let safe = match outputs.mode {
+            ControllerMode::Velocity => outputs.value == 0,
+            ControllerMode::MotorStop => true,
+            ControllerMode::NoMoreAction => self.record.safe_since.is_some(),
+            _ => false,
+        };
+        self.record.safe_since = match (safe, self.record.safe_since) {
+            (false, _) => None,
+            (true, Some(since)) => Some(since),
+            (true, None) => Some(self.now),
+        };
         let previous = self.command;
         let next = match outputs.mode {
             ControllerMode::NoMoreAction => previous,
@@ -631,6 +702,12 @@ impl JointModule {
         let h = dt.as_secs_f64();
         self.next_noise();
         self.forced_over_current = self.forced_over_current.saturating_sub(dt);
+        self.under_voltage = self.under_voltage.saturating_sub(dt);
+        self.record.stopped_since = match (self.holds_motor_stopped(), self.record.stopped_since) {
+            (false, _) => None,
+            (true, Some(since)) => Some(since),
+            (true, None) => Some(self.now),
+        };
         // EtherCAT timeout: silence longer than parameter 90, counted from the first
         // cycle.
         if let Some(last) = self.last_cycle
@@ -651,7 +728,7 @@ impl JointModule {
             }
         }
         let limit = f64::from(self.config.max_current_ma.max(0));
-        let demand = if !self.op || self.timeout || self.i2t_exceeded {
+        let demand = if self.holds_motor_stopped() {
             self.target_rpm = 0.0;
             0.0
         } else {

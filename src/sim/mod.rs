@@ -57,7 +57,8 @@ impl Emulated for YoubotArm {
 
 pub use arm_fault::{ArmFault, UnknownFault};
 pub use joint::{
-    CommandRecord, JointConfig, JointFault, JointModule, JointPort, MechanicalState, SingleInertia,
+    CommandLimits, CommandRecord, JointConfig, JointFault, JointModule, JointPort, MechanicalState,
+    SingleInertia,
 };
 pub use plant::{Friction, Plant, PlantConfig, PlantError, PlantPort, SharedPlant};
 pub use youbot_segment::{ArmConfig, SimError, YoubotArm};

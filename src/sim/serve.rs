@@ -56,6 +56,8 @@ pub fn serve<W: Wire, E: Emulated>(
     let mut last = Instant::now();
     // Replies held back by an injected delay, with when they leave.
     let mut delayed: Vec<(Instant, Vec<u8>)> = Vec::new();
+    // A reply held back until the next one has left (replies out of order).
+    let mut held_back: Option<Vec<u8>> = None;
     let mut follow_wall = |segment: &mut E| -> std::io::Result<()> {
         if clock == Clock::Wall {
             let now = Instant::now();
@@ -87,6 +89,7 @@ pub fn serve<W: Wire, E: Emulated>(
         }
         let mut emulated = lock()?;
         let reply = emulated.process_frame(frame);
+        let earlier = held_back.take();
         match reply {
             Ok(Reply::Returned) => {
                 wire.send(frame)?;
@@ -96,9 +99,23 @@ pub fn serve<W: Wire, E: Emulated>(
             Ok(Reply::Dropped) => {
                 let _ = stats.dropped.fetch_add(1, Ordering::Relaxed);
             }
+            Ok(Reply::Duplicated) => {
+                wire.send(frame)?;
+                wire.send(frame)?;
+                let _ = stats.answered.fetch_add(1, Ordering::Relaxed);
+            }
+            Ok(Reply::Truncated(len)) => {
+                wire.send(&frame[..len.min(frame.len())])?;
+                let _ = stats.answered.fetch_add(1, Ordering::Relaxed);
+            }
+            Ok(Reply::HeldBack) => held_back = Some(frame.to_vec()),
             Err(_) => {
                 let _ = stats.malformed.fetch_add(1, Ordering::Relaxed);
             }
+        }
+        if let Some(h) = earlier {
+            wire.send(&h)?;
+            let _ = stats.answered.fetch_add(1, Ordering::Relaxed);
         }
         follow_wall(&mut emulated)?;
     }

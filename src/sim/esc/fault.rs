@@ -49,6 +49,41 @@ pub enum Fault {
         /// Frozen or released.
         frozen: bool,
     },
+    /// The link is down for this long of virtual time from now: frames reach no
+    /// device and nothing comes back (a cable pulled and plugged in again). The
+    /// devices see a silent bus, so their watchdogs run out as on the real arm.
+    LinkDown {
+        /// How long.
+        duration: std::time::Duration,
+    },
+    /// The next `frames` replies arrive twice (a duplicating switch or tap).
+    DuplicateReplies {
+        /// How many replies.
+        frames: u32,
+    },
+    /// The next `frames` replies are cut to their first `len` bytes.
+    TruncateReplies {
+        /// How many replies.
+        frames: u32,
+        /// The bytes that arrive.
+        len: usize,
+    },
+    /// The next `frames` replies have one byte of a device's inputs changed (XOR
+    /// `xor`) after the devices wrote them, wherever the master mapped those inputs
+    /// in its logical image (a bit error the frame check did not catch).
+    CorruptInputs {
+        /// How many replies.
+        frames: u32,
+        /// Chain position of the device.
+        device: usize,
+        /// The byte within the device's inputs.
+        offset: u32,
+        /// The bits flipped.
+        xor: u8,
+    },
+    /// The next reply is held back and arrives after the one that follows it
+    /// (replies out of order).
+    SwapReplies,
 }
 
 /// The pending frame-level faults.
@@ -57,6 +92,27 @@ pub(crate) struct Faults {
     drop_replies: u32,
     wkc: Option<(u32, i16)>,
     delay: Option<(u32, std::time::Duration)>,
+    /// The virtual time until which the link is down.
+    pub(crate) link_down_until: Option<std::time::Duration>,
+    duplicate: u32,
+    truncate: Option<(u32, usize)>,
+    corrupt: Option<(u32, usize, u32, u8)>,
+    swap: bool,
+}
+
+/// Counts one use of a fault lasting `left` more frames down.
+fn count_down<T: Copy>(slot: &mut Option<(u32, T)>) -> Option<T> {
+    let (left, v) = (*slot)?;
+    *slot = (left > 1).then_some((left - 1, v));
+    Some(v)
+}
+
+fn take_count(n: &mut u32) -> bool {
+    if *n == 0 {
+        return false;
+    }
+    *n -= 1;
+    true
 }
 
 impl Faults {
@@ -67,30 +123,70 @@ impl Faults {
             }
             Fault::WkcOffset { frames, delta } if frames > 0 => self.wkc = Some((frames, delta)),
             Fault::DelayReplies { frames, by } if frames > 0 => self.delay = Some((frames, by)),
+            Fault::DuplicateReplies { frames } => {
+                self.duplicate = self.duplicate.saturating_add(frames)
+            }
+            Fault::TruncateReplies { frames, len } if frames > 0 => {
+                self.truncate = Some((frames, len))
+            }
+            Fault::CorruptInputs {
+                frames,
+                device,
+                offset,
+                xor,
+            } if frames > 0 => self.corrupt = Some((frames, device, offset, xor)),
+            Fault::SwapReplies => self.swap = true,
             _ => {}
         }
     }
 
     /// The WKC offset for this frame, counting it down.
     pub(crate) fn take_wkc_offset(&mut self) -> Option<i16> {
-        let (left, delta) = self.wkc?;
-        self.wkc = (left > 1).then_some((left - 1, delta));
-        Some(delta)
+        count_down(&mut self.wkc)
     }
 
     /// How long to delay this frame's reply, counting it down.
     pub(crate) fn take_delay(&mut self) -> Option<std::time::Duration> {
-        let (left, by) = self.delay?;
-        self.delay = (left > 1).then_some((left - 1, by));
-        Some(by)
+        count_down(&mut self.delay)
     }
 
     /// Whether to drop this frame's reply, counting it down.
     pub(crate) fn take_drop(&mut self) -> bool {
-        if self.drop_replies == 0 {
-            return false;
+        take_count(&mut self.drop_replies)
+    }
+
+    /// Whether a frame at virtual time `now` is lost before any device.
+    pub(crate) fn link_down(&mut self, now: std::time::Duration) -> bool {
+        match self.link_down_until {
+            Some(until) if now < until => true,
+            Some(_) => {
+                self.link_down_until = None;
+                false
+            }
+            None => false,
         }
-        self.drop_replies -= 1;
-        true
+    }
+
+    /// Whether this frame's reply arrives twice, counting it down.
+    pub(crate) fn take_duplicate(&mut self) -> bool {
+        take_count(&mut self.duplicate)
+    }
+
+    /// The length this frame's reply is cut to, counting it down.
+    pub(crate) fn take_truncate(&mut self) -> Option<usize> {
+        count_down(&mut self.truncate)
+    }
+
+    /// Which device's input byte this frame's reply has corrupted, and how,
+    /// counting it down.
+    pub(crate) fn take_corrupt(&mut self) -> Option<(usize, u32, u8)> {
+        let (left, device, offset, xor) = self.corrupt?;
+        self.corrupt = (left > 1).then_some((left - 1, device, offset, xor));
+        Some((device, offset, xor))
+    }
+
+    /// Whether this frame's reply is held back behind the next, once.
+    pub(crate) fn take_swap(&mut self) -> bool {
+        std::mem::take(&mut self.swap)
     }
 }

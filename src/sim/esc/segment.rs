@@ -24,6 +24,15 @@ pub enum Reply {
     /// The buffer holds the returning frame, to be handed to the master this much
     /// later (an injected fault; the transport keeps it meanwhile).
     Delayed(std::time::Duration),
+    /// The buffer holds the returning frame, to be handed to the master twice (an
+    /// injected fault).
+    Duplicated,
+    /// Only the buffer's first this many bytes reach the master (an injected
+    /// fault).
+    Truncated(usize),
+    /// The buffer holds the returning frame, to be handed to the master after the
+    /// next reply (an injected fault: replies out of order).
+    HeldBack,
 }
 
 /// A segment of emulated ESCs. See the [module docs](self).
@@ -161,6 +170,9 @@ impl Segment {
                 let i = check(device)?;
                 self.devices[i].freeze_inputs(frozen);
             }
+            Fault::LinkDown { duration } => {
+                self.faults.link_down_until = Some(self.now + duration);
+            }
             other => self.faults.add(other),
         }
         Ok(())
@@ -201,7 +213,22 @@ impl Segment {
     /// device.
     pub fn process_frame(&mut self, frame: &mut [u8]) -> Result<Reply, FrameError> {
         let _count = frame::validate(frame)?;
+        if self.faults.link_down(self.now) {
+            return Ok(Reply::Dropped);
+        }
         let spans: Vec<_> = frame::spans(frame).collect();
+        // The logical address of the input byte to corrupt, from the device's
+        // reading FMMU.
+        let corrupt = self
+            .faults
+            .take_corrupt()
+            .and_then(|(device, offset, xor)| {
+                let d = self.devices.get(device)?;
+                (0..16u8)
+                    .filter_map(|i| d.fmmu(i))
+                    .find(|f| f.enabled() && f.kind == 1 && offset < u32::from(f.len))
+                    .map(|f| (f.logical_start + offset, xor))
+            });
         let wkc_fault = self.faults.take_wkc_offset();
         for span in spans {
             let h = span.header;
@@ -217,6 +244,12 @@ impl Segment {
             }
             if let Some(delta) = wkc_fault {
                 wkc = wkc.wrapping_add_signed(delta);
+            }
+            if let (Some((address, xor)), true) = (corrupt, h.command.is_logical())
+                && let Some(at) = address.checked_sub(h.address)
+                && let Some(byte) = data.get_mut(at as usize)
+            {
+                *byte ^= xor;
             }
             rest[..2].copy_from_slice(&wkc.to_le_bytes());
             if !h.command.is_logical() {
@@ -237,18 +270,32 @@ impl Segment {
         if let Some(by) = self.faults.take_delay() {
             return Ok(Reply::Delayed(by));
         }
+        if let Some(len) = self.faults.take_truncate() {
+            return Ok(Reply::Truncated(len.min(frame.len())));
+        }
+        if self.faults.take_duplicate() {
+            return Ok(Reply::Duplicated);
+        }
+        if self.faults.take_swap() {
+            return Ok(Reply::HeldBack);
+        }
         Ok(Reply::Returned)
     }
 
-    /// Processes a copy of `frame`; `None` when the reply was dropped (a delayed reply
-    /// is returned at once: delaying is the transport's part).
+    /// Processes a copy of `frame`; `None` when the reply was dropped (a delayed,
+    /// duplicated or held-back reply is returned at once, once: those are the
+    /// transport's part; a truncated one is cut).
     ///
     /// # Errors
     /// As [`Segment::process_frame`].
     pub fn exchange(&mut self, frame: &[u8]) -> Result<Option<Vec<u8>>, FrameError> {
         let mut buf = frame.to_vec();
         Ok(match self.process_frame(&mut buf)? {
-            Reply::Returned | Reply::Delayed(_) => Some(buf),
+            Reply::Returned | Reply::Delayed(_) | Reply::Duplicated | Reply::HeldBack => Some(buf),
+            Reply::Truncated(len) => {
+                buf.truncate(len);
+                Some(buf)
+            }
             Reply::Dropped => None,
         })
     }

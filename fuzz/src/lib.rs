@@ -1,0 +1,3 @@
+//! semdyn's fuzz targets (see `fuzz/README.md`).
+
+pub mod targets;
