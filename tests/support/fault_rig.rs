@@ -275,12 +275,15 @@ pub fn sim(phase: Phase) -> Sim {
     ))
 }
 
-/// The bus options of a session on the emulated arm: the real arm's PDU timeout (a
-/// late reply is one), generous cycle and EEPROM budgets for a loaded machine.
+/// The bus options of a session on the emulated arm: generous cycle and EEPROM
+/// budgets for a loaded machine, and a PDU timeout of 50 ms: past the real arm's
+/// 30 ms, for the wall-clock stalls of a loaded machine, and still half the delay of
+/// a late reply ([`semdyn::sim::arm_fault::LATE_REPLY`]), which stays one.
 pub fn options() -> BringUpOptions {
     BringUpOptions {
         cycle_budget: Duration::from_secs(1),
         eeprom_timeout: Duration::from_secs(2),
+        pdu_timeout: Duration::from_millis(50),
         ..BringUpOptions::default()
     }
 }
@@ -346,8 +349,8 @@ pub fn gravcomp(bus: Bus, cycles: usize) -> (Bus, Option<String>) {
 }
 
 /// A tracking run of `cycles` on joints 4 and 5 (a 2 s sine of 0.2 rad about the
-/// start, the alternate scheme with the thesis's gains), with `before_cycle(k)` called
-/// before each cycle; the bus back and the trip, if any.
+/// start pose, the alternate scheme with the thesis's gains), with `before_cycle(k)`
+/// called before each cycle; the bus back and the trip, if any.
 pub fn tracking(
     bus: Bus,
     cycles: usize,
@@ -365,14 +368,25 @@ pub fn tracking(
         Ok(s) => s,
         Err(trip) => return (layer.into_bus(), Some(trip.to_string())),
     };
-    let centre = state.joints.map(|j| j.position);
+    // About the start pose, blended in over the first second from where the arm
+    // is (after a recovery it may have sagged).
+    let centre = *start_pose().as_array();
+    let first = state.joints.map(|j| j.position);
     let sine = Sine::new(&centre, &[0.0, 0.0, 0.0, 0.2, 0.2], 2.0).expect("the sine");
     let mut qd = [0.0; JOINT_COUNT];
     for k in 0..cycles {
         before_cycle(k);
         let q = state.joints.map(|j| j.position);
         let mut d = Desired::at(q);
-        sine.sample(k as f64 * 1e-3, &mut d.q, &mut d.qd, &mut d.qdd);
+        let t = k as f64 * 1e-3;
+        sine.sample(t, &mut d.q, &mut d.qd, &mut d.qdd);
+        if t < 1.0 {
+            for j in 0..JOINT_COUNT {
+                let gap = first[j] - centre[j];
+                d.q[j] += gap * (1.0 - t);
+                d.qd[j] -= gap;
+            }
+        }
         estimator.update(&q, &mut qd);
         let torques = match tracker.cycle(&d, &q, &qd) {
             Ok(t) => t,
