@@ -216,14 +216,10 @@ fn an_arm_with_four_joints_is_refused_listing_what_was_found() {
 
 #[test]
 fn an_arm_of_another_identity_is_refused_naming_the_device() {
-    use semdyn::bus::ArmIdentity;
-    use semdyn::sim::esc::sii::youbot::{
-        ASSUMED_JOINT_PRODUCT, ASSUMED_POWER_BOARD_PRODUCT, ASSUMED_VENDOR_ID,
-    };
-    let expect = |joint| ArmIdentity {
-        vendor: ASSUMED_VENDOR_ID,
-        power_board: ASSUMED_POWER_BOARD_PRODUCT,
-        joint,
+    use semdyn::bus::{ArmIdentity, ProductIdentity};
+    let expect = |product, revision| ArmIdentity {
+        joint: ProductIdentity { product, revision },
+        ..ArmIdentity::emulated()
     };
     let bring_up = |identity| {
         let seg = Segment::youbot_arm(JointFirmware::V2_00, |_| Box::new(NoFirmware)).expect("arm");
@@ -233,19 +229,32 @@ fn an_arm_of_another_identity_is_refused_naming_the_device() {
         };
         EthercatArm::bring_up(InProcess::new(Arc::new(Mutex::new(seg))), options)
     };
-    assert!(bring_up(expect(ASSUMED_JOINT_PRODUCT)).is_ok());
-    match bring_up(expect(1611)) {
+    assert!(bring_up(ArmIdentity::emulated()).is_ok());
+    // Firmware 2.00's joints carry the placeholder revision 200.
+    assert!(bring_up(expect(1610, Some(200))).is_ok());
+    match bring_up(expect(1611, None)) {
         Err(
             e @ BusError::Identity {
                 device: Device::Joint(ArmJoint::J1),
                 product: 1610,
-                expected_product: 1611,
+                expected: ProductIdentity { product: 1611, .. },
                 ..
             },
         ) => {
             let text = e.to_string();
             assert!(
                 text.starts_with("joint 1 (TMCM-1610) has vendor") && text.contains("product 1611"),
+                "{text}"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+    // The revision, where pinned, is checked too.
+    match bring_up(expect(1610, Some(148))) {
+        Err(e @ BusError::Identity { revision: 200, .. }) => {
+            let text = e.to_string();
+            assert!(
+                text.contains("revision 200, expected vendor 0x59420000 product 1610 revision 148"),
                 "{text}"
             );
         }

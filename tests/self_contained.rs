@@ -75,11 +75,13 @@ fn walk(root: &Path, dir: &Path, found: &mut Vec<PathBuf>) {
     }
 }
 
-/// The text files among `files()`, with their contents (binary files are skipped).
+/// The text files among `files()`, with their contents (binary files are skipped,
+/// and the fuzz corpora: the fuzzer's mutations of files that are checked here).
 fn texts() -> Vec<(PathBuf, String)> {
     let root = root();
     files()
         .into_iter()
+        .filter(|rel| !rel.starts_with("fuzz/corpus") && !rel.starts_with("fuzz/regressions"))
         .filter_map(|rel| {
             let text = std::fs::read_to_string(root.join(&rel)).ok()?;
             Some((rel, text))

@@ -24,7 +24,9 @@ pub enum BusError {
     /// A device has the right name but not the identity the arm was expected to have
     /// ([`BringUpOptions::identity`](super::ethercat::BringUpOptions::identity)).
     #[error(
-        "{device} ({name}) has vendor {vendor:#010x} product {product}, expected vendor {expected_vendor:#010x} product {expected_product}"
+        "{device} ({name}) has vendor {vendor:#010x} product {product} revision {revision}, expected vendor {expected_vendor:#010x} product {}{}",
+        expected.product,
+        expected.revision.map_or(String::new(), |r| format!(" revision {r}"))
     )]
     Identity {
         /// The device.
@@ -35,10 +37,12 @@ pub enum BusError {
         vendor: u32,
         /// Its product code.
         product: u32,
+        /// Its revision number.
+        revision: u32,
         /// The expected vendor ID.
         expected_vendor: u32,
-        /// The expected product code.
-        expected_product: u32,
+        /// The expected product code and revision.
+        expected: crate::bus::device::ProductIdentity,
     },
     /// A joint's process data is not a layout we know.
     #[error("joint {joint}: {error}")]

@@ -41,9 +41,9 @@ use crate::youbot::tmcl::{FirmwareVersion, TmclCommand, TmclReply, TmclRequest};
 use crate::youbot::units::JointDrive;
 
 /// Devices one arm group holds (power board + five joints, with room).
-const MAX_DEVICES: usize = 8;
+pub(super) const MAX_DEVICES: usize = 8;
 /// Process-data bytes of the group (5 × (5 + 32) with room).
-const MAX_PDI: usize = 512;
+pub(super) const MAX_PDI: usize = 512;
 /// Frame slots of ethercrab's storage.
 const FRAMES: usize = 16;
 /// Bytes per frame slot (room for the whole process image and a mailbox).
@@ -54,11 +54,11 @@ const SM_BASE: u16 = 0x0800;
 /// How many times SM1 is polled for a TMCL reply (youbot_driver: 100 tries).
 const MAILBOX_POLLS: u32 = 100;
 /// AL control, AL status and AL status code registers (docs/ethercat.md §"Minimum ESC behaviour", R4).
-const AL_CONTROL: u16 = 0x0120;
-const AL_STATUS: u16 = 0x0130;
+pub(super) const AL_CONTROL: u16 = 0x0120;
+pub(super) const AL_STATUS: u16 = 0x0130;
 const AL_STATUS_CODE: u16 = 0x0134;
 /// AL control's error-acknowledge bit.
-const AL_ACK: u16 = 0x10;
+pub(super) const AL_ACK: u16 = 0x10;
 /// Exchanges per joint not compared with the one before after a restart of the
 /// checks: the first reads inputs from before the change (zeros after bring-up), the
 /// second is compared with nothing trustworthy.
@@ -86,6 +86,76 @@ impl InputBytes {
     fn as_slice(&self) -> &[u8] {
         &self.bytes[..self.len]
     }
+}
+
+/// A device as discovery found it: its SII name and identity.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Found {
+    /// The SII name.
+    pub name: String,
+    /// The vendor ID.
+    pub vendor: u32,
+    /// The product code.
+    pub product: u32,
+    /// The revision number.
+    pub revision: u32,
+    /// The serial number.
+    pub serial: u32,
+}
+
+impl Found {
+    pub(super) fn of<S: std::ops::Deref<Target = ethercrab::SubDevice>>(
+        sd: &ethercrab::SubDeviceRef<'_, S>,
+    ) -> Found {
+        let id = sd.identity();
+        Found {
+            name: sd.name().to_string(),
+            vendor: id.vendor_id,
+            product: id.product_id,
+            revision: id.revision,
+            serial: id.serial,
+        }
+    }
+}
+
+/// Whether `found` is a youBot arm: a power board then five joint modules by name
+/// and, with `identity`, each with the vendor, product and (where pinned) revision
+/// it gives.
+///
+/// # Errors
+/// [`BusError::Discovery`] (listing every name found) or [`BusError::Identity`]
+/// (naming the first device that differs, with what it has and what was expected).
+pub fn check_segment(found: &[Found], identity: Option<ArmIdentity>) -> Result<(), BusError> {
+    let is = |name: &str, names: &[&str]| names.contains(&name);
+    if found.len() != 1 + JOINT_COUNT
+        || !is(&found[0].name, &POWER_BOARD_NAMES)
+        || !found[1..].iter().all(|d| is(&d.name, &JOINT_MODULE_NAMES))
+    {
+        return Err(BusError::Discovery {
+            found: found.iter().map(|d| d.name.clone()).collect(),
+        });
+    }
+    let Some(expected) = identity else {
+        return Ok(());
+    };
+    for (device, d) in Device::ALL.into_iter().zip(found) {
+        let want = expected.of(device);
+        if d.vendor != expected.vendor
+            || d.product != want.product
+            || want.revision.is_some_and(|r| r != d.revision)
+        {
+            return Err(BusError::Identity {
+                device,
+                name: d.name.clone(),
+                vendor: d.vendor,
+                product: d.product,
+                revision: d.revision,
+                expected_vendor: expected.vendor,
+                expected: want,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// How the arm is brought up and run.
@@ -203,73 +273,22 @@ impl<W: Wire + 'static> std::fmt::Debug for EthercatArm<W> {
 impl<W: Wire + 'static> EthercatArm<W> {
     /// Brings the arm on `wire` up to OP: see the [module docs](self).
     pub fn bring_up(wire: W, options: BringUpOptions) -> Result<EthercatArm<W>, BusError> {
-        // ethercrab's frame storage must outlive the MainDevice and splits once: one
-        // per arm, kept for the life of the process (a few kilobytes).
-        let storage: &'static PduStorage<FRAMES, FRAME_BYTES> =
-            Box::leak(Box::new(PduStorage::new()));
-        let (tx, rx, pdu_loop) = storage
-            .try_split()
-            .map_err(|()| BusError::FrameStorageTaken)?;
-        let io =
-            IoLoop::spawn(tx, rx, wire, options.idle, options.spin).map_err(BusError::IoThread)?;
-        let md = MainDevice::new(
-            pdu_loop,
-            Timeouts {
-                pdu: options.pdu_timeout,
-                eeprom: options.eeprom_timeout,
-                ..Timeouts::default()
-            },
-            MainDeviceConfig::default(),
-        );
+        let (md, io) = start(wire, &options)?;
         let start = Instant::now();
         let group = spin::block_on(
             md.init_single_group::<MAX_DEVICES, MAX_PDI>(ethercrab::std::ethercat_now),
             options.spin,
         )?;
-        let found: Vec<String> = group.iter(&md).map(|sd| sd.name().to_string()).collect();
-        let is = |name: &str, names: &[&str]| names.contains(&name);
-        if found.len() != 1 + JOINT_COUNT
-            || !is(&found[0], &POWER_BOARD_NAMES)
-            || !found[1..].iter().all(|n| is(n, &JOINT_MODULE_NAMES))
-        {
-            return Err(BusError::Discovery { found });
-        }
-        if let Some(expected) = options.identity {
-            for (device, sd) in Device::ALL.into_iter().zip(group.iter(&md)) {
-                let id = sd.identity();
-                let product = match device {
-                    Device::PowerBoard => expected.power_board,
-                    Device::Joint(_) => expected.joint,
-                };
-                if id.vendor_id != expected.vendor || id.product_id != product {
-                    return Err(BusError::Identity {
-                        device,
-                        name: sd.name().to_string(),
-                        vendor: id.vendor_id,
-                        product: id.product_id,
-                        expected_vendor: expected.vendor,
-                        expected_product: product,
-                    });
-                }
-            }
-        }
+        let found: Vec<Found> = group.iter(&md).map(|sd| Found::of(&sd)).collect();
+        check_segment(&found, options.identity)?;
         let mut joints = Vec::with_capacity(JOINT_COUNT);
         for (k, sd) in group.iter(&md).skip(1).enumerate() {
             let address = sd.configured_address();
-            let sm = |n: u16| -> Result<(u16, u16), BusError> {
-                let r: [u8; 4] = spin::block_on(
-                    Command::fprd(address, SM_BASE + 8 * n).receive(&md),
-                    options.spin,
-                )?;
-                Ok((
-                    u16::from_le_bytes([r[0], r[1]]),
-                    u16::from_le_bytes([r[2], r[3]]),
-                ))
-            };
+            let (mailbox_out, mailbox_in) = mailboxes(&md, address, options.spin)?;
             joints.push(JointModule {
                 address,
-                mailbox_out: sm(0)?,
-                mailbox_in: sm(1)?,
+                mailbox_out,
+                mailbox_in,
                 drive: JointDrive::ARM[k],
             });
         }
@@ -501,46 +520,12 @@ impl<W: Wire + 'static> EthercatArm<W> {
     /// One TMCL exchange with joint `joint`: the whole reply buffer.
     fn mailbox(&mut self, joint: usize, request: &TmclRequest) -> Result<Vec<u8>, BusError> {
         let m = self.module(joint)?;
-        let tmcl = |error| BusError::Tmcl { joint, error };
-        let mut out = vec![0u8; usize::from(m.mailbox_out.1)];
-        request.encode(&mut out).map_err(tmcl)?;
-        let status = SM_BASE + 8 + 5;
-        // A reply left over from an exchange a fault cut short would be read as this
-        // one's: empty the send mailbox first.
-        let s: u8 = spin::block_on(
-            Command::fprd(m.address, status).receive(&self.md),
-            self.options.spin,
-        )?;
-        if s & 0x08 != 0 {
-            let _ = spin::block_on(
-                Command::fprd(m.address, m.mailbox_in.0).receive_slice(&self.md, m.mailbox_in.1),
-                self.options.spin,
-            )?;
-        }
-        // The whole SM0 written: its last byte hands the request to the firmware; WKC
-        // 0 means the mailbox was still full.
-        let _ = spin::block_on(
-            Command::fpwr(m.address, m.mailbox_out.0).send_receive_slice(&self.md, &out[..]),
-            self.options.spin,
-        )?;
-        for _ in 0..MAILBOX_POLLS {
-            let s: u8 = spin::block_on(
-                Command::fprd(m.address, status).receive(&self.md),
-                self.options.spin,
-            )?;
-            if s & 0x08 != 0 {
-                let reply = spin::block_on(
-                    Command::fprd(m.address, m.mailbox_in.0)
-                        .receive_slice(&self.md, m.mailbox_in.1),
-                    self.options.spin,
-                )?;
-                return Ok(reply.to_vec());
-            }
-        }
-        Err(BusError::MailboxTimeout {
-            joint,
-            polls: MAILBOX_POLLS,
-        })
+        let window = Mailbox {
+            address: m.address,
+            out: m.mailbox_out,
+            into: m.mailbox_in,
+        };
+        mailbox(&self.md, window, joint, request, self.options.spin)
     }
 
     fn tmcl(&mut self, joint: usize, request: TmclRequest) -> Result<i32, BusError> {
@@ -854,4 +839,97 @@ impl<W: Wire + 'static> ArmBus for EthercatArm<W> {
         let reply = self.mailbox(joint, &request)?;
         FirmwareVersion::parse(&reply).map_err(|error| BusError::Tmcl { joint, error })
     }
+}
+
+/// A joint module's mailbox windows: the receive mailbox (SM0, the master writes)
+/// and the send mailbox (SM1), each (start, length), at station `address`.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Mailbox {
+    pub(super) address: u16,
+    pub(super) out: (u16, u16),
+    pub(super) into: (u16, u16),
+}
+
+/// The mailbox windows of the device at `address`, from its SM0 and SM1 registers.
+pub(super) fn mailboxes(
+    md: &MainDevice<'static>,
+    address: u16,
+    spin: Duration,
+) -> Result<((u16, u16), (u16, u16)), BusError> {
+    let sm = |n: u16| -> Result<(u16, u16), BusError> {
+        let r: [u8; 4] = spin::block_on(Command::fprd(address, SM_BASE + 8 * n).receive(md), spin)?;
+        Ok((
+            u16::from_le_bytes([r[0], r[1]]),
+            u16::from_le_bytes([r[2], r[3]]),
+        ))
+    };
+    Ok((sm(0)?, sm(1)?))
+}
+
+/// One TMCL exchange through mailbox `m` of joint `joint`: the 8-byte request padded
+/// to SM0 and written whole, then SM1 polled until full and read whole.
+pub(super) fn mailbox(
+    md: &MainDevice<'static>,
+    m: Mailbox,
+    joint: usize,
+    request: &TmclRequest,
+    spin: Duration,
+) -> Result<Vec<u8>, BusError> {
+    let tmcl = |error| BusError::Tmcl { joint, error };
+    let mut out = vec![0u8; usize::from(m.out.1)];
+    request.encode(&mut out).map_err(tmcl)?;
+    let status = SM_BASE + 8 + 5;
+    // A reply left over from an exchange a fault cut short would be read as this
+    // one's: empty the send mailbox first.
+    let s: u8 = spin::block_on(Command::fprd(m.address, status).receive(md), spin)?;
+    if s & 0x08 != 0 {
+        let _ = spin::block_on(
+            Command::fprd(m.address, m.into.0).receive_slice(md, m.into.1),
+            spin,
+        )?;
+    }
+    // The whole SM0 written: its last byte hands the request to the firmware; WKC
+    // 0 means the mailbox was still full.
+    let _ = spin::block_on(
+        Command::fpwr(m.address, m.out.0).send_receive_slice(md, &out[..]),
+        spin,
+    )?;
+    for _ in 0..MAILBOX_POLLS {
+        let s: u8 = spin::block_on(Command::fprd(m.address, status).receive(md), spin)?;
+        if s & 0x08 != 0 {
+            let reply = spin::block_on(
+                Command::fprd(m.address, m.into.0).receive_slice(md, m.into.1),
+                spin,
+            )?;
+            return Ok(reply.to_vec());
+        }
+    }
+    Err(BusError::MailboxTimeout {
+        joint,
+        polls: MAILBOX_POLLS,
+    })
+}
+
+/// ethercrab's master on its own I/O loop over `wire`. The frame storage must
+/// outlive the `MainDevice` and splits once: one per bring-up, kept for the life of
+/// the process (a few kilobytes).
+pub(super) fn start<W: Wire + 'static>(
+    wire: W,
+    options: &BringUpOptions,
+) -> Result<(MainDevice<'static>, IoLoop<W>), BusError> {
+    let storage: &'static PduStorage<FRAMES, FRAME_BYTES> = Box::leak(Box::new(PduStorage::new()));
+    let (tx, rx, pdu_loop) = storage
+        .try_split()
+        .map_err(|()| BusError::FrameStorageTaken)?;
+    let io = IoLoop::spawn(tx, rx, wire, options.idle, options.spin).map_err(BusError::IoThread)?;
+    let md = MainDevice::new(
+        pdu_loop,
+        Timeouts {
+            pdu: options.pdu_timeout,
+            eeprom: options.eeprom_timeout,
+            ..Timeouts::default()
+        },
+        MainDeviceConfig::default(),
+    );
+    Ok((md, io))
 }

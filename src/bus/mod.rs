@@ -13,6 +13,7 @@ pub mod device;
 pub mod error;
 pub mod ethercat;
 pub mod io_loop;
+pub mod probe;
 #[cfg(target_os = "linux")]
 pub mod raw_socket;
 pub mod spin;
@@ -20,6 +21,6 @@ pub mod state;
 
 pub use al_state::AlState;
 pub use arm::{ArmBus, DeviceFault, Recovery};
-pub use device::{ArmIdentity, Device, JOINT_MODULE_NAMES, POWER_BOARD_NAMES};
+pub use device::{ArmIdentity, Device, JOINT_MODULE_NAMES, POWER_BOARD_NAMES, ProductIdentity};
 pub use error::{BusError, CalibrationError};
 pub use state::{ArmState, JointCommand, JointState};

@@ -90,6 +90,9 @@ pub struct Options {
     /// The interface for `--bus ethercat`.
     #[arg(long)]
     pub iface: Option<String>,
+    /// The identity the arm on `--bus ethercat` must have.
+    #[command(flatten)]
+    pub identity: super::probe::IdentityArgs,
     /// How long, in seconds (virtual time on the emulated arm).
     #[arg(long, default_value_t = 10.0)]
     pub duration: f64,
@@ -264,8 +267,16 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
                 writeln!(out, "semdyn gravcomp: --bus ethercat needs --iface IF")?;
                 return Ok(2);
             };
+            let identity = match opt.identity.expected() {
+                Ok(i) => i,
+                Err(e) => {
+                    writeln!(out, "semdyn gravcomp: {e}")?;
+                    return Ok(2);
+                }
+            };
             Arm::Ethercat {
                 iface: iface.clone(),
+                identity,
             }
         }
     };
@@ -275,7 +286,7 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
             opt.pose
         ),
         (Arm::Emulated(_), _) => format!("Gravity compensation: emulated arm, {:?} pose", opt.pose),
-        (Arm::Ethercat { iface }, _) => format!("Gravity compensation: EtherCAT on {iface}"),
+        (Arm::Ethercat { iface, .. }, _) => format!("Gravity compensation: EtherCAT on {iface}"),
     };
     let plan = Plan {
         controller,
@@ -299,7 +310,7 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
                     "semdyn gravcomp: the emulated arm ({:?}, {:?} pose) is in OP after {after:?}; {} s of virtual time",
                     e.firmware, opt.pose, opt.duration
                 ),
-                Arm::Ethercat { iface } => {
+                Arm::Ethercat { iface, .. } => {
                     writeln!(out, "semdyn gravcomp: the arm on {iface} is in OP after {after:?}")
                 }
             },
@@ -310,7 +321,7 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
             said = line;
         }
     })
-    .map_err(|e| CliError::device("gravity compensation", e))?;
+    .map_err(|e| super::probe::session_error("gravity compensation", e))?;
     said?;
     // The report.
     let invocation: Vec<String> = std::env::args_os()

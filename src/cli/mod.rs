@@ -9,6 +9,7 @@ mod eval;
 mod gravcomp;
 mod identify;
 mod lint;
+mod probe;
 mod rules;
 mod track;
 mod zoo;
@@ -125,6 +126,13 @@ pub enum Command {
     /// when the run ended without a fault, 1 with one or on an unverified model, 2
     /// for unreadable input.
     Gravcomp(gravcomp::Options),
+    /// A first contact with an arm: bring the bus no further than SAFE-OP (no output
+    /// is applied, nothing can move), print every device's name, vendor, product,
+    /// revision, serial and state, each joint's process-data layout and firmware
+    /// version, take the bus back to INIT, and say whether it is the arm expected.
+    /// `--write-identity FILE` pins what was found for `--identity FILE`. Exit 0 when
+    /// it is the arm expected, 1 when not, 2 when it cannot be probed.
+    Probe(probe::Options),
     /// A tracking check: verify the controller's model (refusing an unverified one),
     /// bring the arm up, move it slowly to the trajectory's start, track a sine, a
     /// Fourier excitation or steps on the chosen joints through the safety layer every
@@ -464,6 +472,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<u8, CliError> {
         Command::Diagnose(options) => diagnose::run(&options, out, &mut io::stderr().lock()),
         Command::Gravcomp(options) => gravcomp::run_gravcomp(&options, out),
         Command::Track(options) => track::run_track(&options, out),
+        Command::Probe(options) => probe::run(&options, out),
         Command::Identify(options) => identify::run_identify(&options, out),
         Command::Convert {
             model,

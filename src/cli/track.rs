@@ -186,6 +186,9 @@ pub struct Options {
     /// The interface for `--bus ethercat`.
     #[arg(long)]
     pub iface: Option<String>,
+    /// The identity the arm on `--bus ethercat` must have.
+    #[command(flatten)]
+    pub identity: super::probe::IdentityArgs,
     /// With `--bus ethercat`: the longest a cycle's exchange may take before it is an
     /// overrun, in ms (1 for the real arm; more for an emulator on a loaded machine).
     #[arg(long, default_value_t = 1.0)]
@@ -400,8 +403,13 @@ pub fn run_track(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             let Some(iface) = &opt.iface else {
                 return usage(out, format_args!("--bus ethercat needs --iface IF"));
             };
+            let identity = match opt.identity.expected() {
+                Ok(i) => i,
+                Err(e) => return usage(out, format_args!("{e}")),
+            };
             Arm::Ethercat {
                 iface: iface.clone(),
+                identity,
             }
         }
     };
@@ -459,7 +467,7 @@ pub fn run_track(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             said = line;
         }
     });
-    let outcome = outcome.map_err(|e| CliError::device("the tracking check", e))?;
+    let outcome = outcome.map_err(|e| super::probe::session_error("the tracking check", e))?;
     said?;
     let invocation: Vec<String> = std::env::args_os()
         .skip(1)

@@ -31,6 +31,9 @@ pub enum Arm {
     Ethercat {
         /// The interface.
         iface: String,
+        /// The SII identity every device must have
+        /// ([`BringUpOptions::identity`]); `None`: names only.
+        identity: Option<crate::bus::ArmIdentity>,
     },
 }
 
@@ -304,11 +307,14 @@ pub(crate) fn bring_up_ethercat(
         after: arm.bring_up_time,
     });
     events(Event::Commutating);
-    let _ = arm
-        .initialise_commutation(5000)
-        .map_err(|source| SessionError::Bus {
+    if let Err(source) = arm.initialise_commutation(5000) {
+        // The motors may be turning at the commutation's speed: stopped, and every
+        // device to INIT, before the error goes up.
+        let _ = crate::bus::ArmBus::close(arm);
+        return Err(SessionError::Bus {
             stage: "the arm's commutation",
             source,
-        })?;
+        });
+    }
     Ok(arm)
 }

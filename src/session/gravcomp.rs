@@ -137,24 +137,33 @@ pub fn run(
                 injection: e.injection.map(|i| (i, injected)),
             })
         }
-        Arm::Ethercat { iface } => ethercat(plan, iface, controller, limits, stop, events),
+        Arm::Ethercat { iface, identity } => ethercat(
+            plan,
+            iface,
+            crate::bus::ethercat::BringUpOptions {
+                identity: *identity,
+                ..crate::bus::ethercat::BringUpOptions::default()
+            },
+            controller,
+            limits,
+            stop,
+            events,
+        ),
     }
 }
 
 #[cfg(target_os = "linux")]
+#[allow(clippy::too_many_arguments)]
 fn ethercat(
     plan: &Plan,
     iface: &str,
+    options: crate::bus::ethercat::BringUpOptions,
     mut controller: GravityCompensation,
     limits: SafetyLimits,
     stop: &AtomicBool,
     mut events: impl FnMut(Event),
 ) -> Result<Outcome, SessionError> {
-    let arm = bring_up_ethercat(
-        iface,
-        crate::bus::ethercat::BringUpOptions::default(),
-        &mut events,
-    )?;
+    let arm = bring_up_ethercat(iface, options, &mut events)?;
     let report = hold(
         arm,
         limits,
@@ -171,9 +180,11 @@ fn ethercat(
 }
 
 #[cfg(not(target_os = "linux"))]
+#[allow(clippy::too_many_arguments)]
 fn ethercat(
     _: &Plan,
     _: &str,
+    _: crate::bus::ethercat::BringUpOptions,
     _: GravityCompensation,
     _: SafetyLimits,
     _: &AtomicBool,

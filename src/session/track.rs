@@ -486,32 +486,41 @@ pub fn run(
             let (arm, _emulator) = bring_up_emulated(e, &mut events)?;
             track(plan, arm, limits, tracker, estimator, stop, true)
         }
-        Arm::Ethercat { iface } => ethercat(plan, iface, limits, tracker, estimator, stop, events),
+        Arm::Ethercat { iface, identity } => {
+            let options = crate::bus::ethercat::BringUpOptions {
+                cycle_budget: plan.cycle_budget,
+                identity: *identity,
+                ..crate::bus::ethercat::BringUpOptions::default()
+            };
+            ethercat(
+                plan, iface, options, limits, tracker, estimator, stop, events,
+            )
+        }
     }
 }
 
 #[cfg(target_os = "linux")]
+#[allow(clippy::too_many_arguments)]
 fn ethercat(
     plan: &Plan,
     iface: &str,
+    options: crate::bus::ethercat::BringUpOptions,
     limits: SafetyLimits,
     tracker: Tracker,
     estimator: VelocityEstimator,
     stop: &AtomicBool,
     mut events: impl FnMut(Event),
 ) -> Result<Outcome, SessionError> {
-    let options = crate::bus::ethercat::BringUpOptions {
-        cycle_budget: plan.cycle_budget,
-        ..crate::bus::ethercat::BringUpOptions::default()
-    };
     let arm = bring_up_ethercat(iface, options, &mut events)?;
     track(plan, arm, limits, tracker, estimator, stop, false)
 }
 
 #[cfg(not(target_os = "linux"))]
+#[allow(clippy::too_many_arguments)]
 fn ethercat(
     _: &Plan,
     _: &str,
+    _: crate::bus::ethercat::BringUpOptions,
     _: SafetyLimits,
     _: Tracker,
     _: VelocityEstimator,

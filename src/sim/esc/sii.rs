@@ -577,14 +577,14 @@ pub mod youbot {
     use super::*;
 
     /// Placeholder vendor ID ("YB" in the high half): **an assumption**, the real one
-    /// is not public.
-    pub const ASSUMED_VENDOR_ID: u32 = 0x5942_0000;
+    /// is not public ([`ArmIdentity::emulated`](crate::bus::ArmIdentity::emulated)).
+    pub const ASSUMED_VENDOR_ID: u32 = crate::bus::device::EMULATED_VENDOR;
     /// Placeholder product code of the arm power board (its model number, 843):
     /// **an assumption**.
-    pub const ASSUMED_POWER_BOARD_PRODUCT: u32 = 843;
+    pub const ASSUMED_POWER_BOARD_PRODUCT: u32 = crate::bus::device::EMULATED_POWER_BOARD_PRODUCT;
     /// Placeholder product code of a joint module (its model number, 1610): **an
     /// assumption**.
-    pub const ASSUMED_JOINT_PRODUCT: u32 = 1610;
+    pub const ASSUMED_JOINT_PRODUCT: u32 = crate::bus::device::EMULATED_JOINT_PRODUCT;
     /// The name of the arm power board (docs/youbot.md §"EtherCAT devices and timing").
     pub const POWER_BOARD_NAME: &str = "KR-843";
     /// The name of the newer arm joint module (docs/youbot.md §"EtherCAT devices and timing").
