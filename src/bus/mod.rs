@@ -16,6 +16,8 @@ pub mod io_loop;
 pub mod probe;
 #[cfg(target_os = "linux")]
 pub mod raw_socket;
+#[cfg(target_os = "linux")]
+pub mod realtime;
 pub mod spin;
 pub mod state;
 

@@ -61,6 +61,11 @@ pub struct Options {
     /// the ideal one.
     #[arg(long)]
     pub realistic: bool,
+    /// Answer with the least latency the machine allows: poll the interface without
+    /// ever sleeping (one core busy), in the real-time scheduling class (SCHED_FIFO)
+    /// with the process's memory locked, each where permitted (it says which).
+    #[arg(long)]
+    pub low_latency: bool,
 }
 
 pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
@@ -72,6 +77,7 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
         commutated,
         clock,
         realistic,
+        low_latency,
     } = *opt;
     let iface = iface.as_str();
     let mut config = ArmConfig::new(firmware).pose(match pose {
@@ -104,6 +110,22 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
         if realistic { ", realistic plant" } else { "" }
     )?;
     out.flush()?;
+    let idle = if low_latency {
+        let footing = semdyn::bus::realtime::low_latency(80);
+        let said = |r: &std::io::Result<()>| match r {
+            Ok(()) => "yes".to_string(),
+            Err(e) => format!("not permitted ({e})"),
+        };
+        writeln!(
+            out,
+            "low latency: busy polling; SCHED_FIFO {}; memory locked {}",
+            said(&footing.fifo),
+            said(&footing.locked)
+        )?;
+        Duration::ZERO
+    } else {
+        Duration::from_micros(100)
+    };
     let stop = Arc::new(AtomicBool::new(false));
     if let Some(s) = seconds {
         let halt = Arc::clone(&stop);
@@ -114,15 +136,8 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
     }
     let stats = ServeStats::default();
     let start = Instant::now();
-    serve(
-        &mut wire,
-        &segment,
-        &stop,
-        Duration::from_micros(100),
-        clock,
-        &stats,
-    )
-    .map_err(|e| CliError::device(iface.to_string(), e))?;
+    serve(&mut wire, &segment, &stop, idle, clock, &stats)
+        .map_err(|e| CliError::device(iface.to_string(), e))?;
     writeln!(
         out,
         "served {} frames in {:.1} s ({} malformed, {} dropped)",
