@@ -172,24 +172,30 @@ fn frames(data: &[u8]) -> impl Iterator<Item = &[u8]> {
 
 /// The emulated arm's frame and datagram parser and everything behind it (the
 /// ESCs' registers, SII engine, mailboxes, FMMUs, the joint firmware): a sequence
-/// of frames (see [`frames`]) into a whole emulated arm, 1 ms of virtual time
-/// after each. The first byte picks the firmware generation.
+/// of frames (see [`frames`]) into a whole emulated arm, 1 ms of virtual time with
+/// each process-data frame. The first byte picks the firmware generation.
 pub fn esc_frame(data: &[u8]) {
     let Some((&first, rest)) = data.split_first() else {
         return;
     };
-    let firmware = if first & 1 == 0 {
-        JointFirmware::V1_48
-    } else {
-        JointFirmware::V2_00
-    };
-    let Ok(mut arm) = YoubotArm::new(ArmConfig::new(firmware)) else {
+    let firmware = firmware_of(first);
+    // Time moves 1 ms with each process-data frame, as when a master cycles.
+    let config = ArmConfig::new(firmware).time_per_cycle(Duration::from_millis(1));
+    let Ok(mut arm) = YoubotArm::new(config) else {
         panic!("the default emulated arm does not build");
     };
     for frame in frames(rest) {
         let mut buf = frame.to_vec();
         let _ = arm.process_frame(&mut buf);
-        let _ = arm.advance(Duration::from_millis(1));
+    }
+}
+
+/// The firmware generation a fuzzed byte picks (its lowest bit).
+fn firmware_of(byte: u8) -> JointFirmware {
+    if byte & 1 == 0 {
+        JointFirmware::V1_48
+    } else {
+        JointFirmware::V2_00
     }
 }
 
@@ -329,11 +335,7 @@ pub fn tmcl(data: &[u8]) {
     let Some((&first, rest)) = data.split_first() else {
         return;
     };
-    let firmware = if first & 1 == 0 {
-        JointFirmware::V1_48
-    } else {
-        JointFirmware::V2_00
-    };
+    let firmware = firmware_of(first);
     let joint = ArmJoint::from_index(usize::from(first >> 1) % 5).unwrap_or(ArmJoint::J1);
     let mut module = JointModule::new(
         joint,

@@ -881,12 +881,19 @@ pub(super) fn mailbox(
     let status = SM_BASE + 8 + 5;
     // A reply left over from an exchange a fault cut short would be read as this
     // one's: empty the send mailbox first.
-    let s: u8 = spin::block_on(Command::fprd(m.address, status).receive(md), spin)?;
-    if s & 0x08 != 0 {
-        let _ = spin::block_on(
+    let full = || -> Result<bool, BusError> {
+        let s: u8 = spin::block_on(Command::fprd(m.address, status).receive(md), spin)?;
+        Ok(s & 0x08 != 0)
+    };
+    let read = || -> Result<Vec<u8>, BusError> {
+        let reply = spin::block_on(
             Command::fprd(m.address, m.into.0).receive_slice(md, m.into.1),
             spin,
         )?;
+        Ok(reply.to_vec())
+    };
+    if full()? {
+        let _ = read()?;
     }
     // The whole SM0 written: its last byte hands the request to the firmware; WKC
     // 0 means the mailbox was still full.
@@ -895,13 +902,8 @@ pub(super) fn mailbox(
         spin,
     )?;
     for _ in 0..MAILBOX_POLLS {
-        let s: u8 = spin::block_on(Command::fprd(m.address, status).receive(md), spin)?;
-        if s & 0x08 != 0 {
-            let reply = spin::block_on(
-                Command::fprd(m.address, m.into.0).receive_slice(md, m.into.1),
-                spin,
-            )?;
-            return Ok(reply.to_vec());
+        if full()? {
+            return read();
         }
     }
     Err(BusError::MailboxTimeout {
