@@ -31,7 +31,10 @@ fn main() {
                 }
                 std::process::exit(2);
             };
-            afl::fuzz!(|data: &[u8]| target(data));
+            // No abort-on-panic hook: a panic semdyn catches on purpose (a bus
+            // master that fails on a device's EEPROM) must stay caught; one that
+            // reaches the loop still aborts, which AFL++ sees.
+            afl::fuzz_nohook!(|data: &[u8]| target(data));
         }
         None => {
             eprintln!("usage: fuzz TARGET | fuzz list | fuzz seed DIR");

@@ -162,6 +162,18 @@ pub enum BusError {
     /// The I/O loop's thread could not be started.
     #[error("EtherCAT: cannot start the I/O thread: {0}")]
     IoThread(#[source] std::io::Error),
+    /// The EtherCAT master (ethercrab) panicked, caught: it happens while reading a
+    /// device's EEPROM whose categories run past the end of the image (ethercrab
+    /// 0.7.1 overflows a word address where overflow checks are on).
+    #[error(
+        "EtherCAT: the master failed during {during}: {message} (a device's EEPROM it cannot read?)"
+    )]
+    Master {
+        /// The step ("discovery", "the way to OP").
+        during: &'static str,
+        /// The panic's message.
+        message: String,
+    },
     /// The master's frame storage was already handed to another master.
     #[error("EtherCAT: the frame storage was already split (one master per storage)")]
     FrameStorageTaken,

@@ -275,10 +275,12 @@ impl<W: Wire + 'static> EthercatArm<W> {
     pub fn bring_up(wire: W, options: BringUpOptions) -> Result<EthercatArm<W>, BusError> {
         let (md, io) = start(wire, &options)?;
         let start = Instant::now();
-        let group = spin::block_on(
-            md.init_single_group::<MAX_DEVICES, MAX_PDI>(ethercrab::std::ethercat_now),
-            options.spin,
-        )?;
+        let group = guarded("discovery", || {
+            spin::block_on(
+                md.init_single_group::<MAX_DEVICES, MAX_PDI>(ethercrab::std::ethercat_now),
+                options.spin,
+            )
+        })?;
         let found: Vec<Found> = group.iter(&md).map(|sd| Found::of(&sd)).collect();
         check_segment(&found, options.identity)?;
         let mut joints = Vec::with_capacity(JOINT_COUNT);
@@ -292,7 +294,9 @@ impl<W: Wire + 'static> EthercatArm<W> {
                 drive: JointDrive::ARM[k],
             });
         }
-        let group = spin::block_on(group.into_op(&md), options.spin)?;
+        let group = guarded("the way to OP", || {
+            spin::block_on(group.into_op(&md), options.spin)
+        })?;
         let bring_up_time = start.elapsed();
         // The layout from each joint's input size, one firmware for all.
         let mut firmware = None;
@@ -934,4 +938,27 @@ pub(super) fn start<W: Wire + 'static>(
         MainDeviceConfig::default(),
     );
     Ok((md, io))
+}
+
+/// Runs one of ethercrab's steps that read the devices' EEPROMs, with a panic in it
+/// caught and returned as [`BusError::Master`]: a device's EEPROM is input like any
+/// other (ethercrab 0.7.1 overflows a word address on categories that run past the
+/// image's end, `src/subdevice/eeprom.rs` and `src/eeprom/mod.rs`; found by the
+/// `bring_up` fuzz target). The default panic hook still prints the message; with
+/// `panic = "abort"` nothing can be caught.
+pub(super) fn guarded<T>(
+    during: &'static str,
+    step: impl FnOnce() -> Result<T, ethercrab::error::Error>,
+) -> Result<T, BusError> {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(step)) {
+        Ok(r) => r.map_err(BusError::from),
+        Err(panic) => Err(BusError::Master {
+            during,
+            message: panic
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| panic.downcast_ref::<&str>().map(|s| (*s).to_string()))
+                .unwrap_or_default(),
+        }),
+    }
 }

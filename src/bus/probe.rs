@@ -14,7 +14,7 @@ use super::device::{ArmIdentity, ProductIdentity};
 use super::error::BusError;
 use super::ethercat::{
     AL_ACK, AL_CONTROL, AL_STATUS, BringUpOptions, Found, MAX_DEVICES, MAX_PDI, Mailbox,
-    check_segment, mailbox, mailboxes, start,
+    check_segment, guarded, mailbox, mailboxes, start,
 };
 use super::io_loop::Wire;
 use super::spin;
@@ -105,10 +105,12 @@ impl Probe {
 pub fn probe<W: Wire + 'static>(wire: W, options: BringUpOptions) -> Result<Probe, BusError> {
     let (md, _io) = start(wire, &options)?;
     let begun = Instant::now();
-    let group = spin::block_on(
-        md.init_single_group::<MAX_DEVICES, MAX_PDI>(ethercrab::std::ethercat_now),
-        options.spin,
-    )?;
+    let group = guarded("discovery", || {
+        spin::block_on(
+            md.init_single_group::<MAX_DEVICES, MAX_PDI>(ethercrab::std::ethercat_now),
+            options.spin,
+        )
+    })?;
     let mut devices = Vec::new();
     for (position, sd) in group.iter(&md).enumerate() {
         let found = Found::of(&sd);
@@ -133,7 +135,9 @@ pub fn probe<W: Wire + 'static>(wire: W, options: BringUpOptions) -> Result<Prob
             firmware,
         });
     }
-    let group = spin::block_on(group.into_safe_op(&md), options.spin)?;
+    let group = guarded("the way to SAFE-OP", || {
+        spin::block_on(group.into_safe_op(&md), options.spin)
+    })?;
     let time = begun.elapsed();
     for (d, sd) in devices.iter_mut().zip(group.iter(&md)) {
         let io = sd.io_raw();
