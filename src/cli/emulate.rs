@@ -61,9 +61,10 @@ pub struct Options {
     /// the ideal one.
     #[arg(long)]
     pub realistic: bool,
-    /// Answer with the least latency the machine allows: poll the interface without
-    /// ever sleeping (one core busy), in the real-time scheduling class (SCHED_FIFO)
-    /// with the process's memory locked, each where permitted (it says which).
+    /// Answer with the least latency the machine allows: the real-time scheduling
+    /// class (SCHED_FIFO) with the process's memory locked, each where permitted (it
+    /// says which); without SCHED_FIFO, polling the interface without ever sleeping
+    /// (one core busy).
     #[arg(long)]
     pub low_latency: bool,
 }
@@ -116,13 +117,20 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             Ok(()) => "yes".to_string(),
             Err(e) => format!("not permitted ({e})"),
         };
+        // A real-time task that never sleeps is throttled by the kernel (by default
+        // it loses 50 ms of every second): in SCHED_FIFO the wait blocks and the
+        // scheduler wakes it first; without, the wait is a busy poll.
+        let (idle, how) = match footing.fifo {
+            Ok(()) => (Duration::from_micros(100), "woken from ppoll"),
+            Err(_) => (Duration::ZERO, "busy polling"),
+        };
         writeln!(
             out,
-            "low latency: busy polling; SCHED_FIFO {}; memory locked {}",
+            "low latency: SCHED_FIFO {}; memory locked {}; {how}",
             said(&footing.fifo),
             said(&footing.locked)
         )?;
-        Duration::ZERO
+        idle
     } else {
         Duration::from_micros(100)
     };

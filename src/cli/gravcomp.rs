@@ -92,7 +92,7 @@ pub struct Options {
     pub iface: Option<String>,
     /// The identity the arm on `--bus ethercat` must have.
     #[command(flatten)]
-    pub identity: super::probe::IdentityArgs,
+    pub identity: super::identity::IdentityArgs,
     /// How long, in seconds (virtual time on the emulated arm).
     #[arg(long, default_value_t = 10.0)]
     pub duration: f64,
@@ -321,7 +321,7 @@ pub fn run_gravcomp(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> 
             said = line;
         }
     })
-    .map_err(|e| super::probe::session_error("gravity compensation", e))?;
+    .map_err(|e| super::identity::session_error("gravity compensation", e))?;
     said?;
     // The report.
     let invocation: Vec<String> = std::env::args_os()

@@ -8,6 +8,7 @@ mod emulate;
 mod eval;
 mod gravcomp;
 mod identify;
+mod identity;
 mod lint;
 mod probe;
 mod rules;

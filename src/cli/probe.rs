@@ -1,7 +1,6 @@
 //! `semdyn probe`: a first contact with an arm — the bus brought no further than
 //! SAFE-OP (nothing can move), every device's name, identity and state, each
-//! joint's layout and firmware version, and whether it is the arm expected; and the
-//! identity options of every command that brings an arm up over EtherCAT.
+//! joint's layout and firmware version, and whether it is the arm expected.
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -10,70 +9,13 @@ use std::sync::{Arc, Mutex};
 use semdyn::bus::ethercat::BringUpOptions;
 use semdyn::bus::probe::{Probe, probe};
 use semdyn::bus::{ArmIdentity, BusError};
-use semdyn::session::arm::SessionError;
 use semdyn::sim::esc::sii::youbot::JointFirmware;
 use semdyn::sim::in_process::InProcess;
 use semdyn::sim::{ArmConfig, YoubotArm};
 
 use super::CliError;
 use super::gravcomp::BusChoice;
-
-/// The identity an arm on `--bus ethercat` must have.
-#[derive(Clone, Debug, Default, clap::Args)]
-pub struct IdentityArgs {
-    /// The arm's identity file (TOML: vendor, power board and joint product and
-    /// revision; `semdyn probe --write-identity FILE` writes it from a real arm).
-    /// Default: the emulated arm's placeholder identity, which a real arm does not
-    /// have (no public source gives the youBot's), so a real arm is refused until
-    /// its identity is pinned.
-    #[arg(long, conflicts_with = "any_identity")]
-    pub identity: Option<PathBuf>,
-    /// Accept any identity: check the devices' names only, as the drivers do.
-    #[arg(long)]
-    pub any_identity: bool,
-}
-
-impl IdentityArgs {
-    /// The identity to enforce (`None`: names only).
-    ///
-    /// # Errors
-    /// [`CliError::Device`] when the identity file cannot be read.
-    pub fn expected(&self) -> Result<Option<ArmIdentity>, CliError> {
-        if self.any_identity {
-            return Ok(None);
-        }
-        match &self.identity {
-            None => Ok(Some(ArmIdentity::emulated())),
-            Some(path) => {
-                let text = std::fs::read_to_string(path)
-                    .map_err(|e| CliError::device(path.display().to_string(), e))?;
-                ArmIdentity::from_toml(&text)
-                    .map(Some)
-                    .map_err(|e| CliError::device(path.display().to_string(), e))
-            }
-        }
-    }
-}
-
-/// What fixes a refused identity.
-pub const IDENTITY_HINT: &str = "`semdyn probe --bus ethercat --iface IF` shows what is on the bus; pin the arm's identity with `--write-identity FILE` and pass `--identity FILE`, or pass `--any-identity` to check names only";
-
-/// A session error with [`IDENTITY_HINT`] when the bring-up refused the identity.
-pub fn session_error(what: &str, e: SessionError) -> CliError {
-    let refused = matches!(
-        &e,
-        SessionError::Bus {
-            source: BusError::Identity { .. },
-            ..
-        }
-    );
-    let error = CliError::device(what, e);
-    if refused {
-        error.with_hint(IDENTITY_HINT)
-    } else {
-        error
-    }
-}
+use super::identity::IdentityArgs;
 
 /// `semdyn probe`'s options.
 #[derive(Clone, Debug, clap::Args)]

@@ -188,7 +188,7 @@ pub struct Options {
     pub iface: Option<String>,
     /// The identity the arm on `--bus ethercat` must have.
     #[command(flatten)]
-    pub identity: super::probe::IdentityArgs,
+    pub identity: super::identity::IdentityArgs,
     /// With `--bus ethercat`: the longest a cycle's exchange may take before it is an
     /// overrun, in ms (1 for the real arm; more for an emulator on a loaded machine).
     #[arg(long, default_value_t = 1.0)]
@@ -467,7 +467,7 @@ pub fn run_track(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
             said = line;
         }
     });
-    let outcome = outcome.map_err(|e| super::probe::session_error("the tracking check", e))?;
+    let outcome = outcome.map_err(|e| super::identity::session_error("the tracking check", e))?;
     said?;
     let invocation: Vec<String> = std::env::args_os()
         .skip(1)
