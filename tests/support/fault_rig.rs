@@ -413,7 +413,7 @@ pub fn tracking(
 /// Runs `phase`'s work on `bus` (the part after the fault struck, for the phases
 /// with a loop of their own: all of it): `Ok` with the bus when it completed, or
 /// what stopped it, the bus (if it is still there) having been sent the safe state.
-pub fn work(phase: Phase, rig: &Rig, bus: Bus, cycles: usize) -> (Option<Bus>, Option<String>) {
+pub fn work(phase: Phase, bus: Bus, cycles: usize) -> (Option<Bus>, Option<String>) {
     match phase {
         Phase::BringUp | Phase::Gravcomp => {
             let (bus, trip) = gravcomp(bus, cycles);
@@ -436,7 +436,6 @@ pub fn work(phase: Phase, rig: &Rig, bus: Bus, cycles: usize) -> (Option<Bus>, O
         }
         Phase::Calibration => {
             let mut bus = bus;
-            let _ = rig;
             match calibrate(&mut bus, &calibration()) {
                 Ok(_) => (Some(bus), None),
                 Err(e) => {
@@ -518,7 +517,7 @@ pub fn recover(phase: Phase, rig: &Rig, bus: Option<Bus>) -> Result<String, Stri
                 said.push_str(&format!("{what} flag cleared on joints {joints:?}; "));
             }
         }
-        let (b, trip) = work(phase, rig, b, 300);
+        let (b, trip) = work(phase, b, 300);
         match trip {
             None => {
                 if let Some(b) = b {
@@ -549,7 +548,7 @@ pub fn cell(phase: Phase, fault: ArmFault) -> Cell {
                 Err(e) => (rig.struck(), None, Some(e.to_string())),
                 // Up despite the fault: it may show in the first cycles.
                 Ok(bus) => {
-                    let (bus, trip) = work(phase, &rig, bus, 500);
+                    let (bus, trip) = work(phase, bus, 500);
                     (rig.struck(), bus, trip)
                 }
             }
@@ -559,7 +558,7 @@ pub fn cell(phase: Phase, fault: ArmFault) -> Cell {
             // Some way into the phase's own loop (it sends a frame a cycle and one
             // per TMCL read).
             rig.arm(60, fault);
-            let (bus, trip) = work(phase, &rig, bus, 0);
+            let (bus, trip) = work(phase, bus, 0);
             (rig.struck(), bus, trip)
         }
         Phase::Gravcomp => {
