@@ -41,9 +41,9 @@ use crate::youbot::tmcl::{FirmwareVersion, TmclCommand, TmclReply, TmclRequest};
 use crate::youbot::units::JointDrive;
 
 /// Devices one arm group holds (power board + five joints, with room).
-pub(super) const MAX_DEVICES: usize = 8;
+const MAX_DEVICES: usize = 8;
 /// Process-data bytes of the group (5 × (5 + 32) with room).
-pub(super) const MAX_PDI: usize = 512;
+const MAX_PDI: usize = 512;
 /// Frame slots of ethercrab's storage.
 const FRAMES: usize = 16;
 /// Bytes per frame slot (room for the whole process image and a mailbox).
@@ -275,12 +275,7 @@ impl<W: Wire + 'static> EthercatArm<W> {
     pub fn bring_up(wire: W, options: BringUpOptions) -> Result<EthercatArm<W>, BusError> {
         let (md, io) = start(wire, &options)?;
         let start = Instant::now();
-        let group = guarded("discovery", || {
-            spin::block_on(
-                md.init_single_group::<MAX_DEVICES, MAX_PDI>(ethercrab::std::ethercat_now),
-                options.spin,
-            )
-        })?;
+        let group = discover(&md, options.spin)?;
         let found: Vec<Found> = group.iter(&md).map(|sd| Found::of(&sd)).collect();
         check_segment(&found, options.identity)?;
         let mut joints = Vec::with_capacity(JOINT_COUNT);
@@ -961,4 +956,20 @@ pub(super) fn guarded<T>(
                 .unwrap_or_default(),
         }),
     }
+}
+
+/// Discovery: every device found, its EEPROM read, the group in PRE-OP ([`guarded`]).
+pub(super) fn discover(
+    md: &MainDevice<'static>,
+    spin: Duration,
+) -> Result<
+    SubDeviceGroup<MAX_DEVICES, MAX_PDI, DefaultLock, ethercrab::subdevice_group::PreOp>,
+    BusError,
+> {
+    guarded("discovery", || {
+        spin::block_on(
+            md.init_single_group::<MAX_DEVICES, MAX_PDI>(ethercrab::std::ethercat_now),
+            spin,
+        )
+    })
 }

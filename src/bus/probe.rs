@@ -13,8 +13,8 @@ use super::device::JOINT_MODULE_NAMES;
 use super::device::{ArmIdentity, ProductIdentity};
 use super::error::BusError;
 use super::ethercat::{
-    AL_ACK, AL_CONTROL, AL_STATUS, BringUpOptions, Found, MAX_DEVICES, MAX_PDI, Mailbox,
-    check_segment, guarded, mailbox, mailboxes, start,
+    AL_ACK, AL_CONTROL, AL_STATUS, BringUpOptions, Found, Mailbox, check_segment, discover,
+    guarded, mailbox, mailboxes, start,
 };
 use super::io_loop::Wire;
 use super::spin;
@@ -105,12 +105,7 @@ impl Probe {
 pub fn probe<W: Wire + 'static>(wire: W, options: BringUpOptions) -> Result<Probe, BusError> {
     let (md, _io) = start(wire, &options)?;
     let begun = Instant::now();
-    let group = guarded("discovery", || {
-        spin::block_on(
-            md.init_single_group::<MAX_DEVICES, MAX_PDI>(ethercrab::std::ethercat_now),
-            options.spin,
-        )
-    })?;
+    let group = discover(&md, options.spin)?;
     let mut devices = Vec::new();
     for (position, sd) in group.iter(&md).enumerate() {
         let found = Found::of(&sd);
