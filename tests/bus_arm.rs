@@ -214,6 +214,65 @@ fn an_arm_with_four_joints_is_refused_listing_what_was_found() {
     }
 }
 
+/// A device that refuses one state change with an AL status code.
+#[derive(Debug)]
+struct Refuses(AlState, AlStatusCode);
+
+impl Firmware for Refuses {
+    fn al_request(&mut self, _: AlState, to: AlState) -> Result<(), AlStatusCode> {
+        if to == self.0 { Err(self.1) } else { Ok(()) }
+    }
+    fn cycle(&mut self, _: CycleInfo, _: &[u8], _: &mut [u8]) {}
+    fn mailbox(&mut self, _: &[u8]) -> Option<Vec<u8>> {
+        None
+    }
+}
+
+#[test]
+fn a_device_that_refuses_a_state_is_named_with_its_code() {
+    // Joint 3 (position 3) refuses PRE-OP, as a module would whose mailbox is set up
+    // against its EEPROM; ethercrab waits its state timeout, and the error reads the
+    // states back instead of a bare timeout.
+    let seg = Segment::youbot_arm(JointFirmware::V1_48, |i| -> Box<dyn Firmware> {
+        if i == 3 {
+            Box::new(Refuses(
+                AlState::PreOp,
+                AlStatusCode::INVALID_MAILBOX_CONFIG,
+            ))
+        } else {
+            Box::new(NoFirmware)
+        }
+    })
+    .expect("arm");
+    let options = BringUpOptions {
+        state_timeout: Duration::from_millis(200),
+        ..options()
+    };
+    match EthercatArm::bring_up(InProcess::new(Arc::new(Mutex::new(seg))), options) {
+        Err(e @ BusError::StateTimeout { .. }) => {
+            let BusError::StateTimeout { during, devices } = &e else {
+                unreachable!()
+            };
+            assert_eq!(*during, "discovery");
+            assert_eq!(devices.len(), 6, "{devices:?}");
+            let refusing: Vec<_> = devices.iter().filter(|d| d.error).collect();
+            assert_eq!(refusing.len(), 1, "{devices:?}");
+            assert_eq!(
+                (refusing[0].position, refusing[0].state, refusing[0].code),
+                (3, AlState::Init, 0x0016)
+            );
+            let text = e.to_string();
+            assert!(
+                text.contains(
+                    "during discovery, a state change did not complete in time: device 3 refused, in INIT with AL status code 0x0016"
+                ),
+                "{text}"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
 #[test]
 fn an_arm_of_another_identity_is_refused_naming_the_device() {
     use semdyn::bus::{ArmIdentity, ProductIdentity};

@@ -18,7 +18,7 @@ use semdyn::bus::ethercat::{BringUpOptions, EthercatArm};
 use semdyn::bus::raw_socket::RawSocket;
 use semdyn::bus::{ArmBus, BusError, JointCommand};
 use semdyn::sim::esc::sii::youbot::JointFirmware;
-use semdyn::sim::serve::{Clock, ServeStats, serve};
+use semdyn::sim::serve::{Clock, ServeStats, Waiting, serve};
 use semdyn::sim::{ArmConfig, YoubotArm};
 
 const INNER: &str = "SEMDYN_VETH_INNER";
@@ -45,7 +45,7 @@ fn a_thousand_hertz_through_a_veth_pair() {
             &mut dev,
             &seg,
             &halt,
-            Duration::from_micros(100),
+            Waiting::Block(Duration::from_micros(100)),
             Clock::Wall,
             &st,
         )

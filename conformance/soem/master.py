@@ -3,6 +3,12 @@ SII identities, the process-data mapping of the firmware given, INIT -> PRE-OP -
 SAFE-OP -> OP, CYCLES cycles at 1 kHz with the working counter checked every cycle,
 back to INIT. Prints one JSON object; exits 1 on the first check that fails.
 
+Every cycle waits up to RECEIVE_US for its reply, so that the working counter checks
+the emulator's answer and not the machine's scheduling: the emulator is a user-space
+process, and on a loaded machine a reply may come later than the 2 ms a stock SOEM
+master waits (EC_TIMEOUTRET). How many replies took longer than 1 ms and than 2 ms is
+reported with the round-trip times; a reply that never comes is a wrong counter (-1).
+
     python3 master.py IFACE FIRMWARE(1.48|2.00) [CYCLES]
 """
 
@@ -20,6 +26,7 @@ PRODUCTS = {"KR-843": 843, "TMCM-1610": 1610}
 REVISIONS = {"1.48": 148, "2.00": 200}
 INPUTS = {"1.48": 20, "2.00": 32}
 OUTPUTS = 5
+RECEIVE_US = 100_000
 
 
 def fail(report, why):
@@ -62,17 +69,17 @@ def main():
             s.output = struct.pack("<iB", 0, 2)
         m.state = pysoem.OP_STATE
         m.send_processdata()
-        m.receive_processdata(2000)
+        m.receive_processdata(RECEIVE_US)
         m.write_state()
         deadline = time.monotonic() + 5
         while m.state_check(pysoem.OP_STATE, 50_000) != pysoem.OP_STATE:
             m.send_processdata()
-            m.receive_processdata(2000)
+            m.receive_processdata(RECEIVE_US)
             if time.monotonic() > deadline:
                 fail(report, "OP not reached")
         expected = m.expected_wkc
         report["expected_wkc"] = expected
-        wrong, rtt = 0, []
+        wrong, rtt, wrong_values = 0, [], {}
         positions = []
         start = time.monotonic()
         for k in range(cycles):
@@ -85,20 +92,25 @@ def main():
                 pass
             t0 = time.perf_counter()
             m.send_processdata()
-            wkc = m.receive_processdata(2000)
+            wkc = m.receive_processdata(RECEIVE_US)
             rtt.append((time.perf_counter() - t0) * 1e6)
             if wkc != expected:
                 wrong += 1
+                wrong_values[str(wkc)] = wrong_values.get(str(wkc), 0) + 1
             positions = [struct.unpack_from("<i", s.input, 0)[0] for s in m.slaves[1:]]
         report["cycles"] = cycles
         report["wrong_wkc"] = wrong
+        report["wrong_wkc_values"] = wrong_values
+        report["later_than_1ms"] = sum(t > 1000 for t in rtt)
+        report["later_than_2ms"] = sum(t > 2000 for t in rtt)
         report["positions"] = positions
         rtt.sort()
         q = lambda p: rtt[min(len(rtt) - 1, int(p * len(rtt)))]
         report["round_trip_us"] = {"p50": q(0.5), "p99": q(0.99), "p999": q(0.999),
                                    "max": rtt[-1], "mean": statistics.fmean(rtt)}
         if wrong:
-            fail(report, f"{wrong} of {cycles} cycles with a working counter other than {expected}")
+            fail(report, f"{wrong} of {cycles} cycles with a working counter other than "
+                 f"{expected}: {wrong_values}")
         m.state = pysoem.INIT_STATE
         m.write_state()
         if m.state_check(pysoem.INIT_STATE, 2_000_000) != pysoem.INIT_STATE:

@@ -413,6 +413,9 @@ pub fn bring_up(data: &[u8]) {
     let options = BringUpOptions {
         pdu_timeout: Duration::from_millis(5),
         eeprom_timeout: Duration::from_millis(20),
+        // The emulated devices change state within a frame or two; a fuzzed image
+        // that leaves one short of a state would otherwise wait ethercrab's 5 s.
+        state_timeout: Duration::from_millis(200),
         ..BringUpOptions::default()
     };
     let _ = EthercatArm::bring_up(wire, options);

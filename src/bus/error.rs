@@ -174,6 +174,16 @@ pub enum BusError {
         /// The panic's message.
         message: String,
     },
+    /// A state change ethercrab asked for did not complete within its state
+    /// timeout ([`BringUpOptions::state_timeout`](super::ethercat::BringUpOptions::state_timeout)):
+    /// every device's state as read back then, so that the one refusing is named.
+    #[error("EtherCAT: during {during}, a state change did not complete in time: {}", state_list(.devices))]
+    StateTimeout {
+        /// The step ("discovery", "the way to OP").
+        during: &'static str,
+        /// Every device that answered, in chain order.
+        devices: Vec<DeviceState>,
+    },
     /// The master's frame storage was already handed to another master.
     #[error("EtherCAT: the frame storage was already split (one master per storage)")]
     FrameStorageTaken,
@@ -228,6 +238,43 @@ fn found_list(found: &[String]) -> String {
     } else {
         found.join(", ")
     }
+}
+
+/// A device's AL status as read back by position ([`BusError::StateTimeout`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DeviceState {
+    /// Its position in the chain, 0 first after the master.
+    pub position: u16,
+    /// The state it is in.
+    pub state: AlState,
+    /// Its AL status error indication: it refused the state asked for.
+    pub error: bool,
+    /// Its AL status code (0x0016: invalid mailbox configuration, 0x001D: invalid
+    /// output configuration, …; ETG.1000.6 Table 11).
+    pub code: u16,
+}
+
+fn state_list(devices: &[DeviceState]) -> String {
+    if devices.is_empty() {
+        return "no device answered".to_string();
+    }
+    // The devices that refused come first: they are the cause.
+    let mut sorted: Vec<&DeviceState> = devices.iter().collect();
+    sorted.sort_by_key(|d| !d.error);
+    sorted
+        .iter()
+        .map(|d| {
+            if d.error {
+                format!(
+                    "device {} refused, in {} with AL status code {:#06x}",
+                    d.position, d.state, d.code
+                )
+            } else {
+                format!("device {} in {}", d.position, d.state)
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 impl From<ethercrab::error::Error> for BusError {

@@ -30,7 +30,7 @@ use ethercrab::{
 use super::al_state::AlState;
 use super::arm::{ArmBus, DeviceFault, Recovery};
 use super::device::{ArmIdentity, Device, JOINT_MODULE_NAMES, POWER_BOARD_NAMES};
-use super::error::BusError;
+use super::error::{BusError, DeviceState};
 use super::io_loop::{IoLoop, Wire};
 use super::spin;
 use super::state::{ArmState, JointCommand, JointState};
@@ -57,6 +57,8 @@ const MAILBOX_POLLS: u32 = 100;
 pub(super) const AL_CONTROL: u16 = 0x0120;
 pub(super) const AL_STATUS: u16 = 0x0130;
 const AL_STATUS_CODE: u16 = 0x0134;
+/// The configured address ethercrab gives the first device; the others follow.
+const FIRST_ADDRESS: u16 = 0x1000;
 /// AL control's error-acknowledge bit.
 pub(super) const AL_ACK: u16 = 0x10;
 /// Exchanges per joint not compared with the one before after a restart of the
@@ -169,6 +171,10 @@ pub struct BringUpOptions {
     /// ethercrab's EEPROM (SII) timeout: how long one SII read may take in wall time
     /// (default ethercrab's; a loaded machine running an emulated arm needs more).
     pub eeprom_timeout: Duration,
+    /// ethercrab's state-transition timeout: how long a device may take to reach a
+    /// state asked for (default ethercrab's, 5 s). A device whose EEPROM describes a
+    /// configuration it then refuses never gets there, and bring-up fails after it.
+    pub state_timeout: Duration,
     /// How long the I/O loop waits when idle.
     pub idle: Duration,
     /// A cycle's exchange longer than this is an overrun (1 ms at 1 kHz).
@@ -202,6 +208,7 @@ impl Default for BringUpOptions {
             identity: None,
             pdu_timeout: Duration::from_millis(30),
             eeprom_timeout: Timeouts::default().eeprom,
+            state_timeout: Timeouts::default().state_transition,
             idle: Duration::from_micros(50),
             cycle_budget: Duration::from_millis(1),
             cycle_period: Duration::from_millis(1),
@@ -289,7 +296,7 @@ impl<W: Wire + 'static> EthercatArm<W> {
                 drive: JointDrive::ARM[k],
             });
         }
-        let group = guarded("the way to OP", || {
+        let group = guarded(&md, options.spin, "the way to OP", || {
             spin::block_on(group.into_op(&md), options.spin)
         })?;
         let bring_up_time = start.elapsed();
@@ -928,6 +935,7 @@ pub(super) fn start<W: Wire + 'static>(
         Timeouts {
             pdu: options.pdu_timeout,
             eeprom: options.eeprom_timeout,
+            state_transition: options.state_timeout,
             ..Timeouts::default()
         },
         MainDeviceConfig::default(),
@@ -942,10 +950,18 @@ pub(super) fn start<W: Wire + 'static>(
 /// `bring_up` fuzz target). The default panic hook still prints the message; with
 /// `panic = "abort"` nothing can be caught.
 pub(super) fn guarded<T>(
+    md: &MainDevice<'static>,
+    spin: Duration,
     during: &'static str,
     step: impl FnOnce() -> Result<T, ethercrab::error::Error>,
 ) -> Result<T, BusError> {
     match std::panic::catch_unwind(std::panic::AssertUnwindSafe(step)) {
+        Ok(Err(ethercrab::error::Error::Timeout(
+            ethercrab::error::TimeoutError::StateTransition,
+        ))) => Err(BusError::StateTimeout {
+            during,
+            devices: device_states(md, spin),
+        }),
         Ok(r) => r.map_err(BusError::from),
         Err(panic) => Err(BusError::Master {
             during,
@@ -958,6 +974,27 @@ pub(super) fn guarded<T>(
     }
 }
 
+/// Every device's AL status and code, by the configured addresses ethercrab gives
+/// in chain order (0x1000 on), up to the first that does not answer.
+fn device_states(md: &MainDevice<'static>, spin: Duration) -> Vec<DeviceState> {
+    let mut devices = Vec::new();
+    for position in 0..MAX_DEVICES as u16 {
+        let address = FIRST_ADDRESS + position;
+        let read =
+            |register| spin::block_on(Command::fprd(address, register).receive::<u16>(md), spin);
+        let (Ok(status), Ok(code)) = (read(AL_STATUS), read(AL_STATUS_CODE)) else {
+            break;
+        };
+        devices.push(DeviceState {
+            position,
+            state: AlState::from_code(status & 0x0F),
+            error: status & 0x10 != 0,
+            code,
+        });
+    }
+    devices
+}
+
 /// Discovery: every device found, its EEPROM read, the group in PRE-OP ([`guarded`]).
 pub(super) fn discover(
     md: &MainDevice<'static>,
@@ -966,7 +1003,7 @@ pub(super) fn discover(
     SubDeviceGroup<MAX_DEVICES, MAX_PDI, DefaultLock, ethercrab::subdevice_group::PreOp>,
     BusError,
 > {
-    guarded("discovery", || {
+    guarded(md, spin, "discovery", || {
         spin::block_on(
             md.init_single_group::<MAX_DEVICES, MAX_PDI>(ethercrab::std::ethercat_now),
             spin,

@@ -24,5 +24,5 @@ pub mod state;
 pub use al_state::AlState;
 pub use arm::{ArmBus, DeviceFault, Recovery};
 pub use device::{ArmIdentity, Device, JOINT_MODULE_NAMES, POWER_BOARD_NAMES, ProductIdentity};
-pub use error::{BusError, CalibrationError};
+pub use error::{BusError, CalibrationError, DeviceState};
 pub use state::{ArmState, JointCommand, JointState};

@@ -130,7 +130,7 @@ pub fn probe<W: Wire + 'static>(wire: W, options: BringUpOptions) -> Result<Prob
             firmware,
         });
     }
-    let group = guarded("the way to SAFE-OP", || {
+    let group = guarded(&md, options.spin, "the way to SAFE-OP", || {
         spin::block_on(group.into_safe_op(&md), options.spin)
     })?;
     let time = begun.elapsed();

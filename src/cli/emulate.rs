@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 use semdyn::bus::raw_socket::RawSocket;
 use semdyn::sim::esc::sii::youbot::JointFirmware;
-use semdyn::sim::serve::{Clock, ServeStats, serve};
+use semdyn::sim::serve::{Clock, ServeStats, Waiting, serve};
 use semdyn::sim::{ArmConfig, YoubotArm};
 use semdyn::youbot::RawAngles;
 use semdyn::youbot::angles::CandleOffsets;
@@ -61,12 +61,19 @@ pub struct Options {
     /// the ideal one.
     #[arg(long)]
     pub realistic: bool,
-    /// Answer with the least latency the machine allows: the real-time scheduling
-    /// class (SCHED_FIFO) with the process's memory locked, each where permitted (it
-    /// says which); without SCHED_FIFO, polling the interface without ever sleeping
-    /// (one core busy).
+    /// Answer with the least latency the machine allows: the interface polled
+    /// without sleeping (one core busy), on one CPU, with the process's memory
+    /// locked where permitted (it says what it got).
     #[arg(long)]
     pub low_latency: bool,
+    /// With `--low-latency`, the CPU to run on (default: the last one).
+    #[arg(long, requires = "low_latency")]
+    pub cpu: Option<usize>,
+    /// With `--low-latency`, also the real-time class SCHED_FIFO at this priority
+    /// (1–99) where permitted; the poll then rests 100 µs in every millisecond, or
+    /// the kernel's real-time throttling would stop it for 50 ms of every second.
+    #[arg(long, requires = "low_latency", value_parser = clap::value_parser!(i32).range(1..=99))]
+    pub fifo: Option<i32>,
 }
 
 pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
@@ -79,6 +86,8 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
         clock,
         realistic,
         low_latency,
+        cpu,
+        fifo,
     } = *opt;
     let iface = iface.as_str();
     let mut config = ArmConfig::new(firmware).pose(match pose {
@@ -111,28 +120,49 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
         if realistic { ", realistic plant" } else { "" }
     )?;
     out.flush()?;
-    let idle = if low_latency {
-        let footing = semdyn::bus::realtime::low_latency(80);
+    let waiting = if low_latency {
+        let cpus = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
+        let footing = semdyn::bus::realtime::low_latency(Some(cpu.unwrap_or(cpus - 1)), fifo);
         let said = |r: &std::io::Result<()>| match r {
             Ok(()) => "yes".to_string(),
             Err(e) => format!("not permitted ({e})"),
         };
-        // A real-time task that never sleeps is throttled by the kernel (by default
-        // it loses 50 ms of every second): in SCHED_FIFO the wait blocks and the
-        // scheduler wakes it first; without, the wait is a busy poll.
-        let (idle, how) = match footing.fifo {
-            Ok(()) => (Duration::from_micros(100), "woken from ppoll"),
-            Err(_) => (Duration::ZERO, "busy polling"),
+        let pinned = match &footing.cpu {
+            Some(Ok(cpu)) => format!("on CPU {cpu} only"),
+            Some(Err(e)) => format!("not pinned ({e})"),
+            None => "not pinned".to_string(),
+        };
+        // A real-time task that never blocks is throttled by the kernel (by default
+        // it loses 50 ms of every second): in SCHED_FIFO the poll rests 100 µs in
+        // every millisecond, under the default 95 % real-time share.
+        let (waiting, how) = match &footing.fifo {
+            Some(Ok(())) => (
+                Waiting::Spin {
+                    spin: Duration::from_micros(900),
+                    rest: Duration::from_micros(100),
+                },
+                "SCHED_FIFO yes, busy polling with a 100 µs rest every 900 µs",
+            ),
+            _ => (
+                Waiting::Spin {
+                    spin: Duration::MAX,
+                    rest: Duration::ZERO,
+                },
+                "busy polling",
+            ),
+        };
+        let fifo_said = match &footing.fifo {
+            Some(Err(e)) => format!("; SCHED_FIFO not permitted ({e})"),
+            _ => String::new(),
         };
         writeln!(
             out,
-            "low latency: SCHED_FIFO {}; memory locked {}; {how}",
-            said(&footing.fifo),
-            said(&footing.locked)
+            "low latency: memory locked {}; {pinned}; {how}{fifo_said}",
+            said(&footing.locked),
         )?;
-        idle
+        waiting
     } else {
-        Duration::from_micros(100)
+        Waiting::Block(Duration::from_micros(100))
     };
     let stop = Arc::new(AtomicBool::new(false));
     if let Some(s) = seconds {
@@ -144,7 +174,7 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
     }
     let stats = ServeStats::default();
     let start = Instant::now();
-    serve(&mut wire, &segment, &stop, idle, clock, &stats)
+    serve(&mut wire, &segment, &stop, waiting, clock, &stats)
         .map_err(|e| CliError::device(iface.to_string(), e))?;
     writeln!(
         out,

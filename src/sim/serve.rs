@@ -34,8 +34,26 @@ pub enum Clock {
     Frames,
 }
 
+/// How a serving loop waits for the next frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Waiting {
+    /// Block in the wire's wait (`ppoll` on a socket) for up to this long at a time:
+    /// no CPU used while idle, a wake-up's latency on every frame.
+    Block(Duration),
+    /// Poll the wire without blocking, one core busy; after `spin` of polling with no
+    /// frame, block for up to `rest`. A task in the real-time class that never
+    /// blocks loses the CPU to the kernel's throttling (by default 50 ms of every
+    /// second), so there `rest` must be non-zero; elsewhere it may be zero.
+    Spin {
+        /// How long to poll before resting.
+        spin: Duration,
+        /// How long to rest (block) after `spin`.
+        rest: Duration,
+    },
+}
+
 /// Answers every EtherCAT frame arriving on `wire` with the segment's reply until
-/// `stop` is set; `idle` is how long it waits for a frame at a time. With
+/// `stop` is set; `waiting` says how it waits for a frame. With
 /// [`Clock::Wall`] the segment is advanced after each reply and while idle (the
 /// reply is not delayed by the simulation). A wire error, or an emulation that
 /// cannot go on, ends the loop with it.
@@ -43,7 +61,7 @@ pub fn serve<W: Wire, E: Emulated>(
     wire: &mut W,
     segment: &Arc<Mutex<E>>,
     stop: &AtomicBool,
-    idle: Duration,
+    waiting: Waiting,
     clock: Clock,
     stats: &ServeStats,
 ) -> std::io::Result<()> {
@@ -68,6 +86,8 @@ pub fn serve<W: Wire, E: Emulated>(
         }
         Ok(())
     };
+    // When the last frame came, or the last rest ended (for `Waiting::Spin`).
+    let mut busy_since = Instant::now();
     while !stop.load(Ordering::Relaxed) {
         let now = Instant::now();
         let (due, held): (Vec<_>, Vec<_>) = delayed.drain(..).partition(|(at, _)| *at <= now);
@@ -77,10 +97,21 @@ pub fn serve<W: Wire, E: Emulated>(
             let _ = stats.answered.fetch_add(1, Ordering::Relaxed);
         }
         let Some(n) = wire.receive(&mut buf)? else {
-            wire.idle(idle);
+            match waiting {
+                Waiting::Block(timeout) => wire.idle(timeout),
+                Waiting::Spin { spin, rest } => {
+                    if now.duration_since(busy_since) >= spin {
+                        if !rest.is_zero() {
+                            wire.idle(rest);
+                        }
+                        busy_since = Instant::now();
+                    }
+                }
+            }
             follow_wall(&mut *lock()?)?;
             continue;
         };
+        busy_since = Instant::now();
         let frame = &mut buf[..n];
         // The master's own frames carry the 10:10:.. source; replies get the U/L
         // bit, so a reply seen again (a tap, a loop) is not answered twice.
