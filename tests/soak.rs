@@ -15,6 +15,7 @@ mod fault_rig;
 use std::time::{Duration, Instant};
 
 use fault_rig::{Phase, Rig};
+use semdyn::bus::master::storages_made;
 use semdyn::sim::{ArmFault, JointFault};
 
 /// The faults the matrix's tracking row shows absorbed: they need not trip.
@@ -198,12 +199,18 @@ fn ten_million_cycles_with_a_fault_every_hundred_thousand() {
             .collect::<Vec<_>>()
             .join("\n")
     );
-    // Memory flat: from the first tenth on, the resident set grows by less than
-    // 16 MB (a few kilobytes of frame storage per bring-up are kept for the life of
-    // the process, by ethercrab's design).
+    // Memory flat: every bring-up takes a frame storage an earlier one gave back
+    // (two when a new arm comes up before the old one is dropped), and from the
+    // first tenth on the resident set grows by less than 512 kB (the allocator's
+    // own noise; a storage is about 18 kB).
+    assert!(
+        storages_made() <= 2,
+        "{} frame storages made: bring-ups do not reuse them",
+        storages_made()
+    );
     if let (Some(&(_, early)), Some(&(_, last))) = (memory.get(2), memory.last()) {
         assert!(
-            last < early + 16 * 1024,
+            last < early + 512,
             "memory grew from {early} kB to {last} kB"
         );
     }
@@ -232,7 +239,8 @@ fn markdown(
          - faults that stopped the arm: {} (every one recovered: {})\n\
          - faults absorbed: {}\n\
          - stops with no fault injected (a stall of the machine past the PDU timeout): {}\n\
-         - the process's resident memory: {}\n\n",
+         - the process's resident memory: {}\n\
+         - ethercrab frame storages made (each bring-up takes the one the last gave back): {}\n\n",
         events.len(),
         wall.as_secs_f64(),
         events.iter().filter(|e| e.cycles_to_safe.is_some()).count(),
@@ -247,6 +255,7 @@ fn markdown(
             .map(|(at, kb)| format!("{:.1} MB at cycle {at}", *kb as f64 / 1024.0))
             .collect::<Vec<_>>()
             .join(", "),
+        storages_made(),
     );
     s.push_str(
         "## By fault\n\n| fault | times | cycles to safe (max) | recovered |\n|---|---|---|---|\n",

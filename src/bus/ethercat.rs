@@ -1,5 +1,6 @@
-//! The arm over EtherCAT: ethercrab's `MainDevice` on semdyn's [`IoLoop`], over any
-//! [`Wire`] (a raw socket on the real arm, the emulated segment in process).
+//! The arm over EtherCAT: ethercrab's `MainDevice` on semdyn's
+//! [`IoLoop`](super::io_loop::IoLoop), over any [`Wire`] (a raw socket on the real
+//! arm, the emulated segment in process).
 //!
 //! Bring-up ([`EthercatArm::bring_up`]): discovery to PRE-OP, the devices checked by
 //! name (power board, then five joint modules; an error lists what was found) and,
@@ -23,15 +24,14 @@
 use std::time::{Duration, Instant};
 
 use ethercrab::subdevice_group::Op;
-use ethercrab::{
-    Command, DefaultLock, MainDevice, MainDeviceConfig, PduStorage, SubDeviceGroup, Timeouts,
-};
+use ethercrab::{Command, DefaultLock, MainDevice, SubDeviceGroup, Timeouts};
 
 use super::al_state::AlState;
 use super::arm::{ArmBus, DeviceFault, Recovery};
 use super::device::{ArmIdentity, Device, JOINT_MODULE_NAMES, POWER_BOARD_NAMES};
 use super::error::{BusError, DeviceState};
-use super::io_loop::{IoLoop, Wire};
+use super::io_loop::Wire;
+use super::master::Master;
 use super::spin;
 use super::state::{ArmState, JointCommand, JointState};
 use crate::youbot::JOINT_COUNT;
@@ -44,10 +44,6 @@ use crate::youbot::units::JointDrive;
 const MAX_DEVICES: usize = 8;
 /// Process-data bytes of the group (5 × (5 + 32) with room).
 const MAX_PDI: usize = 512;
-/// Frame slots of ethercrab's storage.
-const FRAMES: usize = 16;
-/// Bytes per frame slot (room for the whole process image and a mailbox).
-const FRAME_BYTES: usize = PduStorage::element_size(1100);
 
 /// SyncManager registers (docs/ethercat.md §"Minimum ESC behaviour", R6): SM n at 0x0800 + 8·n.
 const SM_BASE: u16 = 0x0800;
@@ -202,6 +198,19 @@ pub struct BringUpOptions {
     pub spin: Duration,
 }
 
+impl BringUpOptions {
+    /// ethercrab's timeouts: these options' PDU, EEPROM and state timeouts, the
+    /// others ethercrab's defaults.
+    pub(super) fn timeouts(&self) -> Timeouts {
+        Timeouts {
+            pdu: self.pdu_timeout,
+            eeprom: self.eeprom_timeout,
+            state_transition: self.state_timeout,
+            ..Timeouts::default()
+        }
+    }
+}
+
 impl Default for BringUpOptions {
     fn default() -> Self {
         BringUpOptions {
@@ -245,9 +254,9 @@ struct JointModule {
 
 /// The youBot arm on EtherCAT. See the [module docs](self).
 pub struct EthercatArm<W: Wire + 'static> {
-    md: MainDevice<'static>,
+    // Before `md`: a group is dropped before the master it was configured with.
     group: SubDeviceGroup<MAX_DEVICES, MAX_PDI, DefaultLock, Op>,
-    io: IoLoop<W>,
+    md: Master<W>,
     joints: [JointModule; JOINT_COUNT],
     firmware: JointFirmware,
     expected_wkc: u16,
@@ -272,7 +281,7 @@ impl<W: Wire + 'static> std::fmt::Debug for EthercatArm<W> {
         f.debug_struct("EthercatArm")
             .field("firmware", &self.firmware)
             .field("joints", &self.joints)
-            .field("io", &self.io)
+            .field("io", self.md.io_stats())
             .finish_non_exhaustive()
     }
 }
@@ -280,7 +289,7 @@ impl<W: Wire + 'static> std::fmt::Debug for EthercatArm<W> {
 impl<W: Wire + 'static> EthercatArm<W> {
     /// Brings the arm on `wire` up to OP: see the [module docs](self).
     pub fn bring_up(wire: W, options: BringUpOptions) -> Result<EthercatArm<W>, BusError> {
-        let (md, io) = start(wire, &options)?;
+        let md = Master::start(wire, options.timeouts(), options.idle, options.spin)?;
         let start = Instant::now();
         let group = discover(&md, options.spin)?;
         let found: Vec<Found> = group.iter(&md).map(|sd| Found::of(&sd)).collect();
@@ -335,9 +344,8 @@ impl<W: Wire + 'static> EthercatArm<W> {
             .try_into()
             .map_err(|_| BusError::Discovery { found: Vec::new() })?;
         let mut arm = EthercatArm {
-            md,
             group,
-            io,
+            md,
             joints,
             firmware: firmware.unwrap_or(JointFirmware::V1_48),
             expected_wkc,
@@ -512,7 +520,7 @@ impl<W: Wire + 'static> EthercatArm<W> {
 
     /// The I/O loop's counters (late or rejected replies, wire errors).
     pub fn io_stats(&self) -> &super::io_loop::IoStats {
-        &self.io.stats
+        self.md.io_stats()
     }
 
     fn module(&self, joint: usize) -> Result<JointModule, BusError> {
@@ -916,31 +924,6 @@ pub(super) fn mailbox(
         joint,
         polls: MAILBOX_POLLS,
     })
-}
-
-/// ethercrab's master on its own I/O loop over `wire`. The frame storage must
-/// outlive the `MainDevice` and splits once: one per bring-up, kept for the life of
-/// the process (a few kilobytes).
-pub(super) fn start<W: Wire + 'static>(
-    wire: W,
-    options: &BringUpOptions,
-) -> Result<(MainDevice<'static>, IoLoop<W>), BusError> {
-    let storage: &'static PduStorage<FRAMES, FRAME_BYTES> = Box::leak(Box::new(PduStorage::new()));
-    let (tx, rx, pdu_loop) = storage
-        .try_split()
-        .map_err(|()| BusError::FrameStorageTaken)?;
-    let io = IoLoop::spawn(tx, rx, wire, options.idle, options.spin).map_err(BusError::IoThread)?;
-    let md = MainDevice::new(
-        pdu_loop,
-        Timeouts {
-            pdu: options.pdu_timeout,
-            eeprom: options.eeprom_timeout,
-            state_transition: options.state_timeout,
-            ..Timeouts::default()
-        },
-        MainDeviceConfig::default(),
-    );
-    Ok((md, io))
 }
 
 /// Runs one of ethercrab's steps that read the devices' EEPROMs, with a panic in it

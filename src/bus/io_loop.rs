@@ -78,9 +78,9 @@ impl Wake for Unpark {
     }
 }
 
-/// The running loop: its counters, and the thread that gives back the halves and
-/// the wire when ethercrab releases them (`MainDevice::release_all`). Dropped, it
-/// stops the thread and waits for it.
+/// The running loop: its counters, and the thread that gives back the halves of the
+/// frame storage when it is stopped ([`IoLoop::stop`], or ethercrab's
+/// `MainDevice::release_all`). Dropped, it stops the thread and waits for it.
 pub struct IoLoop<W: Wire> {
     /// The counters.
     pub stats: Arc<IoStats>,
@@ -120,24 +120,22 @@ impl<W: Wire + 'static> IoLoop<W> {
             thread: Some(thread),
         })
     }
+}
 
-    /// Waits for the loop to end (after `MainDevice::release_all`) and returns the
-    /// halves and the wire.
-    pub fn join(mut self) -> thread::Result<(PduTx<'static>, PduRx<'static>, W)> {
-        match self.thread.take() {
-            Some(t) => t.join(),
-            None => Err(Box::new("the I/O loop was already joined")),
-        }
+impl<W: Wire> IoLoop<W> {
+    /// Stops the loop and returns its halves of the frame storage; the wire is
+    /// dropped. `None` when it was stopped before or its thread panicked.
+    pub fn stop(&mut self) -> Option<(PduTx<'static>, PduRx<'static>)> {
+        let t = self.thread.take()?;
+        self.stop.store(true, Ordering::Release);
+        t.thread().unpark();
+        t.join().ok().map(|(tx, rx, _)| (tx, rx))
     }
 }
 
 impl<W: Wire> Drop for IoLoop<W> {
     fn drop(&mut self) {
-        if let Some(t) = self.thread.take() {
-            self.stop.store(true, Ordering::Release);
-            t.thread().unpark();
-            let _ = t.join();
-        }
+        let _ = self.stop();
     }
 }
 

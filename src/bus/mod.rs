@@ -13,6 +13,7 @@ pub mod device;
 pub mod error;
 pub mod ethercat;
 pub mod io_loop;
+pub mod master;
 pub mod probe;
 #[cfg(target_os = "linux")]
 pub mod raw_socket;

@@ -14,9 +14,10 @@ use super::device::{ArmIdentity, ProductIdentity};
 use super::error::BusError;
 use super::ethercat::{
     AL_ACK, AL_CONTROL, AL_STATUS, BringUpOptions, Found, Mailbox, check_segment, discover,
-    guarded, mailbox, mailboxes, start,
+    guarded, mailbox, mailboxes,
 };
 use super::io_loop::Wire;
+use super::master::Master;
 use super::spin;
 use crate::youbot::pdo::{JointFirmware, PdoError};
 use crate::youbot::tmcl::{FirmwareVersion, MODULE_DRIVE, TmclCommand, TmclRequest};
@@ -103,7 +104,7 @@ impl Probe {
 /// A [`BusError`] when discovery or the way to SAFE-OP fails (the devices found up
 /// to then are not reported).
 pub fn probe<W: Wire + 'static>(wire: W, options: BringUpOptions) -> Result<Probe, BusError> {
-    let (md, _io) = start(wire, &options)?;
+    let md = Master::start(wire, options.timeouts(), options.idle, options.spin)?;
     let begun = Instant::now();
     let group = discover(&md, options.spin)?;
     let mut devices = Vec::new();
