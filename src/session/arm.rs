@@ -267,11 +267,13 @@ pub(crate) fn bring_up_emulated(
     let sim = Arc::new(Mutex::new(YoubotArm::new(config)?));
     // In process there is no wire to wait for, but the emulator shares the machine: a
     // loaded machine must not time out the bring-up's EEPROM reads or a cycle. The PDU
-    // timeout stays the real arm's, so that a late reply injected into the emulator is
-    // one.
+    // timeout is 60 ms, past the stalls of a shared virtual machine (a thread goes
+    // unrun for up to ~40 ms, docs/ethercat.md) and short of the injected late reply
+    // (`sim::arm_fault::LATE_REPLY`, 100 ms), which stays late.
     let options = BringUpOptions {
         cycle_budget: Duration::from_secs(1),
         eeprom_timeout: Duration::from_secs(2),
+        pdu_timeout: Duration::from_millis(60),
         ..BringUpOptions::default()
     };
     let arm =
