@@ -7,6 +7,7 @@
 use std::mem::ManuallyDrop;
 use std::ops::Deref;
 use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 
 use ethercrab::{MainDevice, MainDeviceConfig, PduLoop, PduRx, PduStorage, PduTx, Timeouts};
@@ -32,10 +33,10 @@ static KEPT: Mutex<Vec<Parts>> = Mutex::new(Vec::new());
 /// How many storages this process has made (each lives as long as the process).
 #[must_use]
 pub fn storages_made() -> usize {
-    MADE.load(std::sync::atomic::Ordering::Relaxed)
+    MADE.load(Ordering::Relaxed)
 }
 
-static MADE: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+static MADE: AtomicUsize = AtomicUsize::new(0);
 
 /// A kept storage, or a new one.
 fn take() -> Result<Parts, BusError> {
@@ -47,7 +48,7 @@ fn take() -> Result<Parts, BusError> {
     let (tx, rx, pdu_loop) = storage
         .try_split()
         .map_err(|()| BusError::FrameStorageTaken)?;
-    let _ = MADE.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let _ = MADE.fetch_add(1, Ordering::Relaxed);
     Ok(Parts { tx, rx, pdu_loop })
 }
 
