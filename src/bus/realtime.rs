@@ -18,6 +18,26 @@ pub struct Footing {
     pub fifo: Option<io::Result<()>>,
 }
 
+/// The highest-numbered CPU the calling thread may run on (its affinity mask, which
+/// a container's cpuset narrows), or `None` when the mask cannot be read.
+#[must_use]
+#[allow(unsafe_code)] // one libc call and the mask's accessors, with valid arguments
+pub fn last_allowed_cpu() -> Option<usize> {
+    // SAFETY: a zeroed cpu_set_t is the empty set; pid 0 is the calling thread and
+    // the size passed is the set's own.
+    let set = unsafe {
+        let mut set: libc::cpu_set_t = std::mem::zeroed();
+        if libc::sched_getaffinity(0, std::mem::size_of::<libc::cpu_set_t>(), &mut set) != 0 {
+            return None;
+        }
+        set
+    };
+    // SAFETY: every index is below CPU_SETSIZE.
+    (0..libc::CPU_SETSIZE as usize)
+        .rev()
+        .find(|&cpu| unsafe { libc::CPU_ISSET(cpu, &set) })
+}
+
 /// Locks all of the process's memory, and, given `cpu`, keeps the calling thread on
 /// that CPU, and, given `fifo` (a priority, 1–99), moves the process into
 /// `SCHED_FIFO`; each may be refused, which the [`Footing`] says.

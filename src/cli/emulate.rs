@@ -66,7 +66,8 @@ pub struct Options {
     /// locked where permitted (it says what it got).
     #[arg(long)]
     pub low_latency: bool,
-    /// With `--low-latency`, the CPU to run on (default: the last one).
+    /// With `--low-latency`, the CPU to run on (default: the last one this process
+    /// may use).
     #[arg(long, requires = "low_latency")]
     pub cpu: Option<usize>,
     /// With `--low-latency`, also the real-time class SCHED_FIFO at this priority
@@ -121,8 +122,8 @@ pub fn run(opt: &Options, out: &mut dyn Write) -> Result<u8, CliError> {
     )?;
     out.flush()?;
     let waiting = if low_latency {
-        let cpus = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
-        let footing = semdyn::bus::realtime::low_latency(Some(cpu.unwrap_or(cpus - 1)), fifo);
+        let cpu = cpu.or_else(semdyn::bus::realtime::last_allowed_cpu);
+        let footing = semdyn::bus::realtime::low_latency(cpu, fifo);
         let said = |r: &std::io::Result<()>| match r {
             Ok(()) => "yes".to_string(),
             Err(e) => format!("not permitted ({e})"),

@@ -45,7 +45,7 @@ pub enum Waiting {
     /// blocks loses the CPU to the kernel's throttling (by default 50 ms of every
     /// second), so there `rest` must be non-zero; elsewhere it may be zero.
     Spin {
-        /// How long to poll before resting.
+        /// How long to poll before resting (`Duration::MAX`: never rest).
         spin: Duration,
         /// How long to rest (block) after `spin`.
         rest: Duration,
