@@ -271,9 +271,10 @@ fn a_massless_moving_link_makes_forward_dynamics_an_error_not_a_number() {
 }
 
 #[test]
-fn a_batch_gives_each_state_its_own_torques_to_the_bit() {
+fn a_batch_gives_each_state_its_own_torques() {
     use semdyn::dynamics::BatchError;
-    use semdyn::dynamics::fixed::LANES;
+    // The batch's lane group.
+    const LANES: usize = 4;
     let chain = FixedChain::<7>::new(&model("models/panda7.urdf")).expect("chain");
     let mut rng = Sampler::new(9);
     // Whole lanes and a remainder.
@@ -286,13 +287,18 @@ fn a_batch_gives_each_state_its_own_torques_to_the_bit() {
         .inverse_dynamics_batch(&q, &qd, &qdd, &mut tau)
         .expect("batch");
     for k in 0..n {
-        assert_eq!(
-            tau[k],
-            chain
-                .inverse_dynamics(&q[k], &qd[k], &qdd[k])
-                .expect("state"),
-            "state {k}"
-        );
+        let one = chain
+            .inverse_dynamics(&q[k], &qd[k], &qdd[k])
+            .expect("state");
+        // To rounding: the lanes compute in the joint frames, with fused multiply-adds.
+        for j in 0..7 {
+            assert!(
+                (tau[k][j] - one[j]).abs() <= 1e-12 * one[j].abs().max(1.0),
+                "state {k} joint {j}: {} vs {}",
+                tau[k][j],
+                one[j]
+            );
+        }
     }
     // Bad input: nothing computed, the error says what and where.
     let mut short = vec![[0.0; 7]; n - 1];

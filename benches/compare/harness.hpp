@@ -1,5 +1,6 @@
 // The shared half of the foreign-library timing programs (pinocchio_timing, kdl_timing,
-// mujoco_timing): command line, the samples file, the JSON lines and the timing loop.
+// mujoco_timing): command line, the samples file and the joint-name map from a library's
+// DOF order to the samples', the JSON lines and the timing loop.
 // The contract all programs (semdyn's too) follow is in benches/compare/README.md.
 //
 //   PROG check --model URDF --samples FILE --label LABEL [extra options]
@@ -68,9 +69,11 @@ inline Args parse_args(int argc, char **argv, const std::vector<std::string> &ex
   return a;
 }
 
-// Line 1 "n count", then count lines of 4n numbers: q, qd, qdd, tau.
+// Line 1 "n count", line 2 "joints NAME1 ... NAMEn" (the DOF order of the samples), then
+// count lines of 4n numbers: q, qd, qdd, tau.
 struct Samples {
   int n = 0, count = 0;
+  std::vector<std::string> joints;  // joints[i] moves DOF i of every row
   std::vector<std::vector<double>> q, qd, qdd, tau;
 };
 
@@ -80,6 +83,15 @@ inline Samples read_samples(const std::string &path) {
   Samples s;
   if (!(in >> s.n >> s.count) || s.n <= 0 || s.count <= 0)
     die(path + ": line 1 must be `n count`");
+  std::string word;
+  if (!(in >> word) || word != "joints")
+    die(path + ": line 2 must be `joints NAME1 ... NAMEn` (rerun samples.py)");
+  for (int i = 0; i < s.n; ++i) {
+    if (!(in >> word)) die(path + ": the joints line has fewer than n names");
+    for (const auto &seen : s.joints)
+      if (seen == word) die(path + ": joint " + word + " is named twice on the joints line");
+    s.joints.push_back(word);
+  }
   for (int k = 0; k < s.count; ++k) {
     std::vector<double> row(4 * s.n);
     for (auto &x : row)
@@ -95,6 +107,57 @@ inline Samples read_samples(const std::string &path) {
   double extra;
   if (in >> extra) die(path + ": more numbers than `n count` announces");
   return s;
+}
+
+// Where each of the samples' joints sits in a library's own DOF order: at[i] is the
+// library's index of samples' DOF i. `own` maps the library's moving joints by name to
+// their index (0 .. n-1). Dies naming a samples joint the library lacks, or a moving
+// joint of the library's that the samples lack.
+inline std::vector<int> dof_order(const Samples &s, const std::map<std::string, int> &own,
+                                  const std::string &lib) {
+  std::vector<int> at;
+  std::vector<bool> taken(s.n, false);
+  for (const auto &name : s.joints) {
+    const auto it = own.find(name);
+    if (it == own.end()) die("joint " + name + " of the samples is not a moving joint in " + lib);
+    if (it->second < 0 || it->second >= s.n || taken[it->second])
+      die(lib + ": joint " + name + " has DOF index " + std::to_string(it->second) +
+          ", not a free index in 0.." + std::to_string(s.n - 1));
+    taken[it->second] = true;
+    at.push_back(it->second);
+  }
+  for (const auto &[name, index] : own) {
+    bool listed = false;
+    for (const auto &j : s.joints) listed = listed || j == name;
+    if (!listed) die(lib + " has a moving joint " + name + " that the samples do not list");
+  }
+  return at;
+}
+
+// x in the samples' order, placed in a library's order of `size` entries.
+inline std::vector<double> to_own(const std::vector<int> &at, const std::vector<double> &x,
+                                  size_t size) {
+  std::vector<double> y(size, 0.0);
+  for (size_t i = 0; i < at.size(); ++i) y[at[i]] = x[i];
+  return y;
+}
+
+// A library's result vector back in the samples' order.
+inline std::vector<double> to_samples(const std::vector<int> &at, const double *own) {
+  std::vector<double> y(at.size());
+  for (size_t i = 0; i < at.size(); ++i) y[i] = own[at[i]];
+  return y;
+}
+
+// A library's n x n matrix, read by entry(row, col) in its order, as the samples'
+// order's full matrix, row-major.
+template <class E>
+inline std::vector<double> matrix_to_samples(const std::vector<int> &at, E entry) {
+  const size_t n = at.size();
+  std::vector<double> full(n * n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) full[i * n + j] = entry(at[i], at[j]);
+  return full;
 }
 
 inline std::string read_file(const std::string &path) {
@@ -138,6 +201,14 @@ inline void print_check(const char *lib, const std::string &variant, const Args 
   }
   line += "]}";
   std::printf("%s\n", line.c_str());
+  std::fflush(stdout);
+}
+
+// A quantity this library cannot compute on this model, printed in check and time
+// alike: `"unsupported":true`, and `detail` says why (the report shows it in that row).
+inline void print_unsupported(const char *lib, const std::string &variant, const Args &a,
+                              const char *algo, const std::string &why) {
+  std::printf("%s,\"unsupported\":true}\n", head(lib, variant, a, algo, why).c_str());
   std::fflush(stdout);
 }
 

@@ -9,6 +9,9 @@
 // URDF default, which fuses static bodies without changing torques). After loading:
 // constraints disabled (M1: URDF limits become jnt_limited), dof_damping,
 // dof_frictionloss, dof_armature and jnt_stiffness zeroed (M2), gravity (0, 0, -9.81).
+// Chains and trees alike: each of the samples' joints is found by name (mj_name2id),
+// its qpos at jnt_qposadr, its velocity, acceleration, force and M row at jnt_dofadr;
+// results are printed in the samples' order.
 //
 // Variant "minimal": only the pipeline stages each quantity needs (M7, M8):
 //   rnea              mj_kinematics, mj_comPos, mj_comVel, mj_rne(flg_acc = 1)
@@ -57,15 +60,20 @@ int main(int argc, char **argv) {
   const int n = s.n, count = s.count;
   if (m->nv != n || m->nq != n || m->njnt != n)
     die(a.model + ": MuJoCo has nq = " + std::to_string(m->nq) + ", nv = " +
-        std::to_string(m->nv) + ", the samples n = " + std::to_string(n));
-  // DOF order must be the chain order: one 1-DOF joint per body, each body the child of
-  // the previous joint's body.
-  for (int j = 0; j < m->njnt; ++j) {
+        std::to_string(m->nv) + ", njnt = " + std::to_string(m->njnt) +
+        ", the samples n = " + std::to_string(n));
+  // MuJoCo's body order need not be the samples' (on a tree it is not): each of the
+  // samples' joints is looked up by name. With njnt = n and names unique, that is all of
+  // MuJoCo's joints, each once.
+  std::vector<int> at_q, at;  // samples' DOF i -> its qpos address, its dof address
+  for (const auto &name : s.joints) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+    if (j < 0)
+      die("joint " + name + " of the samples is not a joint in MuJoCo's model of " + a.model);
     if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
-      die("joint " + std::to_string(j) + " is not a hinge or slide");
-    if (m->jnt_dofadr[j] != j || m->jnt_qposadr[j] != j) die("joint addresses are not in order");
-    if (j > 0 && m->body_parentid[m->jnt_bodyid[j]] != m->jnt_bodyid[j - 1])
-      die("the model is not a serial chain in DOF order");
+      die("joint " + name + " is not a hinge or slide in MuJoCo");
+    at_q.push_back(m->jnt_qposadr[j]);
+    at.push_back(m->jnt_dofadr[j]);
   }
   m->opt.disableflags |= mjDSBL_CONSTRAINT;  // M1
   for (int i = 0; i < m->nv; ++i) {          // M2
@@ -88,24 +96,32 @@ int main(int argc, char **argv) {
   mju_zero(d_ginv->qvel, n);
   mju_zero(d_ginv->qacc, n);
   std::vector<double> tau(n), g(n), M(n * n), qacc(n), bias(n), rhs(n);
+  // The samples in MuJoCo's order: qpos by qpos address, the rest by dof address.
+  std::vector<std::vector<double>> Qpos, Qvel, Qacc, Tau;
+  for (int k = 0; k < count; ++k) {
+    Qpos.push_back(compare::to_own(at_q, s.q[k], m->nq));
+    Qvel.push_back(compare::to_own(at, s.qd[k], n));
+    Qacc.push_back(compare::to_own(at, s.qdd[k], n));
+    Tau.push_back(compare::to_own(at, s.tau[k], n));
+  }
 
   auto rnea = [&](int k) {
-    mju_copy(d_rnea->qpos, s.q[k].data(), n);
-    mju_copy(d_rnea->qvel, s.qd[k].data(), n);
-    mju_copy(d_rnea->qacc, s.qdd[k].data(), n);
+    mju_copy(d_rnea->qpos, Qpos[k].data(), m->nq);
+    mju_copy(d_rnea->qvel, Qvel[k].data(), n);
+    mju_copy(d_rnea->qacc, Qacc[k].data(), n);
     mj_kinematics(m, d_rnea);
     mj_comPos(m, d_rnea);
     mj_comVel(m, d_rnea);
     mj_rne(m, d_rnea, 1, tau.data());
   };
   auto grav = [&](int k) {
-    mju_copy(d_g->qpos, s.q[k].data(), n);
+    mju_copy(d_g->qpos, Qpos[k].data(), m->nq);
     mj_kinematics(m, d_g);
     mj_comPos(m, d_g);
     mj_rne(m, d_g, 0, g.data());
   };
   auto mass = [&](int k) {
-    mju_copy(d_m->qpos, s.q[k].data(), n);
+    mju_copy(d_m->qpos, Qpos[k].data(), m->nq);
     mj_kinematics(m, d_m);
     mj_comPos(m, d_m);
     mj_crb(m, d_m);
@@ -113,15 +129,15 @@ int main(int argc, char **argv) {
     mj_fullM(m, d_m, M.data());
   };
   auto mass_sparse = [&](int k) {
-    mju_copy(d_ms->qpos, s.q[k].data(), n);
+    mju_copy(d_ms->qpos, Qpos[k].data(), m->nq);
     mj_kinematics(m, d_ms);
     mj_comPos(m, d_ms);
     mj_crb(m, d_ms);
     mj_makeM(m, d_ms);
   };
   auto fwd = [&](int k) {
-    mju_copy(d_fd->qpos, s.q[k].data(), n);
-    mju_copy(d_fd->qvel, s.qd[k].data(), n);
+    mju_copy(d_fd->qpos, Qpos[k].data(), m->nq);
+    mju_copy(d_fd->qvel, Qvel[k].data(), n);
     mj_kinematics(m, d_fd);
     mj_comPos(m, d_fd);
     mj_crb(m, d_fd);
@@ -129,23 +145,23 @@ int main(int argc, char **argv) {
     mj_factorM(m, d_fd);
     mj_comVel(m, d_fd);
     mj_rne(m, d_fd, 0, bias.data());
-    mju_sub(rhs.data(), s.tau[k].data(), bias.data(), n);
+    mju_sub(rhs.data(), Tau[k].data(), bias.data(), n);
     mj_solveM(m, d_fd, qacc.data(), rhs.data(), 1);
   };
   auto inverse = [&](int k) {
-    mju_copy(d_inv->qpos, s.q[k].data(), n);
-    mju_copy(d_inv->qvel, s.qd[k].data(), n);
-    mju_copy(d_inv->qacc, s.qdd[k].data(), n);
+    mju_copy(d_inv->qpos, Qpos[k].data(), m->nq);
+    mju_copy(d_inv->qvel, Qvel[k].data(), n);
+    mju_copy(d_inv->qacc, Qacc[k].data(), n);
     mj_inverse(m, d_inv);
   };
   auto grav_inverse = [&](int k) {
-    mju_copy(d_ginv->qpos, s.q[k].data(), n);
+    mju_copy(d_ginv->qpos, Qpos[k].data(), m->nq);
     mj_inverse(m, d_ginv);
   };
   auto forward = [&](int k) {
-    mju_copy(d_fwd->qpos, s.q[k].data(), n);
-    mju_copy(d_fwd->qvel, s.qd[k].data(), n);
-    mju_copy(d_fwd->qfrc_applied, s.tau[k].data(), n);
+    mju_copy(d_fwd->qpos, Qpos[k].data(), m->nq);
+    mju_copy(d_fwd->qvel, Qvel[k].data(), n);
+    mju_copy(d_fwd->qfrc_applied, Tau[k].data(), n);
     mj_forward(m, d_fwd);
   };
 
@@ -159,31 +175,40 @@ int main(int argc, char **argv) {
                     d_ginv_s = "mj_inverse, qvel = qacc = 0 (constraints disabled)",
                     d_fwd_s = "mj_forward, qfrc_applied = tau (constraints disabled)";
   if (a.mode == "check") {
-    auto collect = [&](auto f, const double *out, int size) {
+    // Results back in the samples' order (a dense M's rows and columns too).
+    auto collect = [&](auto f, const double *out) {
       std::vector<std::vector<double>> v;
       for (int k = 0; k < count; ++k) {
         f(k);
-        v.emplace_back(out, out + size);
+        v.push_back(compare::to_samples(at, out));
       }
       return v;
     };
-    compare::print_check(lib, "minimal", a, "rnea", d_rnea_s, collect(rnea, tau.data(), n));
-    compare::print_check(lib, "minimal", a, "gravity", d_g_s, collect(grav, g.data(), n));
-    compare::print_check(lib, "minimal", a, "mass_matrix", d_m_s, collect(mass, M.data(), n * n));
+    auto collect_m = [&](auto f, const double *out) {
+      std::vector<std::vector<double>> v;
+      for (int k = 0; k < count; ++k) {
+        f(k);
+        v.push_back(compare::matrix_to_samples(at, [&](int i, int j) { return out[i * n + j]; }));
+      }
+      return v;
+    };
+    compare::print_check(lib, "minimal", a, "rnea", d_rnea_s, collect(rnea, tau.data()));
+    compare::print_check(lib, "minimal", a, "gravity", d_g_s, collect(grav, g.data()));
+    compare::print_check(lib, "minimal", a, "mass_matrix", d_m_s, collect_m(mass, M.data()));
     std::vector<double> dense(n * n);
     auto sparse_then_dense = [&](int k) {
       mass_sparse(k);
       mj_fullM(m, d_ms, dense.data());  // for the check only
     };
     compare::print_check(lib, "minimal_sparse", a, "mass_matrix", d_ms_s,
-                         collect(sparse_then_dense, dense.data(), n * n));
+                         collect_m(sparse_then_dense, dense.data()));
     compare::print_check(lib, "minimal", a, "forward_dynamics", d_fd_s,
-                         collect(fwd, qacc.data(), n));
-    compare::print_check(lib, "full", a, "rnea", d_inv_s, collect(inverse, d_inv->qfrc_inverse, n));
+                         collect(fwd, qacc.data()));
+    compare::print_check(lib, "full", a, "rnea", d_inv_s, collect(inverse, d_inv->qfrc_inverse));
     compare::print_check(lib, "full", a, "gravity", d_ginv_s,
-                         collect(grav_inverse, d_ginv->qfrc_inverse, n));
+                         collect(grav_inverse, d_ginv->qfrc_inverse));
     compare::print_check(lib, "full", a, "forward_dynamics", d_fwd_s,
-                         collect(forward, d_fwd->qacc, n));
+                         collect(forward, d_fwd->qacc));
     return 0;
   }
   const int last = n - 1;

@@ -8,7 +8,8 @@
 //
 // Variant "native": rnea, computeGeneralizedGravity, crba(LOCAL) and aba(WORLD), the
 // fastest convention of each on this machine (P6); variant "aba_local" is
-// aba(LOCAL), timed so that the report shows the convention choice.
+// aba(LOCAL), timed so that the report shows the convention choice. Chains and trees
+// alike: the DOFs are matched to the samples' joints by name.
 #include <pinocchio/multibody.hpp>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
@@ -100,12 +101,21 @@ int main(int argc, char **argv) {
   }
   const pin::Model model = load_export(exported, a.model, s.n);
   const int n = s.n, count = s.count;
+  // samples.py writes Pinocchio's DOF order, but the names are matched all the same.
+  std::map<std::string, int> own;
+  for (pin::JointIndex i = 1; i < static_cast<pin::JointIndex>(model.njoints); ++i)
+    own[model.names[i]] = model.joints[i].idx_v();
+  const std::vector<int> at = compare::dof_order(s, own, "Pinocchio's model " + exported);
+  auto vec = [&](const std::vector<double> &x) {
+    const std::vector<double> y = compare::to_own(at, x, n);
+    return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(y.data(), n));
+  };
   std::vector<Eigen::VectorXd> Q, V, A, T;
   for (int k = 0; k < count; ++k) {
-    Q.push_back(Eigen::Map<const Eigen::VectorXd>(s.q[k].data(), n));
-    V.push_back(Eigen::Map<const Eigen::VectorXd>(s.qd[k].data(), n));
-    A.push_back(Eigen::Map<const Eigen::VectorXd>(s.qdd[k].data(), n));
-    T.push_back(Eigen::Map<const Eigen::VectorXd>(s.tau[k].data(), n));
+    Q.push_back(vec(s.q[k]));
+    V.push_back(vec(s.qd[k]));
+    A.push_back(vec(s.qdd[k]));
+    T.push_back(vec(s.tau[k]));
   }
   // One Data per algorithm, so that no algorithm starts from another's leftovers.
   pin::Data d_rnea(model), d_g(model), d_m(model), d_fd(model), d_fdl(model);
@@ -125,7 +135,7 @@ int main(int argc, char **argv) {
       std::vector<std::vector<double>> v;
       for (int k = 0; k < count; ++k) {
         f(k);
-        v.emplace_back(out.data(), out.data() + n);
+        v.push_back(compare::to_samples(at, out.data()));
       }
       return v;
     };
@@ -134,10 +144,8 @@ int main(int argc, char **argv) {
     std::vector<std::vector<double>> m;
     for (int k = 0; k < count; ++k) {
       crba(k);
-      std::vector<double> full(n * n);
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) full[i * n + j] = i <= j ? d_m.M(i, j) : d_m.M(j, i);
-      m.push_back(full);
+      m.push_back(compare::matrix_to_samples(
+          at, [&](int i, int j) { return i <= j ? d_m.M(i, j) : d_m.M(j, i); }));
     }
     compare::print_check(lib, "native", a, "mass_matrix", d_m_s, m);
     compare::print_check(lib, "native", a, "forward_dynamics", d_fd_s, collect(aba_world, d_fd.ddq));

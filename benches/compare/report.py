@@ -7,8 +7,10 @@ usage:
       1e-9 (|a - b| <= 1e-9 * max(1, |a|, |b|)). With --samples, the samples' own tau
       (pin.rnea from the Python wheel) and qdd (what forward dynamics must give back)
       take part too, as library "samples". Exits 1 naming library, model, algorithm,
-      sample and values at the first disagreements. --summary writes what was compared
-      and the largest differences (JSON), for the report.
+      sample and values at the first disagreements. A line with "unsupported": true (a
+      quantity the program cannot compute on that model, e.g. KDL's tree M) is listed,
+      not compared. --summary writes what was compared, the largest differences, the
+      unsupported lines and each model's <label>.model.json (JSON), for the report.
   report.py report --out FILE.md --check-summary FILE [--rounds P] [--quick]
                    TIMING.jsonl ...
       Each TIMING file holds the `time` output of one process. Writes FILE.md and
@@ -30,16 +32,25 @@ import sys
 from pathlib import Path
 
 TOLERANCE = 1e-9
-ALGOS = ["rnea", "gravity", "mass_matrix", "forward_dynamics", "rnea_batch"]
+# The contract's algorithms (semdyn's `FixedChain<N>` on a chain), then semdyn's runtime
+# engine, then the batch.
+ALGOS = ["rnea", "gravity", "mass_matrix", "forward_dynamics", "rnea_runtime",
+         "gravity_runtime", "mass_matrix_runtime", "forward_dynamics_runtime", "rnea_batch",
+         "rnea_batch_runtime"]
 ALGO_TITLE = {
     "rnea": "RNEA, inverse dynamics tau(q, qd, qdd)",
     "gravity": "Gravity g(q)",
     "mass_matrix": "Mass matrix M(q)",
     "forward_dynamics": "Forward dynamics qdd(q, qd, tau)",
     "rnea_batch": "RNEA over a batch of 10⁴ states, per state",
+    "rnea_batch_runtime": "RNEA over a batch of 10⁴ states through semdyn's runtime engine, per state",
     "rnea_runtime": "RNEA through semdyn's runtime engine (typed) and its untyped twin",
+    "gravity_runtime": "Gravity g(q) through semdyn's runtime engine (workspace)",
+    "mass_matrix_runtime": "Mass matrix M(q) through semdyn's runtime engine (workspace)",
     "forward_dynamics_runtime": "Forward dynamics through semdyn's runtime engine (workspace)",
 }
+# semdyn's algorithms that `FixedChain<N>` computes: on a tree there is no FixedChain.
+FIXED_CHAIN_ALGOS = {"rnea", "gravity", "mass_matrix", "forward_dynamics"}
 
 
 def base_algo(algo):
@@ -59,6 +70,11 @@ def algos_of(t):
 
 def title(algo):
     return ALGO_TITLE.get(algo, f"{algo} ({base_algo(algo)})")
+
+
+def is_tree(summary, model):
+    """Whether samples.py found the model's joints branched (the check summary says)."""
+    return bool(summary.get("models", {}).get(model, {}).get("branched"))
 LIBS = ["semdyn", "pinocchio", "mujoco", "kdl"]
 PRIMARY = {"pinocchio": "native", "kdl": "deb", "mujoco": "minimal", "semdyn": "typed"}
 COLOURS = {"semdyn": "#c0392b", "pinocchio": "#2471a3", "mujoco": "#229954", "kdl": "#7d3c98"}
@@ -82,13 +98,25 @@ def read_jsonl(path):
 
 
 def read_samples(path):
-    numbers = Path(path).read_text().split()
-    n, count = int(numbers[0]), int(numbers[1])
-    x = [float(v) for v in numbers[2:]]
+    """Line 1 `n count`, line 2 `joints NAME1 ... NAMEn`, then `count` rows of 4n numbers.
+    Returns (joint names, rows)."""
+    lines = Path(path).read_text().split("\n", 2)
+    try:
+        n, count = (int(v) for v in lines[0].split())
+    except ValueError:
+        raise SystemExit(f"{path}: line 1 must be `n count`")
+    names = lines[1].split() if len(lines) > 1 else []
+    if names[:1] != ["joints"] or len(names) != n + 1:
+        raise SystemExit(f"{path}: line 2 must be `joints` and {n} joint names (rerun samples.py)")
+    try:
+        x = [float(v) for v in (lines[2] if len(lines) > 2 else "").split()]
+    except ValueError as e:
+        raise SystemExit(f"{path}: {e}")
     if len(x) != 4 * n * count:
-        raise SystemExit(f"{path}: expected {4 * n * count} numbers after `n count`")
+        raise SystemExit(f"{path}: expected {4 * n * count} numbers after the joints line")
     rows = [x[k * 4 * n:(k + 1) * 4 * n] for k in range(count)]
-    return n, [dict(q=r[:n], qd=r[n:2 * n], qdd=r[2 * n:3 * n], tau=r[3 * n:]) for r in rows]
+    return names[1:], [dict(q=r[:n], qd=r[n:2 * n], qdd=r[2 * n:3 * n], tau=r[3 * n:])
+                       for r in rows]
 
 
 # --- check --------------------------------------------------------------------------
@@ -107,23 +135,34 @@ def check(args):
     if not files:
         raise SystemExit("report.py check: no check files given")
     groups = {}  # (model, algo) -> [(name, values)]
-    checked = []
+    checked, unsupported = [], []
     for f in files:
         for d in read_jsonl(f):
-            for key in ("lib", "variant", "model", "algo", "values"):
+            for key in ("lib", "variant", "model", "algo"):
                 if key not in d:
                     raise SystemExit(f"{f}: a check line has no `{key}`")
+            if d.get("unsupported"):
+                # The program cannot compute it on this model (KDL's tree M and FD).
+                unsupported.append([d["lib"], d["variant"], d["model"], d["algo"],
+                                    d.get("detail", "")])
+                continue
+            if "values" not in d:
+                raise SystemExit(f"{f}: a check line has no `values`")
             algo = base_algo(d["algo"])
             name = f"{d['lib']}/{d['variant']}" + (f"/{d['algo']}" if d["algo"] != algo else "")
             groups.setdefault((d["model"], algo), []).append((name, d["values"]))
             checked.append([d["lib"], d["variant"], d["model"], d["algo"]])
     models = sorted({m for m, _ in groups})
+    infos = {}
     if samples_dir:
         for model in models:
             path = samples_dir / f"{model}.txt"
             if not path.exists():
                 raise SystemExit(f"no samples file {path} for model {model}")
-            _, rows = read_samples(path)
+            joints, rows = read_samples(path)
+            info = samples_dir / f"{model}.model.json"
+            infos[model] = (json.loads(info.read_text()) if info.exists()
+                            else dict(label=model, dof=len(joints), joints=joints))
             groups.setdefault((model, "rnea"), []).append(
                 ("samples/tau=pin.rnea(python)", [r["tau"] for r in rows]))
             groups.setdefault((model, "forward_dynamics"), []).append(
@@ -170,13 +209,20 @@ def check(args):
         if len(failures) > 25:
             print(f"  ... and {len(failures) - 25} more", file=sys.stderr)
         sys.exit(1)
+    both = {tuple(u[:4]) for u in unsupported} & {tuple(c) for c in checked}
+    if both:
+        raise SystemExit("report.py check: both results and `unsupported` for "
+                         + ", ".join("/".join(k) for k in sorted(both)))
     for s in summary:
         print(f"agree: {s['model']:8} {s['algo']:16} {len(s['compared'])} results, "
               f"max |diff| {s['max_abs_diff']:.2g}")
+    for lib, variant, model, algo, why in unsupported:
+        print(f"not computed: {model:8} {algo:16} {lib}/{variant}: {why}")
     dof = {m: len(entries[0][1][0]) for (m, a), entries in groups.items() if a == "rnea"}
     if summary_path:
         summary_path.write_text(json.dumps(dict(tolerance=TOLERANCE, dof=dof, groups=summary,
-                                                checked=checked), indent=1) + "\n")
+                                                checked=checked, unsupported=unsupported,
+                                                models=infos), indent=1) + "\n")
 
 
 # --- report -------------------------------------------------------------------------
@@ -247,13 +293,19 @@ def machine_info():
 
 
 def load_timings(files):
-    """(model, algo, lib, variant) -> dict(min, median, runs, processes, detail)."""
-    per_key = {}
+    """(model, algo, lib, variant) -> dict(min, median, runs, processes, detail), and
+    (model, algo, lib, variant) -> why, for what a program said it cannot compute."""
+    per_key, unsupported = {}, {}
     for f in files:
         for d in read_jsonl(f):
-            for key in ("lib", "variant", "model", "algo", "runs_ns"):
+            for key in ("lib", "variant", "model", "algo"):
                 if key not in d:
                     raise SystemExit(f"{f}: a timing line has no `{key}`")
+            if d.get("unsupported"):
+                unsupported[(d["model"], d["algo"], d["lib"], d["variant"])] = d.get("detail", "")
+                continue
+            if "runs_ns" not in d:
+                raise SystemExit(f"{f}: a timing line has no `runs_ns`")
             runs = [float(x) for x in d["runs_ns"]]
             if not runs or any(not math.isfinite(x) or x <= 0 for x in runs):
                 raise SystemExit(f"{f}: bad runs_ns for {d['lib']} {d['algo']}: {d['runs_ns']}")
@@ -265,7 +317,9 @@ def load_timings(files):
     for k, e in per_key.items():
         out[k] = dict(min=min(e["runs"]), median=statistics.median(e["medians"]),
                       runs=len(e["runs"]), processes=len(e["medians"]), detail=e["detail"])
-    return out
+    for k in set(unsupported) & set(out):
+        raise SystemExit(f"both timings and `unsupported` for {'/'.join(k)}")
+    return out, unsupported
 
 
 def order_key(lib, variant):
@@ -289,9 +343,10 @@ def unchecked_entries(t, summary):
     """The timed (model, algo, lib, variant) whose results no check line covered.
 
     Covered: a check line of the same library, variant, model and algorithm; for
-    `rnea_batch` (not in the check contract) also the same variant's checked `rnea`,
-    which the batch repeats. A library that was timed on a model but never checked on
-    it at all is an error; any other gap is returned, and the report marks it.
+    `rnea_batch` (not in the check contract) also the same variant's checked `rnea` or
+    `rnea_runtime`, which the batch repeats. A library that was timed on a model but
+    never checked on it at all is an error; any other gap is returned, and the report
+    marks it.
     """
     checked = {tuple(c) for c in summary.get("checked", [])}
     checked_lib_model = {(l, m) for l, _, m, _ in checked}
@@ -300,7 +355,8 @@ def unchecked_entries(t, summary):
     for (model, algo, lib, variant) in t:
         if (lib, variant, model, algo) in checked:
             continue
-        if algo == "rnea_batch" and (lib, variant, model, "rnea") in checked:
+        if algo == "rnea_batch" and any((lib, variant, model, a) in checked
+                                        for a in ("rnea", "rnea_runtime")):
             continue
         if (lib, model) not in checked_lib_model:
             missing.add(f"{lib} on {model}")
@@ -311,58 +367,70 @@ def unchecked_entries(t, summary):
 
 
 def svg_chart(t, models):
-    """A hand-written horizontal bar chart: min ns per call (bar) and median (tick)."""
-    rows = []  # (kind, text, lib, min, median)
+    """A hand-written horizontal bar chart, one panel per model on its own scale (the
+    tree's calls take several times the chains'): min ns per call (bar), median (tick)."""
+    panels = []  # (model, [(kind, text, lib, min, median)])
     for model in models:
+        rows = []
         for algo in algos_of(t):
             keys = sorted((k for k in t if k[0] == model and k[1] == algo),
                           key=lambda k: order_key(k[2], k[3]))
             if not keys:
                 continue
-            rows.append(("title", f"{model}: {title(algo)}", None, None, None))
+            rows.append(("title", title(algo), None, None, None))
             for k in keys:
                 e = t[k]
                 rows.append(("bar", f"{k[2]} {k[3]}", k[2], e["min"], e["median"]))
-    if not rows:
+        if rows:
+            panels.append((model, rows))
+    if not panels:
         return None
-    vmax = max(r[4] for r in rows if r[0] == "bar")
-    step = next(s for s in (100, 200, 250, 500, 1000, 2000, 5000, 10000, 20000, 50000, 1e5, 1e6)
-                if vmax / s <= 10)
-    top_value = math.ceil(vmax / step) * step
-    left, width, bar_h, gap, title_h = 210, 600, 14, 4, 24
-    height = 40 + sum(title_h if r[0] == "title" else bar_h + gap for r in rows) + 30
-    x = lambda v: left + width * v / top_value  # noqa: E731
+    left, width, bar_h, gap, title_h, head_h, axis_h = 210, 600, 14, 4, 24, 30, 40
+    height = 34 + sum(head_h + axis_h + sum(title_h if r[0] == "title" else bar_h + gap
+                                            for r in rows) for _, rows in panels)
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{left + width + 90}" '
            f'height="{height}" font-family="sans-serif" font-size="11">',
            f'<rect width="100%" height="100%" fill="white"/>',
            f'<text x="{left}" y="16" font-size="13" font-weight="bold">ns per call: bar = min '
            f'over all runs, tick = median of the per-process medians</text>']
     y = 34
-    grid_top = y
-    body = []
-    for kind, text, lib, vmin, vmed in rows:
-        if kind == "title":
-            y += 8
-            body.append(f'<text x="4" y="{y + 10}" font-weight="bold">{html.escape(text)}</text>')
-            y += title_h - 8
-            continue
-        body.append(f'<text x="{left - 6}" y="{y + bar_h - 3}" text-anchor="end">'
-                    f'{html.escape(text)}</text>')
-        body.append(f'<rect x="{left}" y="{y}" width="{x(vmin) - left:.1f}" height="{bar_h}" '
-                    f'fill="{COLOURS.get(lib, "#777")}"/>')
-        body.append(f'<line x1="{x(vmed):.1f}" x2="{x(vmed):.1f}" y1="{y - 1}" y2="{y + bar_h + 1}" '
-                    f'stroke="black" stroke-width="1.5"/>')
-        body.append(f'<text x="{max(x(vmin), x(vmed)) + 4:.1f}" y="{y + bar_h - 3}">'
-                    f'{fmt_ns(vmin)} / {fmt_ns(vmed)}</text>')
-        y += bar_h + gap
-    v = 0.0
-    while v <= top_value + 1e-9:
-        out.append(f'<line x1="{x(v):.1f}" x2="{x(v):.1f}" y1="{grid_top}" y2="{y}" '
-                   f'stroke="#ddd"/>')
-        out.append(f'<text x="{x(v):.1f}" y="{y + 14}" text-anchor="middle">{v:.0f}</text>')
-        v += step
-    out += body
-    out.append(f'<text x="{left + width / 2}" y="{y + 28}" text-anchor="middle">ns per call</text>')
+    for model, rows in panels:
+        vmax = max(max(r[3], r[4]) for r in rows if r[0] == "bar")
+        step = next(s for s in (10, 20, 25, 50, 100, 200, 250, 500, 1000, 2000, 2500, 5000,
+                                10000, 20000, 50000, 1e5, 1e6, 1e7)
+                    if vmax / s <= 10)
+        top_value = math.ceil(vmax / step) * step
+        x = lambda v: left + width * v / top_value  # noqa: E731
+        out.append(f'<text x="4" y="{y + 20}" font-size="13" font-weight="bold">'
+                   f'{html.escape(model)}</text>')
+        y += head_h
+        grid_top = y
+        body = []
+        for kind, text, lib, vmin, vmed in rows:
+            if kind == "title":
+                y += 8
+                body.append(f'<text x="4" y="{y + 10}" font-weight="bold">{html.escape(text)}</text>')
+                y += title_h - 8
+                continue
+            body.append(f'<text x="{left - 6}" y="{y + bar_h - 3}" text-anchor="end">'
+                        f'{html.escape(text)}</text>')
+            body.append(f'<rect x="{left}" y="{y}" width="{x(vmin) - left:.1f}" height="{bar_h}" '
+                        f'fill="{COLOURS.get(lib, "#777")}"/>')
+            body.append(f'<line x1="{x(vmed):.1f}" x2="{x(vmed):.1f}" y1="{y - 1}" '
+                        f'y2="{y + bar_h + 1}" stroke="black" stroke-width="1.5"/>')
+            body.append(f'<text x="{max(x(vmin), x(vmed)) + 4:.1f}" y="{y + bar_h - 3}">'
+                        f'{fmt_ns(vmin)} / {fmt_ns(vmed)}</text>')
+            y += bar_h + gap
+        v = 0.0
+        while v <= top_value + 1e-9:
+            out.append(f'<line x1="{x(v):.1f}" x2="{x(v):.1f}" y1="{grid_top}" y2="{y}" '
+                       f'stroke="#ddd"/>')
+            out.append(f'<text x="{x(v):.1f}" y="{y + 14}" text-anchor="middle">{v:.0f}</text>')
+            v += step
+        out += body
+        out.append(f'<text x="{left + width / 2}" y="{y + 28}" text-anchor="middle">'
+                   f'ns per call ({html.escape(model)})</text>')
+        y += axis_h
     out.append("</svg>")
     return "\n".join(out) + "\n"
 
@@ -383,7 +451,7 @@ def report(args):
             files.append(a)
     if not out_path or not summary_path or not files:
         raise SystemExit(__doc__)
-    t = load_timings(files)
+    t, unsupported = load_timings(files)
     summary = json.loads(summary_path.read_text())
     unchecked = unchecked_entries(t, summary)
     for k in sorted(unchecked):
@@ -430,7 +498,7 @@ def report(args):
         f"- In each process, per (variant, algorithm): warm-up, then the call count is "
         f"calibrated so that one run takes about {'2' if quick else '20'} ms, then "
         f"{'/'.join(str(r) for r in runs)} runs; each run gives ns per call. The inputs cycle "
-        "over 8 seeded samples per model (q uniform inside the URDF limits shrunk by 5 %, "
+        "over 8 seeded samples per model (q uniform inside each joint's URDF limits shrunk by 5 %, "
         "qd and qdd uniform in [-2, 2], tau = Pinocchio's rnea of them for forward dynamics), "
         "so q, qd and qdd change every call. Every result feeds a sink behind a compiler "
         "barrier; nothing is allocated in the timed loop.")
@@ -443,16 +511,43 @@ def report(args):
              "export of the pin wheel's URDF parse, docs/oracles.md P3/P4); KDL Debian's library with the "
              "timing TU at `-O3 -march=native -DEIGEN_DONT_VECTORIZE -DEIGEN_MAX_ALIGN_BYTES=16` "
              "(K5); MuJoCo the wheel's libmujoco.so (its own build), timing TU `-O3 -march=native`; "
-             "all with `-DNDEBUG`; semdyn `cargo build --profile bench` (fat LTO, one codegen unit).")
+             "all with `-DNDEBUG`; semdyn "
+             + ("`cargo build --profile release` (quick run)." if quick else
+                "`cargo build --profile bench` (fat LTO, one codegen unit)."))
     L.append("- Before any timing, every program's results were checked against every other "
              f"library's to {summary['tolerance']:g} (|a - b| <= {summary['tolerance']:g} x "
              "max(1, |a|, |b|)); see *Agreement* below.")
     L.append("")
+    # The models: label, file, DoF, chain or tree, the samples' DOF order.
+    infos = summary.get("models", {})
+    if infos:
+        L.append("## Models")
+        L.append("")
+        L.append("| model | URDF | DoF | shape | DOF order of the samples (Pinocchio's) |")
+        L.append("|---|---|---:|---|---|")
+        for model in sorted(infos, key=lambda m: (models.index(m) if m in models else 99, m)):
+            i = infos[model]
+            parents = i.get("parents", [])
+            leaves = sum(1 for d in range(len(parents)) if d not in parents)
+            shape = (f"tree ({leaves} leaf joints)" if i.get("branched") else "serial chain")
+            L.append(f"| {model} | `{i.get('urdf', '?')}` | {i.get('dof', '?')} | {shape} | "
+                     f"{', '.join(i.get('joints', []))} |")
+        L.append("")
     if svg:
         L.append(f"![ns per call per library: min (bar) and median (tick)]({svg_path.name})")
         L.append("")
 
     # Per model and algorithm.
+    def no_fixed_chain(model, algo):
+        """On a tree semdyn times the runtime engine only: FixedChain<N> is chains only."""
+        return has_semdyn and is_tree(summary, model) and algo in FIXED_CHAIN_ALGOS
+
+    def unsupported_rows(model, algo, libs):
+        """Table rows for what a program said it cannot compute (KDL's tree M and FD)."""
+        return [f"| {k[2]} | {k[3]} | {why} | – | – | – | – |"
+                for k, why in sorted(unsupported.items())
+                if k[0] == model and k[1] == algo and k[2] in libs]
+
     L.append("## Results, ns per call")
     for model in models:
         L.append("")
@@ -468,6 +563,9 @@ def report(args):
             L.append("| library | variant | call | min | median | semdyn/lib (min) | semdyn/lib (median) |")
             L.append("|---|---|---|---:|---:|---:|---:|")
             s = get(t, model, algo, "semdyn")
+            if not s and no_fixed_chain(model, algo):
+                L.append(f"| semdyn | – | no FixedChain on a tree: see *{title(algo + '_runtime')}* "
+                         "| – | – | – | – |")
             for k in keys:
                 e = t[k]
                 lib, variant = k[2], k[3]
@@ -478,9 +576,10 @@ def report(args):
                 mark = " **(not checked)**" if k in unchecked else ""
                 L.append(f"| {lib} | {variant} | {e['detail']}{mark} | {fmt_ns(e['min'])} | "
                          f"{fmt_ns(e['median'])} | {fmt_ratio(rmin)} | {fmt_ratio(rmed)} |")
+            L.extend(unsupported_rows(model, algo, LIBS))
             if algo != base_algo(algo):
                 # The other libraries' own call of the same quantity (single state), for
-                # reference (and the batch target).
+                # reference (and the targets).
                 base = base_algo(algo)
                 for lib in LIBS[1:]:
                     e = get(t, model, base, lib)
@@ -489,6 +588,8 @@ def report(args):
                                  f"{base}, for reference | {fmt_ns(e['min'])} | {fmt_ns(e['median'])} | "
                                  f"{fmt_ratio(s['min'] / e['min'])} | "
                                  f"{fmt_ratio(s['median'] / e['median'])} |")
+                    elif not e:
+                        L.extend(unsupported_rows(model, base, [lib]))
         fw = get(t, model, "forward_dynamics", "pinocchio", "native")
         fl = get(t, model, "forward_dynamics", "pinocchio", "aba_local")
         if fw and fl:
@@ -502,36 +603,59 @@ def report(args):
     L.append("")
     L.append("## Targets")
     L.append("")
-    L.append("Verdicts use the **min** values; the median ratio is shown beside them.")
+    L.append("Verdicts use the **min** values; the median ratio is shown beside them. The "
+             "runtime engine's rows hold on every model; the `FixedChain<N>` rows on the "
+             "chains only (on a tree they are n/a). The floor is the estimate of *Against "
+             "the arithmetic floor* below.")
     L.append("")
     L.append("| model | target | semdyn min | reference | reference min | ratio (min) | limit | verdict | ratio (median) |")
     L.append("|---|---|---:|---|---:|---:|---:|---|---:|")
+    # (name, semdyn algo, semdyn variant, reference algo, library, variant, limit); the
+    # reference library "floor" is the flops estimate.
     targets = [
-        ("RNEA vs Pinocchio rnea", "rnea", None, "rnea", "pinocchio", "native", 0.5),
-        ("RNEA vs MuJoCo minimal", "rnea", None, "rnea", "mujoco", "minimal", 0.6),
-        ("gravity vs Pinocchio", "gravity", None, "gravity", "pinocchio", "native", 0.5),
-        ("mass matrix vs Pinocchio crba", "mass_matrix", None, "mass_matrix", "pinocchio", "native", 0.8),
-        ("forward dynamics vs MuJoCo minimal", "forward_dynamics", None, "forward_dynamics",
-         "mujoco", "minimal", 0.7),
-        ("rnea_batch per state vs Pinocchio single-state rnea (throughput >= 3x)", "rnea_batch",
-         None, "rnea", "pinocchio", "native", 1 / 3),
-        ("runtime engine RNEA (workspace) vs Pinocchio rnea", "rnea_runtime", "typed", "rnea",
-         "pinocchio", "native", 0.65),
-        ("runtime engine forward dynamics (workspace) vs Pinocchio aba", "forward_dynamics_runtime",
-         None, "forward_dynamics", "pinocchio", "native", 1.0),
+        ("runtime RNEA vs Pinocchio rnea", "rnea_runtime", "typed", "rnea", "pinocchio",
+         "native", 0.5),
+        ("runtime gravity vs Pinocchio computeGeneralizedGravity", "gravity_runtime", "typed",
+         "gravity", "pinocchio", "native", 0.5),
+        ("runtime mass matrix vs Pinocchio crba", "mass_matrix_runtime", "typed",
+         "mass_matrix", "pinocchio", "native", 0.8),
+        ("runtime forward dynamics vs MuJoCo minimal", "forward_dynamics_runtime", "typed",
+         "forward_dynamics", "mujoco", "minimal", 0.7),
+        ("runtime forward dynamics vs Pinocchio aba", "forward_dynamics_runtime", "typed",
+         "forward_dynamics", "pinocchio", "native", 0.5),
+        ("rnea_batch per state vs Pinocchio single-state rnea", "rnea_batch", None, "rnea",
+         "pinocchio", "native", 0.15),
+        ("runtime batch per state vs Pinocchio single-state rnea", "rnea_batch_runtime", None,
+         "rnea", "pinocchio", "native", 0.15),
+        ("FixedChain RNEA vs Pinocchio rnea", "rnea", "typed", "rnea", "pinocchio", "native", 0.5),
+        ("FixedChain RNEA vs MuJoCo minimal", "rnea", "typed", "rnea", "mujoco", "minimal", 0.6),
+        ("FixedChain gravity vs Pinocchio", "gravity", "typed", "gravity", "pinocchio",
+         "native", 0.5),
+        ("FixedChain mass matrix vs Pinocchio crba", "mass_matrix", "typed", "mass_matrix",
+         "pinocchio", "native", 0.8),
+        ("FixedChain forward dynamics vs MuJoCo minimal", "forward_dynamics", "typed",
+         "forward_dynamics", "mujoco", "minimal", 0.7),
+        ("FixedChain RNEA / floor", "rnea", "typed", "rnea", "floor", "", 2.5),
     ]
+    # typed vs untyped: one row per algorithm semdyn timed in both variants somewhere
+    # (and always FixedChain's and the runtime engine's RNEA).
+    both = {"rnea", "rnea_runtime"} | {k[1] for k in t if k[2] == "semdyn" and k[3] == "untyped"}
+    for algo in sorted(both, key=lambda a: (algos + ALGOS).index(a) if a in algos + ALGOS else 99):
+        label = "FixedChain RNEA" if algo == "rnea" else algo
+        targets.append((f"typed vs untyped ({label})", algo, "typed", algo, "semdyn",
+                        "untyped", 1.02))
     for model in models:
-        # typed vs untyped: on `rnea` if semdyn timed both there, else on the first other
-        # RNEA algorithm (e.g. `rnea_runtime`) that has both.
-        pair = next((a for a in ["rnea"] + [a for a in algos if a.startswith("rnea_")
-                                            and a != "rnea_batch"]
-                     if (model, a, "semdyn", "typed") in t and (model, a, "semdyn", "untyped") in t),
-                    "rnea")
-        rows = targets + [(f"typed vs untyped ({pair})", pair, "typed", pair, "semdyn",
-                           "untyped", 1.02)]
-        for name, algo, svariant, ref_algo, ref_lib, ref_variant, limit in rows:
+        n = summary.get("dof", {}).get(model)
+        for name, algo, svariant, ref_algo, ref_lib, ref_variant, limit in targets:
             s = get(t, model, algo, "semdyn", svariant)
-            r = get(t, model, ref_algo, ref_lib, ref_variant)
+            if ref_lib == "floor":
+                flops = FLOPS_7DOF[base_algo(ref_algo)] * n / 7 if n else None
+                r = dict(min=flops / PEAK_FLOPS_PER_NS, median=flops / PEAK_FLOPS_PER_NS) if n else None
+                ref_name = (f"floor: {flops:.0f} flops (est.) at {PEAK_FLOPS_PER_NS:g} flops/ns"
+                            if n else "floor (DoF unknown)")
+            else:
+                r = get(t, model, ref_algo, ref_lib, ref_variant)
+                ref_name = f"{ref_lib} {ref_variant} {ref_algo}"
             rmin = rmed = None
             if s and r:
                 rmin, rmed = s["min"] / r["min"], s["median"] / r["median"]
@@ -540,10 +664,18 @@ def report(args):
                         (model, ref_algo, ref_lib, ref_variant)}
                 if used & unchecked:
                     verdict += " (unchecked results)"
+            elif not has_semdyn:
+                verdict = "n/a (no semdyn)"
+            elif not s and no_fixed_chain(model, algo):
+                verdict = "n/a (no FixedChain on a tree)"
+            elif not s:
+                verdict = f"n/a (no semdyn {svariant or 'typed'} {algo})"
+            elif (model, ref_algo, ref_lib, ref_variant) in unsupported:
+                verdict = f"n/a ({unsupported[(model, ref_algo, ref_lib, ref_variant)]})"
             else:
-                verdict = "n/a (" + ("no semdyn" if not s else f"no {ref_lib} {ref_variant}") + ")"
+                verdict = f"n/a (no {ref_name})"
             L.append(f"| {model} | {name} | {fmt_ns(s['min']) if s else '–'} | "
-                     f"{ref_lib} {ref_variant} {ref_algo} | {fmt_ns(r['min']) if r else '–'} | "
+                     f"{ref_name} | {fmt_ns(r['min']) if r else '–'} | "
                      f"{fmt_ratio(rmin)} | <= {limit:.3g} | {verdict} | {fmt_ratio(rmed)} |")
 
     # The people's part: what the profile says stands in the way of the targets not met
@@ -562,9 +694,11 @@ def report(args):
     L.append(f"A 7-DoF RNEA is about 1000 flops, about 100 ns at a peak of {PEAK_FLOPS_PER_NS:g} "
              "flops/ns on one core. The flop counts below are rough constants for 7 DoF, "
              + ", ".join(f"{a} {v}" for a, v in FLOPS_7DOF.items())
-             + " (rnea_batch and other rnea_* as rnea), scaled by n/7; they are estimates, not "
-             "measurements. "
-             "The multiple says how far a min is from that floor.")
+             + " (each semdyn row as the quantity it computes: rnea_batch and rnea_runtime as "
+             "rnea, gravity_runtime as gravity, and so on), scaled by n/7 on every model, the "
+             "tree too; they are estimates, not measurements. "
+             "The multiple says how far a min is from that floor; the targets take "
+             "FixedChain's RNEA row.")
     L.append("")
     L.append("| model | algorithm | flops (est.) | floor ns | semdyn min | semdyn / floor | fastest other | its min | its / floor |")
     L.append("|---|---|---:|---:|---:|---:|---|---:|---:|")
@@ -602,6 +736,12 @@ def report(args):
     L.append("")
     L.append("`samples/…` are the samples file's own columns: tau from the pin wheel's Python "
              "rnea, and the qdd that forward dynamics must give back for that tau.")
+    gaps = summary.get("unsupported", [])
+    if gaps:
+        L.append("")
+        L.append("Not computed (the program printed `unsupported` for it): "
+                 + "; ".join(f"{lib}/{variant} {model} {algo} ({why})"
+                             for lib, variant, model, algo, why in gaps) + ".")
     if unchecked:
         L.append("")
         L.append("**Timed but not checked** (the program printed no check line for them, so "
@@ -616,9 +756,15 @@ def report(args):
              "\"false\" discardvisual=\"true\"/>` injected (M4, M6), fusestatic left at its URDF "
              "default (M3); constraints disabled (M1); damping, frictionloss, armature and "
              "stiffness zeroed (M2); MuJoCo 4's `mj_fullM(m, d, dst)` (M8).")
-    L.append("- KDL: chain from the root link to the single leaf; kdl_parser drops the root "
-             "link's inertia (K1, no effect); fixed joints stay Fixed segments (K2); the "
-             "K5 flags against the Eigen ABI mismatch.")
+    L.append("- KDL: on a chain, the chain from the root link to the single leaf; on a tree "
+             "(more than one leaf), `TreeIdSolver_RNE` for rnea and, at qd = qdd = 0, for "
+             "gravity, and no mass matrix or forward dynamics (KDL 1.5 has no tree solver for "
+             "them); the tree's DOF order (q_nr, from KDL's segment map) mapped to the "
+             "samples' by joint name; kdl_parser drops the root link's inertia (K1, no "
+             "effect); fixed joints stay Fixed segments (K2); the K5 flags against the Eigen "
+             "ABI mismatch.")
+    L.append("- Every program maps its own DOF order to the samples' (Pinocchio's) by joint "
+             "name, and prints its results, M's rows and columns too, in the samples' order.")
     L.append("- Pinocchio: header-only native build from a text export (P3/P4); the youBot's "
              "`0 0 -1` axis is a RevoluteUnaligned joint, as the URDF parser makes it (P5); crba "
              "fills the upper triangle only, mirrored for the check but not in the timed loop "

@@ -3,12 +3,14 @@
 
 usage: samples.py --out DIR LABEL=URDF [LABEL=URDF ...]   (run with the oracle venv)
 
-For each model writes
-  DIR/<LABEL>.txt           the samples: line 1 "n count", then `count` lines of 4n
-                            numbers q, qd, qdd, tau (DOF order: the URDF chain from root
-                            to tip). q is uniform inside the URDF joint limits shrunk by
-                            5 % about their centre, qd and qdd uniform in [-2, 2], and
-                            tau = pin.rnea(q, qd, qdd) (the input of forward dynamics).
+For each model (a serial chain or a branched tree) writes
+  DIR/<LABEL>.txt           the samples: line 1 "n count", line 2 "joints NAME1 ... NAMEn"
+                            (the URDF joint names in the DOF order of the samples, which
+                            is Pinocchio's), then `count` lines of 4n numbers q, qd, qdd,
+                            tau in that order. q is uniform inside each joint's URDF
+                            limits shrunk by 5 % about their centre, qd and qdd uniform in
+                            [-2, 2], and tau = pin.rnea(q, qd, qdd) (the input of forward
+                            dynamics).
   DIR/<LABEL>.pinmodel.txt  the model as Pinocchio's URDF parser built it (joint types,
                             placements, inertias after fixed joints are merged), so the
                             -march=native header-only C++ build can rebuild it without
@@ -16,9 +18,15 @@ For each model writes
                             P3/P4). It carries
                             the FNV-1a hash of the URDF's bytes; pinocchio_timing refuses
                             an export that is not of the URDF it is given.
-The draw is seeded (SEED and the label), so the files are the same on every machine.
+  DIR/<LABEL>.model.json    label, URDF, dof, joints (the samples' order), parents (each
+                            joint's parent as a DOF index, -1 the fixed root) and branched
+                            (true for a tree), for the report.
+Joints must be revolute or prismatic with limits and no <mimic>; anything else is
+refused, naming the joint. The draw is seeded (SEED and the label), so the files are the
+same on every machine.
 """
 
+import json
 import sys
 import xml.etree.ElementTree as ET
 import zlib
@@ -33,35 +41,45 @@ SHRINK = 0.95  # the fraction of each limit interval that q is drawn from
 VEL, ACC = 2.0, 2.0
 
 
-def chain_joints(path):
-    """The URDF's movable joints from the root to the single leaf, with their limits."""
+def urdf_joints(path):
+    """Every movable joint of the URDF (a chain or a tree) by name: its lower and upper
+    limit. Refuses what the samples' one number per DOF, or the comparison, cannot take."""
     robot = ET.parse(path).getroot()
-    links = [l.get("name") for l in robot.findall("link")]
-    by_parent, children = {}, set()
+    joints = {}
     for j in robot.findall("joint"):
-        parent = j.find("parent").get("link")
-        if parent in by_parent:
-            raise SystemExit(f"{path}: link {parent} has two child joints; not a serial chain")
-        by_parent[parent] = j
-        children.add(j.find("child").get("link"))
-    roots = [l for l in links if l not in children]
-    if len(roots) != 1:
-        raise SystemExit(f"{path}: expected one root link, found {roots}")
-    joints, link = [], roots[0]
-    while link in by_parent:
-        j = by_parent[link]
-        kind = j.get("type")
-        if kind in ("revolute", "prismatic"):
-            lim = j.find("limit")
-            if lim is None or lim.get("lower") is None or lim.get("upper") is None:
-                raise SystemExit(f"{path}: joint {j.get('name')} has no lower/upper limit")
-            joints.append((j.get("name"), float(lim.get("lower")), float(lim.get("upper"))))
-        elif kind != "fixed":
-            # continuous joints have nq = 2 in Pinocchio (P5) and floating ones are no
-            # chain joints: the sample format has one number per DOF.
-            raise SystemExit(f"{path}: joint {j.get('name')} of type {kind} is not supported")
-        link = j.find("child").get("link")
+        name, kind = j.get("name"), j.get("type")
+        if kind == "fixed":
+            continue
+        if kind not in ("revolute", "prismatic"):
+            # continuous joints have nq = 2 in Pinocchio (P5) and floating or planar ones
+            # more than one DOF: the samples have one number per DOF.
+            raise SystemExit(f"{path}: joint {name} of type {kind} is not supported "
+                             "(a model copy with it revolute, limits ±pi, would be)")
+        if j.find("mimic") is not None:
+            # semdyn couples a mimic joint; Pinocchio (mimic=false), KDL and MuJoCo's URDF
+            # import do not (docs/oracles.md P9): they would not agree.
+            raise SystemExit(f"{path}: joint {name} is a mimic joint; the libraries treat "
+                             "mimics differently (use a copy without its <mimic>)")
+        lim = j.find("limit")
+        if lim is None or lim.get("lower") is None or lim.get("upper") is None:
+            raise SystemExit(f"{path}: joint {name} has no lower/upper limit")
+        lo, hi = float(lim.get("lower")), float(lim.get("upper"))
+        if not lo <= hi:
+            raise SystemExit(f"{path}: joint {name} has lower limit {lo} above upper {hi}")
+        if name in joints:
+            raise SystemExit(f"{path}: two joints are named {name}")
+        joints[name] = (lo, hi)
     return joints
+
+
+def topology(model):
+    """Pinocchio's joint tree: each joint's parent as a samples DOF index (-1: the fixed
+    root), and whether it branches (a joint or the root with two moving children)."""
+    parents = [model.parents[i] - 1 for i in range(1, model.njoints)]
+    children = {}
+    for p in parents:
+        children[p] = children.get(p, 0) + 1
+    return parents, any(c > 1 for c in children.values())
 
 
 def fnv1a64(data):
@@ -118,12 +136,24 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     for spec in args[2:]:
         label, _, urdf = spec.partition("=")
-        joints = chain_joints(urdf)
+        if not label or not urdf:
+            raise SystemExit(f"samples.py: `{spec}` is not LABEL=URDF")
+        limits = urdf_joints(urdf)
         model = pin.buildModelFromUrdf(urdf)
         data = model.createData()
+        # The DOF order of the samples: Pinocchio's (its joints are 1-DOF, as the checks
+        # above and joint_code in the export make sure).
         names = [model.names[i] for i in range(1, model.njoints)]
-        if names != [j[0] for j in joints] or model.nq != model.nv:
-            raise SystemExit(f"{urdf}: Pinocchio's joints {names} are not the chain {joints}")
+        if model.nq != model.nv or model.nv != len(names):
+            raise SystemExit(f"{urdf}: Pinocchio has nq = {model.nq}, nv = {model.nv} for "
+                             f"{len(names)} joints; the samples need one coordinate per joint")
+        for name in names:
+            if name not in limits:
+                raise SystemExit(f"{urdf}: Pinocchio's joint {name} is no movable URDF joint")
+        for name in limits:
+            if name not in names:
+                raise SystemExit(f"{urdf}: joint {name} is not in Pinocchio's model")
+        parents, branched = topology(model)
         n = model.nv
         rng = np.random.default_rng([SEED, zlib.crc32(label.encode())])
         rows = []
@@ -132,17 +162,22 @@ def main():
                 [
                     rng.uniform(0.5 * (lo + hi) - SHRINK * 0.5 * (hi - lo),
                                 0.5 * (lo + hi) + SHRINK * 0.5 * (hi - lo))
-                    for _, lo, hi in joints
+                    for lo, hi in (limits[name] for name in names)
                 ]
             )
             qd = rng.uniform(-VEL, VEL, n)
             qdd = rng.uniform(-ACC, ACC, n)
             tau = pin.rnea(model, data, q, qd, qdd).copy()
             rows.append(" ".join(g(x) for x in np.concatenate([q, qd, qdd, tau])))
-        (out / f"{label}.txt").write_text(f"{n} {COUNT}\n" + "\n".join(rows) + "\n")
+        (out / f"{label}.txt").write_text(
+            f"{n} {COUNT}\njoints {' '.join(names)}\n" + "\n".join(rows) + "\n")
         export_model(model, Path(urdf).read_bytes(), out / f"{label}.pinmodel.txt")
-        print(f"{out / (label + '.txt')}: {COUNT} samples, n = {n} ({', '.join(names)})")
-
+        info = dict(label=label, urdf=urdf, dof=n, joints=names, parents=parents,
+                    branched=branched)
+        (out / f"{label}.model.json").write_text(json.dumps(info, indent=1) + "\n")
+        shape = "tree" if branched else "chain"
+        print(f"{out / (label + '.txt')}: {COUNT} samples, n = {n}, a {shape} "
+              f"({', '.join(names)})")
 
 if __name__ == "__main__":
     main()

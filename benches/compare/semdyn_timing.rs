@@ -7,14 +7,19 @@
 //! compare_timing time  --model URDF --samples FILE --label LABEL [--quick]
 //! ```
 //!
-//! `check` prints semdyn's RNEA, g, M and FD on every sample (JSON lines), so the
-//! harness can compare them with the other libraries before anything is timed; `time`
-//! prints ns per call for each run, timed as the C++ programs time theirs (warm-up,
-//! calibration to ~20 ms per run, 21 runs, the inputs cycling over the samples, every
-//! result into a sink). Variants: `typed` (the engine as a user calls it, semantic
-//! types and all) and `untyped` (the same RNEA on the raw coordinate kernels), whose
-//! ratio shows what the types cost. Built with the bench profile (fat LTO, one
-//! codegen unit): `cargo build --profile bench --example compare_timing`.
+//! `check` prints semdyn's results on every sample (JSON lines, in the samples' joint
+//! order), so the harness can compare them with the other libraries before anything
+//! is timed; `time` prints ns per call for each run, timed as the C++ programs time
+//! theirs (warm-up, calibration to ~20 ms per run, 21 runs, the inputs cycling over
+//! the samples, every result into a sink). On every model, the runtime engine
+//! [`TypedEngine`] on its workspace (the model loaded at run time): `rnea_runtime`,
+//! `gravity_runtime`, `mass_matrix_runtime`, `forward_dynamics_runtime` and
+//! `rnea_batch_runtime` (10⁴ states per call, per state). On a serial chain of 5 or 7
+//! joints, [`FixedChain`] too: `rnea`, `gravity`, `mass_matrix`, `forward_dynamics`,
+//! `rnea_batch`. Variants: `typed` (the engine as a user calls it, semantic types and
+//! all) and `untyped` (the same RNEA on the raw coordinate kernels), whose ratio shows
+//! what the types cost. Built with the bench profile (fat LTO, one codegen unit):
+//! `cargo build --profile bench --example compare_timing`.
 
 use semdyn::dynamics::JointSlice;
 use std::hint::black_box;
@@ -70,18 +75,43 @@ fn parse_args() -> Result<Args, String> {
     }
 }
 
-/// The samples: q, q̇, q̈, τ per state.
+/// The samples: q, q̇, q̈, τ per state, in semdyn's DOF order (the file's order is
+/// mapped by joint name when it names its joints), and how to give results back in
+/// the file's order.
 struct Samples {
     q: Vec<Vec<f64>>,
     qd: Vec<Vec<f64>>,
     qdd: Vec<Vec<f64>>,
     tau: Vec<Vec<f64>>,
+    /// `order[i]`: semdyn's index of the file's joint `i`.
+    order: Vec<usize>,
 }
 
-/// Line 1 `n count`, then `count` lines of 4n numbers.
-fn read_samples(path: &str, dof: usize) -> Result<Samples, String> {
+impl Samples {
+    /// A joint-space vector in semdyn's order, in the file's order.
+    fn to_file(&self, v: &[f64]) -> Vec<f64> {
+        self.order.iter().map(|&k| v[k]).collect()
+    }
+
+    /// A mass matrix in semdyn's order (row-major `n × n`), in the file's order.
+    fn matrix_to_file(&self, m: &[f64]) -> Vec<f64> {
+        let n = self.order.len();
+        let mut out = Vec::with_capacity(n * n);
+        for &r in &self.order {
+            for &c in &self.order {
+                out.push(m[r * n + c]);
+            }
+        }
+        out
+    }
+}
+
+/// Line 1 `n count`, an optional line `joints NAME…` (the DOF order of the rows),
+/// then `count` lines of 4n numbers. `names` are semdyn's DOF names in its order.
+fn read_samples(path: &str, names: &[String]) -> Result<Samples, String> {
+    let dof = names.len();
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
-    let mut numbers = text.split_whitespace();
+    let mut numbers = text.split_whitespace().peekable();
     let mut header = || -> Result<usize, String> {
         numbers
             .next()
@@ -92,6 +122,28 @@ fn read_samples(path: &str, dof: usize) -> Result<Samples, String> {
     if n != dof {
         return Err(format!("{path}: {n} joints, the model has {dof}"));
     }
+    let order: Vec<usize> = if numbers.peek() == Some(&"joints") {
+        let _joints_word = numbers.next();
+        (0..n)
+            .map(|_| {
+                let name = numbers
+                    .next()
+                    .ok_or(format!("{path}: the joints line names fewer than {n}"))?;
+                names
+                    .iter()
+                    .position(|m| m == name)
+                    .ok_or(format!("{path}: joint {name} is not a joint of the model"))
+            })
+            .collect::<Result<_, _>>()?
+    } else {
+        (0..n).collect()
+    };
+    let mut seen = vec![false; n];
+    for &k in &order {
+        if std::mem::replace(&mut seen[k], true) {
+            return Err(format!("{path}: joint {} named twice", names[k]));
+        }
+    }
     let values: Vec<f64> = numbers
         .map(|t| {
             t.parse()
@@ -100,7 +152,7 @@ fn read_samples(path: &str, dof: usize) -> Result<Samples, String> {
         .collect::<Result<_, _>>()?;
     if values.len() != 4 * n * count {
         return Err(format!(
-            "{path}: {} numbers after line 1, `{n} {count}` announces {}",
+            "{path}: {} numbers after the header, `{n} {count}` announces {}",
             values.len(),
             4 * n * count
         ));
@@ -108,7 +160,14 @@ fn read_samples(path: &str, dof: usize) -> Result<Samples, String> {
     let part = |p: usize| -> Vec<Vec<f64>> {
         values
             .chunks(4 * n)
-            .map(|row| row[p * n..(p + 1) * n].to_vec())
+            .map(|row| {
+                let file = &row[p * n..(p + 1) * n];
+                let mut ours = vec![0.0; n];
+                for (i, &k) in order.iter().enumerate() {
+                    ours[k] = file[i];
+                }
+                ours
+            })
             .collect()
     };
     Ok(Samples {
@@ -116,6 +175,7 @@ fn read_samples(path: &str, dof: usize) -> Result<Samples, String> {
         qd: part(1),
         qdd: part(2),
         tau: part(3),
+        order,
     })
 }
 
@@ -188,31 +248,224 @@ fn time_algo(
     );
 }
 
+/// A result's first entry (what the timed loops sum into their sink), NaN for an error.
+fn first_of<T: std::ops::Deref<Target = [f64]>, E>(r: Result<T, E>) -> f64 {
+    r.map(|t| t[0]).unwrap_or(f64::NAN)
+}
+
 fn run(args: &Args) -> Result<(), String> {
     let model: Model = semdyn::formats::read(Path::new(&args.model), None)
         .map_err(|e| format!("{}: {e}", args.model))?;
-    let s = read_samples(&args.samples, model.dof())?;
-    match model.dof() {
-        5 => run_fixed::<5>(args, &model, &s),
-        7 => run_fixed::<7>(args, &model, &s),
-        n => Err(format!(
-            "{}: {n} joints; the comparison builds FixedChain<5> and FixedChain<7>",
-            args.model
-        )),
+    let names: Vec<String> = model.movable_joints().map(|j| j.name.clone()).collect();
+    let s = read_samples(&args.samples, &names)?;
+    run_runtime(args, &model, &s)?;
+    // `FixedChain<N>` is a serial chain of a size known at compile time.
+    match (model.is_chain(), model.dof()) {
+        (true, 5) => run_fixed::<5>(args, &model, &s),
+        (true, 7) => run_fixed::<7>(args, &model, &s),
+        _ => Ok(()),
     }
 }
 
-/// Check or time on an `N`-joint chain: RNEA, g, M and FD through [`FixedChain`] (the
-/// samples as arrays), the RNEA and FD of the runtime engine [`TypedEngine`] on its
-/// workspace; no timed call allocates.
-fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<(), String> {
-    let chain = FixedChain::<N>::new(model).map_err(|e| e.to_string())?;
+/// Check or time the runtime engine [`TypedEngine`] on its workspace, on any model:
+/// RNEA (with its untyped twin), g, M and FD; no timed call allocates.
+fn run_runtime(args: &Args, model: &Model, s: &Samples) -> Result<(), String> {
     let engine = TypedEngine::new(model);
     let mut ws = engine.workspace();
     let view = DynamicsView::new(model);
-    let raw_chain = raw_rnea::RawChain::<N>::new(&view);
     let raw_tree = raw_rnea::RawTree::new(&view);
     let mut raw_ws = raw_tree.workspace();
+    let count = s.q.len();
+    let label = args.label.as_str();
+    let err = |e: semdyn::dynamics::StateError| e.to_string();
+    let (q, qd, qdd, tau) = (&s.q, &s.qd, &s.qdd, &s.tau);
+    let pos = |k: usize| JointSlice::positions(&q[k]);
+    let vel = |k: usize| JointSlice::velocities(&qd[k]);
+    let acc = |k: usize| JointSlice::accelerations(&qdd[k]);
+    let trq = |k: usize| JointSlice::torques(&tau[k]);
+    if args.check {
+        let (mut rnea, mut twin, mut g, mut m, mut fd) = (vec![], vec![], vec![], vec![], vec![]);
+        for k in 0..count {
+            let t = engine
+                .inverse_dynamics_in(&mut ws, pos(k), vel(k), acc(k))
+                .map_err(err)?;
+            rnea.push(s.to_file(&t));
+            let t = raw_tree
+                .inverse_dynamics(&mut raw_ws, &q[k], &qd[k], &qdd[k])
+                .map_err(err)?;
+            twin.push(s.to_file(t));
+            g.push(s.to_file(&engine.gravity_in(&mut ws, pos(k)).map_err(err)?));
+            let mk = engine.mass_matrix_in(&mut ws, pos(k)).map_err(err)?;
+            let row_major: Vec<f64> = mk.transpose().iter().copied().collect();
+            m.push(s.matrix_to_file(&row_major));
+            let a = engine
+                .forward_dynamics_in(&mut ws, pos(k), vel(k), trq(k))
+                .map_err(err)?;
+            fd.push(s.to_file(&a));
+        }
+        let n = model.dof();
+        let flat = |v: &[Vec<f64>]| v.concat();
+        let mut btau = vec![0.0; count * n];
+        let _ = engine
+            .inverse_dynamics_batch_in(
+                &mut ws,
+                JointSlice::positions(&flat(q)),
+                JointSlice::velocities(&flat(qd)),
+                JointSlice::accelerations(&flat(qdd)),
+                &mut btau,
+            )
+            .map_err(|e| e.to_string())?;
+        let batch: Vec<Vec<f64>> = btau.chunks(n.max(1)).map(|t| s.to_file(t)).collect();
+        let rows = [
+            (
+                "typed",
+                "rnea_runtime",
+                "TypedEngine::inverse_dynamics_in",
+                &rnea,
+            ),
+            (
+                "typed",
+                "rnea_batch_runtime",
+                "TypedEngine::inverse_dynamics_batch_in",
+                &batch,
+            ),
+            (
+                "untyped",
+                "rnea_runtime",
+                "raw twin of TypedEngine::inverse_dynamics_in",
+                &twin,
+            ),
+            ("typed", "gravity_runtime", "TypedEngine::gravity_in", &g),
+            (
+                "typed",
+                "mass_matrix_runtime",
+                "TypedEngine::mass_matrix_in",
+                &m,
+            ),
+            (
+                "typed",
+                "forward_dynamics_runtime",
+                "TypedEngine::forward_dynamics_in",
+                &fd,
+            ),
+        ];
+        for (variant, algo, detail, values) in rows {
+            print_check(variant, label, algo, detail, values);
+        }
+        return Ok(());
+    }
+    let quick = args.quick;
+    time_algo(
+        (
+            "typed",
+            label,
+            "rnea_runtime",
+            "TypedEngine::inverse_dynamics_in (workspace)",
+        ),
+        quick,
+        count,
+        1,
+        |k| first_of(engine.inverse_dynamics_in(&mut ws, pos(k), vel(k), acc(k))),
+    );
+    // The pair that shows what the types cost: the runtime engine's typed RNEA and its
+    // untyped twin on the same kernels.
+    time_algo(
+        (
+            "untyped",
+            label,
+            "rnea_runtime",
+            "raw twin of TypedEngine::inverse_dynamics_in (workspace)",
+        ),
+        quick,
+        count,
+        1,
+        |k| {
+            raw_tree
+                .inverse_dynamics(&mut raw_ws, &q[k], &qd[k], &qdd[k])
+                .map(|t| t[0])
+                .unwrap_or(f64::NAN)
+        },
+    );
+    time_algo(
+        (
+            "typed",
+            label,
+            "gravity_runtime",
+            "TypedEngine::gravity_in (workspace)",
+        ),
+        quick,
+        count,
+        1,
+        |k| first_of(engine.gravity_in(&mut ws, pos(k))),
+    );
+    time_algo(
+        (
+            "typed",
+            label,
+            "mass_matrix_runtime",
+            "TypedEngine::mass_matrix_in (CRBA; workspace)",
+        ),
+        quick,
+        count,
+        1,
+        |k| {
+            engine
+                .mass_matrix_in(&mut ws, pos(k))
+                .map(|m| m[(0, 0)])
+                .unwrap_or(f64::NAN)
+        },
+    );
+    time_algo(
+        (
+            "typed",
+            label,
+            "forward_dynamics_runtime",
+            "TypedEngine::forward_dynamics_in (CRBA, RNEA bias, tree LtL; workspace)",
+        ),
+        quick,
+        count,
+        1,
+        |k| first_of(engine.forward_dynamics_in(&mut ws, pos(k), vel(k), trq(k))),
+    );
+    // A batch of 10⁴ states (the samples repeated), per state.
+    let n = model.dof();
+    let repeat =
+        |v: &[Vec<f64>]| -> Vec<f64> { (0..BATCH).flat_map(|i| v[i % count].clone()).collect() };
+    let (bq, bqd, bqdd) = (repeat(q), repeat(qd), repeat(qdd));
+    let mut btau = vec![0.0; BATCH * n];
+    time_algo(
+        (
+            "typed",
+            label,
+            "rnea_batch_runtime",
+            "TypedEngine::inverse_dynamics_batch_in over 10^4 states",
+        ),
+        quick,
+        1,
+        BATCH,
+        |_| match engine.inverse_dynamics_batch_in(
+            &mut ws,
+            JointSlice::positions(&bq),
+            JointSlice::velocities(&bqd),
+            JointSlice::accelerations(&bqdd),
+            &mut btau,
+        ) {
+            Ok(t) => t.iter().step_by(n.max(1)).sum(),
+            Err(_) => f64::NAN,
+        },
+    );
+    Ok(())
+}
+
+/// The states of a batch call: the samples repeated.
+const BATCH: usize = 10_000;
+
+/// Check or time [`FixedChain`] on an `N`-joint chain (the samples as arrays): RNEA
+/// (with its untyped twin), g, M, FD and the RNEA over a batch of 10⁴ states.
+fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<(), String> {
+    let chain = FixedChain::<N>::new(model).map_err(|e| e.to_string())?;
+    let view = DynamicsView::new(model);
+    let raw_chain = raw_rnea::RawChain::<N>::new(&view);
     let arrays = |v: &[Vec<f64>]| -> Vec<[f64; N]> {
         v.iter().map(|r| core::array::from_fn(|i| r[i])).collect()
     };
@@ -221,102 +474,54 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
     let label = args.label.as_str();
     let err = |e: semdyn::dynamics::StateError| e.to_string();
     if args.check {
-        let (mut rnea, mut g, mut m, mut fd) = (vec![], vec![], vec![], vec![]);
+        let (mut rnea, mut raw, mut g, mut m, mut fd) = (vec![], vec![], vec![], vec![], vec![]);
         for k in 0..count {
-            rnea.push(
-                chain
-                    .inverse_dynamics(&q[k], &qd[k], &qdd[k])
-                    .map_err(err)?
-                    .to_vec(),
-            );
-            g.push(chain.gravity(&q[k]).map_err(err)?.to_vec());
-            m.push(chain.mass_matrix(&q[k]).map_err(err)?.concat());
-            fd.push(
-                chain
-                    .forward_dynamics(&q[k], &qd[k], &tau[k])
-                    .map_err(err)?
-                    .to_vec(),
-            );
+            let t = chain
+                .inverse_dynamics(&q[k], &qd[k], &qdd[k])
+                .map_err(err)?;
+            rnea.push(s.to_file(&t));
+            let t = raw_chain
+                .inverse_dynamics(&q[k], &qd[k], &qdd[k])
+                .map_err(err)?;
+            raw.push(s.to_file(&t));
+            g.push(s.to_file(&chain.gravity(&q[k]).map_err(err)?));
+            m.push(s.matrix_to_file(&chain.mass_matrix(&q[k]).map_err(err)?.concat()));
+            let a = chain
+                .forward_dynamics(&q[k], &qd[k], &tau[k])
+                .map_err(err)?;
+            fd.push(s.to_file(&a));
         }
-        // The runtime engine's RNEA and FD and the untyped twin, checked like the
-        // rest since they are timed too.
-        let (mut runtime, mut twin, mut runtime_fd) = (vec![], vec![], vec![]);
-        for k in 0..count {
-            let t = engine
-                .inverse_dynamics_in(
-                    &mut ws,
-                    JointSlice::positions(&s.q[k]),
-                    JointSlice::velocities(&s.qd[k]),
-                    JointSlice::accelerations(&s.qdd[k]),
-                )
-                .map_err(err)?;
-            runtime.push(t.to_vec());
-            let t = raw_tree
-                .inverse_dynamics(&mut raw_ws, &s.q[k], &s.qd[k], &s.qdd[k])
-                .map_err(err)?;
-            twin.push(t.to_vec());
-            let a = engine
-                .forward_dynamics_in(
-                    &mut ws,
-                    JointSlice::positions(&s.q[k]),
-                    JointSlice::velocities(&s.qd[k]),
-                    JointSlice::torques(&s.tau[k]),
-                )
-                .map_err(err)?;
-            runtime_fd.push(a.to_vec());
+        let mut btau = vec![[0.0; N]; count];
+        chain
+            .inverse_dynamics_batch(&q, &qd, &qdd, &mut btau)
+            .map_err(|e| e.to_string())?;
+        let batch: Vec<Vec<f64>> = btau.iter().map(|t| s.to_file(t)).collect();
+        let rows = [
+            ("typed", "rnea", "FixedChain::inverse_dynamics", &rnea),
+            (
+                "typed",
+                "rnea_batch",
+                "FixedChain::inverse_dynamics_batch",
+                &batch,
+            ),
+            (
+                "untyped",
+                "rnea",
+                "raw twin of FixedChain::inverse_dynamics",
+                &raw,
+            ),
+            ("typed", "gravity", "FixedChain::gravity", &g),
+            ("typed", "mass_matrix", "FixedChain::mass_matrix", &m),
+            (
+                "typed",
+                "forward_dynamics",
+                "FixedChain::forward_dynamics",
+                &fd,
+            ),
+        ];
+        for (variant, algo, detail, values) in rows {
+            print_check(variant, label, algo, detail, values);
         }
-        print_check(
-            "typed",
-            label,
-            "rnea_runtime",
-            "TypedEngine::inverse_dynamics_in",
-            &runtime,
-        );
-        print_check(
-            "untyped",
-            label,
-            "rnea_runtime",
-            "raw twin of TypedEngine::inverse_dynamics_in",
-            &twin,
-        );
-        print_check(
-            "typed",
-            label,
-            "forward_dynamics_runtime",
-            "TypedEngine::forward_dynamics_in",
-            &runtime_fd,
-        );
-        print_check(
-            "typed",
-            label,
-            "rnea",
-            "FixedChain::inverse_dynamics",
-            &rnea,
-        );
-        let raw: Vec<Vec<f64>> = (0..count)
-            .map(|k| {
-                raw_chain
-                    .inverse_dynamics(&q[k], &qd[k], &qdd[k])
-                    .map(|t| t.to_vec())
-            })
-            .collect::<Result<_, _>>()
-            .map_err(err)?;
-        print_check(
-            "untyped",
-            label,
-            "rnea",
-            "raw twin of FixedChain::inverse_dynamics",
-            &raw,
-        );
-        print_check("typed", label, "gravity", "FixedChain::gravity", &g);
-        print_check("typed", label, "mass_matrix", "FixedChain::mass_matrix", &m);
-        print_check(
-            "typed",
-            label,
-            "forward_dynamics",
-            "FixedChain::forward_dynamics",
-            &fd,
-        );
         return Ok(());
     }
     let quick = args.quick;
@@ -376,30 +581,7 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
         1,
         |k| first(chain.forward_dynamics(&q[k], &qd[k], &tau[k])),
     );
-    time_algo(
-        (
-            "typed",
-            label,
-            "forward_dynamics_runtime",
-            "TypedEngine::forward_dynamics_in (CRBA, RNEA bias, tree LtL; runtime tree, workspace)",
-        ),
-        quick,
-        count,
-        1,
-        |k| {
-            engine
-                .forward_dynamics_in(
-                    &mut ws,
-                    JointSlice::positions(&s.q[k]),
-                    JointSlice::velocities(&s.qd[k]),
-                    JointSlice::torques(&s.tau[k]),
-                )
-                .map(|a| a[0])
-                .unwrap_or(f64::NAN)
-        },
-    );
     // A batch of 10⁴ states (the samples repeated), per state.
-    const BATCH: usize = 10_000;
     let (bq, bqd, bqdd): (Vec<[f64; N]>, Vec<[f64; N]>, Vec<[f64; N]>) = (
         (0..BATCH).map(|i| q[i % count]).collect(),
         (0..BATCH).map(|i| qd[i % count]).collect(),
@@ -419,47 +601,6 @@ fn run_fixed<const N: usize>(args: &Args, model: &Model, s: &Samples) -> Result<
         |_| match chain.inverse_dynamics_batch(&bq, &bqd, &bqdd, &mut btau) {
             Ok(()) => btau.iter().map(|t| t[0]).sum(),
             Err(_) => f64::NAN,
-        },
-    );
-    // The pair that shows what the types cost: the runtime engine's typed RNEA and its
-    // untyped twin on the same kernels.
-    time_algo(
-        (
-            "typed",
-            label,
-            "rnea_runtime",
-            "TypedEngine::inverse_dynamics_in (workspace)",
-        ),
-        quick,
-        count,
-        1,
-        |k| {
-            engine
-                .inverse_dynamics_in(
-                    &mut ws,
-                    JointSlice::positions(&s.q[k]),
-                    JointSlice::velocities(&s.qd[k]),
-                    JointSlice::accelerations(&s.qdd[k]),
-                )
-                .map(|t| t[0])
-                .unwrap_or(f64::NAN)
-        },
-    );
-    time_algo(
-        (
-            "untyped",
-            label,
-            "rnea_runtime",
-            "raw twin of TypedEngine::inverse_dynamics_in (workspace)",
-        ),
-        quick,
-        count,
-        1,
-        |k| {
-            raw_tree
-                .inverse_dynamics(&mut raw_ws, &s.q[k], &s.qd[k], &s.qdd[k])
-                .map(|t| t[0])
-                .unwrap_or(f64::NAN)
         },
     );
     Ok(())

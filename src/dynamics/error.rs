@@ -122,7 +122,8 @@ pub enum ChainError {
     },
 }
 
-/// Why [`FixedChain::inverse_dynamics_batch`](super::FixedChain::inverse_dynamics_batch) computed nothing.
+/// Why a batch call ([`FixedChain::inverse_dynamics_batch`](super::FixedChain::inverse_dynamics_batch),
+/// [`TypedEngine::inverse_dynamics_batch_in`](super::TypedEngine::inverse_dynamics_batch_in)) computed nothing.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum BatchError {
@@ -138,6 +139,9 @@ pub enum BatchError {
         /// Room in `τ`.
         tau: usize,
     },
+    /// The workspace was made for another model.
+    #[error("the workspace: {0}")]
+    Workspace(#[source] StateError),
     /// A state is not finite.
     #[error("state {state}: {error}")]
     State {

@@ -56,6 +56,7 @@
 
 use nalgebra::Vector3;
 
+use super::batch::{BatchJoint, BodyLanes};
 use super::compiled::LoopJoint;
 use super::crba::{Reaction, ancestor_entry, carry_up, column_head, grow_composite};
 use super::engine::check_state;
@@ -71,7 +72,6 @@ use super::rnea::{
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
 use crate::model::{DynamicsView, Model};
 use crate::semantics::coords::DENSE;
-use crate::semantics::trig::sin_cos_each;
 use crate::semantics::{AtRest, ForceCoords, NetWrench, PartialWrench, Pose, Wrench};
 
 /// Checks that `view` is a serial chain with `n` degrees of freedom; `model`, when
@@ -118,10 +118,6 @@ pub(crate) fn check_serial(
     Ok(())
 }
 
-/// How many states [`FixedChain::inverse_dynamics_batch`] carries through the
-/// recursion side by side.
-pub const LANES: usize = 8;
-
 /// A joint of the chain: the runtime engine's, in the same roles.
 type ChainJoint = LoopJoint;
 
@@ -145,6 +141,8 @@ pub struct FixedChain<const N: usize> {
     /// The known zeros of each joint's rotation at every `q`, `(RA, A)` of the sparse
     /// kernels ([`TypedJoint::rotation_zeros`]): the CRBA skips their products.
     zeros: [(usize, usize); N],
+    /// The joints in their joint frames, for the batch RNEA ([`batch`](super::batch)).
+    batch: [BatchJoint; N],
 }
 
 impl<const N: usize> FixedChain<N> {
@@ -174,6 +172,11 @@ impl<const N: usize> FixedChain<N> {
             joints,
             inertia: core::array::from_fn(|i| link_inertia::<ThisLink>(&bodies[i])),
             gravity: view.gravity,
+            batch: {
+                // A serial chain has no mimic joint (`check_serial`), so it compiles.
+                let compiled = super::batch::compile(view).unwrap_or_default();
+                core::array::from_fn(|i| compiled[i])
+            },
         }
     }
 
@@ -345,11 +348,12 @@ impl<const N: usize> FixedChain<N> {
     }
 
     /// Inverse dynamics for a batch of states, `tau[k] = τ(q[k], q̇[k], q̈[k])`: the
-    /// states go through the recursion [`LANES`] at a time, joint by joint, so that the
-    /// processor overlaps their independent arithmetic (one state's recursion is a
-    /// chain of dependent steps). Each state's torques are those of
-    /// [`inverse_dynamics`](Self::inverse_dynamics), to the bit. Every state is checked
-    /// before anything is computed.
+    /// states go through the recursion four at a time, each value of the four in one
+    /// SIMD register (structure of arrays, [`batch`](super::batch); AVX2 and FMA where
+    /// the processor has them, chosen at run time). Each state's torques are those of
+    /// [`inverse_dynamics`](Self::inverse_dynamics) to rounding (the lanes compute in
+    /// each joint's frame, with fused multiply-adds). Every state is checked before
+    /// anything is computed, and nothing is allocated.
     ///
     /// ```
     /// use semdyn::dynamics::fixed::FixedChain;
@@ -359,7 +363,10 @@ impl<const N: usize> FixedChain<N> {
     /// let (qd, qdd) = (vec![[0.2; 5]; 10], vec![[-0.3; 5]; 10]);
     /// let mut tau = vec![[0.0; 5]; 10];
     /// chain.inverse_dynamics_batch(&q, &qd, &qdd, &mut tau)?;
-    /// assert_eq!(tau[7], chain.inverse_dynamics(&q[7], &qd[7], &qdd[7])?);
+    /// let one = chain.inverse_dynamics(&q[7], &qd[7], &qdd[7])?;
+    /// for (a, b) in tau[7].iter().zip(one) {
+    ///     assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0));
+    /// }
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     ///
@@ -381,36 +388,11 @@ impl<const N: usize> FixedChain<N> {
                 tau: tau.len(),
             });
         }
-        for k in 0..q.len() {
-            check_state(N, &[&q[k], &qd[k], &qdd[k]])
-                .map_err(|error| BatchError::State { state: k, error })?;
-        }
-        let full = q.len() / LANES * LANES;
-        // One buffer for every group's poses, filled in place: built by
-        // `core::array::from_fn` they were copied twice per group through `memcpy`
-        // (8 % of the batch's time; batch 291 → 284 / 204 → 197 ns, panda7 / youbot5).
-        // It starts as the chain at its zero, overwritten by every group. (Writing each
-        // group's torques straight into `tau`, rather than copying them there,
-        // measured 15 % slower.)
-        let mut x_cp: [[Pose<ThisLink, ParentLink>; N]; LANES] = [self.poses(&[0.0; N]); LANES];
-        for k in (0..full).step_by(LANES) {
-            for (l, x_l) in x_cp.iter_mut().enumerate() {
-                let (sin, cos) = sin_cos_each(&q[k + l]);
-                for (i, x) in x_l.iter_mut().enumerate() {
-                    *x = self.joints[i].child_in_parent_sin_cos(q[k + l][i], sin[i], cos[i]);
-                }
-            }
-            let lanes = self.rnea_lanes::<LANES>(
-                core::array::from_fn(|l| &x_cp[l]),
-                core::array::from_fn(|l| &qd[k + l]),
-                core::array::from_fn(|l| &qdd[k + l]),
-                &self.gravity,
-            );
-            tau[k..k + LANES].copy_from_slice(&lanes);
-        }
-        for k in full..q.len() {
-            tau[k] = self.rnea(&q[k], &qd[k], &qdd[k], &self.gravity);
-        }
+        let (q, qd, qdd) = (q.as_flattened(), qd.as_flattened(), qdd.as_flattened());
+        let tau = tau.as_flattened_mut();
+        let _states = super::batch::check_batch(N, q, qd, qdd, tau)?;
+        let mut scratch = [BodyLanes::ZERO; N];
+        super::batch::inverse_dynamics(&self.batch, &self.gravity, &mut scratch, q, qd, qdd, tau);
         Ok(())
     }
 

@@ -203,13 +203,6 @@ impl<Z: Frame, P: LinkRole, C: LinkRole> TypedJoint<Z, P, C> {
     pub(crate) fn child_in_parent(&self, q: f64) -> Pose<C, P> {
         child_in_parent(&self.zero, self.kind, &self.axis, q)
     }
-
-    /// [`child_in_parent`](Self::child_in_parent) with `sin q` and `cos q` given
-    /// ([`child_in_parent_sin_cos`]).
-    #[inline]
-    pub(crate) fn child_in_parent_sin_cos(&self, q: f64, sin: f64, cos: f64) -> Pose<C, P> {
-        child_in_parent_sin_cos(&self.zero, self.kind, &self.axis, q, sin, cos)
-    }
 }
 
 /// Body `b`'s inertia (stored about [`ThisLink`]'s origin in its axes) as the inertia

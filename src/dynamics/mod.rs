@@ -20,6 +20,8 @@
 //!   factor of the tree's sparsity (crate-internal `ltl`).
 //! - [`aba`]: the articulated-body algorithm, an independent forward dynamics for the
 //!   cross-checks.
+//! - `batch`: the RNEA over a batch of states, four at a time in SIMD lanes (the
+//!   crate-internal `lane` values), behind both engines' `inverse_dynamics_batch`.
 //! - [`kinematics`]: forward kinematics and Jacobians.
 //! - [`regressor`]: the inertial-parameter regressor.
 //! - [`check`]: seeded states, the cross-check of the engines, the identities.
@@ -28,6 +30,7 @@
 //! [`youbot::chain`](crate::youbot::chain).
 
 pub mod aba;
+pub(crate) mod batch;
 pub mod check;
 pub(crate) mod compiled;
 pub mod coupled;
@@ -38,6 +41,7 @@ pub mod fixed;
 pub mod joint_space;
 pub(crate) mod joints;
 pub mod kinematics;
+pub(crate) mod lane;
 pub(crate) mod ltl;
 pub mod regressor;
 pub mod rnea;

@@ -6,10 +6,11 @@
 
 use nalgebra::{DMatrix, DVector, Vector3};
 
+use super::batch::{BatchJoint, check_batch};
 use super::compiled::CompiledTree;
 use super::engine::{DynamicsEngine, ExternalWrench, check_state, check_wrenches};
 use super::error::KinematicsError;
-use super::error::{StateError, WrenchError};
+use super::error::{BatchError, StateError, WrenchError};
 use super::joint_space::{
     AsModeled, JointAcceleration, JointConvention, JointPosition, JointSlice, JointTorque,
     JointVelocity,
@@ -56,6 +57,9 @@ pub struct TypedEngine {
     view: DynamicsView,
     /// The view compiled for the loops.
     tree: CompiledTree,
+    /// The joints in their joint frames for the batch RNEA (`None` with mimic joints:
+    /// the batch then runs the single-state RNEA per state).
+    batch: Option<Vec<BatchJoint>>,
     /// Link names by link id, to place external wrenches and find Jacobian targets.
     links: Vec<String>,
     /// The model's named frames: name, body, pose in the body.
@@ -92,6 +96,7 @@ impl TypedEngine {
             .collect();
         TypedEngine {
             tree: CompiledTree::new(&view),
+            batch: super::batch::compile(&view),
             fingerprint: view.fingerprint(),
             view,
             links: model.links().iter().map(|l| l.name.clone()).collect(),
@@ -283,6 +288,90 @@ impl TypedEngine {
         let parent = |k: usize| tree.parent_joint(k);
         super::ltl::factor_and_solve(&mut ws.m, &mut ws.out, n, parent)?;
         Ok(JointSlice::assume(&ws.out))
+    }
+
+    /// Inverse dynamics of many states at once, `τ_k = τ(q_k, q̇_k, q̈_k)`, into `tau`:
+    /// the states stacked one after another in each slice (`dof` values each, so `q`
+    /// holds `q.len() / dof` states), computed four at a time in SIMD lanes (AVX2 and
+    /// FMA where the processor has them, chosen at run time). Each state's torques are
+    /// [`inverse_dynamics_in`](Self::inverse_dynamics_in)'s to rounding (the lanes
+    /// compute in each joint's frame, with fused multiply-adds). Every state is
+    /// checked before anything is computed; `ws` keeps the lanes' scratch, so the
+    /// call allocates nothing. A model with mimic joints takes the single-state RNEA
+    /// per state.
+    ///
+    /// ```
+    /// use semdyn::dynamics::{JointSlice, TypedEngine};
+    /// let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/panda7.urdf");
+    /// let engine = TypedEngine::new(&semdyn::formats::read(std::path::Path::new(path), None)?);
+    /// let mut ws = engine.workspace();
+    /// // Ten states of seven joints, stacked.
+    /// let q: Vec<f64> = (0..70).map(|k| 0.01 * k as f64).collect();
+    /// let (qd, qdd) = (vec![0.3; 70], vec![-0.2; 70]);
+    /// let mut tau = vec![0.0; 70];
+    /// engine.inverse_dynamics_batch_in(
+    ///     &mut ws,
+    ///     JointSlice::positions(&q),
+    ///     JointSlice::velocities(&qd),
+    ///     JointSlice::accelerations(&qdd),
+    ///     &mut tau,
+    /// )?;
+    /// let one = engine.inverse_dynamics_in(
+    ///     &mut ws,
+    ///     JointSlice::positions(&q[14..21]),
+    ///     JointSlice::velocities(&qd[14..21]),
+    ///     JointSlice::accelerations(&qdd[14..21]),
+    /// )?;
+    /// for (a, b) in tau[14..21].iter().zip(one.iter()) {
+    ///     assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0));
+    /// }
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`BatchError::Lengths`] if a slice is not whole states or they hold different
+    /// numbers of them; [`BatchError::State`] naming the first state with a value that
+    /// is not finite; [`BatchError::Workspace`] for a workspace of another model.
+    pub fn inverse_dynamics_batch_in<'t, C: JointConvention>(
+        &self,
+        ws: &mut Workspace,
+        q: JointSlice<'_, C, JointPosition>,
+        qd: JointSlice<'_, C, JointVelocity>,
+        qdd: JointSlice<'_, C, JointAcceleration>,
+        tau: &'t mut [f64],
+    ) -> Result<JointSlice<'t, C, JointTorque>, BatchError> {
+        let (q, qd, qdd) = (q.as_slice(), qd.as_slice(), qdd.as_slice());
+        let dof = self.tree.dof();
+        ws.check(self.fingerprint, dof)
+            .map_err(BatchError::Workspace)?;
+        let states = check_batch(dof, q, qd, qdd, tau)?;
+        match &self.batch {
+            Some(joints) => super::batch::inverse_dynamics(
+                joints,
+                &self.tree.gravity,
+                &mut ws.batch,
+                q,
+                qd,
+                qdd,
+                tau,
+            ),
+            None => {
+                for k in 0..states {
+                    let at = k * dof..(k + 1) * dof;
+                    let t = self
+                        .inverse_dynamics_in(
+                            ws,
+                            JointSlice::<C, _>::assume(&q[at.clone()]),
+                            JointSlice::<C, _>::assume(&qd[at.clone()]),
+                            JointSlice::<C, _>::assume(&qdd[at.clone()]),
+                        )
+                        .map_err(|error| BatchError::State { state: k, error })?;
+                    tau[at].copy_from_slice(&t);
+                }
+            }
+        }
+        Ok(JointSlice::assume(tau))
     }
 
     /// The Jacobian of the frame `name` (Pinocchio `getFrameJacobian`), into `ws`: a

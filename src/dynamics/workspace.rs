@@ -16,6 +16,7 @@
 
 use nalgebra::DMatrix;
 
+use super::batch::BodyLanes;
 use super::compiled::CompiledTree;
 use super::error::StateError;
 use super::joints::{LinkAcceleration, LinkTwist, at_rest};
@@ -73,6 +74,9 @@ pub struct Workspace {
     pub(crate) jacobian: DMatrix<f64>,
     /// The degrees of freedom of the model (the coordinates of `q`).
     dof: usize,
+    /// The batch RNEA's values of one group of states, per joint (empty for a model
+    /// with mimic joints, whose batch takes the single-state path).
+    pub(crate) batch: Vec<BodyLanes>,
     /// For a model with mimic joints, the coupled calls' buffers (empty otherwise):
     /// the loops above run on every movable joint, and these hold the joints' values
     /// and the results on the coordinates.
@@ -129,6 +133,10 @@ impl Workspace {
             m: DMatrix::zeros(joints, joints),
             jacobian: DMatrix::zeros(6, joints),
             dof,
+            batch: match tree.coupling {
+                None => vec![BodyLanes::ZERO; joints],
+                Some(_) => Vec::new(),
+            },
             coupled,
         }
     }

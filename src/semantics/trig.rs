@@ -105,12 +105,12 @@ pub fn sin_cos_each<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
     (s, c)
 }
 
-/// The inline sines and cosines of two `x` within [`FAST_RANGE`], each step written
-/// for both so that the compiler pairs them in vector registers: no branch, and the
-/// quadrant's selection on the bits.
+/// The inline sines and cosines of `L` values `x` within [`FAST_RANGE`], each step
+/// written for every lane so that the compiler pairs them in vector registers: no
+/// branch, and the quadrant's selection on the bits.
 #[inline(always)]
-fn in_range_pair(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
-    let map = |f: &dyn Fn(usize) -> f64| [f(0), f(1)];
+pub(crate) fn in_range_lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
+    let map = |f: &dyn Fn(usize) -> f64| -> [f64; L] { core::array::from_fn(f) };
     let shifted = map(&|i| x[i] * core::f64::consts::FRAC_2_PI + ROUND);
     let k = map(&|i| shifted[i] - ROUND);
     let r = map(&|i| ((x[i] - k[i] * PIO2_HI) - k[i] * PIO2_MID) - k[i] * PIO2_LO);
@@ -124,9 +124,9 @@ fn in_range_pair(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
     // of a random angle is unpredictable, and a mispredicted branch costs more than
     // the polynomials. The bits of the rounding sum hold k's low bits (ROUND's
     // mantissa is 2⁵¹ above them, a multiple of 4), so k mod 4 needs no conversion.
-    let mut s = [0.0; 2];
-    let mut c = [0.0; 2];
-    for i in 0..2 {
+    let mut s = [0.0; L];
+    let mut c = [0.0; L];
+    for i in 0..L {
         let quadrant = shifted[i].to_bits();
         let odd = (quadrant & 1).wrapping_neg();
         let (sin_bits, cos_bits) = (sin_r[i].to_bits(), cos_r[i].to_bits());
@@ -136,6 +136,12 @@ fn in_range_pair(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
         c[i] = f64::from_bits(cb ^ ((quadrant.wrapping_add(1) & 2) << 62));
     }
     (s, c)
+}
+
+/// [`in_range_lanes`] of two.
+#[inline(always)]
+fn in_range_pair(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+    in_range_lanes(x)
 }
 
 /// The inline sine and cosine of an `x` within [`FAST_RANGE`]: [`in_range_pair`]'s
