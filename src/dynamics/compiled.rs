@@ -8,9 +8,11 @@
 use nalgebra::Vector3;
 
 use super::joints::{JointZero, TypedJoint, is_revolute, link_inertia};
+use super::lane::WIDTH;
 use crate::model::roles::{LinkInertia, ParentLink, ThisLink};
 use crate::model::{BodyIndex, Coupling, DynamicsView};
 use crate::semantics::Pose;
+use crate::semantics::trig::sin_cos_each;
 
 /// A joint in the runtime loops' roles: its zero fixed to [`ParentLink`], its child
 /// [`ThisLink`] (the joint a [`FixedChain`](super::FixedChain) stores, too).
@@ -87,8 +89,17 @@ impl CompiledTree {
     /// the identity the workspace was made with).
     #[inline]
     pub(crate) fn poses(&self, x_cp: &mut [Pose<ThisLink, ParentLink>], q: &[f64]) {
-        for ((x, j), qk) in x_cp[1..].iter_mut().zip(&self.joints).zip(q) {
-            *x = j.child_in_parent(*qk);
+        // The sines and cosines four joints at a time, side by side in vector
+        // registers (one at a time, each pose's were a tenth of `g(q)`).
+        let mut k = 0;
+        for (x, j) in x_cp[1..].chunks_mut(WIDTH).zip(self.joints.chunks(WIDTH)) {
+            let group: [f64; WIDTH] =
+                core::array::from_fn(|l| q.get(k + l).copied().unwrap_or(0.0));
+            let (sin, cos) = sin_cos_each(&group);
+            for (l, (x, j)) in x.iter_mut().zip(j).enumerate() {
+                *x = j.child_in_parent_sin_cos(group[l], sin[l], cos[l]);
+            }
+            k += WIDTH;
         }
     }
 }

@@ -115,7 +115,10 @@ fn mass_matrix_of<const REVOLUTE: bool>(tree: &CompiledTree, ws: &mut Workspace)
             &x_cp[i]
         ));
     }
-    m.fill(0.0);
+    // The entries no column writes (between branches) are zero. On the contiguous
+    // storage: nalgebra's `fill` walks it by a strided iterator, a quarter of the
+    // CRBA's time on a 19-joint tree.
+    m.as_mut_slice().fill(0.0);
     for i in 1..n {
         let s = &tree.joints[i - 1].s;
         let (h_ii, mut up) =

@@ -119,8 +119,9 @@ pub(crate) fn child_in_parent<Z: Frame, P: LinkRole, C: LinkRole>(
 
 /// [`child_in_parent`] with `sin q` and `cos q` given (a chain computes every joint's
 /// at once, [`sin_cos_each`](crate::semantics::trig::sin_cos_each)); a prismatic
-/// joint reads only `q`.
-#[inline]
+/// joint reads only `q`. Always inlined: out of line, its pose came back through
+/// memory and was copied again (store-forwarding stalls, a tenth of `g(q)`).
+#[inline(always)]
 pub(crate) fn child_in_parent_sin_cos<Z: Frame, P: LinkRole, C: LinkRole>(
     x_tree: &Pose<Z, P>,
     kind: JointKind,
@@ -202,6 +203,13 @@ impl<Z: Frame, P: LinkRole, C: LinkRole> TypedJoint<Z, P, C> {
     #[inline]
     pub(crate) fn child_in_parent(&self, q: f64) -> Pose<C, P> {
         child_in_parent(&self.zero, self.kind, &self.axis, q)
+    }
+
+    /// [`child_in_parent`](Self::child_in_parent) with `sin q` and `cos q` given
+    /// ([`child_in_parent_sin_cos`]).
+    #[inline(always)]
+    pub(crate) fn child_in_parent_sin_cos(&self, q: f64, sin: f64, cos: f64) -> Pose<C, P> {
+        child_in_parent_sin_cos(&self.zero, self.kind, &self.axis, q, sin, cos)
     }
 }
 

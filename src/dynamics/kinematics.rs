@@ -386,7 +386,7 @@ pub(crate) fn jacobian_in(
     let target = world[body].compose(target_in_body);
     let world_in_target: Pose<World, Target> = target.inverse();
     let r = target.orientation();
-    jacobian.fill(0.0);
+    jacobian.as_mut_slice().fill(0.0);
     let mut k = body;
     while k != 0 {
         let k_in_target: Pose<ThisLink, Target> = world_in_target.compose(&world[k]);

@@ -462,8 +462,9 @@ impl<T: Real> PoseCoords<T> {
 
     /// [`then_rotate_about`](Self::then_rotate_about) with `sin q` and `cos q` given:
     /// a chain computes every joint's at once
-    /// ([`sin_cos_each`](super::trig::sin_cos_each)).
-    #[inline]
+    /// ([`sin_cos_each`](super::trig::sin_cos_each)). Always inlined: called once per
+    /// joint per call, out of line it was 6 % of the engines' time.
+    #[inline(always)]
     pub fn then_rotate_about_sin_cos(&self, axis: &nalgebra::Unit<Vector3<T>>, s: T, c: T) -> Self {
         let (zero, one) = (T::zero(), T::one());
         let (x, y, z) = (axis[0], axis[1], axis[2]);
