@@ -33,8 +33,21 @@ pub(crate) struct CompiledTree {
     pub(crate) zeros: Vec<(usize, usize)>,
     /// Every joint's motion subspace has no linear part: the revolute steps.
     pub(crate) revolute: bool,
+    /// Joint `k`'s motion subspace has no linear part: where not every joint's has
+    /// (a tree with a prismatic finger), the loops take the revolute steps joint by
+    /// joint ([`CompiledTree::revolute_at`]).
+    pub(crate) revolute_joint: Vec<bool>,
     /// Gravity in the root body's axes.
     pub(crate) gravity: Vector3<f64>,
+    /// Joint `k`'s ancestors, nearest first: `ancestry[path[k].0..path[k].1]`
+    /// ([`CompiledTree::ancestors`]).
+    ancestry: Vec<usize>,
+    /// Where each joint's ancestors are in `ancestry`.
+    path: Vec<(usize, usize)>,
+    /// `[dof − 1, …, 1, 0]`: a dense matrix's ancestors ([`ltl::chain_ancestors`]).
+    ///
+    /// [`ltl::chain_ancestors`]: super::ltl::chain_ancestors
+    pub(crate) descending: Vec<usize>,
     /// How the joints follow the coordinates, when some joint is a mimic (`None`:
     /// every joint is its own coordinate, and the loops read `q` as it is).
     pub(crate) coupling: Option<Coupling>,
@@ -45,15 +58,36 @@ impl CompiledTree {
     pub(crate) fn new(view: &DynamicsView) -> CompiledTree {
         let bodies = view.bodies();
         let joints: Vec<LoopJoint> = bodies[1..].iter().map(LoopJoint::of_body).collect();
+        let (mut ancestry, mut path) = (Vec::new(), Vec::new());
+        for b in &bodies[1..] {
+            let start = ancestry.len();
+            let mut up = b.parent.unwrap_or(0);
+            while up != 0 {
+                ancestry.push(up - 1);
+                up = bodies[up].parent.unwrap_or(0);
+            }
+            path.push((start, ancestry.len()));
+        }
         CompiledTree {
+            ancestry,
+            path,
+            descending: (0..view.dof()).rev().collect(),
             parent: bodies.iter().map(|b| b.parent.unwrap_or(0)).collect(),
             revolute: joints.iter().all(|j| is_revolute(&j.s)),
+            revolute_joint: joints.iter().map(|j| is_revolute(&j.s)).collect(),
             zeros: joints.iter().map(LoopJoint::rotation_zeros).collect(),
             joints,
             inertia: bodies.iter().map(link_inertia::<ThisLink>).collect(),
             gravity: view.gravity,
             coupling: (!view.coupling().is_identity()).then(|| view.coupling().clone()),
         }
+    }
+
+    /// Whether joint `k` takes the revolute steps, in a loop compiled for
+    /// `REVOLUTE` (every joint revolute) or not (each joint looked up).
+    #[inline(always)]
+    pub(crate) fn revolute_at<const REVOLUTE: bool>(&self, k: usize) -> bool {
+        REVOLUTE || self.revolute_joint[k]
     }
 
     /// Bodies, the root included.
@@ -78,11 +112,12 @@ impl CompiledTree {
         }
     }
 
-    /// The joint whose body joint `k`'s body hangs from (`None` at the root): the
+    /// The joints on the path from joint `k`'s body to the root, nearest first: the
     /// tree's order on joints, which the factor of `M` follows.
     #[inline(always)]
-    pub(crate) fn parent_joint(&self, k: usize) -> Option<usize> {
-        self.parent[k + 1].checked_sub(1)
+    pub(crate) fn ancestors(&self, k: usize) -> &[usize] {
+        let (start, end) = self.path[k];
+        &self.ancestry[start..end]
     }
 
     /// Every body's pose in its parent at `q`, into `x_cp` (body 0, the root, keeps

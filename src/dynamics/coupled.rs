@@ -181,7 +181,8 @@ impl<E: DynamicsEngine> DynamicsEngine for Coupled<E> {
         let mut qdd = DVector::from_column_slice(&tau) - bias;
         // The coupling fills in the tree's sparsity: the dense factor names the
         // coordinate where M is not positive definite.
-        let dense = |k: usize| k.checked_sub(1);
+        let descending: Vec<usize> = (0..n).rev().collect();
+        let dense = |k: usize| super::ltl::chain_ancestors(&descending, k);
         super::ltl::factor_and_solve(&mut m, qdd.as_mut_slice(), n, dense)?;
         Ok(qdd)
     }

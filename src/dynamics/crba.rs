@@ -121,28 +121,31 @@ fn mass_matrix_of<const REVOLUTE: bool>(tree: &CompiledTree, ws: &mut Workspace)
     m.as_mut_slice().fill(0.0);
     for i in 1..n {
         let s = &tree.joints[i - 1].s;
-        let (h_ii, mut up) =
-            with_known_zeros!(tree.zeros[i - 1], |RA, A| column_head::<REVOLUTE, RA, A>(
-                &composite[i],
-                s,
-                &x_cp[i]
-            ));
+        let revolute = tree.revolute_at::<REVOLUTE>(i - 1);
+        let (h_ii, mut up) = with_known_zeros!(tree.zeros[i - 1], |RA, A| if revolute {
+            column_head::<true, RA, A>(&composite[i], s, &x_cp[i])
+        } else {
+            column_head::<false, RA, A>(&composite[i], s, &x_cp[i])
+        });
         m[(i - 1, i - 1)] = h_ii;
         let mut j = tree.parent[i];
         while j != 0 {
             let s = &tree.joints[j - 1].s;
             let above = tree.parent[j];
+            let revolute = tree.revolute_at::<REVOLUTE>(j - 1);
             let h_ji = if above == 0 {
                 // The topmost ancestor's reaction on the fixed root is not an entry.
-                with_known_zeros!(
-                    tree.zeros[j - 1],
-                    |RA, A| ancestor_entry::<REVOLUTE, RA, A>(&up, s)
-                )
+                with_known_zeros!(tree.zeros[j - 1], |RA, A| if revolute {
+                    ancestor_entry::<true, RA, A>(&up, s)
+                } else {
+                    ancestor_entry::<false, RA, A>(&up, s)
+                })
             } else {
-                let (h_ji, next) =
-                    with_known_zeros!(tree.zeros[j - 1], |RA, A| carry_up::<REVOLUTE, RA, A>(
-                        &up, s, &x_cp[j]
-                    ));
+                let (h_ji, next) = with_known_zeros!(tree.zeros[j - 1], |RA, A| if revolute {
+                    carry_up::<true, RA, A>(&up, s, &x_cp[j])
+                } else {
+                    carry_up::<false, RA, A>(&up, s, &x_cp[j])
+                });
                 up = next;
                 h_ji
             };

@@ -296,8 +296,9 @@ impl<const N: usize> FixedChain<N> {
         let mut qdd: [f64; N] = core::array::from_fn(|i| tau[i] - bias[i]);
         // The factor of the tree's sparsity (`ltl`, the runtime engine's), which for a chain
         // is dense: the one the runtime engine takes.
-        let parent = |k: usize| k.checked_sub(1);
-        super::ltl::factor_and_solve(&mut sweep.m, &mut qdd, N, parent)?;
+        let descending: [usize; N] = core::array::from_fn(|i| N - 1 - i);
+        let chain = |k: usize| super::ltl::chain_ancestors(&descending, k);
+        super::ltl::factor_and_solve(&mut sweep.m, &mut qdd, N, chain)?;
         Ok(qdd)
     }
 

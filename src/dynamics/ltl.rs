@@ -25,13 +25,15 @@ pub(crate) trait Square {
 }
 
 impl Square for DMatrix<f64> {
+    // On the column-major storage: one index and one bounds check, not nalgebra's two.
     #[inline(always)]
     fn at(&self, r: usize, c: usize) -> f64 {
-        self[(r, c)]
+        self.as_slice()[r + c * self.nrows()]
     }
     #[inline(always)]
     fn set(&mut self, r: usize, c: usize, v: f64) {
-        self[(r, c)] = v;
+        let rows = self.nrows();
+        self.as_mut_slice()[r + c * rows] = v;
     }
 }
 
@@ -52,15 +54,21 @@ impl<const N: usize> Square for [[f64; N]; N] {
 ///
 /// [`StateError::NotPositiveDefinite`] naming the joint where the factor fails, or the
 /// first joint whose `x` is not finite.
+/// Solves `M·x = b` in place: `m` factored ([`factor`], left factored), `b` becomes `x`.
+///
+/// # Errors
+///
+/// [`StateError::NotPositiveDefinite`] naming the joint where the factor fails, or the
+/// first joint whose `x` is not finite.
 #[inline(always)]
-pub(crate) fn factor_and_solve<M: Square>(
+pub(crate) fn factor_and_solve<'a, M: Square>(
     m: &mut M,
     b: &mut [f64],
     n: usize,
-    parent: impl Fn(usize) -> Option<usize> + Copy,
+    ancestors: impl Fn(usize) -> &'a [usize] + Copy,
 ) -> Result<(), StateError> {
-    factor(m, n, parent).map_err(|joint| StateError::NotPositiveDefinite { joint })?;
-    solve(m, b, n, parent);
+    factor(m, n, ancestors).map_err(|joint| StateError::NotPositiveDefinite { joint })?;
+    solve(m, b, n, ancestors);
     match b.iter().position(|x| !x.is_finite()) {
         None => Ok(()),
         Some(joint) => Err(StateError::NotPositiveDefinite { joint }),
@@ -68,21 +76,21 @@ pub(crate) fn factor_and_solve<M: Square>(
 }
 
 /// Factors the symmetric `n × n` matrix `m` in place as `Lᵀ·L`, from the last joint
-/// to the first; `parent(k)` is the joint whose body joint `k`'s body hangs from
-/// (`None` at the root), always a smaller index. `L` overwrites the lower triangle on
-/// the ancestors' columns; the diagonal holds `1 / L[k][k]`, the only way the solve
-/// reads it. The upper triangle and the entries off the ancestors' columns are left
-/// as they were.
+/// to the first; `ancestors(k)` are the joints on the path from joint `k`'s body to
+/// the root, nearest first (each a smaller index; the ancestors of the `t`-th of them
+/// are the rest of the slice). `L` overwrites the lower triangle on the ancestors'
+/// columns; the diagonal holds `1 / L[k][k]`, the only way the solve reads it. The
+/// upper triangle and the entries off the ancestors' columns are left as they were.
 ///
 /// # Errors
 ///
 /// The joint whose pivot is not positive (or not a number): `M` is not positive
 /// definite there (a moving subtree without mass).
 #[inline(always)]
-pub(crate) fn factor<M: Square>(
+pub(crate) fn factor<'a, M: Square>(
     m: &mut M,
     n: usize,
-    parent: impl Fn(usize) -> Option<usize>,
+    ancestors: impl Fn(usize) -> &'a [usize],
 ) -> Result<(), usize> {
     for k in (0..n).rev() {
         let d = m.at(k, k);
@@ -92,21 +100,16 @@ pub(crate) fn factor<M: Square>(
         }
         let inv = 1.0 / d.sqrt();
         m.set(k, k, inv);
-        let mut i = parent(k);
-        while let Some(ii) = i {
-            m.set(k, ii, m.at(k, ii) * inv);
-            i = parent(ii);
+        let path = ancestors(k);
+        for &i in path {
+            m.set(k, i, m.at(k, i) * inv);
         }
         // What joint k's row takes from the rows of its ancestors.
-        let mut i = parent(k);
-        while let Some(ii) = i {
-            let l_ki = m.at(k, ii);
-            let mut j = Some(ii);
-            while let Some(jj) = j {
-                m.set(ii, jj, m.at(ii, jj) - l_ki * m.at(k, jj));
-                j = parent(jj);
+        for (t, &i) in path.iter().enumerate() {
+            let l_ki = m.at(k, i);
+            for &j in &path[t..] {
+                m.set(i, j, m.at(i, j) - l_ki * m.at(k, j));
             }
-            i = parent(ii);
         }
     }
     Ok(())
@@ -116,30 +119,33 @@ pub(crate) fn factor<M: Square>(
 /// `Lᵀ·y = b` from the last joint up, then `L·x = y` from the first joint down, each
 /// touching only a joint's ancestors.
 #[inline(always)]
-pub(crate) fn solve<M: Square>(
+pub(crate) fn solve<'a, M: Square>(
     l: &M,
     b: &mut [f64],
     n: usize,
-    parent: impl Fn(usize) -> Option<usize>,
+    ancestors: impl Fn(usize) -> &'a [usize],
 ) {
     for i in (0..n).rev() {
         let y = b[i] * l.at(i, i);
         b[i] = y;
-        let mut j = parent(i);
-        while let Some(jj) = j {
-            b[jj] -= l.at(i, jj) * y;
-            j = parent(jj);
+        for &j in ancestors(i) {
+            b[j] -= l.at(i, j) * y;
         }
     }
     for i in 0..n {
         let mut x = b[i];
-        let mut j = parent(i);
-        while let Some(jj) = j {
-            x -= l.at(i, jj) * b[jj];
-            j = parent(jj);
+        for &j in ancestors(i) {
+            x -= l.at(i, j) * b[j];
         }
         b[i] = x * l.at(i, i);
     }
+}
+
+/// The ancestors of a serial chain's joints from `descending = [n − 1, …, 1, 0]`:
+/// joint `k`'s are `k − 1, …, 0`, the last `k` entries.
+#[inline(always)]
+pub(crate) fn chain_ancestors(descending: &[usize], k: usize) -> &[usize] {
+    &descending[descending.len() - k..]
 }
 
 #[cfg(test)]
@@ -149,7 +155,9 @@ mod tests {
     /// A tree `0 ← 1 ← 2`, `0 ← 3`: `M` with the tree's zeros, factored and solved.
     #[test]
     fn a_tree_solve_inverts_its_matrix() {
-        let parent = |k: usize| [None, Some(0), Some(1), Some(0)][k];
+        // Joint 1 hangs from 0, 2 from 1, 3 from 0.
+        let paths: [&[usize]; 4] = [&[], &[0], &[1, 0], &[0]];
+        let parent = |k: usize| paths[k];
         // M = Lᵀ·L for an L with the tree's sparsity (positive diagonal).
         let l = DMatrix::from_row_slice(
             4,
@@ -178,7 +186,8 @@ mod tests {
             assert!((b[k] - x[k]).abs() < 1e-14, "{b:?} vs {x:?}");
         }
         // A chain is the dense case.
-        let chain = |k: usize| k.checked_sub(1);
+        let descending = [2, 1, 0];
+        let chain = |k: usize| chain_ancestors(&descending, k);
         let mut arr = [[4.0, 1.0, 0.5], [1.0, 3.0, 0.2], [0.5, 0.2, 2.0]];
         let a = arr;
         factor(&mut arr, 3, chain).unwrap();
@@ -193,8 +202,8 @@ mod tests {
     #[test]
     fn a_singular_pivot_names_its_joint() {
         let mut m = [[1.0, 0.0], [0.0, 0.0]];
-        assert_eq!(factor(&mut m, 2, |k: usize| k.checked_sub(1)), Err(1));
+        assert_eq!(factor(&mut m, 2, |k| chain_ancestors(&[1, 0], k)), Err(1));
         let mut m = [[f64::NAN]];
-        assert_eq!(factor(&mut m, 1, |_| None), Err(0));
+        assert_eq!(factor(&mut m, 1, |_| &[]), Err(0));
     }
 }

@@ -442,14 +442,18 @@ pub(crate) fn forward_tree<const REVOLUTE: bool>(
     a[0] = gravity_as_base_acceleration(&root_gravity(g), &root_fixed());
     for i in 1..tree.bodies() {
         let p = tree.parent[i];
-        let (vi, ai) = forward_step_of::<REVOLUTE, _, _>(
+        let (x, v_p, a_p, s) = (
             &x_cp[i],
             &relabel(&v[p]),
             &relabel(&a[p]),
             &tree.joints[i - 1].s,
-            qd[i - 1],
-            qdd(i - 1),
         );
+        let (qd, qdd) = (qd[i - 1], qdd(i - 1));
+        let (vi, ai) = if tree.revolute_at::<REVOLUTE>(i - 1) {
+            forward_step_of::<true, _, _>(x, v_p, a_p, s, qd, qdd)
+        } else {
+            forward_step_of::<false, _, _>(x, v_p, a_p, s, qd, qdd)
+        };
         v[i] = vi;
         a[i] = ai;
     }
@@ -486,12 +490,20 @@ pub(crate) fn backward_tree<const REVOLUTE: bool>(
         let p = tree.parent[i];
         let s = &tree.joints[i - 1].s;
         let net = net(i);
+        let revolute = tree.revolute_at::<REVOLUTE>(i - 1);
         if p == 0 {
-            tau[i - 1] = root_joint_torque::<REVOLUTE, _, _>(&net, &others[i], s);
+            tau[i - 1] = if revolute {
+                root_joint_torque::<true, _, _>(&net, &others[i], s)
+            } else {
+                root_joint_torque::<false, _, _>(&net, &others[i], s)
+            };
             continue;
         }
-        let (t, on_parent) =
-            backward_step_of::<REVOLUTE, DENSE, DENSE, _, _>(&net, &others[i], s, &x_cp[i]);
+        let (t, on_parent) = if revolute {
+            backward_step_of::<true, DENSE, DENSE, _, _>(&net, &others[i], s, &x_cp[i])
+        } else {
+            backward_step_of::<false, DENSE, DENSE, _, _>(&net, &others[i], s, &x_cp[i])
+        };
         tau[i - 1] = t;
         // The parent sums its children's reactions as contributions (F1).
         others[p] += relabel(&on_parent).into_partial();

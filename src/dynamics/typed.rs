@@ -285,8 +285,7 @@ impl TypedEngine {
         }
         super::crba::mass_matrix_in(tree, ws);
         let n = tree.dof();
-        let parent = |k: usize| tree.parent_joint(k);
-        super::ltl::factor_and_solve(&mut ws.m, &mut ws.out, n, parent)?;
+        super::ltl::factor_and_solve(&mut ws.m, &mut ws.out, n, |k| tree.ancestors(k))?;
         Ok(JointSlice::assume(&ws.out))
     }
 
@@ -477,7 +476,7 @@ pub(crate) fn coupled_forward_dynamics<'w>(
     }
     c.reduce_matrix_into(&ws.m, &mut coupled.m);
     let n = c.dof();
-    let dense = |k: usize| k.checked_sub(1);
+    let dense = |k: usize| super::ltl::chain_ancestors(&tree.descending, k);
     super::ltl::factor_and_solve(&mut coupled.m, &mut coupled.out, n, dense)?;
     Ok(&coupled.out)
 }
