@@ -22,6 +22,16 @@ use semdyn::verify::{VerifyOptions, verify};
 use semdyn::youbot::RawAngles;
 use semdyn::youbot::angles::CandleOffsets;
 
+/// The youBot's store model, verified (what the controllers are built from).
+fn verified_store() -> semdyn::verify::Verified<semdyn::model::Model> {
+    verify(
+        semdyn::youbot::reference::store_model().unwrap(),
+        &VerifyOptions::default().states(10),
+        |_| (),
+    )
+    .unwrap()
+}
+
 struct Loop {
     sine: Sine,
     tracker: Tracker,
@@ -34,12 +44,7 @@ struct Loop {
 impl Loop {
     fn new(scheme: Scheme) -> Loop {
         let offsets = CandleOffsets::quick_reference();
-        let model = verify(
-            semdyn::youbot::reference::store_model().unwrap(),
-            &VerifyOptions::default().states(10),
-            |_| (),
-        )
-        .unwrap();
+        let model = verified_store();
         let candle = *RawAngles::candle(&offsets).as_array();
         let mut config = TrackerConfig::new(scheme, Gains::thesis());
         config.friction = FrictionCompensation::youbot(Compensation::Breakaway, true);
@@ -79,12 +84,7 @@ struct Gravity {
 impl Gravity {
     fn new() -> Gravity {
         let offsets = CandleOffsets::quick_reference();
-        let model = verify(
-            semdyn::youbot::reference::store_model().unwrap(),
-            &VerifyOptions::default().states(10),
-            |_| (),
-        )
-        .unwrap();
+        let model = verified_store();
         Gravity {
             controller: GravityCompensation::new(&model, offsets).unwrap(),
             state: ArmState {

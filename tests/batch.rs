@@ -13,6 +13,42 @@ fn engine(file: &str) -> TypedEngine {
     TypedEngine::new(&semdyn::formats::read(&path, None).expect(file))
 }
 
+/// State `k`'s torques by the single-state RNEA (the states stacked, `n` each).
+fn single(
+    e: &TypedEngine,
+    ws: &mut semdyn::dynamics::Workspace,
+    (q, qd, qdd): (&[f64], &[f64], &[f64]),
+    k: usize,
+) -> Vec<f64> {
+    let n = e.view().dof();
+    let at = k * n..(k + 1) * n;
+    e.inverse_dynamics_in(
+        ws,
+        JointSlice::positions(&q[at.clone()]),
+        JointSlice::velocities(&qd[at.clone()]),
+        JointSlice::accelerations(&qdd[at]),
+    )
+    .expect("state")
+    .to_vec()
+}
+
+/// The batch's torques of the stacked states.
+fn batch(
+    e: &TypedEngine,
+    ws: &mut semdyn::dynamics::Workspace,
+    (q, qd, qdd): (&[f64], &[f64], &[f64]),
+) -> Result<Vec<f64>, BatchError> {
+    let mut tau = vec![f64::NAN; q.len()];
+    e.inverse_dynamics_batch_in(
+        ws,
+        JointSlice::positions(q),
+        JointSlice::velocities(qd),
+        JointSlice::accelerations(qdd),
+        &mut tau,
+    )
+    .map(|t| t.to_vec())
+}
+
 fn draw(rng: &mut Sampler, len: usize, scale: f64) -> Vec<f64> {
     (0..len).map(|_| rng.uniform(-scale, scale)).collect()
 }
@@ -48,28 +84,11 @@ fn every_state_of_a_batch_has_its_single_state_torques() {
                 draw(&mut rng, states * n, 4.0),
                 draw(&mut rng, states * n, 10.0),
             );
-            let mut tau = vec![f64::NAN; states * n];
-            let got = e
-                .inverse_dynamics_batch_in(
-                    &mut ws,
-                    JointSlice::positions(&q),
-                    JointSlice::velocities(&qd),
-                    JointSlice::accelerations(&qdd),
-                    &mut tau,
-                )
-                .unwrap_or_else(|err| panic!("{file}: {err}"))
-                .to_vec();
+            let got =
+                batch(&e, &mut ws, (&q, &qd, &qdd)).unwrap_or_else(|err| panic!("{file}: {err}"));
             for k in 0..states {
-                let at = k * n..(k + 1) * n;
-                let one = e
-                    .inverse_dynamics_in(
-                        &mut ws,
-                        JointSlice::positions(&q[at.clone()]),
-                        JointSlice::velocities(&qd[at.clone()]),
-                        JointSlice::accelerations(&qdd[at.clone()]),
-                    )
-                    .expect("state");
-                for (j, (a, b)) in got[at].iter().zip(one.iter()).enumerate() {
+                let one = single(&e, &mut ws, (&q, &qd, &qdd), k);
+                for (j, (a, b)) in got[k * n..(k + 1) * n].iter().zip(&one).enumerate() {
                     assert!(
                         (a - b).abs() <= 1e-12 * b.abs().max(1.0),
                         "{file}, {states} states, state {k} joint {j}: batch {a}, single {b}"
@@ -86,27 +105,10 @@ fn angles_beyond_the_inline_sine_range_are_still_right() {
     let mut ws = e.workspace();
     let q: Vec<f64> = (0..28).map(|k| 1.0e4 + 1.7 * k as f64).collect();
     let (qd, qdd) = (vec![0.5; 28], vec![-1.0; 28]);
-    let mut tau = vec![0.0; 28];
-    let _ = e
-        .inverse_dynamics_batch_in(
-            &mut ws,
-            JointSlice::positions(&q),
-            JointSlice::velocities(&qd),
-            JointSlice::accelerations(&qdd),
-            &mut tau,
-        )
-        .expect("batch");
+    let tau = batch(&e, &mut ws, (&q, &qd, &qdd)).expect("batch");
     for k in 0..4 {
-        let at = k * 7..(k + 1) * 7;
-        let one = e
-            .inverse_dynamics_in(
-                &mut ws,
-                JointSlice::positions(&q[at.clone()]),
-                JointSlice::velocities(&qd[at.clone()]),
-                JointSlice::accelerations(&qdd[at.clone()]),
-            )
-            .expect("state");
-        for (a, b) in tau[at].iter().zip(one.iter()) {
+        let one = single(&e, &mut ws, (&q, &qd, &qdd), k);
+        for (a, b) in tau[k * 7..(k + 1) * 7].iter().zip(&one) {
             assert!((a - b).abs() <= 1e-9 * b.abs().max(1.0), "{a} vs {b}");
         }
     }

@@ -200,15 +200,25 @@ pub(crate) fn check_batch(
     Ok(count)
 }
 
-/// `τ` of every state into `tau` (the states stacked, `dof` values each), after
-/// [`check_batch`]; `scratch` has one entry per joint.
+/// The states of a batch call, stacked (`dof` values each), checked by
+/// [`check_batch`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct States<'a> {
+    /// The positions.
+    pub(crate) q: &'a [f64],
+    /// The rates.
+    pub(crate) qd: &'a [f64],
+    /// The accelerations.
+    pub(crate) qdd: &'a [f64],
+}
+
+/// `τ` of every state into `tau` (stacked as the states are); `scratch` has one entry
+/// per joint.
 pub(crate) fn inverse_dynamics(
     joints: &[BatchJoint],
     gravity: &Vector3<f64>,
     scratch: &mut [BodyLanes],
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
+    states: States<'_>,
     tau: &mut [f64],
 ) {
     debug_assert_eq!(scratch.len(), joints.len());
@@ -218,11 +228,11 @@ pub(crate) fn inverse_dynamics(
         // SAFETY: the processor has AVX2 and FMA, detected just above: the only
         // requirement of calling a function compiled for them.
         unsafe {
-            inverse_dynamics_avx2(joints, gravity, scratch, q, qd, qdd, tau)
+            inverse_dynamics_avx2(joints, gravity, scratch, states, tau)
         };
         return;
     }
-    inverse_dynamics_with::<false>(joints, gravity, scratch, q, qd, qdd, tau);
+    inverse_dynamics_with::<false>(joints, gravity, scratch, states, tau);
 }
 
 /// [`inverse_dynamics_with`] compiled for AVX2 and FMA.
@@ -232,12 +242,10 @@ fn inverse_dynamics_avx2(
     joints: &[BatchJoint],
     gravity: &Vector3<f64>,
     scratch: &mut [BodyLanes],
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
+    states: States<'_>,
     tau: &mut [f64],
 ) {
-    inverse_dynamics_with::<true>(joints, gravity, scratch, q, qd, qdd, tau);
+    inverse_dynamics_with::<true>(joints, gravity, scratch, states, tau);
 }
 
 /// The batch in groups of four states; the last group, if short, padded with its
@@ -247,9 +255,7 @@ fn inverse_dynamics_with<const FUSED: bool>(
     joints: &[BatchJoint],
     gravity: &Vector3<f64>,
     scratch: &mut [BodyLanes],
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
+    States { q, qd, qdd }: States<'_>,
     tau: &mut [f64],
 ) {
     let n = joints.len();
@@ -455,24 +461,13 @@ mod tests {
         let (q, qd, qdd) = (draw(3.0), draw(4.0), draw(10.0));
         let mut scratch = vec![BodyLanes::ZERO; n];
         let (mut plain, mut fused) = (vec![0.0; 7 * n], vec![0.0; 7 * n]);
-        inverse_dynamics_with::<false>(
-            &joints,
-            &view.gravity,
-            &mut scratch,
-            &q,
-            &qd,
-            &qdd,
-            &mut plain,
-        );
-        inverse_dynamics_with::<true>(
-            &joints,
-            &view.gravity,
-            &mut scratch,
-            &q,
-            &qd,
-            &qdd,
-            &mut fused,
-        );
+        let states = States {
+            q: &q,
+            qd: &qd,
+            qdd: &qdd,
+        };
+        inverse_dynamics_with::<false>(&joints, &view.gravity, &mut scratch, states, &mut plain);
+        inverse_dynamics_with::<true>(&joints, &view.gravity, &mut scratch, states, &mut fused);
         for (a, b) in plain.iter().zip(&fused) {
             assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
         }

@@ -350,7 +350,7 @@ impl<const N: usize> FixedChain<N> {
 
     /// Inverse dynamics for a batch of states, `tau[k] = τ(q[k], q̇[k], q̈[k])`: the
     /// states go through the recursion four at a time, each value of the four in one
-    /// SIMD register (structure of arrays, [`batch`](super::batch); AVX2 and FMA where
+    /// SIMD register (structure of arrays, the crate-internal `batch`; AVX2 and FMA where
     /// the processor has them, chosen at run time). Each state's torques are those of
     /// [`inverse_dynamics`](Self::inverse_dynamics) to rounding (the lanes compute in
     /// each joint's frame, with fused multiply-adds). Every state is checked before
@@ -393,7 +393,8 @@ impl<const N: usize> FixedChain<N> {
         let tau = tau.as_flattened_mut();
         let _states = super::batch::check_batch(N, q, qd, qdd, tau)?;
         let mut scratch = [BodyLanes::ZERO; N];
-        super::batch::inverse_dynamics(&self.batch, &self.gravity, &mut scratch, q, qd, qdd, tau);
+        let states = super::batch::States { q, qd, qdd };
+        super::batch::inverse_dynamics(&self.batch, &self.gravity, &mut scratch, states, tau);
         Ok(())
     }
 

@@ -6,7 +6,7 @@
 
 use nalgebra::{DMatrix, DVector, Vector3};
 
-use super::batch::{BatchJoint, check_batch};
+use super::batch::{BatchJoint, States, check_batch};
 use super::compiled::CompiledTree;
 use super::engine::{DynamicsEngine, ExternalWrench, check_state, check_wrenches};
 use super::error::KinematicsError;
@@ -350,9 +350,7 @@ impl TypedEngine {
                 joints,
                 &self.tree.gravity,
                 &mut ws.batch,
-                q,
-                qd,
-                qdd,
+                States { q, qd, qdd },
                 tau,
             ),
             None => {
