@@ -248,8 +248,8 @@ fn inverse_dynamics_avx2(
     inverse_dynamics_with::<true>(joints, gravity, scratch, states, tau);
 }
 
-/// The batch in groups of four states; the last group, if short, padded with its
-/// first state (whose padded results are not written).
+/// The batch in groups of four states; the last group, if short, padded with the
+/// batch's last state (the padding lanes' results are not written).
 #[inline(always)]
 fn inverse_dynamics_with<const FUSED: bool>(
     joints: &[BatchJoint],
